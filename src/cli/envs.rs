@@ -1,0 +1,81 @@
+//! `learnact envs`: the built-in environments with their problem counts, default split and, in
+//! JSON, each problem's size and reference plan length.
+
+use std::io::Write;
+
+use serde::Serialize;
+
+use crate::env::catalog::{self, Selection};
+use crate::env::pddl::planner;
+
+#[derive(Serialize)]
+struct ProblemInfo {
+    name: String,
+    objects: usize,
+    goal_conditions: usize,
+    /// Length of the planner's plan (greedy search: an upper bound on the shortest plan).
+    plan_length: Option<usize>,
+}
+
+#[derive(Serialize)]
+struct EnvInfo {
+    name: String,
+    title: String,
+    summary: String,
+    kind: &'static str,
+    problems: usize,
+    train: Vec<String>,
+    test: Vec<String>,
+    problem_details: Vec<ProblemInfo>,
+}
+
+const PLAN_BUDGET: usize = 200_000;
+
+pub fn run(json: bool) -> anyhow::Result<()> {
+    let mut out = std::io::stdout().lock();
+    if !json {
+        writeln!(out, "{:<12} {:>8}  {:<18} summary", "name", "problems", "train")?;
+        for e in catalog::builtin() {
+            writeln!(
+                out,
+                "{:<12} {:>8}  {:<18} {}",
+                e.config.name,
+                e.problems.len(),
+                e.config.train.join(","),
+                e.config.summary
+            )?;
+        }
+        return Ok(());
+    }
+    let mut infos = Vec::new();
+    for e in catalog::builtin() {
+        let mut details = Vec::new();
+        for (name, _) in &e.problems {
+            let opened = catalog::open(&Selection {
+                env: Some(e.config.name.clone()),
+                problem: Some(name.clone()),
+                ..Default::default()
+            })?;
+            let task = &opened.world.task;
+            details.push(ProblemInfo {
+                name: name.clone(),
+                objects: task.objects.len(),
+                goal_conditions: task.goal.len(),
+                plan_length: planner::plan(task, PLAN_BUDGET).ok().map(|p| p.len()),
+            });
+        }
+        infos.push(EnvInfo {
+            name: e.config.name.clone(),
+            title: e.config.title.clone(),
+            summary: e.config.summary.clone(),
+            kind: "pddl",
+            problems: e.problems.len(),
+            train: e.config.train.clone(),
+            test: e.test_problems().into_iter().map(String::from).collect(),
+            problem_details: details,
+        });
+    }
+    serde_json::to_writer_pretty(&mut out, &infos)?;
+    writeln!(out)?;
+    Ok(())
+}

@@ -1,0 +1,97 @@
+//! The command line: parses arguments with clap and hands each subcommand to the layers below.
+//! Every failure reaches the user as one sentence on stderr and a non-zero exit status.
+
+mod envs;
+mod play;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+use crate::env::Dialect;
+
+#[derive(Debug, Parser)]
+#[command(name = "learnact", version, about = "LLM agents that learn their own actions (LearnAct)")]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// List the built-in environments, their problems and default training split.
+    Envs {
+        /// Print JSON instead of a table (includes reference plan lengths).
+        #[arg(long)]
+        json: bool,
+    },
+    /// Play an environment by hand, or drive it with one action per line on stdin.
+    Play(play::PlayArgs),
+}
+
+/// Options that pick an environment and a problem, shared by the commands that run episodes.
+#[derive(Debug, Clone, clap::Args)]
+pub struct EnvArgs {
+    /// Built-in environment name (see `learnact envs`).
+    #[arg(long)]
+    pub env: Option<String>,
+    /// Problem: a name such as p04, a 1-based number, or a path to a PDDL problem file.
+    #[arg(long)]
+    pub problem: Option<String>,
+    /// A PDDL domain file to use instead of the environment's own.
+    #[arg(long)]
+    pub domain: Option<String>,
+    /// Text dialect: clean (default) or learnact (byte-identical to the original experiments).
+    #[arg(long, value_enum, default_value_t = Dialect::Clean)]
+    pub dialect: Dialect,
+}
+
+impl EnvArgs {
+    pub fn selection(&self) -> crate::env::catalog::Selection {
+        crate::env::catalog::Selection {
+            env: self.env.clone(),
+            domain: self.domain.clone(),
+            problem: self.problem.clone(),
+            dialect: self.dialect,
+        }
+    }
+}
+
+/// Parses the process arguments and runs the command.
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Some(Command::Envs { json }) => envs::run(json),
+        Some(Command::Play(args)) => play::run(&args),
+        None => {
+            println!("learnact: LLM agents that learn their own actions.\n");
+            println!("Try `learnact play --env blockworld` to play a planning problem by hand,");
+            println!("or `learnact envs` to list the environments. `learnact --help` lists every command.");
+            Ok(())
+        }
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) if is_broken_pipe(&e) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("learnact: error: {}", one_sentence(&e));
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn is_broken_pipe(e: &anyhow::Error) -> bool {
+    e.chain().any(|c| c.downcast_ref::<std::io::Error>().is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe))
+}
+
+/// Joins an error and its causes into one line.
+fn one_sentence(e: &anyhow::Error) -> String {
+    let mut parts: Vec<String> = Vec::new();
+    for cause in e.chain() {
+        let text = cause.to_string();
+        if !parts.iter().any(|p| p.contains(&text)) {
+            parts.push(text);
+        }
+    }
+    parts.join(": ").replace('\n', " ")
+}

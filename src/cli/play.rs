@@ -1,0 +1,136 @@
+//! `learnact play`: one episode driven by hand at a prompt (with history), or by one action per
+//! line on stdin with JSON lines out, which is how scripts and the fidelity tests drive it.
+
+use std::io::{BufRead, IsTerminal, Write};
+
+use serde::Serialize;
+
+use super::EnvArgs;
+use crate::env::catalog;
+use crate::env::Environment;
+
+#[derive(Debug, clap::Args)]
+pub struct PlayArgs {
+    #[command(flatten)]
+    pub env: EnvArgs,
+    /// Read actions from stdin and write JSON lines (the default when stdin is not a terminal).
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Serialize)]
+struct StartLine<'a> {
+    step: usize,
+    observation: &'a str,
+    goal: &'a str,
+}
+
+#[derive(Serialize)]
+struct StepLine<'a> {
+    step: usize,
+    action: &'a str,
+    observation: &'a str,
+    valid: bool,
+    progress: f64,
+    done: bool,
+}
+
+pub fn run(args: &PlayArgs) -> anyhow::Result<()> {
+    let mut sel = args.env.selection();
+    if sel.env.is_none() && sel.domain.is_none() {
+        sel.env = Some("blockworld".into());
+    }
+    let opened = catalog::open(&sel)?;
+    let mut env = opened.environment();
+    if args.json || !std::io::stdin().is_terminal() {
+        json_lines(env.as_mut())
+    } else {
+        interactive(env.as_mut(), &opened.env_name, &opened.problem_name)
+    }
+}
+
+fn json_lines(env: &mut dyn Environment) -> anyhow::Result<()> {
+    let start = env.reset();
+    let mut out = std::io::stdout().lock();
+    serde_json::to_writer(&mut out, &StartLine { step: 0, observation: &start.observation, goal: &start.goal })?;
+    writeln!(out)?;
+    out.flush()?;
+    let stdin = std::io::stdin();
+    let mut reader = stdin.lock();
+    let mut buf = Vec::new();
+    let mut n = 0;
+    loop {
+        buf.clear();
+        if reader.read_until(b'\n', &mut buf)? == 0 {
+            break;
+        }
+        let line = String::from_utf8_lossy(&buf);
+        let action = line.strip_suffix('\n').unwrap_or(&line);
+        let action = action.strip_suffix('\r').unwrap_or(action);
+        let result = env.step(action);
+        n += 1;
+        let record = StepLine {
+            step: n,
+            action,
+            observation: &result.observation,
+            valid: result.valid,
+            progress: result.progress,
+            done: result.done,
+        };
+        serde_json::to_writer(&mut out, &record)?;
+        writeln!(out)?;
+        out.flush()?;
+    }
+    Ok(())
+}
+
+const HELP: &str = "Type an action such as the ones listed below, or a command:
+  :valid   list the actions that are applicable now
+  :reset   start the problem again
+  :goal    show the goal
+  :quit    leave (Ctrl-D works too)";
+
+fn interactive(env: &mut dyn Environment, env_name: &str, problem: &str) -> anyhow::Result<()> {
+    let start = env.reset();
+    println!("{env_name} / {problem}");
+    println!("Goal: {}", start.goal);
+    println!("Actions: {}", env.basic_actions().iter().map(|a| a.signature()).collect::<Vec<_>>().join(", "));
+    println!("{HELP}\n");
+    println!("{}", start.observation);
+    let mut editor = rustyline::DefaultEditor::new()?;
+    loop {
+        let line = match editor.readline(&format!("[{}] action> ", env.steps())) {
+            Ok(line) => line,
+            Err(rustyline::error::ReadlineError::Interrupted | rustyline::error::ReadlineError::Eof) => break,
+            Err(e) => return Err(e.into()),
+        };
+        let trimmed = line.trim();
+        if !trimmed.is_empty() {
+            let _ = editor.add_history_entry(trimmed);
+        }
+        match trimmed {
+            ":quit" | ":q" => break,
+            ":help" | ":h" => println!("{HELP}"),
+            ":goal" => println!("{}", env.goal()),
+            ":valid" => {
+                let valid = env.valid_actions();
+                if valid.is_empty() {
+                    println!("No action is applicable now.");
+                }
+                for a in valid {
+                    println!("  {a}");
+                }
+            }
+            ":reset" => {
+                let r = env.reset();
+                println!("{}", r.observation);
+            }
+            _ => {
+                let r = env.step(&line);
+                let mark = if r.valid { "ok" } else { "invalid" };
+                println!("{}\n  ({mark}; progress {:.0}%{})", r.observation, r.progress * 100.0, if r.done { "; goal reached" } else { "" });
+            }
+        }
+    }
+    Ok(())
+}

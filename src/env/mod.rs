@@ -1,0 +1,107 @@
+//! The environment layer: what an agent acts in. Every environment (PDDL domains, the household
+//! game, external processes) implements [`Environment`], so the agent, the Python runtime and the
+//! learner never depend on which one they drive.
+
+pub mod call;
+pub mod catalog;
+pub mod pddl;
+
+use serde::Serialize;
+
+pub use call::{parse_call, Call, CallError, Value};
+
+/// How an environment words its text. `Clean` is our default: correct English, full state after
+/// every step, explicit reasons for invalid actions. `Learnact` reproduces, byte for byte, the
+/// environment text of the original LearnAct experiments.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum Dialect {
+    #[default]
+    Clean,
+    Learnact,
+}
+
+impl std::fmt::Display for Dialect {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Dialect::Clean => "clean",
+            Dialect::Learnact => "learnact",
+        })
+    }
+}
+
+/// The start of an episode.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Reset {
+    pub observation: String,
+    pub goal: String,
+}
+
+/// The outcome of one action.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StepResult {
+    pub observation: String,
+    /// Whether the action was understood and changed the state.
+    pub valid: bool,
+    pub done: bool,
+    /// Progress rate in [0, 1]: the running maximum of the share of goal conditions satisfied.
+    pub progress: f64,
+}
+
+/// One parameter of a basic action.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct ParamSpec {
+    pub name: String,
+    /// The kind of object expected (a PDDL type, or `object`).
+    pub kind: String,
+}
+
+/// A basic action as the agent sees it: a Python function name, its parameters and what it does.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct ActionSpec {
+    pub name: String,
+    pub params: Vec<ParamSpec>,
+    pub doc: String,
+}
+
+impl ActionSpec {
+    /// `Stack(block1, block2)`.
+    pub fn signature(&self) -> String {
+        let params: Vec<&str> = self.params.iter().map(|p| p.name.as_str()).collect();
+        format!("{}({})", self.name, params.join(", "))
+    }
+}
+
+/// An environment an agent can act in. Implementations are deterministic: the same problem and
+/// the same actions give the same observations, which lets a crashed sandbox worker rebuild an
+/// episode by replaying it.
+pub trait Environment: Send {
+    /// Starts the episode again from the problem's initial state.
+    fn reset(&mut self) -> Reset;
+
+    /// Runs one action line as a person or an agent writes it: a basic-action call such as
+    /// `Stack('b1', 'b2')` (or the dialect's free text, where it accepts any).
+    fn step(&mut self, action: &str) -> StepResult;
+
+    /// Runs one basic action given by name and already-parsed arguments (what the Python runtime
+    /// calls when learned code invokes a basic action).
+    fn step_call(&mut self, call: &Call) -> StepResult;
+
+    /// The basic actions, in the order the prompt lists them.
+    fn basic_actions(&self) -> &[ActionSpec];
+
+    /// Whether the goal holds now.
+    fn success(&self) -> bool;
+
+    /// The basic actions that are applicable now, written as calls.
+    fn valid_actions(&self) -> Vec<String>;
+
+    /// The most recent observation (the initial one right after a reset).
+    fn observation(&self) -> &str;
+
+    /// The goal sentence.
+    fn goal(&self) -> &str;
+
+    /// The number of actions taken since the reset.
+    fn steps(&self) -> usize;
+}

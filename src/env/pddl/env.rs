@@ -1,0 +1,408 @@
+//! A PDDL problem as an [`Environment`]: parses action lines, checks preconditions, applies
+//! effects and words the outcome in the chosen dialect. In the `learnact` dialect this follows
+//! the original text environment exactly, free-text commands included.
+
+use std::sync::Arc;
+
+use super::spec::PddlSpec;
+use super::task::{ActionId, ObjId, State, Task};
+use super::text::{clean_literal, learnact_literal, py_format, StateText, LEARNACT};
+use super::tokenize::word_tokenize;
+use crate::env::{parse_call, ActionSpec, Call, CallError, Dialect, Environment, Reset, StepResult, Value};
+
+/// Everything about a problem that does not change during an episode; shared between episodes.
+#[derive(Debug)]
+pub struct PddlWorld {
+    pub task: Task,
+    pub spec: PddlSpec,
+    pub dialect: Dialect,
+    pub text: StateText,
+    pub actions: Vec<ActionSpec>,
+    pub initial_observation: String,
+}
+
+impl PddlWorld {
+    pub fn new(task: Task, spec: PddlSpec, dialect: Dialect) -> PddlWorld {
+        let text = StateText::new(&task, &spec, dialect);
+        let actions = spec.action_specs(&task.domain);
+        let initial_observation = text.render(&task.init);
+        PddlWorld { task, spec, dialect, text, actions, initial_observation }
+    }
+
+    /// `Stack('b1', 'b2')` for a ground action.
+    pub fn call_text(&self, action: ActionId) -> String {
+        let a = &self.task.actions[action as usize];
+        let args: Vec<Value> =
+            a.args.iter().map(|&o| Value::Str(self.task.objects[o as usize].clone())).collect();
+        Call { name: self.spec.actions[a.schema].python.clone(), args, kwargs: vec![] }.to_string()
+    }
+}
+
+/// One episode on a PDDL problem.
+#[derive(Debug, Clone)]
+pub struct PddlEnv {
+    world: Arc<PddlWorld>,
+    state: State,
+    observation: String,
+    progress: f64,
+    done: bool,
+    steps: usize,
+}
+
+enum Outcome {
+    Changed(State),
+    Invalid(String),
+}
+
+impl PddlEnv {
+    pub fn new(world: Arc<PddlWorld>) -> PddlEnv {
+        let state = world.task.init.clone();
+        let observation = world.initial_observation.clone();
+        let mut env = PddlEnv { world, state, observation, progress: 0.0, done: false, steps: 0 };
+        env.progress = env.initial_progress();
+        env
+    }
+
+    pub fn world(&self) -> &Arc<PddlWorld> {
+        &self.world
+    }
+
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+
+    /// Progress before any action: the original environment starts from 0 even when some goal
+    /// conditions already hold; our dialect counts them.
+    fn initial_progress(&self) -> f64 {
+        match self.world.dialect {
+            Dialect::Learnact => 0.0,
+            Dialect::Clean => self.goal_share(),
+        }
+    }
+
+    fn goal_share(&self) -> f64 {
+        let task = &self.world.task;
+        if task.goal.is_empty() {
+            return 1.0;
+        }
+        task.goal_satisfied_count(&self.state) as f64 / task.goal.len() as f64
+    }
+
+    fn finish(&mut self, outcome: Outcome) -> StepResult {
+        self.steps += 1;
+        let valid = match outcome {
+            Outcome::Changed(next) => {
+                self.state = next;
+                self.progress = self.progress.max(self.goal_share());
+                self.done = self.world.task.is_goal(&self.state);
+                let mut obs = self.world.text.render(&self.state);
+                if self.done {
+                    match self.world.dialect {
+                        Dialect::Learnact => obs.push_str(&LEARNACT.goal_suffix),
+                        Dialect::Clean => {
+                            if !obs.is_empty() {
+                                obs.push(' ');
+                            }
+                            obs.push_str("The goal is satisfied.");
+                        }
+                    }
+                }
+                self.observation = obs;
+                true
+            }
+            Outcome::Invalid(message) => {
+                self.observation = message;
+                false
+            }
+        };
+        StepResult { observation: self.observation.clone(), valid, done: self.done, progress: self.progress }
+    }
+
+    /// Applies a ground action if its preconditions hold and it changes the state.
+    fn try_apply(&self, action: Option<ActionId>) -> Option<State> {
+        let a = &self.world.task.actions[action? as usize];
+        if !a.applicable(&self.state) {
+            return None;
+        }
+        let next = a.apply(&self.state);
+        (next != self.state).then_some(next)
+    }
+
+    fn applicable_without_repeats(&self, schema: usize) -> impl Iterator<Item = ActionId> + '_ {
+        let task = &self.world.task;
+        task.actions_of_schema[schema].iter().copied().filter(move |&id| {
+            let a = &task.actions[id as usize];
+            !a.has_repeated_args() && a.applicable(&self.state)
+        })
+    }
+
+    // ---- the `learnact` dialect -------------------------------------------------------------
+
+    /// What the original environment's `step(text)` does with a command string.
+    fn learnact_text(&self, text: &str) -> Outcome {
+        let tokens = word_tokenize(&text.to_lowercase());
+        let task = &self.world.task;
+        let schema = tokens.iter().find_map(|tok| {
+            task.domain
+                .actions
+                .iter()
+                .position(|a| a.name == *tok)
+                .filter(|&s| self.applicable_without_repeats(s).next().is_some())
+        });
+        let Some(schema) = schema else {
+            return Outcome::Invalid(LEARNACT.parse_failure.clone());
+        };
+        let arity = task.domain.actions[schema].params.len();
+        let objects: Vec<ObjId> = tokens.iter().filter_map(|t| task.object_id(t)).take(arity).collect();
+        if objects.len() < arity {
+            return Outcome::Invalid(LEARNACT.parse_failure.clone());
+        }
+        match self.try_apply(task.action_id(schema, &objects)) {
+            Some(next) => Outcome::Changed(next),
+            None => Outcome::Invalid(LEARNACT.no_effect.clone()),
+        }
+    }
+
+    fn learnact_step_text(&mut self, text: &str) -> StepResult {
+        let lower = text.to_lowercase();
+        if lower.contains("check") {
+            let observation = self.learnact_valid_action_list();
+            return self.informational(observation);
+        }
+        if lower.contains("look around") {
+            let observation = self.world.text.render_unsorted(&self.state);
+            return self.informational(observation);
+        }
+        let outcome = self.learnact_text(text);
+        self.finish(outcome)
+    }
+
+    /// A step that answers without changing the state and counts as valid.
+    fn informational(&mut self, observation: String) -> StepResult {
+        self.steps += 1;
+        self.observation = observation;
+        StepResult { observation: self.observation.clone(), valid: true, done: self.done, progress: self.progress }
+    }
+
+    fn learnact_valid_action_list(&self) -> String {
+        let task = &self.world.task;
+        let mut items: Vec<String> = (0..task.domain.actions.len())
+            .flat_map(|s| self.applicable_without_repeats(s).collect::<Vec<_>>())
+            .map(|id| {
+                let a = &task.actions[id as usize];
+                let args: Vec<&str> = a.args.iter().map(|&o| task.objects[o as usize].as_str()).collect();
+                learnact_literal(&task.domain.actions[a.schema].name, &args)
+            })
+            .collect();
+        items.push("check valid actions".into());
+        if self.world.spec.lists_look_around {
+            items.push("look around".into());
+        }
+        format!("{}{}", LEARNACT.valid_actions_prefix, items.join(", "))
+    }
+
+    /// A basic-action call through the original Python wrapper: its text template, then `step`.
+    fn learnact_call(&mut self, schema: usize, call: &Call) -> StepResult {
+        let text = &self.world.spec.actions[schema];
+        match bind_arguments(&text.params, call) {
+            Ok(args) => {
+                let strs: Vec<String> = args.iter().map(|v| v.to_py_str()).collect();
+                let refs: Vec<&str> = strs.iter().map(String::as_str).collect();
+                let command = py_format(&text.learnact, &refs);
+                self.learnact_step_text(&command)
+            }
+            Err(_) => self.finish(Outcome::Invalid(LEARNACT.python_error.clone())),
+        }
+    }
+
+    // ---- the `clean` dialect ----------------------------------------------------------------
+
+    fn clean_call(&self, schema: usize, call: &Call) -> Outcome {
+        let world = &self.world;
+        let task = &world.task;
+        let text = &world.spec.actions[schema];
+        let args = match bind_arguments(&text.params, call) {
+            Ok(args) => args,
+            Err(message) => return Outcome::Invalid(format!("{message} Usage: {}.", world.actions[schema].signature())),
+        };
+        let params = &task.domain.actions[schema].params;
+        let mut objects = Vec::with_capacity(args.len());
+        for (i, v) in args.iter().enumerate() {
+            let Some(name) = v.as_str() else {
+                return Outcome::Invalid(format!(
+                    "Argument '{}' of {} must be a string naming an object, such as '{}', not the {} {v}.",
+                    text.params[i],
+                    text.python,
+                    example_object(task, &params[i].ty),
+                    v.type_name()
+                ));
+            };
+            let Some(obj) = task.object_id(name) else {
+                return Outcome::Invalid(format!("There is no object named '{name}'."));
+            };
+            if !task.fits(obj, &params[i].ty) {
+                return Outcome::Invalid(format!(
+                    "{} cannot take '{name}' as '{}': that needs a {}, and '{name}' is a {}.",
+                    text.python, text.params[i], params[i].ty, task.object_types[obj as usize]
+                ));
+            }
+            objects.push(obj);
+        }
+        let schema_def = &task.domain.actions[schema];
+        for pattern in &schema_def.precondition {
+            let (pred, pargs) = task.resolve(pattern, &objects);
+            let holds = task.atom_id(pred, &pargs).is_some_and(|a| self.state.contains(a));
+            if !holds {
+                let names: Vec<&str> = pargs.iter().map(|&o| task.objects[o as usize].as_str()).collect();
+                let condition = clean_literal(&world.spec, &pattern.predicate, &names);
+                return Outcome::Invalid(format!(
+                    "{call} is not possible now: it requires that {}, which is not the case.",
+                    lower_first(condition.trim_end_matches('.'))
+                ));
+            }
+        }
+        match self.try_apply(task.action_id(schema, &objects)) {
+            Some(next) => Outcome::Changed(next),
+            None => Outcome::Invalid(format!("{call} would change nothing, so it was not taken.")),
+        }
+    }
+
+    fn clean_unknown(&self, name: &str) -> String {
+        let names: Vec<String> = self.world.actions.iter().map(ActionSpec::signature).collect();
+        format!("Unknown action '{name}'. The actions are: {}.", names.join(", "))
+    }
+
+    fn clean_parse_error(&self, err: &CallError) -> String {
+        let example = self.world.actions.first().map(|a| a.signature()).unwrap_or_default();
+        match err {
+            CallError::Empty => format!("The action is empty. Write one call such as {example}."),
+            CallError::NotACall(text) => {
+                format!("{text} is not an action. Write one call with quoted arguments, such as {example}.")
+            }
+            CallError::Trailing(rest) => {
+                format!("Write exactly one action per line; unexpected text after the call: {rest:?}.")
+            }
+            CallError::Syntax { pos, message } => format!("The action could not be read (at character {pos}: {message})."),
+        }
+    }
+}
+
+fn lower_first(s: &str) -> String {
+    if s.starts_with("The ") {
+        format!("the {}", &s[4..])
+    } else {
+        s.to_string()
+    }
+}
+
+fn example_object<'a>(task: &'a Task, ty: &str) -> &'a str {
+    (0..task.objects.len())
+        .find(|&o| task.fits(o as ObjId, ty))
+        .map(|o| task.objects[o].as_str())
+        .unwrap_or("name")
+}
+
+/// Matches positional and keyword arguments to parameters as Python would, reporting a
+/// TypeError-like message.
+fn bind_arguments(params: &[String], call: &Call) -> Result<Vec<Value>, String> {
+    let n = params.len();
+    if call.args.len() > n {
+        return Err(format!("{} takes {n} argument{}, but {} were given.", call.name, plural(n), call.args.len()));
+    }
+    let mut slots: Vec<Option<Value>> = call.args.iter().cloned().map(Some).collect();
+    slots.resize(n, None);
+    for (k, v) in &call.kwargs {
+        let Some(i) = params.iter().position(|p| p == k) else {
+            return Err(format!("{} has no parameter named '{k}'.", call.name));
+        };
+        if slots[i].is_some() {
+            return Err(format!("{} got two values for '{k}'.", call.name));
+        }
+        slots[i] = Some(v.clone());
+    }
+    let missing: Vec<&str> = params.iter().zip(&slots).filter(|(_, s)| s.is_none()).map(|(p, _)| p.as_str()).collect();
+    if !missing.is_empty() {
+        return Err(format!("{} is missing {}: {}.", call.name, if missing.len() == 1 { "an argument" } else { "arguments" }, missing.join(", ")));
+    }
+    Ok(slots.into_iter().map(Option::unwrap).collect())
+}
+
+fn plural(n: usize) -> &'static str {
+    if n == 1 {
+        ""
+    } else {
+        "s"
+    }
+}
+
+impl Environment for PddlEnv {
+    fn reset(&mut self) -> Reset {
+        self.state = self.world.task.init.clone();
+        self.observation = self.world.initial_observation.clone();
+        self.done = false;
+        self.steps = 0;
+        self.progress = self.initial_progress();
+        Reset { observation: self.observation.clone(), goal: self.world.text.goal.clone() }
+    }
+
+    fn step(&mut self, action: &str) -> StepResult {
+        let parsed = parse_call(action);
+        match (self.world.dialect, parsed) {
+            (Dialect::Learnact, Ok(call)) => match self.world.spec.schema_of_python(&call.name) {
+                Some(schema) => self.learnact_call(schema, &call),
+                // The original executes the line as Python: an unknown function is a NameError.
+                None => self.finish(Outcome::Invalid(LEARNACT.python_error.clone())),
+            },
+            (Dialect::Learnact, Err(_)) => self.learnact_step_text(action),
+            (Dialect::Clean, Ok(call)) => self.step_call(&call),
+            (Dialect::Clean, Err(err)) => {
+                let message = self.clean_parse_error(&err);
+                self.finish(Outcome::Invalid(message))
+            }
+        }
+    }
+
+    fn step_call(&mut self, call: &Call) -> StepResult {
+        let schema = self.world.spec.schema_of_python(&call.name);
+        match (self.world.dialect, schema) {
+            (Dialect::Learnact, Some(s)) => self.learnact_call(s, call),
+            (Dialect::Learnact, None) => self.finish(Outcome::Invalid(LEARNACT.python_error.clone())),
+            (Dialect::Clean, Some(s)) => {
+                let outcome = self.clean_call(s, call);
+                self.finish(outcome)
+            }
+            (Dialect::Clean, None) => {
+                let message = self.clean_unknown(&call.name);
+                self.finish(Outcome::Invalid(message))
+            }
+        }
+    }
+
+    fn basic_actions(&self) -> &[ActionSpec] {
+        &self.world.actions
+    }
+
+    fn success(&self) -> bool {
+        self.world.task.is_goal(&self.state)
+    }
+
+    fn valid_actions(&self) -> Vec<String> {
+        (0..self.world.task.domain.actions.len())
+            .flat_map(|s| self.applicable_without_repeats(s).collect::<Vec<_>>())
+            .filter(|&id| self.try_apply(Some(id)).is_some())
+            .map(|id| self.world.call_text(id))
+            .collect()
+    }
+
+    fn observation(&self) -> &str {
+        &self.observation
+    }
+
+    fn goal(&self) -> &str {
+        &self.world.text.goal
+    }
+
+    fn steps(&self) -> usize {
+        self.steps
+    }
+}

@@ -1,0 +1,59 @@
+//! PDDL robotic-planning environments: parsing, grounding, text, the environment itself, a
+//! planner, and the generators of our shipped problem sets.
+
+pub mod ast;
+pub mod env;
+pub mod generate;
+pub mod planner;
+pub mod sexpr;
+pub mod spec;
+pub mod task;
+pub mod text;
+pub mod tokenize;
+
+use std::sync::Arc;
+
+pub use ast::{Domain, Problem};
+pub use env::{PddlEnv, PddlWorld};
+pub use sexpr::{PddlError, Pos};
+pub use spec::PddlSpec;
+pub use task::Task;
+
+use crate::env::Dialect;
+
+/// Why a domain and problem could not be made into an environment.
+#[derive(Debug, thiserror::Error)]
+pub enum LoadError {
+    #[error("malformed domain {source_name}: {error}")]
+    Domain { source_name: String, error: PddlError },
+    #[error("malformed problem {source_name}: {error}")]
+    Problem { source_name: String, error: PddlError },
+    #[error("cannot ground problem {source_name}: {error}")]
+    Ground { source_name: String, error: task::GroundError },
+    #[error("{0}")]
+    Spec(String),
+}
+
+/// The source text of a domain or problem with a name for messages (a path or a built-in id).
+pub struct Source<'a> {
+    pub name: &'a str,
+    pub text: &'a str,
+}
+
+pub fn parse_domain(src: &Source) -> Result<Domain, LoadError> {
+    Domain::parse(src.text).map_err(|error| LoadError::Domain { source_name: src.name.to_string(), error })
+}
+
+/// Parses, grounds and words one problem.
+pub fn load_world(
+    domain: Domain,
+    problem: &Source,
+    spec: impl FnOnce(&Domain) -> Result<PddlSpec, String>,
+    dialect: Dialect,
+) -> Result<Arc<PddlWorld>, LoadError> {
+    let parsed = Problem::parse(problem.text, &domain)
+        .map_err(|error| LoadError::Problem { source_name: problem.name.to_string(), error })?;
+    let spec = spec(&domain).map_err(LoadError::Spec)?;
+    let task = Task::new(domain, parsed).map_err(|error| LoadError::Ground { source_name: problem.name.to_string(), error })?;
+    Ok(Arc::new(PddlWorld::new(task, spec, dialect)))
+}

@@ -1,0 +1,198 @@
+//! Tokeniser and s-expression reader for PDDL text, keeping line and column of every token so
+//! that malformed input can be reported precisely.
+
+use std::fmt;
+
+/// A position in the source text (1-based line and column).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Pos {
+    pub line: usize,
+    pub col: usize,
+}
+
+impl fmt::Display for Pos {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "line {}, column {}", self.line, self.col)
+    }
+}
+
+/// A syntax or structure error in a PDDL file.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{pos}: {message}")]
+pub struct PddlError {
+    pub pos: Pos,
+    pub message: String,
+}
+
+impl PddlError {
+    pub fn new(pos: Pos, message: impl Into<String>) -> Self {
+        PddlError { pos, message: message.into() }
+    }
+}
+
+/// One node of the s-expression tree: an atom (symbol, variable, keyword) or a list.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Sexpr {
+    Atom { text: String, pos: Pos },
+    List { items: Vec<Sexpr>, pos: Pos, end: Pos },
+}
+
+impl Sexpr {
+    pub fn pos(&self) -> Pos {
+        match self {
+            Sexpr::Atom { pos, .. } | Sexpr::List { pos, .. } => *pos,
+        }
+    }
+
+    pub fn atom(&self) -> Option<&str> {
+        match self {
+            Sexpr::Atom { text, .. } => Some(text),
+            Sexpr::List { .. } => None,
+        }
+    }
+
+    pub fn list(&self) -> Option<&[Sexpr]> {
+        match self {
+            Sexpr::List { items, .. } => Some(items),
+            Sexpr::Atom { .. } => None,
+        }
+    }
+
+    /// The end of this expression (the closing parenthesis of a list).
+    pub fn end(&self) -> Pos {
+        match self {
+            Sexpr::Atom { text, pos } => Pos { line: pos.line, col: pos.col + text.chars().count() },
+            Sexpr::List { end, .. } => *end,
+        }
+    }
+}
+
+#[derive(Debug)]
+enum Token {
+    Open(Pos),
+    Close(Pos),
+    Atom(String, Pos),
+}
+
+/// Splits PDDL text into tokens. Names are lower-cased (PDDL is case-insensitive). A `?` always
+/// starts a new token, which is what real files like barman's `?l - level?l1 - level` need.
+fn tokenize(src: &str) -> Result<Vec<Token>, PddlError> {
+    let mut tokens = Vec::new();
+    let mut line = 1;
+    let mut col = 1;
+    let mut current: Option<(String, Pos)> = None;
+    let mut chars = src.chars().peekable();
+    let flush = |current: &mut Option<(String, Pos)>, tokens: &mut Vec<Token>| {
+        if let Some((text, pos)) = current.take() {
+            tokens.push(Token::Atom(text, pos));
+        }
+    };
+    while let Some(c) = chars.next() {
+        let pos = Pos { line, col };
+        match c {
+            '(' => {
+                flush(&mut current, &mut tokens);
+                tokens.push(Token::Open(pos));
+            }
+            ')' => {
+                flush(&mut current, &mut tokens);
+                tokens.push(Token::Close(pos));
+            }
+            ';' => {
+                flush(&mut current, &mut tokens);
+                while let Some(&n) = chars.peek() {
+                    if n == '\n' {
+                        break;
+                    }
+                    chars.next();
+                    col += 1;
+                }
+            }
+            c if c.is_whitespace() => flush(&mut current, &mut tokens),
+            '?' => {
+                flush(&mut current, &mut tokens);
+                current = Some(("?".to_string(), pos));
+            }
+            c if c.is_control() => {
+                return Err(PddlError::new(pos, format!("unexpected control character {:?}", c)));
+            }
+            c => match &mut current {
+                Some((text, _)) => text.extend(c.to_lowercase()),
+                None => current = Some((c.to_lowercase().collect(), pos)),
+            },
+        }
+        if c == '\n' {
+            line += 1;
+            col = 1;
+        } else {
+            col += 1;
+        }
+    }
+    flush(&mut current, &mut tokens);
+    Ok(tokens)
+}
+
+/// Reads exactly one top-level s-expression (a `(define ...)`), rejecting trailing content.
+pub fn parse_one(src: &str) -> Result<Sexpr, PddlError> {
+    let tokens = tokenize(src)?;
+    let mut iter = tokens.into_iter().peekable();
+    let expr = match iter.next() {
+        None => return Err(PddlError::new(Pos { line: 1, col: 1 }, "the file is empty")),
+        Some(Token::Open(pos)) => read_list(pos, &mut iter)?,
+        Some(Token::Close(pos)) => return Err(PddlError::new(pos, "unexpected ')'")),
+        Some(Token::Atom(text, pos)) => {
+            return Err(PddlError::new(pos, format!("expected '(' but found '{text}'")))
+        }
+    };
+    if let Some(tok) = iter.next() {
+        let (pos, what) = match tok {
+            Token::Open(p) => (p, "'('".to_string()),
+            Token::Close(p) => (p, "')'".to_string()),
+            Token::Atom(t, p) => (p, format!("'{t}'")),
+        };
+        return Err(PddlError::new(pos, format!("unexpected {what} after the end of the definition")));
+    }
+    Ok(expr)
+}
+
+fn read_list(
+    open: Pos,
+    iter: &mut std::iter::Peekable<std::vec::IntoIter<Token>>,
+) -> Result<Sexpr, PddlError> {
+    let mut items = Vec::new();
+    loop {
+        match iter.next() {
+            None => return Err(PddlError::new(open, "this '(' is never closed")),
+            Some(Token::Close(end)) => return Ok(Sexpr::List { items, pos: open, end }),
+            Some(Token::Open(pos)) => items.push(read_list(pos, iter)?),
+            Some(Token::Atom(text, pos)) => items.push(Sexpr::Atom { text, pos }),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn splits_before_question_mark() {
+        let e = parse_one("(a ?l - level?l1 - level)").unwrap();
+        let atoms: Vec<_> = e.list().unwrap().iter().map(|s| s.atom().unwrap().to_string()).collect();
+        assert_eq!(atoms, ["a", "?l", "-", "level", "?l1", "-", "level"]);
+    }
+
+    #[test]
+    fn reports_unclosed_paren_with_position() {
+        let err = parse_one("(define\n  (domain x)\n  (:predicates (on ?x)\n").unwrap_err();
+        assert_eq!(err.pos, Pos { line: 1, col: 1 });
+        let err = parse_one("(define (domain x)) )").unwrap_err();
+        assert_eq!(err.pos, Pos { line: 1, col: 21 });
+    }
+
+    #[test]
+    fn comments_and_case() {
+        let e = parse_one("; hello\n(Define ; c\n (DOMAIN X))").unwrap();
+        assert_eq!(e.list().unwrap()[0].atom(), Some("define"));
+        assert_eq!(e.list().unwrap()[1].pos(), Pos { line: 3, col: 2 });
+    }
+}

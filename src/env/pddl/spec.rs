@@ -1,0 +1,130 @@
+//! How a PDDL domain is presented to agents: the Python name, parameter names, documentation and
+//! original wrapper text of each action, and the clean-dialect sentence of each predicate. Shipped
+//! domains read this from `envs/<name>/env.toml`; any other domain gets names derived from its
+//! PDDL.
+
+use std::collections::{BTreeMap, HashSet};
+
+use serde::Deserialize;
+
+use super::ast::Domain;
+use crate::env::{ActionSpec, ParamSpec};
+
+/// An action entry of `env.toml`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ActionConfig {
+    pub name: String,
+    pub pddl: String,
+    pub params: Vec<String>,
+    pub doc: String,
+    /// The text the original LearnAct wrapper sent to the environment for this call.
+    pub learnact: String,
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CleanConfig {
+    #[serde(default)]
+    pub predicates: BTreeMap<String, String>,
+    #[serde(default)]
+    pub hidden: Vec<String>,
+}
+
+/// Presentation of one action schema.
+#[derive(Debug, Clone)]
+pub struct ActionText {
+    pub python: String,
+    pub params: Vec<String>,
+    pub doc: String,
+    pub learnact: String,
+}
+
+/// Presentation of a whole domain, indexed like the domain's actions.
+#[derive(Debug, Clone)]
+pub struct PddlSpec {
+    pub actions: Vec<ActionText>,
+    pub clean: BTreeMap<String, String>,
+    pub hidden: HashSet<String>,
+    /// The original environment appends "look around" to its valid-action list in these domains.
+    pub lists_look_around: bool,
+}
+
+fn python_name(pddl: &str) -> String {
+    pddl.replace('-', "_")
+}
+
+impl PddlSpec {
+    /// Names derived from the PDDL alone.
+    pub fn derive(domain: &Domain) -> PddlSpec {
+        let actions = domain
+            .actions
+            .iter()
+            .map(|a| {
+                let params: Vec<String> = a.params.iter().map(|p| p.name.trim_start_matches('?').to_string()).collect();
+                let doc = if a.precondition.is_empty() {
+                    format!("The PDDL action '{}'.", a.name)
+                } else {
+                    format!("The PDDL action '{}' ({} preconditions).", a.name, a.precondition.len())
+                };
+                let learnact = std::iter::once(a.name.as_str()).chain(params.iter().map(|_| "{}")).collect::<Vec<_>>().join(" ");
+                ActionText { python: python_name(&a.name), params, doc, learnact }
+            })
+            .collect();
+        PddlSpec { actions, clean: BTreeMap::new(), hidden: HashSet::new(), lists_look_around: false }
+    }
+
+    /// Names from an environment's configuration; actions it does not describe keep derived names.
+    pub fn from_config(
+        domain: &Domain,
+        env_name: &str,
+        actions: &[ActionConfig],
+        clean: &CleanConfig,
+    ) -> Result<PddlSpec, String> {
+        let mut spec = PddlSpec::derive(domain);
+        for cfg in actions {
+            let Some(i) = domain.actions.iter().position(|a| a.name == cfg.pddl) else {
+                return Err(format!("the domain has no action '{}' described in env '{env_name}'", cfg.pddl));
+            };
+            if cfg.params.len() != domain.actions[i].params.len() {
+                return Err(format!(
+                    "env '{env_name}' gives action '{}' {} parameters but the domain has {}",
+                    cfg.pddl,
+                    cfg.params.len(),
+                    domain.actions[i].params.len()
+                ));
+            }
+            spec.actions[i] = ActionText {
+                python: cfg.name.clone(),
+                params: cfg.params.clone(),
+                doc: cfg.doc.clone(),
+                learnact: cfg.learnact.clone(),
+            };
+        }
+        spec.clean = clean.predicates.clone();
+        spec.hidden = clean.hidden.iter().cloned().collect();
+        spec.lists_look_around = matches!(env_name, "barman" | "tyreworld");
+        Ok(spec)
+    }
+
+    pub fn action_specs(&self, domain: &Domain) -> Vec<ActionSpec> {
+        self.actions
+            .iter()
+            .zip(&domain.actions)
+            .map(|(t, schema)| ActionSpec {
+                name: t.python.clone(),
+                params: t
+                    .params
+                    .iter()
+                    .zip(&schema.params)
+                    .map(|(n, p)| ParamSpec { name: n.clone(), kind: p.ty.clone() })
+                    .collect(),
+                doc: t.doc.clone(),
+            })
+            .collect()
+    }
+
+    pub fn schema_of_python(&self, name: &str) -> Option<usize> {
+        self.actions.iter().position(|a| a.python == name)
+    }
+}

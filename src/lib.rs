@@ -1,0 +1,6 @@
+//! learnact: LLM agents that learn their own actions (the LearnAct method), with the
+//! environments they learn in. Layers, from the bottom: `env` (environments), then the command
+//! line in `cli`.
+
+pub mod cli;
+pub mod env;

@@ -1,0 +1,117 @@
+//! Differential test against traces recorded from the original LearnAct PDDL environment
+//! (`../shared/fidelity/learnact-pddl`): every observation, validity flag, progress value and
+//! done flag must be identical in the `learnact` dialect.
+
+use std::path::{Path, PathBuf};
+
+use learnact::env::catalog::{self, Selection};
+use learnact::env::Dialect;
+use serde::Deserialize;
+
+#[derive(Deserialize)]
+struct Case {
+    case_id: String,
+    domain: String,
+    problem: String,
+    initial_observation: String,
+    goal: String,
+    steps: Vec<Step>,
+}
+
+#[derive(Deserialize)]
+struct Step {
+    python: Option<String>,
+    command: String,
+    observation: String,
+    valid: bool,
+    progress: f64,
+    done: bool,
+}
+
+fn shared() -> Option<PathBuf> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared");
+    if dir.join("fidelity/learnact-pddl/public.jsonl").is_file() {
+        Some(dir)
+    } else {
+        eprintln!("SKIPPED: ../shared/fidelity/learnact-pddl is absent, so the fidelity traces cannot be replayed");
+        None
+    }
+}
+
+fn cases(shared: &Path) -> Vec<Case> {
+    let text = std::fs::read_to_string(shared.join("fidelity/learnact-pddl/public.jsonl")).unwrap();
+    text.lines().filter(|l| !l.trim().is_empty()).map(|l| serde_json::from_str(l).unwrap()).collect()
+}
+
+#[test]
+fn replays_every_public_trace_identically() {
+    let Some(shared) = shared() else { return };
+    let cases = cases(&shared);
+    assert_eq!(cases.len(), 90, "the public trace file has 90 cases");
+    let mut failures = Vec::new();
+    for case in &cases {
+        let data = shared.join("data/agentboard-pddl").join(&case.domain);
+        let opened = catalog::open(&Selection {
+            env: Some(case.domain.clone()),
+            domain: Some(data.join("domain.pddl").to_string_lossy().into_owned()),
+            problem: Some(data.join(&case.problem).to_string_lossy().into_owned()),
+            dialect: Dialect::Learnact,
+        })
+        .unwrap_or_else(|e| panic!("{}: {e}", case.case_id));
+        let mut env = opened.environment();
+        let start = env.reset();
+        if start.observation != case.initial_observation || start.goal != case.goal {
+            failures.push(format!(
+                "{} reset:\n  want {:?} / {:?}\n  got  {:?} / {:?}",
+                case.case_id, case.initial_observation, case.goal, start.observation, start.goal
+            ));
+            continue;
+        }
+        for (i, step) in case.steps.iter().enumerate() {
+            let action = step.python.as_deref().unwrap_or(&step.command);
+            let got = env.step(action);
+            if got.observation != step.observation
+                || got.valid != step.valid
+                || (got.progress - step.progress).abs() > 1e-9
+                || got.done != step.done
+            {
+                failures.push(format!(
+                    "{} step {} ({action:?}, command {:?}):\n  want {:?} valid={} progress={} done={}\n  got  {:?} valid={} progress={} done={}",
+                    case.case_id, i + 1, step.command, step.observation, step.valid, step.progress, step.done,
+                    got.observation, got.valid, got.progress, got.done
+                ));
+                break;
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{} of {} cases differ:\n{}", failures.len(), cases.len(), failures.join("\n"));
+}
+
+#[test]
+fn raw_commands_replay_identically_too() {
+    // The same traces driven by the raw command text instead of the Python call.
+    let Some(shared) = shared() else { return };
+    for case in cases(&shared).iter().filter(|c| c.case_id.ends_with("/random")) {
+        let data = shared.join("data/agentboard-pddl").join(&case.domain);
+        let opened = catalog::open(&Selection {
+            env: Some(case.domain.clone()),
+            domain: Some(data.join("domain.pddl").to_string_lossy().into_owned()),
+            problem: Some(data.join(&case.problem).to_string_lossy().into_owned()),
+            dialect: Dialect::Learnact,
+        })
+        .unwrap();
+        let mut env = opened.environment();
+        env.reset();
+        for (i, step) in case.steps.iter().enumerate() {
+            let got = env.step(&step.command);
+            assert_eq!(
+                (&got.observation, got.valid, got.done),
+                (&step.observation, step.valid, step.done),
+                "{} step {} {:?}",
+                case.case_id,
+                i + 1,
+                step.command
+            );
+        }
+    }
+}
