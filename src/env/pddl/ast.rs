@@ -489,6 +489,6 @@ mod tests {
         let d = Domain::parse(BLOCKS).unwrap();
         let e = Problem::parse("(define (problem p) (:domain b) (:objects b1) (:init (clear b9)) (:goal (clear b1)))", &d)
             .unwrap_err();
-        assert_eq!(e.to_string(), "line 1, column 63: unknown object 'b9'");
+        assert_eq!(e.to_string(), "line 1, column 61: unknown object 'b9'");
     }
 }

@@ -184,7 +184,7 @@ mod tests {
     #[test]
     fn reports_unclosed_paren_with_position() {
         let err = parse_one("(define\n  (domain x)\n  (:predicates (on ?x)\n").unwrap_err();
-        assert_eq!(err.pos, Pos { line: 1, col: 1 });
+        assert_eq!(err.pos, Pos { line: 3, col: 3 }, "the innermost unclosed list");
         let err = parse_one("(define (domain x)) )").unwrap_err();
         assert_eq!(err.pos, Pos { line: 1, col: 21 });
     }
