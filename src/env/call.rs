@@ -5,7 +5,8 @@
 use std::fmt;
 
 /// A Python literal value.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(tag = "type", content = "value", rename_all = "lowercase")]
 pub enum Value {
     Str(String),
     Int(i64),

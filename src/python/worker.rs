@@ -1,0 +1,334 @@
+//! The worker process that hosts the sandbox interpreter, and the parent's handle on it. The
+//! worker is this same binary started with a hidden subcommand; it limits its own address
+//! space, file creation and open files before it runs any learned code, and the parent kills it
+//! when a call overruns. Messages are JSON lines on the worker's stdin and stdout; every basic
+//! action the learned code calls is a round trip to the parent, which owns the environment.
+
+use std::cell::RefCell;
+use std::io::{BufRead, BufReader, Read, Write};
+use std::path::PathBuf;
+use std::process::{Child, ChildStdin, Command, Stdio};
+use std::rc::Rc;
+use std::sync::mpsc::{self, Receiver, RecvTimeoutError};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+use serde::{Deserialize, Serialize};
+
+use super::interp::{BasicSignature, Budget, CallReport, HostReply, PyError, Sandbox, VM_STACK_BYTES};
+use crate::env::Value;
+
+/// The hidden subcommand that starts a worker.
+pub const WORKER_SUBCOMMAND: &str = "__sandbox-worker";
+
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(tag = "op", rename_all = "snake_case")]
+pub enum ToWorker {
+    Init { actions: Vec<BasicSignature>, strict: bool, memory_mb: u64 },
+    Load { runnable: String },
+    Episode { budget: Budget },
+    Call { line: String, budget: Budget },
+    Reply { reply: HostReply },
+}
+
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(tag = "op", rename_all = "snake_case")]
+pub enum FromWorker {
+    Ready,
+    Ok,
+    Failed { error: PyError },
+    Basic { name: String, args: Vec<Value> },
+    Done { report: CallReport },
+}
+
+/// How the worker process failed (as opposed to the Python code failing inside it).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum WorkerError {
+    #[error("the action was stopped after {0} ms without finishing")]
+    Timeout(u64),
+    #[error("the action used more memory than its {0} MiB budget and was stopped")]
+    OutOfMemory(u64),
+    #[error("the sandbox process crashed ({0})")]
+    Crashed(String),
+    #[error("the sandbox process could not be started: {0}")]
+    Spawn(String),
+}
+
+/// Settings for starting workers.
+#[derive(Debug, Clone)]
+pub struct WorkerConfig {
+    pub exe: PathBuf,
+    pub memory_mb: u64,
+    pub strict: bool,
+    pub actions: Vec<BasicSignature>,
+}
+
+/// Extra time the parent allows beyond a call's wall budget, for the interpreter's own
+/// interrupt to end it gracefully before the process is killed.
+const GRACE: Duration = Duration::from_millis(300);
+const START_TIMEOUT: Duration = Duration::from_secs(20);
+
+/// A running worker, as seen by the parent.
+pub struct Worker {
+    child: Child,
+    stdin: ChildStdin,
+    lines: Receiver<String>,
+    stderr: Arc<Mutex<String>>,
+    memory_mb: u64,
+}
+
+impl Worker {
+    pub fn spawn(config: &WorkerConfig) -> Result<Worker, WorkerError> {
+        let mut child = Command::new(&config.exe)
+            .arg(WORKER_SUBCOMMAND)
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .env("RUST_BACKTRACE", "0")
+            .spawn()
+            .map_err(|e| WorkerError::Spawn(format!("{}: {e}", config.exe.display())))?;
+        let stdin = child.stdin.take().expect("piped stdin");
+        let stdout = child.stdout.take().expect("piped stdout");
+        let mut stderr_pipe = child.stderr.take().expect("piped stderr");
+        let (tx, lines) = mpsc::channel();
+        std::thread::spawn(move || {
+            for line in BufReader::new(stdout).lines() {
+                let Ok(line) = line else { break };
+                if tx.send(line).is_err() {
+                    break;
+                }
+            }
+        });
+        let stderr = Arc::new(Mutex::new(String::new()));
+        let tail = stderr.clone();
+        std::thread::spawn(move || {
+            let mut buf = [0u8; 4096];
+            while let Ok(n) = stderr_pipe.read(&mut buf) {
+                if n == 0 {
+                    break;
+                }
+                let mut t = tail.lock().unwrap();
+                t.push_str(&String::from_utf8_lossy(&buf[..n]));
+                if t.len() > 8192 {
+                    let cut = t.len() - 4096;
+                    let cut = (cut..t.len()).find(|&i| t.is_char_boundary(i)).unwrap_or(t.len());
+                    t.drain(..cut);
+                }
+            }
+        });
+        let mut worker = Worker { child, stdin, lines, stderr, memory_mb: config.memory_mb };
+        worker.send(&ToWorker::Init { actions: config.actions.clone(), strict: config.strict, memory_mb: config.memory_mb })?;
+        match worker.recv(Instant::now() + START_TIMEOUT, 0)? {
+            FromWorker::Ready => Ok(worker),
+            other => Err(WorkerError::Crashed(format!("unexpected first message {other:?}"))),
+        }
+    }
+
+    fn send(&mut self, msg: &ToWorker) -> Result<(), WorkerError> {
+        let mut line = serde_json::to_string(msg).expect("messages serialize");
+        line.push('\n');
+        self.stdin.write_all(line.as_bytes()).and_then(|_| self.stdin.flush()).map_err(|_| self.death())
+    }
+
+    /// What a dead worker left behind, classified.
+    fn death(&mut self) -> WorkerError {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+        // The stderr reader may still be draining the pipe.
+        std::thread::sleep(Duration::from_millis(20));
+        let err = self.stderr.lock().unwrap().clone();
+        if err.contains("memory allocation") || err.contains("out of memory") || err.contains("MemoryError") {
+            WorkerError::OutOfMemory(self.memory_mb)
+        } else {
+            let last = err.lines().rev().find(|l| !l.trim().is_empty()).unwrap_or("no message").trim().to_string();
+            WorkerError::Crashed(last.chars().take(200).collect())
+        }
+    }
+
+    fn recv(&mut self, deadline: Instant, budget_ms: u64) -> Result<FromWorker, WorkerError> {
+        let wait = deadline.saturating_duration_since(Instant::now());
+        match self.lines.recv_timeout(wait) {
+            Ok(line) => serde_json::from_str(&line).map_err(|e| {
+                let _ = self.child.kill();
+                WorkerError::Crashed(format!("garbled message: {e}"))
+            }),
+            Err(RecvTimeoutError::Timeout) => {
+                self.kill();
+                Err(WorkerError::Timeout(budget_ms))
+            }
+            Err(RecvTimeoutError::Disconnected) => Err(self.death()),
+        }
+    }
+
+    fn expect_ok(&mut self, timeout: Duration) -> Result<Result<(), PyError>, WorkerError> {
+        match self.recv(Instant::now() + timeout, timeout.as_millis() as u64)? {
+            FromWorker::Ok => Ok(Ok(())),
+            FromWorker::Failed { error } => Ok(Err(error)),
+            other => Err(WorkerError::Crashed(format!("unexpected message {other:?}"))),
+        }
+    }
+
+    /// Compiles a checked module in the worker.
+    pub fn load(&mut self, runnable: &str) -> Result<Result<(), PyError>, WorkerError> {
+        self.send(&ToWorker::Load { runnable: runnable.to_string() })?;
+        self.expect_ok(START_TIMEOUT)
+    }
+
+    /// Starts a fresh Python namespace for a new episode.
+    pub fn episode(&mut self, budget: &Budget) -> Result<Result<(), PyError>, WorkerError> {
+        self.send(&ToWorker::Episode { budget: budget.clone() })?;
+        self.expect_ok(Duration::from_millis(budget.wall_ms) + GRACE)
+    }
+
+    /// Runs one call; `host` performs the basic actions it asks for.
+    pub fn call(
+        &mut self,
+        line: &str,
+        budget: &Budget,
+        host: &mut dyn FnMut(&str, Vec<Value>) -> HostReply,
+    ) -> Result<CallReport, WorkerError> {
+        self.send(&ToWorker::Call { line: line.to_string(), budget: budget.clone() })?;
+        let started = Instant::now();
+        // Time spent in the host (the environment) does not count against the code.
+        let mut host_time = Duration::ZERO;
+        loop {
+            let deadline = started + Duration::from_millis(budget.wall_ms) + GRACE + host_time;
+            match self.recv(deadline, budget.wall_ms)? {
+                FromWorker::Basic { name, args } => {
+                    let t = Instant::now();
+                    let reply = host(&name, args);
+                    host_time += t.elapsed();
+                    self.send(&ToWorker::Reply { reply })?;
+                }
+                FromWorker::Done { report } => return Ok(report),
+                other => return Err(WorkerError::Crashed(format!("unexpected message {other:?}"))),
+            }
+        }
+    }
+
+    pub fn kill(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+
+    pub fn pid(&self) -> u32 {
+        self.child.id()
+    }
+}
+
+impl Drop for Worker {
+    fn drop(&mut self) {
+        self.kill();
+    }
+}
+
+// ---- the worker side ----------------------------------------------------------------------
+
+/// Entry point of `learnact __sandbox-worker`. Returns the process exit code.
+pub fn worker_main() -> i32 {
+    let handle = std::thread::Builder::new().name("learnact-sandbox".into()).stack_size(VM_STACK_BYTES).spawn(serve);
+    match handle.map(|h| h.join()) {
+        Ok(Ok(code)) => code,
+        _ => 70,
+    }
+}
+
+struct Io {
+    input: std::io::StdinLock<'static>,
+    output: std::io::Stdout,
+}
+
+impl Io {
+    fn read(&mut self) -> Option<ToWorker> {
+        let mut line = String::new();
+        match self.input.read_line(&mut line) {
+            Ok(0) | Err(_) => None,
+            Ok(_) => serde_json::from_str(&line).ok(),
+        }
+    }
+
+    fn write(&mut self, msg: &FromWorker) {
+        let mut line = serde_json::to_string(msg).expect("messages serialize");
+        line.push('\n');
+        let mut out = self.output.lock();
+        if out.write_all(line.as_bytes()).and_then(|_| out.flush()).is_err() {
+            std::process::exit(0);
+        }
+    }
+}
+
+fn vm_size_bytes() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmSize:"))?;
+    let kb: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb * 1024)
+}
+
+fn set_limit(resource: libc::__rlimit_resource_t, value: u64) {
+    let lim = libc::rlimit { rlim_cur: value as libc::rlim_t, rlim_max: value as libc::rlim_t };
+    // SAFETY: setrlimit only reads the struct we pass.
+    unsafe {
+        libc::setrlimit(resource, &lim);
+    }
+}
+
+/// Limits the worker itself: address space (memory budget on top of what the interpreter
+/// already uses), no file creation, no new file descriptors, no core dumps.
+fn confine(memory_mb: u64) {
+    if let Some(base) = vm_size_bytes() {
+        set_limit(libc::RLIMIT_AS, base + memory_mb * 1024 * 1024);
+    }
+    set_limit(libc::RLIMIT_FSIZE, 0);
+    set_limit(libc::RLIMIT_CORE, 0);
+    set_limit(libc::RLIMIT_NOFILE, 8);
+}
+
+fn serve() -> i32 {
+    let io = Rc::new(RefCell::new(Io { input: std::io::stdin().lock(), output: std::io::stdout() }));
+    let Some(ToWorker::Init { actions, strict, memory_mb }) = io.borrow_mut().read() else {
+        return 64;
+    };
+    let mut sandbox = match Sandbox::new(&actions, strict) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("sandbox start failed: {e}");
+            return 70;
+        }
+    };
+    confine(memory_mb);
+    io.borrow_mut().write(&FromWorker::Ready);
+    loop {
+        let Some(msg) = io.borrow_mut().read() else { return 0 };
+        match msg {
+            ToWorker::Load { runnable } => {
+                let reply = match sandbox.load(&runnable) {
+                    Ok(()) => FromWorker::Ok,
+                    Err(error) => FromWorker::Failed { error },
+                };
+                io.borrow_mut().write(&reply);
+            }
+            ToWorker::Episode { budget } => {
+                let reply = match sandbox.start_episode(&budget) {
+                    Ok(()) => FromWorker::Ok,
+                    Err(error) => FromWorker::Failed { error },
+                };
+                io.borrow_mut().write(&reply);
+            }
+            ToWorker::Call { line, budget } => {
+                let host_io = io.clone();
+                let host = Box::new(move |name: &str, args: Vec<Value>| -> HostReply {
+                    let mut io = host_io.borrow_mut();
+                    io.write(&FromWorker::Basic { name: name.to_string(), args });
+                    match io.read() {
+                        Some(ToWorker::Reply { reply }) => reply,
+                        Some(_) | None => std::process::exit(0),
+                    }
+                });
+                let report = sandbox.call(&line, &budget, host);
+                io.borrow_mut().write(&FromWorker::Done { report });
+            }
+            ToWorker::Init { .. } | ToWorker::Reply { .. } => return 64,
+        }
+    }
+}
+
