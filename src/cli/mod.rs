@@ -27,6 +27,9 @@ enum Command {
     },
     /// Play an environment by hand, or drive it with one action per line on stdin.
     Play(play::PlayArgs),
+    /// Internal: the sandbox process that runs learned Python code.
+    #[command(name = "__sandbox-worker", hide = true)]
+    SandboxWorker,
 }
 
 /// Options that pick an environment and a problem, shared by the commands that run episodes.
@@ -63,6 +66,7 @@ pub fn main() -> ExitCode {
     let result = match cli.command {
         Some(Command::Envs { json }) => envs::run(json),
         Some(Command::Play(args)) => play::run(&args),
+        Some(Command::SandboxWorker) => return ExitCode::from(crate::python::worker::worker_main() as u8),
         None => {
             println!("learnact: LLM agents that learn their own actions.\n");
             println!("Try `learnact play --env blockworld` to play a planning problem by hand,");

@@ -5,14 +5,19 @@ use std::io::{BufRead, IsTerminal, Write};
 
 use serde::Serialize;
 
+use anyhow::Context;
+
 use super::EnvArgs;
 use crate::env::catalog;
-use crate::env::Environment;
+use crate::python::runtime::{ActionRuntime, RuntimeConfig, SubStep};
 
 #[derive(Debug, clap::Args)]
 pub struct PlayArgs {
     #[command(flatten)]
     pub env: EnvArgs,
+    /// A Python module of learned functions to add to the basic actions.
+    #[arg(long, value_name = "FILE.py")]
+    pub actions: Option<String>,
     /// Read actions from stdin and write JSON lines (the default when stdin is not a terminal).
     #[arg(long)]
     pub json: bool,
@@ -33,6 +38,10 @@ struct StepLine<'a> {
     valid: bool,
     progress: f64,
     done: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    substeps: Option<&'a [SubStep]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    error: Option<&'a str>,
 }
 
 pub fn run(args: &PlayArgs) -> anyhow::Result<()> {
@@ -41,16 +50,20 @@ pub fn run(args: &PlayArgs) -> anyhow::Result<()> {
         sel.env = Some("blockworld".into());
     }
     let opened = catalog::open(&sel)?;
-    let mut env = opened.environment();
+    let mut runtime = ActionRuntime::new(opened.environment(), sel.dialect, RuntimeConfig::default());
+    if let Some(path) = &args.actions {
+        let source = std::fs::read_to_string(path).with_context(|| format!("cannot read {path}"))?;
+        runtime.load(&source).with_context(|| format!("{path} was not loaded"))?;
+    }
     if args.json || !std::io::stdin().is_terminal() {
-        json_lines(env.as_mut())
+        json_lines(&mut runtime)
     } else {
-        interactive(env.as_mut(), &opened.env_name, &opened.problem_name)
+        interactive(&mut runtime, &opened.env_name, &opened.problem_name)
     }
 }
 
-fn json_lines(env: &mut dyn Environment) -> anyhow::Result<()> {
-    let start = env.reset();
+fn json_lines(runtime: &mut ActionRuntime) -> anyhow::Result<()> {
+    let start = runtime.reset();
     let mut out = std::io::stdout().lock();
     serde_json::to_writer(&mut out, &StartLine { step: 0, observation: &start.observation, goal: &start.goal })?;
     writeln!(out)?;
@@ -67,8 +80,9 @@ fn json_lines(env: &mut dyn Environment) -> anyhow::Result<()> {
         let line = String::from_utf8_lossy(&buf);
         let action = line.strip_suffix('\n').unwrap_or(&line);
         let action = action.strip_suffix('\r').unwrap_or(action);
-        let result = env.step(action);
+        let result = runtime.execute(action);
         n += 1;
+        let learned = result.kind == crate::python::runtime::ActionKind::Learned;
         let record = StepLine {
             step: n,
             action,
@@ -76,6 +90,8 @@ fn json_lines(env: &mut dyn Environment) -> anyhow::Result<()> {
             valid: result.valid,
             progress: result.progress,
             done: result.done,
+            substeps: learned.then_some(result.substeps.as_slice()),
+            error: result.error.as_deref(),
         };
         serde_json::to_writer(&mut out, &record)?;
         writeln!(out)?;
@@ -90,16 +106,19 @@ const HELP: &str = "Type an action such as the ones listed below, or a command:
   :goal    show the goal
   :quit    leave (Ctrl-D works too)";
 
-fn interactive(env: &mut dyn Environment, env_name: &str, problem: &str) -> anyhow::Result<()> {
-    let start = env.reset();
+fn interactive(runtime: &mut ActionRuntime, env_name: &str, problem: &str) -> anyhow::Result<()> {
+    let start = runtime.reset();
     println!("{env_name} / {problem}");
     println!("Goal: {}", start.goal);
-    println!("Actions: {}", env.basic_actions().iter().map(|a| a.signature()).collect::<Vec<_>>().join(", "));
+    println!("Actions: {}", runtime.env().basic_actions().iter().map(|a| a.signature()).collect::<Vec<_>>().join(", "));
+    if let Some(m) = runtime.module() {
+        println!("Learned: {}", m.functions.iter().map(|f| f.signature.as_str()).collect::<Vec<_>>().join(", "));
+    }
     println!("{HELP}\n");
     println!("{}", start.observation);
     let mut editor = rustyline::DefaultEditor::new()?;
     loop {
-        let line = match editor.readline(&format!("[{}] action> ", env.steps())) {
+        let line = match editor.readline(&format!("[{}] action> ", runtime.env().steps())) {
             Ok(line) => line,
             Err(rustyline::error::ReadlineError::Interrupted | rustyline::error::ReadlineError::Eof) => break,
             Err(e) => return Err(e.into()),
@@ -111,9 +130,9 @@ fn interactive(env: &mut dyn Environment, env_name: &str, problem: &str) -> anyh
         match trimmed {
             ":quit" | ":q" => break,
             ":help" | ":h" => println!("{HELP}"),
-            ":goal" => println!("{}", env.goal()),
+            ":goal" => println!("{}", runtime.env().goal()),
             ":valid" => {
-                let valid = env.valid_actions();
+                let valid = runtime.env().valid_actions();
                 if valid.is_empty() {
                     println!("No action is applicable now.");
                 }
@@ -122,11 +141,17 @@ fn interactive(env: &mut dyn Environment, env_name: &str, problem: &str) -> anyh
                 }
             }
             ":reset" => {
-                let r = env.reset();
+                let r = runtime.reset();
                 println!("{}", r.observation);
             }
             _ => {
-                let r = env.step(&line);
+                let r = runtime.execute(&line);
+                for (i, s) in r.substeps.iter().enumerate() {
+                    println!("  {}. {} -> {}{}", i + 1, s.action, s.observation, if s.valid { "" } else { "  [invalid]" });
+                }
+                if !r.output.is_empty() {
+                    println!("  printed: {}", r.output.trim_end());
+                }
                 let mark = if r.valid { "ok" } else { "invalid" };
                 println!("{}\n  ({mark}; progress {:.0}%{})", r.observation, r.progress * 100.0, if r.done { "; goal reached" } else { "" });
             }

@@ -102,6 +102,12 @@ pub trait Environment: Send {
     /// The goal sentence.
     fn goal(&self) -> &str;
 
+    /// The full current state in words (what a valid step would show).
+    fn state_text(&self) -> String;
+
+    /// The progress rate so far.
+    fn progress(&self) -> f64;
+
     /// The number of actions taken since the reset.
     fn steps(&self) -> usize;
 }

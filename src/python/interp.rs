@@ -373,7 +373,7 @@ impl Sandbox {
                 wrappers.push_str(&format!("def {}({params}):\n    return _learnact_basic({:?}, {tuple})\n\n", b.name, b.name));
             }
             let code = vm.compile(&wrappers, Mode::Exec, "<basic actions>".to_owned()).map_err(|e| vm.new_syntax_error(&e, Some(&wrappers)))?;
-            vm.run_code_obj(code, Scope::new(None, basics.clone()))?;
+            vm.run_code_obj(code, Scope::with_builtins(None, basics.clone(), vm))?;
             Ok((safe, snapshot, basics, action_failed))
         });
         let (safe_builtins, builtins_snapshot, basics, action_failed) =
@@ -422,7 +422,7 @@ impl Sandbox {
                     globals.set_item(&*k, v, vm)?;
                 }
             }
-            Ok(Scope::new(None, globals))
+            Ok(Scope::with_builtins(None, globals, vm))
         });
         let scope = scope.map_err(|e| self.interp.enter(|vm| err_text(vm, &e)))?;
         self.episode = Some(scope.clone());

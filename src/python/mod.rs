@@ -4,5 +4,6 @@
 //! episode (`runtime`).
 
 pub mod interp;
+pub mod runtime;
 pub mod source;
 pub mod worker;

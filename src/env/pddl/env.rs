@@ -405,4 +405,12 @@ impl Environment for PddlEnv {
     fn steps(&self) -> usize {
         self.steps
     }
+
+    fn state_text(&self) -> String {
+        self.world.text.render(&self.state)
+    }
+
+    fn progress(&self) -> f64 {
+        self.progress
+    }
 }

@@ -20,6 +20,8 @@ pub struct LearnactText {
     pub parse_failure: String,
     pub no_effect: String,
     pub python_error: String,
+    /// What the original harness says when a learned call leaves the observation as it was.
+    pub unchanged: String,
     pub valid_actions_prefix: String,
     pub templates: BTreeMap<String, String>,
 }
@@ -61,9 +63,11 @@ pub fn capitalize(s: &str) -> String {
     }
 }
 
-/// Orders strings so that embedded numbers compare by value (`ball2` before `ball10`).
+/// Orders strings ignoring case, with embedded numbers compared by value (`ball2` before
+/// `ball10`).
 pub fn natural_cmp(a: &str, b: &str) -> Ordering {
-    let (mut x, mut y) = (a.as_bytes(), b.as_bytes());
+    let (la, lb) = (a.to_ascii_lowercase(), b.to_ascii_lowercase());
+    let (mut x, mut y) = (la.as_bytes(), lb.as_bytes());
     loop {
         match (x.first(), y.first()) {
             (None, None) => return a.cmp(b),

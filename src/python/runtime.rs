@@ -1,0 +1,332 @@
+//! Runs an agent's action line in an episode: basic actions go straight to the environment;
+//! calls of learned functions run in the sandbox worker, and every basic action they take is
+//! recorded as an atomic sub-step. The call's observation and validity follow the dialect: the
+//! original LearnAct rules in `learnact`, stricter and more informative rules by default.
+
+use std::path::PathBuf;
+
+use serde::Serialize;
+
+use super::interp::{BasicSignature, Budget, CallReport, HostReply};
+use super::source::{analyze, LearnedModule, SourceError};
+use super::worker::{Worker, WorkerConfig, WorkerError};
+use crate::env::pddl::text::LEARNACT;
+use crate::env::{parse_call, Call, Dialect, Environment, Reset, Value};
+
+/// Runtime settings.
+#[derive(Debug, Clone)]
+pub struct RuntimeConfig {
+    pub budget: Budget,
+    /// Basic actions raise `ActionFailed` when the environment rejects them, instead of
+    /// returning the error observation.
+    pub strict: bool,
+    pub memory_mb: u64,
+    pub allowed_imports: Vec<String>,
+    /// The executable that serves as the worker; by default this program itself.
+    pub worker_exe: Option<PathBuf>,
+}
+
+impl Default for RuntimeConfig {
+    fn default() -> Self {
+        RuntimeConfig { budget: Budget::default(), strict: false, memory_mb: 256, allowed_imports: vec![], worker_exe: None }
+    }
+}
+
+/// One basic action taken inside a learned call.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SubStep {
+    /// The call as written, e.g. `Stack('b1', 'b2')`.
+    pub action: String,
+    pub observation: String,
+    pub valid: bool,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ActionKind {
+    Basic,
+    Learned,
+}
+
+/// The outcome of one action line.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ActionOutcome {
+    pub kind: ActionKind,
+    pub observation: String,
+    pub valid: bool,
+    pub done: bool,
+    pub progress: f64,
+    pub substeps: Vec<SubStep>,
+    pub returned: Option<String>,
+    pub output: String,
+    /// The Python error or sandbox failure, when the call did not finish normally.
+    pub error: Option<String>,
+}
+
+/// An episode with an action space of basic actions plus learned functions.
+pub struct ActionRuntime {
+    env: Box<dyn Environment>,
+    dialect: Dialect,
+    config: RuntimeConfig,
+    module: Option<LearnedModule>,
+    worker: Option<Worker>,
+    /// Whether the worker holds a namespace for the current episode.
+    episode_ready: bool,
+    restarts: usize,
+}
+
+impl ActionRuntime {
+    pub fn new(env: Box<dyn Environment>, dialect: Dialect, config: RuntimeConfig) -> ActionRuntime {
+        ActionRuntime { env, dialect, config, module: None, worker: None, episode_ready: false, restarts: 0 }
+    }
+
+    pub fn env(&self) -> &dyn Environment {
+        self.env.as_ref()
+    }
+
+    pub fn module(&self) -> Option<&LearnedModule> {
+        self.module.as_ref()
+    }
+
+    /// How many times the worker was replaced after a crash or an overrun.
+    pub fn restarts(&self) -> usize {
+        self.restarts
+    }
+
+    /// Checks and installs a module of learned functions. Names of basic actions cannot be
+    /// redefined.
+    pub fn load(&mut self, source: &str) -> Result<&LearnedModule, SourceError> {
+        let module = analyze(source, &self.config.allowed_imports)?;
+        if let Some(f) = module.functions.iter().find(|f| self.env.basic_actions().iter().any(|b| b.name == f.name)) {
+            return Err(SourceError {
+                kind: "NameError".into(),
+                line: f.line,
+                col: 1,
+                message: format!("'{}' is a basic action and cannot be redefined", f.name),
+            });
+        }
+        if let Some(w) = self.worker.as_mut() {
+            match w.load(&module.runnable) {
+                Ok(Ok(())) => {}
+                Ok(Err(e)) => return Err(SourceError { kind: e.kind, line: 1, col: 1, message: e.message }),
+                Err(_) => self.drop_worker(),
+            }
+        }
+        self.episode_ready = false;
+        self.module = Some(module);
+        Ok(self.module.as_ref().unwrap())
+    }
+
+    pub fn reset(&mut self) -> Reset {
+        self.episode_ready = false;
+        self.env.reset()
+    }
+
+    fn drop_worker(&mut self) {
+        if let Some(mut w) = self.worker.take() {
+            w.kill();
+        }
+        self.episode_ready = false;
+    }
+
+    fn worker_config(&self) -> WorkerConfig {
+        let exe = self.config.worker_exe.clone().or_else(|| std::env::var_os("LEARNACT_WORKER_EXE").map(PathBuf::from)).unwrap_or_else(|| std::env::current_exe().unwrap_or_else(|_| PathBuf::from("learnact")));
+        WorkerConfig {
+            exe,
+            memory_mb: self.config.memory_mb,
+            strict: self.config.strict,
+            actions: self
+                .env
+                .basic_actions()
+                .iter()
+                .map(|a| BasicSignature { name: a.name.clone(), params: a.params.iter().map(|p| p.name.clone()).collect() })
+                .collect(),
+        }
+    }
+
+    /// A worker with the module loaded and a namespace for this episode.
+    fn ready_worker(&mut self) -> Result<&mut Worker, String> {
+        if self.worker.is_none() {
+            let w = Worker::spawn(&self.worker_config()).map_err(|e| e.to_string())?;
+            self.worker = Some(w);
+            self.episode_ready = false;
+            if let Some(m) = &self.module {
+                let runnable = m.runnable.clone();
+                match self.worker.as_mut().unwrap().load(&runnable) {
+                    Ok(Ok(())) => {}
+                    Ok(Err(e)) => return Err(format!("{}: {}", e.kind, e.message)),
+                    Err(e) => {
+                        self.drop_worker();
+                        return Err(e.to_string());
+                    }
+                }
+            }
+        }
+        if !self.episode_ready {
+            let budget = self.config.budget.clone();
+            match self.worker.as_mut().unwrap().episode(&budget) {
+                Ok(Ok(())) => self.episode_ready = true,
+                Ok(Err(e)) => return Err(format!("the learned module failed to run: {}: {}", e.kind, e.message)),
+                Err(e) => {
+                    self.drop_worker();
+                    self.restarts += 1;
+                    return Err(e.to_string());
+                }
+            }
+        }
+        Ok(self.worker.as_mut().unwrap())
+    }
+
+    /// Runs one action line.
+    pub fn execute(&mut self, line: &str) -> ActionOutcome {
+        let call = match parse_call(line) {
+            Ok(call) => call,
+            // Not a call with literal arguments: the environment words the refusal (or, in the
+            // `learnact` dialect, reads it as the original's free text).
+            Err(_) => return self.basic(line, None),
+        };
+        let learned = self.module.as_ref().is_some_and(|m| m.function(&call.name).is_some());
+        if learned {
+            self.learned(line.trim(), &call)
+        } else {
+            self.basic(line, Some(&call))
+        }
+    }
+
+    fn basic(&mut self, line: &str, call: Option<&Call>) -> ActionOutcome {
+        let r = match call {
+            Some(c) => self.env.step_call(c),
+            None => self.env.step(line),
+        };
+        ActionOutcome {
+            kind: ActionKind::Basic,
+            observation: r.observation,
+            valid: r.valid,
+            done: r.done,
+            progress: r.progress,
+            substeps: vec![],
+            returned: None,
+            output: String::new(),
+            error: None,
+        }
+    }
+
+    fn learned(&mut self, line: &str, _call: &Call) -> ActionOutcome {
+        let before = self.env.observation().to_string();
+        let budget = self.config.budget.clone();
+        let mut substeps: Vec<SubStep> = Vec::new();
+        let result: Result<CallReport, String> = match self.ready_worker() {
+            Err(e) => Err(e),
+            Ok(_) => {
+                let env = &mut self.env;
+                let worker = self.worker.as_mut().unwrap();
+                let limit = budget.substeps;
+                let steps = &mut substeps;
+                let mut host = |name: &str, args: Vec<Value>| -> HostReply {
+                    if steps.len() >= limit {
+                        return HostReply::Abort { reason: format!("the action took more than {limit} basic steps") };
+                    }
+                    let call = Call { name: name.to_string(), args, kwargs: vec![] };
+                    let r = env.step_call(&call);
+                    steps.push(SubStep { action: call.to_string(), observation: r.observation.clone(), valid: r.valid });
+                    HostReply::Done { observation: r.observation, valid: r.valid }
+                };
+                match worker.call(line, &budget, &mut host) {
+                    Ok(report) => Ok(report),
+                    Err(e) => {
+                        let message = e.to_string();
+                        self.drop_worker();
+                        self.restarts += 1;
+                        if matches!(e, WorkerError::Spawn(_)) {
+                            Err(message)
+                        } else {
+                            Err(message)
+                        }
+                    }
+                }
+            }
+        };
+        let (report, error) = match result {
+            Ok(report) => {
+                let error = report.error.as_ref().map(|e| python_error_text(e.kind.as_str(), &e.message, &e.traceback));
+                (report, error)
+            }
+            Err(e) => (CallReport::default(), Some(e)),
+        };
+        let (observation, valid) = match self.dialect {
+            Dialect::Learnact => self.learnact_observation(&before, &substeps, error.is_some()),
+            Dialect::Clean => self.clean_observation(line, &substeps, error.as_deref(), report.returned.as_deref()),
+        };
+        ActionOutcome {
+            kind: ActionKind::Learned,
+            observation,
+            valid,
+            done: self.env.success(),
+            progress: self.env.progress(),
+            substeps,
+            returned: report.returned,
+            output: report.output,
+            error,
+        }
+    }
+
+    /// The original harness: the last sub-step's text (or its Python-error message), the last
+    /// good state appended to an error, and "does not change any state" when the text is as before.
+    fn learnact_observation(&self, before: &str, substeps: &[SubStep], raised: bool) -> (String, bool) {
+        let mut state = if raised {
+            LEARNACT.python_error.clone()
+        } else {
+            self.env.observation().to_string()
+        };
+        if state.contains("not valid") {
+            if let Some(good) = substeps.iter().rev().find(|s| !s.observation.contains("not valid")) {
+                state = format!("{state} {}", good.observation);
+            }
+        }
+        if state == before {
+            state = LEARNACT.unchanged.clone();
+        }
+        let valid = !state.contains("not valid");
+        (state, valid)
+    }
+
+    /// Ours: invalid as soon as any sub-step failed or the code raised; the observation says
+    /// where it failed and ends with the state the episode is now in.
+    fn clean_observation(&self, line: &str, substeps: &[SubStep], error: Option<&str>, returned: Option<&str>) -> (String, bool) {
+        let state = self.env.state_text();
+        if let Some(i) = substeps.iter().position(|s| !s.valid) {
+            let s = &substeps[i];
+            let mut obs = format!("{line} failed at step {} of {}, {}: {}", i + 1, substeps.len(), s.action, s.observation);
+            if let Some(e) = error {
+                obs.push_str(&format!(" It then stopped with {e}."));
+            }
+            return (format!("{obs} Current state: {state}"), false);
+        }
+        if let Some(e) = error {
+            let done = if substeps.is_empty() { String::new() } else { format!(" after {} valid step{}", substeps.len(), if substeps.len() == 1 { "" } else { "s" }) };
+            return (format!("{line} stopped with {e}{done}. Current state: {state}"), false);
+        }
+        if substeps.is_empty() {
+            let value = returned.map(|r| format!(" (it returned {r})")).unwrap_or_default();
+            return (format!("{line} took no action{value}. Current state: {state}"), false);
+        }
+        (self.env.observation().to_string(), true)
+    }
+}
+
+/// `TypeError: … (line 3)`: the exception and where in the learned code it happened.
+fn python_error_text(kind: &str, message: &str, traceback: &str) -> String {
+    let line = traceback
+        .lines()
+        .filter(|l| l.contains("learned_actions.py"))
+        .last()
+        .and_then(|l| l.split("line ").nth(1))
+        .and_then(|rest| rest.split(|c: char| !c.is_ascii_digit()).next())
+        .map(|n| format!(" (line {n})"))
+        .unwrap_or_default();
+    if message.is_empty() {
+        format!("{kind}{line}")
+    } else {
+        format!("{kind}: {message}{line}")
+    }
+}
