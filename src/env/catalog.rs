@@ -29,9 +29,12 @@ pub struct EnvConfig {
     pub actions: Vec<ActionConfig>,
     #[serde(default)]
     pub clean: CleanConfig,
-    /// An in-context example trajectory for the agent prompt (clean dialect).
+    /// An in-context example trajectory for the agent prompt (clean dialect), recorded on
+    /// `example_problem`.
     #[serde(default)]
     pub example: String,
+    #[serde(default)]
+    pub example_problem: String,
 }
 
 /// A shipped environment with its domain and problems.

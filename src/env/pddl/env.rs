@@ -6,7 +6,7 @@ use std::sync::Arc;
 
 use super::spec::PddlSpec;
 use super::task::{ActionId, ObjId, State, Task};
-use super::text::{clean_literal, learnact_literal, py_format, StateText, LEARNACT};
+use super::text::{clean_literal, learnact_literal, lower_first, py_format, StateText, LEARNACT};
 use super::tokenize::word_tokenize;
 use crate::env::{parse_call, ActionSpec, Call, CallError, Dialect, Environment, Reset, StepResult, Value};
 
@@ -284,14 +284,6 @@ impl PddlEnv {
             }
             CallError::Syntax { pos, message } => format!("The action could not be read (at character {pos}: {message})."),
         }
-    }
-}
-
-fn lower_first(s: &str) -> String {
-    if s.starts_with("The ") {
-        format!("the {}", &s[4..])
-    } else {
-        s.to_string()
     }
 }
 

@@ -168,7 +168,7 @@ impl StateText {
             }
             Dialect::Clean => {
                 let mut goals: Vec<String> =
-                    task.goal.iter().map(|&g| texts[g as usize].trim_end_matches('.').to_string()).collect();
+                    task.goal.iter().map(|&g| lower_first(texts[g as usize].trim_end_matches('.'))).collect();
                 goals.sort_by(|a, b| natural_cmp(a, b));
                 goals.dedup();
                 clean_goal_sentence(&goals)
@@ -205,10 +205,20 @@ impl StateText {
     }
 }
 
+/// Lower-cases the first letter, for a sentence used inside another one.
+pub fn lower_first(s: &str) -> String {
+    let mut chars = s.chars();
+    match chars.next() {
+        Some(c) => c.to_lowercase().chain(chars).collect(),
+        None => String::new(),
+    }
+}
+
 fn clean_goal_sentence(goals: &[String]) -> String {
     match goals {
         [] => "The goal is already reached: it has no conditions.".to_string(),
         [one] => format!("The goal is that {one}."),
+        [a, b] => format!("The goal is that {a} and {b}."),
         [init @ .., last] => format!("The goal is that {}, and {last}.", init.join(", ")),
     }
 }

@@ -1,0 +1,106 @@
+//! The shipped environments: problem files are exactly what the seeded generator produces,
+//! every problem is solvable (the planner's plan replays validly to the goal in both dialects),
+//! the default split is sound and each in-context example replays exactly.
+
+use learnact::env::catalog::{self, Selection};
+use learnact::env::pddl::{generate, planner, PddlEnv};
+use learnact::env::{Dialect, Environment};
+
+#[test]
+fn checked_in_problems_match_the_generator() {
+    for env in catalog::builtin() {
+        let generated = generate::problem_set(&env.config.name).expect("a generator for every shipped domain");
+        let shipped: Vec<(&str, &str)> = env.problems.iter().map(|(n, t)| (n.as_str(), *t)).collect();
+        let expected: Vec<(&str, &str)> = generated.iter().map(|g| (g.name.as_str(), g.pddl.as_str())).collect();
+        assert_eq!(shipped, expected, "envs/{}/problems differs from the generator; regenerate it", env.config.name);
+    }
+}
+
+#[test]
+fn every_shipped_problem_is_solvable_in_both_dialects() {
+    for env in catalog::builtin() {
+        assert!(env.problems.len() >= 20, "{} has {} problems", env.config.name, env.problems.len());
+        for (name, _) in &env.problems {
+            let sel = |dialect| Selection { env: Some(env.config.name.clone()), problem: Some(name.clone()), dialect, ..Default::default() };
+            let opened = catalog::open(&sel(Dialect::Clean)).unwrap();
+            let plan = planner::plan(&opened.world.task, 200_000).unwrap_or_else(|e| panic!("{}/{name}: {e}", env.config.name));
+            let lines: Vec<String> = plan.iter().map(|&a| opened.world.call_text(a)).collect();
+            for dialect in [Dialect::Clean, Dialect::Learnact] {
+                let opened = catalog::open(&sel(dialect)).unwrap();
+                let mut e = PddlEnv::new(opened.world.clone());
+                e.reset();
+                assert!(!e.success(), "{}/{name}: the goal must not hold initially", env.config.name);
+                let mut quirk = false;
+                for (i, (line, &action)) in lines.iter().zip(&plan).enumerate() {
+                    let r = e.step(line);
+                    // The original cannot parse an action whose only applicable grounding repeats
+                    // an object (barman's empty-shaker from l0 to l0); only that may fail there.
+                    if !r.valid && dialect == Dialect::Learnact && opened.world.task.actions[action as usize].has_repeated_args() {
+                        quirk = true;
+                        break;
+                    }
+                    assert!(r.valid, "{}/{name} ({dialect}) step {} {line}: {}", env.config.name, i + 1, r.observation);
+                }
+                if !quirk {
+                    assert!(e.success() && e.progress() == 1.0, "{}/{name} ({dialect}) not solved", env.config.name);
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn default_split_is_three_distinct_shipped_problems() {
+    for env in catalog::builtin() {
+        let train = &env.config.train;
+        assert_eq!(train.len(), 3, "{}", env.config.name);
+        for t in train {
+            assert!(env.problem(t).is_some(), "{}: training problem {t} is not shipped", env.config.name);
+        }
+        let mut sorted = train.clone();
+        sorted.dedup();
+        assert_eq!(sorted.len(), 3);
+        assert_eq!(env.test_problems().len(), env.problems.len() - 3);
+    }
+}
+
+#[test]
+fn basic_actions_have_documentation_and_every_predicate_a_sentence() {
+    for env in catalog::builtin() {
+        let opened = catalog::open(&Selection { env: Some(env.config.name.clone()), ..Default::default() }).unwrap();
+        let e = opened.environment();
+        for a in e.basic_actions() {
+            assert!(!a.doc.is_empty(), "{}: {} has no doc", env.config.name, a.name);
+        }
+        for p in &opened.world.task.domain.predicates {
+            assert!(env.config.clean.predicates.contains_key(&p.name), "{}: predicate {} has no clean sentence", env.config.name, p.name);
+        }
+        assert!(!env.config.instruction.trim().is_empty() && !env.config.system.trim().is_empty());
+    }
+}
+
+/// The example trajectory in `env.toml` is real: replaying its actions on its problem gives
+/// exactly its observations.
+#[test]
+fn in_context_examples_replay_exactly() {
+    for env in catalog::builtin() {
+        let example = &env.config.example;
+        assert!(!example.trim().is_empty(), "{} has no example", env.config.name);
+        let problem = env.config.example_problem.clone();
+        let opened = catalog::open(&Selection { env: Some(env.config.name.clone()), problem: Some(problem.clone()), ..Default::default() }).unwrap();
+        let mut e = opened.environment();
+        let start = e.reset();
+        let mut lines = example.lines().filter(|l| !l.trim().is_empty());
+        assert_eq!(lines.next(), Some(format!("Goal: {}", start.goal).as_str()), "{}", env.config.name);
+        assert_eq!(lines.next(), Some(format!("Observation: {}", start.observation).as_str()), "{}", env.config.name);
+        let mut steps = 0;
+        while let Some(action) = lines.next() {
+            let action = action.strip_prefix("Action: ").unwrap_or_else(|| panic!("{}: expected an Action line, got {action}", env.config.name));
+            let r = e.step(action);
+            let obs = lines.next().expect("an observation after each action");
+            assert_eq!(obs, format!("Observation: {}", r.observation), "{} after {action}", env.config.name);
+            steps += 1;
+        }
+        assert!(steps >= 2 && e.success(), "{}: the example should reach the goal", env.config.name);
+    }
+}
