@@ -88,6 +88,11 @@ impl ActionRuntime {
         self.module.as_ref()
     }
 
+    /// The process id of the current sandbox worker, if one is running.
+    pub fn worker_pid(&self) -> Option<u32> {
+        self.worker.as_ref().map(Worker::pid)
+    }
+
     /// How many times the worker was replaced after a crash or an overrun.
     pub fn restarts(&self) -> usize {
         self.restarts
@@ -234,14 +239,11 @@ impl ActionRuntime {
                 match worker.call(line, &budget, &mut host) {
                     Ok(report) => Ok(report),
                     Err(e) => {
-                        let message = e.to_string();
                         self.drop_worker();
-                        self.restarts += 1;
-                        if matches!(e, WorkerError::Spawn(_)) {
-                            Err(message)
-                        } else {
-                            Err(message)
+                        if !matches!(e, WorkerError::Spawn(_)) {
+                            self.restarts += 1;
                         }
+                        Err(e.to_string())
                     }
                 }
             }
@@ -324,6 +326,7 @@ fn python_error_text(kind: &str, message: &str, traceback: &str) -> String {
         .and_then(|rest| rest.split(|c: char| !c.is_ascii_digit()).next())
         .map(|n| format!(" (line {n})"))
         .unwrap_or_default();
+    let message = message.trim();
     if message.is_empty() {
         format!("{kind}{line}")
     } else {

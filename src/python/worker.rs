@@ -44,13 +44,13 @@ pub enum FromWorker {
 /// How the worker process failed (as opposed to the Python code failing inside it).
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum WorkerError {
-    #[error("the action was stopped after {0} ms without finishing")]
+    #[error("TimeoutError: the action ignored the interrupt at its {0} ms budget, so its sandbox was stopped")]
     Timeout(u64),
-    #[error("the action used more memory than its {0} MiB budget and was stopped")]
+    #[error("MemoryError: the action used more than its {0} MiB memory budget, so its sandbox was stopped")]
     OutOfMemory(u64),
-    #[error("the sandbox process crashed ({0})")]
+    #[error("SandboxError: the sandbox process crashed ({0})")]
     Crashed(String),
-    #[error("the sandbox process could not be started: {0}")]
+    #[error("SandboxError: the sandbox process could not be started ({0})")]
     Spawn(String),
 }
 
