@@ -27,6 +27,13 @@ enum Command {
     },
     /// Play an environment by hand, or drive it with one action per line on stdin.
     Play(play::PlayArgs),
+    /// Internal: write the shipped problem sets from the seeded generators.
+    #[command(name = "__generate-problems", hide = true)]
+    GenerateProblems {
+        /// The `envs/` folder to write into.
+        #[arg(long, default_value = "envs")]
+        out: String,
+    },
     /// Internal: the sandbox process that runs learned Python code.
     #[command(name = "__sandbox-worker", hide = true)]
     SandboxWorker,
@@ -66,6 +73,7 @@ pub fn main() -> ExitCode {
     let result = match cli.command {
         Some(Command::Envs { json }) => envs::run(json),
         Some(Command::Play(args)) => play::run(&args),
+        Some(Command::GenerateProblems { out }) => generate_problems(&out),
         Some(Command::SandboxWorker) => return ExitCode::from(crate::python::worker::worker_main() as u8),
         None => {
             println!("learnact: LLM agents that learn their own actions.\n");
@@ -82,6 +90,20 @@ pub fn main() -> ExitCode {
             ExitCode::FAILURE
         }
     }
+}
+
+fn generate_problems(out: &str) -> anyhow::Result<()> {
+    use crate::env::pddl::generate;
+    for domain in generate::DOMAINS {
+        let dir = std::path::Path::new(out).join(domain).join("problems");
+        std::fs::create_dir_all(&dir)?;
+        let problems = generate::problem_set(domain).expect("a generator for every listed domain");
+        for p in &problems {
+            std::fs::write(dir.join(format!("{}.pddl", p.name)), &p.pddl)?;
+        }
+        println!("{domain}: {} problems in {}", problems.len(), dir.display());
+    }
+    Ok(())
 }
 
 fn is_broken_pipe(e: &anyhow::Error) -> bool {

@@ -94,6 +94,7 @@ struct Watchdog {
 
 #[derive(Default)]
 struct WatchState {
+    shutdown: bool,
     deadline: Option<(u64, Instant)>,
     /// Interrupt now (the host aborted the call), independent of the deadline.
     force: Option<u64>,
@@ -133,6 +134,12 @@ impl Watchdog {
         cv.notify_all();
     }
 
+    fn shutdown(&self) {
+        let (lock, cv) = &*self.shared;
+        lock.lock().unwrap().shutdown = true;
+        cv.notify_all();
+    }
+
     fn disarm(&self) {
         // Bumping the generation makes any interrupt still queued for this call a no-op.
         self.generation.fetch_add(1, Ordering::SeqCst);
@@ -153,6 +160,9 @@ fn watchdog_loop(
     let (lock, cv) = &*shared;
     let mut st = lock.lock().unwrap();
     loop {
+        if st.shutdown {
+            return;
+        }
         let fire_for = match (st.force, st.deadline) {
             (Some(id), _) => Some(id),
             (None, Some((id, at))) if Instant::now() >= at => {
@@ -536,6 +546,12 @@ impl Sandbox {
 
     pub fn action_failed_class(&self) -> &PyObjectRef {
         &self.action_failed
+    }
+}
+
+impl Drop for Sandbox {
+    fn drop(&mut self) {
+        self.watchdog.shutdown();
     }
 }
 

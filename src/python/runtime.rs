@@ -70,6 +70,9 @@ pub struct ActionRuntime {
     config: RuntimeConfig,
     module: Option<LearnedModule>,
     worker: Option<Worker>,
+    /// A replacement worker being started in the background after a kill, so that the next
+    /// learned call does not wait for a new interpreter.
+    spare: Option<std::thread::JoinHandle<Result<Worker, WorkerError>>>,
     /// Whether the worker holds a namespace for the current episode.
     episode_ready: bool,
     restarts: usize,
@@ -77,7 +80,7 @@ pub struct ActionRuntime {
 
 impl ActionRuntime {
     pub fn new(env: Box<dyn Environment>, dialect: Dialect, config: RuntimeConfig) -> ActionRuntime {
-        ActionRuntime { env, dialect, config, module: None, worker: None, episode_ready: false, restarts: 0 }
+        ActionRuntime { env, dialect, config, module: None, worker: None, spare: None, episode_ready: false, restarts: 0 }
     }
 
     pub fn env(&self) -> &dyn Environment {
@@ -134,6 +137,16 @@ impl ActionRuntime {
         self.episode_ready = false;
     }
 
+    /// Replaces a killed worker: the old one is gone, a new one starts in the background.
+    fn replace_worker(&mut self) {
+        self.drop_worker();
+        self.restarts += 1;
+        if self.spare.is_none() {
+            let config = self.worker_config();
+            self.spare = Some(std::thread::spawn(move || Worker::spawn(&config)));
+        }
+    }
+
     fn worker_config(&self) -> WorkerConfig {
         let exe = self.config.worker_exe.clone().or_else(|| std::env::var_os("LEARNACT_WORKER_EXE").map(PathBuf::from)).unwrap_or_else(|| std::env::current_exe().unwrap_or_else(|_| PathBuf::from("learnact")));
         WorkerConfig {
@@ -152,7 +165,11 @@ impl ActionRuntime {
     /// A worker with the module loaded and a namespace for this episode.
     fn ready_worker(&mut self) -> Result<&mut Worker, String> {
         if self.worker.is_none() {
-            let w = Worker::spawn(&self.worker_config()).map_err(|e| e.to_string())?;
+            let started = match self.spare.take() {
+                Some(handle) => handle.join().unwrap_or_else(|_| Err(WorkerError::Spawn("the starting thread panicked".into()))),
+                None => Worker::spawn(&self.worker_config()),
+            };
+            let w = started.map_err(|e| e.to_string())?;
             self.worker = Some(w);
             self.episode_ready = false;
             if let Some(m) = &self.module {
@@ -173,8 +190,7 @@ impl ActionRuntime {
                 Ok(Ok(())) => self.episode_ready = true,
                 Ok(Err(e)) => return Err(format!("the learned module failed to run: {}: {}", e.kind, e.message)),
                 Err(e) => {
-                    self.drop_worker();
-                    self.restarts += 1;
+                    self.replace_worker();
                     return Err(e.to_string());
                 }
             }
@@ -239,9 +255,10 @@ impl ActionRuntime {
                 match worker.call(line, &budget, &mut host) {
                     Ok(report) => Ok(report),
                     Err(e) => {
-                        self.drop_worker();
-                        if !matches!(e, WorkerError::Spawn(_)) {
-                            self.restarts += 1;
+                        if matches!(e, WorkerError::Spawn(_)) {
+                            self.drop_worker();
+                        } else {
+                            self.replace_worker();
                         }
                         Err(e.to_string())
                     }

@@ -5,11 +5,11 @@
 //! action the learned code calls is a round trip to the parent, which owns the environment.
 
 use std::cell::RefCell;
-use std::io::{BufRead, BufReader, Read, Write};
+use std::io::{Read, Write};
+use std::os::fd::AsRawFd;
 use std::path::PathBuf;
-use std::process::{Child, ChildStdin, Command, Stdio};
+use std::process::{Child, ChildStdin, ChildStdout, Command, Stdio};
 use std::rc::Rc;
-use std::sync::mpsc::{self, Receiver, RecvTimeoutError};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
@@ -68,11 +68,85 @@ pub struct WorkerConfig {
 const GRACE: Duration = Duration::from_millis(300);
 const START_TIMEOUT: Duration = Duration::from_secs(20);
 
+/// Reads lines from the worker's stdout in the calling thread, waiting with `poll` so that a
+/// deadline can be kept without a reader thread (a thread hop per message would double the
+/// latency of every basic action a learned function takes).
+struct LineReader<R> {
+    out: R,
+    buf: Vec<u8>,
+}
+
+enum ReadError {
+    Timeout,
+    Closed,
+}
+
+impl<R: Read + AsRawFd> LineReader<R> {
+    fn read_line(&mut self, deadline: Instant) -> Result<String, ReadError> {
+        loop {
+            if let Some(i) = self.buf.iter().position(|&b| b == b'\n') {
+                let line: Vec<u8> = self.buf.drain(..=i).collect();
+                return Ok(String::from_utf8_lossy(&line[..i]).into_owned());
+            }
+            let wait = deadline.saturating_duration_since(Instant::now());
+            if wait.is_zero() {
+                return Err(ReadError::Timeout);
+            }
+            let ms = wait.as_millis().clamp(1, i32::MAX as u128) as i32;
+            let ready = wait_readable(self.out.as_raw_fd(), ms);
+            if ready < 0 {
+                if std::io::Error::last_os_error().kind() == std::io::ErrorKind::Interrupted {
+                    continue;
+                }
+                return Err(ReadError::Closed);
+            }
+            if ready == 0 {
+                continue;
+            }
+            let mut chunk = [0u8; 16 * 1024];
+            match self.out.read(&mut chunk) {
+                Ok(0) | Err(_) => return Err(ReadError::Closed),
+                Ok(n) => {
+                    self.buf.extend_from_slice(&chunk[..n]);
+                    if self.buf.len() > MAX_MESSAGE_BYTES {
+                        return Err(ReadError::Closed);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// How long a reader spins before it sleeps in `poll`. A basic action's round trip takes a few
+/// microseconds of work but, on small virtual machines, tens of microseconds to wake a sleeping
+/// process; spinning briefly on both ends keeps a learned call's sub-steps fast.
+const SPIN: Duration = Duration::from_micros(200);
+
+/// Waits until `fd` is readable, spinning for at most `SPIN` first, then sleeping up to `ms`.
+/// Returns poll's result: positive when readable, 0 on timeout, negative on error.
+fn wait_readable(fd: i32, ms: i32) -> i32 {
+    let start = Instant::now();
+    let mut pfd = libc::pollfd { fd, events: libc::POLLIN, revents: 0 };
+    while start.elapsed() < SPIN {
+        // SAFETY: one valid pollfd for the duration of the call.
+        let ready = unsafe { libc::poll(&mut pfd, 1, 0) };
+        if ready != 0 {
+            return ready;
+        }
+        std::hint::spin_loop();
+    }
+    // SAFETY: as above.
+    unsafe { libc::poll(&mut pfd, 1, ms) }
+}
+
+/// Longest message accepted from a worker.
+const MAX_MESSAGE_BYTES: usize = 8 * 1024 * 1024;
+
 /// A running worker, as seen by the parent.
 pub struct Worker {
     child: Child,
     stdin: ChildStdin,
-    lines: Receiver<String>,
+    lines: LineReader<ChildStdout>,
     stderr: Arc<Mutex<String>>,
     memory_mb: u64,
 }
@@ -90,15 +164,7 @@ impl Worker {
         let stdin = child.stdin.take().expect("piped stdin");
         let stdout = child.stdout.take().expect("piped stdout");
         let mut stderr_pipe = child.stderr.take().expect("piped stderr");
-        let (tx, lines) = mpsc::channel();
-        std::thread::spawn(move || {
-            for line in BufReader::new(stdout).lines() {
-                let Ok(line) = line else { break };
-                if tx.send(line).is_err() {
-                    break;
-                }
-            }
-        });
+        let lines = LineReader { out: stdout, buf: Vec::new() };
         let stderr = Arc::new(Mutex::new(String::new()));
         let tail = stderr.clone();
         std::thread::spawn(move || {
@@ -146,17 +212,16 @@ impl Worker {
     }
 
     fn recv(&mut self, deadline: Instant, budget_ms: u64) -> Result<FromWorker, WorkerError> {
-        let wait = deadline.saturating_duration_since(Instant::now());
-        match self.lines.recv_timeout(wait) {
+        match self.lines.read_line(deadline) {
             Ok(line) => serde_json::from_str(&line).map_err(|e| {
                 let _ = self.child.kill();
                 WorkerError::Crashed(format!("garbled message: {e}"))
             }),
-            Err(RecvTimeoutError::Timeout) => {
+            Err(ReadError::Timeout) => {
                 self.kill();
                 Err(WorkerError::Timeout(budget_ms))
             }
-            Err(RecvTimeoutError::Disconnected) => Err(self.death()),
+            Err(ReadError::Closed) => Err(self.death()),
         }
     }
 
@@ -234,17 +299,16 @@ pub fn worker_main() -> i32 {
 }
 
 struct Io {
-    input: std::io::StdinLock<'static>,
+    /// Unbuffered standard input (so `poll` on it tells the truth), read a line at a time.
+    input: LineReader<std::fs::File>,
     output: std::io::Stdout,
 }
 
 impl Io {
     fn read(&mut self) -> Option<ToWorker> {
-        let mut line = String::new();
-        match self.input.read_line(&mut line) {
-            Ok(0) | Err(_) => None,
-            Ok(_) => serde_json::from_str(&line).ok(),
-        }
+        let far = Instant::now() + Duration::from_secs(365 * 24 * 3600);
+        let line = self.input.read_line(far).ok()?;
+        serde_json::from_str(&line).ok()
     }
 
     fn write(&mut self, msg: &FromWorker) {
@@ -284,7 +348,10 @@ fn confine(memory_mb: u64) {
 }
 
 fn serve() -> i32 {
-    let io = Rc::new(RefCell::new(Io { input: std::io::stdin().lock(), output: std::io::stdout() }));
+    // SAFETY: fd 0 is this process's standard input, open for its whole life; nothing else
+    // reads it.
+    let stdin = unsafe { <std::fs::File as std::os::fd::FromRawFd>::from_raw_fd(0) };
+    let io = Rc::new(RefCell::new(Io { input: LineReader { out: stdin, buf: Vec::new() }, output: std::io::stdout() }));
     let Some(ToWorker::Init { actions, strict, memory_mb }) = io.borrow_mut().read() else {
         return 64;
     };

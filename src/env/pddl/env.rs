@@ -95,7 +95,7 @@ impl PddlEnv {
                 self.state = next;
                 self.progress = self.progress.max(self.goal_share());
                 self.done = self.world.task.is_goal(&self.state);
-                let mut obs = self.world.text.render(&self.state);
+                let mut obs = self.world.text.render_with_capacity(&self.state, self.observation.len() + 32);
                 if self.done {
                     match self.world.dialect {
                         Dialect::Learnact => obs.push_str(&LEARNACT.goal_suffix),
@@ -139,21 +139,27 @@ impl PddlEnv {
     // ---- the `learnact` dialect -------------------------------------------------------------
 
     /// What the original environment's `step(text)` does with a command string.
-    fn learnact_text(&self, text: &str) -> Outcome {
-        let tokens = word_tokenize(&text.to_lowercase());
+    /// `lower` is the command, already lower-cased.
+    fn learnact_text(&self, lower: &str) -> Outcome {
+        let tokens = word_tokenize(lower);
         let task = &self.world.task;
-        let schema = tokens.iter().find_map(|tok| {
-            task.domain
-                .actions
-                .iter()
-                .position(|a| a.name == *tok)
-                .filter(|&s| self.applicable_without_repeats(s).next().is_some())
+        let objects_for = |arity: usize| -> Vec<ObjId> { tokens.iter().filter_map(|t| task.object_id(t)).take(arity).collect() };
+        // The action is the first token naming an action with an applicable grounding (without
+        // repeated objects). When the grounding the command itself names is such a one, that
+        // proves it without scanning all groundings.
+        let chosen = tokens.iter().find_map(|tok| {
+            let s = task.domain.actions.iter().position(|a| a.name == *tok)?;
+            let objects = objects_for(task.domain.actions[s].params.len());
+            let named_ok = task.action_id(s, &objects).is_some_and(|id| {
+                let a = &task.actions[id as usize];
+                !a.has_repeated_args() && a.applicable(&self.state)
+            });
+            (named_ok || self.applicable_without_repeats(s).next().is_some()).then_some((s, objects))
         });
-        let Some(schema) = schema else {
+        let Some((schema, objects)) = chosen else {
             return Outcome::Invalid(LEARNACT.parse_failure.clone());
         };
         let arity = task.domain.actions[schema].params.len();
-        let objects: Vec<ObjId> = tokens.iter().filter_map(|t| task.object_id(t)).take(arity).collect();
         if objects.len() < arity {
             return Outcome::Invalid(LEARNACT.parse_failure.clone());
         }
@@ -173,7 +179,7 @@ impl PddlEnv {
             let observation = self.world.text.render_unsorted(&self.state);
             return self.informational(observation);
         }
-        let outcome = self.learnact_text(text);
+        let outcome = self.learnact_text(&lower);
         self.finish(outcome)
     }
 
@@ -247,6 +253,9 @@ impl PddlEnv {
                 ));
             }
             objects.push(obj);
+        }
+        if let Some(next) = self.try_apply(task.action_id(schema, &objects)) {
+            return Outcome::Changed(next);
         }
         let schema_def = &task.domain.actions[schema];
         for pattern in &schema_def.precondition {

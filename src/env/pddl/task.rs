@@ -1,7 +1,8 @@
 //! A grounded planning task: objects, ground atoms and ground actions of one problem, found by
 //! relaxed reachability from the initial state, plus the bit-set states they act on.
 
-use std::collections::HashMap;
+
+use rustc_hash::FxHashMap;
 
 use super::ast::{ActionSchema, AtomPattern, Domain, GroundAtom, Problem, Term};
 
@@ -98,6 +99,23 @@ impl GroundAction {
     }
 }
 
+/// An argument of a compiled schema atom.
+#[derive(Debug, Clone, Copy)]
+enum CTerm {
+    Param(usize),
+    Obj(ObjId),
+}
+
+/// An action schema with names resolved to indices, for the grounding loop.
+#[derive(Debug, Clone)]
+struct CompiledSchema {
+    /// For each parameter, which objects may fill it.
+    allowed: Vec<Vec<bool>>,
+    pre: Vec<(u16, Vec<CTerm>)>,
+    add: Vec<(u16, Vec<CTerm>)>,
+    del: Vec<(u16, Vec<CTerm>)>,
+}
+
 /// A problem grounded against its domain.
 #[derive(Debug, Clone)]
 pub struct Task {
@@ -105,17 +123,51 @@ pub struct Task {
     pub problem: Problem,
     pub objects: Vec<String>,
     pub object_types: Vec<String>,
-    object_index: HashMap<String, ObjId>,
-    predicate_index: HashMap<String, u16>,
+    object_index: FxHashMap<String, ObjId>,
+    predicate_index: FxHashMap<String, u16>,
     /// Every atom that can ever hold, as (predicate index into `domain.predicates`, objects).
     pub atoms: Vec<(u16, Vec<ObjId>)>,
-    atom_index: HashMap<(u16, Vec<ObjId>), AtomId>,
+    atom_index: FxHashMap<(u16, Vec<ObjId>), AtomId>,
     pub actions: Vec<GroundAction>,
-    action_index: HashMap<(usize, Vec<ObjId>), ActionId>,
+    action_index: ActionIndex,
     /// Ground actions of each schema, in grounding order.
     pub actions_of_schema: Vec<Vec<ActionId>>,
     pub init: State,
     pub goal: Vec<AtomId>,
+    /// Per type name, which objects are of that type (or a subtype).
+    type_members: FxHashMap<String, Vec<bool>>,
+}
+
+/// Ground actions by (schema, objects). Arguments are packed into one integer when they fit,
+/// which keeps a lookup free of allocation on the step path.
+#[derive(Debug, Clone, Default)]
+struct ActionIndex {
+    packed: FxHashMap<(usize, u64), ActionId>,
+    wide: FxHashMap<(usize, Vec<ObjId>), ActionId>,
+}
+
+impl ActionIndex {
+    /// Seven bits per object for up to nine arguments, else the wide map.
+    fn pack(args: &[ObjId]) -> Option<u64> {
+        if args.len() > 9 || args.iter().any(|&a| a >= 127) {
+            return None;
+        }
+        Some(args.iter().fold(args.len() as u64, |k, &a| (k << 7) | (a as u64 + 1)))
+    }
+
+    fn get(&self, schema: usize, args: &[ObjId]) -> Option<ActionId> {
+        match Self::pack(args) {
+            Some(k) => self.packed.get(&(schema, k)).copied(),
+            None => self.wide.get(&(schema, args.to_vec())).copied(),
+        }
+    }
+
+    fn insert(&mut self, schema: usize, args: &[ObjId], id: ActionId) {
+        match Self::pack(args) {
+            Some(k) => self.packed.insert((schema, k), id),
+            None => self.wide.insert((schema, args.to_vec()), id),
+        };
+    }
 }
 
 /// Refuses tasks whose grounding would not fit in memory or time.
@@ -148,12 +200,19 @@ impl Task {
             object_index,
             predicate_index,
             atoms: Vec::new(),
-            atom_index: HashMap::new(),
+            atom_index: FxHashMap::default(),
             actions: Vec::new(),
-            action_index: HashMap::new(),
+            action_index: ActionIndex::default(),
             init: State::empty(0),
             goal: Vec::new(),
+            type_members: FxHashMap::default(),
         };
+        let mut types: Vec<String> = task.domain.types.iter().map(|t| t.name.clone()).collect();
+        types.push("object".into());
+        for ty in types {
+            let members = (0..task.objects.len()).map(|o| task.domain.is_subtype(&task.object_types[o], &ty)).collect();
+            task.type_members.insert(ty, members);
+        }
         let init: Vec<AtomId> = task.problem.init.clone().iter().map(|a| task.intern_ground(a)).collect();
         task.goal = task.problem.goal.clone().iter().map(|a| task.intern_ground(a)).collect();
         task.ground(&init)?;
@@ -172,13 +231,15 @@ impl Task {
     }
 
     fn intern(&mut self, pred: u16, args: Vec<ObjId>) -> AtomId {
-        if let Some(&id) = self.atom_index.get(&(pred, args.clone())) {
-            return id;
+        let next = self.atoms.len() as AtomId;
+        match self.atom_index.entry((pred, args)) {
+            std::collections::hash_map::Entry::Occupied(e) => *e.get(),
+            std::collections::hash_map::Entry::Vacant(e) => {
+                self.atoms.push(e.key().clone());
+                e.insert(next);
+                next
+            }
         }
-        let id = self.atoms.len() as AtomId;
-        self.atoms.push((pred, args.clone()));
-        self.atom_index.insert((pred, args), id);
-        id
     }
 
     pub fn object_id(&self, name: &str) -> Option<ObjId> {
@@ -190,12 +251,39 @@ impl Task {
     }
 
     pub fn action_id(&self, schema: usize, args: &[ObjId]) -> Option<ActionId> {
-        self.action_index.get(&(schema, args.to_vec())).copied()
+        self.action_index.get(schema, args)
     }
 
     /// Whether an object may fill a parameter of the given type.
     pub fn fits(&self, obj: ObjId, ty: &str) -> bool {
-        self.domain.is_subtype(&self.object_types[obj as usize], ty)
+        match self.type_members.get(ty) {
+            Some(members) => members[obj as usize],
+            None => self.domain.is_subtype(&self.object_types[obj as usize], ty),
+        }
+    }
+
+    fn compile(&self, schema: &ActionSchema) -> CompiledSchema {
+        let allowed = schema
+            .params
+            .iter()
+            .map(|p| (0..self.objects.len() as ObjId).map(|o| self.fits(o, &p.ty)).collect())
+            .collect();
+        let atoms = |pats: &[AtomPattern]| -> Vec<(u16, Vec<CTerm>)> {
+            pats.iter()
+                .map(|pat| {
+                    let terms = pat
+                        .args
+                        .iter()
+                        .map(|t| match t {
+                            Term::Param(i) => CTerm::Param(*i),
+                            Term::Const(c) => CTerm::Obj(self.object_index[c]),
+                        })
+                        .collect();
+                    (self.predicate_index[&pat.predicate], terms)
+                })
+                .collect()
+        };
+        CompiledSchema { allowed, pre: atoms(&schema.precondition), add: atoms(&schema.add), del: atoms(&schema.delete) }
     }
 
     pub fn atom_to_ground(&self, atom: AtomId) -> GroundAtom {
@@ -233,8 +321,9 @@ impl Task {
         (0..self.actions.len() as ActionId).filter(move |&a| self.actions[a as usize].applicable(&state))
     }
 
-    /// Relaxed reachability: repeatedly matches every schema's preconditions against the atoms
-    /// reachable so far, until no new ground action appears.
+    /// Relaxed reachability, semi-naive: each round matches every schema's preconditions
+    /// against the reachable atoms, keeping only bindings that use at least one atom reached in
+    /// the previous round, until no new ground action appears.
     fn ground(&mut self, init: &[AtomId]) -> Result<(), GroundError> {
         let npred = self.domain.predicates.len();
         let mut reached_by_pred: Vec<Vec<AtomId>> = vec![Vec::new(); npred];
@@ -245,15 +334,32 @@ impl Task {
                 reached_by_pred[self.atoms[a as usize].0 as usize].push(a);
             }
         }
-        let schemas = self.domain.actions.clone();
+        let schemas = &self.domain.actions;
+        let compiled: Vec<CompiledSchema> = schemas.iter().map(|s| self.compile(s)).collect();
+        let mut delta_start = vec![0usize; npred];
+        let mut first_round = true;
         loop {
-            let mut new_actions = Vec::new();
-            for (si, schema) in schemas.iter().enumerate() {
-                let mut binding: Vec<Option<ObjId>> = vec![None; schema.params.len()];
+            let mut new_actions: Vec<(usize, Vec<ObjId>)> = Vec::new();
+            let mut seen = rustc_hash::FxHashSet::default();
+            for (si, schema) in compiled.iter().enumerate() {
+                if schema.pre.is_empty() && !first_round {
+                    continue;
+                }
+                let mut binding: Vec<Option<ObjId>> = vec![None; schema.allowed.len()];
                 let mut found = Vec::new();
-                self.match_preconditions(schema, 0, &mut binding, &reached_by_pred, &mut found);
+                if first_round {
+                    let scope = MatchScope { schema, reached: &reached_by_pred, delta_start: &delta_start, delta_pos: None };
+                    self.match_preconditions(&scope, 0, &mut binding, &mut found);
+                } else {
+                    // Each new binding uses a new atom at some first position j: atoms before j
+                    // are old, the one at j is new, those after j may be either.
+                    for j in 0..schema.pre.len() {
+                        let scope = MatchScope { schema, reached: &reached_by_pred, delta_start: &delta_start, delta_pos: Some(j) };
+                        self.match_preconditions(&scope, 0, &mut binding, &mut found);
+                    }
+                }
                 for args in found {
-                    if !self.action_index.contains_key(&(si, args.clone())) {
+                    if self.action_index.get(si, &args).is_none() && seen.insert((si, args.clone())) {
                         new_actions.push((si, args));
                     }
                 }
@@ -261,22 +367,30 @@ impl Task {
             if new_actions.is_empty() {
                 return Ok(());
             }
+            first_round = false;
+            delta_start = reached_by_pred.iter().map(Vec::len).collect();
             for (si, args) in new_actions {
                 if self.actions.len() >= MAX_GROUND_ACTIONS {
                     return Err(GroundError::TooManyActions);
                 }
-                let schema = &schemas[si];
-                let ground = |pats: &[AtomPattern], task: &mut Task| -> Vec<AtomId> {
+                let schema = &compiled[si];
+                let ground = |pats: &[(u16, Vec<CTerm>)], task: &mut Task| -> Vec<AtomId> {
                     pats.iter()
-                        .map(|p| {
-                            let (pred, a) = task.resolve(p, &args);
-                            task.intern(pred, a)
+                        .map(|(pred, terms)| {
+                            let a = terms
+                                .iter()
+                                .map(|t| match *t {
+                                    CTerm::Param(i) => args[i],
+                                    CTerm::Obj(o) => o,
+                                })
+                                .collect();
+                            task.intern(*pred, a)
                         })
                         .collect()
                 };
-                let pre = ground(&schema.precondition, self);
+                let pre = ground(&schema.pre, self);
                 let add = ground(&schema.add, self);
-                let del = ground(&schema.delete, self);
+                let del = ground(&schema.del, self);
                 for &a in &add {
                     if !reached.contains(a) {
                         reached.insert(a);
@@ -284,7 +398,7 @@ impl Task {
                     }
                 }
                 let id = self.actions.len() as ActionId;
-                self.action_index.insert((si, args.clone()), id);
+                self.action_index.insert(si, &args, id);
                 self.actions_of_schema[si].push(id);
                 self.actions.push(GroundAction { schema: si, args, pre, add, del });
             }
@@ -293,80 +407,99 @@ impl Task {
 
     fn match_preconditions(
         &self,
-        schema: &ActionSchema,
+        scope: &MatchScope,
         k: usize,
         binding: &mut Vec<Option<ObjId>>,
-        reached: &[Vec<AtomId>],
         out: &mut Vec<Vec<ObjId>>,
     ) {
-        if k == schema.precondition.len() {
-            self.bind_free_params(schema, 0, binding, out);
+        let schema = scope.schema;
+        if k == schema.pre.len() {
+            Self::bind_free_params(schema, 0, binding, out);
             return;
         }
-        let pat = &schema.precondition[k];
-        let pred = self.predicate_index[&pat.predicate] as usize;
-        for &atom in &reached[pred] {
+        // With a delta position j, precondition j is matched first (it has the fewest
+        // candidates), then the others in order.
+        let pos = k;
+        let k = match scope.delta_pos {
+            None => pos,
+            Some(j) if pos == 0 => j,
+            Some(j) if pos <= j => pos - 1,
+            Some(_) => pos,
+        };
+        let (pred, terms) = &schema.pre[k];
+        let pred = *pred as usize;
+        let all = &scope.reached[pred];
+        let candidates = match scope.delta_pos {
+            None => &all[..],
+            Some(j) if k < j => &all[..scope.delta_start[pred]],
+            Some(j) if k == j => &all[scope.delta_start[pred]..],
+            Some(_) => &all[..],
+        };
+        let mut newly_bound: Vec<usize> = Vec::with_capacity(terms.len());
+        for &atom in candidates {
             let args = &self.atoms[atom as usize].1;
-            let mut newly_bound = Vec::new();
+            newly_bound.clear();
             let mut ok = true;
-            for (term, &obj) in pat.args.iter().zip(args) {
-                match term {
-                    Term::Const(c) => {
-                        if self.object_index[c] != obj {
+            for (term, &obj) in terms.iter().zip(args) {
+                match *term {
+                    CTerm::Obj(c) => {
+                        if c != obj {
                             ok = false;
                             break;
                         }
                     }
-                    Term::Param(i) => match binding[*i] {
+                    CTerm::Param(p) => match binding[p] {
                         Some(b) if b != obj => {
                             ok = false;
                             break;
                         }
                         Some(_) => {}
                         None => {
-                            if !self.fits(obj, &schema.params[*i].ty) {
+                            if !schema.allowed[p][obj as usize] {
                                 ok = false;
                                 break;
                             }
-                            binding[*i] = Some(obj);
-                            newly_bound.push(*i);
+                            binding[p] = Some(obj);
+                            newly_bound.push(p);
                         }
                     },
                 }
             }
             if ok {
-                self.match_preconditions(schema, k + 1, binding, reached, out);
+                self.match_preconditions(scope, pos + 1, binding, out);
             }
-            for i in newly_bound {
-                binding[i] = None;
+            for &p in &newly_bound {
+                binding[p] = None;
             }
         }
     }
 
     /// Parameters that no precondition mentions range over every object of their type.
-    fn bind_free_params(
-        &self,
-        schema: &ActionSchema,
-        i: usize,
-        binding: &mut Vec<Option<ObjId>>,
-        out: &mut Vec<Vec<ObjId>>,
-    ) {
+    fn bind_free_params(schema: &CompiledSchema, i: usize, binding: &mut Vec<Option<ObjId>>, out: &mut Vec<Vec<ObjId>>) {
         if i == binding.len() {
             out.push(binding.iter().map(|b| b.unwrap()).collect());
             return;
         }
         if binding[i].is_some() {
-            self.bind_free_params(schema, i + 1, binding, out);
+            Self::bind_free_params(schema, i + 1, binding, out);
             return;
         }
-        for obj in 0..self.objects.len() as ObjId {
-            if self.fits(obj, &schema.params[i].ty) {
-                binding[i] = Some(obj);
-                self.bind_free_params(schema, i + 1, binding, out);
+        for obj in 0..schema.allowed[i].len() {
+            if schema.allowed[i][obj] {
+                binding[i] = Some(obj as ObjId);
+                Self::bind_free_params(schema, i + 1, binding, out);
             }
         }
         binding[i] = None;
     }
+}
+struct MatchScope<'a> {
+    schema: &'a CompiledSchema,
+    reached: &'a [Vec<AtomId>],
+    /// Per predicate, where the atoms reached in the previous round begin.
+    delta_start: &'a [usize],
+    /// Which precondition must match a new atom (None in the first round: any atom anywhere).
+    delta_pos: Option<usize>,
 }
 
 #[cfg(test)]

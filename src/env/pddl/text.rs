@@ -183,7 +183,11 @@ impl StateText {
 
     /// The text of every atom that holds, in display order.
     pub fn render(&self, state: &State) -> String {
-        let mut out = String::with_capacity(512);
+        self.render_with_capacity(state, 512)
+    }
+
+    pub fn render_with_capacity(&self, state: &State, capacity: usize) -> String {
+        let mut out = String::with_capacity(capacity);
         for &atom in &self.order {
             if state.contains(atom) {
                 if !out.is_empty() {

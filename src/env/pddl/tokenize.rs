@@ -89,7 +89,11 @@ fn is_plain(text: &str) -> bool {
         && !body.contains("--")
         && !body.ends_with('.')
         && !body.split(['.', ' ']).any(|w| w.starts_with('.'))
-        && !text.split_whitespace().any(|w| SPLIT_WORDS.iter().any(|s| w.to_ascii_lowercase().contains(s)))
+        && !text.split_ascii_whitespace().any(|t| t.len() >= 5 && SPLIT_WORDS.iter().any(|w| contains_ignore_ascii_case(t, w)))
+}
+
+fn contains_ignore_ascii_case(haystack: &str, needle: &str) -> bool {
+    haystack.as_bytes().windows(needle.len()).any(|w| w.eq_ignore_ascii_case(needle.as_bytes()))
 }
 
 /// Splits text into sentences at `.`, `?` or `!` followed by white space, then tokenises each.
