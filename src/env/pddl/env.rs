@@ -4,6 +4,8 @@
 
 use std::sync::Arc;
 
+use rustc_hash::FxHashMap;
+
 use super::spec::PddlSpec;
 use super::task::{ActionId, ObjId, State, Task};
 use super::text::{clean_literal, learnact_literal, lower_first, py_format, StateText, LEARNACT};
@@ -47,7 +49,23 @@ pub struct PddlEnv {
     progress: f64,
     done: bool,
     steps: usize,
+    /// `learnact` dialect: what each command text parses to, and which command text each call
+    /// line becomes. Parsing depends only on the text; agents repeat commands a lot.
+    commands: FxHashMap<String, Arc<ParsedCommand>>,
+    call_lines: FxHashMap<String, Option<String>>,
 }
+
+/// A command text as the original parser reads it, independent of the state.
+#[derive(Debug)]
+struct ParsedCommand {
+    check: bool,
+    look_around: bool,
+    /// Every token naming an action, in order, with the objects named in the text (truncated
+    /// to that action's arity).
+    candidates: Vec<(usize, Vec<ObjId>)>,
+}
+
+const CACHE_LIMIT: usize = 4096;
 
 enum Outcome {
     Changed(State),
@@ -58,7 +76,16 @@ impl PddlEnv {
     pub fn new(world: Arc<PddlWorld>) -> PddlEnv {
         let state = world.task.init.clone();
         let observation = world.initial_observation.clone();
-        let mut env = PddlEnv { world, state, observation, progress: 0.0, done: false, steps: 0 };
+        let mut env = PddlEnv {
+            world,
+            state,
+            observation,
+            progress: 0.0,
+            done: false,
+            steps: 0,
+            commands: FxHashMap::default(),
+            call_lines: FxHashMap::default(),
+        };
         env.progress = env.initial_progress();
         env
     }
@@ -138,48 +165,69 @@ impl PddlEnv {
 
     // ---- the `learnact` dialect -------------------------------------------------------------
 
-    /// What the original environment's `step(text)` does with a command string.
-    /// `lower` is the command, already lower-cased.
-    fn learnact_text(&self, lower: &str) -> Outcome {
-        let tokens = word_tokenize(lower);
+    fn parse_command(&self, text: &str) -> ParsedCommand {
+        let lower = text.to_lowercase();
         let task = &self.world.task;
-        let objects_for = |arity: usize| -> Vec<ObjId> { tokens.iter().filter_map(|t| task.object_id(t)).take(arity).collect() };
-        // The action is the first token naming an action with an applicable grounding (without
-        // repeated objects). When the grounding the command itself names is such a one, that
-        // proves it without scanning all groundings.
-        let chosen = tokens.iter().find_map(|tok| {
-            let s = task.domain.actions.iter().position(|a| a.name == *tok)?;
-            let objects = objects_for(task.domain.actions[s].params.len());
-            let named_ok = task.action_id(s, &objects).is_some_and(|id| {
+        let tokens = word_tokenize(&lower);
+        let objects: Vec<ObjId> = tokens.iter().filter_map(|t| task.object_id(t)).collect();
+        let candidates = tokens
+            .iter()
+            .filter_map(|tok| task.domain.actions.iter().position(|a| a.name == *tok))
+            .map(|s| {
+                let arity = task.domain.actions[s].params.len();
+                (s, objects.iter().copied().take(arity).collect())
+            })
+            .collect();
+        ParsedCommand { check: lower.contains("check"), look_around: lower.contains("look around"), candidates }
+    }
+
+    /// What the original environment's `step(text)` does with a parsed command: the action is
+    /// the first token naming an action with an applicable grounding (without repeated
+    /// objects), its arguments the object names in the text.
+    fn learnact_outcome(&self, parsed: &ParsedCommand) -> Outcome {
+        let task = &self.world.task;
+        // When the grounding the command itself names is applicable, that proves its action
+        // has one without scanning all groundings.
+        let chosen = parsed.candidates.iter().find(|(s, objects)| {
+            let named_ok = task.action_id(*s, objects).is_some_and(|id| {
                 let a = &task.actions[id as usize];
                 !a.has_repeated_args() && a.applicable(&self.state)
             });
-            (named_ok || self.applicable_without_repeats(s).next().is_some()).then_some((s, objects))
+            named_ok || self.applicable_without_repeats(*s).next().is_some()
         });
         let Some((schema, objects)) = chosen else {
             return Outcome::Invalid(LEARNACT.parse_failure.clone());
         };
-        let arity = task.domain.actions[schema].params.len();
-        if objects.len() < arity {
+        if objects.len() < task.domain.actions[*schema].params.len() {
             return Outcome::Invalid(LEARNACT.parse_failure.clone());
         }
-        match self.try_apply(task.action_id(schema, &objects)) {
+        match self.try_apply(task.action_id(*schema, objects)) {
             Some(next) => Outcome::Changed(next),
             None => Outcome::Invalid(LEARNACT.no_effect.clone()),
         }
     }
 
     fn learnact_step_text(&mut self, text: &str) -> StepResult {
-        let lower = text.to_lowercase();
-        if lower.contains("check") {
+        let parsed = match self.commands.get(text) {
+            Some(p) => p.clone(),
+            None => {
+                let p = Arc::new(self.parse_command(text));
+                if self.commands.len() >= CACHE_LIMIT {
+                    self.commands.clear();
+                }
+                self.commands.insert(text.to_string(), p.clone());
+                p
+            }
+        };
+        if parsed.check {
             let observation = self.learnact_valid_action_list();
             return self.informational(observation);
         }
-        if lower.contains("look around") {
+        if parsed.look_around {
             let observation = self.world.text.render_unsorted(&self.state);
             return self.informational(observation);
         }
-        let outcome = self.learnact_text(&lower);
+        let outcome = self.learnact_outcome(&parsed);
         self.finish(outcome)
     }
 
@@ -207,18 +255,33 @@ impl PddlEnv {
         format!("{}{}", LEARNACT.valid_actions_prefix, items.join(", "))
     }
 
-    /// A basic-action call through the original Python wrapper: its text template, then `step`.
-    fn learnact_call(&mut self, schema: usize, call: &Call) -> StepResult {
+    /// The text the original Python wrapper sends for a call, or None when Python itself
+    /// would raise (wrong arguments).
+    fn wrapper_command(&self, schema: usize, call: &Call) -> Option<String> {
         let text = &self.world.spec.actions[schema];
-        match bind_arguments(&text.params, call) {
-            Ok(args) => {
-                let strs: Vec<String> = args.iter().map(|v| v.to_py_str()).collect();
-                let refs: Vec<&str> = strs.iter().map(String::as_str).collect();
-                let command = py_format(&text.learnact, &refs);
-                self.learnact_step_text(&command)
-            }
-            Err(_) => self.finish(Outcome::Invalid(LEARNACT.python_error.clone())),
+        let args = bind_arguments(&text.params, call).ok()?;
+        let strs: Vec<String> = args.iter().map(|v| v.to_py_str()).collect();
+        let refs: Vec<&str> = strs.iter().map(String::as_str).collect();
+        Some(py_format(&text.learnact, &refs))
+    }
+
+    /// A basic-action call through the original Python wrapper: its text template, then `step`.
+    fn learnact_command(&mut self, command: Option<&str>) -> StepResult {
+        match command {
+            Some(c) => self.learnact_step_text(c),
+            None => self.finish(Outcome::Invalid(LEARNACT.python_error.clone())),
         }
+    }
+
+    /// The command text an action line stands for in the `learnact` dialect: Some(text) for a
+    /// wrapper call, Some(None) when Python would raise, None when the line is not a call.
+    fn learnact_line(&self, line: &str) -> Option<Option<String>> {
+        let call = parse_call(line).ok()?;
+        Some(match self.world.spec.schema_of_python(&call.name) {
+            Some(schema) => self.wrapper_command(schema, &call),
+            // The original executes the line as Python: an unknown function is a NameError.
+            None => None,
+        })
     }
 
     // ---- the `clean` dialect ----------------------------------------------------------------
@@ -347,16 +410,25 @@ impl Environment for PddlEnv {
     }
 
     fn step(&mut self, action: &str) -> StepResult {
-        let parsed = parse_call(action);
-        match (self.world.dialect, parsed) {
-            (Dialect::Learnact, Ok(call)) => match self.world.spec.schema_of_python(&call.name) {
-                Some(schema) => self.learnact_call(schema, &call),
-                // The original executes the line as Python: an unknown function is a NameError.
-                None => self.finish(Outcome::Invalid(LEARNACT.python_error.clone())),
-            },
-            (Dialect::Learnact, Err(_)) => self.learnact_step_text(action),
-            (Dialect::Clean, Ok(call)) => self.step_call(&call),
-            (Dialect::Clean, Err(err)) => {
+        if self.world.dialect == Dialect::Learnact {
+            let command = match self.call_lines.get(action) {
+                Some(c) => c.clone(),
+                None => match self.learnact_line(action) {
+                    Some(c) => {
+                        if self.call_lines.len() >= CACHE_LIMIT {
+                            self.call_lines.clear();
+                        }
+                        self.call_lines.insert(action.to_string(), c.clone());
+                        c
+                    }
+                    None => return self.learnact_step_text(action),
+                },
+            };
+            return self.learnact_command(command.as_deref());
+        }
+        match parse_call(action) {
+            Ok(call) => self.step_call(&call),
+            Err(err) => {
                 let message = self.clean_parse_error(&err);
                 self.finish(Outcome::Invalid(message))
             }
@@ -366,7 +438,10 @@ impl Environment for PddlEnv {
     fn step_call(&mut self, call: &Call) -> StepResult {
         let schema = self.world.spec.schema_of_python(&call.name);
         match (self.world.dialect, schema) {
-            (Dialect::Learnact, Some(s)) => self.learnact_call(s, call),
+            (Dialect::Learnact, Some(s)) => {
+                let command = self.wrapper_command(s, call);
+                self.learnact_command(command.as_deref())
+            }
             (Dialect::Learnact, None) => self.finish(Outcome::Invalid(LEARNACT.python_error.clone())),
             (Dialect::Clean, Some(s)) => {
                 let outcome = self.clean_call(s, call);
