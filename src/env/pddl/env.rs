@@ -53,6 +53,8 @@ pub struct PddlEnv {
     /// line becomes. Parsing depends only on the text; agents repeat commands a lot.
     commands: FxHashMap<String, Arc<ParsedCommand>>,
     call_lines: FxHashMap<String, Option<String>>,
+    /// `clean` dialect: what each action line resolves to.
+    clean_lines: FxHashMap<String, Result<(usize, Vec<ObjId>), String>>,
 }
 
 /// A command text as the original parser reads it, independent of the state.
@@ -85,6 +87,7 @@ impl PddlEnv {
             steps: 0,
             commands: FxHashMap::default(),
             call_lines: FxHashMap::default(),
+            clean_lines: FxHashMap::default(),
         };
         env.progress = env.initial_progress();
         env
@@ -286,19 +289,19 @@ impl PddlEnv {
 
     // ---- the `clean` dialect ----------------------------------------------------------------
 
-    fn clean_call(&self, schema: usize, call: &Call) -> Outcome {
+    /// Checks a call's arguments against the action's parameters: the objects, or the reason
+    /// they are wrong. This depends on the call alone, not on the state.
+    fn clean_resolve(&self, schema: usize, call: &Call) -> Result<Vec<ObjId>, String> {
         let world = &self.world;
         let task = &world.task;
         let text = &world.spec.actions[schema];
-        let args = match bind_arguments(&text.params, call) {
-            Ok(args) => args,
-            Err(message) => return Outcome::Invalid(format!("{message} Usage: {}.", world.actions[schema].signature())),
-        };
+        let args = bind_arguments(&text.params, call)
+            .map_err(|message| format!("{message} Usage: {}.", world.actions[schema].signature()))?;
         let params = &task.domain.actions[schema].params;
         let mut objects = Vec::with_capacity(args.len());
         for (i, v) in args.iter().enumerate() {
             let Some(name) = v.as_str() else {
-                return Outcome::Invalid(format!(
+                return Err(format!(
                     "Argument '{}' of {} must be a string naming an object, such as '{}', not the {} {v}.",
                     text.params[i],
                     text.python,
@@ -307,22 +310,30 @@ impl PddlEnv {
                 ));
             };
             let Some(obj) = task.object_id(name) else {
-                return Outcome::Invalid(format!("There is no object named '{name}'."));
+                return Err(format!("There is no object named '{name}'."));
             };
             if !task.fits(obj, &params[i].ty) {
-                return Outcome::Invalid(format!(
+                return Err(format!(
                     "{} cannot take '{name}' as '{}': that needs a {}, and '{name}' is a {}.",
                     text.python, text.params[i], params[i].ty, task.object_types[obj as usize]
                 ));
             }
             objects.push(obj);
         }
-        if let Some(next) = self.try_apply(task.action_id(schema, &objects)) {
+        Ok(objects)
+    }
+
+    /// Takes a resolved action, or says which precondition fails or that it changes nothing.
+    fn clean_apply(&self, schema: usize, objects: &[ObjId]) -> Outcome {
+        let world = &self.world;
+        let task = &world.task;
+        if let Some(next) = self.try_apply(task.action_id(schema, objects)) {
             return Outcome::Changed(next);
         }
-        let schema_def = &task.domain.actions[schema];
-        for pattern in &schema_def.precondition {
-            let (pred, pargs) = task.resolve(pattern, &objects);
+        let args: Vec<Value> = objects.iter().map(|&o| Value::Str(task.objects[o as usize].clone())).collect();
+        let call = Call { name: world.spec.actions[schema].python.clone(), args, kwargs: vec![] };
+        for pattern in &task.domain.actions[schema].precondition {
+            let (pred, pargs) = task.resolve(pattern, objects);
             let holds = task.atom_id(pred, &pargs).is_some_and(|a| self.state.contains(a));
             if !holds {
                 let names: Vec<&str> = pargs.iter().map(|&o| task.objects[o as usize].as_str()).collect();
@@ -333,10 +344,14 @@ impl PddlEnv {
                 ));
             }
         }
-        match self.try_apply(task.action_id(schema, &objects)) {
-            Some(next) => Outcome::Changed(next),
-            None => Outcome::Invalid(format!("{call} would change nothing, so it was not taken.")),
-        }
+        Outcome::Invalid(format!("{call} would change nothing, so it was not taken."))
+    }
+
+    /// What an action line means in the clean dialect, independent of the state.
+    fn clean_line(&self, line: &str) -> Result<(usize, Vec<ObjId>), String> {
+        let call = parse_call(line).map_err(|e| self.clean_parse_error(&e))?;
+        let schema = self.world.spec.schema_of_python(&call.name).ok_or_else(|| self.clean_unknown(&call.name))?;
+        Ok((schema, self.clean_resolve(schema, &call)?))
     }
 
     fn clean_unknown(&self, name: &str) -> String {
@@ -426,13 +441,18 @@ impl Environment for PddlEnv {
             };
             return self.learnact_command(command.as_deref());
         }
-        match parse_call(action) {
-            Ok(call) => self.step_call(&call),
-            Err(err) => {
-                let message = self.clean_parse_error(&err);
-                self.finish(Outcome::Invalid(message))
+        if !self.clean_lines.contains_key(action) {
+            let resolved = self.clean_line(action);
+            if self.clean_lines.len() >= CACHE_LIMIT {
+                self.clean_lines.clear();
             }
+            self.clean_lines.insert(action.to_string(), resolved);
         }
+        let outcome = match &self.clean_lines[action] {
+            Ok((schema, objects)) => self.clean_apply(*schema, objects),
+            Err(message) => Outcome::Invalid(message.clone()),
+        };
+        self.finish(outcome)
     }
 
     fn step_call(&mut self, call: &Call) -> StepResult {
@@ -444,7 +464,10 @@ impl Environment for PddlEnv {
             }
             (Dialect::Learnact, None) => self.finish(Outcome::Invalid(LEARNACT.python_error.clone())),
             (Dialect::Clean, Some(s)) => {
-                let outcome = self.clean_call(s, call);
+                let outcome = match self.clean_resolve(s, call) {
+                    Ok(objects) => self.clean_apply(s, &objects),
+                    Err(message) => Outcome::Invalid(message),
+                };
                 self.finish(outcome)
             }
             (Dialect::Clean, None) => {
