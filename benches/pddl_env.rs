@@ -106,5 +106,27 @@ fn bench_reset(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench_steps, bench_reset);
+/// Grounding alone (relaxed reachability over the parsed domain and problem).
+fn bench_grounding(c: &mut Criterion) {
+    use learnact::env::pddl::{Domain, Problem, Task};
+    let mut group = c.benchmark_group("ground");
+    for case in cases(Dialect::Learnact) {
+        let (domain_text, problem_text) = match (&case.selection.domain, &case.selection.problem) {
+            (Some(d), Some(p)) => (std::fs::read_to_string(d).unwrap(), std::fs::read_to_string(p).unwrap()),
+            _ => {
+                let b = catalog::find(case.selection.env.as_deref().unwrap()).unwrap();
+                let p = b.problem(case.selection.problem.as_deref().unwrap()).unwrap();
+                (b.domain_text.to_string(), p.1.to_string())
+            }
+        };
+        let domain = Domain::parse(&domain_text).unwrap();
+        let problem = Problem::parse(&problem_text, &domain).unwrap();
+        group.bench_function(BenchmarkId::from_parameter(&case.label), |b| {
+            b.iter(|| Task::new(domain.clone(), problem.clone()).unwrap())
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench_steps, bench_reset, bench_grounding);
 criterion_main!(benches);

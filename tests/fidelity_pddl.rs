@@ -115,3 +115,37 @@ fn raw_commands_replay_identically_too() {
         }
     }
 }
+
+/// The command-line contract of the same traces: `learnact play --env D --domain F --problem F
+/// --dialect learnact --json`, one action per line on stdin.
+#[test]
+fn the_binary_replays_every_public_trace_identically() {
+    use std::io::Write;
+    use std::process::{Command, Stdio};
+    let Some(shared) = shared() else { return };
+    for case in cases(&shared) {
+        let data = shared.join("data/agentboard-pddl").join(&case.domain);
+        let mut child = Command::new(env!("CARGO_BIN_EXE_learnact"))
+            .args(["play", "--env", &case.domain, "--dialect", "learnact", "--json", "--domain"])
+            .arg(data.join("domain.pddl"))
+            .arg("--problem")
+            .arg(data.join(&case.problem))
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let input: String = case.steps.iter().map(|s| format!("{}\n", s.python.as_deref().unwrap_or(&s.command))).collect();
+        child.stdin.take().unwrap().write_all(input.as_bytes()).unwrap();
+        let out = child.wait_with_output().unwrap();
+        let lines: Vec<serde_json::Value> =
+            String::from_utf8(out.stdout).unwrap().lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+        assert_eq!(lines.len(), case.steps.len() + 1, "{}", case.case_id);
+        assert_eq!(lines[0]["observation"], case.initial_observation.as_str(), "{}", case.case_id);
+        assert_eq!(lines[0]["goal"], case.goal.as_str(), "{}", case.case_id);
+        for (i, (line, step)) in lines[1..].iter().zip(&case.steps).enumerate() {
+            let got = (line["observation"].as_str().unwrap(), line["valid"].as_bool().unwrap(), line["done"].as_bool().unwrap());
+            assert_eq!(got, (step.observation.as_str(), step.valid, step.done), "{} step {}", case.case_id, i + 1);
+            assert!((line["progress"].as_f64().unwrap() - step.progress).abs() < 1e-9, "{} step {}", case.case_id, i + 1);
+        }
+    }
+}

@@ -21,6 +21,18 @@ pub struct PlayArgs {
     /// Read actions from stdin and write JSON lines (the default when stdin is not a terminal).
     #[arg(long)]
     pub json: bool,
+    /// Wall-time budget of one learned-action call, in milliseconds.
+    #[arg(long, default_value_t = 2000, value_name = "MS")]
+    pub wall_ms: u64,
+    /// Most basic actions one learned-action call may take.
+    #[arg(long, default_value_t = 200, value_name = "N")]
+    pub max_substeps: usize,
+    /// Memory budget of the sandbox, in MiB.
+    #[arg(long, default_value_t = 256, value_name = "MIB")]
+    pub memory_mb: u64,
+    /// Invalid basic actions raise ActionFailed inside learned code instead of returning the error text.
+    #[arg(long)]
+    pub strict: bool,
 }
 
 #[derive(Serialize)]
@@ -50,7 +62,10 @@ pub fn run(args: &PlayArgs) -> anyhow::Result<()> {
         sel.env = Some("blockworld".into());
     }
     let opened = catalog::open(&sel)?;
-    let mut runtime = ActionRuntime::new(opened.environment(), sel.dialect, RuntimeConfig::default());
+    let mut config = RuntimeConfig { strict: args.strict, memory_mb: args.memory_mb, ..RuntimeConfig::default() };
+    config.budget.wall_ms = args.wall_ms;
+    config.budget.substeps = args.max_substeps;
+    let mut runtime = ActionRuntime::new(opened.environment(), sel.dialect, config);
     if let Some(path) = &args.actions {
         let source = std::fs::read_to_string(path).with_context(|| format!("cannot read {path}"))?;
         runtime.load(&source).with_context(|| format!("{path} was not loaded"))?;
