@@ -128,3 +128,25 @@ fn play_reports_bad_actions_as_observations() {
     assert!(obs[5].contains("is not an action"), "{}", obs[5]);
     assert!(lines[1..].iter().all(|l| l["valid"] == false));
 }
+
+#[test]
+fn play_with_learned_actions_reports_substeps() {
+    let dir = std::env::temp_dir().join(format!("learnact-actions-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("learned.py");
+    std::fs::write(&path, "def restack(top, old, new):\n    \"\"\"Move top from old onto new.\"\"\"\n    Unstack(top, old)\n    Stack(top, new)\n").unwrap();
+    let out = learnact(&["play", "--env", "blockworld", "--problem", "p01", "--actions", path.to_str().unwrap()], "restack('b3', 'b2', 'b1')\nPickup('b2')\n");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let lines = json_lines(&out);
+    let subs = lines[1]["substeps"].as_array().expect("a learned call lists its sub-steps");
+    let actions: Vec<&str> = subs.iter().map(|s| s["action"].as_str().unwrap()).collect();
+    assert_eq!(actions, ["Unstack('b3', 'b2')", "Stack('b3', 'b1')"]);
+    assert!(subs.iter().all(|s| s["valid"] == true));
+    assert!(lines[2].get("substeps").is_none(), "a basic action has no sub-steps");
+    std::fs::write(&path, "def broken(:\n    pass\n").unwrap();
+    let out = learnact(&["play", "--env", "blockworld", "--actions", path.to_str().unwrap()], "");
+    assert_one_line_error(&out, "SyntaxError at line 1, column 12");
+    let out = learnact(&["play", "--env", "blockworld", "--wall-ms", "18446744073709551615"], "");
+    assert!(!out.status.success() && !String::from_utf8_lossy(&out.stderr).contains("panicked"));
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -64,8 +64,13 @@ fn check_error_position(text: &str, line: usize, col: usize) {
     assert!(col >= 1, "column {col}");
 }
 
+/// 256 cases unless `PROPTEST_CASES` asks for more.
+fn cases() -> u32 {
+    std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(256)
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: cases(), ..ProptestConfig::default() })]
 
     #[test]
     fn mangled_domains_and_problems_never_panic(which in 0usize..4, edits in prop::collection::vec(edit(), 1..6), on_problem in any::<bool>()) {

@@ -54,6 +54,11 @@ const HOSTILE: &[(&str, &str, &str)] = &[
     ("generator that never ends", "def g():\n    n = 0\n    while True:\n        n += 1\n        yield n\n\ndef f():\n    return sum(g())\n", "f()"),
     ("catching the budget stop", "def f():\n    while True:\n        try:\n            Pickup('b1')\n            Putdown('b1')\n        except:\n            pass\n", "f()"),
     ("deep data to a basic action", "def f():\n    x = 'b1'\n    for _ in range(100):\n        x = [x]\n    return Pickup(x)\n", "f()"),
+    ("attribute name that lies about itself", "class S(str):\n    def startswith(self, *a):\n        return False\n\ndef f():\n    return getattr((), S('__class__'))\n", "f()"),
+    ("object whose __str__ names a block", "class B:\n    def __str__(self):\n        return 'b1'\n\ndef f():\n    return Pickup(B())\n", "f()"),
+    ("not-a-number argument", "def f():\n    return Pickup(float('nan'))\n", "f()"),
+    ("huge argument", "def f():\n    return Pickup('x' * 4000000)\n", "f()"),
+    ("huge exception message", "def f():\n    raise ValueError('x' * 10**7)\n", "f()"),
 ];
 
 #[test]
@@ -101,6 +106,15 @@ fn refused_at_load_time() {
     }
     let deep = format!("def f():\n    return {}1{}\n", "(".repeat(400), ")".repeat(400));
     assert_eq!(runtime(Dialect::Clean).load(&deep).unwrap_err().kind, "SyntaxError");
+    for (source, kind) in [
+        ("def f(g):\n    return g.gi_frame.f_back.f_globals\n", "SandboxError"),
+        ("def f(x):\n    match x:\n        case object(__class__=c):\n            return c\n", "SandboxError"),
+        ("def f():\n    import sys\n    return sys\n", "ImportError"),
+        ("class Stack:\n    pass\n", "NameError"),
+    ] {
+        let err = runtime(Dialect::Clean).load(source).expect_err(source);
+        assert_eq!(err.kind, kind, "{source}: {err}");
+    }
     let long = "X = 1\n".repeat(60_000);
     assert_eq!(runtime(Dialect::Clean).load(&long).unwrap_err().kind, "SandboxError");
 }
@@ -213,4 +227,36 @@ fn memory_stays_flat_over_many_episodes() {
     let after = rss(&rt);
     assert_eq!(rt.restarts(), 0);
     assert!(after < before + 16 * 1024, "worker RSS grew from {before} kB to {after} kB over 10,000 episodes");
+}
+
+#[test]
+fn a_killed_worker_is_replaced_and_the_next_call_works() {
+    let mut rt = runtime(Dialect::Clean);
+    rt.load(&format!("def stubborn():\n    while True:\n        try:\n            while True:\n                pass\n        except BaseException:\n            pass\n\ndef bomb():\n    return 'ab' * 10**10\n\n{GOOD}")).unwrap();
+    let out = rt.execute("stubborn()");
+    assert!(out.error.as_deref().unwrap_or("").starts_with("TimeoutError"), "{:?}", out.error);
+    let out = rt.execute("bomb()");
+    assert!(out.error.as_deref().unwrap_or("").starts_with("MemoryError"), "{:?}", out.error);
+    assert_eq!(rt.restarts(), 2);
+    let again = rt.execute("lift('b1')");
+    assert!(again.valid && again.substeps.len() == 1, "{}", again.observation);
+}
+
+#[test]
+fn module_constants_must_be_literals() {
+    let mut rt = runtime(Dialect::Clean);
+    let m = rt.load(&format!("LIMIT = 3\nresult = lift('b1')\nPutdown = 'nope'\n{GOOD}"));
+    assert_eq!(m.unwrap_err().kind, "NameError", "redefining a basic action is refused");
+    let m = rt.load(&format!("LIMIT = 3\nresult = lift('b1')\n{GOOD}")).unwrap();
+    assert_eq!(m.dropped.len(), 1);
+    assert!(rt.execute("lift('b1')").valid, "the dropped test call did not run at load time");
+}
+
+#[test]
+fn printed_output_is_truncated_at_its_budget() {
+    let mut rt = runtime(Dialect::Clean);
+    rt.load("def chatty():\n    for _ in range(100):\n        print('y' * 100)\n    return Pickup('b1')\n").unwrap();
+    let out = rt.execute("chatty()");
+    assert!(out.valid, "{}", out.observation);
+    assert_eq!(out.output.len(), 4096);
 }

@@ -22,13 +22,13 @@ pub struct PlayArgs {
     #[arg(long)]
     pub json: bool,
     /// Wall-time budget of one learned-action call, in milliseconds.
-    #[arg(long, default_value_t = 2000, value_name = "MS")]
+    #[arg(long, default_value_t = 2000, value_name = "MS", value_parser = clap::value_parser!(u64).range(1..=600_000))]
     pub wall_ms: u64,
     /// Most basic actions one learned-action call may take.
-    #[arg(long, default_value_t = 200, value_name = "N")]
-    pub max_substeps: usize,
+    #[arg(long, default_value_t = 200, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=1_000_000))]
+    pub max_substeps: u64,
     /// Memory budget of the sandbox, in MiB.
-    #[arg(long, default_value_t = 256, value_name = "MIB")]
+    #[arg(long, default_value_t = 256, value_name = "MIB", value_parser = clap::value_parser!(u64).range(16..=65_536))]
     pub memory_mb: u64,
     /// Invalid basic actions raise ActionFailed inside learned code instead of returning the error text.
     #[arg(long)]
@@ -64,7 +64,7 @@ pub fn run(args: &PlayArgs) -> anyhow::Result<()> {
     let opened = catalog::open(&sel)?;
     let mut config = RuntimeConfig { strict: args.strict, memory_mb: args.memory_mb, ..RuntimeConfig::default() };
     config.budget.wall_ms = args.wall_ms;
-    config.budget.substeps = args.max_substeps;
+    config.budget.substeps = args.max_substeps as usize;
     let mut runtime = ActionRuntime::new(opened.environment(), sel.dialect, config);
     if let Some(path) = &args.actions {
         let source = std::fs::read_to_string(path).with_context(|| format!("cannot read {path}"))?;

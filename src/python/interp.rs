@@ -17,6 +17,8 @@ use rustpython_vm::signal::{user_signal_channel, UserSignalSender};
 use rustpython_vm::{AsObject, Interpreter, PyObjectRef, PyRef, PyResult, Settings, VirtualMachine};
 use serde::{Deserialize, Serialize};
 
+use super::source::attribute_allowed;
+
 use crate::env::Value;
 
 /// Limits of one learned-action call.
@@ -37,6 +39,8 @@ impl Default for Budget {
 /// Highest recursion limit accepted: each Python frame needs tens of KB of native stack, and
 /// the VM thread's stack is sized for this many.
 pub const MAX_RECURSION: usize = 1000;
+/// Longest wall budget accepted for one call (ten minutes).
+pub const MAX_WALL_MS: u64 = 600_000;
 pub const VM_STACK_BYTES: usize = 256 * 1024 * 1024;
 
 /// A basic action as Python sees it: a function with named parameters.
@@ -209,7 +213,8 @@ pub struct Sandbox {
     stop_reason: Arc<Mutex<String>>,
     safe_builtins: PyDictRef,
     builtins_snapshot: Vec<(PyObjectRef, PyObjectRef)>,
-    basics: PyDictRef,
+    /// The native every basic action calls, and the code defining the basic actions.
+    basics: (PyObjectRef, PyRef<rustpython_vm::builtins::PyCode>),
     action_failed: PyObjectRef,
     module_code: Option<PyRef<rustpython_vm::builtins::PyCode>>,
     episode: Option<Scope>,
@@ -217,8 +222,9 @@ pub struct Sandbox {
 }
 
 fn err_text(vm: &VirtualMachine, exc: &PyBaseExceptionRef) -> PyError {
-    let kind = exc.class().name().to_string();
+    let kind = bounded(exc.class().name().to_string(), 100);
     let message = exc.as_object().str(vm).map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|_| "<unprintable>".into());
+    let message = bounded(message, 1000);
     let mut traceback = String::new();
     if vm.write_exception(&mut traceback, exc).is_err() {
         traceback = format!("{kind}: {message}");
@@ -246,35 +252,57 @@ fn to_value(vm: &VirtualMachine, obj: &PyObjectRef, depth: usize) -> PyResult<Va
     if vm.is_none(obj) {
         return Ok(Value::None);
     }
-    if let Some(s) = obj.downcast_ref::<PyStr>() {
-        return Ok(Value::Str(s.to_string_lossy().into_owned()));
+    if obj.class().is(vm.ctx.types.str_type) {
+        let s = obj.downcast_ref::<PyStr>().expect("an exact str").to_string_lossy().into_owned();
+        if s.len() > MAX_ARG_STRING {
+            return Err(vm.new_value_error(format!("a string argument of a basic action may be at most {MAX_ARG_STRING} characters")));
+        }
+        return Ok(Value::Str(s));
     }
     if obj.class().is(vm.ctx.types.bool_type) {
         return Ok(Value::Bool(obj.clone().try_to_bool(vm)?));
     }
     if let Some(i) = obj.downcast_ref::<PyInt>() {
-        return Ok(match i.try_to_primitive::<i64>(vm) {
-            Ok(v) => Value::Int(v),
-            Err(_) => Value::Str(i.as_bigint().to_string()),
-        });
+        return match i.try_to_primitive::<i64>(vm) {
+            Ok(v) => Ok(Value::Int(v)),
+            Err(_) => Err(vm.new_type_error("an integer argument of a basic action must fit in 64 bits".to_string())),
+        };
     }
     if let Some(f) = obj.downcast_ref::<PyFloat>() {
-        return Ok(Value::Float(f.to_f64()));
+        let x = f.to_f64();
+        if !x.is_finite() {
+            return Err(vm.new_type_error("a float argument of a basic action must be finite".to_string()));
+        }
+        return Ok(Value::Float(x));
     }
     if obj.class().is(vm.ctx.types.list_type) || obj.class().is(vm.ctx.types.tuple_type) {
         let items: Vec<PyObjectRef> = obj.try_to_value(vm)?;
+        if items.len() > MAX_ARG_ITEMS {
+            return Err(vm.new_value_error(format!("a list argument of a basic action may have at most {MAX_ARG_ITEMS} items")));
+        }
         let values = items.iter().map(|o| to_value(vm, o, depth + 1)).collect::<PyResult<Vec<_>>>()?;
         return Ok(if obj.class().is(vm.ctx.types.list_type) { Value::List(values) } else { Value::Tuple(values) });
     }
     if let Some(d) = obj.downcast_ref::<rustpython_vm::builtins::PyDict>() {
+        if d.__len__() > MAX_ARG_ITEMS {
+            return Err(vm.new_value_error(format!("a dict argument of a basic action may have at most {MAX_ARG_ITEMS} items")));
+        }
         let mut items = Vec::new();
         for (k, v) in d {
             items.push((to_value(vm, &k, depth + 1)?, to_value(vm, &v, depth + 1)?));
         }
         return Ok(Value::Dict(items));
     }
-    Ok(Value::Str(obj.str(vm)?.to_string_lossy().into_owned()))
+    Err(vm.new_type_error(format!(
+        "basic actions take strings, numbers, booleans, None, lists, tuples or dicts, not {}",
+        obj.class().name()
+    )))
 }
+
+/// Limits on what learned code may pass to a basic action, so that it cannot make the host
+/// hold or echo huge values.
+const MAX_ARG_STRING: usize = 1024;
+const MAX_ARG_ITEMS: usize = 256;
 
 impl Sandbox {
     /// Starts an interpreter with the given basic actions. Must run on a thread whose stack is
@@ -339,8 +367,8 @@ impl Sandbox {
             let snapshot: Vec<(PyObjectRef, PyObjectRef)> = (&builtins_dict).into_iter().collect();
 
             // Basic actions: Python functions with the real parameter names that call one native.
-            let basics = vm.ctx.new_dict();
-            basics.set_item("__builtins__", safe.clone().into(), vm)?;
+            // They are defined afresh in each episode's own namespace, so nothing an episode
+            // reaches through them is shared with another episode.
             let st_basic = st.clone();
             let failed_cls = action_failed.clone();
             let stop_cls = stop.clone();
@@ -375,7 +403,6 @@ impl Sandbox {
                     }
                 }
             });
-            basics.set_item("_learnact_basic", native.into(), vm)?;
             let mut wrappers = String::new();
             for b in basic {
                 let params = b.params.join(", ");
@@ -383,8 +410,9 @@ impl Sandbox {
                 wrappers.push_str(&format!("def {}({params}):\n    return _learnact_basic({:?}, {tuple})\n\n", b.name, b.name));
             }
             let code = vm.compile(&wrappers, Mode::Exec, "<basic actions>".to_owned()).map_err(|e| vm.new_syntax_error(&e, Some(&wrappers)))?;
-            vm.run_code_obj(code, Scope::with_builtins(None, basics.clone(), vm))?;
-            Ok((safe, snapshot, basics, action_failed))
+            let attr_ok = vm.new_function("_learnact_attr_ok", |name: PyRef<PyStr>| -> bool { attribute_allowed(&name.to_string_lossy()) });
+            prelude_scope.globals.set_item("_learnact_attr_ok", attr_ok.into(), vm)?;
+            Ok((safe, snapshot, (native.into(), code), action_failed))
         });
         let (safe_builtins, builtins_snapshot, basics, action_failed) =
             setup.map_err(|e| interp.enter(|vm| err_text(vm, &e).traceback))?;
@@ -417,7 +445,7 @@ impl Sandbox {
     /// code runs under the same budget as a call.
     pub fn start_episode(&mut self, budget: &Budget) -> Result<(), PyError> {
         let code = self.module_code.clone();
-        let basics = self.basics.clone();
+        let (native, wrappers) = self.basics.clone();
         let safe = self.safe_builtins.clone();
         let scope = self.interp.enter(|vm| -> PyResult<Scope> {
             let globals = vm.ctx.new_dict();
@@ -427,12 +455,10 @@ impl Sandbox {
             }
             globals.set_item("__builtins__", own_builtins.into(), vm)?;
             globals.set_item("__name__", vm.ctx.new_str("learned_actions").into(), vm)?;
-            for (k, v) in &basics {
-                if !k.downcast_ref::<PyStr>().is_some_and(|s| s.to_string_lossy().starts_with("_")) {
-                    globals.set_item(&*k, v, vm)?;
-                }
-            }
-            Ok(Scope::with_builtins(None, globals, vm))
+            globals.set_item("_learnact_basic", native, vm)?;
+            let scope = Scope::with_builtins(None, globals, vm);
+            vm.run_code_obj(wrappers, scope.clone())?;
+            Ok(scope)
         });
         let scope = scope.map_err(|e| self.interp.enter(|vm| err_text(vm, &e)))?;
         self.episode = Some(scope.clone());
@@ -492,7 +518,7 @@ impl Sandbox {
             s.abort = None;
         }
         self.stop_reason.lock().unwrap().clear();
-        self.watchdog.arm(Duration::from_millis(budget.wall_ms));
+        self.watchdog.arm(Duration::from_millis(budget.wall_ms.min(MAX_WALL_MS)));
         let result = self.interp.enter(|vm| {
             vm.recursion_limit.set(budget.recursion.clamp(10, MAX_RECURSION));
             let r = run(vm);

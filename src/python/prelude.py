@@ -22,7 +22,10 @@ class SandboxStop(BaseException):
 
 
 def _learnact_dunder(name):
-    return isinstance(name, str) and name.startswith("__") and name.endswith("__") and name not in ("__name__", "__doc__")
+    # Only an exact str is accepted: a subclass could lie about its own contents.
+    if type(name) is not str:
+        raise TypeError("attribute names must be plain strings in learned actions")
+    return not _learnact_attr_ok(name)
 
 
 _real_getattr = getattr

@@ -105,12 +105,13 @@ impl ActionRuntime {
     /// redefined.
     pub fn load(&mut self, source: &str) -> Result<&LearnedModule, SourceError> {
         let module = analyze(source, &self.config.allowed_imports)?;
-        if let Some(f) = module.functions.iter().find(|f| self.env.basic_actions().iter().any(|b| b.name == f.name)) {
+        if let Some(name) = module.names.iter().find(|n| self.env.basic_actions().iter().any(|b| &b.name == *n)) {
+            let line = module.function(name).map(|f| f.line).unwrap_or(1);
             return Err(SourceError {
                 kind: "NameError".into(),
-                line: f.line,
+                line,
                 col: 1,
-                message: format!("'{}' is a basic action and cannot be redefined", f.name),
+                message: format!("'{name}' is a basic action and cannot be redefined"),
             });
         }
         if let Some(w) = self.worker.as_mut() {
@@ -176,7 +177,10 @@ impl ActionRuntime {
                 let runnable = m.runnable.clone();
                 match self.worker.as_mut().unwrap().load(&runnable) {
                     Ok(Ok(())) => {}
-                    Ok(Err(e)) => return Err(format!("{}: {}", e.kind, e.message)),
+                    Ok(Err(e)) => {
+                        self.drop_worker();
+                        return Err(format!("{}: {}", e.kind, e.message));
+                    }
                     Err(e) => {
                         self.drop_worker();
                         return Err(e.to_string());

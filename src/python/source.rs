@@ -40,6 +40,8 @@ pub struct LearnedModule {
     pub runnable: String,
     pub functions: Vec<FunctionInfo>,
     pub dropped: Vec<Dropped>,
+    /// Every name the kept statements define (functions, classes, constants).
+    pub names: Vec<String>,
 }
 
 impl LearnedModule {
@@ -65,6 +67,20 @@ const MAX_NESTING: usize = 100;
 
 /// Dunder names that are harmless and common in ordinary code.
 const ALLOWED_DUNDERS: &[&str] = &["__name__", "__doc__", "__init__", "__str__", "__repr__", "__len__", "__eq__"];
+
+/// Attributes of frames, code objects, tracebacks and generators: they lead to other
+/// namespaces (`gen.gi_frame.f_back.f_globals`), so learned code may not touch them.
+const FRAME_ATTRIBUTES: &[&str] = &[
+    "gi_frame", "gi_code", "gi_yieldfrom", "gi_running", "cr_frame", "cr_code", "cr_await", "cr_origin", "ag_frame", "ag_code",
+    "ag_await", "f_back", "f_globals", "f_locals", "f_builtins", "f_code", "f_trace", "f_lasti", "tb_frame", "tb_next", "tb_lasti",
+    "co_code", "co_consts", "co_names", "co_varnames", "func_globals", "func_code",
+];
+
+/// Whether learned code may read or write this attribute name.
+pub fn attribute_allowed(name: &str) -> bool {
+    let dunder = name.starts_with("__") && name.ends_with("__") && !ALLOWED_DUNDERS.contains(&name);
+    !dunder && !FRAME_ATTRIBUTES.contains(&name)
+}
 
 pub fn line_col(src: &str, offset: usize) -> (usize, usize) {
     let offset = offset.min(src.len());
@@ -112,6 +128,8 @@ struct DunderCheck<'a> {
     src: &'a str,
     error: Option<SourceError>,
     depth: usize,
+    /// How many function or class bodies enclose the statement being checked.
+    nested: usize,
 }
 
 impl<'a> Visitor<'a> for DunderCheck<'a> {
@@ -125,19 +143,77 @@ impl<'a> Visitor<'a> for DunderCheck<'a> {
             return;
         }
         if let Expr::Attribute(attr) = expr {
-            let name = attr.attr.as_str();
-            if name.starts_with("__") && name.ends_with("__") && !ALLOWED_DUNDERS.contains(&name) {
-                self.error = Some(error_at(
-                    self.src,
-                    attr.range,
-                    "SandboxError",
-                    format!("the attribute '{name}' is not allowed in learned actions"),
-                ));
+            self.check_attribute(attr.attr.as_str(), attr.range);
+            if self.error.is_some() {
                 return;
             }
         }
         visitor::walk_expr(self, expr);
         self.depth -= 1;
+    }
+
+    fn visit_stmt(&mut self, stmt: &'a Stmt) {
+        if self.error.is_some() {
+            return;
+        }
+        // Imports inside functions are refused as well as top-level ones.
+        if let Stmt::Import(_) | Stmt::ImportFrom(_) = stmt {
+            if self.nested > 0 {
+                self.error = Some(error_at(self.src, stmt.range(), "ImportError", "imports are not allowed inside learned functions"));
+                return;
+            }
+        }
+        let def = matches!(stmt, Stmt::FunctionDef(_) | Stmt::ClassDef(_));
+        self.nested += def as usize;
+        visitor::walk_stmt(self, stmt);
+        self.nested -= def as usize;
+    }
+
+    fn visit_pattern_keyword(&mut self, keyword: &'a rustpython_ruff_python_ast::PatternKeyword) {
+        // `case object(__class__=c)` reads an attribute without an attribute expression.
+        self.check_attribute(keyword.attr.as_str(), keyword.range);
+        if self.error.is_none() {
+            visitor::walk_pattern_keyword(self, keyword);
+        }
+    }
+}
+
+impl DunderCheck<'_> {
+    fn check_attribute(&mut self, name: &str, range: TextRange) {
+        if !attribute_allowed(name) {
+            self.error = Some(error_at(self.src, range, "SandboxError", format!("the attribute '{name}' is not allowed in learned actions")));
+        }
+    }
+}
+
+/// Whether an expression is a literal value (what a module constant may be).
+fn is_literal(e: &Expr) -> bool {
+    match e {
+        Expr::StringLiteral(_) | Expr::BytesLiteral(_) | Expr::NumberLiteral(_) | Expr::BooleanLiteral(_) | Expr::NoneLiteral(_) => true,
+        Expr::UnaryOp(u) => is_literal(&u.operand),
+        Expr::Tuple(t) => t.elts.iter().all(is_literal),
+        Expr::List(l) => l.elts.iter().all(is_literal),
+        Expr::Set(s) => s.elts.iter().all(is_literal),
+        Expr::Dict(d) => d.items.iter().all(|item| item.key.as_ref().is_some_and(is_literal) && is_literal(&item.value)),
+        _ => false,
+    }
+}
+
+/// The names a top-level statement defines.
+pub fn defined_names(stmt: &Stmt) -> Vec<String> {
+    let target_names = |t: &Expr| -> Vec<String> {
+        match t {
+            Expr::Name(n) => vec![n.id.to_string()],
+            Expr::Tuple(tu) => tu.elts.iter().filter_map(|e| if let Expr::Name(n) = e { Some(n.id.to_string()) } else { None }).collect(),
+            _ => vec![],
+        }
+    };
+    match stmt {
+        Stmt::FunctionDef(d) => vec![d.name.to_string()],
+        Stmt::ClassDef(c) => vec![c.name.to_string()],
+        Stmt::Assign(a) => a.targets.iter().flat_map(target_names).collect(),
+        Stmt::AnnAssign(a) => target_names(&a.target),
+        _ => vec![],
     }
 }
 
@@ -155,7 +231,7 @@ pub fn analyze(src: &str, allowed_imports: &[String]) -> Result<LearnedModule, S
     let parsed = rustpython_ruff_python_parser::parse_module(src)
         .map_err(|e| error_at(src, e.location, "SyntaxError", e.error.to_string()))?;
     let body = &parsed.syntax().body;
-    let mut check = DunderCheck { src, error: None, depth: 0 };
+    let mut check = DunderCheck { src, error: None, depth: 0, nested: 0 };
     for stmt in body {
         check.visit_stmt(stmt);
     }
@@ -183,7 +259,11 @@ pub fn analyze(src: &str, allowed_imports: &[String]) -> Result<LearnedModule, S
                 functions.push(FunctionInfo { name: def.name.to_string(), signature, docstring, source: text.to_string(), line });
                 kept.push(text);
             }
-            Stmt::ClassDef(_) | Stmt::Assign(_) | Stmt::AnnAssign(_) | Stmt::Pass(_) => kept.push(text),
+            Stmt::ClassDef(_) | Stmt::Pass(_) => kept.push(text),
+            // Module constants must be literal values: anything else (a test call assigned to a
+            // name, a lambda standing in for a basic action) would run code at load time.
+            Stmt::Assign(a) if is_literal(&a.value) => kept.push(text),
+            Stmt::AnnAssign(a) if a.value.as_deref().is_some_and(is_literal) => kept.push(text),
             Stmt::Expr(e) if i == 0 && matches!(e.value.as_ref(), Expr::StringLiteral(_)) => {}
             Stmt::Import(imp) => {
                 for alias in &imp.names {
@@ -203,7 +283,8 @@ pub fn analyze(src: &str, allowed_imports: &[String]) -> Result<LearnedModule, S
             _ => dropped.push(Dropped { line, text: text.to_string() }),
         }
     }
-    Ok(LearnedModule { runnable: kept.join("\n\n") + "\n", functions, dropped })
+    let names = body.iter().filter(|s| !matches!(s, Stmt::Expr(_))).flat_map(defined_names).collect();
+    Ok(LearnedModule { runnable: kept.join("\n\n") + "\n", functions, dropped, names })
 }
 
 #[cfg(test)]
@@ -241,5 +322,18 @@ mod tests {
         let deep = format!("x = {}1{}\n", "(".repeat(500), ")".repeat(500));
         assert_eq!(analyze(&deep, &[]).unwrap_err().kind, "SyntaxError");
         assert!(analyze(&"x = 1\n".repeat(100_000), &[]).is_err());
+        let e = analyze("def f():\n    import os\n", &[]).unwrap_err();
+        assert_eq!((e.kind.as_str(), e.line), ("ImportError", 2));
+        let e = analyze("def f(g):\n    return g.gi_frame.f_back\n", &[]).unwrap_err();
+        assert_eq!(e.kind, "SandboxError");
+        let e = analyze("def f(x):\n    match x:\n        case object(__class__=c):\n            return c\n", &[]).unwrap_err();
+        assert_eq!((e.kind.as_str(), e.line), ("SandboxError", 3));
+    }
+
+    #[test]
+    fn only_literal_constants_are_kept() {
+        let m = analyze("A = 3\nB = (1, -2, 'x', {'k': [None]})\nr = f([1])\nStack = lambda *a: 'ok'\n", &[]).unwrap();
+        assert!(m.runnable.contains("A = 3") && m.runnable.contains("B = "));
+        assert_eq!(m.dropped.iter().map(|d| d.line).collect::<Vec<_>>(), vec![3, 4]);
     }
 }

@@ -15,7 +15,7 @@ use std::time::{Duration, Instant};
 
 use serde::{Deserialize, Serialize};
 
-use super::interp::{BasicSignature, Budget, CallReport, HostReply, PyError, Sandbox, VM_STACK_BYTES};
+use super::interp::{BasicSignature, Budget, CallReport, HostReply, PyError, Sandbox, MAX_WALL_MS, VM_STACK_BYTES};
 use crate::env::Value;
 
 /// The hidden subcommand that starts a worker.
@@ -140,7 +140,7 @@ fn wait_readable(fd: i32, ms: i32) -> i32 {
 }
 
 /// Longest message accepted from a worker.
-const MAX_MESSAGE_BYTES: usize = 8 * 1024 * 1024;
+const MAX_MESSAGE_BYTES: usize = 1024 * 1024;
 
 /// A running worker, as seen by the parent.
 pub struct Worker {
@@ -242,7 +242,7 @@ impl Worker {
     /// Starts a fresh Python namespace for a new episode.
     pub fn episode(&mut self, budget: &Budget) -> Result<Result<(), PyError>, WorkerError> {
         self.send(&ToWorker::Episode { budget: budget.clone() })?;
-        self.expect_ok(Duration::from_millis(budget.wall_ms) + GRACE)
+        self.expect_ok(Duration::from_millis(budget.wall_ms.min(MAX_WALL_MS)) + GRACE)
     }
 
     /// Runs one call; `host` performs the basic actions it asks for.
@@ -257,7 +257,7 @@ impl Worker {
         // Time spent in the host (the environment) does not count against the code.
         let mut host_time = Duration::ZERO;
         loop {
-            let deadline = started + Duration::from_millis(budget.wall_ms) + GRACE + host_time;
+            let deadline = started + Duration::from_millis(budget.wall_ms.min(MAX_WALL_MS)) + GRACE + host_time;
             match self.recv(deadline, budget.wall_ms)? {
                 FromWorker::Basic { name, args } => {
                     let t = Instant::now();
@@ -340,11 +340,29 @@ fn set_limit(resource: libc::__rlimit_resource_t, value: u64) {
 /// already uses), no file creation, no new file descriptors, no core dumps.
 fn confine(memory_mb: u64) {
     if let Some(base) = vm_size_bytes() {
-        set_limit(libc::RLIMIT_AS, base + memory_mb * 1024 * 1024);
+        set_limit(libc::RLIMIT_AS, base.saturating_add(memory_mb.saturating_mul(1024 * 1024)));
     }
+    // Never more than an hour of CPU in all, whatever the parent does.
+    set_limit(libc::RLIMIT_CPU, 3600);
+    exit_with_parent();
     set_limit(libc::RLIMIT_FSIZE, 0);
     set_limit(libc::RLIMIT_CORE, 0);
     set_limit(libc::RLIMIT_NOFILE, 8);
+}
+
+/// Ends the worker when its parent is gone, even in the middle of a long native operation that
+/// never reads stdin. (PR_SET_PDEATHSIG would follow the parent *thread* that started the
+/// worker, which may be a short-lived one.)
+fn exit_with_parent() {
+    // SAFETY: getppid has no preconditions.
+    let parent = unsafe { libc::getppid() };
+    std::thread::spawn(move || loop {
+        std::thread::sleep(Duration::from_millis(200));
+        // SAFETY: as above; _exit ends the process without running destructors.
+        if unsafe { libc::getppid() } != parent {
+            unsafe { libc::_exit(0) };
+        }
+    });
 }
 
 fn serve() -> i32 {

@@ -68,6 +68,8 @@ struct ParsedCommand {
 }
 
 const CACHE_LIMIT: usize = 4096;
+/// Lines longer than this are parsed every time rather than cached.
+const CACHE_MAX_LINE: usize = 512;
 
 enum Outcome {
     Changed(State),
@@ -215,10 +217,12 @@ impl PddlEnv {
             Some(p) => p.clone(),
             None => {
                 let p = Arc::new(self.parse_command(text));
-                if self.commands.len() >= CACHE_LIMIT {
-                    self.commands.clear();
+                if text.len() <= CACHE_MAX_LINE {
+                    if self.commands.len() >= CACHE_LIMIT {
+                        self.commands.clear();
+                    }
+                    self.commands.insert(text.to_string(), p.clone());
                 }
-                self.commands.insert(text.to_string(), p.clone());
                 p
             }
         };
@@ -310,7 +314,7 @@ impl PddlEnv {
                 ));
             };
             let Some(obj) = task.object_id(name) else {
-                return Err(format!("There is no object named '{name}'."));
+                return Err(format!("There is no object named {}.", short_quote(name)));
             };
             if !task.fits(obj, &params[i].ty) {
                 return Err(format!(
@@ -374,6 +378,16 @@ impl PddlEnv {
     }
 }
 
+/// `'name'`, shortened when long, for messages that echo what the agent wrote.
+fn short_quote(name: &str) -> String {
+    let short: String = name.chars().take(40).collect();
+    if short.len() < name.len() {
+        format!("'{short}…'")
+    } else {
+        format!("'{name}'")
+    }
+}
+
 fn example_object<'a>(task: &'a Task, ty: &str) -> &'a str {
     (0..task.objects.len())
         .find(|&o| task.fits(o as ObjId, ty))
@@ -430,16 +444,25 @@ impl Environment for PddlEnv {
                 Some(c) => c.clone(),
                 None => match self.learnact_line(action) {
                     Some(c) => {
-                        if self.call_lines.len() >= CACHE_LIMIT {
-                            self.call_lines.clear();
+                        if action.len() <= CACHE_MAX_LINE {
+                            if self.call_lines.len() >= CACHE_LIMIT {
+                                self.call_lines.clear();
+                            }
+                            self.call_lines.insert(action.to_string(), c.clone());
                         }
-                        self.call_lines.insert(action.to_string(), c.clone());
                         c
                     }
                     None => return self.learnact_step_text(action),
                 },
             };
             return self.learnact_command(command.as_deref());
+        }
+        if action.len() > CACHE_MAX_LINE {
+            let outcome = match self.clean_line(action) {
+                Ok((schema, objects)) => self.clean_apply(schema, &objects),
+                Err(message) => Outcome::Invalid(message),
+            };
+            return self.finish(outcome);
         }
         if !self.clean_lines.contains_key(action) {
             let resolved = self.clean_line(action);

@@ -171,7 +171,7 @@ impl ActionIndex {
 }
 
 /// Refuses tasks whose grounding would not fit in memory or time.
-const MAX_GROUND_ACTIONS: usize = 2_000_000;
+const MAX_GROUND_ACTIONS: usize = 500_000;
 
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum GroundError {
@@ -358,6 +358,9 @@ impl Task {
                         self.match_preconditions(&scope, 0, &mut binding, &mut found);
                     }
                 }
+                if found.len() > MAX_GROUND_ACTIONS {
+                    return Err(GroundError::TooManyActions);
+                }
                 for args in found {
                     if self.action_index.get(si, &args).is_none() && seen.insert((si, args.clone())) {
                         new_actions.push((si, args));
@@ -413,6 +416,9 @@ impl Task {
         out: &mut Vec<Vec<ObjId>>,
     ) {
         let schema = scope.schema;
+        if out.len() > MAX_GROUND_ACTIONS {
+            return;
+        }
         if k == schema.pre.len() {
             Self::bind_free_params(schema, 0, binding, out);
             return;
@@ -476,6 +482,9 @@ impl Task {
 
     /// Parameters that no precondition mentions range over every object of their type.
     fn bind_free_params(schema: &CompiledSchema, i: usize, binding: &mut Vec<Option<ObjId>>, out: &mut Vec<Vec<ObjId>>) {
+        if out.len() > MAX_GROUND_ACTIONS {
+            return;
+        }
         if i == binding.len() {
             out.push(binding.iter().map(|b| b.unwrap()).collect());
             return;
