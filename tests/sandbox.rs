@@ -215,7 +215,7 @@ fn memory_stays_flat_over_many_episodes() {
         let status = std::fs::read_to_string(format!("/proc/{pid}/status")).unwrap();
         status.lines().find(|l| l.starts_with("VmRSS:")).unwrap().split_whitespace().nth(1).unwrap().parse().unwrap()
     };
-    let mut run = |rt: &mut ActionRuntime, n: usize| {
+    let run = |rt: &mut ActionRuntime, n: usize| {
         for _ in 0..n {
             rt.reset();
             assert!(rt.execute("cycle('b1')").valid);

@@ -1,0 +1,368 @@
+//! An OpenAI-compatible Chat Completions client: streaming (server-sent events) and plain
+//! requests, timeouts for connecting, the first token and the whole request, retries with
+//! exponential backoff and jitter that honour `Retry-After`, and a concurrency limit. Works with
+//! OpenAI, Azure OpenAI, Ollama, vLLM and any compatible server. Cancelling is dropping the
+//! future.
+
+use std::sync::Arc;
+use std::time::Duration;
+
+use futures_util::StreamExt;
+use serde_json::{json, Value as Json};
+use tokio::sync::Semaphore;
+
+use super::types::{ChatRequest, ChatResponse, Completion, LlmError, StreamEvent, Usage};
+
+/// Where and how to reach a server. The API key is kept out of `Debug` output.
+#[derive(Clone)]
+pub struct ClientConfig {
+    pub base_url: String,
+    pub model: String,
+    pub api_key: Option<String>,
+    /// Azure: the deployment is `model`, and requests carry this `api-version`.
+    pub azure_api_version: Option<String>,
+    pub connect_timeout: Duration,
+    /// Longest wait for the first token, and between two chunks of a stream.
+    pub first_token_timeout: Duration,
+    pub total_timeout: Duration,
+    pub max_retries: u32,
+    pub backoff_base: Duration,
+    pub backoff_max: Duration,
+    /// Whether the server honours `n` > 1; otherwise samples are separate requests.
+    pub supports_n: bool,
+    pub max_concurrent: usize,
+}
+
+impl std::fmt::Debug for ClientConfig {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ClientConfig")
+            .field("base_url", &self.base_url)
+            .field("model", &self.model)
+            .field("api_key", &self.api_key.as_ref().map(|_| "<set>"))
+            .field("azure_api_version", &self.azure_api_version)
+            .finish_non_exhaustive()
+    }
+}
+
+impl ClientConfig {
+    pub fn new(base_url: impl Into<String>, model: impl Into<String>) -> ClientConfig {
+        ClientConfig {
+            base_url: base_url.into(),
+            model: model.into(),
+            api_key: None,
+            azure_api_version: None,
+            connect_timeout: Duration::from_secs(10),
+            first_token_timeout: Duration::from_secs(60),
+            total_timeout: Duration::from_secs(600),
+            max_retries: 4,
+            backoff_base: Duration::from_millis(500),
+            backoff_max: Duration::from_secs(30),
+            supports_n: true,
+            max_concurrent: 8,
+        }
+    }
+}
+
+pub struct OpenAiClient {
+    config: ClientConfig,
+    http: reqwest::Client,
+    slots: Arc<Semaphore>,
+}
+
+/// One failed attempt, with the server's requested delay if it gave one.
+struct AttemptError {
+    error: LlmError,
+    retry_after: Option<Duration>,
+}
+
+impl From<LlmError> for AttemptError {
+    fn from(error: LlmError) -> Self {
+        AttemptError { error, retry_after: None }
+    }
+}
+
+fn classify(e: reqwest::Error) -> LlmError {
+    if e.is_timeout() {
+        LlmError::Timeout("the request timed out".into())
+    } else if e.is_connect() {
+        LlmError::Connection(root_cause(&e))
+    } else if e.is_body() || e.is_decode() {
+        LlmError::BadResponse(format!("the stream ended early ({})", root_cause(&e)))
+    } else {
+        LlmError::Connection(root_cause(&e))
+    }
+}
+
+fn root_cause(e: &dyn std::error::Error) -> String {
+    let mut cur = e;
+    while let Some(next) = cur.source() {
+        cur = next;
+    }
+    cur.to_string()
+}
+
+fn parse_retry_after(headers: &reqwest::header::HeaderMap) -> Option<Duration> {
+    let v = headers.get(reqwest::header::RETRY_AFTER)?.to_str().ok()?;
+    v.trim().parse::<f64>().ok().filter(|s| s.is_finite() && *s >= 0.0).map(|s| Duration::from_secs_f64(s.min(300.0)))
+}
+
+/// Accumulates the chunks of a streamed answer.
+#[derive(Default)]
+struct StreamState {
+    texts: Vec<String>,
+    finish: Vec<Option<String>>,
+    usage: Usage,
+    saw_choice: bool,
+    done: bool,
+}
+
+impl StreamState {
+    fn slot(&mut self, i: usize) {
+        if self.texts.len() <= i {
+            self.texts.resize(i + 1, String::new());
+            self.finish.resize(i + 1, None);
+        }
+    }
+
+    /// Applies one `data:` payload, reporting new text through `on_event`.
+    fn apply(&mut self, data: &str, on_event: &mut (dyn FnMut(StreamEvent) + Send)) -> Result<(), LlmError> {
+        if data.trim() == "[DONE]" {
+            self.done = true;
+            return Ok(());
+        }
+        let chunk: Json = serde_json::from_str(data).map_err(|e| LlmError::BadResponse(format!("a stream chunk is not JSON ({e})")))?;
+        if let Some(err) = chunk.get("error") {
+            let message = err.get("message").and_then(Json::as_str).unwrap_or("unknown error");
+            return Err(LlmError::Http { status: 500, message: message.to_string() });
+        }
+        if let Some(u) = chunk.get("usage").filter(|u| !u.is_null()) {
+            self.usage = usage_of(u);
+        }
+        for choice in chunk.get("choices").and_then(Json::as_array).into_iter().flatten() {
+            self.saw_choice = true;
+            let i = choice.get("index").and_then(Json::as_u64).unwrap_or(0).min(1024) as usize;
+            self.slot(i);
+            if let Some(text) = choice.pointer("/delta/content").and_then(Json::as_str) {
+                if !text.is_empty() {
+                    self.texts[i].push_str(text);
+                    on_event(StreamEvent::Delta { index: i, text });
+                }
+            }
+            if let Some(f) = choice.get("finish_reason").and_then(Json::as_str) {
+                self.finish[i] = Some(f.to_string());
+            }
+        }
+        Ok(())
+    }
+
+    fn finish(self) -> Result<(Vec<Completion>, Usage), LlmError> {
+        if !self.saw_choice {
+            return Err(LlmError::BadResponse("the answer has no choices".into()));
+        }
+        if !self.done && self.finish.iter().any(Option::is_none) {
+            return Err(LlmError::BadResponse("the stream ended before the answer was complete".into()));
+        }
+        completions(self.texts.into_iter().zip(self.finish).collect(), self.usage)
+    }
+}
+
+fn usage_of(u: &Json) -> Usage {
+    Usage {
+        prompt_tokens: u.get("prompt_tokens").and_then(Json::as_u64).unwrap_or(0),
+        completion_tokens: u.get("completion_tokens").and_then(Json::as_u64).unwrap_or(0),
+    }
+}
+
+fn completions(items: Vec<(String, Option<String>)>, usage: Usage) -> Result<(Vec<Completion>, Usage), LlmError> {
+    if items.iter().any(|(_, f)| f.as_deref() == Some("content_filter")) {
+        return Err(LlmError::ContentFilter);
+    }
+    Ok((items.into_iter().map(|(text, finish_reason)| Completion { text, finish_reason }).collect(), usage))
+}
+
+impl OpenAiClient {
+    pub fn new(config: ClientConfig) -> Result<OpenAiClient, LlmError> {
+        let http = reqwest::Client::builder()
+            .connect_timeout(config.connect_timeout)
+            .build()
+            .map_err(|e| LlmError::Config(format!("cannot build the HTTP client: {}", root_cause(&e))))?;
+        let slots = Arc::new(Semaphore::new(config.max_concurrent.max(1)));
+        Ok(OpenAiClient { config, http, slots })
+    }
+
+    pub fn config(&self) -> &ClientConfig {
+        &self.config
+    }
+
+    fn url(&self) -> String {
+        let base = self.config.base_url.trim_end_matches('/');
+        match &self.config.azure_api_version {
+            Some(v) => format!("{base}/openai/deployments/{}/chat/completions?api-version={v}", self.config.model),
+            None => format!("{base}/chat/completions"),
+        }
+    }
+
+    fn body(&self, req: &ChatRequest, n: u32, stream: bool) -> Json {
+        let s = &req.sampling;
+        let mut body = json!({
+            "model": self.config.model,
+            "messages": req.messages,
+            "temperature": s.temperature,
+            "top_p": s.top_p,
+            "stream": stream,
+        });
+        if n > 1 {
+            body["n"] = json!(n);
+        }
+        if let Some(m) = s.max_tokens {
+            body["max_tokens"] = json!(m);
+        }
+        if !s.stop.is_empty() {
+            body["stop"] = json!(s.stop);
+        }
+        if let Some(seed) = s.seed {
+            body["seed"] = json!(seed);
+        }
+        if stream {
+            body["stream_options"] = json!({"include_usage": true});
+        }
+        body
+    }
+
+    fn request(&self, body: &Json) -> reqwest::RequestBuilder {
+        let mut r = self.http.post(self.url()).json(body);
+        if let Some(key) = &self.config.api_key {
+            r = match self.config.azure_api_version {
+                Some(_) => r.header("api-key", key),
+                None => r.bearer_auth(key),
+            };
+        }
+        r
+    }
+
+    async fn status_error(resp: reqwest::Response) -> AttemptError {
+        let status = resp.status().as_u16();
+        let retry_after = parse_retry_after(resp.headers());
+        let text = resp.text().await.unwrap_or_default();
+        let message = serde_json::from_str::<Json>(&text)
+            .ok()
+            .and_then(|j| j.pointer("/error/message").and_then(Json::as_str).map(str::to_string))
+            .unwrap_or_else(|| text.chars().take(200).collect());
+        let error = if status == 401 || status == 403 { LlmError::Auth(status) } else { LlmError::Http { status, message } };
+        AttemptError { error, retry_after }
+    }
+
+    async fn stream_once(&self, body: &Json, on_event: &mut (dyn FnMut(StreamEvent) + Send)) -> Result<(Vec<Completion>, Usage), AttemptError> {
+        let idle = self.config.first_token_timeout;
+        let resp = tokio::time::timeout(idle, self.request(body).send())
+            .await
+            .map_err(|_| LlmError::Timeout(format!("no response within {} s", idle.as_secs_f64())))?
+            .map_err(classify)?;
+        if !resp.status().is_success() {
+            return Err(Self::status_error(resp).await);
+        }
+        let mut stream = resp.bytes_stream();
+        let mut state = StreamState::default();
+        let mut pending: Vec<u8> = Vec::new();
+        loop {
+            let next = tokio::time::timeout(idle, stream.next())
+                .await
+                .map_err(|_| LlmError::Timeout(format!("the stream stalled for {} s", idle.as_secs_f64())))?;
+            let Some(chunk) = next else { break };
+            pending.extend_from_slice(&chunk.map_err(classify)?);
+            while let Some(i) = pending.iter().position(|&b| b == b'\n') {
+                let line: Vec<u8> = pending.drain(..=i).collect();
+                let line = String::from_utf8_lossy(&line);
+                if let Some(data) = line.trim_end().strip_prefix("data:") {
+                    state.apply(data.trim_start(), on_event)?;
+                }
+            }
+            if pending.len() > 16 * 1024 * 1024 {
+                return Err(LlmError::BadResponse("a stream line is longer than 16 MiB".into()).into());
+            }
+        }
+        Ok(state.finish()?)
+    }
+
+    async fn plain_once(&self, body: &Json) -> Result<(Vec<Completion>, Usage), AttemptError> {
+        let resp = self.request(body).send().await.map_err(classify)?;
+        if !resp.status().is_success() {
+            return Err(Self::status_error(resp).await);
+        }
+        let text = resp.text().await.map_err(classify)?;
+        let j: Json = serde_json::from_str(&text).map_err(|e| LlmError::BadResponse(format!("the answer is not JSON ({e})")))?;
+        let choices = j.get("choices").and_then(Json::as_array).filter(|c| !c.is_empty());
+        let Some(choices) = choices else {
+            return Err(LlmError::BadResponse("the answer has no choices".into()).into());
+        };
+        let items = choices
+            .iter()
+            .map(|c| {
+                let text = c.pointer("/message/content").and_then(Json::as_str).unwrap_or("").to_string();
+                (text, c.get("finish_reason").and_then(Json::as_str).map(str::to_string))
+            })
+            .collect();
+        Ok(completions(items, j.get("usage").map(usage_of).unwrap_or_default())?)
+    }
+
+    fn backoff(&self, attempt: u32, retry_after: Option<Duration>) -> Duration {
+        if let Some(d) = retry_after {
+            return d;
+        }
+        let exp = self.config.backoff_base.saturating_mul(1u32 << attempt.min(16));
+        let capped = exp.min(self.config.backoff_max);
+        // Full jitter: a random point in the second half of the window.
+        capped.mul_f64(0.5 + fastrand::f64() / 2.0)
+    }
+
+    /// One request with `n` samples (streamed when `stream`), retried as configured.
+    async fn with_retries(&self, req: &ChatRequest, n: u32, stream: bool, on_event: &mut (dyn FnMut(StreamEvent) + Send)) -> Result<ChatResponse, LlmError> {
+        let _slot = self.slots.acquire().await.map_err(|_| LlmError::Config("the client is shut down".into()))?;
+        let body = self.body(req, n, stream);
+        let mut attempt = 0;
+        loop {
+            attempt += 1;
+            let result = if stream { self.stream_once(&body, on_event).await } else { self.plain_once(&body).await };
+            match result {
+                Ok((completions, usage)) => return Ok(ChatResponse { completions, usage, attempts: attempt }),
+                Err(AttemptError { error, retry_after }) => {
+                    if !error.is_retryable() {
+                        return Err(error);
+                    }
+                    if attempt > self.config.max_retries {
+                        return Err(LlmError::GaveUp { attempts: attempt, last: error.to_string() });
+                    }
+                    let reason = error.to_string();
+                    on_event(StreamEvent::Retry { attempt, reason: &reason });
+                    tokio::time::sleep(self.backoff(attempt - 1, retry_after)).await;
+                }
+            }
+        }
+    }
+
+    /// Runs a request to completion within the total timeout. `req.n` samples come from one
+    /// request when the server supports `n`, else from separate requests (with deltas numbered
+    /// by sample).
+    pub async fn chat(&self, req: &ChatRequest, stream: bool, on_event: &mut (dyn FnMut(StreamEvent) + Send)) -> Result<ChatResponse, LlmError> {
+        let total = self.config.total_timeout;
+        let run = async {
+            let n = req.n.max(1);
+            if n == 1 || self.config.supports_n {
+                return self.with_retries(req, n, stream, on_event).await;
+            }
+            let mut all = ChatResponse { completions: vec![], usage: Usage::default(), attempts: 0 };
+            for i in 0..n as usize {
+                let mut shift = |e: StreamEvent| match e {
+                    StreamEvent::Delta { text, .. } => on_event(StreamEvent::Delta { index: i, text }),
+                    other => on_event(other),
+                };
+                let r = self.with_retries(req, 1, stream, &mut shift).await?;
+                all.completions.extend(r.completions);
+                all.usage.add(r.usage);
+                all.attempts += r.attempts;
+            }
+            Ok(all)
+        };
+        tokio::time::timeout(total, run).await.map_err(|_| LlmError::Timeout(format!("the request took longer than {} s", total.as_secs_f64())))?
+    }
+}

@@ -1,0 +1,123 @@
+//! What a chat model is asked and what it answers, independent of the provider.
+
+use serde::{Deserialize, Serialize};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Role {
+    System,
+    User,
+    Assistant,
+}
+
+#[derive(Debug, Clone, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub struct Message {
+    pub role: Role,
+    pub content: String,
+}
+
+impl Message {
+    pub fn system(content: impl Into<String>) -> Self {
+        Message { role: Role::System, content: content.into() }
+    }
+    pub fn user(content: impl Into<String>) -> Self {
+        Message { role: Role::User, content: content.into() }
+    }
+    pub fn assistant(content: impl Into<String>) -> Self {
+        Message { role: Role::Assistant, content: content.into() }
+    }
+}
+
+/// Sampling parameters of one request.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Sampling {
+    pub temperature: f32,
+    pub top_p: f32,
+    pub max_tokens: Option<u32>,
+    pub stop: Vec<String>,
+    pub seed: Option<u64>,
+}
+
+impl Default for Sampling {
+    fn default() -> Self {
+        Sampling { temperature: 0.0, top_p: 1.0, max_tokens: None, stop: vec![], seed: None }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ChatRequest {
+    pub messages: Vec<Message>,
+    pub sampling: Sampling,
+    /// How many independent samples to return.
+    pub n: u32,
+}
+
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Completion {
+    pub text: String,
+    pub finish_reason: Option<String>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct Usage {
+    pub prompt_tokens: u64,
+    pub completion_tokens: u64,
+}
+
+impl Usage {
+    pub fn add(&mut self, other: Usage) {
+        self.prompt_tokens += other.prompt_tokens;
+        self.completion_tokens += other.completion_tokens;
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct ChatResponse {
+    /// One completion per sample, in sample order.
+    pub completions: Vec<Completion>,
+    pub usage: Usage,
+    /// How many attempts the request needed (1 when it succeeded at once).
+    pub attempts: u32,
+}
+
+/// What a streaming caller is told while a request runs.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum StreamEvent<'a> {
+    /// New text for sample `index`.
+    Delta { index: usize, text: &'a str },
+    /// The attempt failed and will be retried; text received so far is void.
+    Retry { attempt: u32, reason: &'a str },
+}
+
+/// Why a request failed. Each renders as one sentence.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum LlmError {
+    #[error("the model server answered HTTP {status}: {message}")]
+    Http { status: u16, message: String },
+    #[error("the model server rejected the API key (HTTP {0}); check the key for this provider")]
+    Auth(u16),
+    #[error("no answer from the model server: {0}")]
+    Timeout(String),
+    #[error("cannot reach the model server: {0}")]
+    Connection(String),
+    #[error("the model server sent a malformed answer: {0}")]
+    BadResponse(String),
+    #[error("the model's answer was withheld by the provider's content filter")]
+    ContentFilter,
+    #[error("the request was given up after {attempts} attempts; last error: {last}")]
+    GaveUp { attempts: u32, last: String },
+    #[error("{0}")]
+    Config(String),
+}
+
+impl LlmError {
+    /// Whether trying again may help.
+    pub fn is_retryable(&self) -> bool {
+        match self {
+            LlmError::Http { status, .. } => *status == 429 || *status >= 500,
+            LlmError::Timeout(_) | LlmError::Connection(_) => true,
+            LlmError::BadResponse(m) => m.starts_with("the stream ended"),
+            _ => false,
+        }
+    }
+}

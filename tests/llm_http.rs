@@ -1,0 +1,290 @@
+//! The OpenAI-compatible client against an in-process server of ours that misbehaves on
+//! purpose: rate limits with Retry-After, server errors, stalled and truncated streams, garbled
+//! JSON, empty choices, content filtering, a refused key, a dead port. Each case ends in the
+//! right answer after retries or in one clear error, never a hang.
+
+use std::collections::VecDeque;
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+
+use learnact::llm::openai::{ClientConfig, OpenAiClient};
+use learnact::llm::{ChatRequest, LlmError, Message, Sampling, StreamEvent};
+use tokio::io::{AsyncReadExt, AsyncWriteExt};
+use tokio::net::{TcpListener, TcpStream};
+
+#[derive(Clone)]
+enum Reply {
+    /// A plain response with a status, extra headers and a body.
+    Status(u16, Vec<(&'static str, &'static str)>, String),
+    /// An SSE stream of `data:` payloads; `stall` keeps the connection open and silent after
+    /// them, otherwise it closes.
+    Stream { events: Vec<String>, stall: bool },
+}
+
+/// What the server saw of one request.
+#[derive(Debug, Clone)]
+struct Seen {
+    head: String,
+    body: String,
+}
+
+struct Server {
+    url: String,
+    seen: Arc<Mutex<Vec<Seen>>>,
+}
+
+async fn read_request(sock: &mut TcpStream) -> Option<Seen> {
+    let mut buf = Vec::new();
+    let mut chunk = [0u8; 4096];
+    loop {
+        let n = sock.read(&mut chunk).await.ok()?;
+        if n == 0 {
+            return None;
+        }
+        buf.extend_from_slice(&chunk[..n]);
+        if let Some(end) = buf.windows(4).position(|w| w == b"\r\n\r\n") {
+            let head = String::from_utf8_lossy(&buf[..end]).to_string();
+            let len = head
+                .lines()
+                .find_map(|l| l.to_ascii_lowercase().strip_prefix("content-length:").map(|v| v.trim().parse::<usize>().unwrap_or(0)))
+                .unwrap_or(0);
+            while buf.len() < end + 4 + len {
+                let n = sock.read(&mut chunk).await.ok()?;
+                if n == 0 {
+                    break;
+                }
+                buf.extend_from_slice(&chunk[..n]);
+            }
+            let body = String::from_utf8_lossy(&buf[end + 4..]).to_string();
+            return Some(Seen { head, body });
+        }
+    }
+}
+
+async fn serve(replies: Vec<Reply>) -> Server {
+    let listener = TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let url = format!("http://{}/v1", listener.local_addr().unwrap());
+    let queue = Arc::new(Mutex::new(VecDeque::from(replies)));
+    let seen = Arc::new(Mutex::new(Vec::new()));
+    let seen2 = seen.clone();
+    tokio::spawn(async move {
+        loop {
+            let Ok((mut sock, _)) = listener.accept().await else { return };
+            let queue = queue.clone();
+            let seen = seen2.clone();
+            tokio::spawn(async move {
+                let Some(req) = read_request(&mut sock).await else { return };
+                seen.lock().unwrap().push(req);
+                let reply = queue.lock().unwrap().pop_front();
+                match reply {
+                    None => {
+                        let _ = sock.write_all(b"HTTP/1.1 500 Internal Server Error\r\nContent-Length: 8\r\nConnection: close\r\n\r\nno reply").await;
+                    }
+                    Some(Reply::Status(code, headers, body)) => {
+                        let mut head = format!("HTTP/1.1 {code} X\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n", body.len());
+                        for (k, v) in headers {
+                            head.push_str(&format!("{k}: {v}\r\n"));
+                        }
+                        head.push_str("\r\n");
+                        let _ = sock.write_all(head.as_bytes()).await;
+                        let _ = sock.write_all(body.as_bytes()).await;
+                    }
+                    Some(Reply::Stream { events, stall }) => {
+                        let _ = sock.write_all(b"HTTP/1.1 200 OK\r\nContent-Type: text/event-stream\r\nConnection: close\r\n\r\n").await;
+                        for e in events {
+                            let _ = sock.write_all(format!("data: {e}\n\n").as_bytes()).await;
+                            let _ = sock.flush().await;
+                        }
+                        if stall {
+                            tokio::time::sleep(Duration::from_secs(30)).await;
+                        }
+                    }
+                }
+                let _ = sock.shutdown().await;
+            });
+        }
+    });
+    Server { url, seen }
+}
+
+fn delta(index: usize, text: &str) -> String {
+    serde_json::json!({"choices": [{"index": index, "delta": {"content": text}, "finish_reason": null}]}).to_string()
+}
+
+fn finish(index: usize, reason: &str) -> String {
+    serde_json::json!({"choices": [{"index": index, "delta": {}, "finish_reason": reason}]}).to_string()
+}
+
+fn good_stream(text: &str) -> Reply {
+    let (a, b) = text.split_at(text.len() / 2);
+    Reply::Stream {
+        events: vec![
+            delta(0, a),
+            delta(0, b),
+            finish(0, "stop"),
+            serde_json::json!({"choices": [], "usage": {"prompt_tokens": 11, "completion_tokens": 3}}).to_string(),
+            "[DONE]".into(),
+        ],
+        stall: false,
+    }
+}
+
+fn client(url: &str) -> OpenAiClient {
+    let mut c = ClientConfig::new(url, "test-model");
+    c.api_key = Some("sk-secret-key".into());
+    c.first_token_timeout = Duration::from_millis(400);
+    c.total_timeout = Duration::from_secs(20);
+    c.max_retries = 2;
+    c.backoff_base = Duration::from_millis(10);
+    c.backoff_max = Duration::from_millis(50);
+    OpenAiClient::new(c).unwrap()
+}
+
+fn request(n: u32) -> ChatRequest {
+    ChatRequest {
+        messages: vec![Message::system("You plan."), Message::user("Goal: b1 on b2.")],
+        sampling: Sampling { stop: vec!["\n".into()], seed: Some(7), ..Sampling::default() },
+        n,
+    }
+}
+
+async fn run(client: &OpenAiClient, req: &ChatRequest, stream: bool) -> (Result<learnact::llm::ChatResponse, LlmError>, Vec<String>) {
+    let mut events = Vec::new();
+    let mut on = |e: StreamEvent| match e {
+        StreamEvent::Delta { index, text } => events.push(format!("{index}:{text}")),
+        StreamEvent::Retry { attempt, .. } => events.push(format!("retry{attempt}")),
+    };
+    let r = client.chat(req, stream, &mut on).await;
+    (r, events)
+}
+
+#[tokio::test]
+async fn streams_tokens_as_they_arrive() {
+    let server = serve(vec![good_stream("Action: Pickup('b1')")]).await;
+    let c = client(&server.url);
+    let (r, events) = run(&c, &request(1), true).await;
+    let r = r.unwrap();
+    assert_eq!(r.completions[0].text, "Action: Pickup('b1')");
+    assert_eq!(r.completions[0].finish_reason.as_deref(), Some("stop"));
+    assert_eq!((r.usage.prompt_tokens, r.usage.completion_tokens, r.attempts), (11, 3, 1));
+    assert_eq!(events, ["0:Action: Pi", "0:ckup('b1')"]);
+    let seen = server.seen.lock().unwrap().clone();
+    assert!(seen[0].head.starts_with("POST /v1/chat/completions"), "{}", seen[0].head);
+    assert!(seen[0].head.to_ascii_lowercase().contains("authorization: bearer sk-secret-key"));
+    let body: serde_json::Value = serde_json::from_str(&seen[0].body).unwrap();
+    assert_eq!(body["stream"], true);
+    assert_eq!(body["stop"], serde_json::json!(["\n"]));
+    assert_eq!(body["seed"], 7);
+    assert_eq!(body["messages"][1]["role"], "user");
+}
+
+#[tokio::test]
+async fn rate_limits_and_server_errors_are_retried() {
+    let server = serve(vec![
+        Reply::Status(429, vec![("Retry-After", "0")], r#"{"error":{"message":"slow down"}}"#.into()),
+        Reply::Status(503, vec![], "busy".into()),
+        good_stream("ok!"),
+    ])
+    .await;
+    let (r, events) = run(&client(&server.url), &request(1), true).await;
+    let r = r.unwrap();
+    assert_eq!((r.completions[0].text.as_str(), r.attempts), ("ok!", 3));
+    assert_eq!(&events[..2], ["retry1", "retry2"]);
+}
+
+#[tokio::test]
+async fn a_stalled_stream_times_out_and_is_retried() {
+    let server = serve(vec![Reply::Stream { events: vec![delta(0, "Act")], stall: true }, good_stream("done")]).await;
+    let (r, events) = run(&client(&server.url), &request(1), true).await;
+    assert_eq!(r.unwrap().completions[0].text, "done");
+    assert_eq!(events[..2], ["0:Act", "retry1"], "the caller is told that the partial text is void");
+}
+
+#[tokio::test]
+async fn a_stream_that_always_stalls_ends_in_one_clear_error() {
+    let stall = Reply::Stream { events: vec![], stall: true };
+    let server = serve(vec![stall.clone(), stall.clone(), stall]).await;
+    let (r, _) = run(&client(&server.url), &request(1), true).await;
+    let e = r.unwrap_err();
+    assert!(matches!(e, LlmError::GaveUp { attempts: 3, .. }), "{e}");
+    assert!(e.to_string().contains("stalled") || e.to_string().contains("no response"), "{e}");
+}
+
+#[tokio::test]
+async fn a_truncated_stream_is_retried() {
+    let server = serve(vec![Reply::Stream { events: vec![delta(0, "Act")], stall: false }, good_stream("whole")]).await;
+    let (r, _) = run(&client(&server.url), &request(1), true).await;
+    let r = r.unwrap();
+    assert_eq!((r.completions[0].text.as_str(), r.attempts), ("whole", 2));
+}
+
+#[tokio::test]
+async fn malformed_json_is_one_clear_error() {
+    let server = serve(vec![Reply::Stream { events: vec!["{not json".into()], stall: false }]).await;
+    let (r, _) = run(&client(&server.url), &request(1), true).await;
+    assert!(matches!(r.unwrap_err(), LlmError::BadResponse(m) if m.contains("not JSON")));
+    assert_eq!(server.seen.lock().unwrap().len(), 1, "garbled answers are not retried");
+}
+
+#[tokio::test]
+async fn empty_choices_and_content_filter_are_errors() {
+    let server = serve(vec![
+        Reply::Status(200, vec![], r#"{"choices": []}"#.into()),
+        Reply::Status(200, vec![], r#"{"choices": [{"index": 0, "message": {"content": ""}, "finish_reason": "content_filter"}]}"#.into()),
+        Reply::Status(200, vec![], r#"{"choices": [{"index": 0, "message": {"content": "hi"}, "finish_reason": "stop"}], "usage": {"prompt_tokens": 2, "completion_tokens": 1}}"#.into()),
+    ])
+    .await;
+    let c = client(&server.url);
+    assert!(matches!(run(&c, &request(1), false).await.0.unwrap_err(), LlmError::BadResponse(m) if m.contains("no choices")));
+    assert_eq!(run(&c, &request(1), false).await.0.unwrap_err(), LlmError::ContentFilter);
+    let ok = run(&c, &request(1), false).await.0.unwrap();
+    assert_eq!(ok.completions[0].text, "hi");
+}
+
+#[tokio::test]
+async fn a_refused_key_is_not_retried_and_the_key_is_never_shown() {
+    let server = serve(vec![Reply::Status(401, vec![], r#"{"error":{"message":"bad key sk-secret-key"}}"#.into())]).await;
+    let c = client(&server.url);
+    let e = run(&c, &request(1), true).await.0.unwrap_err();
+    assert_eq!(e, LlmError::Auth(401));
+    assert!(!e.to_string().contains("sk-secret"));
+    assert!(!format!("{:?}", c.config()).contains("sk-secret"));
+    assert_eq!(server.seen.lock().unwrap().len(), 1);
+}
+
+#[tokio::test]
+async fn a_dead_server_gives_up_with_a_clear_error() {
+    let listener = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    let url = format!("http://{}/v1", listener.local_addr().unwrap());
+    drop(listener);
+    let e = run(&client(&url), &request(1), true).await.0.unwrap_err();
+    assert!(matches!(e, LlmError::GaveUp { attempts: 3, .. }), "{e}");
+    assert!(e.to_string().contains("cannot reach"), "{e}");
+}
+
+#[tokio::test]
+async fn samples_come_from_separate_requests_when_n_is_unsupported() {
+    let server = serve(vec![good_stream("first"), good_stream("second")]).await;
+    let mut cfg = ClientConfig::new(server.url.clone(), "m");
+    cfg.supports_n = false;
+    let c = OpenAiClient::new(cfg).unwrap();
+    let (r, events) = run(&c, &request(2), true).await;
+    let texts: Vec<String> = r.unwrap().completions.into_iter().map(|c| c.text).collect();
+    assert_eq!(texts, ["first", "second"]);
+    assert!(events.iter().any(|e| e.starts_with("1:")), "deltas of the second sample are numbered 1: {events:?}");
+    assert_eq!(server.seen.lock().unwrap().len(), 2);
+}
+
+#[tokio::test]
+async fn azure_requests_use_deployments_and_the_api_key_header() {
+    let server = serve(vec![good_stream("az")]).await;
+    let base = server.url.trim_end_matches("/v1").to_string();
+    let mut cfg = ClientConfig::new(base, "my-deployment");
+    cfg.api_key = Some("azure-key".into());
+    cfg.azure_api_version = Some("2024-06-01".into());
+    let c = OpenAiClient::new(cfg).unwrap();
+    assert_eq!(run(&c, &request(1), true).await.0.unwrap().completions[0].text, "az");
+    let head = server.seen.lock().unwrap()[0].head.clone();
+    assert!(head.starts_with("POST /openai/deployments/my-deployment/chat/completions?api-version=2024-06-01"), "{head}");
+    assert!(head.to_ascii_lowercase().contains("api-key: azure-key"), "{head}");
+}
