@@ -215,7 +215,6 @@ pub struct Sandbox {
     builtins_snapshot: Vec<(PyObjectRef, PyObjectRef)>,
     /// The native every basic action calls, and the code defining the basic actions.
     basics: (PyObjectRef, PyRef<rustpython_vm::builtins::PyCode>),
-    action_failed: PyObjectRef,
     module_code: Option<PyRef<rustpython_vm::builtins::PyCode>>,
     episode: Option<Scope>,
     call_cache: HashMap<String, PyRef<rustpython_vm::builtins::PyCode>>,
@@ -412,9 +411,9 @@ impl Sandbox {
             let code = vm.compile(&wrappers, Mode::Exec, "<basic actions>".to_owned()).map_err(|e| vm.new_syntax_error(&e, Some(&wrappers)))?;
             let attr_ok = vm.new_function("_learnact_attr_ok", |name: PyRef<PyStr>| -> bool { attribute_allowed(&name.to_string_lossy()) });
             prelude_scope.globals.set_item("_learnact_attr_ok", attr_ok.into(), vm)?;
-            Ok((safe, snapshot, (native.into(), code), action_failed))
+            Ok((safe, snapshot, (native.into(), code)))
         });
-        let (safe_builtins, builtins_snapshot, basics, action_failed) =
+        let (safe_builtins, builtins_snapshot, basics) =
             setup.map_err(|e| interp.enter(|vm| err_text(vm, &e).traceback))?;
         Ok(Sandbox {
             interp,
@@ -424,7 +423,6 @@ impl Sandbox {
             safe_builtins,
             builtins_snapshot,
             basics,
-            action_failed,
             module_code: None,
             episode: None,
             call_cache: HashMap::new(),
@@ -570,9 +568,6 @@ impl Sandbox {
         });
     }
 
-    pub fn action_failed_class(&self) -> &PyObjectRef {
-        &self.action_failed
-    }
 }
 
 impl Drop for Sandbox {

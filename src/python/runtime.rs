@@ -212,7 +212,7 @@ impl ActionRuntime {
         };
         let learned = self.module.as_ref().is_some_and(|m| m.function(&call.name).is_some());
         if learned {
-            self.learned(line.trim(), &call)
+            self.learned(line.trim())
         } else {
             self.basic(line, Some(&call))
         }
@@ -236,7 +236,7 @@ impl ActionRuntime {
         }
     }
 
-    fn learned(&mut self, line: &str, _call: &Call) -> ActionOutcome {
+    fn learned(&mut self, line: &str) -> ActionOutcome {
         let before = self.env.observation().to_string();
         let budget = self.config.budget.clone();
         let mut substeps: Vec<SubStep> = Vec::new();
