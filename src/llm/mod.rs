@@ -1,7 +1,8 @@
-//! Model providers. So far: model names (`provider/model`) and the OpenAI-compatible HTTP
-//! client with streaming and retries. The offline scripted model, the record/replay cache and
-//! configuration files come next.
+//! Model providers. So far: model names (`provider/model`), the OpenAI-compatible HTTP client
+//! with streaming and retries, and the record/replay cache of model calls. The offline scripted
+//! model and configuration files come next.
 
+pub mod cache;
 pub mod model_id;
 pub mod openai;
 pub mod types;

@@ -1,0 +1,154 @@
+//! The record/replay cache of model calls: one JSON line per finished call, keyed by what was
+//! asked (model, messages, sampling parameters, sample index), appended and synced before the
+//! answer is used. A run that is killed and resumed finds every finished call here; `--replay`
+//! runs from it alone, with no network.
+
+use std::collections::HashMap;
+use std::fs::{File, OpenOptions};
+use std::io::{BufRead, BufReader, Write};
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+use sha2::{Digest, Sha256};
+
+use super::types::{Completion, Message, Sampling, Usage};
+
+/// What identifies a call: two calls with equal keys get the same answer from the cache.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CallKey<'a> {
+    pub model: &'a str,
+    pub messages: &'a [Message],
+    pub sampling: &'a Sampling,
+    /// Which of the K samples of the same request this is.
+    pub sample: u32,
+}
+
+impl CallKey<'_> {
+    /// A stable hex digest of the key's canonical JSON.
+    pub fn digest(&self) -> String {
+        let json = serde_json::to_vec(self).expect("keys serialize");
+        let hash = Sha256::digest(&json);
+        hash.iter().take(16).map(|b| format!("{b:02x}")).collect()
+    }
+}
+
+/// One recorded call.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Recorded {
+    pub key: String,
+    pub model: String,
+    pub completion: Completion,
+    pub usage: Usage,
+}
+
+/// The cache file of a run.
+pub struct ModelCache {
+    path: PathBuf,
+    entries: HashMap<String, Recorded>,
+    file: File,
+    /// Lines that could not be read when the file was opened (a call cut off by a kill).
+    pub skipped_lines: usize,
+}
+
+impl ModelCache {
+    /// Opens (or creates) the cache at `path`, reading every complete line.
+    pub fn open(path: &Path) -> std::io::Result<ModelCache> {
+        let mut entries = HashMap::new();
+        let mut skipped_lines = 0;
+        if path.exists() {
+            for line in BufReader::new(File::open(path)?).lines() {
+                let line = line?;
+                if line.trim().is_empty() {
+                    continue;
+                }
+                match serde_json::from_str::<Recorded>(&line) {
+                    Ok(r) => {
+                        entries.insert(r.key.clone(), r);
+                    }
+                    Err(_) => skipped_lines += 1,
+                }
+            }
+        }
+        let mut file = OpenOptions::new().create(true).append(true).open(path)?;
+        // A line cut off by a kill must not run into the next record.
+        if skipped_lines > 0 {
+            file.write_all(b"\n")?;
+        }
+        Ok(ModelCache { path: path.to_path_buf(), entries, file, skipped_lines })
+    }
+
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    pub fn len(&self) -> usize {
+        self.entries.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.entries.is_empty()
+    }
+
+    pub fn get(&self, key: &CallKey) -> Option<&Recorded> {
+        self.entries.get(&key.digest())
+    }
+
+    /// Records a finished call durably (written and synced) before returning.
+    pub fn put(&mut self, key: &CallKey, completion: Completion, usage: Usage) -> std::io::Result<&Recorded> {
+        let digest = key.digest();
+        let record = Recorded { key: digest.clone(), model: key.model.to_string(), completion, usage };
+        let mut line = serde_json::to_string(&record).expect("records serialize");
+        line.push('\n');
+        self.file.write_all(line.as_bytes())?;
+        self.file.sync_data()?;
+        Ok(self.entries.entry(digest).or_insert(record))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn key<'a>(messages: &'a [Message], sampling: &'a Sampling, sample: u32) -> CallKey<'a> {
+        CallKey { model: "openai/gpt-4o", messages, sampling, sample }
+    }
+
+    #[test]
+    fn keys_are_stable_and_tell_calls_apart() {
+        let m = vec![Message::system("s"), Message::user("u")];
+        let s = Sampling::default();
+        let a = key(&m, &s, 0).digest();
+        assert_eq!(a, key(&m, &s, 0).digest());
+        assert_ne!(a, key(&m, &s, 1).digest(), "each sample has its own entry");
+        let hot = Sampling { temperature: 0.7, ..Sampling::default() };
+        assert_ne!(a, key(&m, &hot, 0).digest());
+        let other = vec![Message::system("s"), Message::user("v")];
+        assert_ne!(a, key(&other, &s, 0).digest());
+        assert_eq!(a.len(), 32);
+    }
+
+    #[test]
+    fn survives_reopening_and_a_line_cut_off_by_a_kill() {
+        let dir = std::env::temp_dir().join(format!("learnact-cache-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("llm-cache.jsonl");
+        let _ = std::fs::remove_file(&path);
+        let m = vec![Message::user("hello")];
+        let s = Sampling::default();
+        {
+            let mut c = ModelCache::open(&path).unwrap();
+            assert!(c.get(&key(&m, &s, 0)).is_none());
+            c.put(&key(&m, &s, 0), Completion { text: "hi".into(), finish_reason: Some("stop".into()) }, Usage { prompt_tokens: 3, completion_tokens: 1 }).unwrap();
+        }
+        // A kill in the middle of writing the next record.
+        std::fs::OpenOptions::new().append(true).open(&path).unwrap().write_all(b"{\"key\":\"abc\",\"mod").unwrap();
+        let mut c = ModelCache::open(&path).unwrap();
+        assert_eq!(c.skipped_lines, 1);
+        assert_eq!(c.get(&key(&m, &s, 0)).unwrap().completion.text, "hi");
+        c.put(&key(&m, &s, 1), Completion { text: "hey".into(), finish_reason: None }, Usage::default()).unwrap();
+        let c = ModelCache::open(&path).unwrap();
+        assert_eq!(c.len(), 2);
+        assert_eq!(c.get(&key(&m, &s, 1)).unwrap().completion.text, "hey");
+        std::fs::remove_dir_all(&dir).ok();
+    }
+}
