@@ -3,6 +3,7 @@
 //! model and configuration files come next.
 
 pub mod cache;
+pub mod config;
 pub mod model_id;
 pub mod openai;
 pub mod types;

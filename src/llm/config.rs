@@ -1,0 +1,242 @@
+//! Model configuration: a TOML file (in the XDG config folder, or given per run), environment
+//! variables, and command-line flags, where flags win over the environment and the environment
+//! over the file. API keys are only ever read from the environment or the file and are never
+//! written anywhere by learnact.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+
+use super::model_id::{ModelId, Provider};
+use super::types::{LlmError, Sampling};
+
+/// Settings of one model role (the agent or the learner), every field optional so that layers
+/// can be merged.
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModelSettings {
+    pub model: Option<String>,
+    pub base_url: Option<String>,
+    pub temperature: Option<f32>,
+    pub top_p: Option<f32>,
+    pub max_tokens: Option<u32>,
+    pub stop: Option<Vec<String>>,
+    pub seed: Option<u64>,
+}
+
+impl ModelSettings {
+    /// `self` with every unset field taken from `lower`.
+    pub fn over(self, lower: &ModelSettings) -> ModelSettings {
+        ModelSettings {
+            model: self.model.or_else(|| lower.model.clone()),
+            base_url: self.base_url.or_else(|| lower.base_url.clone()),
+            temperature: self.temperature.or(lower.temperature),
+            top_p: self.top_p.or(lower.top_p),
+            max_tokens: self.max_tokens.or(lower.max_tokens),
+            stop: self.stop.or_else(|| lower.stop.clone()),
+            seed: self.seed.or(lower.seed),
+        }
+    }
+}
+
+/// Per-provider connection settings in the file.
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ProviderSettings {
+    pub base_url: Option<String>,
+    pub api_key: Option<String>,
+    pub api_version: Option<String>,
+}
+
+/// `config.toml`.
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FileConfig {
+    #[serde(default)]
+    pub agent: ModelSettings,
+    #[serde(default)]
+    pub learner: ModelSettings,
+    #[serde(default)]
+    pub providers: BTreeMap<String, ProviderSettings>,
+}
+
+impl FileConfig {
+    pub fn parse(text: &str, source: &str) -> Result<FileConfig, LlmError> {
+        toml::from_str(text).map_err(|e| LlmError::Config(format!("{source}: {}", e.message())))
+    }
+
+    /// Reads `path`, or the default file when `path` is None (a missing default file is an
+    /// empty configuration; a missing named file is an error).
+    pub fn load(path: Option<&Path>, env: &dyn Fn(&str) -> Option<String>) -> Result<FileConfig, LlmError> {
+        let (path, required) = match path {
+            Some(p) => (p.to_path_buf(), true),
+            None => match default_path(env) {
+                Some(p) => (p, false),
+                None => return Ok(FileConfig::default()),
+            },
+        };
+        match std::fs::read_to_string(&path) {
+            Ok(text) => FileConfig::parse(&text, &path.display().to_string()),
+            Err(e) if !required && e.kind() == std::io::ErrorKind::NotFound => Ok(FileConfig::default()),
+            Err(e) => Err(LlmError::Config(format!("cannot read {}: {e}", path.display()))),
+        }
+    }
+}
+
+/// `$XDG_CONFIG_HOME/learnact/config.toml`, else `~/.config/learnact/config.toml`.
+pub fn default_path(env: &dyn Fn(&str) -> Option<String>) -> Option<PathBuf> {
+    let base = env("XDG_CONFIG_HOME").filter(|v| !v.is_empty()).map(PathBuf::from).or_else(|| env("HOME").map(|h| Path::new(&h).join(".config")))?;
+    Some(base.join("learnact").join("config.toml"))
+}
+
+/// Everything needed to talk to one model.
+#[derive(Clone, PartialEq)]
+pub struct ResolvedModel {
+    pub id: ModelId,
+    pub base_url: Option<String>,
+    pub api_key: Option<String>,
+    pub api_version: Option<String>,
+    pub sampling: Sampling,
+}
+
+impl std::fmt::Debug for ResolvedModel {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ResolvedModel")
+            .field("id", &self.id)
+            .field("base_url", &self.base_url)
+            .field("api_key", &self.api_key.as_ref().map(|_| "<set>"))
+            .field("api_version", &self.api_version)
+            .field("sampling", &self.sampling)
+            .finish()
+    }
+}
+
+/// Settings from the environment variables the OpenAI and Azure tools use.
+fn env_settings(provider: Provider, env: &dyn Fn(&str) -> Option<String>) -> ProviderSettings {
+    let get = |k: &str| env(k).filter(|v| !v.is_empty());
+    match provider {
+        Provider::Azure => ProviderSettings {
+            base_url: get("AZURE_OPENAI_ENDPOINT"),
+            api_key: get("AZURE_OPENAI_API_KEY"),
+            api_version: get("OPENAI_API_VERSION"),
+        },
+        Provider::OpenAi | Provider::Custom => ProviderSettings { base_url: get("OPENAI_BASE_URL"), api_key: get("OPENAI_API_KEY"), api_version: None },
+        Provider::Ollama | Provider::Vllm | Provider::Scripted => ProviderSettings::default(),
+    }
+}
+
+fn provider_key(p: Provider) -> &'static str {
+    match p {
+        Provider::OpenAi => "openai",
+        Provider::Azure => "azure",
+        Provider::Ollama => "ollama",
+        Provider::Vllm => "vllm",
+        Provider::Custom => "custom",
+        Provider::Scripted => "scripted",
+    }
+}
+
+/// Resolves one role: `flags` over the environment over `file`. With no model named anywhere,
+/// the offline `scripted` model is chosen unless an OpenAI key is present.
+pub fn resolve(flags: &ModelSettings, file_role: &ModelSettings, file: &FileConfig, env: &dyn Fn(&str) -> Option<String>) -> Result<ResolvedModel, LlmError> {
+    let merged = flags.clone().over(file_role);
+    let model = match &merged.model {
+        Some(m) => m.clone(),
+        None if env("OPENAI_API_KEY").is_some_and(|k| !k.is_empty()) => "openai/gpt-4o".to_string(),
+        None => "scripted".to_string(),
+    };
+    let id = ModelId::parse(&model)?;
+    let from_file = file.providers.get(provider_key(id.provider)).cloned().unwrap_or_default();
+    let from_env = env_settings(id.provider, env);
+    let base_url = flags.base_url.clone().or(from_env.base_url).or(file_role.base_url.clone()).or(from_file.base_url).or_else(|| id.default_base_url().map(String::from));
+    let api_key = from_env.api_key.or(from_file.api_key);
+    let api_version = from_env.api_version.or(from_file.api_version).or_else(|| (id.provider == Provider::Azure).then(|| "2024-06-01".to_string()));
+    if matches!(id.provider, Provider::Azure | Provider::Custom) && base_url.is_none() {
+        return Err(LlmError::Config(format!("model '{model}' needs a server address: give --base-url or set it in the configuration")));
+    }
+    if id.provider == Provider::OpenAi && api_key.is_none() && base_url.as_deref() == id.default_base_url() {
+        return Err(LlmError::Config(format!("model '{model}' needs an API key: set OPENAI_API_KEY or providers.openai.api_key in the configuration")));
+    }
+    let defaults = Sampling::default();
+    let sampling = Sampling {
+        temperature: merged.temperature.unwrap_or(defaults.temperature),
+        top_p: merged.top_p.unwrap_or(defaults.top_p),
+        max_tokens: merged.max_tokens,
+        stop: merged.stop.unwrap_or_default(),
+        seed: merged.seed,
+    };
+    if !(0.0..=2.0).contains(&sampling.temperature) || !(0.0..=1.0).contains(&sampling.top_p) {
+        return Err(LlmError::Config("temperature must be within 0–2 and top_p within 0–1".into()));
+    }
+    Ok(ResolvedModel { id, base_url, api_key, api_version, sampling })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn env_of(pairs: &'static [(&'static str, &'static str)]) -> impl Fn(&str) -> Option<String> {
+        move |k| pairs.iter().find(|(n, _)| *n == k).map(|(_, v)| v.to_string())
+    }
+
+    const FILE: &str = r#"
+[agent]
+model = "ollama/qwen2.5-coder"
+temperature = 0.2
+
+[learner]
+model = "openai/gpt-4o"
+temperature = 0.7
+seed = 3
+
+[providers.openai]
+api_key = "file-key"
+"#;
+
+    #[test]
+    fn flags_win_over_environment_over_file() {
+        let file = FileConfig::parse(FILE, "config.toml").unwrap();
+        let env = env_of(&[("OPENAI_API_KEY", "env-key")]);
+        let learner = resolve(&ModelSettings::default(), &file.learner, &file, &env).unwrap();
+        assert_eq!(learner.api_key.as_deref(), Some("env-key"), "the environment wins over the file");
+        assert_eq!((learner.sampling.temperature, learner.sampling.seed), (0.7, Some(3)));
+        let flags = ModelSettings { temperature: Some(0.0), base_url: Some("http://127.0.0.1:9/v1".into()), ..Default::default() };
+        let learner = resolve(&flags, &file.learner, &file, &env).unwrap();
+        assert_eq!(learner.sampling.temperature, 0.0);
+        assert_eq!(learner.base_url.as_deref(), Some("http://127.0.0.1:9/v1"));
+        let agent = resolve(&ModelSettings::default(), &file.agent, &file, &env_of(&[])).unwrap();
+        assert_eq!(agent.base_url.as_deref(), Some("http://localhost:11434/v1"));
+        assert!(agent.api_key.is_none());
+    }
+
+    #[test]
+    fn defaults_to_the_scripted_model_without_a_key() {
+        let file = FileConfig::default();
+        let m = resolve(&ModelSettings::default(), &file.agent, &file, &env_of(&[])).unwrap();
+        assert_eq!(m.id.provider, Provider::Scripted);
+        let m = resolve(&ModelSettings::default(), &file.agent, &file, &env_of(&[("OPENAI_API_KEY", "sk-very-secret")])).unwrap();
+        assert_eq!(m.id.provider, Provider::OpenAi);
+        assert_eq!(m.api_key.as_deref(), Some("sk-very-secret"));
+        assert!(!format!("{m:?}").contains("sk-very-secret"), "keys never reach debug output");
+    }
+
+    #[test]
+    fn clear_errors() {
+        let file = FileConfig::default();
+        let needs_key = ModelSettings { model: Some("openai/gpt-4o".into()), ..Default::default() };
+        assert!(resolve(&needs_key, &file.agent, &file, &env_of(&[])).unwrap_err().to_string().contains("OPENAI_API_KEY"));
+        let azure = ModelSettings { model: Some("azure/dep".into()), ..Default::default() };
+        assert!(resolve(&azure, &file.agent, &file, &env_of(&[])).unwrap_err().to_string().contains("--base-url"));
+        let azure_env = env_of(&[("AZURE_OPENAI_ENDPOINT", "https://x.openai.azure.com"), ("AZURE_OPENAI_API_KEY", "a")]);
+        let m = resolve(&azure, &file.agent, &file, &azure_env).unwrap();
+        assert_eq!(m.api_version.as_deref(), Some("2024-06-01"));
+        let hot = ModelSettings { temperature: Some(3.0), ..Default::default() };
+        assert!(resolve(&hot, &file.agent, &file, &env_of(&[])).is_err());
+        let e = FileConfig::parse("[agent]\nmodle = 1\n", "config.toml").unwrap_err().to_string();
+        assert!(e.starts_with("config.toml: unknown field `modle`"), "{e}");
+        let missing = FileConfig::load(Some(Path::new("/nonexistent/learnact.toml")), &env_of(&[])).unwrap_err();
+        assert!(missing.to_string().contains("cannot read /nonexistent/learnact.toml"));
+        assert_eq!(FileConfig::load(None, &env_of(&[("XDG_CONFIG_HOME", "/nonexistent")])).unwrap(), FileConfig::default());
+    }
+}
