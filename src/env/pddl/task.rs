@@ -334,8 +334,7 @@ impl Task {
                 reached_by_pred[self.atoms[a as usize].0 as usize].push(a);
             }
         }
-        let schemas = &self.domain.actions;
-        let compiled: Vec<CompiledSchema> = schemas.iter().map(|s| self.compile(s)).collect();
+        let compiled: Vec<CompiledSchema> = self.domain.actions.iter().map(|s| self.compile(s)).collect();
         let mut delta_start = vec![0usize; npred];
         let mut first_round = true;
         loop {

@@ -130,7 +130,6 @@ pub struct StateText {
     texts: Vec<String>,
     order: Vec<AtomId>,
     pub goal: String,
-    separator: &'static str,
 }
 
 impl StateText {
@@ -178,7 +177,7 @@ impl StateText {
             Dialect::Learnact => shown.sort_by(|&a, &b| texts[a as usize].cmp(&texts[b as usize])),
             Dialect::Clean => shown.sort_by(|&a, &b| natural_cmp(&texts[a as usize], &texts[b as usize])),
         }
-        StateText { texts, order: shown, goal, separator: " " }
+        StateText { texts, order: shown, goal }
     }
 
     /// The text of every atom that holds, in display order.
@@ -191,7 +190,7 @@ impl StateText {
         for &atom in &self.order {
             if state.contains(atom) {
                 if !out.is_empty() {
-                    out.push_str(self.separator);
+                    out.push(' ');
                 }
                 out.push_str(&self.texts[atom as usize]);
             }
