@@ -3,7 +3,9 @@
 //! providers), `python` (the sandboxed runtime of learned actions), then the command line in
 //! `cli`.
 
+pub mod agent;
 pub mod cli;
 pub mod env;
 pub mod llm;
 pub mod python;
+pub mod run;

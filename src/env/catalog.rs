@@ -44,6 +44,8 @@ pub struct BuiltinEnv {
     pub domain_text: &'static str,
     /// (name, PDDL text), sorted by name.
     pub problems: Vec<(String, &'static str)>,
+    /// `scripted.toml`: what the offline scripted model knows about this environment.
+    pub scripted: Option<&'static str>,
 }
 
 impl BuiltinEnv {
@@ -86,7 +88,8 @@ static BUILTIN: LazyLock<Vec<BuiltinEnv>> = LazyLock::new(|| {
                 })
                 .unwrap_or_default();
             problems.sort_by(|a, b| a.0.cmp(&b.0));
-            Some(BuiltinEnv { config, domain_text, problems })
+            let scripted = dir.get_file(dir.path().join("scripted.toml")).and_then(|f| f.contents_utf8());
+            Some(BuiltinEnv { config, domain_text, problems, scripted })
         })
         .collect();
     envs.sort_by(|a, b| a.config.name.cmp(&b.config.name));

@@ -6,6 +6,7 @@ pub mod cache;
 pub mod config;
 pub mod model_id;
 pub mod openai;
+pub mod scripted;
 pub mod types;
 
 pub use types::{ChatRequest, ChatResponse, Completion, LlmError, Message, Role, Sampling, StreamEvent, Usage};

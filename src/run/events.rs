@@ -1,0 +1,325 @@
+//! The event stream of a run: everything the engine does, as data. The same events feed the
+//! run's append-only log (`events.jsonl`), the TUI and headless output, so this file is the
+//! contract between the engine and everything that watches it. The schema is versioned: readers
+//! accept any older version they know and say clearly when a log is newer than they are.
+
+use serde::{Deserialize, Serialize};
+
+use crate::llm::types::Message;
+
+/// The version written into `run_started`. Bump it when an event changes shape; keep the reader
+/// able to load older logs.
+pub const EVENT_SCHEMA: u32 = 1;
+
+/// One line of `events.jsonl`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EventRecord {
+    /// Position in the log, from 0, without gaps.
+    pub seq: u64,
+    /// Wall-clock time, milliseconds since the Unix epoch.
+    pub time_ms: u64,
+    #[serde(flatten)]
+    pub event: Event,
+}
+
+/// The stage of the method a phase belongs to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Phase {
+    /// ActionCreation: the learner writes candidate functions.
+    Create,
+    /// Descriptions and usage examples of new or changed functions.
+    Describe,
+    /// SolveProblem on the training problems, one episode per candidate and problem.
+    Solve,
+    /// SelectErrorCase and ActionLearn.
+    Learn,
+    /// The test stage on the test problems.
+    Test,
+}
+
+/// Which model a call went to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ModelRole {
+    Agent,
+    Learner,
+}
+
+/// What an episode is for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Stage {
+    Train,
+    Test,
+}
+
+/// Where a candidate action library came from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ProposalKind {
+    /// Written from scratch by ActionCreation (or a baseline's skill or policy step).
+    Creation,
+    /// ActionLearn rewrote or added functions.
+    Update,
+    /// ActionLearn wrote a note onto a function's description.
+    Plan,
+    /// The incumbent best library carried into the next round.
+    Incumbent,
+}
+
+/// One learned action as the agent sees it.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct LearnedAction {
+    pub name: String,
+    /// The function's Python source.
+    pub source: String,
+    /// When to use it, preconditions, effects, inputs and outputs.
+    pub description: String,
+    /// Notes written by Plan improvements, oldest first.
+    #[serde(default)]
+    pub notes: Vec<String>,
+}
+
+/// A set of learned actions plus what the agent prompt says about them.
+#[derive(Debug, Clone, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct Library {
+    pub actions: Vec<LearnedAction>,
+    /// One usage example (a short trajectory) that calls the functions.
+    #[serde(default)]
+    pub usage: String,
+    /// A verbal policy (Reflexion baselines) shown to the agent before the examples.
+    #[serde(default)]
+    pub policy: Vec<String>,
+}
+
+impl Library {
+    pub fn get(&self, name: &str) -> Option<&LearnedAction> {
+        self.actions.iter().find(|a| a.name == name)
+    }
+
+    /// All function sources, in order, as one Python module.
+    pub fn module_source(&self) -> String {
+        let mut out = String::new();
+        for action in &self.actions {
+            if !out.is_empty() {
+                out.push_str("\n\n");
+            }
+            out.push_str(action.source.trim_end());
+            out.push('\n');
+        }
+        out
+    }
+}
+
+/// A basic action executed inside a learned call.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct SubStep {
+    pub action: String,
+    pub observation: String,
+    pub valid: bool,
+}
+
+/// A proposal the engine asks a reviewer about before it enters the candidate pool.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ReviewRequest {
+    pub iteration: u32,
+    pub candidate: u32,
+    pub kind: ProposalKind,
+    /// The function an Update or Plan is aimed at.
+    #[serde(default)]
+    pub target: Option<String>,
+    /// The learner's stated reason for the failure.
+    #[serde(default)]
+    pub reason: Option<String>,
+    /// The failed case the proposal answers: trajectory up to the failing step and its sub-steps.
+    #[serde(default)]
+    pub failed_case: Option<String>,
+    /// The learner's test case (Update only).
+    #[serde(default)]
+    pub test_case: Option<String>,
+    /// The action space now.
+    pub current: Library,
+    /// The action space if the proposal is accepted.
+    pub proposed: Library,
+    /// Set when a previous edit of this proposal was refused: why.
+    #[serde(default)]
+    pub edit_error: Option<String>,
+}
+
+/// A reviewer's answer.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(tag = "decision", rename_all = "snake_case")]
+pub enum ReviewDecision {
+    Accept,
+    Reject,
+    /// Replace the proposal: for code proposals the Python source of all proposed functions, for
+    /// a Plan the note's text.
+    Edit { text: String },
+}
+
+/// One test-stage (or evaluation) result row.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ProblemResult {
+    pub problem: String,
+    pub success: bool,
+    pub progress: f64,
+    pub steps: u32,
+    pub valid_steps: u32,
+}
+
+/// The results of a run's test stage.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct Results {
+    pub env: String,
+    pub method: String,
+    /// The agent model's name as shown wherever results appear (`scripted` for the offline model).
+    pub model: String,
+    pub problems: Vec<ProblemResult>,
+    pub success_rate: f64,
+    pub progress_rate: f64,
+    pub step_accuracy: f64,
+}
+
+/// Everything that happens in a run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "type", rename_all = "snake_case")]
+pub enum Event {
+    RunStarted {
+        schema: u32,
+        run_id: String,
+        env: String,
+        method: String,
+        preset: String,
+        agent_model: String,
+        learner_model: String,
+        samples: u32,
+        iterations: u32,
+        seed: u64,
+        review: String,
+        train: Vec<String>,
+        test: Vec<String>,
+    },
+    /// The process was restarted on this run; events before `seq` are from the earlier process.
+    RunResumed { from_seq: u64 },
+    PhaseStarted { iteration: u32, phase: Phase },
+    ModelCallStarted {
+        call: u64,
+        role: ModelRole,
+        purpose: String,
+        model: String,
+        messages: Vec<Message>,
+    },
+    /// A piece of a streamed reply. Live only: never written to the log (the finished call
+    /// carries the whole text).
+    ModelToken { call: u64, text: String },
+    ModelCallFinished {
+        call: u64,
+        text: String,
+        prompt_tokens: u64,
+        completion_tokens: u64,
+        cost_usd: f64,
+        /// Answered from the record/replay cache.
+        cached: bool,
+        duration_ms: u64,
+    },
+    ModelCallFailed { call: u64, error: String },
+    /// A candidate library entered the pool of iteration `iteration`.
+    CandidateAdded { iteration: u32, candidate: u32, kind: ProposalKind, library: Library },
+    /// A learner reply that could not be used (no code, no known format, code that never ran).
+    ProposalDiscarded { iteration: u32, candidate: u32, reason: String, reply: String },
+    ReviewRequested { review: u64, request: ReviewRequest },
+    ReviewDecided { review: u64, decision: ReviewDecision, reviewer: String },
+    EpisodeStarted {
+        episode: u64,
+        iteration: u32,
+        /// The candidate library the episode uses (none for the test stage of a baseline).
+        candidate: Option<u32>,
+        stage: Stage,
+        problem: String,
+        goal: String,
+        observation: String,
+        max_steps: u32,
+    },
+    EpisodeStep {
+        episode: u64,
+        step: u32,
+        /// The agent's whole reply.
+        reply: String,
+        /// The action parsed from it.
+        action: String,
+        observation: String,
+        valid: bool,
+        progress: f64,
+        #[serde(default)]
+        substeps: Vec<SubStep>,
+        /// A Python error or sandbox failure of a learned call.
+        #[serde(default)]
+        error: Option<String>,
+    },
+    EpisodeFinished { episode: u64, success: bool, steps: u32, valid_steps: u32, progress: f64 },
+    CandidateScored { iteration: u32, candidate: u32, p_succ: f64, p_stepacc: f64, mu: f64 },
+    /// The best candidate of an iteration, adopted as the action space.
+    LibraryAdopted { iteration: u32, candidate: u32, version: u32, mu: f64, library: Library },
+    ErrorCaseSelected {
+        iteration: u32,
+        episode: u64,
+        step: u32,
+        /// The failing atomic sub-step inside the learned call, from 0.
+        substep: Option<u32>,
+        function: String,
+        info: String,
+    },
+    /// No training episode failed at a learned call: learning stops early.
+    LearningConverged { iteration: u32 },
+    /// Free text worth showing (a retry, a skipped step).
+    Notice { message: String },
+    RunFinished { results: Results },
+    /// The run stopped on an error; it can be resumed.
+    RunFailed { error: String },
+}
+
+impl Event {
+    /// Whether the event goes into the durable log (live-only events do not).
+    pub fn is_durable(&self) -> bool {
+        !matches!(self, Event::ModelToken { .. })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn records_round_trip_as_flat_json() {
+        let record = EventRecord {
+            seq: 3,
+            time_ms: 1_700_000_000_000,
+            event: Event::PhaseStarted { iteration: 1, phase: Phase::Solve },
+        };
+        let line = serde_json::to_string(&record).unwrap();
+        assert_eq!(line, r#"{"seq":3,"time_ms":1700000000000,"type":"phase_started","iteration":1,"phase":"solve"}"#);
+        let back: EventRecord = serde_json::from_str(&line).unwrap();
+        assert_eq!(back, record);
+    }
+
+    #[test]
+    fn review_decisions_are_tagged() {
+        let edit = ReviewDecision::Edit { text: "def f():\n    pass\n".into() };
+        let json = serde_json::to_string(&edit).unwrap();
+        assert!(json.starts_with(r#"{"decision":"edit""#));
+        assert_eq!(serde_json::from_str::<ReviewDecision>(&json).unwrap(), edit);
+    }
+
+    #[test]
+    fn module_source_joins_functions() {
+        let lib = Library {
+            actions: vec![
+                LearnedAction { name: "a".into(), source: "def a():\n    pass\n\n".into(), description: String::new(), notes: vec![] },
+                LearnedAction { name: "b".into(), source: "def b():\n    pass".into(), description: String::new(), notes: vec![] },
+            ],
+            ..Library::default()
+        };
+        assert_eq!(lib.module_source(), "def a():\n    pass\n\n\ndef b():\n    pass\n");
+    }
+}

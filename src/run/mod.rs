@@ -1,0 +1,4 @@
+//! Runs on disk and in flight: the event stream (the contract between the engine and its
+//! watchers), the run directory with its append-only log, resume, and results tables.
+
+pub mod events;
