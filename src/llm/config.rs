@@ -59,6 +59,54 @@ pub struct FileConfig {
     pub learner: ModelSettings,
     #[serde(default)]
     pub providers: BTreeMap<String, ProviderSettings>,
+    /// Prices by model name (`openai/gpt-4o`), for cost accounting.
+    #[serde(default)]
+    pub prices: BTreeMap<String, Price>,
+    #[serde(default)]
+    pub limits: Limits,
+}
+
+/// US dollars per million tokens.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Price {
+    pub prompt: f64,
+    pub completion: f64,
+}
+
+impl Price {
+    pub fn cost(&self, usage: super::types::Usage) -> f64 {
+        (usage.prompt_tokens as f64 * self.prompt + usage.completion_tokens as f64 * self.completion) / 1e6
+    }
+}
+
+/// Request limits shared by all calls of a run.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Limits {
+    pub max_concurrent: usize,
+    pub requests_per_minute: Option<u32>,
+    pub tokens_per_minute: Option<u64>,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Limits { max_concurrent: 8, requests_per_minute: None, tokens_per_minute: None }
+    }
+}
+
+/// Built-in prices for well-known models (USD per million tokens), overridable in the file.
+pub fn default_price(model: &str) -> Option<Price> {
+    let (prompt, completion) = match model {
+        "openai/gpt-4o" => (2.5, 10.0),
+        "openai/gpt-4o-mini" => (0.15, 0.6),
+        "openai/gpt-4" => (30.0, 60.0),
+        "openai/gpt-3.5-turbo" => (0.5, 1.5),
+        "openai/gpt-4.1" => (2.0, 8.0),
+        "openai/gpt-4.1-mini" => (0.4, 1.6),
+        _ => return None,
+    };
+    Some(Price { prompt, completion })
 }
 
 impl FileConfig {

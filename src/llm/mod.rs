@@ -1,11 +1,12 @@
-//! Model providers. So far: model names (`provider/model`), the OpenAI-compatible HTTP client
-//! with streaming and retries, and the record/replay cache of model calls. The offline scripted
-//! model and configuration files come next.
+//! Model providers: model names (`provider/model`), configuration, the OpenAI-compatible HTTP
+//! client with streaming and retries, the offline scripted model, the record/replay cache of
+//! model calls, and `provider::Model`, which puts them behind one call with limits and costs.
 
 pub mod cache;
 pub mod config;
 pub mod model_id;
 pub mod openai;
+pub mod provider;
 pub mod scripted;
 pub mod types;
 
