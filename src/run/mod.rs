@@ -2,3 +2,4 @@
 //! watchers), the run directory with its append-only log, resume, and results tables.
 
 pub mod events;
+pub mod store;
