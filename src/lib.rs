@@ -6,6 +6,7 @@
 pub mod agent;
 pub mod cli;
 pub mod env;
+pub mod learn;
 pub mod llm;
 pub mod python;
 pub mod run;

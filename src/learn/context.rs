@@ -1,0 +1,147 @@
+//! What every stage of a run shares: the settings, the two models, the event emitter, the
+//! reviewer, the runtime configuration and the environment's prompt parts; plus the one place
+//! where model calls become events.
+
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex};
+use std::time::Instant;
+
+use crate::agent::EnvParts;
+use crate::env::catalog::{self, Opened, Selection};
+use crate::env::Environment;
+use crate::llm::provider::Model;
+use crate::llm::{ChatRequest, LlmError, Message, Sampling};
+use crate::python::runtime::RuntimeConfig;
+use crate::run::events::{Event, ModelRole};
+use crate::run::store::{RunDir, StoreError};
+
+use super::emitter::Emitter;
+use super::review::Reviewer;
+use super::settings::{ModelChoice, RunSettings};
+
+/// Why a run stopped. Each renders as one sentence; every one leaves a resumable run.
+#[derive(Debug, thiserror::Error)]
+pub enum EngineError {
+    #[error("model call failed ({purpose}): {error}")]
+    Model { purpose: String, error: LlmError },
+    #[error("{0}")]
+    Store(#[from] StoreError),
+    #[error("{0}")]
+    Setup(String),
+    #[error("the reviewer went away before deciding; resume the run to continue")]
+    ReviewAbandoned,
+    #[error("no candidate action library survived creation: {0}")]
+    NoCandidates(String),
+}
+
+/// A stable id from a scope text, so that ids are the same when a run is replayed.
+pub fn stable_id(scope: &str) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in scope.bytes() {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0100_0000_01b3);
+    }
+    h & ((1 << 53) - 1)
+}
+
+pub struct Context {
+    pub settings: RunSettings,
+    pub agent: Arc<Model>,
+    pub learner: Arc<Model>,
+    pub emitter: Arc<Emitter>,
+    pub reviewer: Arc<dyn Reviewer>,
+    pub runtime: RuntimeConfig,
+    pub parts: EnvParts,
+    /// Where libraries and results are written (none for detached runs).
+    pub run_dir: Option<RunDir>,
+    opened: Mutex<HashMap<String, Arc<Opened>>>,
+}
+
+impl Context {
+    pub fn new(
+        settings: RunSettings,
+        agent: Arc<Model>,
+        learner: Arc<Model>,
+        emitter: Arc<Emitter>,
+        reviewer: Arc<dyn Reviewer>,
+        runtime: RuntimeConfig,
+    ) -> Result<Context, EngineError> {
+        let env = catalog::find(&settings.env).ok_or_else(|| EngineError::Setup(format!("unknown environment '{}'", settings.env)))?;
+        let parts = EnvParts::from_config(&env.config);
+        Ok(Context { settings, agent, learner, emitter, reviewer, runtime, parts, run_dir: None, opened: Mutex::new(HashMap::new()) })
+    }
+
+    pub fn emit(&self, event: Event) -> Result<(), EngineError> {
+        Ok(self.emitter.emit(event)?)
+    }
+
+    /// A fresh environment on `problem` (the parsed problem is shared between episodes).
+    pub fn environment(&self, problem: &str) -> Result<Box<dyn Environment>, EngineError> {
+        let opened = {
+            let mut cache = self.opened.lock().expect("opened");
+            match cache.get(problem) {
+                Some(o) => o.clone(),
+                None => {
+                    let sel = Selection { env: Some(self.settings.env.clone()), problem: Some(problem.to_string()), dialect: self.settings.dialect, ..Default::default() };
+                    let o = Arc::new(catalog::open(&sel).map_err(|e| EngineError::Setup(e.to_string()))?);
+                    cache.insert(problem.to_string(), o.clone());
+                    o
+                }
+            }
+        };
+        Ok(opened.environment())
+    }
+
+    fn sampling(choice: &ModelChoice, temperature: Option<f32>) -> Sampling {
+        Sampling {
+            temperature: temperature.unwrap_or(choice.temperature),
+            top_p: choice.top_p,
+            max_tokens: choice.max_tokens,
+            stop: choice.stop.clone(),
+            seed: choice.seed,
+        }
+    }
+
+    /// Asks a model for sample `sample`, with events for the call, its streamed text and its
+    /// outcome. `scope` names the call uniquely within the run.
+    pub async fn ask(
+        &self,
+        role: ModelRole,
+        purpose: &str,
+        scope: &str,
+        messages: Vec<Message>,
+        temperature: Option<f32>,
+        sample: u32,
+    ) -> Result<String, EngineError> {
+        let (model, choice) = match role {
+            ModelRole::Agent => (&self.agent, &self.settings.agent),
+            ModelRole::Learner => (&self.learner, &self.settings.learner),
+        };
+        let call = stable_id(scope);
+        let request = ChatRequest { messages, sampling: Self::sampling(choice, temperature), n: 1 };
+        self.emit(Event::ModelCallStarted { call, role, purpose: purpose.to_string(), model: model.label.clone(), messages: request.messages.clone() })?;
+        let started = Instant::now();
+        let emitter = self.emitter.clone();
+        let mut on_delta = move |text: &str| {
+            let _ = emitter.emit(Event::ModelToken { call, text: text.to_string() });
+        };
+        match model.sample(&request, sample, &mut on_delta).await {
+            Ok(answer) => {
+                self.emit(Event::ModelCallFinished {
+                    call,
+                    text: answer.completion.text.clone(),
+                    prompt_tokens: answer.usage.prompt_tokens,
+                    completion_tokens: answer.usage.completion_tokens,
+                    cost_usd: answer.cost_usd,
+                    cached: answer.cached,
+                    duration_ms: started.elapsed().as_millis() as u64,
+                })?;
+                Ok(answer.completion.text)
+            }
+            Err(error) => {
+                self.emit(Event::ModelCallFailed { call, error: error.to_string() })?;
+                Err(EngineError::Model { purpose: purpose.to_string(), error })
+            }
+        }
+    }
+}

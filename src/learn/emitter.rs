@@ -1,0 +1,142 @@
+//! Where the engine's events go: first durably into the run's log, then to every live watcher
+//! (the TUI, headless progress). On resume the engine runs again from the start with the model
+//! cache answering every finished call; events the earlier process already logged are
+//! recognised by content and not written twice, and review decisions already taken are reused.
+
+use std::collections::HashMap;
+use std::sync::Mutex;
+
+use serde_json::Value as Json;
+use tokio::sync::mpsc::UnboundedSender;
+
+use crate::run::events::{Event, EventRecord, ReviewDecision};
+use crate::run::store::{now_ms, EventLog, StoreError};
+
+/// Fields that differ between an original call and its replay from the cache.
+const VOLATILE: [&str; 3] = ["duration_ms", "cached", "cost_usd"];
+
+/// The identity of an event for resume: its JSON without volatile fields.
+pub fn canonical(event: &Event) -> String {
+    let mut v = serde_json::to_value(event).expect("events serialize");
+    if let Json::Object(map) = &mut v {
+        for k in VOLATILE {
+            map.remove(k);
+        }
+    }
+    v.to_string()
+}
+
+struct State {
+    log: Option<EventLog>,
+    /// Events of the earlier process not yet met again, by identity.
+    pending: HashMap<String, usize>,
+    next_live_seq: u64,
+    watchers: Vec<UnboundedSender<EventRecord>>,
+}
+
+pub struct Emitter {
+    state: Mutex<State>,
+    decisions: HashMap<u64, ReviewDecision>,
+    /// The earlier process's events, sent to watchers that join later.
+    history: Vec<EventRecord>,
+}
+
+impl Emitter {
+    /// An emitter with no log (tests, `bench` without a run directory).
+    pub fn detached() -> Emitter {
+        Emitter {
+            state: Mutex::new(State { log: None, pending: HashMap::new(), next_live_seq: 0, watchers: Vec::new() }),
+            decisions: HashMap::new(),
+            history: Vec::new(),
+        }
+    }
+
+    /// An emitter appending to `log`, which already holds `earlier` (a resumed run).
+    pub fn with_log(log: EventLog, earlier: Vec<EventRecord>) -> Emitter {
+        let mut pending = HashMap::new();
+        let mut decisions = HashMap::new();
+        for r in &earlier {
+            match &r.event {
+                Event::ReviewDecided { review, decision, .. } => {
+                    decisions.insert(*review, decision.clone());
+                }
+                Event::RunResumed { .. } | Event::RunFailed { .. } | Event::Notice { .. } => continue,
+                _ => {}
+            }
+            *pending.entry(canonical(&r.event)).or_insert(0) += 1;
+        }
+        let next_live_seq = log.next_seq();
+        Emitter { state: Mutex::new(State { log: Some(log), pending, next_live_seq, watchers: Vec::new() }), decisions, history: earlier }
+    }
+
+    /// Adds a live watcher; it first receives the events logged by an earlier process.
+    pub fn watch(&self, tx: UnboundedSender<EventRecord>) {
+        for r in &self.history {
+            let _ = tx.send(r.clone());
+        }
+        self.state.lock().expect("emitter").watchers.push(tx);
+    }
+
+    /// A decision the earlier process already recorded for this review.
+    pub fn earlier_decision(&self, review: u64) -> Option<ReviewDecision> {
+        self.decisions.get(&review).cloned()
+    }
+
+    /// Records and broadcasts an event. Durable events are synced to disk before this returns.
+    pub fn emit(&self, event: Event) -> Result<(), StoreError> {
+        let mut s = self.state.lock().expect("emitter");
+        let record = if !event.is_durable() {
+            EventRecord { seq: s.next_live_seq, time_ms: now_ms(), event }
+        } else {
+            let key = canonical(&event);
+            if let Some(n) = s.pending.get_mut(&key) {
+                if *n > 0 {
+                    *n -= 1;
+                    return Ok(());
+                }
+            }
+            let record = match &mut s.log {
+                Some(log) => log.append(event)?,
+                None => EventRecord { seq: s.next_live_seq, time_ms: now_ms(), event },
+            };
+            s.next_live_seq = record.seq + 1;
+            record
+        };
+        s.watchers.retain(|w| w.send(record.clone()).is_ok());
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::run::events::Phase;
+
+    #[test]
+    fn resumed_runs_skip_events_already_logged() {
+        let dir = std::env::temp_dir().join(format!("learnact-emitter-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("events.jsonl");
+        {
+            let (log, _) = EventLog::open(&path).unwrap();
+            let e = Emitter::with_log(log, vec![]);
+            e.emit(Event::PhaseStarted { iteration: 0, phase: Phase::Create }).unwrap();
+            e.emit(Event::ModelCallFinished { call: 1, text: "x".into(), prompt_tokens: 1, completion_tokens: 1, cost_usd: 0.5, cached: false, duration_ms: 900 }).unwrap();
+        }
+        let (log, contents) = EventLog::open(&path).unwrap();
+        let e = Emitter::with_log(log, contents.records);
+        let (tx, mut rx) = tokio::sync::mpsc::unbounded_channel();
+        e.watch(tx);
+        e.emit(Event::PhaseStarted { iteration: 0, phase: Phase::Create }).unwrap();
+        e.emit(Event::ModelCallFinished { call: 1, text: "x".into(), prompt_tokens: 1, completion_tokens: 1, cost_usd: 0.0, cached: true, duration_ms: 1 }).unwrap();
+        e.emit(Event::PhaseStarted { iteration: 0, phase: Phase::Solve }).unwrap();
+        let logged = crate::run::store::read_log(&path).unwrap().records;
+        assert_eq!(logged.len(), 3);
+        let mut seen = Vec::new();
+        while let Ok(r) = rx.try_recv() {
+            seen.push(r.seq);
+        }
+        assert_eq!(seen, vec![0, 1, 2], "history first, then only the new event");
+    }
+}

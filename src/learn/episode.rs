@@ -1,0 +1,179 @@
+//! SolveProblem: one Act (or ReAct) episode of the agent on one problem with a given action
+//! library, every step an event. Learned calls run in the sandbox off the async threads; each
+//! basic action they take is kept as an atomic sub-step.
+
+use serde::{Deserialize, Serialize};
+
+use crate::agent::{agent_messages, parse_reply, AgentMove, HistoryEntry};
+use crate::python::runtime::{ActionKind, ActionRuntime};
+use crate::run::events::{Event, Library, ModelRole, Stage, SubStep};
+
+use super::context::{stable_id, Context, EngineError};
+
+/// What an episode is asked to do.
+#[derive(Debug, Clone)]
+pub struct EpisodeSpec {
+    pub iteration: u32,
+    pub candidate: Option<u32>,
+    pub stage: Stage,
+    pub problem: String,
+    pub max_steps: u32,
+    pub react: bool,
+    pub library: Library,
+    /// Distinguishes episodes that would otherwise share all of the above (e.g. baselines).
+    pub tag: String,
+}
+
+impl EpisodeSpec {
+    pub fn id(&self) -> u64 {
+        stable_id(&format!("episode/{}/{:?}/{:?}/{}/{}", self.iteration, self.candidate, self.stage, self.problem, self.tag))
+    }
+}
+
+/// One turn of an episode.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StepRecord {
+    pub reply: String,
+    /// `Action: …` or `Think: …` as the history shows it.
+    pub line: String,
+    /// The executed action, `None` for a thought or an unreadable reply.
+    pub action: Option<String>,
+    pub observation: String,
+    pub valid: bool,
+    /// The learned function the action called, if it called one.
+    pub function: Option<String>,
+    pub substeps: Vec<SubStep>,
+    pub error: Option<String>,
+}
+
+impl StepRecord {
+    /// A learned call that failed anywhere inside: at a sub-step, or with a Python error.
+    pub fn failed_inside(&self) -> bool {
+        self.function.is_some() && (self.error.is_some() || self.substeps.iter().any(|s| !s.valid))
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EpisodeRecord {
+    pub id: u64,
+    pub problem: String,
+    pub goal: String,
+    pub initial: String,
+    pub steps: Vec<StepRecord>,
+    pub success: bool,
+    pub progress: f64,
+}
+
+impl EpisodeRecord {
+    /// Steps that acted on the environment (thoughts excluded).
+    pub fn acting_steps(&self) -> impl Iterator<Item = &StepRecord> {
+        self.steps.iter().filter(|s| !s.line.starts_with("Think:"))
+    }
+}
+
+/// Runs one episode.
+pub async fn run_episode(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRecord, EngineError> {
+    let id = spec.id();
+    let env = ctx.environment(&spec.problem)?;
+    let mut runtime = ActionRuntime::new(env, ctx.settings.dialect, ctx.runtime.clone());
+    let source = spec.library.module_source();
+    if !source.trim().is_empty() {
+        if let Err(e) = runtime.load(&source) {
+            ctx.emit(Event::Notice { message: format!("the action library does not load ({e}); episode {id} uses basic actions only") })?;
+        }
+    }
+    let reset = runtime.reset();
+    ctx.emit(Event::EpisodeStarted {
+        episode: id,
+        iteration: spec.iteration,
+        candidate: spec.candidate,
+        stage: spec.stage,
+        problem: spec.problem.clone(),
+        goal: reset.goal.clone(),
+        observation: reset.observation.clone(),
+        max_steps: spec.max_steps,
+    })?;
+    let learned: Vec<String> = spec.library.actions.iter().map(|a| a.name.clone()).collect();
+    let mut history: Vec<HistoryEntry> = Vec::new();
+    let mut steps: Vec<StepRecord> = Vec::new();
+    let mut success = false;
+    let mut progress = 0.0;
+    let mut runtime = Some(runtime);
+    for step in 0..spec.max_steps {
+        let messages = agent_messages(&ctx.parts, &spec.library, &reset.goal, &reset.observation, &history, spec.react, ctx.settings.memory)
+            .map_err(|e| EngineError::Setup(e.to_string()))?;
+        let reply = ctx
+            .ask(ModelRole::Agent, &format!("agent {} step {}", spec.problem, step + 1), &format!("{id}/step/{step}"), messages, None, 0)
+            .await?;
+        let record = match parse_reply(&reply) {
+            Some(AgentMove::Think(thought)) => StepRecord {
+                reply: reply.clone(),
+                line: format!("Think: {thought}"),
+                action: None,
+                observation: "OK.".into(),
+                valid: true,
+                function: None,
+                substeps: vec![],
+                error: None,
+            },
+            Some(AgentMove::Act(line)) => {
+                let rt = runtime.take().expect("runtime is returned after each step");
+                let to_run = line.clone();
+                let (rt, outcome) = tokio::task::spawn_blocking(move || {
+                    let mut rt = rt;
+                    let outcome = rt.execute(&to_run);
+                    (rt, outcome)
+                })
+                .await
+                .map_err(|e| EngineError::Setup(format!("the action runner crashed: {e}")))?;
+                runtime = Some(rt);
+                let function = (outcome.kind == ActionKind::Learned)
+                    .then(|| line.split('(').next().unwrap_or("").trim().to_string())
+                    .filter(|f| learned.contains(f));
+                progress = outcome.progress;
+                success = outcome.done;
+                StepRecord {
+                    reply: reply.clone(),
+                    line: format!("Action: {line}"),
+                    action: Some(line),
+                    observation: outcome.observation,
+                    valid: outcome.valid,
+                    function,
+                    substeps: outcome.substeps.into_iter().map(|s| SubStep { action: s.action, observation: s.observation, valid: s.valid }).collect(),
+                    error: outcome.error,
+                }
+            }
+            None => StepRecord {
+                reply: reply.clone(),
+                line: format!("Action: {}", reply.lines().next().unwrap_or("").trim()),
+                action: None,
+                observation: "That reply holds no action. Write one action per turn as: Action: <python call>".into(),
+                valid: false,
+                function: None,
+                substeps: vec![],
+                error: None,
+            },
+        };
+        ctx.emit(Event::EpisodeStep {
+            episode: id,
+            step: step + 1,
+            reply: record.reply.clone(),
+            action: record.action.clone().unwrap_or_else(|| record.line.clone()),
+            observation: record.observation.clone(),
+            valid: record.valid,
+            progress,
+            substeps: record.substeps.clone(),
+            error: record.error.clone(),
+        })?;
+        history.push(HistoryEntry { line: record.line.clone(), observation: record.observation.clone() });
+        steps.push(record);
+        if success {
+            break;
+        }
+    }
+    let record = EpisodeRecord { id, problem: spec.problem.clone(), goal: reset.goal, initial: reset.observation, steps, success, progress };
+    let acting: Vec<&StepRecord> = record.acting_steps().collect();
+    let valid_steps = acting.iter().filter(|s| s.valid && !s.failed_inside()).count() as u32;
+    ctx.emit(Event::EpisodeFinished { episode: id, success, steps: acting.len() as u32, valid_steps, progress })?;
+    Ok(record)
+}

@@ -1,0 +1,364 @@
+//! The LearnAct loop: ActionCreation (K samples), then rounds of SolveProblem on the training
+//! problems, scoring, SelectErrorCase and ActionLearn (K proposals, each checked and reviewed),
+//! keeping the best library; then the test stage runs in `learn::mod`.
+
+use futures_util::future::join_all;
+use serde::Serialize;
+
+use crate::agent::{render, Template};
+use crate::llm::Message;
+use crate::run::events::{Event, Library, ModelRole, Phase, ProposalKind, ReviewRequest, Stage};
+
+use super::context::{Context, EngineError};
+use super::episode::{run_episode, EpisodeRecord, EpisodeSpec};
+use super::gate::review;
+use super::library::{describe, merge, validate};
+use super::proposal::{code_blocks, parse_improvement, ImproveKind};
+use super::review::ReviewMode;
+use super::score::{best, score, select_error_case, ErrorCase, Score};
+
+#[derive(Serialize)]
+struct CreateContext<'a> {
+    instruction: &'a str,
+    example: &'a str,
+    action_example: &'a str,
+}
+
+#[derive(Serialize)]
+struct FixContext<'a> {
+    error: &'a str,
+}
+
+#[derive(Serialize)]
+struct LearnContext<'a> {
+    instruction: &'a str,
+    action_example: &'a str,
+    goal: &'a str,
+    module: &'a str,
+    trajectory: &'a str,
+    function: &'a str,
+    error_info: &'a str,
+    substeps: &'a str,
+}
+
+fn setup<E: std::fmt::Display>(e: E) -> EngineError {
+    EngineError::Setup(e.to_string())
+}
+
+/// Asks for code until it passes the checks (or the tries run out), feeding each failure back.
+async fn code_until_valid(
+    ctx: &Context,
+    base: &Library,
+    mut messages: Vec<Message>,
+    purpose: &str,
+    scope: &str,
+    sample: u32,
+    extract: impl Fn(&str) -> Result<String, String>,
+) -> Result<Result<(Vec<crate::python::source::FunctionInfo>, String), String>, EngineError> {
+    let mut last_error = String::new();
+    for attempt in 0..ctx.settings.code_tries.max(1) {
+        let reply = ctx
+            .ask(ModelRole::Learner, purpose, &format!("{scope}/try/{attempt}"), messages.clone(), Some(ctx.settings.sample_temperature), sample)
+            .await?;
+        let error = match extract(&reply) {
+            Ok(code) => match validate(ctx, base, &code).await {
+                Ok(functions) => return Ok(Ok((functions, reply))),
+                Err(e) => e,
+            },
+            Err(e) => return Ok(Err(e)),
+        };
+        last_error = error.clone();
+        messages.push(Message::assistant(reply));
+        messages.push(Message::user(render(Template::FixCode, &FixContext { error: &error }).map_err(setup)?));
+    }
+    Ok(Err(format!("the code still failed after {} tries: {last_error}", ctx.settings.code_tries.max(1))))
+}
+
+/// ActionCreation for sample `k`.
+async fn create_candidate(ctx: &Context, k: u32) -> Result<Option<Library>, EngineError> {
+    let prompt = render(
+        Template::CreateActions,
+        &CreateContext { instruction: &ctx.parts.instruction, example: &ctx.parts.example, action_example: &ctx.parts.action_example },
+    )
+    .map_err(setup)?;
+    let messages = vec![Message::system(ctx.parts.system.clone()), Message::user(prompt)];
+    let extract = |reply: &str| {
+        let code = code_blocks(reply).join("\n");
+        if code.trim().is_empty() {
+            Err("the reply has no python code".to_string())
+        } else {
+            Ok(code)
+        }
+    };
+    match code_until_valid(ctx, &Library::default(), messages, &format!("create actions #{k}"), &format!("create/{k}"), k, extract).await? {
+        Ok((functions, _)) => Ok(Some(describe(ctx, merge(&Library::default(), &functions).0).await?)),
+        Err(reason) => {
+            ctx.emit(Event::ProposalDiscarded { iteration: 0, candidate: k, reason, reply: String::new() })?;
+            Ok(None)
+        }
+    }
+}
+
+fn trajectory_text(episode: &EpisodeRecord, upto: usize) -> String {
+    let mut out = format!("Goal: {}\nObservation: {}\n", episode.goal, episode.initial);
+    for s in episode.steps.iter().take(upto + 1) {
+        out.push_str(&format!("{}\nObservation: {}\n", s.line, s.observation));
+    }
+    out.trim_end().to_string()
+}
+
+fn substeps_text(episode: &EpisodeRecord, case: &ErrorCase) -> String {
+    let step = &episode.steps[case.step];
+    let mut lines: Vec<String> = step.substeps.iter().map(|s| format!("Action: {}\nObservation: {}", s.action, s.observation)).collect();
+    if let Some(e) = &step.error {
+        lines.push(format!("Python error: {e}"));
+    }
+    if lines.is_empty() {
+        "(no basic action ran)".into()
+    } else {
+        lines.join("\n")
+    }
+}
+
+/// One ActionLearn proposal (sample `k`) for the error case.
+async fn propose(ctx: &Context, iteration: u32, k: u32, incumbent: &Library, episode: &EpisodeRecord, case: &ErrorCase) -> Result<Option<(ReviewRequest, Library)>, EngineError> {
+    let module = incumbent.module_source();
+    let trajectory = trajectory_text(episode, case.step);
+    let substeps = substeps_text(episode, case);
+    let prompt = render(
+        Template::LearnAction,
+        &LearnContext {
+            instruction: &ctx.parts.instruction,
+            action_example: &ctx.parts.action_example,
+            goal: &episode.goal,
+            module: &module,
+            trajectory: &trajectory,
+            function: &case.function,
+            error_info: &case.info,
+            substeps: &substeps,
+        },
+    )
+    .map_err(setup)?;
+    let messages = vec![Message::system(ctx.parts.system.clone()), Message::user(prompt)];
+    let scope = format!("learn/{iteration}/{k}");
+    let first = ctx
+        .ask(ModelRole::Learner, &format!("learn #{k}"), &format!("{scope}/try/0"), messages.clone(), Some(ctx.settings.sample_temperature), k)
+        .await?;
+    let improvement = match parse_improvement(&first) {
+        Ok(i) => i,
+        Err(reason) => {
+            ctx.emit(Event::ProposalDiscarded { iteration, candidate: k, reason: format!("unreadable answer: {reason}"), reply: first })?;
+            return Ok(None);
+        }
+    };
+    let failed_case = format!("{trajectory}\n\nAtomic steps of {}:\n{substeps}", case.function);
+    let mut request = ReviewRequest {
+        iteration,
+        candidate: k,
+        kind: ProposalKind::Plan,
+        target: improvement.target.clone(),
+        reason: Some(improvement.reason.clone()),
+        failed_case: Some(failed_case),
+        test_case: improvement.test_case.clone(),
+        current: incumbent.clone(),
+        proposed: incumbent.clone(),
+        edit_error: None,
+    };
+    match improvement.kind {
+        ImproveKind::Plan => {
+            let named = improvement.target.as_deref().filter(|t| incumbent.get(t).is_some());
+            let target = if ctx.settings.note_to_named_function { named.unwrap_or(&case.function) } else { &case.function };
+            let mut library = incumbent.clone();
+            if let Some(a) = library.actions.iter_mut().find(|a| a.name == target) {
+                a.notes.push(improvement.content.clone());
+            }
+            request.target = Some(target.to_string());
+            request.proposed = library.clone();
+            Ok(Some((request, library)))
+        }
+        ImproveKind::Update => {
+            // The first answer is checked as is; failures are fed back for more tries.
+            let code = format!("{}\n{}", improvement.content, improvement.test_case.clone().unwrap_or_default());
+            let checked = match validate(ctx, incumbent, &code).await {
+                Ok(functions) => Ok((functions, first)),
+                Err(error) => {
+                    let mut retry = messages;
+                    retry.push(Message::assistant(first));
+                    retry.push(Message::user(render(Template::FixCode, &FixContext { error: &error }).map_err(setup)?));
+                    let extract = |reply: &str| {
+                        let i = parse_improvement(reply)?;
+                        Ok(format!("{}\n{}", i.content, i.test_case.unwrap_or_default()))
+                    };
+                    let mut ctx_tries = code_until_valid(ctx, incumbent, retry, &format!("learn #{k} fix"), &format!("{scope}/fix"), k, extract).await?;
+                    if let Err(e) = &mut ctx_tries {
+                        *e = format!("{e} (first error: {error})");
+                    }
+                    ctx_tries
+                }
+            };
+            match checked {
+                Ok((functions, _)) => {
+                    let (merged, _) = merge(incumbent, &functions);
+                    let library = describe(ctx, merged).await?;
+                    request.kind = ProposalKind::Update;
+                    request.proposed = library.clone();
+                    Ok(Some((request, library)))
+                }
+                Err(reason) => {
+                    ctx.emit(Event::ProposalDiscarded { iteration, candidate: k, reason, reply: String::new() })?;
+                    Ok(None)
+                }
+            }
+        }
+    }
+}
+
+/// Runs every candidate on every training problem and scores it.
+async fn evaluate(ctx: &Context, iteration: u32, pool: &[Library]) -> Result<Vec<(Vec<EpisodeRecord>, Score)>, EngineError> {
+    ctx.emit(Event::PhaseStarted { iteration, phase: Phase::Solve })?;
+    let jobs = pool.iter().enumerate().map(|(c, library)| async move {
+        let episodes = join_all(ctx.settings.train.iter().map(|problem| {
+            let spec = EpisodeSpec {
+                iteration,
+                candidate: Some(c as u32),
+                stage: Stage::Train,
+                problem: problem.clone(),
+                max_steps: ctx.settings.learn_max_steps,
+                react: false,
+                library: library.clone(),
+                tag: String::new(),
+            };
+            async move { run_episode(ctx, &spec).await }
+        }))
+        .await
+        .into_iter()
+        .collect::<Result<Vec<_>, _>>()?;
+        let s = score(&episodes, ctx.settings.scoring);
+        ctx.emit(Event::CandidateScored { iteration, candidate: c as u32, p_succ: s.p_succ, p_stepacc: s.p_stepacc, mu: s.mu })?;
+        Ok::<_, EngineError>((episodes, s))
+    });
+    join_all(jobs).await.into_iter().collect()
+}
+
+/// The learning stage of LearnAct. Returns the learned library.
+pub async fn learn(ctx: &Context) -> Result<Library, EngineError> {
+    let k = ctx.settings.samples.max(1);
+    let ask_each = ctx.settings.review == ReviewMode::Each;
+    ctx.emit(Event::PhaseStarted { iteration: 0, phase: Phase::Create })?;
+    let created = join_all((0..k).map(|i| create_candidate(ctx, i))).await;
+    let mut pool: Vec<Library> = Vec::new();
+    let mut kinds: Vec<ProposalKind> = Vec::new();
+    for (i, c) in created.into_iter().enumerate() {
+        let Some(library) = c? else { continue };
+        let library = if ask_each {
+            let request = ReviewRequest {
+                iteration: 0,
+                candidate: i as u32,
+                kind: ProposalKind::Creation,
+                target: None,
+                reason: None,
+                failed_case: None,
+                test_case: None,
+                current: Library::default(),
+                proposed: library,
+                edit_error: None,
+            };
+            match review(ctx, &format!("create/{i}"), request).await? {
+                Some(l) => l,
+                None => continue,
+            }
+        } else {
+            library
+        };
+        ctx.emit(Event::CandidateAdded { iteration: 0, candidate: pool.len() as u32, kind: ProposalKind::Creation, library: library.clone() })?;
+        pool.push(library);
+        kinds.push(ProposalKind::Creation);
+    }
+    if pool.is_empty() {
+        return Err(EngineError::NoCandidates(format!("all {k} samples were discarded or rejected")));
+    }
+    let mut incumbent: Option<Library> = None;
+    let mut version = 0;
+    for iteration in 0..=ctx.settings.iterations {
+        let results = evaluate(ctx, iteration, &pool).await?;
+        let scores: Vec<Score> = results.iter().map(|(_, s)| *s).collect();
+        let mut order: Vec<usize> = (0..pool.len()).collect();
+        // Best first, ties in pool order (the incumbent is first from the second round on).
+        order.sort_by(|&a, &b| scores[b].mu.partial_cmp(&scores[a].mu).unwrap_or(std::cmp::Ordering::Equal).then(a.cmp(&b)));
+        debug_assert_eq!(Some(order[0]), best(&scores));
+        let mut chosen = None;
+        for &c in &order {
+            let is_incumbent = incumbent.is_some() && c == 0;
+            if ctx.settings.review != ReviewMode::Best || is_incumbent {
+                chosen = Some((c, pool[c].clone()));
+                break;
+            }
+            let request = ReviewRequest {
+                iteration,
+                candidate: c as u32,
+                kind: kinds[c],
+                target: None,
+                reason: Some(format!("the best candidate of round {iteration} (μ = {:.3})", scores[c].mu)),
+                failed_case: None,
+                test_case: None,
+                current: incumbent.clone().unwrap_or_default(),
+                proposed: pool[c].clone(),
+                edit_error: None,
+            };
+            if let Some(l) = review(ctx, &format!("best/{iteration}/{c}"), request).await? {
+                chosen = Some((c, l));
+                break;
+            }
+        }
+        let Some((c, library)) = chosen else {
+            return Err(EngineError::NoCandidates("every candidate was rejected".into()));
+        };
+        let (episodes, s) = &results[c];
+        let changed = incumbent.as_ref() != Some(&library);
+        if changed || version == 0 {
+            version += 1;
+            if let Some(dir) = &ctx.run_dir {
+                dir.write_library(version, &library)?;
+            }
+            ctx.emit(Event::LibraryAdopted { iteration, candidate: c as u32, version, mu: s.mu, library: library.clone() })?;
+        }
+        incumbent = Some(library.clone());
+        if iteration == ctx.settings.iterations {
+            break;
+        }
+        let Some(case) = select_error_case(episodes, ctx.settings.scoring) else {
+            ctx.emit(Event::LearningConverged { iteration })?;
+            break;
+        };
+        let episode = &episodes[case.episode];
+        ctx.emit(Event::ErrorCaseSelected {
+            iteration,
+            episode: episode.id,
+            step: case.step as u32 + 1,
+            substep: case.substep.map(|s| s as u32),
+            function: case.function.clone(),
+            info: case.info.clone(),
+        })?;
+        ctx.emit(Event::PhaseStarted { iteration: iteration + 1, phase: Phase::Learn })?;
+        let proposals = join_all((0..k).map(|i| propose(ctx, iteration + 1, i, &library, episode, &case))).await;
+        pool = vec![library.clone()];
+        kinds = vec![ProposalKind::Incumbent];
+        ctx.emit(Event::CandidateAdded { iteration: iteration + 1, candidate: 0, kind: ProposalKind::Incumbent, library: library.clone() })?;
+        for (i, p) in proposals.into_iter().enumerate() {
+            let Some((request, proposed)) = p? else { continue };
+            let kind = request.kind;
+            let proposed = if ask_each {
+                match review(ctx, &format!("learn/{}/{i}", iteration + 1), request).await? {
+                    Some(l) => l,
+                    None => continue,
+                }
+            } else {
+                proposed
+            };
+            ctx.emit(Event::CandidateAdded { iteration: iteration + 1, candidate: pool.len() as u32, kind, library: proposed.clone() })?;
+            pool.push(proposed);
+            kinds.push(kind);
+        }
+    }
+    Ok(incumbent.unwrap_or_default())
+}

@@ -1,0 +1,128 @@
+//! The engine: LearnAct (ActionCreation, SolveProblem, scoring, SelectErrorCase, ActionLearn)
+//! and the baselines, run headless. It emits events and asks a reviewer; it never knows who
+//! watches (the TUI, headless progress, a test).
+
+pub mod baselines;
+pub mod context;
+pub mod emitter;
+pub mod episode;
+pub mod gate;
+pub mod learnact;
+pub mod library;
+pub mod proposal;
+pub mod review;
+pub mod score;
+pub mod settings;
+
+use futures_util::future::join_all;
+
+use crate::run::events::{Event, Library, Phase, ProblemResult, Results, Stage, EVENT_SCHEMA};
+
+pub use context::{Context, EngineError};
+pub use settings::{Method, Preset, RunSettings};
+
+use episode::{run_episode, EpisodeSpec};
+
+/// The event that opens a run's log.
+pub fn run_started(ctx: &Context) -> Event {
+    let s = &ctx.settings;
+    Event::RunStarted {
+        schema: EVENT_SCHEMA,
+        run_id: s.run_id.clone(),
+        env: s.env.clone(),
+        method: s.method.to_string(),
+        preset: s.preset.to_string(),
+        agent_model: ctx.agent.label.clone(),
+        learner_model: ctx.learner.label.clone(),
+        samples: s.samples,
+        iterations: s.iterations,
+        seed: s.seed,
+        review: s.review.to_string(),
+        train: s.train.clone(),
+        test: s.test.clone(),
+    }
+}
+
+/// The learning stage of the configured method.
+pub async fn train(ctx: &Context) -> Result<Library, EngineError> {
+    match ctx.settings.method {
+        Method::Learnact => learnact::learn(ctx).await,
+        Method::Act | Method::React | Method::Codeaspolicy => Ok(Library::default()),
+        Method::ActReflexion => baselines::reflexion_policy(ctx, false).await,
+        Method::ReactReflexion => baselines::reflexion_policy(ctx, true).await,
+        Method::Voyager => baselines::voyager_skills(ctx).await,
+    }
+}
+
+/// The test stage with a learned library.
+pub async fn test(ctx: &Context, library: &Library) -> Result<Results, EngineError> {
+    let s = &ctx.settings;
+    ctx.emit(Event::PhaseStarted { iteration: s.iterations, phase: Phase::Test })?;
+    let jobs = s.test.iter().map(|problem| async move {
+        if s.method == Method::Codeaspolicy {
+            return baselines::code_as_policy(ctx, problem).await;
+        }
+        let library = if s.method == Method::Voyager {
+            let goal = ctx.environment(problem)?.reset().goal;
+            baselines::retrieve(library, &goal, 3)
+        } else {
+            library.clone()
+        };
+        let spec = EpisodeSpec {
+            iteration: s.iterations,
+            candidate: None,
+            stage: Stage::Test,
+            problem: problem.clone(),
+            max_steps: s.test_max_steps,
+            react: s.method.reacts(),
+            library,
+            tag: String::new(),
+        };
+        let e = run_episode(ctx, &spec).await?;
+        let acting: Vec<_> = e.acting_steps().collect();
+        Ok(ProblemResult {
+            problem: problem.clone(),
+            success: e.success,
+            progress: e.progress,
+            steps: acting.len() as u32,
+            valid_steps: acting.iter().filter(|st| st.valid && !st.failed_inside()).count() as u32,
+        })
+    });
+    let problems = join_all(jobs).await.into_iter().collect::<Result<Vec<_>, EngineError>>()?;
+    Ok(summarize(ctx, problems))
+}
+
+fn summarize(ctx: &Context, problems: Vec<ProblemResult>) -> Results {
+    let n = problems.len().max(1) as f64;
+    let steps: u32 = problems.iter().map(|p| p.steps).sum();
+    let valid: u32 = problems.iter().map(|p| p.valid_steps).sum();
+    Results {
+        env: ctx.settings.env.clone(),
+        method: ctx.settings.method.to_string(),
+        model: ctx.agent.label.clone(),
+        success_rate: problems.iter().filter(|p| p.success).count() as f64 / n,
+        progress_rate: problems.iter().map(|p| p.progress).sum::<f64>() / n,
+        step_accuracy: if steps == 0 { 0.0 } else { f64::from(valid) / f64::from(steps) },
+        problems,
+    }
+}
+
+/// A whole run: the opening event, learning, testing, results on disk, the closing event. A
+/// failure is logged as `run_failed` (the run stays resumable) and returned.
+pub async fn run(ctx: &Context) -> Result<Results, EngineError> {
+    ctx.emit(run_started(ctx))?;
+    let outcome = async {
+        let library = train(ctx).await?;
+        let results = test(ctx, &library).await?;
+        if let Some(dir) = &ctx.run_dir {
+            dir.write_results(&results)?;
+        }
+        ctx.emit(Event::RunFinished { results: results.clone() })?;
+        Ok::<_, EngineError>(results)
+    }
+    .await;
+    if let Err(e) = &outcome {
+        let _ = ctx.emit(Event::RunFailed { error: e.to_string() });
+    }
+    outcome
+}

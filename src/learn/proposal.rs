@@ -1,0 +1,152 @@
+//! Reading what the learner wrote: fenced Python blocks, and ActionLearn's
+//! `Failed reason / Improve: Update|Plan: [function] / Content / Test case` answers. Models vary
+//! case, spacing, brackets and markdown around these labels; all of that is accepted. A reply
+//! that cannot be read is an error value with a reason, never a panic.
+
+use regex::Regex;
+use std::sync::LazyLock;
+
+/// Every fenced code block that is Python or unlabelled, in order.
+pub fn code_blocks(text: &str) -> Vec<String> {
+    static FENCE: LazyLock<Regex> = LazyLock::new(|| Regex::new(r"(?s)```[ \t]*(python|py|python3)?[ \t]*\r?\n(.*?)```").unwrap());
+    FENCE.captures_iter(text).map(|c| c[2].trim_end().to_string() + "\n").collect()
+}
+
+/// The kind of improvement.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ImproveKind {
+    Update,
+    Plan,
+}
+
+/// A parsed ActionLearn answer.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Improvement {
+    pub reason: String,
+    pub kind: ImproveKind,
+    /// The function named after `Update:`/`Plan:`, if any.
+    pub target: Option<String>,
+    /// For an Update the new code (every block in Content); for a Plan the note.
+    pub content: String,
+    /// The test-case code of an Update.
+    pub test_case: Option<String>,
+}
+
+fn label(text: &str, name: &str) -> Option<(usize, usize)> {
+    // `name:` at the start of a line, any case, optional markdown emphasis or heading marks.
+    let pattern = format!(r"(?im)^[ \t>#*_-]*{}[ \t*_]*:[ \t*_]*", regex::escape(name).replace(r"\ ", r"[ \t]+"));
+    let re = Regex::new(&pattern).ok()?;
+    re.find(text).map(|m| (m.start(), m.end()))
+}
+
+/// Parses an ActionLearn reply. The reply may or may not repeat the "Failed reason:" that the
+/// prompt ends with.
+pub fn parse_improvement(reply: &str) -> Result<Improvement, String> {
+    let text = if label(reply, "failed reason").is_some() { reply.to_string() } else { format!("Failed reason: {reply}") };
+    let (_, reason_start) = label(&text, "failed reason").ok_or("no 'Failed reason:'")?;
+    let (improve_start, improve_end) = label(&text, "improve").ok_or("the reply has no 'Improve:' line")?;
+    if improve_start < reason_start {
+        return Err("'Improve:' comes before 'Failed reason:'".into());
+    }
+    let reason = text[reason_start..improve_start].trim().to_string();
+    let improve_line = text[improve_end..].lines().next().unwrap_or("").trim();
+    let lower = improve_line.to_ascii_lowercase();
+    let kind = match (lower.find("update"), lower.find("plan")) {
+        (Some(u), Some(p)) => {
+            if u < p {
+                ImproveKind::Update
+            } else {
+                ImproveKind::Plan
+            }
+        }
+        (Some(_), None) => ImproveKind::Update,
+        (None, Some(_)) => ImproveKind::Plan,
+        (None, None) => return Err(format!("'Improve:' names neither Update nor Plan: '{improve_line}'")),
+    };
+    static NAME: LazyLock<Regex> = LazyLock::new(|| Regex::new(r"[A-Za-z_][A-Za-z0-9_]*").unwrap());
+    let after_kind = {
+        let k = if kind == ImproveKind::Update { "update" } else { "plan" };
+        let i = lower.find(k).map(|i| i + k.len()).unwrap_or(0);
+        &improve_line[i..]
+    };
+    let target = NAME.find(after_kind).map(|m| m.as_str().to_string()).filter(|n| !["the", "target", "function"].contains(&n.to_ascii_lowercase().as_str()));
+    let content_at = label(&text, "content");
+    let test_at = label(&text, "test case");
+    let content = match content_at {
+        Some((_, start)) => {
+            let end = test_at.map(|(s, _)| s).filter(|&s| s > start).unwrap_or(text.len());
+            text[start..end].to_string()
+        }
+        None => text[improve_end..].to_string(),
+    };
+    let test_case = test_at.map(|(_, s)| code_blocks(&text[s..]).join("\n")).filter(|t| !t.trim().is_empty());
+    let content = match kind {
+        ImproveKind::Update => {
+            let code = code_blocks(&content).join("\n");
+            if code.trim().is_empty() {
+                return Err("an Update without code in a python fence".into());
+            }
+            code
+        }
+        ImproveKind::Plan => {
+            let note = content.trim().replace("\n\n", "\n");
+            if note.is_empty() {
+                return Err("a Plan without a note".into());
+            }
+            note
+        }
+    };
+    Ok(Improvement { reason, kind, target, content, test_case })
+}
+
+/// Cleans a description reply: one line, no `Instruction:` label, no leading "Sure".
+pub fn clean_description(reply: &str) -> String {
+    let mut lines: Vec<&str> = reply.lines().collect();
+    if lines.first().is_some_and(|l| l.contains("Sure") || l.contains("Absolutely")) && lines.len() > 1 {
+        lines.remove(0);
+    }
+    let text = lines.join(" ");
+    let text = text.trim();
+    let text = text.strip_prefix("Instruction:").unwrap_or(text).trim();
+    text.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn finds_every_python_block() {
+        let t = "a\n```python\ndef f():\n    pass\n```\ntext\n```\nf()\n```\n```json\n{}\n```";
+        assert_eq!(code_blocks(t), vec!["def f():\n    pass\n".to_string(), "f()\n".to_string()]);
+    }
+
+    #[test]
+    fn parses_updates_and_plans_tolerantly() {
+        let update = "The arm was full.\n**Improve:** update : ['pickup_and_stack']\nContent: fixed\n```python\ndef pickup_and_stack(b, t):\n    Pickup(b)\n    Stack(b, t)\n```\nTest Case:\n```python\npickup_and_stack('b1','b2')\n```";
+        let i = parse_improvement(update).unwrap();
+        assert_eq!(i.kind, ImproveKind::Update);
+        assert_eq!(i.target.as_deref(), Some("pickup_and_stack"));
+        assert_eq!(i.reason, "The arm was full.");
+        assert!(i.content.starts_with("def pickup_and_stack"));
+        assert_eq!(i.test_case.as_deref(), Some("pickup_and_stack('b1','b2')\n"));
+
+        let plan = "Failed reason: wrong order\nimprove: Plan: [move_block]\ncontent: Check that the target is clear.\n\nThen call it.";
+        let p = parse_improvement(plan).unwrap();
+        assert_eq!((p.kind, p.target.as_deref()), (ImproveKind::Plan, Some("move_block")));
+        assert_eq!(p.content, "Check that the target is clear.\nThen call it.");
+    }
+
+    #[test]
+    fn unreadable_replies_are_errors() {
+        assert!(parse_improvement("I am not sure.").is_err());
+        assert!(parse_improvement("Failed reason: x\nImprove: Rewrite everything").is_err());
+        assert!(parse_improvement("Failed reason: x\nImprove: Update: [f]\nContent: no code here").is_err());
+        assert!(parse_improvement("").is_err());
+    }
+
+    #[test]
+    fn descriptions_are_one_line() {
+        assert_eq!(clean_description("Sure, here it is:\nInstruction: Use f\nto do g."), "Use f to do g.");
+    }
+}

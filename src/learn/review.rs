@@ -1,0 +1,114 @@
+//! The human review gate: before a proposal enters the candidate pool or the action space the
+//! engine asks a [`Reviewer`]. Reviewers answer through a oneshot channel, so the interactive
+//! one (the TUI) can take its time while the engine waits without blocking a thread.
+
+use std::collections::VecDeque;
+use std::sync::Mutex;
+
+use serde::{Deserialize, Serialize};
+use tokio::sync::{mpsc, oneshot};
+
+use crate::run::events::{ReviewDecision, ReviewRequest};
+
+/// When the engine asks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum ReviewMode {
+    /// Accept everything without asking.
+    #[default]
+    Auto,
+    /// Ask about every proposal.
+    Each,
+    /// Ask only about the winner of an iteration, before it is adopted.
+    Best,
+}
+
+impl std::fmt::Display for ReviewMode {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            ReviewMode::Auto => "auto",
+            ReviewMode::Each => "each",
+            ReviewMode::Best => "best",
+        })
+    }
+}
+
+/// Someone who decides about proposals.
+pub trait Reviewer: Send + Sync {
+    /// A short name recorded with each decision (`tui`, `auto`, `scripted`).
+    fn name(&self) -> &str;
+    /// Asks about one proposal; the answer arrives on the returned channel. A dropped sender
+    /// means the reviewer went away (the run stops and can be resumed).
+    fn ask(&self, review: u64, request: &ReviewRequest) -> oneshot::Receiver<ReviewDecision>;
+}
+
+/// Accepts everything.
+pub struct AutoReviewer;
+
+impl Reviewer for AutoReviewer {
+    fn name(&self) -> &str {
+        "auto"
+    }
+    fn ask(&self, _review: u64, _request: &ReviewRequest) -> oneshot::Receiver<ReviewDecision> {
+        let (tx, rx) = oneshot::channel();
+        let _ = tx.send(ReviewDecision::Accept);
+        rx
+    }
+}
+
+/// Answers from a fixed list of decisions, then accepts (for tests). Records what it was asked.
+#[derive(Default)]
+pub struct ScriptedReviewer {
+    decisions: Mutex<VecDeque<ReviewDecision>>,
+    pub asked: Mutex<Vec<ReviewRequest>>,
+}
+
+impl ScriptedReviewer {
+    pub fn new(decisions: impl IntoIterator<Item = ReviewDecision>) -> ScriptedReviewer {
+        ScriptedReviewer { decisions: Mutex::new(decisions.into_iter().collect()), asked: Mutex::new(Vec::new()) }
+    }
+}
+
+impl Reviewer for ScriptedReviewer {
+    fn name(&self) -> &str {
+        "scripted"
+    }
+    fn ask(&self, _review: u64, request: &ReviewRequest) -> oneshot::Receiver<ReviewDecision> {
+        self.asked.lock().expect("asked").push(request.clone());
+        let decision = self.decisions.lock().expect("decisions").pop_front().unwrap_or(ReviewDecision::Accept);
+        let (tx, rx) = oneshot::channel();
+        let _ = tx.send(decision);
+        rx
+    }
+}
+
+/// A proposal waiting for a person, as the TUI receives it.
+pub struct ReviewTicket {
+    pub review: u64,
+    pub request: ReviewRequest,
+    pub reply: oneshot::Sender<ReviewDecision>,
+}
+
+/// Sends each question to an interactive front end as a [`ReviewTicket`].
+pub struct ChannelReviewer {
+    tickets: mpsc::UnboundedSender<ReviewTicket>,
+}
+
+impl ChannelReviewer {
+    pub fn new() -> (ChannelReviewer, mpsc::UnboundedReceiver<ReviewTicket>) {
+        let (tx, rx) = mpsc::unbounded_channel();
+        (ChannelReviewer { tickets: tx }, rx)
+    }
+}
+
+impl Reviewer for ChannelReviewer {
+    fn name(&self) -> &str {
+        "tui"
+    }
+    fn ask(&self, review: u64, request: &ReviewRequest) -> oneshot::Receiver<ReviewDecision> {
+        let (tx, rx) = oneshot::channel();
+        // If the front end is gone the ticket (and its sender) is dropped, which the engine sees.
+        let _ = self.tickets.send(ReviewTicket { review, request: request.clone(), reply: tx });
+        rx
+    }
+}

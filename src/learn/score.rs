@@ -1,0 +1,136 @@
+//! Scoring candidates and finding the error case to learn from. The default score counts a
+//! learned call as a failed step when any of its sub-steps failed; the original's score looks
+//! only at the call's final observation, so failures hidden inside a call never count and
+//! never become error cases. Both are here, chosen by the preset.
+
+use super::episode::{EpisodeRecord, StepRecord};
+use super::settings::Scoring;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Score {
+    pub p_succ: f64,
+    pub p_stepacc: f64,
+    pub mu: f64,
+}
+
+fn step_ok(step: &StepRecord, scoring: Scoring) -> bool {
+    match scoring {
+        Scoring::SuccessPlusStepAccuracy => step.valid && !step.failed_inside(),
+        Scoring::OriginalCallRatio => step.valid,
+    }
+}
+
+pub fn score(episodes: &[EpisodeRecord], scoring: Scoring) -> Score {
+    if episodes.is_empty() {
+        return Score { p_succ: 0.0, p_stepacc: 0.0, mu: 0.0 };
+    }
+    let p_succ = episodes.iter().filter(|e| e.success).count() as f64 / episodes.len() as f64;
+    let steps: Vec<&StepRecord> = episodes.iter().flat_map(|e| e.acting_steps()).collect();
+    match scoring {
+        Scoring::SuccessPlusStepAccuracy => {
+            let ok = steps.iter().filter(|s| step_ok(s, scoring)).count();
+            let p_stepacc = if steps.is_empty() { 0.0 } else { ok as f64 / steps.len() as f64 };
+            Score { p_succ, p_stepacc, mu: p_succ + p_stepacc }
+        }
+        Scoring::OriginalCallRatio => {
+            let calls: Vec<&&StepRecord> = steps.iter().filter(|s| s.function.is_some()).collect();
+            let good = calls.iter().filter(|s| step_ok(s, scoring)).count() as f64;
+            let correction = if calls.is_empty() { 0.0 } else { good / calls.len() as f64 };
+            let call_ratio = if steps.is_empty() { 0.0 } else { good / steps.len() as f64 };
+            let p_stepacc = correction + call_ratio;
+            Score { p_succ, p_stepacc, mu: p_succ + p_stepacc }
+        }
+    }
+}
+
+/// The best candidate: the first maximum, so ties keep the earlier one (the incumbent comes
+/// first in the pool).
+pub fn best(scores: &[Score]) -> Option<usize> {
+    let mut best: Option<usize> = None;
+    for (i, s) in scores.iter().enumerate() {
+        if best.is_none_or(|b| s.mu > scores[b].mu + 1e-12) {
+            best = Some(i);
+        }
+    }
+    best
+}
+
+/// The failing step chosen for ActionLearn.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ErrorCase {
+    pub episode: usize,
+    pub step: usize,
+    /// The first failing sub-step inside the learned call.
+    pub substep: Option<usize>,
+    pub function: String,
+    /// A short statement of the error.
+    pub info: String,
+}
+
+/// The first failed training episode (in training order) with a failed learned call, and its
+/// first such call.
+pub fn select_error_case(episodes: &[EpisodeRecord], scoring: Scoring) -> Option<ErrorCase> {
+    for (ei, episode) in episodes.iter().enumerate() {
+        if episode.success {
+            continue;
+        }
+        for (si, step) in episode.steps.iter().enumerate() {
+            let Some(function) = &step.function else { continue };
+            if step_ok(step, scoring) {
+                continue;
+            }
+            let substep = step.substeps.iter().position(|s| !s.valid);
+            let info = match (&step.error, substep) {
+                (_, Some(i)) => format!("step {} of the call, {}, was not valid", i + 1, step.substeps[i].action),
+                (Some(e), None) => e.lines().last().unwrap_or(e).to_string(),
+                (None, None) => step.observation.split('.').next().unwrap_or("").to_string(),
+            };
+            return Some(ErrorCase { episode: ei, step: si, substep, function: function.clone(), info });
+        }
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::run::events::SubStep;
+
+    fn step(function: Option<&str>, valid: bool, inner: &[bool]) -> StepRecord {
+        StepRecord {
+            reply: String::new(),
+            line: "Action: x".into(),
+            action: Some("x".into()),
+            observation: if valid { "fine".into() } else { "The action is not valid.".into() },
+            valid,
+            function: function.map(String::from),
+            substeps: inner.iter().map(|&v| SubStep { action: "A()".into(), observation: String::new(), valid: v }).collect(),
+            error: None,
+        }
+    }
+
+    fn episode(success: bool, steps: Vec<StepRecord>) -> EpisodeRecord {
+        EpisodeRecord { id: 0, problem: "p".into(), goal: String::new(), initial: String::new(), steps, success, progress: 0.0 }
+    }
+
+    #[test]
+    fn hidden_sub_step_failures_count_only_in_the_default_score() {
+        // A learned call whose first sub-step failed and whose last one succeeded.
+        let eps = vec![episode(false, vec![step(Some("f"), true, &[false, true]), step(None, true, &[])])];
+        let default = score(&eps, Scoring::SuccessPlusStepAccuracy);
+        assert_eq!((default.p_succ, default.p_stepacc), (0.0, 0.5));
+        let original = score(&eps, Scoring::OriginalCallRatio);
+        assert_eq!(original.p_stepacc, 1.0 + 0.5);
+        assert!(select_error_case(&eps, Scoring::OriginalCallRatio).is_none());
+        let case = select_error_case(&eps, Scoring::SuccessPlusStepAccuracy).unwrap();
+        assert_eq!((case.step, case.substep, case.function.as_str()), (0, Some(0), "f"));
+    }
+
+    #[test]
+    fn ties_keep_the_first() {
+        let s = |mu| Score { p_succ: 0.0, p_stepacc: mu, mu };
+        assert_eq!(best(&[s(1.0), s(1.0), s(0.5)]), Some(0));
+        assert_eq!(best(&[s(1.0), s(1.5)]), Some(1));
+        assert_eq!(best(&[]), None);
+    }
+}

@@ -1,0 +1,177 @@
+//! The settings of a run: which method, which preset of the algorithm's choices, the models,
+//! and every number the original code hard-wired. The whole struct is written to `run.toml`
+//! (without secrets), which is all `resume` needs.
+
+use serde::{Deserialize, Serialize};
+
+use crate::env::Dialect;
+
+use super::review::ReviewMode;
+
+/// The learning method or baseline.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum Method {
+    Learnact,
+    Act,
+    React,
+    #[value(name = "act+reflexion")]
+    #[serde(rename = "act+reflexion")]
+    ActReflexion,
+    #[value(name = "react+reflexion")]
+    #[serde(rename = "react+reflexion")]
+    ReactReflexion,
+    Codeaspolicy,
+    Voyager,
+}
+
+impl Method {
+    pub const ALL: [Method; 7] =
+        [Method::Learnact, Method::Act, Method::React, Method::ActReflexion, Method::ReactReflexion, Method::Codeaspolicy, Method::Voyager];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Learnact => "learnact",
+            Method::Act => "act",
+            Method::React => "react",
+            Method::ActReflexion => "act+reflexion",
+            Method::ReactReflexion => "react+reflexion",
+            Method::Codeaspolicy => "codeaspolicy",
+            Method::Voyager => "voyager",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<Method> {
+        Method::ALL.into_iter().find(|m| m.name() == s.trim())
+    }
+
+    /// Whether the agent thinks before acting (ReAct style).
+    pub fn reacts(self) -> bool {
+        matches!(self, Method::React | Method::ReactReflexion)
+    }
+}
+
+impl std::fmt::Display for Method {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// Named sets of the algorithm's choices.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum Preset {
+    /// Our defaults, which fix the original code's quirks.
+    #[default]
+    Improved,
+    /// The original code's choices, for reproducing the paper.
+    LearnactPaper,
+}
+
+impl std::fmt::Display for Preset {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Preset::Improved => "improved",
+            Preset::LearnactPaper => "learnact-paper",
+        })
+    }
+}
+
+/// How a candidate is scored.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Scoring {
+    /// μ = success rate + share of valid steps, where a learned call counts as invalid when any
+    /// of its sub-steps failed.
+    SuccessPlusStepAccuracy,
+    /// The original code: success + (valid learned calls / learned calls) + (valid learned
+    /// calls / all steps), judging a learned call by its final observation only.
+    OriginalCallRatio,
+}
+
+/// One model role as configured (no secrets).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ModelChoice {
+    pub model: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub base_url: Option<String>,
+    pub temperature: f32,
+    pub top_p: f32,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_tokens: Option<u32>,
+    #[serde(default)]
+    pub stop: Vec<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seed: Option<u64>,
+}
+
+impl ModelChoice {
+    pub fn scripted() -> ModelChoice {
+        ModelChoice { model: "scripted".into(), base_url: None, temperature: 0.0, top_p: 1.0, max_tokens: None, stop: vec![], seed: None }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunSettings {
+    pub run_id: String,
+    pub env: String,
+    pub dialect: Dialect,
+    pub method: Method,
+    pub preset: Preset,
+    pub agent: ModelChoice,
+    pub learner: ModelChoice,
+    /// K: samples per creation and per learning step.
+    pub samples: u32,
+    /// Learning iterations (ActionLearn rounds); the paper's best is 2.
+    pub iterations: u32,
+    pub seed: u64,
+    pub review: ReviewMode,
+    pub train: Vec<String>,
+    pub test: Vec<String>,
+    pub learn_max_steps: u32,
+    pub test_max_steps: u32,
+    /// How many earlier turns the agent prompt shows.
+    pub memory: usize,
+    /// Tries for learner code that fails to run (the first try included).
+    pub code_tries: u32,
+    /// Temperature of the learner's K samples.
+    pub sample_temperature: f32,
+    pub scoring: Scoring,
+    /// Plan notes go to the function the reply names (else to the function that failed).
+    pub note_to_named_function: bool,
+    /// Simulated latency of the scripted model per call, in milliseconds.
+    #[serde(default)]
+    pub scripted_latency_ms: u64,
+}
+
+impl RunSettings {
+    /// Settings for `method` on `env` with a preset's choices; `train`/`all` are the
+    /// environment's default split and all its problems.
+    pub fn new(run_id: String, env: &str, method: Method, preset: Preset, train: Vec<String>, all: &[String]) -> RunSettings {
+        let paper = preset == Preset::LearnactPaper;
+        let test: Vec<String> = if paper { all.to_vec() } else { all.iter().filter(|p| !train.contains(p)).cloned().collect() };
+        RunSettings {
+            run_id,
+            env: env.to_string(),
+            dialect: Dialect::Clean,
+            method,
+            preset,
+            agent: ModelChoice::scripted(),
+            learner: ModelChoice::scripted(),
+            samples: 4,
+            iterations: 2,
+            seed: 0,
+            review: ReviewMode::Auto,
+            train,
+            test,
+            learn_max_steps: if paper { 10 } else { 30 },
+            test_max_steps: 30,
+            memory: 20,
+            code_tries: 4,
+            sample_temperature: if paper { 0.0 } else { 0.7 },
+            scoring: if paper { Scoring::OriginalCallRatio } else { Scoring::SuccessPlusStepAccuracy },
+            note_to_named_function: !paper,
+            scripted_latency_ms: 0,
+        }
+    }
+}
