@@ -1,8 +1,14 @@
 //! The command line: parses arguments with clap and hands each subcommand to the layers below.
 //! Every failure reaches the user as one sentence on stderr and a non-zero exit status.
 
+mod bench;
+mod console_review;
 mod envs;
+mod models;
 mod play;
+mod run_cmd;
+mod runs;
+mod ui;
 
 use std::process::ExitCode;
 
@@ -27,6 +33,27 @@ enum Command {
     },
     /// Play an environment by hand, or drive it with one action per line on stdin.
     Play(play::PlayArgs),
+    /// Learn actions on an environment's training problems, then test them.
+    Train(run_cmd::TrainArgs),
+    /// Continue a stopped or killed run without repeating finished model calls.
+    Resume(run_cmd::ResumeArgs),
+    /// Run the test stage again with a run's learned actions.
+    Eval(run_cmd::EvalArgs),
+    /// Methods × environments × seeds, summarised as a results table.
+    Bench(bench::BenchArgs),
+    /// List the runs under a folder.
+    Runs {
+        #[arg(long, default_value = "runs")]
+        root: std::path::PathBuf,
+        #[arg(long)]
+        json: bool,
+    },
+    /// Write a run's learned actions as a Python module (stdout, or FILE plus FILE.json).
+    Export {
+        dir: std::path::PathBuf,
+        #[arg(long)]
+        out: Option<std::path::PathBuf>,
+    },
     /// Internal: write the shipped problem sets from the seeded generators.
     #[command(name = "__generate-problems", hide = true)]
     GenerateProblems {
@@ -73,6 +100,12 @@ pub fn main() -> ExitCode {
     let result = match cli.command {
         Some(Command::Envs { json }) => envs::run(json),
         Some(Command::Play(args)) => play::run(&args),
+        Some(Command::Train(args)) => run_cmd::train(&args),
+        Some(Command::Resume(args)) => run_cmd::resume(&args),
+        Some(Command::Eval(args)) => run_cmd::eval(&args),
+        Some(Command::Bench(args)) => bench::run(&args),
+        Some(Command::Runs { root, json }) => runs::list(&root, json),
+        Some(Command::Export { dir, out }) => runs::export(&dir, out.as_ref()),
         Some(Command::GenerateProblems { out }) => generate_problems(&out),
         Some(Command::SandboxWorker) => return ExitCode::from(crate::python::worker::worker_main() as u8),
         None => {

@@ -67,13 +67,16 @@ pub struct ErrorCase {
     pub info: String,
 }
 
-/// The first failed training episode (in training order) with a failed learned call, and its
-/// first such call.
+/// The first training episode (in training order) with a failed learned call, and its first
+/// such call. The default scoring looks at unsolved episodes first; the original takes the
+/// first episode in order, solved or not.
 pub fn select_error_case(episodes: &[EpisodeRecord], scoring: Scoring) -> Option<ErrorCase> {
-    for (ei, episode) in episodes.iter().enumerate() {
-        if episode.success {
-            continue;
-        }
+    let mut order: Vec<usize> = (0..episodes.len()).collect();
+    if scoring == Scoring::SuccessPlusStepAccuracy {
+        order.sort_by_key(|&i| episodes[i].success);
+    }
+    for ei in order {
+        let episode = &episodes[ei];
         for (si, step) in episode.steps.iter().enumerate() {
             let Some(function) = &step.function else { continue };
             if step_ok(step, scoring) {

@@ -90,7 +90,7 @@ fn create(k: &Knowledge, attempts: usize, rng: &mut fastrand::Rng) -> String {
     for (i, f) in chosen.iter().enumerate() {
         let flaw = if misspell && i == 0 {
             Flaw::Misspelt
-        } else if rng.f32() < 0.4 {
+        } else if rng.f32() < 0.6 {
             random_flaw(f, rng)
         } else {
             Flaw::None

@@ -1,0 +1,327 @@
+//! `learnact train`, `resume` and `eval`: set a run up (or reopen it), wire its models, cache,
+//! log and reviewer, run the engine, and report progress headless (or hand it to the TUI).
+
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
+
+use anyhow::{bail, Context as _, Result};
+use tokio::sync::mpsc::{unbounded_channel, UnboundedReceiver, UnboundedSender};
+
+use crate::env::{catalog, Dialect};
+use crate::learn::emitter::Emitter;
+use crate::learn::review::{AutoReviewer, ReviewMode, Reviewer};
+use crate::learn::settings::{Method, Preset, RunSettings};
+use crate::learn::{self, Context};
+use crate::llm::cache::ModelCache;
+use crate::llm::config::FileConfig;
+use crate::python::runtime::RuntimeConfig;
+use crate::run::events::{Event, EventRecord, Library, Results};
+use crate::run::store::{new_run_id, read_log, results_markdown, EventLog, RunDir};
+
+use super::models::{self, ModelArgs};
+
+#[derive(Debug, Clone, clap::Args)]
+pub struct TrainArgs {
+    /// Built-in environment (see `learnact envs`).
+    #[arg(long, default_value = "blockworld")]
+    pub env: String,
+    #[arg(long, value_enum, default_value_t = Method::Learnact)]
+    pub method: Method,
+    #[command(flatten)]
+    pub models: ModelArgs,
+    /// When a person is asked about proposals: auto (never), each, or best.
+    #[arg(long, value_enum, default_value_t = ReviewMode::Auto)]
+    pub review: ReviewMode,
+    /// K: samples per creation and learning step (default 4).
+    #[arg(long)]
+    pub samples: Option<u32>,
+    /// Learning iterations (default 2).
+    #[arg(long)]
+    pub iterations: Option<u32>,
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// The run directory (default: runs/<time>-<env>-<method>).
+    #[arg(long)]
+    pub run_dir: Option<PathBuf>,
+    /// improved (default) or learnact-paper (the original code's choices).
+    #[arg(long, value_enum, default_value_t = Preset::Improved)]
+    pub preset: Preset,
+    /// Environment text: clean (default) or learnact.
+    #[arg(long, value_enum)]
+    pub dialect: Option<Dialect>,
+    /// Training problems, comma-separated (default: the environment's split).
+    #[arg(long, value_delimiter = ',')]
+    pub train: Option<Vec<String>>,
+    /// Test problems, comma-separated (default: the rest, or all with learnact-paper).
+    #[arg(long, value_delimiter = ',')]
+    pub test: Option<Vec<String>>,
+    /// Step limit of the test episodes.
+    #[arg(long)]
+    pub max_steps: Option<u32>,
+    /// Run without the terminal UI.
+    #[arg(long)]
+    pub headless: bool,
+    /// Headless output as JSON lines (one event per line) on stdout.
+    #[arg(long)]
+    pub json: bool,
+    /// Simulated latency of the scripted model, in milliseconds.
+    #[arg(long, default_value_t = 0, hide = true)]
+    pub scripted_latency_ms: u64,
+}
+
+/// Settings for a new run from the flags.
+pub fn settings_from(args: &TrainArgs, file: &FileConfig, dir: &Path) -> Result<RunSettings> {
+    let env = catalog::find(&args.env).with_context(|| {
+        let names: Vec<&str> = catalog::builtin().iter().map(|e| e.config.name.as_str()).collect();
+        format!("unknown environment '{}'; known environments: {}", args.env, names.join(", "))
+    })?;
+    let all: Vec<String> = env.problems.iter().map(|(n, _)| n.clone()).collect();
+    let check = |list: &[String]| -> Result<()> {
+        for p in list {
+            if env.problem(p).is_none() {
+                bail!("environment '{}' has no problem '{p}'", args.env);
+            }
+        }
+        Ok(())
+    };
+    let train = args.train.clone().unwrap_or_else(|| env.config.train.clone());
+    check(&train)?;
+    let run_id = dir.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_else(|| new_run_id(&args.env, args.method.name()));
+    let mut s = RunSettings::new(run_id, &args.env, args.method, args.preset, train, &all);
+    if let Some(test) = &args.test {
+        check(test)?;
+        s.test = test.clone();
+    }
+    let (agent, learner) = models::choices(&args.models, file)?;
+    s.agent = agent;
+    s.learner = learner;
+    s.review = args.review;
+    s.seed = args.seed;
+    s.samples = args.samples.unwrap_or(s.samples).max(1);
+    s.iterations = args.iterations.unwrap_or(s.iterations);
+    if let Some(d) = args.dialect {
+        s.dialect = d;
+    }
+    if let Some(m) = args.max_steps {
+        s.test_max_steps = m.max(1);
+        if args.preset == Preset::Improved {
+            s.learn_max_steps = s.test_max_steps;
+        }
+    }
+    s.scripted_latency_ms = args.scripted_latency_ms;
+    Ok(s)
+}
+
+/// Everything a run needs besides its settings.
+pub struct Launch {
+    pub settings: RunSettings,
+    pub dir: RunDir,
+    pub file: FileConfig,
+    pub reviewer: Arc<dyn Reviewer>,
+    pub replay: bool,
+    pub watchers: Vec<UnboundedSender<EventRecord>>,
+}
+
+/// Opens the run's cache and log, then runs the engine to the end.
+pub async fn execute(launch: Launch) -> Result<Results> {
+    let Launch { settings, dir, file, reviewer, replay, watchers } = launch;
+    dir.write_config(&settings)?;
+    let cache = Arc::new(Mutex::new(ModelCache::open(&dir.cache_path()).with_context(|| format!("cannot open the model cache in {}", dir.path.display()))?));
+    let agent = models::build(&settings.agent, &file, settings.seed, settings.scripted_latency_ms, cache.clone(), replay)?;
+    let learner = models::build(&settings.learner, &file, settings.seed.wrapping_add(1), settings.scripted_latency_ms, cache, replay)?;
+    let (log, contents) = EventLog::open(&dir.events_path())?;
+    let earlier = contents.records;
+    let finished = earlier.iter().rev().find_map(|r| match &r.event {
+        Event::RunFinished { results } => Some(results.clone()),
+        _ => None,
+    });
+    let resumed = !earlier.is_empty();
+    let emitter = Arc::new(Emitter::with_log(log, earlier));
+    for w in watchers {
+        emitter.watch(w);
+    }
+    if let Some(results) = finished {
+        return Ok(results);
+    }
+    let mut ctx = Context::new(settings, Arc::new(agent), Arc::new(learner), emitter.clone(), reviewer, RuntimeConfig::default())?;
+    ctx.run_dir = Some(dir);
+    if resumed {
+        ctx.emit(Event::RunResumed { from_seq: 0 })?;
+    }
+    Ok(learn::run(&ctx).await?)
+}
+
+/// Prints events as progress lines on stderr, or as JSON lines on stdout.
+pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool) {
+    while let Some(r) = rx.recv().await {
+        if json {
+            if r.event.is_durable() {
+                println!("{}", serde_json::to_string(&r).unwrap_or_default());
+            }
+            continue;
+        }
+        let line = match &r.event {
+            Event::RunStarted { run_id, env, method, agent_model, learner_model, .. } => {
+                format!("run {run_id}: {method} on {env}, agent {agent_model}, learner {learner_model}")
+            }
+            Event::RunResumed { .. } => "resuming: finished model calls come from the cache".into(),
+            Event::PhaseStarted { iteration, phase } => format!("iteration {iteration}: {phase:?}").to_lowercase(),
+            Event::EpisodeFinished { success, steps, valid_steps, .. } => {
+                format!("  episode {} in {steps} steps ({valid_steps} valid)", if *success { "solved" } else { "failed" })
+            }
+            Event::CandidateScored { iteration, candidate, p_succ, p_stepacc, mu } => {
+                format!("  candidate {iteration}.{candidate}: p_succ {p_succ:.2}  p_stepacc {p_stepacc:.2}  μ {mu:.3}")
+            }
+            Event::LibraryAdopted { iteration, candidate, version, library, .. } => {
+                let names: Vec<&str> = library.actions.iter().map(|a| a.name.as_str()).collect();
+                format!("  adopted v{version} (iteration {iteration}, candidate {candidate}): {}", names.join(", "))
+            }
+            Event::ErrorCaseSelected { function, info, .. } => format!("  error case: {function}: {info}"),
+            Event::ProposalDiscarded { candidate, reason, .. } => format!("  proposal {candidate} discarded: {reason}"),
+            Event::ReviewDecided { decision, reviewer, .. } => format!("  review by {reviewer}: {decision:?}"),
+            Event::LearningConverged { iteration } => format!("  no error case left after iteration {iteration}"),
+            Event::Notice { message } => format!("  note: {message}"),
+            Event::ModelCallFailed { error, .. } => format!("  model call failed: {error}"),
+            Event::RunFailed { error } => format!("run stopped: {error}"),
+            _ => continue,
+        };
+        eprintln!("{line}");
+    }
+}
+
+fn runtime() -> Result<tokio::runtime::Runtime> {
+    Ok(tokio::runtime::Builder::new_multi_thread().enable_all().build()?)
+}
+
+fn reviewer_for(mode: ReviewMode) -> Result<Arc<dyn Reviewer>> {
+    if mode == ReviewMode::Auto {
+        return Ok(Arc::new(AutoReviewer));
+    }
+    if !std::io::stdin().is_terminal() {
+        bail!("--review {mode} needs a person: run in a terminal (the TUI), or use --review auto");
+    }
+    Ok(Arc::new(super::console_review::ConsoleReviewer))
+}
+
+fn report(results: &Results, dir: &RunDir, json: bool) {
+    if json {
+        return;
+    }
+    println!("{}", results_markdown(results));
+    println!("Run directory: {}", dir.path.display());
+}
+
+fn failed(e: anyhow::Error, dir: &RunDir) -> anyhow::Error {
+    e.context(format!("the run in {} stopped; continue it with `learnact resume {}`", dir.path.display(), dir.path.display()))
+}
+
+pub fn train(args: &TrainArgs) -> Result<()> {
+    let file = models::load_config(&args.models)?;
+    let path = args.run_dir.clone().unwrap_or_else(|| PathBuf::from("runs").join(new_run_id(&args.env, args.method.name())));
+    if path.join("events.jsonl").exists() {
+        bail!("{} already holds a run; use `learnact resume {}` or another --run-dir", path.display(), path.display());
+    }
+    let settings = settings_from(args, &file, &path)?;
+    let dir = RunDir::create(&path)?;
+    if !args.headless && std::io::stdout().is_terminal() && std::io::stdin().is_terminal() {
+        return super::ui::train_in_tui(settings, dir, file);
+    }
+    let reviewer = reviewer_for(settings.review)?;
+    let (tx, rx) = unbounded_channel();
+    let json = args.json;
+    let rt = runtime()?;
+    let results = rt.block_on(async {
+        let printer = tokio::spawn(print_progress(rx, json));
+        let out = execute(Launch { settings, dir: dir.clone(), file, reviewer, replay: false, watchers: vec![tx] }).await;
+        let _ = printer.await;
+        out
+    });
+    let results = results.map_err(|e| failed(e, &dir))?;
+    report(&results, &dir, json);
+    Ok(())
+}
+
+#[derive(Debug, Clone, clap::Args)]
+pub struct ResumeArgs {
+    /// The run directory.
+    pub dir: PathBuf,
+    /// Answer every model call from the run's cache, with no network.
+    #[arg(long)]
+    pub replay: bool,
+    #[arg(long)]
+    pub json: bool,
+    /// A configuration file instead of the default one.
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+}
+
+pub fn resume(args: &ResumeArgs) -> Result<()> {
+    let dir = RunDir::open(&args.dir)?;
+    let settings: RunSettings = dir.read_config()?;
+    let file = FileConfig::load(args.config.as_deref(), &|k| std::env::var(k).ok())?;
+    let reviewer = reviewer_for(settings.review)?;
+    let (tx, rx) = unbounded_channel();
+    let json = args.json;
+    let rt = runtime()?;
+    let results = rt.block_on(async {
+        let printer = tokio::spawn(print_progress(rx, json));
+        let out = execute(Launch { settings, dir: dir.clone(), file, reviewer, replay: args.replay, watchers: vec![tx] }).await;
+        let _ = printer.await;
+        out
+    });
+    let results = results.map_err(|e| failed(e, &dir))?;
+    report(&results, &dir, json);
+    Ok(())
+}
+
+/// The last library a run adopted (empty for methods that learn none).
+pub fn final_library(dir: &RunDir) -> Result<Library> {
+    let log = read_log(&dir.events_path())?;
+    Ok(log
+        .records
+        .iter()
+        .rev()
+        .find_map(|r| match &r.event {
+            Event::LibraryAdopted { library, .. } => Some(library.clone()),
+            _ => None,
+        })
+        .unwrap_or_default())
+}
+
+#[derive(Debug, Clone, clap::Args)]
+pub struct EvalArgs {
+    /// The run directory.
+    pub dir: PathBuf,
+    /// Test problems, comma-separated (default: the run's test split).
+    #[arg(long, value_delimiter = ',')]
+    pub problems: Option<Vec<String>>,
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Runs the test stage again with the run's learned library (model calls come from the cache
+/// where they were made before) and prints the table.
+pub fn eval(args: &EvalArgs) -> Result<()> {
+    let dir = RunDir::open(&args.dir)?;
+    let mut settings: RunSettings = dir.read_config()?;
+    if let Some(p) = &args.problems {
+        settings.test = p.clone();
+    }
+    let library = final_library(&dir)?;
+    let file = FileConfig::load(None, &|k| std::env::var(k).ok())?;
+    let rt = runtime()?;
+    let results = rt.block_on(async {
+        let cache = Arc::new(Mutex::new(ModelCache::open(&dir.cache_path())?));
+        let agent = models::build(&settings.agent, &file, settings.seed, settings.scripted_latency_ms, cache.clone(), false)?;
+        let learner = models::build(&settings.learner, &file, settings.seed.wrapping_add(1), settings.scripted_latency_ms, cache, false)?;
+        let ctx = Context::new(settings, Arc::new(agent), Arc::new(learner), Arc::new(Emitter::detached()), Arc::new(AutoReviewer), RuntimeConfig::default())?;
+        Ok::<_, anyhow::Error>(learn::test(&ctx, &library).await?)
+    })?;
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&results)?);
+    } else {
+        println!("{}", results_markdown(&results));
+    }
+    Ok(())
+}
