@@ -1,0 +1,193 @@
+//! The engine through the binary: a run for every method, `eval`, `export`, `runs`, and the
+//! reliability contract — a run killed with SIGKILL at many points and resumed each time ends
+//! with the same library, results and events as an uninterrupted run; a dead model server and a
+//! torn log line leave a resumable run and a clear message.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+use learnact::learn::emitter::canonical;
+use learnact::run::events::{Event, Library};
+use learnact::run::store::read_log;
+
+fn bin() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_learnact"));
+    c.env_remove("OPENAI_API_KEY").env("XDG_CONFIG_HOME", "/nonexistent-learnact-test");
+    c
+}
+
+fn run(args: &[&str]) -> Output {
+    bin().args(args).stdin(Stdio::null()).output().expect("binary runs")
+}
+
+fn temp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("learnact-engine-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn results(dir: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(dir.join("results.json")).expect("results.json")).unwrap()
+}
+
+fn final_library(dir: &Path) -> Library {
+    read_log(&dir.join("events.jsonl"))
+        .unwrap()
+        .records
+        .iter()
+        .rev()
+        .find_map(|r| match &r.event {
+            Event::LibraryAdopted { library, .. } => Some(library.clone()),
+            _ => None,
+        })
+        .unwrap_or_default()
+}
+
+/// The run's events as a multiset of identities, without the ones a resume adds.
+fn event_multiset(dir: &Path) -> HashMap<String, usize> {
+    let mut m = HashMap::new();
+    for r in read_log(&dir.join("events.jsonl")).unwrap().records {
+        match &r.event {
+            Event::RunResumed { .. } | Event::RunFailed { .. } | Event::Notice { .. } => continue,
+            // The run id is the folder's name; everything else must match.
+            Event::RunStarted { .. } => {
+                *m.entry("run_started".to_string()).or_insert(0) += 1;
+                continue;
+            }
+            _ => {}
+        }
+        *m.entry(canonical(&r.event)).or_insert(0) += 1;
+    }
+    m
+}
+
+#[test]
+fn every_method_trains_evaluates_and_exports() {
+    let root = temp("methods");
+    for method in ["learnact", "act", "react", "act+reflexion", "react+reflexion", "codeaspolicy", "voyager"] {
+        let dir = root.join(method.replace('+', "-"));
+        let dir_s = dir.to_str().unwrap();
+        let out = run(&["train", "--env", "blockworld", "--method", method, "--model", "scripted", "--headless", "--samples", "2", "--iterations", "1", "--run-dir", dir_s]);
+        assert!(out.status.success(), "{method}: {}", String::from_utf8_lossy(&out.stderr));
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        assert!(stdout.contains("agent model: scripted"), "{method}: {stdout}");
+        let r = results(&dir);
+        assert_eq!(r["method"], method);
+        assert_eq!(r["problems"].as_array().unwrap().len(), 17, "held-out problems only");
+        let eval = run(&["eval", dir_s, "--json"]);
+        assert!(eval.status.success(), "{method}: {}", String::from_utf8_lossy(&eval.stderr));
+        let e: serde_json::Value = serde_json::from_slice(&eval.stdout).unwrap();
+        assert_eq!(e["problems"].as_array().unwrap().len(), 17);
+        assert_eq!(e["model"], "scripted");
+    }
+    let export = run(&["export", root.join("learnact").to_str().unwrap()]);
+    let module = String::from_utf8_lossy(&export.stdout);
+    assert!(module.contains("def ") && module.contains("\"\"\""), "{module}");
+    learnact::python::source::analyze(&module, &[]).expect("the export is valid Python for the sandbox");
+    let runs = run(&["runs", "--root", root.to_str().unwrap()]);
+    let listing = String::from_utf8_lossy(&runs.stdout);
+    assert!(listing.contains("finished") && listing.contains("voyager"), "{listing}");
+}
+
+fn train_args(dir: &str) -> Vec<String> {
+    ["train", "--env", "gripper", "--model", "scripted", "--headless", "--samples", "3", "--iterations", "2", "--scripted-latency-ms", "3", "--run-dir", dir]
+        .iter()
+        .map(|s| s.to_string())
+        .collect()
+}
+
+fn log_lines(dir: &Path) -> usize {
+    std::fs::read_to_string(dir.join("events.jsonl")).map(|t| t.lines().count()).unwrap_or(0)
+}
+
+/// Starts `args`, kills it with SIGKILL once the log has `at` lines (or when it ends).
+fn run_and_kill(args: &[String], dir: &Path, at: usize) -> bool {
+    let mut child = bin().args(args).stdin(Stdio::null()).stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
+    let deadline = Instant::now() + Duration::from_secs(300);
+    loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            return !status.success();
+        }
+        if log_lines(dir) >= at || Instant::now() > deadline {
+            child.kill().unwrap();
+            child.wait().unwrap();
+            return true;
+        }
+        std::thread::sleep(Duration::from_millis(2));
+    }
+}
+
+#[test]
+fn a_run_killed_anywhere_resumes_to_the_same_outcome() {
+    let root = temp("crash");
+    let reference = root.join("reference");
+    let out = bin().args(train_args(reference.to_str().unwrap())).stdin(Stdio::null()).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let total = log_lines(&reference);
+    assert!(total > 100, "a run of some length ({total} events)");
+    let expected_events = event_multiset(&reference);
+    let expected_library = final_library(&reference);
+    let expected_results = results(&reference);
+
+    let points: Vec<usize> = (1..=12).map(|i| i * total / 13).collect();
+    let crashed = root.join("crashed");
+    let crashed_s = crashed.to_str().unwrap().to_string();
+    let mut killed = 0;
+    // The first kill interrupts `train`; every later one interrupts a `resume`.
+    let mut args = train_args(&crashed_s);
+    for &at in &points {
+        if run_and_kill(&args, &crashed, at) {
+            killed += 1;
+        }
+        args = vec!["resume".into(), crashed_s.clone()];
+    }
+    assert!(killed >= 10, "killed at {killed} points");
+    let out = run(&["resume", &crashed_s]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(final_library(&crashed), expected_library);
+    assert_eq!(results(&crashed), expected_results);
+    let got = event_multiset(&crashed);
+    let missing: Vec<_> = expected_events.iter().filter(|(k, n)| got.get(*k) != Some(n)).map(|(k, _)| k.chars().take(160).collect::<String>()).take(3).collect();
+    let extra: Vec<_> = got.iter().filter(|(k, n)| expected_events.get(*k) != Some(n)).map(|(k, _)| k.chars().take(160).collect::<String>()).take(3).collect();
+    assert!(missing.is_empty() && extra.is_empty(), "lost or duplicated events: missing {missing:?}, extra {extra:?}");
+    let seqs: Vec<u64> = read_log(&crashed.join("events.jsonl")).unwrap().records.iter().map(|r| r.seq).collect();
+    assert!(seqs.iter().enumerate().all(|(i, s)| *s == i as u64), "sequence numbers without gaps");
+}
+
+#[test]
+fn a_torn_last_event_is_dropped_on_resume() {
+    let root = temp("torn");
+    let dir = root.join("run");
+    let dir_s = dir.to_str().unwrap().to_string();
+    let args = train_args(&dir_s);
+    run_and_kill(&args, &dir, 40);
+    use std::io::Write;
+    let mut f = std::fs::OpenOptions::new().append(true).open(dir.join("events.jsonl")).unwrap();
+    f.write_all(b"{\"seq\":99999,\"time_ms\":1,\"type\":\"episode_st").unwrap();
+    drop(f);
+    let out = run(&["resume", &dir_s]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(results(&dir)["problems"].as_array().is_some());
+}
+
+#[test]
+fn a_dead_model_server_leaves_a_resumable_run_and_one_clear_message() {
+    let root = temp("dead");
+    let dir = root.join("run");
+    let dir_s = dir.to_str().unwrap();
+    // Nothing listens on port 9 (discard) on a test machine; connections are refused at once.
+    let out = run(&["train", "--env", "blockworld", "--model", "tiny-model", "--base-url", "http://127.0.0.1:9/v1", "--headless", "--run-dir", dir_s]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    let last = err.lines().last().unwrap_or("");
+    assert!(last.starts_with("learnact: error: ") && last.contains("learnact resume"), "{err}");
+    assert!(last.contains("model"), "{last}");
+    assert!(!err.contains("panicked"), "{err}");
+    let log = read_log(&dir.join("events.jsonl")).unwrap();
+    assert!(log.records.iter().any(|r| matches!(r.event, Event::RunFailed { .. })));
+    let run_toml = std::fs::read_to_string(dir.join("run.toml")).unwrap();
+    assert!(!run_toml.to_lowercase().contains("api_key"), "{run_toml}");
+}
