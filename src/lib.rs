@@ -10,3 +10,4 @@ pub mod learn;
 pub mod llm;
 pub mod python;
 pub mod run;
+pub mod tui;

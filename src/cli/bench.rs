@@ -137,6 +137,7 @@ pub fn run(args: &BenchArgs) -> Result<()> {
                     headless: true,
                     json: false,
                     scripted_latency_ms: 0,
+                    ui: Default::default(),
                 };
                 let settings = settings_from(&train, &file, &path)?;
                 let dir = RunDir::create(&path)?;

@@ -21,6 +21,8 @@ use crate::env::Dialect;
 pub struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
+    #[command(flatten)]
+    ui: ui::UiArgs,
 }
 
 #[derive(Debug, Subcommand)]
@@ -47,6 +49,14 @@ enum Command {
         root: std::path::PathBuf,
         #[arg(long)]
         json: bool,
+    },
+    /// Open a run in the terminal UI; with --follow, watch a run another process is writing.
+    Show {
+        dir: std::path::PathBuf,
+        #[arg(long)]
+        follow: bool,
+        #[command(flatten)]
+        ui: ui::UiArgs,
     },
     /// Write a run's learned actions as a Python module (stdout, or FILE plus FILE.json).
     Export {
@@ -106,12 +116,14 @@ pub fn main() -> ExitCode {
         Some(Command::Bench(args)) => bench::run(&args),
         Some(Command::Runs { root, json }) => runs::list(&root, json),
         Some(Command::Export { dir, out }) => runs::export(&dir, out.as_ref()),
+        Some(Command::Show { dir, follow, ui }) => ui::show(&dir, follow, &ui),
         Some(Command::GenerateProblems { out }) => generate_problems(&out),
         Some(Command::SandboxWorker) => return ExitCode::from(crate::python::worker::worker_main() as u8),
+        None if std::io::IsTerminal::is_terminal(&std::io::stdout()) && std::io::IsTerminal::is_terminal(&std::io::stdin()) => ui::home(&cli.ui, 0),
         None => {
             println!("learnact: LLM agents that learn their own actions.\n");
-            println!("Try `learnact play --env blockworld` to play a planning problem by hand,");
-            println!("or `learnact envs` to list the environments. `learnact --help` lists every command.");
+            println!("Run `learnact` in a terminal for the interactive UI, `learnact train --env blockworld --headless`");
+            println!("for a run without it, or `learnact --help` for every command.");
             Ok(())
         }
     };

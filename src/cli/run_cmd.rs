@@ -68,6 +68,8 @@ pub struct TrainArgs {
     /// Simulated latency of the scripted model, in milliseconds.
     #[arg(long, default_value_t = 0, hide = true)]
     pub scripted_latency_ms: u64,
+    #[command(flatten)]
+    pub ui: super::ui::UiArgs,
 }
 
 /// Settings for a new run from the flags.
@@ -225,7 +227,7 @@ pub fn train(args: &TrainArgs) -> Result<()> {
     let settings = settings_from(args, &file, &path)?;
     let dir = RunDir::create(&path)?;
     if !args.headless && std::io::stdout().is_terminal() && std::io::stdin().is_terminal() {
-        return super::ui::train_in_tui(settings, dir, file);
+        return super::ui::train_in_tui(settings, dir, file, args.ui.options());
     }
     let reviewer = reviewer_for(settings.review)?;
     let (tx, rx) = unbounded_channel();

@@ -1,13 +1,166 @@
-//! Starting the terminal UI for `learnact`, `learnact train` and `learnact show`.
+//! Starting the terminal UI: the home screen (`learnact` with no arguments), the live view of
+//! `learnact train` in a terminal, and `learnact show`. The engine runs as a task beside the UI
+//! and talks to it only through events and review tickets.
 
-use anyhow::Result;
+use std::path::PathBuf;
+use std::sync::Arc;
 
+use anyhow::{Context as _, Result};
+use tokio::sync::mpsc::unbounded_channel;
+
+use crate::env::catalog;
+use crate::learn::review::{AutoReviewer, ChannelReviewer, ReviewMode, Reviewer};
+use crate::learn::settings::{Method, Preset, RunSettings};
 use crate::llm::config::FileConfig;
-use crate::learn::settings::RunSettings;
-use crate::run::store::RunDir;
+use crate::python::source::analyze;
+use crate::run::events::{ProposalKind, ReviewRequest};
+use crate::run::store::{new_run_id, RunDir};
+use crate::tui::{self, ColorChoice, HomeOptions, Launcher, LiveRun, RunChoice, UiOptions};
+
+use super::models::{self, ModelArgs};
+use super::run_cmd::{execute, settings_from, Launch, TrainArgs};
+
+/// Terminal options shared by the commands that open the UI.
+#[derive(Debug, Clone, Default, clap::Args)]
+pub struct UiArgs {
+    /// Colours: auto (default; honours NO_COLOR), never, 16, 256 or truecolor.
+    #[arg(long, default_value = "auto", value_parser = parse_color)]
+    pub color: ColorChoice,
+    /// Capture the mouse (off by default: it breaks copy and paste over SSH).
+    #[arg(long)]
+    pub mouse: bool,
+    /// Where keymap.toml and theme.toml are read (default: $XDG_CONFIG_HOME/learnact).
+    #[arg(long)]
+    pub config_dir: Option<PathBuf>,
+}
+
+fn parse_color(s: &str) -> Result<ColorChoice, String> {
+    s.parse()
+}
+
+impl UiArgs {
+    pub fn options(&self) -> UiOptions {
+        UiOptions { color: self.color, mouse: self.mouse, config_dir: self.config_dir.clone() }
+    }
+}
+
+/// A quick check of an edited proposal before it is sent (the engine checks it fully in the
+/// sandbox and returns it with the reason when it is refused).
+fn validate_edit(request: &ReviewRequest, text: &str) -> Result<(), String> {
+    if request.kind == ProposalKind::Plan {
+        return if text.trim().is_empty() { Err("the note is empty".into()) } else { Ok(()) };
+    }
+    let module = analyze(text, &[]).map_err(|e| e.to_string())?;
+    if module.functions.is_empty() {
+        return Err("the code defines no function".into());
+    }
+    Ok(())
+}
+
+/// Starts the engine on `settings` as a task and returns what the UI watches.
+fn start(settings: RunSettings, dir: RunDir, file: FileConfig) -> LiveRun {
+    let (events_tx, events_rx) = unbounded_channel();
+    let (channel, tickets) = ChannelReviewer::new();
+    let reviewer: Arc<dyn Reviewer> = if settings.review == ReviewMode::Auto { Arc::new(AutoReviewer) } else { Arc::new(channel) };
+    tokio::spawn(async move {
+        // The outcome reaches the UI as run_finished / run_failed events.
+        let _ = execute(Launch { settings, dir, file, reviewer, replay: false, watchers: vec![events_tx] }).await;
+    });
+    LiveRun { events: events_rx, reviews: tickets, validate_edit: Box::new(validate_edit) }
+}
+
+fn tokio_runtime() -> Result<tokio::runtime::Runtime> {
+    Ok(tokio::runtime::Builder::new_multi_thread().enable_all().build()?)
+}
 
 /// `learnact train` in a terminal: the live view of the run.
-pub fn train_in_tui(settings: RunSettings, dir: RunDir, file: FileConfig) -> Result<()> {
-    let _ = (settings, dir, file);
-    anyhow::bail!("the terminal UI is not built in yet; add --headless")
+pub fn train_in_tui(settings: RunSettings, dir: RunDir, file: FileConfig, ui: UiOptions) -> Result<()> {
+    let path = dir.path.clone();
+    let rt = tokio_runtime()?;
+    rt.block_on(async { tui::run_live(start(settings, dir, file), ui).await })?;
+    rt.shutdown_background();
+    eprintln!("Run directory: {} (continue an unfinished run with `learnact resume {}`)", path.display(), path.display());
+    Ok(())
+}
+
+struct EngineLauncher {
+    file: FileConfig,
+    models: ModelArgs,
+}
+
+impl Launcher for EngineLauncher {
+    fn launch(&mut self, choice: &RunChoice) -> Result<LiveRun> {
+        let method = Method::parse(&choice.method).with_context(|| format!("unknown method '{}'", choice.method))?;
+        let review = match choice.review.as_str() {
+            "each" => ReviewMode::Each,
+            "best" => ReviewMode::Best,
+            _ => ReviewMode::Auto,
+        };
+        let mut models = self.models.clone();
+        models.model = Some(choice.agent_model.clone());
+        models.learner_model = Some(choice.learner_model.clone());
+        let path = PathBuf::from("runs").join(new_run_id(&choice.env, method.name()));
+        let args = TrainArgs {
+            env: choice.env.clone(),
+            method,
+            models,
+            review,
+            samples: Some(choice.samples),
+            iterations: Some(choice.iterations),
+            seed: choice.seed,
+            run_dir: Some(path.clone()),
+            preset: Preset::Improved,
+            dialect: None,
+            train: None,
+            test: None,
+            max_steps: None,
+            headless: false,
+            json: false,
+            scripted_latency_ms: 0,
+            ui: UiArgs::default(),
+        };
+        let settings = settings_from(&args, &self.file, &path)?;
+        let dir = RunDir::create(&path)?;
+        Ok(start(settings, dir, self.file.clone()))
+    }
+}
+
+/// `learnact` with no arguments.
+pub fn home(ui: &UiArgs, scripted_latency_ms: u64) -> Result<()> {
+    let models_args = ModelArgs::default();
+    let file = models::load_config(&models_args)?;
+    let (agent, learner) = models::choices(&models_args, &file)?;
+    let offline = agent.model == "scripted";
+    let _ = scripted_latency_ms;
+    let home = HomeOptions {
+        envs: catalog::builtin().iter().map(|e| (e.config.name.clone(), e.config.summary.clone())).collect(),
+        methods: Method::ALL.iter().map(|m| m.name().to_string()).collect(),
+        models: vec!["scripted".into(), "openai/gpt-4o".into(), "openai/gpt-4o-mini".into(), "ollama/qwen2.5-coder".into()],
+        default: RunChoice {
+            env: "blockworld".into(),
+            method: "learnact".into(),
+            agent_model: agent.model.clone(),
+            learner_model: learner.model.clone(),
+            samples: 4,
+            iterations: 2,
+            review: "best".into(),
+            seed: 0,
+        },
+        offline_notice: offline.then(|| {
+            "No API key found: using the offline `scripted` model, a deterministic stand-in (its results are not an LLM's).".to_string()
+        }),
+    };
+    let rt = tokio_runtime()?;
+    rt.block_on(tui::run_home(home, Box::new(EngineLauncher { file, models: models_args }), ui.options()))?;
+    rt.shutdown_background();
+    Ok(())
+}
+
+/// `learnact show DIR [--follow]`.
+pub fn show(dir: &std::path::Path, follow: bool, ui: &UiArgs) -> Result<()> {
+    let run = RunDir::open(dir)?;
+    let rt = tokio_runtime()?;
+    rt.block_on(tui::show_run(&run.path, follow, ui.options()))?;
+    rt.shutdown_background();
+    Ok(())
 }

@@ -1,0 +1,152 @@
+//! The interactive terminal UI: watch a LearnAct run live, review every proposal, browse
+//! finished runs. Built on ratatui + crossterm on tokio with one-way state flow:
+//!
+//! ```text
+//! terminal keys ─┐
+//! engine events ─┼─▶ Action ─▶ App::handle ─▶ state changed? ─▶ draw (≤ 30 fps, synchronized)
+//! review tickets ┤                 │
+//! timers, tailer ┘                 └─▶ Effect (quit, open $EDITOR, launch a run) ─▶ runtime
+//! ```
+//!
+//! # Entry points (called from inside a tokio multi-thread runtime)
+//! - [`run_home`]: `learnact` with no arguments: a form to choose env, method, models and
+//!   settings; Enter calls [`Launcher::launch`] and switches to the live view.
+//! - [`run_live`]: `learnact train …`: the live view on a run that is starting.
+//! - [`show_run`]: `learnact show DIR [--follow]`: a finished run from `DIR/events.jsonl`, or
+//!   (follow) a run another process is writing, read-only.
+//!
+//! When the user quits these return; the receivers in [`LiveRun`] are dropped (the engine
+//! notices) and unanswered review tickets are dropped with them.
+//!
+//! # Modules
+//! `app` (state + update), `run_state` (events folded into data), `runtime` (event loop),
+//! `terminal` (take over / restore), `ui` + `widgets/` (drawing), `keymap`, `theme`, `color`,
+//! `config`, `highlight` (syntect), `diff` (similar), `library_text`, `editor`, `loader`,
+//! `home`, `text_input`; `sample` builds a realistic run for tests and benchmarks.
+
+pub mod app;
+pub mod color;
+pub mod config;
+pub mod diff;
+pub mod editor;
+pub mod highlight;
+pub mod home;
+pub mod keymap;
+pub mod library_text;
+pub mod loader;
+pub mod run_state;
+pub mod runtime;
+#[doc(hidden)]
+pub mod sample;
+pub mod terminal;
+pub mod text_input;
+pub mod theme;
+pub mod ui;
+pub mod widgets;
+
+#[cfg(test)]
+mod tests;
+
+use std::path::{Path, PathBuf};
+
+pub use color::ColorChoice;
+
+use crate::learn::review::ReviewTicket;
+use crate::run::events::{EventRecord, ReviewRequest};
+
+/// A run the engine is executing, as the UI receives it.
+pub struct LiveRun {
+    /// Every event of the run as it happens, durable and live-only (ModelToken) alike. For a
+    /// resumed run the first events replay the log.
+    pub events: tokio::sync::mpsc::UnboundedReceiver<EventRecord>,
+    /// Proposals waiting for a person's decision (only when the run's review mode asks for
+    /// them). Answer via `ticket.reply`.
+    pub reviews: tokio::sync::mpsc::UnboundedReceiver<ReviewTicket>,
+    /// Validates an edited proposal text before the decision is sent: Ok(()) or Err(one-sentence
+    /// reason).
+    pub validate_edit: Box<dyn Fn(&ReviewRequest, &str) -> Result<(), String> + Send>,
+}
+
+/// The settings of a run started from the home screen.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct RunChoice {
+    pub env: String,
+    pub method: String,
+    pub agent_model: String,
+    pub learner_model: String,
+    pub samples: u32,
+    pub iterations: u32,
+    /// `auto`, `each` or `best`.
+    pub review: String,
+    pub seed: u64,
+}
+
+/// What the home screen offers.
+#[derive(Debug, Clone)]
+pub struct HomeOptions {
+    /// (name, one-line summary)
+    pub envs: Vec<(String, String)>,
+    pub methods: Vec<String>,
+    /// Suggestions for the model fields (which also accept any typed name).
+    pub models: Vec<String>,
+    pub default: RunChoice,
+    /// Shown on screen when set, e.g. "No API key found: using the offline scripted model."
+    pub offline_notice: Option<String>,
+}
+
+/// Starts a run for the home screen.
+pub trait Launcher: Send {
+    fn launch(&mut self, choice: &RunChoice) -> anyhow::Result<LiveRun>;
+}
+
+/// Terminal options from the command line.
+#[derive(Debug, Clone, Default)]
+pub struct UiOptions {
+    pub color: ColorChoice,
+    /// Mouse capture (off by default: it breaks copy and paste over SSH).
+    pub mouse: bool,
+    /// Overrides `$XDG_CONFIG_HOME/learnact` / `~/.config/learnact`.
+    pub config_dir: Option<PathBuf>,
+}
+
+fn new_app(ui: &UiOptions, validate: app::Validator) -> app::App {
+    let loaded = config::load(ui);
+    let mut app = app::App::new(loaded.keymap, loaded.theme, loaded.highlighter, validate);
+    app.warnings = loaded.warnings;
+    app
+}
+
+fn no_edits() -> app::Validator {
+    Box::new(|_, _| Err("no run is attached to check the edit".to_string()))
+}
+
+/// `learnact` with no arguments: the home screen, then the live view of the launched run.
+pub async fn run_home(home: HomeOptions, launcher: Box<dyn Launcher>, ui: UiOptions) -> anyhow::Result<()> {
+    let app = new_app(&ui, no_edits()).with_home(home);
+    let sources = runtime::Sources { launcher: Some(launcher), ..Default::default() };
+    runtime::run(app, sources, ui.mouse).await
+}
+
+/// `learnact train …`: the live view of a run.
+pub async fn run_live(run: LiveRun, ui: UiOptions) -> anyhow::Result<()> {
+    let mut app = new_app(&ui, run.validate_edit);
+    app.live = true;
+    let sources = runtime::Sources { events: Some(run.events), reviews: Some(run.reviews), ..Default::default() };
+    runtime::run(app, sources, ui.mouse).await
+}
+
+/// `learnact show DIR [--follow]`: open a run from its event log; with `follow`, keep reading
+/// what another process appends (read-only: reviews are answered by that process).
+pub async fn show_run(run_dir: &Path, follow: bool, ui: UiOptions) -> anyhow::Result<()> {
+    let path = run_dir.join("events.jsonl");
+    let mut reader = loader::LogReader::open(&path)?;
+    // Load before taking over the terminal so a bad log is a plain one-line error.
+    let records = reader.poll(!follow)?;
+    let mut app = new_app(&ui, no_edits());
+    app.read_only = true;
+    for r in records {
+        app.handle(app::Action::Engine(r));
+    }
+    let sources = runtime::Sources { tail: follow.then_some(reader), ..Default::default() };
+    runtime::run(app, sources, ui.mouse).await
+}

@@ -1,0 +1,600 @@
+//! The run as the UI knows it: every engine event folded into plain data (episodes with their
+//! steps, model calls, candidate libraries, adopted versions, decisions, results). Pure and
+//! deterministic, so `show` (replaying a log), `--follow` (tailing one) and a live run build
+//! exactly the same state, and tests can assert on it without a terminal.
+//!
+//! Streaming replies are tied to episodes by a documented rule (see `assign_agent_call`),
+//! because `ModelCallStarted` does not name its episode.
+
+use std::collections::HashMap;
+
+use crate::llm::types::Message;
+use crate::run::events::{
+    Event, EventRecord, Library, ModelRole, Phase, ProposalKind, ReviewDecision, ReviewRequest, Results, Stage, SubStep,
+};
+
+/// Header facts from `RunStarted`.
+#[derive(Debug, Clone, Default)]
+pub struct RunInfo {
+    pub run_id: String,
+    pub env: String,
+    pub method: String,
+    pub preset: String,
+    pub agent_model: String,
+    pub learner_model: String,
+    pub samples: u32,
+    pub iterations: u32,
+    pub seed: u64,
+    pub review: String,
+    pub train: Vec<String>,
+    pub test: Vec<String>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum RunStatus {
+    /// No `RunStarted` yet.
+    Waiting,
+    Running,
+    Finished,
+    Failed(String),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CallStatus {
+    Streaming,
+    Done,
+    Failed,
+}
+
+/// One model call with its prompt and (streamed or final) reply.
+#[derive(Debug, Clone)]
+pub struct ModelCall {
+    pub id: u64,
+    pub role: ModelRole,
+    pub purpose: String,
+    pub model: String,
+    pub messages: Vec<Message>,
+    pub reply: String,
+    pub status: CallStatus,
+    pub error: Option<String>,
+    pub prompt_tokens: u64,
+    pub completion_tokens: u64,
+    pub cost_usd: f64,
+    pub cached: bool,
+    pub duration_ms: u64,
+    /// The episode whose next step this agent call produces (see `assign_agent_call`).
+    pub episode: Option<u64>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EpisodeStatus {
+    Running,
+    Solved,
+    Failed,
+}
+
+/// One agent step as the engine recorded it.
+#[derive(Debug, Clone)]
+pub struct Step {
+    pub step: u32,
+    pub reply: String,
+    pub action: String,
+    pub observation: String,
+    pub valid: bool,
+    pub progress: f64,
+    pub substeps: Vec<SubStep>,
+    pub error: Option<String>,
+}
+
+impl Step {
+    /// Whether the step is a learned-action call (it has atomic sub-steps or a Python error).
+    pub fn is_learned_call(&self) -> bool {
+        !self.substeps.is_empty() || self.error.is_some()
+    }
+    /// The first failing sub-step, if any.
+    pub fn failing_substep(&self) -> Option<usize> {
+        self.substeps.iter().position(|s| !s.valid)
+    }
+}
+
+#[derive(Debug, Clone)]
+pub struct Episode {
+    pub id: u64,
+    pub iteration: u32,
+    pub candidate: Option<u32>,
+    pub stage: Stage,
+    pub problem: String,
+    pub goal: String,
+    pub observation: String,
+    pub max_steps: u32,
+    pub steps: Vec<Step>,
+    pub status: EpisodeStatus,
+    pub valid_steps: u32,
+    pub progress: f64,
+    /// The agent call now streaming this episode's next step.
+    pub live_call: Option<u64>,
+    /// Set by `ErrorCaseSelected`: (index into `steps`, failing sub-step).
+    pub error_case: Option<(usize, Option<u32>)>,
+}
+
+impl Episode {
+    pub fn step_accuracy(&self) -> Option<f64> {
+        let n = self.steps.len();
+        if n == 0 {
+            return None;
+        }
+        let valid = if self.status == EpisodeStatus::Running {
+            self.steps.iter().filter(|s| s.valid).count() as u32
+        } else {
+            self.valid_steps
+        };
+        Some(valid as f64 / n as f64)
+    }
+    /// The step to highlight as "the" failure: the selected error case, else the first invalid step.
+    pub fn failing_step(&self) -> Option<usize> {
+        self.error_case.map(|(s, _)| s).or_else(|| self.steps.iter().position(|s| !s.valid))
+    }
+}
+
+/// A candidate library of one iteration with its score.
+#[derive(Debug, Clone)]
+pub struct Candidate {
+    pub iteration: u32,
+    pub candidate: u32,
+    pub kind: ProposalKind,
+    pub library: Library,
+    pub score: Option<Score>,
+    pub adopted: bool,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Score {
+    pub p_succ: f64,
+    pub p_stepacc: f64,
+    pub mu: f64,
+}
+
+/// An adopted action space (`LibraryAdopted`), the library screen's version history.
+#[derive(Debug, Clone)]
+pub struct LibraryVersion {
+    pub version: u32,
+    pub iteration: u32,
+    pub candidate: u32,
+    pub mu: f64,
+    pub library: Library,
+}
+
+/// A review as recorded in the log: the request and, once made, the decision.
+#[derive(Debug, Clone)]
+pub struct ReviewRecord {
+    pub review: u64,
+    pub request: ReviewRequest,
+    pub decision: Option<(ReviewDecision, String)>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum HistoryKind {
+    Phase,
+    Adopted,
+    Decision,
+    Discarded,
+    ErrorCase,
+    Notice,
+    Problem,
+}
+
+/// One line of the run history screen.
+#[derive(Debug, Clone)]
+pub struct HistoryEntry {
+    pub time_ms: u64,
+    pub kind: HistoryKind,
+    pub text: String,
+}
+
+/// The whole run, folded from its events.
+#[derive(Debug, Clone)]
+pub struct RunState {
+    pub info: Option<RunInfo>,
+    pub status: RunStatus,
+    pub schema: Option<u32>,
+    pub started_ms: Option<u64>,
+    pub last_event_ms: u64,
+    pub iteration: u32,
+    pub phase: Option<Phase>,
+    pub calls: Vec<ModelCall>,
+    call_index: HashMap<u64, usize>,
+    pub prompt_tokens: u64,
+    pub completion_tokens: u64,
+    pub cost_usd: f64,
+    pub episodes: Vec<Episode>,
+    episode_index: HashMap<u64, usize>,
+    pub candidates: Vec<Candidate>,
+    pub versions: Vec<LibraryVersion>,
+    pub reviews: Vec<ReviewRecord>,
+    pub history: Vec<HistoryEntry>,
+    pub results: Option<Results>,
+    pub converged: bool,
+    pub resumed: bool,
+    /// Events applied so far (durable and live); a cheap change counter for caches.
+    pub revision: u64,
+    /// Reviews decided in this UI: their history line is written when the key is pressed, so
+    /// the engine's `ReviewDecided` echo does not add a second one.
+    pub decided_here: std::collections::HashSet<u64>,
+}
+
+impl Default for RunState {
+    fn default() -> Self {
+        RunState {
+            info: None,
+            status: RunStatus::Waiting,
+            schema: None,
+            started_ms: None,
+            last_event_ms: 0,
+            iteration: 0,
+            phase: None,
+            calls: Vec::new(),
+            call_index: HashMap::new(),
+            prompt_tokens: 0,
+            completion_tokens: 0,
+            cost_usd: 0.0,
+            episodes: Vec::new(),
+            episode_index: HashMap::new(),
+            candidates: Vec::new(),
+            versions: Vec::new(),
+            reviews: Vec::new(),
+            history: Vec::new(),
+            results: None,
+            converged: false,
+            resumed: false,
+            revision: 0,
+            decided_here: Default::default(),
+        }
+    }
+}
+
+impl RunState {
+    pub fn episode(&self, id: u64) -> Option<&Episode> {
+        self.episode_index.get(&id).map(|&i| &self.episodes[i])
+    }
+    pub fn call(&self, id: u64) -> Option<&ModelCall> {
+        self.call_index.get(&id).map(|&i| &self.calls[i])
+    }
+
+    /// The adopted library the run uses now (the newest version), if any.
+    pub fn current_library(&self) -> Option<&LibraryVersion> {
+        self.versions.last()
+    }
+
+    /// The best μ of each iteration that has scores: (iteration, μ).
+    pub fn best_mu_per_iteration(&self) -> Vec<(u32, f64)> {
+        let mut best: Vec<(u32, f64)> = Vec::new();
+        for c in &self.candidates {
+            let Some(s) = c.score else { continue };
+            match best.iter_mut().find(|(i, _)| *i == c.iteration) {
+                Some((_, m)) => *m = m.max(s.mu),
+                None => best.push((c.iteration, s.mu)),
+            }
+        }
+        best.sort_by_key(|(i, _)| *i);
+        best
+    }
+
+    pub fn push_history(&mut self, time_ms: u64, kind: HistoryKind, text: String) {
+        self.history.push(HistoryEntry { time_ms, kind, text });
+    }
+
+    /// Fold one event into the state.
+    pub fn apply(&mut self, record: &EventRecord) {
+        self.revision += 1;
+        let t = record.time_ms;
+        if t > self.last_event_ms {
+            self.last_event_ms = t;
+        }
+        match &record.event {
+            Event::RunStarted {
+                schema,
+                run_id,
+                env,
+                method,
+                preset,
+                agent_model,
+                learner_model,
+                samples,
+                iterations,
+                seed,
+                review,
+                train,
+                test,
+            } => {
+                self.schema = Some(*schema);
+                self.started_ms.get_or_insert(t);
+                self.status = RunStatus::Running;
+                self.info = Some(RunInfo {
+                    run_id: run_id.clone(),
+                    env: env.clone(),
+                    method: method.clone(),
+                    preset: preset.clone(),
+                    agent_model: agent_model.clone(),
+                    learner_model: learner_model.clone(),
+                    samples: *samples,
+                    iterations: *iterations,
+                    seed: *seed,
+                    review: review.clone(),
+                    train: train.clone(),
+                    test: test.clone(),
+                });
+            }
+            Event::RunResumed { from_seq } => {
+                self.resumed = true;
+                self.status = RunStatus::Running;
+                // Calls and episodes the earlier process left open will never finish.
+                for c in &mut self.calls {
+                    if c.status == CallStatus::Streaming {
+                        c.status = CallStatus::Failed;
+                        c.error = Some("interrupted (the run was restarted)".into());
+                    }
+                }
+                for e in &mut self.episodes {
+                    e.live_call = None;
+                }
+                self.push_history(t, HistoryKind::Notice, format!("run resumed (events before #{from_seq} are from the earlier process)"));
+            }
+            Event::PhaseStarted { iteration, phase } => {
+                self.iteration = *iteration;
+                self.phase = Some(*phase);
+                self.push_history(t, HistoryKind::Phase, format!("iteration {iteration}: {}", phase_name(*phase)));
+            }
+            Event::ModelCallStarted { call, role, purpose, model, messages } => {
+                let mut entry = ModelCall {
+                    id: *call,
+                    role: *role,
+                    purpose: purpose.clone(),
+                    model: model.clone(),
+                    messages: messages.clone(),
+                    reply: String::new(),
+                    status: CallStatus::Streaming,
+                    error: None,
+                    prompt_tokens: 0,
+                    completion_tokens: 0,
+                    cost_usd: 0.0,
+                    cached: false,
+                    duration_ms: 0,
+                    episode: None,
+                };
+                if *role == ModelRole::Agent {
+                    entry.episode = self.assign_agent_call(messages);
+                    if let Some(ep) = entry.episode.and_then(|id| self.episode_index.get(&id).copied()) {
+                        self.episodes[ep].live_call = Some(*call);
+                    }
+                }
+                self.call_index.insert(*call, self.calls.len());
+                self.calls.push(entry);
+            }
+            Event::ModelToken { call, text } => {
+                if let Some(&i) = self.call_index.get(call) {
+                    if self.calls[i].status == CallStatus::Streaming {
+                        self.calls[i].reply.push_str(text);
+                    }
+                }
+            }
+            Event::ModelCallFinished { call, text, prompt_tokens, completion_tokens, cost_usd, cached, duration_ms } => {
+                self.prompt_tokens += prompt_tokens;
+                self.completion_tokens += completion_tokens;
+                self.cost_usd += cost_usd;
+                if let Some(&i) = self.call_index.get(call) {
+                    let c = &mut self.calls[i];
+                    c.reply = text.clone();
+                    c.status = CallStatus::Done;
+                    c.prompt_tokens = *prompt_tokens;
+                    c.completion_tokens = *completion_tokens;
+                    c.cost_usd = *cost_usd;
+                    c.cached = *cached;
+                    c.duration_ms = *duration_ms;
+                }
+            }
+            Event::ModelCallFailed { call, error } => {
+                if let Some(&i) = self.call_index.get(call) {
+                    let c = &mut self.calls[i];
+                    c.status = CallStatus::Failed;
+                    c.error = Some(error.clone());
+                    if let Some(ep) = c.episode.and_then(|id| self.episode_index.get(&id).copied()) {
+                        if self.episodes[ep].live_call == Some(*call) {
+                            self.episodes[ep].live_call = None;
+                        }
+                    }
+                }
+                self.push_history(t, HistoryKind::Problem, format!("model call #{call} failed: {error}"));
+            }
+            Event::CandidateAdded { iteration, candidate, kind, library } => {
+                self.candidates.push(Candidate {
+                    iteration: *iteration,
+                    candidate: *candidate,
+                    kind: *kind,
+                    library: library.clone(),
+                    score: None,
+                    adopted: false,
+                });
+            }
+            Event::ProposalDiscarded { iteration, candidate, reason, .. } => {
+                self.push_history(t, HistoryKind::Discarded, format!("iteration {iteration} candidate {candidate} discarded: {reason}"));
+            }
+            Event::ReviewRequested { review, request } => {
+                self.reviews.push(ReviewRecord { review: *review, request: request.clone(), decision: None });
+            }
+            Event::ReviewDecided { review, decision, reviewer } => {
+                let summary = match self.reviews.iter_mut().find(|r| r.review == *review) {
+                    Some(r) => {
+                        r.decision = Some((decision.clone(), reviewer.clone()));
+                        review_summary(&r.request)
+                    }
+                    None => format!("review #{review}"),
+                };
+                if !self.decided_here.contains(review) {
+                    self.push_history(t, HistoryKind::Decision, format!("{} {summary} ({reviewer})", decision_text(decision)));
+                }
+            }
+            Event::EpisodeStarted { episode, iteration, candidate, stage, problem, goal, observation, max_steps } => {
+                self.episode_index.insert(*episode, self.episodes.len());
+                self.episodes.push(Episode {
+                    id: *episode,
+                    iteration: *iteration,
+                    candidate: *candidate,
+                    stage: *stage,
+                    problem: problem.clone(),
+                    goal: goal.clone(),
+                    observation: observation.clone(),
+                    max_steps: *max_steps,
+                    steps: Vec::new(),
+                    status: EpisodeStatus::Running,
+                    valid_steps: 0,
+                    progress: 0.0,
+                    live_call: None,
+                    error_case: None,
+                });
+            }
+            Event::EpisodeStep { episode, step, reply, action, observation, valid, progress, substeps, error } => {
+                if let Some(&i) = self.episode_index.get(episode) {
+                    let e = &mut self.episodes[i];
+                    e.steps.push(Step {
+                        step: *step,
+                        reply: reply.clone(),
+                        action: action.clone(),
+                        observation: observation.clone(),
+                        valid: *valid,
+                        progress: *progress,
+                        substeps: substeps.clone(),
+                        error: error.clone(),
+                    });
+                    e.progress = *progress;
+                    // The step is what the streaming call was producing.
+                    e.live_call = None;
+                }
+            }
+            Event::EpisodeFinished { episode, success, steps: _, valid_steps, progress } => {
+                if let Some(&i) = self.episode_index.get(episode) {
+                    let e = &mut self.episodes[i];
+                    e.status = if *success { EpisodeStatus::Solved } else { EpisodeStatus::Failed };
+                    e.valid_steps = *valid_steps;
+                    e.progress = *progress;
+                    e.live_call = None;
+                }
+            }
+            Event::CandidateScored { iteration, candidate, p_succ, p_stepacc, mu } => {
+                let score = Score { p_succ: *p_succ, p_stepacc: *p_stepacc, mu: *mu };
+                if let Some(c) = self.candidates.iter_mut().rev().find(|c| c.iteration == *iteration && c.candidate == *candidate) {
+                    c.score = Some(score);
+                }
+            }
+            Event::LibraryAdopted { iteration, candidate, version, mu, library } => {
+                for c in self.candidates.iter_mut().filter(|c| c.iteration == *iteration) {
+                    c.adopted = c.candidate == *candidate;
+                }
+                self.versions.push(LibraryVersion {
+                    version: *version,
+                    iteration: *iteration,
+                    candidate: *candidate,
+                    mu: *mu,
+                    library: library.clone(),
+                });
+                self.push_history(
+                    t,
+                    HistoryKind::Adopted,
+                    format!("iteration {iteration}: candidate {candidate} adopted as library v{version} (μ {mu:.3}, {} functions)", library.actions.len()),
+                );
+            }
+            Event::ErrorCaseSelected { iteration, episode, step, substep, function, info } => {
+                if let Some(&i) = self.episode_index.get(episode) {
+                    let e = &mut self.episodes[i];
+                    let idx = e.steps.iter().position(|s| s.step == *step).unwrap_or(*step as usize);
+                    e.error_case = Some((idx.min(e.steps.len().saturating_sub(1)), *substep));
+                }
+                self.push_history(t, HistoryKind::ErrorCase, format!("iteration {iteration}: error case in episode {episode} step {step} ({function}): {info}"));
+            }
+            Event::LearningConverged { iteration } => {
+                self.converged = true;
+                self.push_history(t, HistoryKind::Notice, format!("iteration {iteration}: no failure at a learned call; learning stops"));
+            }
+            Event::Notice { message } => self.push_history(t, HistoryKind::Notice, message.clone()),
+            Event::RunFinished { results } => {
+                self.status = RunStatus::Finished;
+                self.results = Some(results.clone());
+                self.push_history(
+                    t,
+                    HistoryKind::Notice,
+                    format!(
+                        "run finished: success {:.1}%, progress {:.1}%, step accuracy {:.1}%",
+                        results.success_rate * 100.0,
+                        results.progress_rate * 100.0,
+                        results.step_accuracy * 100.0
+                    ),
+                );
+            }
+            Event::RunFailed { error } => {
+                self.status = RunStatus::Failed(error.clone());
+                self.push_history(t, HistoryKind::Problem, format!("run failed: {error}"));
+            }
+        }
+    }
+
+    /// Which episode an agent call belongs to. `ModelCallStarted` does not say, so the rule is:
+    /// 1. candidates are the running episodes with no agent call in flight (an episode asks
+    ///    for one step at a time);
+    /// 2. if several, prefer those whose latest observation (the initial one before any step)
+    ///    appears in the call's last message: the agent prompt always ends with it;
+    /// 3. among those left, the most recently started episode wins (sequential engines start an
+    ///    episode and then call the agent for it).
+    ///
+    /// With one episode at a time (the engine's default) rule 1 alone decides.
+    fn assign_agent_call(&self, messages: &[Message]) -> Option<u64> {
+        let open: Vec<&Episode> =
+            self.episodes.iter().filter(|e| e.status == EpisodeStatus::Running && e.live_call.is_none()).collect();
+        if open.len() <= 1 {
+            return open.first().map(|e| e.id);
+        }
+        let last = messages.last().map(|m| m.content.as_str()).unwrap_or("");
+        let matching: Vec<&&Episode> = open
+            .iter()
+            .filter(|e| {
+                let obs = e.steps.last().map(|s| s.observation.as_str()).unwrap_or(e.observation.as_str());
+                !obs.is_empty() && last.contains(obs)
+            })
+            .collect();
+        if let Some(e) = matching.last() {
+            return Some(e.id);
+        }
+        open.last().map(|e| e.id)
+    }
+}
+
+pub fn phase_name(p: Phase) -> &'static str {
+    match p {
+        Phase::Create => "create actions",
+        Phase::Describe => "describe",
+        Phase::Solve => "solve",
+        Phase::Learn => "learn",
+        Phase::Test => "test",
+    }
+}
+
+pub fn kind_name(k: ProposalKind) -> &'static str {
+    match k {
+        ProposalKind::Creation => "Creation",
+        ProposalKind::Update => "Update",
+        ProposalKind::Plan => "Plan",
+        ProposalKind::Incumbent => "Incumbent",
+    }
+}
+
+/// "iteration 1 candidate 2 · Update `put_in`"
+pub fn review_summary(r: &ReviewRequest) -> String {
+    let target = r.target.as_deref().map(|t| format!(" `{t}`")).unwrap_or_default();
+    format!("iteration {} candidate {} · {}{target}", r.iteration, r.candidate, kind_name(r.kind))
+}
+
+pub fn decision_text(d: &ReviewDecision) -> &'static str {
+    match d {
+        ReviewDecision::Accept => "✔ accepted",
+        ReviewDecision::Reject => "✘ rejected",
+        ReviewDecision::Edit { .. } => "✎ edited and accepted",
+    }
+}

@@ -1,0 +1,157 @@
+//! The event loop: merges terminal input, engine events, review tickets, the log tailer and
+//! timers into `Action`s for the app, performs the effects it asks for, and draws at most 30
+//! frames a second, only when something changed, inside synchronized output. When nothing
+//! happens it sleeps: no timer runs unless a run is live (1 s clock) or a log is followed.
+
+use std::io::Write;
+use std::time::{Duration, Instant};
+
+use crossterm::event::{Event as TermEvent, EventStream};
+use crossterm::terminal::{BeginSynchronizedUpdate, EndSynchronizedUpdate};
+use futures_util::StreamExt;
+use tokio::sync::mpsc::UnboundedReceiver;
+
+use super::app::{Action, App, Effect};
+use super::loader::LogReader;
+use super::terminal::TerminalGuard;
+use super::{editor, ui, Launcher};
+use crate::learn::review::ReviewTicket;
+use crate::run::events::EventRecord;
+
+const FRAME: Duration = Duration::from_millis(33);
+const TAIL_POLL: Duration = Duration::from_millis(250);
+
+/// Where the app's non-keyboard input comes from.
+#[derive(Default)]
+pub struct Sources {
+    pub events: Option<UnboundedReceiver<EventRecord>>,
+    pub reviews: Option<UnboundedReceiver<ReviewTicket>>,
+    pub tail: Option<LogReader>,
+    pub launcher: Option<Box<dyn Launcher>>,
+}
+
+async fn recv_or_pending<T>(rx: &mut Option<UnboundedReceiver<T>>) -> Option<T> {
+    match rx {
+        Some(r) => r.recv().await,
+        None => std::future::pending().await,
+    }
+}
+
+fn now_ms() -> u64 {
+    std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_millis() as u64).unwrap_or(0)
+}
+
+/// Run the UI until the user quits. The terminal is restored on every way out.
+pub async fn run(mut app: App, mut sources: Sources, mouse: bool) -> anyhow::Result<()> {
+    app.mouse = mouse;
+    app.now_ms = now_ms();
+    // Warm the syntax set in the background so the first library view does not stall and the
+    // first frame does not wait for it.
+    let hl = app.highlighter.clone();
+    tokio::task::spawn_blocking(move || hl.warm_up());
+    let mut guard = TerminalGuard::enter(mouse)?;
+    let result = event_loop(&mut app, &mut sources, &mut guard).await;
+    drop(guard);
+    result
+}
+
+async fn event_loop(app: &mut App, sources: &mut Sources, guard: &mut TerminalGuard) -> anyhow::Result<()> {
+    let mut input = Some(EventStream::new());
+    let mut last_frame = Instant::now() - FRAME;
+    let mut clock = tokio::time::interval(Duration::from_secs(1));
+    clock.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+    let mut tail_timer = tokio::time::interval(TAIL_POLL);
+    tail_timer.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+    // Something changed since the last frame (kept across iterations: a frame can be due
+    // later than the change because of the 30 fps cap).
+    let mut dirty = false;
+    loop {
+        dirty |= app.take_dirty();
+        if dirty && last_frame.elapsed() >= FRAME {
+            draw(app, guard)?;
+            last_frame = Instant::now();
+            dirty = false;
+        }
+        let next_frame = tokio::time::Instant::from_std(last_frame + FRAME);
+        let ticking = app.live || sources.tail.is_some();
+        let mut effects = Vec::new();
+        tokio::select! {
+            ev = async { match input.as_mut() { Some(s) => s.next().await, None => std::future::pending().await } } => {
+                match ev {
+                    Some(Ok(TermEvent::Key(k))) => effects = app.handle(Action::Key(k)),
+                    Some(Ok(TermEvent::Mouse(m))) => effects = app.handle(Action::Mouse(m)),
+                    Some(Ok(TermEvent::Resize(_, _))) => { app.handle(Action::Resize); }
+                    Some(Ok(_)) => {}
+                    Some(Err(e)) => return Err(anyhow::anyhow!("reading the terminal failed: {e}")),
+                    None => return Ok(()),
+                }
+            }
+            rec = recv_or_pending(&mut sources.events) => match rec {
+                Some(rec) => {
+                    app.handle(Action::Engine(rec));
+                    // Take everything already queued so a burst of tokens costs one frame.
+                    if let Some(rx) = sources.events.as_mut() {
+                        for _ in 0..4096 {
+                            match rx.try_recv() { Ok(r) => { app.handle(Action::Engine(r)); } Err(_) => break }
+                        }
+                    }
+                }
+                None => { sources.events = None; app.handle(Action::EngineClosed); }
+            },
+            ticket = recv_or_pending(&mut sources.reviews) => match ticket {
+                Some(t) => { app.handle(Action::Review(t)); }
+                None => sources.reviews = None,
+            },
+            _ = clock.tick(), if ticking => { app.handle(Action::Tick(now_ms())); }
+            _ = tail_timer.tick(), if sources.tail.is_some() => {
+                if let Some(tail) = sources.tail.as_mut() {
+                    match tail.poll(false) {
+                        Ok(recs) => for r in recs { app.handle(Action::Engine(r)); },
+                        Err(e) => { app.handle(Action::Status(format!("stopped following: {e}"))); sources.tail = None; }
+                    }
+                }
+            }
+            _ = tokio::time::sleep_until(next_frame), if dirty => {}
+        }
+        for effect in effects {
+            match effect {
+                Effect::Quit => return Ok(()),
+                Effect::OpenEditor { review, seed } => {
+                    // The EventStream must be dropped, not just left unpolled, or it keeps
+                    // reading stdin and steals the editor's keys.
+                    drop(input.take());
+                    guard.suspend();
+                    let suffix = if app.reviews.iter().any(|r| r.review == review && r.request.kind == crate::run::events::ProposalKind::Plan) { ".txt" } else { ".py" };
+                    let result = tokio::task::spawn_blocking(move || editor::edit_text(&seed, suffix))
+                        .await
+                        .unwrap_or_else(|e| Err(format!("the editor task failed: {e}")));
+                    guard.resume()?;
+                    input = Some(EventStream::new());
+                    app.handle(Action::EditorDone { review, result });
+                }
+                Effect::Launch(choice) => {
+                    let Some(launcher) = sources.launcher.as_mut() else { continue };
+                    match launcher.launch(&choice) {
+                        Ok(live) => {
+                            sources.events = Some(live.events);
+                            sources.reviews = Some(live.reviews);
+                            app.handle(Action::Launched(live.validate_edit));
+                            app.handle(Action::Tick(now_ms()));
+                        }
+                        Err(e) => { app.handle(Action::LaunchFailed(format!("{e:#}"))); }
+                    }
+                }
+            }
+        }
+    }
+}
+
+fn draw(app: &App, guard: &mut TerminalGuard) -> anyhow::Result<()> {
+    let mut out = std::io::stdout();
+    crossterm::queue!(out, BeginSynchronizedUpdate)?;
+    let r = guard.terminal.draw(|f| ui::draw(app, f));
+    crossterm::queue!(out, EndSynchronizedUpdate)?;
+    out.flush()?;
+    r?;
+    Ok(())
+}

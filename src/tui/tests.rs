@@ -1,0 +1,480 @@
+//! Snapshot tests of every screen and overlay at 80×24 and 160×48 (text, via ratatui's
+//! TestBackend), plus app-level tests that feed engine events and key presses and check the
+//! decisions sent back to the engine on the review tickets' channels.
+
+use std::sync::Arc;
+
+use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use ratatui::backend::TestBackend;
+use ratatui::Terminal;
+use tokio::sync::oneshot;
+
+use super::app::{Action, App, Effect, Pane, Screen, Validator};
+use super::color::ColorLevel;
+use super::highlight::Highlighter;
+use super::keymap::Keymap;
+use super::sample;
+use super::theme::Theme;
+use super::{HomeOptions, RunChoice};
+use crate::learn::review::ReviewTicket;
+use crate::run::events::{ReviewDecision, ReviewRequest};
+
+const SIZES: [(u16, u16); 2] = [(80, 24), (160, 48)];
+
+fn validator() -> Validator {
+    Box::new(|req: &ReviewRequest, text: &str| {
+        if req.kind == crate::run::events::ProposalKind::Plan {
+            return if text.trim().is_empty() { Err("the note is empty.".into()) } else { Ok(()) };
+        }
+        if !text.contains("def ") {
+            return Err("the text defines no function.".into());
+        }
+        if text.contains("):\n    return (") {
+            return Err("line 2: unclosed parenthesis.".into());
+        }
+        Ok(())
+    })
+}
+
+fn new_app() -> App {
+    let level = ColorLevel::TrueColor;
+    let theme = Theme::built_in("dark", level);
+    let hl = Arc::new(Highlighter::new(&theme.syntax, level, None));
+    App::new(Keymap::default(), theme, hl, validator())
+}
+
+fn app_with(events: Vec<crate::run::events::EventRecord>) -> App {
+    let mut app = new_app();
+    for e in events {
+        app.handle(Action::Engine(e));
+    }
+    app.now_ms = app.run.last_event_ms;
+    app
+}
+
+fn finished_app() -> App {
+    app_with(sample::sample_events())
+}
+
+fn key(c: char) -> Action {
+    Action::Key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE))
+}
+
+fn code(k: KeyCode) -> Action {
+    Action::Key(KeyEvent::new(k, KeyModifiers::NONE))
+}
+
+fn render(app: &App, w: u16, h: u16) -> Terminal<TestBackend> {
+    let mut terminal = Terminal::new(TestBackend::new(w, h)).unwrap();
+    terminal.draw(|f| super::ui::draw(app, f)).unwrap();
+    terminal
+}
+
+fn screen_text(app: &App, w: u16, h: u16) -> String {
+    render(app, w, h).backend().to_string()
+}
+
+fn snap(name: &str, app: &App) {
+    for (w, h) in SIZES {
+        let t = render(app, w, h);
+        insta::assert_snapshot!(format!("{name}_{w}x{h}"), t.backend());
+    }
+}
+
+fn ticket(review: u64, request: ReviewRequest) -> (ReviewTicket, oneshot::Receiver<ReviewDecision>) {
+    let (tx, rx) = oneshot::channel();
+    (ReviewTicket { review, request, reply: tx }, rx)
+}
+
+// ---------------------------------------------------------------- snapshots
+
+#[test]
+fn snapshot_episodes_finished_with_error_case() {
+    let mut app = finished_app();
+    app.views.episode = 0; // the failed cool-1 episode of iteration 0
+    app.handle(key('e')); // jump to the failing step
+    app.handle(code(KeyCode::Enter)); // expand its sub-steps
+    snap("episodes_error_case", &app);
+}
+
+#[test]
+fn snapshot_episodes_live_streaming() {
+    let mut app = app_with(sample::live_events());
+    app.live = true;
+    app.now_ms = app.run.last_event_ms + 4_000;
+    app.handle(key('f'));
+    app.handle(key('x'));
+    let text = screen_text(&app, 80, 24);
+    assert!(text.contains("agent is replying"), "{text}");
+    snap("episodes_live", &app);
+}
+
+#[test]
+fn snapshot_library_source() {
+    let mut app = finished_app();
+    app.handle(key('2'));
+    snap("library_source", &app);
+}
+
+#[test]
+fn snapshot_library_diff_unified_and_split() {
+    let mut app = finished_app();
+    app.handle(key('2'));
+    app.handle(key(',')); // view v1
+    app.handle(key('j')); // put_in
+    app.handle(key('d'));
+    snap("library_diff_unified", &app);
+    app.handle(key('s'));
+    snap("library_diff_split", &app);
+    // An older base: v2 against v0 of find_and_take shows the Plan note.
+    app.handle(key('.'));
+    app.handle(key('['));
+    app.handle(key('k'));
+    let text = screen_text(&app, 160, 48);
+    assert!(text.contains("v0 → v2"), "{text}");
+    assert!(text.contains("Look on countertops"), "{text}");
+}
+
+#[test]
+fn snapshot_candidates() {
+    let mut app = finished_app();
+    app.handle(key('3'));
+    snap("candidates", &app);
+}
+
+#[test]
+fn snapshot_model_log_search() {
+    let mut app = finished_app();
+    app.handle(key('4'));
+    app.handle(key('/'));
+    for c in "cabinet".chars() {
+        app.handle(key(c));
+    }
+    app.handle(code(KeyCode::Enter));
+    assert!(app.views.search.as_deref() == Some("cabinet"));
+    snap("model_log_search", &app);
+}
+
+#[test]
+fn snapshot_results() {
+    let mut app = finished_app();
+    app.handle(key('5'));
+    let text = screen_text(&app, 80, 24);
+    assert!(text.contains("scripted"), "{text}");
+    snap("results", &app);
+}
+
+#[test]
+fn snapshot_history() {
+    let mut app = finished_app();
+    app.handle(key('6'));
+    snap("history", &app);
+}
+
+#[test]
+fn snapshot_review_update_overlay() {
+    let mut app = app_with(sample::live_events());
+    app.live = true;
+    let (t, _rx) = ticket(7, sample::update_request());
+    app.handle(Action::Review(t));
+    let text = screen_text(&app, 80, 24);
+    assert!(text.contains("Review 1 of 1"), "{text}");
+    snap("review_update", &app);
+}
+
+#[test]
+fn snapshot_review_plan_overlay_with_queue() {
+    let mut app = app_with(sample::live_events());
+    app.live = true;
+    let (t1, _r1) = ticket(8, sample::plan_request());
+    let (t2, _r2) = ticket(9, sample::update_request());
+    app.handle(Action::Review(t1));
+    app.handle(Action::Review(t2));
+    snap("review_plan_queue", &app);
+}
+
+#[test]
+fn snapshot_help() {
+    let mut app = finished_app();
+    app.handle(key('?'));
+    snap("help", &app);
+}
+
+fn home_options() -> HomeOptions {
+    HomeOptions {
+        envs: vec![
+            ("alfworld-cool".into(), "Household: cool an object and put it somewhere (ALFWorld style)".into()),
+            ("blocksworld".into(), "Robotic planning: stack blocks (PDDL)".into()),
+        ],
+        methods: vec!["learnact".into(), "act".into(), "react".into(), "voyager".into()],
+        models: vec!["scripted".into(), "openai/gpt-4o".into()],
+        default: RunChoice {
+            env: "alfworld-cool".into(),
+            method: "learnact".into(),
+            agent_model: "scripted".into(),
+            learner_model: "scripted".into(),
+            samples: 2,
+            iterations: 2,
+            review: "each".into(),
+            seed: 0,
+        },
+        offline_notice: Some("No API key found: using the offline scripted model.".into()),
+    }
+}
+
+#[test]
+fn snapshot_home() {
+    let app = new_app().with_home(home_options());
+    snap("home", &app);
+}
+
+#[test]
+fn snapshot_too_small() {
+    let app = finished_app();
+    let t = render(&app, 50, 12);
+    insta::assert_snapshot!("too_small_50x12", t.backend());
+    assert!(t.backend().to_string().contains("need at least 60×16"));
+}
+
+#[test]
+fn snapshot_library_diff_styles() {
+    // Colours carry meaning in a diff: snapshot the buffer with its styles once.
+    let mut app = finished_app();
+    app.handle(key('2'));
+    app.handle(key(','));
+    app.handle(key('j'));
+    app.handle(key('d'));
+    let t = render(&app, 80, 24);
+    insta::assert_snapshot!("library_diff_styles_80x24", format!("{:?}", t.backend().buffer()));
+}
+
+// ---------------------------------------------------------------- app behaviour
+
+#[test]
+fn accept_sends_accept_and_records_history() {
+    let mut app = app_with(sample::live_events());
+    let (t, mut rx) = ticket(7, sample::update_request());
+    app.handle(Action::Review(t));
+    assert!(app.active_review().is_some());
+    app.handle(key('a'));
+    assert_eq!(rx.try_recv().unwrap(), ReviewDecision::Accept);
+    assert!(app.reviews.is_empty());
+    let last = app.run.history.last().unwrap();
+    assert!(last.text.contains("accepted") && last.text.contains("(you)"), "{}", last.text);
+}
+
+#[test]
+fn reject_sends_reject() {
+    let mut app = app_with(sample::live_events());
+    let (t, mut rx) = ticket(7, sample::update_request());
+    app.handle(Action::Review(t));
+    app.handle(key('r'));
+    assert_eq!(rx.try_recv().unwrap(), ReviewDecision::Reject);
+}
+
+#[test]
+fn valid_edit_is_rediffed_and_sent_as_edit() {
+    let mut app = app_with(sample::live_events());
+    let (t, mut rx) = ticket(7, sample::update_request());
+    app.handle(Action::Review(t));
+    let effects = app.handle(key('e'));
+    let Some(Effect::OpenEditor { review, seed }) = effects.first().cloned() else { panic!("no editor effect: {effects:?}") };
+    assert_eq!(review, 7);
+    assert!(seed.contains("def put_in") && !seed.contains("def find_and_take"), "{seed}");
+    let edited = "def put_in(obj, receptacle):\n    goto(receptacle)\n    open_receptacle(receptacle)\n    return put(obj, receptacle)\n";
+    app.handle(Action::EditorDone { review: 7, result: Ok(edited.into()) });
+    let r = app.reviews.front().unwrap();
+    assert_eq!(r.edited.as_deref(), Some(edited));
+    assert!(r.diff.rows.iter().any(|row| matches!(row, super::diff::DiffRow::Line { text, .. } if text.contains("    open_receptacle(receptacle)"))));
+    assert!(rx.try_recv().is_err(), "nothing is sent before accepting");
+    let text = screen_text(&app, 80, 24);
+    assert!(text.contains("Edited and checked"), "{text}");
+    app.handle(key('a'));
+    assert_eq!(rx.try_recv().unwrap(), ReviewDecision::Edit { text: edited.into() });
+    assert!(app.run.history.last().unwrap().text.contains("edited"));
+}
+
+#[test]
+fn invalid_edit_keeps_the_overlay_with_the_reason() {
+    let mut app = app_with(sample::live_events());
+    let (t, mut rx) = ticket(7, sample::update_request());
+    app.handle(Action::Review(t));
+    app.handle(key('e'));
+    let bad = "def put_in(obj, receptacle):\n    return (put(obj\n";
+    app.handle(Action::EditorDone { review: 7, result: Ok(bad.into()) });
+    let r = app.reviews.front().unwrap();
+    assert!(r.edited.is_none());
+    assert_eq!(r.rejected_edit.as_ref().map(|(_, why)| why.as_str()), Some("line 2: unclosed parenthesis."));
+    assert!(rx.try_recv().is_err());
+    let text = screen_text(&app, 80, 24);
+    assert!(text.contains("Edit refused"), "{text}");
+    insta::assert_snapshot!("review_edit_refused_80x24", render(&app, 80, 24).backend());
+    // Editing again starts from the refused text, so the fix is one keystroke away.
+    let effects = app.handle(key('e'));
+    assert!(matches!(effects.first(), Some(Effect::OpenEditor { seed, .. }) if seed.contains("return (put(obj")));
+    // The original proposal can still be accepted.
+    app.handle(key('a'));
+    assert_eq!(rx.try_recv().unwrap(), ReviewDecision::Accept);
+}
+
+#[test]
+fn editor_failure_changes_nothing() {
+    let mut app = app_with(sample::live_events());
+    let (t, mut rx) = ticket(7, sample::update_request());
+    app.handle(Action::Review(t));
+    app.handle(Action::EditorDone { review: 7, result: Err("`vi` exited with 1".into()) });
+    assert!(app.reviews.front().unwrap().edited.is_none());
+    assert!(app.status.as_deref().unwrap_or("").contains("exited"));
+    assert!(rx.try_recv().is_err());
+}
+
+#[test]
+fn plan_note_inline_edit() {
+    let mut app = app_with(sample::live_events());
+    let (t, mut rx) = ticket(8, sample::plan_request());
+    app.handle(Action::Review(t));
+    app.handle(key('i'));
+    assert!(app.note_input.is_some());
+    app.handle(Action::Key(KeyEvent::new(KeyCode::Char('u'), KeyModifiers::CONTROL)));
+    for c in "Try countertops first.".chars() {
+        app.handle(key(c));
+    }
+    app.handle(code(KeyCode::Enter));
+    assert!(app.note_input.is_none());
+    assert_eq!(app.reviews.front().unwrap().edited.as_deref(), Some("Try countertops first."));
+    app.handle(key('a'));
+    assert_eq!(rx.try_recv().unwrap(), ReviewDecision::Edit { text: "Try countertops first.".into() });
+}
+
+#[test]
+fn queue_answers_each_ticket_on_its_own_channel() {
+    let mut app = app_with(sample::live_events());
+    let (t1, mut r1) = ticket(1, sample::update_request());
+    let (t2, mut r2) = ticket(2, sample::plan_request());
+    app.handle(Action::Review(t1));
+    app.handle(Action::Review(t2));
+    assert_eq!(app.reviews.len(), 2);
+    app.handle(code(KeyCode::Tab)); // look at the second first
+    assert_eq!(app.reviews.front().unwrap().review, 2);
+    app.handle(key('r'));
+    assert_eq!(r2.try_recv().unwrap(), ReviewDecision::Reject);
+    app.handle(key('y'));
+    assert_eq!(r1.try_recv().unwrap(), ReviewDecision::Accept);
+    assert!(app.reviews.is_empty());
+}
+
+#[test]
+fn hidden_overlay_lets_keys_reach_screens_and_v_brings_it_back() {
+    let mut app = app_with(sample::live_events());
+    let (t, _rx) = ticket(1, sample::update_request());
+    app.handle(Action::Review(t));
+    app.handle(code(KeyCode::Esc));
+    assert!(app.active_review().is_none());
+    app.handle(key('3'));
+    assert_eq!(app.screen, Screen::Candidates);
+    app.handle(key('v'));
+    assert!(app.active_review().is_some());
+}
+
+#[test]
+fn quit_from_overlay_returns_quit() {
+    let mut app = app_with(sample::live_events());
+    let (t, rx) = ticket(1, sample::update_request());
+    app.handle(Action::Review(t));
+    let effects = app.handle(key('q'));
+    assert_eq!(effects, vec![Effect::Quit]);
+    drop(app);
+    // Dropping the app drops the unanswered ticket: the engine sees a closed channel.
+    let mut rx = rx;
+    assert!(rx.try_recv().is_err());
+}
+
+#[test]
+fn engine_decision_echo_does_not_duplicate_history() {
+    let mut app = app_with(sample::live_events());
+    let (t, _rx) = ticket(7, sample::update_request());
+    app.handle(Action::Review(t));
+    app.handle(key('a'));
+    let n = app.run.history.len();
+    app.handle(Action::Engine(crate::run::events::EventRecord {
+        seq: 999,
+        time_ms: app.run.last_event_ms + 1,
+        event: crate::run::events::Event::ReviewDecided { review: 7, decision: ReviewDecision::Accept, reviewer: "you".into() },
+    }));
+    assert_eq!(app.run.history.len(), n);
+}
+
+#[test]
+fn streaming_tokens_go_to_the_running_episode() {
+    let app = app_with(sample::live_events());
+    let e = app.run.episodes.last().unwrap();
+    let call = app.run.call(e.live_call.expect("a live call")).unwrap();
+    assert!(call.reply.ends_with("Action: cool_with"), "{}", call.reply);
+}
+
+#[test]
+fn home_enter_launches_with_the_chosen_settings() {
+    let mut app = new_app().with_home(home_options());
+    app.handle(key('l')); // env → blocksworld
+    app.handle(key('j'));
+    app.handle(key('l')); // method → act
+    for _ in 0..7 {
+        app.handle(key('j'));
+    }
+    assert_eq!(app.home.as_ref().unwrap().current(), super::home::Field::Start);
+    let effects = app.handle(code(KeyCode::Enter));
+    let Some(Effect::Launch(choice)) = effects.first() else { panic!("{effects:?}") };
+    assert_eq!(choice.env, "blocksworld");
+    assert_eq!(choice.method, "act");
+    app.handle(Action::Launched(validator()));
+    assert_eq!(app.screen, Screen::Episodes);
+    assert!(app.live);
+}
+
+#[test]
+fn home_model_is_typed() {
+    let mut app = new_app().with_home(home_options());
+    app.handle(key('j'));
+    app.handle(key('j')); // agent model
+    app.handle(key('e'));
+    app.handle(Action::Key(KeyEvent::new(KeyCode::Char('u'), KeyModifiers::CONTROL)));
+    for c in "ollama/qwen2.5-coder".chars() {
+        app.handle(key(c));
+    }
+    app.handle(code(KeyCode::Enter));
+    assert_eq!(app.home.as_ref().unwrap().choice.agent_model, "ollama/qwen2.5-coder");
+}
+
+#[test]
+fn redraw_only_when_something_changed() {
+    let mut app = finished_app();
+    assert!(app.take_dirty());
+    assert!(!app.take_dirty());
+    app.handle(Action::Tick(app.run.last_event_ms + 10)); // finished run: the clock does not move
+    assert!(!app.take_dirty());
+    app.handle(key('j'));
+    assert!(app.take_dirty());
+}
+
+#[test]
+fn trajectory_of_ten_thousand_steps_draws_the_selection() {
+    let mut app = app_with(super::sample::long_trajectory(10_000));
+    app.pane = Pane::Right;
+    app.views.step = Some(5_000);
+    let text = screen_text(&app, 80, 24);
+    assert!(text.contains("5001"), "{text}");
+    app.handle(key('G'));
+    let text = screen_text(&app, 80, 24);
+    assert!(text.contains("10000"), "{text}");
+}
+
+#[test]
+fn no_color_draws_without_colours() {
+    let mut app = finished_app();
+    app.theme = Theme::default_for(ColorLevel::None);
+    app.highlighter = Arc::new(Highlighter::new(&app.theme.syntax, ColorLevel::None, None));
+    app.handle(key('2'));
+    let t = render(&app, 80, 24);
+    let buf = t.backend().buffer();
+    assert!(buf.content().iter().all(|c| c.fg == ratatui::style::Color::Reset && c.bg == ratatui::style::Color::Reset));
+}

@@ -1,0 +1,78 @@
+//! A one-line text field (search query, a model name, a Plan note): the text, a cursor, and
+//! the few editing keys that work in every terminal.
+
+use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct TextInput {
+    pub text: String,
+    /// Cursor position in characters.
+    pub cursor: usize,
+}
+
+/// What a key did to the field.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InputOutcome {
+    Edited,
+    Confirmed,
+    Cancelled,
+    Ignored,
+}
+
+impl TextInput {
+    pub fn new(text: &str) -> TextInput {
+        TextInput { text: text.to_string(), cursor: text.chars().count() }
+    }
+
+    fn byte_at(&self, char_idx: usize) -> usize {
+        self.text.char_indices().nth(char_idx).map(|(b, _)| b).unwrap_or(self.text.len())
+    }
+
+    pub fn handle(&mut self, key: &KeyEvent) -> InputOutcome {
+        let ctrl = key.modifiers.contains(KeyModifiers::CONTROL);
+        match key.code {
+            KeyCode::Enter => InputOutcome::Confirmed,
+            KeyCode::Esc => InputOutcome::Cancelled,
+            KeyCode::Char('c') if ctrl => InputOutcome::Cancelled,
+            KeyCode::Char('u') if ctrl => {
+                self.text.clear();
+                self.cursor = 0;
+                InputOutcome::Edited
+            }
+            KeyCode::Char(c) if !ctrl => {
+                let b = self.byte_at(self.cursor);
+                self.text.insert(b, c);
+                self.cursor += 1;
+                InputOutcome::Edited
+            }
+            KeyCode::Backspace if self.cursor > 0 => {
+                self.cursor -= 1;
+                let b = self.byte_at(self.cursor);
+                self.text.remove(b);
+                InputOutcome::Edited
+            }
+            KeyCode::Delete if self.cursor < self.text.chars().count() => {
+                let b = self.byte_at(self.cursor);
+                self.text.remove(b);
+                InputOutcome::Edited
+            }
+            KeyCode::Left => {
+                self.cursor = self.cursor.saturating_sub(1);
+                InputOutcome::Edited
+            }
+            KeyCode::Right => {
+                self.cursor = (self.cursor + 1).min(self.text.chars().count());
+                InputOutcome::Edited
+            }
+            KeyCode::Home => {
+                self.cursor = 0;
+                InputOutcome::Edited
+            }
+            KeyCode::End => {
+                self.cursor = self.text.chars().count();
+                InputOutcome::Edited
+            }
+            _ => InputOutcome::Ignored,
+        }
+    }
+}

@@ -1,0 +1,116 @@
+//! Draws the whole UI from `&App`: header, screen tabs, the active screen, the footer with key
+//! hints, and overlays (review, help) on top. Below the minimum size a clear "terminal too
+//! small" screen replaces the layout.
+
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Borders, Clear, Paragraph, Wrap};
+use ratatui::Frame;
+
+use super::app::{App, Screen};
+use super::widgets;
+
+/// The smallest terminal the layout is designed for.
+pub const MIN_WIDTH: u16 = 60;
+pub const MIN_HEIGHT: u16 = 16;
+
+pub fn draw(app: &App, frame: &mut Frame) {
+    let area = frame.area();
+    if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
+        too_small(app, frame, area);
+        return;
+    }
+    if app.screen == Screen::Home {
+        widgets::home::draw(app, frame, area);
+        if app.help_visible {
+            widgets::help::draw(app, frame, area);
+        }
+        return;
+    }
+    let [header, tabs, body, footer] =
+        Layout::vertical([Constraint::Length(2), Constraint::Length(1), Constraint::Min(1), Constraint::Length(1)]).areas(area);
+    widgets::header::draw(app, frame, header);
+    widgets::header::draw_tabs(app, frame, tabs);
+    match app.screen {
+        Screen::Episodes => widgets::episodes::draw(app, frame, body),
+        Screen::Library => widgets::library::draw(app, frame, body),
+        Screen::Candidates => widgets::candidates::draw(app, frame, body),
+        Screen::ModelLog => widgets::model_log::draw(app, frame, body),
+        Screen::Results => widgets::results::draw(app, frame, body),
+        Screen::History => widgets::history::draw(app, frame, body),
+        Screen::Home => {}
+    }
+    widgets::footer::draw(app, frame, footer);
+    if app.active_review().is_some() {
+        widgets::review::draw(app, frame, body.union(footer));
+    }
+    if app.help_visible {
+        widgets::help::draw(app, frame, area);
+    }
+}
+
+fn too_small(app: &App, frame: &mut Frame, area: Rect) {
+    let lines = vec![
+        Line::styled("Terminal too small", app.theme.warning()),
+        Line::from(format!("{}×{}, need at least {MIN_WIDTH}×{MIN_HEIGHT}", area.width, area.height)),
+        Line::styled("Enlarge the window; q quits", app.theme.muted()),
+    ];
+    let h = (lines.len() as u16).min(area.height);
+    let y = area.y + area.height.saturating_sub(h) / 2;
+    frame.render_widget(Clear, area);
+    frame.render_widget(Paragraph::new(lines).centered().wrap(Wrap { trim: true }), Rect { y, height: h, ..area });
+}
+
+/// A bordered block whose border shows focus.
+pub fn pane_block<'a>(app: &App, title: impl Into<Line<'a>>, focused: bool) -> Block<'a> {
+    Block::default()
+        .borders(Borders::ALL)
+        .border_style(app.theme.border(focused))
+        .title(title.into().style(if focused { app.theme.title() } else { app.theme.muted() }))
+}
+
+/// A centred rectangle of at most `w`×`h` inside `area`.
+pub fn centered(area: Rect, w: u16, h: u16) -> Rect {
+    let w = w.min(area.width);
+    let h = h.min(area.height);
+    Rect { x: area.x + (area.width - w) / 2, y: area.y + (area.height - h) / 2, width: w, height: h }
+}
+
+/// Cut a string to `width` characters with an ellipsis.
+pub fn clip(s: &str, width: usize) -> String {
+    if s.chars().count() <= width {
+        return s.to_string();
+    }
+    if width == 0 {
+        return String::new();
+    }
+    let mut out: String = s.chars().take(width.saturating_sub(1)).collect();
+    out.push('…');
+    out
+}
+
+/// "12.3k"
+pub fn human_count(n: u64) -> String {
+    match n {
+        0..=999 => n.to_string(),
+        1000..=999_999 => format!("{:.1}k", n as f64 / 1000.0),
+        _ => format!("{:.2}M", n as f64 / 1_000_000.0),
+    }
+}
+
+pub fn hms(secs: u64) -> String {
+    format!("{:02}:{:02}:{:02}", secs / 3600, (secs / 60) % 60, secs % 60)
+}
+
+/// Key hint spans: "key desc · key desc".
+pub fn hints(app: &App, items: &[(super::keymap::Context, super::keymap::Command, &str)]) -> Vec<Span<'static>> {
+    let mut spans = Vec::new();
+    for (i, (ctx, cmd, label)) in items.iter().enumerate() {
+        if i > 0 {
+            spans.push(Span::styled(" · ", app.theme.muted()));
+        }
+        spans.push(Span::styled(app.keymap.hint(*ctx, *cmd), app.theme.accent()));
+        spans.push(Span::raw(format!(" {label}")));
+    }
+    spans
+}

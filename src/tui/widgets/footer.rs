@@ -1,0 +1,42 @@
+//! The bottom line: a status or warning message when there is one, else the key hints of the
+//! current screen (taken from the keymap, so they follow rebinding).
+
+use ratatui::layout::Rect;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::Paragraph;
+use ratatui::Frame;
+
+use crate::tui::app::{App, Screen};
+use crate::tui::keymap::{Command as C, Context as X};
+use crate::tui::ui::hints;
+
+pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
+    let t = &app.theme;
+    if let Some(input) = &app.views.search_input {
+        let line = Line::from(vec![Span::styled("/", t.accent()), Span::raw(input.text.clone()), Span::styled("▏", t.accent())]);
+        frame.render_widget(Paragraph::new(line), area);
+        return;
+    }
+    if let Some(msg) = &app.status {
+        frame.render_widget(Paragraph::new(Line::styled(format!(" {msg}"), t.info())), area);
+        return;
+    }
+    if let Some(w) = app.warnings.first() {
+        let more = if app.warnings.len() > 1 { format!(" (+{} more)", app.warnings.len() - 1) } else { String::new() };
+        frame.render_widget(Paragraph::new(Line::styled(format!(" ⚠ {w}{more}"), t.warning())), area);
+        return;
+    }
+    let items: Vec<(X, C, &str)> = match app.screen {
+        Screen::Episodes => vec![(X::Episodes, C::ToggleExpand, "expand"), (X::Episodes, C::JumpFailure, "failure"), (X::Episodes, C::Follow, "follow")],
+        Screen::Library => vec![(X::Library, C::ToggleDiff, "diff"), (X::Library, C::ToggleSplit, "split"), (X::Library, C::PrevVersion, "version"), (X::Library, C::OlderBase, "base")],
+        Screen::ModelLog => vec![(X::ModelLog, C::Search, "search"), (X::ModelLog, C::NextMatch, "next")],
+        _ => vec![],
+    };
+    let mut all = vec![(X::Global, C::NextScreen, "screen"), (X::Navigate, C::FocusRight, "pane")];
+    all.extend(items);
+    all.push((X::Global, C::Help, "help"));
+    all.push((X::Global, C::Quit, "quit"));
+    let mut spans = vec![Span::raw(" ")];
+    spans.extend(hints(app, &all));
+    frame.render_widget(Paragraph::new(Line::from(spans)), area);
+}

@@ -1,0 +1,75 @@
+//! The two header lines (run identity, progress and spend) and the screen tabs.
+
+use ratatui::layout::Rect;
+use ratatui::style::{Modifier, Style};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::Paragraph;
+use ratatui::Frame;
+
+use crate::tui::app::{App, RUN_SCREENS};
+use crate::tui::run_state::{phase_name, RunStatus};
+use crate::tui::ui::{clip, hms, human_count};
+
+pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
+    let t = &app.theme;
+    let run = &app.run;
+    let base = t.header();
+    let (env, method, agent, learner, iters) = match &run.info {
+        Some(i) => (i.env.as_str(), i.method.as_str(), i.agent_model.as_str(), i.learner_model.as_str(), i.iterations),
+        None => ("…", "…", "…", "…", 0),
+    };
+    let status = match &run.status {
+        RunStatus::Waiting => Span::styled("◌ waiting", base.patch(t.muted())),
+        RunStatus::Running if app.read_only => Span::styled("● following", base.patch(t.running())),
+        RunStatus::Running if app.live => Span::styled("● running", base.patch(t.running())),
+        RunStatus::Running => Span::styled("■ stopped", base.patch(t.muted())),
+        RunStatus::Finished => Span::styled("✔ finished", base.patch(t.success())),
+        RunStatus::Failed(_) => Span::styled("✘ failed", base.patch(t.failure())),
+    };
+    let clock = format!(" {} ", hms(app.elapsed_secs()));
+    let right_w = status.content.chars().count() + clock.len() + 1;
+    let left = format!(" learnact · {env} · {method} · agent {agent} · learner {learner}");
+    let left = clip(&left, (area.width as usize).saturating_sub(right_w));
+    let pad = (area.width as usize).saturating_sub(left.chars().count() + right_w);
+    let line1 = Line::from(vec![
+        Span::styled(left, base.add_modifier(Modifier::BOLD)),
+        Span::styled(" ".repeat(pad), base),
+        status,
+        Span::styled(clock, base),
+    ]);
+    let phase = run.phase.map(phase_name).unwrap_or("starting");
+    let mut parts = vec![
+        Span::styled(format!(" iteration {}/{} · {phase}", run.iteration, iters), base.add_modifier(Modifier::BOLD)),
+        Span::styled(
+            format!(
+                " · calls {} · tokens {} in / {} out · ${:.4}",
+                run.calls.len(),
+                human_count(run.prompt_tokens),
+                human_count(run.completion_tokens),
+                run.cost_usd
+            ),
+            base,
+        ),
+    ];
+    if !app.reviews.is_empty() {
+        parts.push(Span::styled(" · ", base));
+        parts.push(Span::styled(format!("⚑ {} review(s) waiting (v)", app.reviews.len()), base.patch(t.warning())));
+    }
+    if app.read_only {
+        parts.push(Span::styled(" · read-only", base.patch(t.muted())));
+    }
+    let line2 = Line::from(parts);
+    frame.render_widget(Paragraph::new(vec![line1, line2]).style(base), area);
+}
+
+pub fn draw_tabs(app: &App, frame: &mut Frame, area: Rect) {
+    let t = &app.theme;
+    let mut spans = vec![Span::raw(" ")];
+    for (i, s) in RUN_SCREENS.iter().enumerate() {
+        let label = format!("{} {}", i + 1, s.title());
+        let style = if *s == app.screen { t.tab_active() } else { Style::new().patch(t.muted()) };
+        spans.push(Span::styled(label, style));
+        spans.push(Span::raw("  "));
+    }
+    frame.render_widget(Paragraph::new(Line::from(spans)), area);
+}

@@ -1,0 +1,40 @@
+//! The help overlay, generated from the keymap: every context's bindings with their
+//! descriptions, so it is always what the keys really do.
+
+use ratatui::layout::Rect;
+use ratatui::style::Modifier;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Borders, Clear, Paragraph};
+use ratatui::Frame;
+
+use crate::tui::app::App;
+use crate::tui::keymap::Context;
+use crate::tui::ui::centered;
+
+pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
+    let t = &app.theme;
+    let box_area = centered(area, 76, area.height.saturating_sub(2));
+    frame.render_widget(Clear, box_area);
+    let block = Block::default()
+        .borders(Borders::ALL)
+        .border_style(t.overlay_border())
+        .title(Line::styled(" Keys (from keymap.toml) · Esc closes ", t.overlay_border()));
+    let inner = block.inner(box_area);
+    frame.render_widget(block, box_area);
+    let mut lines = Vec::new();
+    for ctx in Context::ALL {
+        let bindings = app.keymap.bindings(ctx);
+        if bindings.is_empty() {
+            continue;
+        }
+        lines.push(Line::styled(ctx.title(), t.title().add_modifier(Modifier::UNDERLINED)));
+        for b in bindings {
+            let keys: Vec<String> = b.keys.iter().map(|k| k.to_string()).collect();
+            lines.push(Line::from(vec![Span::styled(format!("  {:<18}", keys.join(" ")), t.accent()), Span::raw(b.desc.clone())]));
+        }
+        lines.push(Line::raw(""));
+    }
+    let h = inner.height as usize;
+    let scroll = app.help_scroll.min(lines.len().saturating_sub(h));
+    frame.render_widget(Paragraph::new(lines.into_iter().skip(scroll).take(h).collect::<Vec<_>>()), inner);
+}
