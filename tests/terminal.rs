@@ -1,5 +1,7 @@
 //! Drives the real binary in a real terminal (tmux): the interactive `play` prompt shows the
-//! goal, takes actions with line editing, keeps history and exits cleanly.
+//! goal, takes actions with line editing, keeps history and exits cleanly; and the TUI's
+//! offline default starts a run, asks for a review, finishes after it is accepted, and quits
+//! with the terminal restored.
 
 use std::process::Command;
 use std::time::{Duration, Instant};
@@ -10,13 +12,18 @@ fn tmux(args: &[&str]) -> String {
 }
 
 fn wait_for(session: &str, needle: &str) -> String {
+    wait_for_any(session, &[needle]).1
+}
+
+/// Waits until one of the needles is on screen; returns which one and the screen.
+fn wait_for_any(session: &str, needles: &[&str]) -> (usize, String) {
     let start = Instant::now();
     loop {
         let screen = tmux(&["capture-pane", "-p", "-t", session]);
-        if screen.contains(needle) {
-            return screen;
+        if let Some(i) = needles.iter().position(|n| screen.contains(n)) {
+            return (i, screen);
         }
-        assert!(start.elapsed() < Duration::from_secs(30), "timed out waiting for {needle:?}; screen:\n{screen}");
+        assert!(start.elapsed() < Duration::from_secs(120), "timed out waiting for {needles:?}; screen:\n{screen}");
         std::thread::sleep(Duration::from_millis(100));
     }
 }
@@ -49,5 +56,56 @@ fn interactive_play_in_a_terminal() {
     wait_for(&session, "Putdown('b3')");
     tmux(&["send-keys", "-t", &session, ":quit", "Enter"]);
     wait_for(&session, "EXITED-0");
+    tmux(&["kill-session", "-t", &session]);
+}
+
+#[test]
+fn the_offline_default_runs_with_a_review_and_restores_the_terminal() {
+    if Command::new("tmux").arg("-V").output().is_err() {
+        eprintln!("SKIPPED: tmux is not installed, so the terminal test cannot run");
+        return;
+    }
+    let session = format!("learnact-tui-{}", std::process::id());
+    let dir = std::env::temp_dir().join(format!("learnact-tui-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let bin = env!("CARGO_BIN_EXE_learnact");
+    // No API key and no configuration: the home screen must offer the offline model.
+    let cmd = format!(
+        "cd {} && env -u OPENAI_API_KEY XDG_CONFIG_HOME=/nonexistent TERM=xterm-256color {bin}; echo EXITED-$?; echo TTY:$(stty -a | tr ' ' '\\n' | grep -E -x -- '-?(icanon|echo)' | tr '\\n' ,); sleep 60",
+        dir.display()
+    );
+    let status = Command::new("tmux").args(["new-session", "-d", "-s", &session, "-x", "80", "-y", "24", &cmd]).status().unwrap();
+    assert!(status.success());
+    let home = wait_for(&session, "Start the run");
+    assert!(home.contains("scripted"), "{home}");
+    assert!(home.contains("offline"), "the screen says the model is offline: {home}");
+    tmux(&["send-keys", "-t", &session, "Enter", ""]);
+    // The default review mode asks before each iteration's winner is adopted.
+    let review = wait_for(&session, "a accept");
+    assert!(review.contains("Review"), "{review}");
+    tmux(&["send-keys", "-t", &session, "a", ""]);
+    // Accept whatever else is asked until the run finishes.
+    loop {
+        let (which, _) = wait_for_any(&session, &["a accept", "finished"]);
+        if which == 1 {
+            break;
+        }
+        tmux(&["send-keys", "-t", &session, "a", ""]);
+        std::thread::sleep(Duration::from_millis(300));
+    }
+    tmux(&["send-keys", "-t", &session, "q", ""]);
+    let screen = wait_for(&session, "TTY:");
+    // Restored: the shell's own output is visible, the alternate screen is gone, and the tty
+    // is back in cooked mode with echo.
+    assert!(screen.contains("EXITED-0"), "{screen}");
+    assert!(!screen.contains("Episodes"), "{screen}");
+    assert!(screen.contains("TTY:icanon,echo,"), "{screen}");
+    let runs: Vec<_> = std::fs::read_dir(dir.join("runs")).unwrap().collect();
+    assert_eq!(runs.len(), 1, "the run was written to ./runs");
+    let run = runs[0].as_ref().unwrap().path();
+    let log = std::fs::read_to_string(run.join("events.jsonl")).unwrap();
+    assert!(log.contains("\"type\":\"review_decided\""), "the decision was recorded");
+    assert!(log.contains("\"type\":\"run_finished\""));
     tmux(&["kill-session", "-t", &session]);
 }
