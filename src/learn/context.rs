@@ -12,7 +12,7 @@ use crate::env::Environment;
 use crate::llm::provider::Model;
 use crate::llm::{ChatRequest, LlmError, Message, Sampling};
 use crate::python::runtime::RuntimeConfig;
-use crate::run::events::{Event, ModelRole};
+use crate::run::events::{Event, ModelRole, Phase, PhaseUsage};
 use crate::run::store::{RunDir, StoreError};
 
 use super::emitter::Emitter;
@@ -55,6 +55,8 @@ pub struct Context {
     /// Where libraries and results are written (none for detached runs).
     pub run_dir: Option<RunDir>,
     opened: Mutex<HashMap<String, Arc<Opened>>>,
+    phase: Mutex<Phase>,
+    usage: Mutex<Vec<PhaseUsage>>,
 }
 
 impl Context {
@@ -68,11 +70,37 @@ impl Context {
     ) -> Result<Context, EngineError> {
         let env = catalog::find(&settings.env).ok_or_else(|| EngineError::Setup(format!("unknown environment '{}'", settings.env)))?;
         let parts = EnvParts::from_config(&env.config);
-        Ok(Context { settings, agent, learner, emitter, reviewer, runtime, parts, run_dir: None, opened: Mutex::new(HashMap::new()) })
+        Ok(Context { settings, agent, learner, emitter, reviewer, runtime, parts, run_dir: None, opened: Mutex::new(HashMap::new()), phase: Mutex::new(Phase::Create), usage: Mutex::new(Vec::new()) })
     }
 
     pub fn emit(&self, event: Event) -> Result<(), EngineError> {
+        if let Event::PhaseStarted { phase, .. } = &event {
+            *self.phase.lock().expect("phase") = *phase;
+        }
         Ok(self.emitter.emit(event)?)
+    }
+
+    /// Model calls and tokens per phase so far, in phase order.
+    pub fn usage(&self) -> Vec<PhaseUsage> {
+        let mut u = self.usage.lock().expect("usage").clone();
+        u.sort_by_key(|p| p.phase);
+        u
+    }
+
+    fn count(&self, prompt: u64, completion: u64, cost: f64) {
+        let phase = *self.phase.lock().expect("phase");
+        let mut usage = self.usage.lock().expect("usage");
+        let entry = match usage.iter_mut().position(|p| p.phase == phase) {
+            Some(i) => &mut usage[i],
+            None => {
+                usage.push(PhaseUsage { phase, ..PhaseUsage::default() });
+                usage.last_mut().expect("just pushed")
+            }
+        };
+        entry.calls += 1;
+        entry.prompt_tokens += prompt;
+        entry.completion_tokens += completion;
+        entry.cost_usd += cost;
     }
 
     /// A fresh environment on `problem` (the parsed problem is shared between episodes).
@@ -127,6 +155,7 @@ impl Context {
         };
         match model.sample(&request, sample, &mut on_delta).await {
             Ok(answer) => {
+                self.count(answer.usage.prompt_tokens, answer.usage.completion_tokens, answer.cost_usd);
                 self.emit(Event::ModelCallFinished {
                     call,
                     text: answer.completion.text.clone(),

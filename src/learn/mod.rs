@@ -104,6 +104,7 @@ fn summarize(ctx: &Context, problems: Vec<ProblemResult>) -> Results {
         progress_rate: problems.iter().map(|p| p.progress).sum::<f64>() / n,
         step_accuracy: if steps == 0 { 0.0 } else { f64::from(valid) / f64::from(steps) },
         problems,
+        usage: ctx.usage(),
     }
 }
 

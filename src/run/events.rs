@@ -23,10 +23,11 @@ pub struct EventRecord {
 }
 
 /// The stage of the method a phase belongs to.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Phase {
     /// ActionCreation: the learner writes candidate functions.
+    #[default]
     Create,
     /// Descriptions and usage examples of new or changed functions.
     Describe,
@@ -168,6 +169,16 @@ pub struct ProblemResult {
     pub valid_steps: u32,
 }
 
+/// Model use in one phase of a run.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct PhaseUsage {
+    pub phase: Phase,
+    pub calls: u64,
+    pub prompt_tokens: u64,
+    pub completion_tokens: u64,
+    pub cost_usd: f64,
+}
+
 /// The results of a run's test stage.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct Results {
@@ -179,6 +190,9 @@ pub struct Results {
     pub success_rate: f64,
     pub progress_rate: f64,
     pub step_accuracy: f64,
+    /// Model calls and tokens per phase, over the whole run.
+    #[serde(default)]
+    pub usage: Vec<PhaseUsage>,
 }
 
 /// Everything that happens in a run.

@@ -238,6 +238,12 @@ pub fn results_markdown(r: &Results) -> String {
         100.0 * r.step_accuracy,
         r.problems.len()
     ));
+    if !r.usage.is_empty() {
+        out.push_str("\n| phase | model calls | prompt tokens | completion tokens | cost (USD) |\n|---|---|---|---|---|\n");
+        for u in &r.usage {
+            out.push_str(&format!("| {:?} | {} | {} | {} | {:.4} |\n", u.phase, u.calls, u.prompt_tokens, u.completion_tokens, u.cost_usd).to_lowercase());
+        }
+    }
     out
 }
 
@@ -393,6 +399,7 @@ mod tests {
             success_rate: 1.0,
             progress_rate: 1.0,
             step_accuracy: 1.0,
+            usage: vec![],
         };
         dir.write_results(&r).unwrap();
         assert_eq!(dir.read_results().unwrap(), r);
