@@ -1,0 +1,98 @@
+//! The human review gate inside the engine, with a scripted reviewer: every proposal is asked
+//! about in `each` mode, rejected proposals never enter the pool, an invalid edit comes back to
+//! the reviewer with the reason, a valid edit replaces the proposal, every decision is an event;
+//! in `best` mode only winners are asked about, and a rejected winner gives way to the next.
+
+use std::sync::Arc;
+
+use learnact::learn::emitter::Emitter;
+use learnact::learn::learnact::learn;
+use learnact::learn::review::{ReviewMode, ScriptedReviewer};
+use learnact::learn::settings::{Method, Preset, RunSettings};
+use learnact::learn::Context;
+use learnact::llm::provider::Model;
+use learnact::python::runtime::RuntimeConfig;
+use learnact::run::events::{Event, EventRecord, ProposalKind, ReviewDecision};
+
+fn context(mode: ReviewMode, reviewer: Arc<ScriptedReviewer>) -> (Context, tokio::sync::mpsc::UnboundedReceiver<EventRecord>) {
+    let all: Vec<String> = (1..=20).map(|i| format!("p{i:02}")).collect();
+    let mut s = RunSettings::new("review".into(), "blockworld", Method::Learnact, Preset::Improved, vec!["p04".into(), "p07".into(), "p11".into()], &all);
+    s.samples = 2;
+    s.iterations = 1;
+    s.review = mode;
+    let emitter = Arc::new(Emitter::detached());
+    let (tx, rx) = tokio::sync::mpsc::unbounded_channel();
+    emitter.watch(tx);
+    let runtime = RuntimeConfig { worker_exe: Some(env!("CARGO_BIN_EXE_learnact").into()), ..RuntimeConfig::default() };
+    let ctx = Context::new(s, Arc::new(Model::scripted(3, Default::default())), Arc::new(Model::scripted(4, Default::default())), emitter, reviewer, runtime).unwrap();
+    (ctx, rx)
+}
+
+fn drain(rx: &mut tokio::sync::mpsc::UnboundedReceiver<EventRecord>) -> Vec<Event> {
+    let mut out = Vec::new();
+    while let Ok(r) = rx.try_recv() {
+        out.push(r.event);
+    }
+    out
+}
+
+const EDITED: &str = "def lift_and_place(block, below, target):\n    Unstack(block, below)\n    Stack(block, target)\n";
+
+#[tokio::test(flavor = "multi_thread")]
+async fn each_mode_asks_about_every_proposal_and_checks_edits() {
+    let reviewer = Arc::new(ScriptedReviewer::new([
+        ReviewDecision::Reject,
+        ReviewDecision::Edit { text: "def broken(:\n    pass\n".into() },
+        ReviewDecision::Edit { text: EDITED.into() },
+    ]));
+    let (ctx, mut rx) = context(ReviewMode::Each, reviewer.clone());
+    let library = learn(&ctx).await.unwrap();
+    let asked = reviewer.asked.lock().unwrap().clone();
+    assert!(asked.len() >= 3, "asked {} times", asked.len());
+    assert_eq!(asked[0].kind, ProposalKind::Creation);
+    assert_eq!(asked[1].kind, ProposalKind::Creation);
+    assert!(asked[1].edit_error.is_none());
+    let refused = asked[2].edit_error.as_deref().expect("the invalid edit came back with its reason");
+    assert!(refused.contains("SyntaxError"), "{refused}");
+    let events = drain(&mut rx);
+    let decided = events.iter().filter(|e| matches!(e, Event::ReviewDecided { .. })).count();
+    assert_eq!(decided, asked.len(), "every decision is an event");
+    let created: Vec<_> = events
+        .iter()
+        .filter_map(|e| match e {
+            Event::CandidateAdded { iteration: 0, library, .. } => Some(library.clone()),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(created.len(), 1, "the rejected candidate never entered the pool");
+    assert_eq!(created[0].actions.len(), 1);
+    assert_eq!(created[0].actions[0].name, "lift_and_place");
+    assert!(!created[0].actions[0].description.is_empty(), "the edited function was described");
+    assert!(library.get("lift_and_place").is_some() || !library.actions.is_empty());
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn best_mode_asks_only_about_winners() {
+    let reviewer = Arc::new(ScriptedReviewer::new([ReviewDecision::Reject]));
+    let (ctx, mut rx) = context(ReviewMode::Best, reviewer.clone());
+    learn(&ctx).await.unwrap();
+    let asked = reviewer.asked.lock().unwrap().clone();
+    let events = drain(&mut rx);
+    let scored: Vec<(u32, u32, f64)> = events
+        .iter()
+        .filter_map(|e| match e {
+            Event::CandidateScored { iteration: 0, candidate, mu, .. } => Some((0, *candidate, *mu)),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(scored.len(), 2);
+    // The first question is about round 0's winner; rejecting it moves on to the other one.
+    assert!(asked.len() >= 2, "{}", asked.len());
+    assert_eq!((asked[0].iteration, asked[1].iteration), (0, 0));
+    assert_ne!(asked[0].candidate, asked[1].candidate);
+    let adopted = events.iter().find_map(|e| match e {
+        Event::LibraryAdopted { iteration: 0, candidate, .. } => Some(*candidate),
+        _ => None,
+    });
+    assert_eq!(adopted, Some(asked[1].candidate));
+}
