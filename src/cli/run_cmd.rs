@@ -154,9 +154,32 @@ pub async fn execute(launch: Launch) -> Result<Results> {
     Ok(learn::run(&ctx).await?)
 }
 
-/// Prints events as progress lines on stderr, or as JSON lines on stdout.
+/// Prints events as progress lines on stderr (under a live status line when stderr is a
+/// terminal), or as JSON lines on stdout.
 pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool) {
+    let bar = (!json && std::io::stderr().is_terminal()).then(|| {
+        let b = indicatif::ProgressBar::new_spinner();
+        b.set_style(indicatif::ProgressStyle::with_template("{spinner} {elapsed_precise} {msg}").expect("a valid template"));
+        b.enable_steady_tick(std::time::Duration::from_millis(120));
+        b
+    });
+    let (mut phase, mut calls, mut episodes, mut tokens) = (String::new(), 0u64, 0u64, 0u64);
     while let Some(r) = rx.recv().await {
+        if let Some(b) = &bar {
+            match &r.event {
+                Event::PhaseStarted { iteration, phase: p } => phase = format!("iteration {iteration} · {p:?}").to_lowercase(),
+                Event::ModelCallFinished { prompt_tokens, completion_tokens, .. } => {
+                    calls += 1;
+                    tokens += prompt_tokens + completion_tokens;
+                }
+                Event::EpisodeFinished { .. } => episodes += 1,
+                _ => {}
+            }
+            b.set_message(format!("{phase} · {episodes} episodes · {calls} model calls · {tokens} tokens"));
+            if matches!(r.event, Event::EpisodeFinished { .. } | Event::ModelCallFinished { .. } | Event::ModelToken { .. }) {
+                continue;
+            }
+        }
         if json {
             if r.event.is_durable() {
                 println!("{}", serde_json::to_string(&r).unwrap_or_default());
@@ -188,7 +211,13 @@ pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool) 
             Event::RunFailed { error } => format!("run stopped: {error}"),
             _ => continue,
         };
-        eprintln!("{line}");
+        match &bar {
+            Some(b) => b.println(line),
+            None => eprintln!("{line}"),
+        }
+    }
+    if let Some(b) = bar {
+        b.finish_and_clear();
     }
 }
 

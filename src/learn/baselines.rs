@@ -207,6 +207,7 @@ pub async fn code_as_policy(ctx: &Context, problem: &str) -> Result<ProblemResul
 /// skills and a program; the skills of a program that solves its problem are kept.
 pub async fn voyager_skills(ctx: &Context) -> Result<Library, EngineError> {
     let mut library = Library::default();
+    let mut version = 0;
     ctx.emit(Event::PhaseStarted { iteration: 0, phase: Phase::Create })?;
     for problem in &ctx.settings.train {
         let mut env = ctx.environment(problem)?;
@@ -244,7 +245,8 @@ pub async fn voyager_skills(ctx: &Context) -> Result<Library, EngineError> {
                 if let Ok(m) = analyze(&defs, &ctx.runtime.allowed_imports) {
                     let (merged, _) = merge(&library, &m.functions);
                     library = describe(ctx, merged).await?;
-                    ctx.emit(Event::LibraryAdopted { iteration: 0, candidate: 0, version: library.actions.len() as u32, mu: 1.0, library: library.clone() })?;
+                    version += 1;
+                    ctx.emit(Event::LibraryAdopted { iteration: 0, candidate: 0, version, mu: 1.0, library: library.clone() })?;
                 }
                 break;
             }
