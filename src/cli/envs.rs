@@ -41,7 +41,7 @@ pub fn run(json: bool) -> anyhow::Result<()> {
                 "{:<12} {:>8}  {:<18} {}",
                 e.config.name,
                 e.problems.len(),
-                e.config.train.join(","),
+                if e.config.train.len() > 4 { format!("{} problems", e.config.train.len()) } else { e.config.train.join(",") },
                 e.config.summary
             )?;
         }
@@ -56,7 +56,11 @@ pub fn run(json: bool) -> anyhow::Result<()> {
                 problem: Some(name.clone()),
                 ..Default::default()
             })?;
-            let task = &opened.world.task;
+            let Some(world) = opened.pddl() else {
+                details.push(ProblemInfo { name: name.clone(), objects: 0, goal_conditions: 0, plan_length: None });
+                continue;
+            };
+            let task = &world.task;
             details.push(ProblemInfo {
                 name: name.clone(),
                 objects: task.objects.len(),
@@ -68,7 +72,7 @@ pub fn run(json: bool) -> anyhow::Result<()> {
             name: e.config.name.clone(),
             title: e.config.title.clone(),
             summary: e.config.summary.clone(),
-            kind: "pddl",
+            kind: if e.is_household() { "household" } else { "pddl" },
             problems: e.problems.len(),
             train: e.config.train.clone(),
             test: e.test_problems().into_iter().map(String::from).collect(),

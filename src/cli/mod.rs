@@ -88,9 +88,22 @@ pub struct EnvArgs {
     /// A PDDL domain file to use instead of the environment's own.
     #[arg(long)]
     pub domain: Option<String>,
-    /// Text dialect: clean (default) or learnact (byte-identical to the original experiments).
-    #[arg(long, value_enum, default_value_t = Dialect::Clean)]
-    pub dialect: Dialect,
+    /// Text dialect: clean (default) or learnact (byte-identical to the original experiments);
+    /// for --env alfworld also alfworld-0.3.5 (the default there) or alfworld-0.4.2, and
+    /// learnact = the LearnAct harness on top of 0.3.5.
+    #[arg(long, value_enum, default_value_t = DialectChoice::Clean)]
+    pub dialect: DialectChoice,
+}
+
+/// The `--dialect` values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum DialectChoice {
+    Clean,
+    Learnact,
+    #[value(name = "alfworld-0.3.5")]
+    Alfworld035,
+    #[value(name = "alfworld-0.4.2")]
+    Alfworld042,
 }
 
 impl EnvArgs {
@@ -99,7 +112,12 @@ impl EnvArgs {
             env: self.env.clone(),
             domain: self.domain.clone(),
             problem: self.problem.clone(),
-            dialect: self.dialect,
+            dialect: if self.dialect == DialectChoice::Learnact { Dialect::Learnact } else { Dialect::Clean },
+            grammar: match self.dialect {
+                DialectChoice::Alfworld035 => Some(crate::env::alfworld::Grammar::V035),
+                DialectChoice::Alfworld042 => Some(crate::env::alfworld::Grammar::V042),
+                DialectChoice::Clean | DialectChoice::Learnact => None,
+            },
         }
     }
 }

@@ -21,6 +21,9 @@ pub struct PlayArgs {
     /// Read actions from stdin and write JSON lines (the default when stdin is not a terminal).
     #[arg(long)]
     pub json: bool,
+    /// In JSON lines, add the environment's own list of admissible commands (household game).
+    #[arg(long)]
+    pub admissible: bool,
     /// Wall-time budget of one learned-action call, in milliseconds.
     #[arg(long, default_value_t = 2000, value_name = "MS", value_parser = clap::value_parser!(u64).range(1..=600_000))]
     pub wall_ms: u64,
@@ -40,6 +43,8 @@ struct StartLine<'a> {
     step: usize,
     observation: &'a str,
     goal: &'a str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    admissible: Option<Vec<String>>,
 }
 
 #[derive(Serialize)]
@@ -54,6 +59,8 @@ struct StepLine<'a> {
     substeps: Option<&'a [SubStep]>,
     #[serde(skip_serializing_if = "Option::is_none")]
     error: Option<&'a str>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    admissible: Option<Vec<String>>,
 }
 
 pub fn run(args: &PlayArgs) -> anyhow::Result<()> {
@@ -71,16 +78,17 @@ pub fn run(args: &PlayArgs) -> anyhow::Result<()> {
         runtime.load(&source).with_context(|| format!("{path} was not loaded"))?;
     }
     if args.json || !std::io::stdin().is_terminal() {
-        json_lines(&mut runtime)
+        json_lines(&mut runtime, args.admissible)
     } else {
         interactive(&mut runtime, &opened.env_name, &opened.problem_name)
     }
 }
 
-fn json_lines(runtime: &mut ActionRuntime) -> anyhow::Result<()> {
+fn json_lines(runtime: &mut ActionRuntime, admissible: bool) -> anyhow::Result<()> {
     let start = runtime.reset();
     let mut out = std::io::stdout().lock();
-    serde_json::to_writer(&mut out, &StartLine { step: 0, observation: &start.observation, goal: &start.goal })?;
+    let listed = |rt: &ActionRuntime| if admissible { rt.env().admissible_commands() } else { None };
+    serde_json::to_writer(&mut out, &StartLine { step: 0, observation: &start.observation, goal: &start.goal, admissible: listed(runtime) })?;
     writeln!(out)?;
     out.flush()?;
     let stdin = std::io::stdin();
@@ -107,6 +115,7 @@ fn json_lines(runtime: &mut ActionRuntime) -> anyhow::Result<()> {
             done: result.done,
             substeps: learned.then_some(result.substeps.as_slice()),
             error: result.error.as_deref(),
+            admissible: listed(runtime),
         };
         serde_json::to_writer(&mut out, &record)?;
         writeln!(out)?;

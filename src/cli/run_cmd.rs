@@ -243,6 +243,22 @@ fn report(results: &Results, dir: &RunDir, json: bool) {
     println!("Run directory: {}", dir.path.display());
 }
 
+/// Runs to the end without the UI, printing progress and then the results table.
+fn run_headless(settings: RunSettings, dir: RunDir, file: FileConfig, replay: bool, json: bool) -> Result<()> {
+    let reviewer = reviewer_for(settings.review)?;
+    let (tx, rx) = unbounded_channel();
+    let rt = runtime()?;
+    let results = rt.block_on(async {
+        let printer = tokio::spawn(print_progress(rx, json));
+        let out = execute(Launch { settings, dir: dir.clone(), file, reviewer, replay, watchers: vec![tx] }).await;
+        let _ = printer.await;
+        out
+    });
+    let results = results.map_err(|e| failed(e, &dir))?;
+    report(&results, &dir, json);
+    Ok(())
+}
+
 fn failed(e: anyhow::Error, dir: &RunDir) -> anyhow::Error {
     e.context(format!("the run in {} stopped; continue it with `learnact resume {}`", dir.path.display(), dir.path.display()))
 }
@@ -258,19 +274,7 @@ pub fn train(args: &TrainArgs) -> Result<()> {
     if !args.headless && std::io::stdout().is_terminal() && std::io::stdin().is_terminal() {
         return super::ui::train_in_tui(settings, dir, file, args.ui.options());
     }
-    let reviewer = reviewer_for(settings.review)?;
-    let (tx, rx) = unbounded_channel();
-    let json = args.json;
-    let rt = runtime()?;
-    let results = rt.block_on(async {
-        let printer = tokio::spawn(print_progress(rx, json));
-        let out = execute(Launch { settings, dir: dir.clone(), file, reviewer, replay: false, watchers: vec![tx] }).await;
-        let _ = printer.await;
-        out
-    });
-    let results = results.map_err(|e| failed(e, &dir))?;
-    report(&results, &dir, json);
-    Ok(())
+    run_headless(settings, dir, file, false, args.json)
 }
 
 #[derive(Debug, Clone, clap::Args)]
@@ -291,19 +295,7 @@ pub fn resume(args: &ResumeArgs) -> Result<()> {
     let dir = RunDir::open(&args.dir)?;
     let settings: RunSettings = dir.read_config()?;
     let file = FileConfig::load(args.config.as_deref(), &|k| std::env::var(k).ok())?;
-    let reviewer = reviewer_for(settings.review)?;
-    let (tx, rx) = unbounded_channel();
-    let json = args.json;
-    let rt = runtime()?;
-    let results = rt.block_on(async {
-        let printer = tokio::spawn(print_progress(rx, json));
-        let out = execute(Launch { settings, dir: dir.clone(), file, reviewer, replay: args.replay, watchers: vec![tx] }).await;
-        let _ = printer.await;
-        out
-    });
-    let results = results.map_err(|e| failed(e, &dir))?;
-    report(&results, &dir, json);
-    Ok(())
+    run_headless(settings, dir, file, args.replay, args.json)
 }
 
 /// The last library a run adopted (empty for methods that learn none).

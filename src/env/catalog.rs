@@ -8,10 +8,16 @@ use include_dir::{include_dir, Dir};
 use serde::Deserialize;
 
 use super::pddl::spec::{ActionConfig, CleanConfig, PddlSpec};
+use super::alfworld::{self, AlfworldEnv, Game, Grammar};
 use super::pddl::{self, LoadError, PddlEnv, PddlWorld, Source};
 use super::{Dialect, Environment};
 
 static ENVS: Dir<'static> = include_dir!("$CARGO_MANIFEST_DIR/envs");
+
+/// The embedded `envs/` folder.
+pub(crate) fn data_dir() -> &'static Dir<'static> {
+    &ENVS
+}
 
 /// `envs/<name>/env.toml`.
 #[derive(Debug, Clone, Deserialize)]
@@ -41,7 +47,8 @@ pub struct EnvConfig {
 #[derive(Debug)]
 pub struct BuiltinEnv {
     pub config: EnvConfig,
-    pub domain_text: &'static str,
+    /// The PDDL domain; `None` for the household game, whose rules are built in.
+    pub domain_text: Option<&'static str>,
     /// (name, PDDL text), sorted by name.
     pub problems: Vec<(String, &'static str)>,
     /// `scripted.toml`: what the offline scripted model knows about this environment.
@@ -52,6 +59,11 @@ impl BuiltinEnv {
     /// The problems not in the training split, in order.
     pub fn test_problems(&self) -> Vec<&str> {
         self.problems.iter().map(|(n, _)| n.as_str()).filter(|n| !self.config.train.iter().any(|t| t == n)).collect()
+    }
+
+    /// Whether this is the household game rather than a PDDL domain.
+    pub fn is_household(&self) -> bool {
+        self.domain_text.is_none()
     }
 
     pub fn spec(&self, domain: &pddl::Domain) -> Result<PddlSpec, String> {
@@ -74,19 +86,26 @@ static BUILTIN: LazyLock<Vec<BuiltinEnv>> = LazyLock::new(|| {
             let config_text = dir.get_file(dir.path().join("env.toml"))?.contents_utf8()?;
             let config: EnvConfig = toml::from_str(config_text)
                 .unwrap_or_else(|e| panic!("built-in {}/env.toml is invalid: {e}", dir.path().display()));
-            let domain_text = dir.get_file(dir.path().join("domain.pddl"))?.contents_utf8()?;
-            let mut problems: Vec<(String, &'static str)> = dir
-                .get_dir(dir.path().join("problems"))
-                .map(|p| {
-                    p.files()
-                        .filter(|f| f.path().extension().is_some_and(|e| e == "pddl"))
-                        .filter_map(|f| {
-                            let name = f.path().file_stem()?.to_str()?.to_string();
-                            Some((name, f.contents_utf8()?))
-                        })
-                        .collect()
-                })
-                .unwrap_or_default();
+            let domain_text = dir.get_file(dir.path().join("domain.pddl")).and_then(|f| f.contents_utf8());
+            let mut problems: Vec<(String, &'static str)> = match domain_text {
+                Some(_) => dir
+                    .get_dir(dir.path().join("problems"))
+                    .map(|p| {
+                        p.files()
+                            .filter(|f| f.path().extension().is_some_and(|e| e == "pddl"))
+                            .filter_map(|f| {
+                                let name = f.path().file_stem()?.to_str()?.to_string();
+                                Some((name, f.contents_utf8()?))
+                            })
+                            .collect()
+                    })
+                    .unwrap_or_default(),
+                // The household game's problems are its scenes.
+                None if dir.get_dir(dir.path().join("scenes")).is_some() => {
+                    alfworld::builtin_scenes().iter().map(|s| (s.name.clone(), s.text)).collect()
+                }
+                None => return None,
+            };
             problems.sort_by(|a, b| a.0.cmp(&b.0));
             let scripted = dir.get_file(dir.path().join("scripted.toml")).and_then(|f| f.contents_utf8());
             Some(BuiltinEnv { config, domain_text, problems, scripted })
@@ -117,6 +136,8 @@ pub enum OpenError {
     Load(#[from] LoadError),
     #[error("give --env NAME, or both --domain FILE and --problem FILE")]
     Missing,
+    #[error("{0}")]
+    Household(String),
 }
 
 /// What to open: a built-in environment, optionally with its own domain or problem files.
@@ -126,19 +147,51 @@ pub struct Selection {
     pub domain: Option<String>,
     pub problem: Option<String>,
     pub dialect: Dialect,
+    /// The household game's grammar (`alfworld-0.3.5` when unset); only for `--env alfworld`.
+    pub grammar: Option<Grammar>,
+}
+
+/// What an opened problem is made of, shared by all its episodes.
+pub enum World {
+    Pddl(Arc<PddlWorld>),
+    Household { game: Arc<Game>, grammar: Grammar, harness: bool },
 }
 
 /// An opened problem: the shared world and a label for messages.
 pub struct Opened {
-    pub world: Arc<PddlWorld>,
+    pub world: World,
     pub env_name: String,
     pub problem_name: String,
 }
 
 impl Opened {
     pub fn environment(&self) -> Box<dyn Environment> {
-        Box::new(PddlEnv::new(self.world.clone()))
+        match &self.world {
+            World::Pddl(w) => Box::new(PddlEnv::new(w.clone())),
+            World::Household { game, grammar, harness } => Box::new(AlfworldEnv::new(game.clone(), *grammar, *harness)),
+        }
     }
+
+    /// The PDDL world, for PDDL problems.
+    pub fn pddl(&self) -> Option<&Arc<PddlWorld>> {
+        match &self.world {
+            World::Pddl(w) => Some(w),
+            World::Household { .. } => None,
+        }
+    }
+}
+
+fn open_household(sel: &Selection, name: &str) -> Result<Opened, OpenError> {
+    if sel.domain.is_some() {
+        return Err(OpenError::Household("the household game takes no --domain".into()));
+    }
+    let game = alfworld::open_game(sel.problem.as_deref()).map_err(|e| OpenError::Household(e.to_string()))?;
+    let problem_name = sel.problem.clone().unwrap_or_else(|| alfworld::builtin_scenes().first().map(|s| s.name.clone()).unwrap_or_default());
+    Ok(Opened {
+        world: World::Household { game, grammar: sel.grammar.unwrap_or(Grammar::V035), harness: sel.dialect == Dialect::Learnact },
+        env_name: name.to_string(),
+        problem_name,
+    })
 }
 
 fn read(path: &str) -> Result<String, OpenError> {
@@ -157,9 +210,15 @@ pub fn open(sel: &Selection) -> Result<Opened, OpenError> {
         })?),
         None => None,
     };
+    if let Some(b) = builtin.filter(|b| b.is_household()) {
+        return open_household(sel, &b.config.name);
+    }
+    if sel.grammar.is_some() {
+        return Err(OpenError::Household("the alfworld-* dialects are for --env alfworld; PDDL environments speak clean or learnact".into()));
+    }
     let (domain_name, domain_text) = match (&sel.domain, builtin) {
         (Some(path), _) => (path.clone(), read(path)?),
-        (None, Some(b)) => (format!("{}/domain.pddl", b.config.name), b.domain_text.to_string()),
+        (None, Some(b)) => (format!("{}/domain.pddl", b.config.name), b.domain_text.unwrap_or_default().to_string()),
         (None, None) => return Err(OpenError::Missing),
     };
     let (problem_name, problem_text) = match (&sel.problem, builtin) {
@@ -193,5 +252,5 @@ pub fn open(sel: &Selection) -> Result<Opened, OpenError> {
         },
         sel.dialect,
     )?;
-    Ok(Opened { world, env_name, problem_name })
+    Ok(Opened { world: World::Pddl(world), env_name, problem_name })
 }

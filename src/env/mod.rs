@@ -2,8 +2,10 @@
 //! game, external processes) implements [`Environment`], so the agent, the Python runtime and the
 //! learner never depend on which one they drive.
 
+pub mod alfworld;
 pub mod call;
 pub mod catalog;
+pub mod external;
 pub mod pddl;
 
 use serde::Serialize;
@@ -110,4 +112,10 @@ pub trait Environment: Send {
 
     /// The number of actions taken since the reset.
     fn steps(&self) -> usize;
+
+    /// The raw commands the environment itself lists as admissible now, for environments that
+    /// have such a list (the household game); `None` elsewhere.
+    fn admissible_commands(&self) -> Option<Vec<String>> {
+        None
+    }
 }

@@ -15,7 +15,7 @@ use crate::python::runtime::ActionRuntime;
 use crate::python::source::analyze;
 use crate::run::events::{Event, LearnedAction, Library, ModelRole, Phase, ProblemResult, Stage, SubStep};
 
-use super::context::{Context, EngineError};
+use super::context::{setup, Context, EngineError};
 use super::episode::{run_episode, EpisodeSpec};
 use super::library::{describe, merge};
 use super::proposal::code_blocks;
@@ -44,9 +44,6 @@ struct SkillContext<'a> {
     feedback: &'a str,
 }
 
-fn setup<E: std::fmt::Display>(e: E) -> EngineError {
-    EngineError::Setup(e.to_string())
-}
 
 /// Reflexion: rounds of training episodes; after each, a plan written from the first failure.
 pub async fn reflexion_policy(ctx: &Context, react: bool) -> Result<Library, EngineError> {

@@ -34,6 +34,11 @@ pub enum EngineError {
     NoCandidates(String),
 }
 
+/// A setup error from anything printable (a template that does not render, a bad problem).
+pub fn setup<E: std::fmt::Display>(e: E) -> EngineError {
+    EngineError::Setup(e.to_string())
+}
+
 /// A stable id from a scope text, so that ids are the same when a run is replayed.
 pub fn stable_id(scope: &str) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;

@@ -9,7 +9,7 @@ use crate::agent::{render, Template};
 use crate::llm::Message;
 use crate::run::events::{Event, Library, ModelRole, Phase, ProposalKind, ReviewRequest, Stage};
 
-use super::context::{Context, EngineError};
+use super::context::{setup, Context, EngineError};
 use super::episode::{run_episode, EpisodeRecord, EpisodeSpec};
 use super::gate::review;
 use super::library::{describe, merge, validate};
@@ -41,9 +41,6 @@ struct LearnContext<'a> {
     substeps: &'a str,
 }
 
-fn setup<E: std::fmt::Display>(e: E) -> EngineError {
-    EngineError::Setup(e.to_string())
-}
 
 /// Asks for code until it passes the checks (or the tries run out), feeding each failure back.
 async fn code_until_valid(

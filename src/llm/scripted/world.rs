@@ -43,7 +43,7 @@ fn template_regex(template: &str) -> (usize, Regex) {
 
 impl PddlKnowledge {
     pub fn new(env: &BuiltinEnv) -> Option<PddlKnowledge> {
-        let mut domain = Domain::parse(env.domain_text).ok()?;
+        let mut domain = Domain::parse(env.domain_text?).ok()?;
         // Hidden predicates are static type tests the text never states; a reader of the text
         // plans as if they held for the objects it sees.
         let hidden: BTreeSet<&str> = env.config.clean.hidden.iter().map(String::as_str).collect();

@@ -1,0 +1,192 @@
+//! A reader for the PDDL problems ALFWorld games carry (ALFRED's `initial_state.pddl`, the
+//! `pddl_problem` of a `game.tw-pddl`): object declarations, the initial facts and the goal
+//! formula. Names are lower-cased on reading, as Fast Downward does, because the real engine's
+//! entity names, numbering and list order all derive from the lower-cased ids.
+
+use super::AlfworldError;
+
+/// One s-expression: an atom or a parenthesised list.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Sexpr {
+    Atom(String),
+    List(Vec<Sexpr>),
+}
+
+impl Sexpr {
+    pub fn atom(&self) -> Option<&str> {
+        match self {
+            Sexpr::Atom(a) => Some(a),
+            Sexpr::List(_) => None,
+        }
+    }
+
+    pub fn list(&self) -> Option<&[Sexpr]> {
+        match self {
+            Sexpr::List(l) => Some(l),
+            Sexpr::Atom(_) => None,
+        }
+    }
+
+    /// The keyword heading a list, such as `:init` in `(:init ...)`.
+    fn head(&self) -> Option<&str> {
+        self.list().and_then(|l| l.first()).and_then(Sexpr::atom)
+    }
+}
+
+/// Parses every top-level s-expression of `text` (lower-cased, `;` comments dropped).
+pub fn parse_sexprs(text: &str) -> Result<Vec<Sexpr>, AlfworldError> {
+    let mut stack: Vec<Vec<Sexpr>> = vec![Vec::new()];
+    let mut chars = text.char_indices().peekable();
+    let mut line = 1usize;
+    let mut open_lines: Vec<usize> = Vec::new();
+    while let Some((start, c)) = chars.next() {
+        match c {
+            '\n' => line += 1,
+            ';' => {
+                while let Some(&(_, c)) = chars.peek() {
+                    if c == '\n' {
+                        break;
+                    }
+                    chars.next();
+                }
+            }
+            '(' => {
+                stack.push(Vec::new());
+                open_lines.push(line);
+            }
+            ')' => {
+                if stack.len() == 1 {
+                    return Err(AlfworldError::Pddl(format!("unbalanced ')' on line {line}")));
+                }
+                let done = stack.pop().unwrap_or_default();
+                open_lines.pop();
+                stack.last_mut().expect("outer list").push(Sexpr::List(done));
+            }
+            c if c.is_whitespace() => {}
+            _ => {
+                let mut end = start + c.len_utf8();
+                while let Some(&(i, c)) = chars.peek() {
+                    if c.is_whitespace() || c == '(' || c == ')' || c == ';' {
+                        break;
+                    }
+                    end = i + c.len_utf8();
+                    chars.next();
+                }
+                let word = text[start..end].to_lowercase();
+                stack.last_mut().expect("current list").push(Sexpr::Atom(word));
+            }
+        }
+    }
+    if stack.len() > 1 {
+        let at = open_lines.last().copied().unwrap_or(line);
+        return Err(AlfworldError::Pddl(format!(
+            "the file ends before the '(' opened on line {at} is closed (truncated?)"
+        )));
+    }
+    Ok(stack.pop().unwrap_or_default())
+}
+
+/// The parts of a PDDL problem the game needs.
+#[derive(Debug, Clone, Default)]
+pub struct Problem {
+    /// Declared objects with their PDDL type, in declaration order.
+    pub objects: Vec<(String, String)>,
+    /// Initial atoms: predicate followed by arguments. Numeric fluents are dropped.
+    pub init: Vec<Vec<String>>,
+    pub goal: Option<Sexpr>,
+}
+
+/// Reads a problem. Accepts ALFRED's layout, where the goal follows the `(:init ...)` block inside
+/// `(define ...)`, and tolerates a goal written after the closing parenthesis.
+pub fn parse_problem(text: &str) -> Result<Problem, AlfworldError> {
+    let top = parse_sexprs(text)?;
+    let mut problem = Problem::default();
+    let mut saw_define = false;
+    let mut sections: Vec<&Sexpr> = Vec::new();
+    for e in &top {
+        match e.head() {
+            Some("define") => {
+                saw_define = true;
+                sections.extend(e.list().unwrap_or(&[]).iter().skip(1));
+            }
+            Some(h) if h.starts_with(':') => sections.push(e),
+            _ => {}
+        }
+    }
+    if !saw_define {
+        return Err(AlfworldError::Pddl("no '(define (problem ...) ...)' found".into()));
+    }
+    let mut saw_init = false;
+    for s in sections {
+        let items = s.list().unwrap_or(&[]);
+        match s.head() {
+            Some(":objects") => problem.objects.extend(typed_names(&items[1..])),
+            Some(":init") => {
+                saw_init = true;
+                for fact in &items[1..] {
+                    let Some(parts) = fact.list() else { continue };
+                    if parts.first().and_then(Sexpr::atom) == Some("=") {
+                        continue; // (= (total-cost) 0) and other numeric fluents
+                    }
+                    let atoms: Option<Vec<String>> = parts.iter().map(|p| p.atom().map(str::to_string)).collect();
+                    match atoms {
+                        Some(a) if !a.is_empty() => problem.init.push(a),
+                        _ => return Err(AlfworldError::Pddl("an initial fact is not a flat atom".into())),
+                    }
+                }
+            }
+            Some(":goal") => problem.goal = items.get(1).cloned(),
+            _ => {}
+        }
+    }
+    if !saw_init {
+        return Err(AlfworldError::Pddl("the problem has no (:init ...) section".into()));
+    }
+    Ok(problem)
+}
+
+/// `a b - type c - other` → [(a, type), (b, type), (c, other)]; untyped names get `object`.
+pub fn typed_names(items: &[Sexpr]) -> Vec<(String, String)> {
+    let mut out = Vec::new();
+    let mut pending: Vec<String> = Vec::new();
+    let mut i = 0;
+    while i < items.len() {
+        let Some(a) = items[i].atom() else {
+            i += 1;
+            continue;
+        };
+        if a == "-" {
+            let ty = items.get(i + 1).and_then(Sexpr::atom).unwrap_or("object").to_string();
+            out.extend(pending.drain(..).map(|n| (n, ty.clone())));
+            i += 2;
+        } else {
+            pending.push(a.to_string());
+            i += 1;
+        }
+    }
+    out.extend(pending.into_iter().map(|n| (n, "object".to_string())));
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reads_alfred_layout() {
+        let p = parse_problem(
+            "(define (problem p)\n(:domain alfred)\n(:objects agent1 - agent Apple_bar_1 - object)\n\
+             (:init (= (total-cost) 0) (atLocation agent1 loc_bar_1))\n(:goal (and (holds agent1 apple_bar_1)))\n)",
+        )
+        .unwrap();
+        assert_eq!(p.objects[1], ("apple_bar_1".into(), "object".into()));
+        assert_eq!(p.init, vec![vec!["atlocation".to_string(), "agent1".into(), "loc_bar_1".into()]]);
+        assert!(p.goal.is_some());
+    }
+
+    #[test]
+    fn truncated_problem_is_one_sentence() {
+        let e = parse_problem("(define (problem p)\n(:init (a b)").unwrap_err();
+        assert!(e.to_string().contains("truncated"), "{e}");
+    }
+}

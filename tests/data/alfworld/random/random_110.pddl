@@ -1,0 +1,206 @@
+; task: find all spraybottles and put them in sofa
+(define (problem plan_random_110)
+(:domain alfred)
+(:objects
+agent1 - agent
+BaseballBat - object
+ButterKnife - object
+Glassbottle - object
+Kettle - object
+Pencil - object
+SprayBottle - object
+ToiletPaper - object
+WateringCan - object
+WineBottle - object
+BaseballBatType - otype
+ButterKnifeType - otype
+GlassbottleType - otype
+KettleType - otype
+PencilType - otype
+SprayBottleType - otype
+ToiletPaperType - otype
+WateringCanType - otype
+WineBottleType - otype
+CabinetType - rtype
+CoffeeMachineType - rtype
+DeskType - rtype
+DiningTableType - rtype
+DrawerType - rtype
+HandTowelHolderType - rtype
+OttomanType - rtype
+SofaType - rtype
+ToiletPaperHangerType - rtype
+TowelHolderType - rtype
+WateringCan_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+BaseballBat_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+ButterKnife_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+ButterKnife_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+SprayBottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Kettle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Pencil_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+WineBottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+ToiletPaper_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+SprayBottle_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Glassbottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Drawer_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+Ottoman_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+Drawer_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+CoffeeMachine_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+Cabinet_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+Sofa_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+TowelHolder_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+Desk_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+HandTowelHolder_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+Drawer_bar__plus_97_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+Ottoman_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+DiningTable_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+ToiletPaperHanger_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+Sofa_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+loc_bar_10_bar_2_bar_1_bar_45 - location
+loc_bar_11_bar_2_bar_1_bar_45 - location
+loc_bar_12_bar_2_bar_1_bar_45 - location
+loc_bar_13_bar_0_bar_0_bar_30 - location
+loc_bar_1_bar_2_bar_1_bar_45 - location
+loc_bar_2_bar_2_bar_1_bar_45 - location
+loc_bar_3_bar_2_bar_1_bar_45 - location
+loc_bar_4_bar_2_bar_1_bar_45 - location
+loc_bar_5_bar_2_bar_1_bar_45 - location
+loc_bar_6_bar_2_bar_1_bar_45 - location
+loc_bar_7_bar_2_bar_1_bar_45 - location
+loc_bar_8_bar_2_bar_1_bar_45 - location
+loc_bar_9_bar_2_bar_1_bar_45 - location
+)
+(:init
+(= (total-cost) 0)
+(canContain CabinetType GlassbottleType)
+(canContain CabinetType KettleType)
+(canContain CabinetType SprayBottleType)
+(canContain CabinetType ToiletPaperType)
+(canContain CabinetType WateringCanType)
+(canContain CabinetType WineBottleType)
+(canContain DeskType GlassbottleType)
+(canContain DeskType PencilType)
+(canContain DeskType SprayBottleType)
+(canContain DeskType ToiletPaperType)
+(canContain DeskType WateringCanType)
+(canContain DeskType WineBottleType)
+(canContain DiningTableType BaseballBatType)
+(canContain DiningTableType ButterKnifeType)
+(canContain DiningTableType GlassbottleType)
+(canContain DiningTableType KettleType)
+(canContain DiningTableType PencilType)
+(canContain DiningTableType SprayBottleType)
+(canContain DiningTableType ToiletPaperType)
+(canContain DiningTableType WateringCanType)
+(canContain DiningTableType WineBottleType)
+(canContain DrawerType ButterKnifeType)
+(canContain DrawerType PencilType)
+(canContain DrawerType SprayBottleType)
+(canContain DrawerType ToiletPaperType)
+(canContain DrawerType WateringCanType)
+(canContain ToiletPaperHangerType ToiletPaperType)
+(receptacleType Drawer_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 DrawerType)
+(receptacleType Ottoman_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 OttomanType)
+(receptacleType Drawer_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 DrawerType)
+(receptacleType CoffeeMachine_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 CoffeeMachineType)
+(receptacleType Cabinet_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 CabinetType)
+(receptacleType Sofa_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 SofaType)
+(receptacleType TowelHolder_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 TowelHolderType)
+(receptacleType Desk_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 DeskType)
+(receptacleType HandTowelHolder_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 HandTowelHolderType)
+(receptacleType Drawer_bar__plus_97_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 DrawerType)
+(receptacleType Ottoman_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 OttomanType)
+(receptacleType DiningTable_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 DiningTableType)
+(receptacleType ToiletPaperHanger_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 ToiletPaperHangerType)
+(receptacleType Sofa_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 SofaType)
+(objectType WateringCan_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 WateringCanType)
+(objectType BaseballBat_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 BaseballBatType)
+(objectType ButterKnife_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 ButterKnifeType)
+(objectType ButterKnife_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 ButterKnifeType)
+(objectType SprayBottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 SprayBottleType)
+(objectType Kettle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 KettleType)
+(objectType Pencil_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 PencilType)
+(objectType WineBottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 WineBottleType)
+(objectType ToiletPaper_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 ToiletPaperType)
+(objectType SprayBottle_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 SprayBottleType)
+(objectType Glassbottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 GlassbottleType)
+(openable Drawer_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(openable Drawer_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(opened Drawer_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(openable Cabinet_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(openable Drawer_bar__plus_97_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(atLocation agent1 loc_bar_13_bar_0_bar_0_bar_30)
+(pickupable BaseballBat_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(cleanable ButterKnife_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(isToggled ButterKnife_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(cleanable ButterKnife_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable ButterKnife_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(isOn ButterKnife_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable SprayBottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(cleanable Kettle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Kettle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Pencil_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(isSliced Pencil_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(coolable WineBottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable WineBottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable ToiletPaper_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable SprayBottle_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Glassbottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle WateringCan_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Ottoman_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle BaseballBat_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Drawer_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle ButterKnife_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 HandTowelHolder_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle ButterKnife_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Sofa_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle SprayBottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 CoffeeMachine_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Kettle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 HandTowelHolder_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Pencil_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 TowelHolder_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle WineBottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Drawer_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle ToiletPaper_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Drawer_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle SprayBottle_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 ToiletPaperHanger_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Glassbottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 TowelHolder_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(receptacleAtLocation Drawer_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_1_bar_2_bar_1_bar_45)
+(receptacleAtLocation Ottoman_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_2_bar_2_bar_1_bar_45)
+(receptacleAtLocation Drawer_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_3_bar_2_bar_1_bar_45)
+(receptacleAtLocation CoffeeMachine_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_4_bar_2_bar_1_bar_45)
+(receptacleAtLocation Cabinet_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_5_bar_2_bar_1_bar_45)
+(receptacleAtLocation Sofa_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_6_bar_2_bar_1_bar_45)
+(receptacleAtLocation TowelHolder_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_7_bar_2_bar_1_bar_45)
+(receptacleAtLocation Desk_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_8_bar_2_bar_1_bar_45)
+(receptacleAtLocation HandTowelHolder_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_9_bar_2_bar_1_bar_45)
+(receptacleAtLocation Drawer_bar__plus_97_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_10_bar_2_bar_1_bar_45)
+(receptacleAtLocation Ottoman_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_11_bar_2_bar_1_bar_45)
+(receptacleAtLocation DiningTable_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_8_bar_2_bar_1_bar_45)
+(receptacleAtLocation ToiletPaperHanger_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_12_bar_2_bar_1_bar_45)
+(receptacleAtLocation Sofa_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_8_bar_2_bar_1_bar_45)
+(objectAtLocation WateringCan_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_2_bar_2_bar_1_bar_45)
+(objectAtLocation BaseballBat_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_3_bar_2_bar_1_bar_45)
+(objectAtLocation ButterKnife_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_9_bar_2_bar_1_bar_45)
+(objectAtLocation ButterKnife_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_6_bar_2_bar_1_bar_45)
+(objectAtLocation SprayBottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_4_bar_2_bar_1_bar_45)
+(objectAtLocation Kettle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_9_bar_2_bar_1_bar_45)
+(objectAtLocation Pencil_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_7_bar_2_bar_1_bar_45)
+(objectAtLocation WineBottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_1_bar_2_bar_1_bar_45)
+(objectAtLocation ToiletPaper_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_3_bar_2_bar_1_bar_45)
+(objectAtLocation SprayBottle_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_12_bar_2_bar_1_bar_45)
+(objectAtLocation Glassbottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_7_bar_2_bar_1_bar_45)
+)
+
+        (:goal
+            (and
+                (exists (?r - receptacle)
+                    (forall (?o - object)
+                        (or
+                            (and
+                                (objectType ?o SprayBottleType)
+                                (receptacleType ?r SofaType)
+                                (inReceptacle ?o ?r)
+                            )
+                            (or
+                                (not (objectType ?o SprayBottleType))
+                            )
+                        )
+                    )
+                )
+            )
+        )
+    )
+    

@@ -1,0 +1,171 @@
+; task: put a spatula in stoveburner
+(define (problem plan_random_117)
+(:domain alfred)
+(:objects
+agent1 - agent
+BasketBall - object
+Boots - object
+Bread - object
+Cup - object
+DishSponge - object
+Spatula - object
+SprayBottle - object
+Statue - object
+BasketBallType - otype
+BootsType - otype
+BreadType - otype
+CupType - otype
+DishSpongeType - otype
+SpatulaType - otype
+SprayBottleType - otype
+StatueType - otype
+BedType - rtype
+DeskType - rtype
+DiningTableType - rtype
+DrawerType - rtype
+DresserType - rtype
+HandTowelHolderType - rtype
+SinkBasinType - rtype
+StoveBurnerType - rtype
+ToiletType - rtype
+Spatula_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Boots_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+BasketBall_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+SprayBottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Cup_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Cup_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+DishSponge_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Statue_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Dresser_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+Drawer_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+Sink_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00_bar_SinkBasin - receptacle
+Desk_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+StoveBurner_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+Toilet_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+DiningTable_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+HandTowelHolder_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+Bed_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+loc_bar_10_bar_0_bar_0_bar_30 - location
+loc_bar_1_bar_2_bar_1_bar_45 - location
+loc_bar_2_bar_2_bar_1_bar_45 - location
+loc_bar_3_bar_2_bar_1_bar_45 - location
+loc_bar_4_bar_2_bar_1_bar_45 - location
+loc_bar_5_bar_2_bar_1_bar_45 - location
+loc_bar_6_bar_2_bar_1_bar_45 - location
+loc_bar_7_bar_2_bar_1_bar_45 - location
+loc_bar_8_bar_2_bar_1_bar_45 - location
+loc_bar_9_bar_2_bar_1_bar_45 - location
+)
+(:init
+(= (total-cost) 0)
+(canContain BedType BasketBallType)
+(canContain DeskType BasketBallType)
+(canContain DeskType CupType)
+(canContain DeskType SprayBottleType)
+(canContain DeskType StatueType)
+(canContain DiningTableType BasketBallType)
+(canContain DiningTableType BreadType)
+(canContain DiningTableType CupType)
+(canContain DiningTableType DishSpongeType)
+(canContain DiningTableType SpatulaType)
+(canContain DiningTableType SprayBottleType)
+(canContain DiningTableType StatueType)
+(canContain DrawerType DishSpongeType)
+(canContain DrawerType SpatulaType)
+(canContain DrawerType SprayBottleType)
+(canContain DresserType BasketBallType)
+(canContain DresserType CupType)
+(canContain DresserType SprayBottleType)
+(canContain DresserType StatueType)
+(canContain SinkBasinType CupType)
+(canContain SinkBasinType DishSpongeType)
+(canContain SinkBasinType SpatulaType)
+(canContain ToiletType DishSpongeType)
+(canContain ToiletType SprayBottleType)
+(receptacleType Dresser_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 DresserType)
+(receptacleType Drawer_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 DrawerType)
+(receptacleType Sink_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00_bar_SinkBasin SinkBasinType)
+(receptacleType Desk_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 DeskType)
+(receptacleType StoveBurner_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 StoveBurnerType)
+(receptacleType Toilet_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 ToiletType)
+(receptacleType DiningTable_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 DiningTableType)
+(receptacleType HandTowelHolder_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 HandTowelHolderType)
+(receptacleType Bed_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 BedType)
+(objectType Spatula_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 SpatulaType)
+(objectType Boots_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 BootsType)
+(objectType Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 BreadType)
+(objectType BasketBall_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 BasketBallType)
+(objectType SprayBottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 SprayBottleType)
+(objectType Cup_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 CupType)
+(objectType Cup_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 CupType)
+(objectType DishSponge_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 DishSpongeType)
+(objectType Statue_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 StatueType)
+(isReceptacleObject Cup_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(isReceptacleObject Cup_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(openable Drawer_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(atLocation agent1 loc_bar_10_bar_0_bar_0_bar_30)
+(cleanable Spatula_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Spatula_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Boots_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(heatable Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(coolable Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(sliceable Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(holdsAny agent1)
+(holds agent1 Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable BasketBall_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable SprayBottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(cleanable Cup_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(heatable Cup_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(coolable Cup_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Cup_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(cleanable Cup_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(heatable Cup_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(coolable Cup_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Cup_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(cleanable DishSponge_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable DishSponge_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Statue_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Spatula_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 StoveBurner_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Boots_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 HandTowelHolder_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle BasketBall_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Drawer_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle SprayBottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Dresser_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Cup_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Drawer_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Cup_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Toilet_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle DishSponge_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Toilet_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Statue_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 HandTowelHolder_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(receptacleAtLocation Dresser_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_1_bar_2_bar_1_bar_45)
+(receptacleAtLocation Drawer_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_2_bar_2_bar_1_bar_45)
+(receptacleAtLocation Sink_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00_bar_SinkBasin loc_bar_3_bar_2_bar_1_bar_45)
+(receptacleAtLocation Desk_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_4_bar_2_bar_1_bar_45)
+(receptacleAtLocation StoveBurner_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_5_bar_2_bar_1_bar_45)
+(receptacleAtLocation Toilet_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_6_bar_2_bar_1_bar_45)
+(receptacleAtLocation DiningTable_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_7_bar_2_bar_1_bar_45)
+(receptacleAtLocation HandTowelHolder_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_8_bar_2_bar_1_bar_45)
+(receptacleAtLocation Bed_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_9_bar_2_bar_1_bar_45)
+(objectAtLocation Spatula_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_5_bar_2_bar_1_bar_45)
+(objectAtLocation Boots_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_8_bar_2_bar_1_bar_45)
+(objectAtLocation BasketBall_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_2_bar_2_bar_1_bar_45)
+(objectAtLocation SprayBottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_1_bar_2_bar_1_bar_45)
+(objectAtLocation Cup_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_2_bar_2_bar_1_bar_45)
+(objectAtLocation Cup_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_6_bar_2_bar_1_bar_45)
+(objectAtLocation DishSponge_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_6_bar_2_bar_1_bar_45)
+(objectAtLocation Statue_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_8_bar_2_bar_1_bar_45)
+)
+
+        (:goal
+            (and
+                (exists (?r - receptacle)
+                    (exists (?o - object)
+                        (and
+                            (inReceptacle ?o ?r)
+                            (objectType ?o SpatulaType)
+                            (receptacleType ?r StoveBurnerType)
+                        )
+                    )
+                )
+            )
+        )
+    )
+    

@@ -1,0 +1,133 @@
+; task: put a glassbottle in dresser
+(define (problem plan_random_126)
+(:domain alfred)
+(:objects
+agent1 - agent
+CD - object
+Glassbottle - object
+HousePlant - object
+Lettuce - object
+Pencil - object
+Potato - object
+SaltShaker - object
+TissueBox - object
+Watch - object
+CDType - otype
+GlassbottleType - otype
+HousePlantType - otype
+LettuceType - otype
+PencilType - otype
+PotatoType - otype
+SaltShakerType - otype
+TissueBoxType - otype
+WatchType - otype
+DeskType - rtype
+DresserType - rtype
+SinkBasinType - rtype
+Glassbottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+CD_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Lettuce_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+TissueBox_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Potato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+HousePlant_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+CD_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Watch_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Pencil_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+SaltShaker_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Sink_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00_bar_SinkBasin - receptacle
+Dresser_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+Desk_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+loc_bar_1_bar_2_bar_1_bar_45 - location
+loc_bar_2_bar_2_bar_1_bar_45 - location
+loc_bar_3_bar_2_bar_1_bar_45 - location
+loc_bar_4_bar_0_bar_0_bar_30 - location
+)
+(:init
+(= (total-cost) 0)
+(canContain DeskType CDType)
+(canContain DeskType GlassbottleType)
+(canContain DeskType PencilType)
+(canContain DeskType TissueBoxType)
+(canContain DeskType WatchType)
+(canContain DresserType CDType)
+(canContain DresserType GlassbottleType)
+(canContain DresserType PencilType)
+(canContain DresserType TissueBoxType)
+(canContain DresserType WatchType)
+(canContain SinkBasinType GlassbottleType)
+(canContain SinkBasinType LettuceType)
+(canContain SinkBasinType PotatoType)
+(receptacleType Sink_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00_bar_SinkBasin SinkBasinType)
+(receptacleType Dresser_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 DresserType)
+(receptacleType Desk_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 DeskType)
+(objectType Glassbottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 GlassbottleType)
+(objectType CD_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 CDType)
+(objectType Lettuce_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 LettuceType)
+(objectType TissueBox_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 TissueBoxType)
+(objectType Potato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 PotatoType)
+(objectType HousePlant_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 HousePlantType)
+(objectType CD_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 CDType)
+(objectType Watch_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 WatchType)
+(objectType Pencil_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 PencilType)
+(objectType SaltShaker_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 SaltShakerType)
+(atLocation agent1 loc_bar_4_bar_0_bar_0_bar_30)
+(pickupable Glassbottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(isClean Glassbottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable CD_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(isOn CD_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(cleanable Lettuce_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(coolable Lettuce_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(sliceable Lettuce_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Lettuce_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable TissueBox_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(cleanable Potato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(heatable Potato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(coolable Potato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(sliceable Potato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Potato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable HousePlant_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable CD_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Watch_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Pencil_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(isCool Pencil_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable SaltShaker_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Glassbottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Dresser_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle CD_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Dresser_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Lettuce_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Desk_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle TissueBox_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Desk_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Potato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Dresser_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle HousePlant_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Sink_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00_bar_SinkBasin)
+(inReceptacle CD_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Dresser_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Watch_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Dresser_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Pencil_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Dresser_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle SaltShaker_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Dresser_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(receptacleAtLocation Sink_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00_bar_SinkBasin loc_bar_1_bar_2_bar_1_bar_45)
+(receptacleAtLocation Dresser_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_2_bar_2_bar_1_bar_45)
+(receptacleAtLocation Desk_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_3_bar_2_bar_1_bar_45)
+(objectAtLocation Glassbottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_2_bar_2_bar_1_bar_45)
+(objectAtLocation CD_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_2_bar_2_bar_1_bar_45)
+(objectAtLocation Lettuce_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_3_bar_2_bar_1_bar_45)
+(objectAtLocation TissueBox_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_3_bar_2_bar_1_bar_45)
+(objectAtLocation Potato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_2_bar_2_bar_1_bar_45)
+(objectAtLocation HousePlant_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_1_bar_2_bar_1_bar_45)
+(objectAtLocation CD_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_2_bar_2_bar_1_bar_45)
+(objectAtLocation Watch_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_2_bar_2_bar_1_bar_45)
+(objectAtLocation Pencil_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_2_bar_2_bar_1_bar_45)
+(objectAtLocation SaltShaker_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_2_bar_2_bar_1_bar_45)
+)
+
+        (:goal
+            (and
+                (exists (?r - receptacle)
+                    (exists (?o - object)
+                        (and
+                            (inReceptacle ?o ?r)
+                            (objectType ?o GlassbottleType)
+                            (receptacleType ?r DresserType)
+                        )
+                    )
+                )
+            )
+        )
+    )
+    

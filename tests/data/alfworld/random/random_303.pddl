@@ -1,0 +1,140 @@
+; task: heat some tomato and put it in microwave
+(define (problem plan_random_303)
+(:domain alfred)
+(:objects
+agent1 - agent
+AlarmClock - object
+Bread - object
+Candle - object
+Egg - object
+Knife - object
+Pencil - object
+Plunger - object
+Tomato - object
+Vase - object
+AlarmClockType - otype
+BreadType - otype
+CandleType - otype
+EggType - otype
+KnifeType - otype
+PencilType - otype
+PlungerType - otype
+TomatoType - otype
+VaseType - otype
+LaundryHamperType - rtype
+MicrowaveType - rtype
+SinkBasinType - rtype
+TVStandType - rtype
+Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Vase_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Pencil_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Plunger_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Knife_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Egg_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Candle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+AlarmClock_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Knife_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Tomato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+LaundryHamper_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+Sink_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00_bar_SinkBasin - receptacle
+TVStand_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+Microwave_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+loc_bar_1_bar_2_bar_1_bar_45 - location
+loc_bar_2_bar_2_bar_1_bar_45 - location
+loc_bar_3_bar_2_bar_1_bar_45 - location
+loc_bar_4_bar_2_bar_1_bar_45 - location
+)
+(:init
+(= (total-cost) 0)
+(canContain MicrowaveType BreadType)
+(canContain MicrowaveType EggType)
+(canContain MicrowaveType TomatoType)
+(canContain SinkBasinType EggType)
+(canContain SinkBasinType KnifeType)
+(canContain SinkBasinType TomatoType)
+(receptacleType LaundryHamper_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 LaundryHamperType)
+(receptacleType Sink_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00_bar_SinkBasin SinkBasinType)
+(receptacleType TVStand_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 TVStandType)
+(receptacleType Microwave_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 MicrowaveType)
+(objectType Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 BreadType)
+(objectType Vase_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 VaseType)
+(objectType Pencil_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 PencilType)
+(objectType Plunger_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 PlungerType)
+(objectType Knife_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 KnifeType)
+(objectType Egg_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 EggType)
+(objectType Candle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 CandleType)
+(objectType AlarmClock_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 AlarmClockType)
+(objectType Knife_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 KnifeType)
+(objectType Tomato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 TomatoType)
+(openable Microwave_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(atLocation agent1 loc_bar_2_bar_2_bar_1_bar_45)
+(heatable Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(coolable Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(sliceable Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(isCool Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Vase_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(isCool Vase_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Pencil_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Plunger_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(cleanable Knife_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Knife_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(cleanable Egg_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(heatable Egg_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(coolable Egg_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(sliceable Egg_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Egg_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(isClean Egg_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Candle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(isOn Candle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable AlarmClock_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(isCool AlarmClock_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(cleanable Knife_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Knife_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(cleanable Tomato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(heatable Tomato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(coolable Tomato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(sliceable Tomato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Tomato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 TVStand_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Vase_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Sink_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00_bar_SinkBasin)
+(inReceptacle Pencil_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 TVStand_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Plunger_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Sink_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00_bar_SinkBasin)
+(inReceptacle Knife_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 LaundryHamper_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Egg_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 LaundryHamper_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Candle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 TVStand_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle AlarmClock_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Sink_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00_bar_SinkBasin)
+(inReceptacle Knife_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 TVStand_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Tomato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Microwave_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(receptacleAtLocation LaundryHamper_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_1_bar_2_bar_1_bar_45)
+(receptacleAtLocation Sink_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00_bar_SinkBasin loc_bar_2_bar_2_bar_1_bar_45)
+(receptacleAtLocation TVStand_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_3_bar_2_bar_1_bar_45)
+(receptacleAtLocation Microwave_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_4_bar_2_bar_1_bar_45)
+(objectAtLocation Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_3_bar_2_bar_1_bar_45)
+(objectAtLocation Vase_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_2_bar_2_bar_1_bar_45)
+(objectAtLocation Pencil_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_3_bar_2_bar_1_bar_45)
+(objectAtLocation Plunger_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_2_bar_2_bar_1_bar_45)
+(objectAtLocation Knife_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_1_bar_2_bar_1_bar_45)
+(objectAtLocation Egg_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_1_bar_2_bar_1_bar_45)
+(objectAtLocation Candle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_3_bar_2_bar_1_bar_45)
+(objectAtLocation AlarmClock_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_2_bar_2_bar_1_bar_45)
+(objectAtLocation Knife_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_3_bar_2_bar_1_bar_45)
+(objectAtLocation Tomato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_4_bar_2_bar_1_bar_45)
+)
+
+        (:goal
+            (and
+                (exists (?r - receptacle)
+                    (exists (?o - object)
+                        (and
+                            (heatable ?o)
+                            (objectType ?o TomatoType)
+                            (receptacleType ?r MicrowaveType)
+                            (isHot ?o)
+                            (inReceptacle ?o ?r)
+                        )
+                    )
+                )
+            )
+        )
+    )
+    

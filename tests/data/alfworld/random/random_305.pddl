@@ -1,0 +1,151 @@
+; task: put some pan on countertop
+(define (problem plan_random_305)
+(:domain alfred)
+(:objects
+agent1 - agent
+Bread - object
+Candle - object
+CellPhone - object
+HandTowel - object
+Pan - object
+Tomato - object
+BreadType - otype
+CandleType - otype
+CellPhoneType - otype
+HandTowelType - otype
+PanType - otype
+TomatoType - otype
+BedType - rtype
+CounterTopType - rtype
+DrawerType - rtype
+DresserType - rtype
+OttomanType - rtype
+PaintingHangerType - rtype
+SinkBasinType - rtype
+Pan_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Candle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+CellPhone_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Pan_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+HandTowel_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Tomato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Tomato_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Sink_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00_bar_SinkBasin - receptacle
+PaintingHanger_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+Drawer_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+Dresser_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+CounterTop_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+Ottoman_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+Bed_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+loc_bar_1_bar_2_bar_1_bar_45 - location
+loc_bar_2_bar_2_bar_1_bar_45 - location
+loc_bar_3_bar_2_bar_1_bar_45 - location
+loc_bar_4_bar_2_bar_1_bar_45 - location
+loc_bar_5_bar_2_bar_1_bar_45 - location
+loc_bar_6_bar_2_bar_1_bar_45 - location
+loc_bar_7_bar_2_bar_1_bar_45 - location
+loc_bar_8_bar_0_bar_0_bar_30 - location
+)
+(:init
+(= (total-cost) 0)
+(canContain BedType CellPhoneType)
+(canContain CounterTopType BreadType)
+(canContain CounterTopType CandleType)
+(canContain CounterTopType CellPhoneType)
+(canContain CounterTopType HandTowelType)
+(canContain CounterTopType PanType)
+(canContain CounterTopType TomatoType)
+(canContain DrawerType CandleType)
+(canContain DrawerType CellPhoneType)
+(canContain DrawerType HandTowelType)
+(canContain DresserType CandleType)
+(canContain DresserType CellPhoneType)
+(canContain OttomanType CellPhoneType)
+(canContain SinkBasinType HandTowelType)
+(canContain SinkBasinType PanType)
+(canContain SinkBasinType TomatoType)
+(receptacleType Sink_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00_bar_SinkBasin SinkBasinType)
+(receptacleType PaintingHanger_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 PaintingHangerType)
+(receptacleType Drawer_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 DrawerType)
+(receptacleType Dresser_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 DresserType)
+(receptacleType CounterTop_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 CounterTopType)
+(receptacleType Ottoman_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 OttomanType)
+(receptacleType Bed_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 BedType)
+(objectType Pan_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 PanType)
+(objectType Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 BreadType)
+(objectType Candle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 CandleType)
+(objectType CellPhone_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 CellPhoneType)
+(objectType Pan_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 PanType)
+(objectType HandTowel_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 HandTowelType)
+(objectType Tomato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 TomatoType)
+(objectType Tomato_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 TomatoType)
+(isReceptacleObject Pan_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(isReceptacleObject Pan_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(openable Drawer_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(atLocation agent1 loc_bar_8_bar_0_bar_0_bar_30)
+(cleanable Pan_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(coolable Pan_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Pan_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(heatable Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(coolable Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(sliceable Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Candle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable CellPhone_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(cleanable Pan_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(coolable Pan_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Pan_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(isHot Pan_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable HandTowel_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(isOn HandTowel_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(cleanable Tomato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(heatable Tomato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(coolable Tomato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(sliceable Tomato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Tomato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(isClean Tomato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(cleanable Tomato_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(heatable Tomato_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(coolable Tomato_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(sliceable Tomato_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Tomato_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Pan_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Dresser_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Drawer_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Candle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Ottoman_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle CellPhone_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 PaintingHanger_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Pan_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Drawer_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle HandTowel_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Ottoman_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Tomato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 CounterTop_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Tomato_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Ottoman_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(receptacleAtLocation Sink_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00_bar_SinkBasin loc_bar_1_bar_2_bar_1_bar_45)
+(receptacleAtLocation PaintingHanger_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_2_bar_2_bar_1_bar_45)
+(receptacleAtLocation Drawer_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_3_bar_2_bar_1_bar_45)
+(receptacleAtLocation Dresser_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_4_bar_2_bar_1_bar_45)
+(receptacleAtLocation CounterTop_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_5_bar_2_bar_1_bar_45)
+(receptacleAtLocation Ottoman_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_6_bar_2_bar_1_bar_45)
+(receptacleAtLocation Bed_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_7_bar_2_bar_1_bar_45)
+(objectAtLocation Pan_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_4_bar_2_bar_1_bar_45)
+(objectAtLocation Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_3_bar_2_bar_1_bar_45)
+(objectAtLocation Candle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_6_bar_2_bar_1_bar_45)
+(objectAtLocation CellPhone_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_2_bar_2_bar_1_bar_45)
+(objectAtLocation Pan_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_3_bar_2_bar_1_bar_45)
+(objectAtLocation HandTowel_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_6_bar_2_bar_1_bar_45)
+(objectAtLocation Tomato_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_5_bar_2_bar_1_bar_45)
+(objectAtLocation Tomato_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_6_bar_2_bar_1_bar_45)
+)
+
+        (:goal
+            (and
+                (exists (?r - receptacle)
+                    (exists (?o - object)
+                        (and
+                            (inReceptacle ?o ?r)
+                            (objectType ?o PanType)
+                            (receptacleType ?r CounterTopType)
+                        )
+                    )
+                )
+            )
+        )
+    )
+    

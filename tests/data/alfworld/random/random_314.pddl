@@ -1,0 +1,202 @@
+; task: put a clean egg in sinkbasin
+(define (problem plan_random_314)
+(:domain alfred)
+(:objects
+agent1 - agent
+Bread - object
+CellPhone - object
+Egg - object
+Knife - object
+Ladle - object
+Laptop - object
+Pen - object
+Pencil - object
+SprayBottle - object
+Vase - object
+BreadType - otype
+CellPhoneType - otype
+EggType - otype
+KnifeType - otype
+LadleType - otype
+LaptopType - otype
+PenType - otype
+PencilType - otype
+SprayBottleType - otype
+VaseType - otype
+CabinetType - rtype
+CounterTopType - rtype
+DiningTableType - rtype
+HandTowelHolderType - rtype
+LaundryHamperType - rtype
+MicrowaveType - rtype
+SinkBasinType - rtype
+TowelHolderType - rtype
+Ladle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+CellPhone_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Knife_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Egg_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Pen_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Vase_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Laptop_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Knife_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+SprayBottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Pencil_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+Egg_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - object
+TowelHolder_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+HandTowelHolder_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+Cabinet_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+LaundryHamper_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+Cabinet_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+CounterTop_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+Microwave_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+DiningTable_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 - receptacle
+Sink_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00_bar_SinkBasin - receptacle
+loc_bar_10_bar_0_bar_0_bar_30 - location
+loc_bar_1_bar_2_bar_1_bar_45 - location
+loc_bar_2_bar_2_bar_1_bar_45 - location
+loc_bar_3_bar_2_bar_1_bar_45 - location
+loc_bar_4_bar_2_bar_1_bar_45 - location
+loc_bar_5_bar_2_bar_1_bar_45 - location
+loc_bar_6_bar_2_bar_1_bar_45 - location
+loc_bar_7_bar_2_bar_1_bar_45 - location
+loc_bar_8_bar_2_bar_1_bar_45 - location
+loc_bar_9_bar_2_bar_1_bar_45 - location
+)
+(:init
+(= (total-cost) 0)
+(canContain CabinetType LadleType)
+(canContain CabinetType SprayBottleType)
+(canContain CabinetType VaseType)
+(canContain CounterTopType BreadType)
+(canContain CounterTopType CellPhoneType)
+(canContain CounterTopType EggType)
+(canContain CounterTopType KnifeType)
+(canContain CounterTopType LadleType)
+(canContain CounterTopType LaptopType)
+(canContain CounterTopType PenType)
+(canContain CounterTopType PencilType)
+(canContain CounterTopType SprayBottleType)
+(canContain CounterTopType VaseType)
+(canContain DiningTableType BreadType)
+(canContain DiningTableType CellPhoneType)
+(canContain DiningTableType EggType)
+(canContain DiningTableType KnifeType)
+(canContain DiningTableType LadleType)
+(canContain DiningTableType LaptopType)
+(canContain DiningTableType PenType)
+(canContain DiningTableType PencilType)
+(canContain DiningTableType SprayBottleType)
+(canContain DiningTableType VaseType)
+(canContain MicrowaveType BreadType)
+(canContain MicrowaveType EggType)
+(canContain SinkBasinType EggType)
+(canContain SinkBasinType KnifeType)
+(canContain SinkBasinType LadleType)
+(receptacleType TowelHolder_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 TowelHolderType)
+(receptacleType HandTowelHolder_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 HandTowelHolderType)
+(receptacleType Cabinet_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 CabinetType)
+(receptacleType LaundryHamper_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 LaundryHamperType)
+(receptacleType Cabinet_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 CabinetType)
+(receptacleType CounterTop_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 CounterTopType)
+(receptacleType Microwave_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 MicrowaveType)
+(receptacleType DiningTable_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 DiningTableType)
+(receptacleType Sink_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00_bar_SinkBasin SinkBasinType)
+(objectType Ladle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 LadleType)
+(objectType CellPhone_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 CellPhoneType)
+(objectType Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 BreadType)
+(objectType Knife_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 KnifeType)
+(objectType Egg_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 EggType)
+(objectType Pen_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 PenType)
+(objectType Vase_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 VaseType)
+(objectType Laptop_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 LaptopType)
+(objectType Knife_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 KnifeType)
+(objectType SprayBottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 SprayBottleType)
+(objectType Pencil_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 PencilType)
+(objectType Egg_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 EggType)
+(openable Cabinet_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(openable Cabinet_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(openable Microwave_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(atLocation agent1 loc_bar_10_bar_0_bar_0_bar_30)
+(cleanable Ladle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Ladle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(isCool Ladle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable CellPhone_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(heatable Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(coolable Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(sliceable Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(cleanable Knife_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Knife_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(isToggled Knife_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(cleanable Egg_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(heatable Egg_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(coolable Egg_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(sliceable Egg_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(isClean Egg_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Pen_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(isToggled Pen_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Vase_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(isOn Vase_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Laptop_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(cleanable Knife_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Knife_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable SprayBottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Pencil_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(cleanable Egg_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(heatable Egg_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(coolable Egg_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(sliceable Egg_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(pickupable Egg_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Ladle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 CounterTop_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle CellPhone_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Cabinet_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 LaundryHamper_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Knife_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Cabinet_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Egg_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 TowelHolder_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Pen_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 CounterTop_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Vase_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 Cabinet_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Laptop_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 DiningTable_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Knife_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 TowelHolder_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle SprayBottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 CounterTop_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Pencil_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 DiningTable_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(inReceptacle Egg_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 TowelHolder_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00)
+(receptacleAtLocation TowelHolder_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_1_bar_2_bar_1_bar_45)
+(receptacleAtLocation HandTowelHolder_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_2_bar_2_bar_1_bar_45)
+(receptacleAtLocation Cabinet_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_3_bar_2_bar_1_bar_45)
+(receptacleAtLocation LaundryHamper_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_4_bar_2_bar_1_bar_45)
+(receptacleAtLocation Cabinet_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_5_bar_2_bar_1_bar_45)
+(receptacleAtLocation CounterTop_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_6_bar_2_bar_1_bar_45)
+(receptacleAtLocation Microwave_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_7_bar_2_bar_1_bar_45)
+(receptacleAtLocation DiningTable_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_8_bar_2_bar_1_bar_45)
+(receptacleAtLocation Sink_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00_bar_SinkBasin loc_bar_9_bar_2_bar_1_bar_45)
+(objectAtLocation Ladle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_6_bar_2_bar_1_bar_45)
+(objectAtLocation CellPhone_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_3_bar_2_bar_1_bar_45)
+(objectAtLocation Bread_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_4_bar_2_bar_1_bar_45)
+(objectAtLocation Knife_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_5_bar_2_bar_1_bar_45)
+(objectAtLocation Egg_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_1_bar_2_bar_1_bar_45)
+(objectAtLocation Pen_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_6_bar_2_bar_1_bar_45)
+(objectAtLocation Vase_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_3_bar_2_bar_1_bar_45)
+(objectAtLocation Laptop_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_8_bar_2_bar_1_bar_45)
+(objectAtLocation Knife_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_1_bar_2_bar_1_bar_45)
+(objectAtLocation SprayBottle_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_6_bar_2_bar_1_bar_45)
+(objectAtLocation Pencil_bar__plus_99_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_8_bar_2_bar_1_bar_45)
+(objectAtLocation Egg_bar__plus_98_dot_00_bar__plus_00_dot_00_bar__plus_00_dot_00 loc_bar_1_bar_2_bar_1_bar_45)
+)
+
+        (:goal
+            (and
+                (exists (?r - receptacle)
+                    (exists (?o - object)
+                        (and
+                            (cleanable ?o)
+                            (objectType ?o EggType)
+                            (receptacleType ?r SinkBasinType)
+                            (isClean ?o)
+                            (inReceptacle ?o ?r)
+                        )
+                    )
+                )
+            )
+        )
+    )
+    
