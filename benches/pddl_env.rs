@@ -48,6 +48,7 @@ fn cases(dialect: Dialect) -> Vec<Case> {
                 domain: Some(dir.join("domain.pddl").to_string_lossy().into_owned()),
                 problem: Some(dir.join(format!("{problem}.pddl")).to_string_lossy().into_owned()),
                 dialect,
+                grammar: None,
             },
         });
     }
@@ -64,8 +65,8 @@ fn bench_steps(c: &mut Criterion) {
         let mut group = c.benchmark_group(format!("step/{dialect}"));
         for case in cases(dialect) {
             let opened = catalog::open(&case.selection).unwrap();
-            let lines = plan_lines(&opened.world);
-            let mut env = PddlEnv::new(opened.world.clone());
+            let lines = plan_lines(opened.pddl().unwrap());
+            let mut env = PddlEnv::new(opened.pddl().unwrap().clone());
             group.throughput(Throughput::Elements(lines.len() as u64));
             group.bench_function(BenchmarkId::from_parameter(&case.label), |b| {
                 b.iter(|| {
@@ -84,8 +85,8 @@ fn bench_reset(c: &mut Criterion) {
     let mut group = c.benchmark_group("reset+first-step");
     for case in cases(Dialect::Learnact) {
         let opened = catalog::open(&case.selection).unwrap();
-        let first = plan_lines(&opened.world).remove(0);
-        let mut env = PddlEnv::new(opened.world.clone());
+        let first = plan_lines(opened.pddl().unwrap()).remove(0);
+        let mut env = PddlEnv::new(opened.pddl().unwrap().clone());
         group.bench_function(BenchmarkId::new("warm", &case.label), |b| {
             b.iter(|| {
                 env.reset();
@@ -116,7 +117,7 @@ fn bench_grounding(c: &mut Criterion) {
             _ => {
                 let b = catalog::find(case.selection.env.as_deref().unwrap()).unwrap();
                 let p = b.problem(case.selection.problem.as_deref().unwrap()).unwrap();
-                (b.domain_text.to_string(), p.1.to_string())
+                (b.domain_text.unwrap().to_string(), p.1.to_string())
             }
         };
         let domain = Domain::parse(&domain_text).unwrap();

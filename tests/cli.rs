@@ -50,8 +50,10 @@ fn envs_json_has_split_and_plan_lengths() {
     for e in envs {
         let problems = e["problems"].as_u64().unwrap();
         assert!(problems >= 20, "{}", e["name"]);
-        assert_eq!(e["train"].as_array().unwrap().len(), 3);
-        assert_eq!(e["test"].as_array().unwrap().len() as u64, problems - 3);
+        // Three training problems per task type: the household game has six types.
+        let train = if e["kind"] == "household" { 18 } else { 3 };
+        assert_eq!(e["train"].as_array().unwrap().len(), train);
+        assert_eq!(e["test"].as_array().unwrap().len() as u64, problems - train as u64);
         for p in e["problem_details"].as_array().unwrap() {
             assert!(p["plan_length"].as_u64().unwrap() > 0, "{} {}", e["name"], p["name"]);
         }
@@ -84,7 +86,7 @@ fn play_solves_a_problem_with_the_planner_plan() {
     use learnact::env::pddl::planner;
     let opened = catalog::open(&Selection { env: Some("gripper".into()), problem: Some("p02".into()), ..Default::default() }).unwrap();
     let plan: Vec<String> =
-        planner::plan(&opened.world.task, 100_000).unwrap().into_iter().map(|a| opened.world.call_text(a)).collect();
+        planner::plan(&opened.pddl().unwrap().task, 100_000).unwrap().into_iter().map(|a| opened.pddl().unwrap().call_text(a)).collect();
     let out = learnact(&["play", "--env", "gripper", "--problem", "p02"], &(plan.join("\n") + "\n"));
     let lines = json_lines(&out);
     assert_eq!(lines.len(), plan.len() + 1);

@@ -56,6 +56,7 @@ fn replays_every_public_trace_identically() {
             domain: Some(data.join("domain.pddl").to_string_lossy().into_owned()),
             problem: Some(data.join(&case.problem).to_string_lossy().into_owned()),
             dialect: Dialect::Learnact,
+            grammar: None,
         })
         .unwrap_or_else(|e| panic!("{}: {e}", case.case_id));
         let mut env = opened.environment();
@@ -98,6 +99,7 @@ fn raw_commands_replay_identically_too() {
             domain: Some(data.join("domain.pddl").to_string_lossy().into_owned()),
             problem: Some(data.join(&case.problem).to_string_lossy().into_owned()),
             dialect: Dialect::Learnact,
+            grammar: None,
         })
         .unwrap();
         let mut env = opened.environment();

@@ -9,7 +9,7 @@ use learnact::env::{parse_call, Environment};
 use proptest::prelude::*;
 
 fn builtin_sources() -> Vec<(&'static str, &'static str)> {
-    catalog::builtin().iter().map(|e| (e.domain_text, e.problems[0].1)).collect()
+    catalog::builtin().iter().filter_map(|e| Some((e.domain_text?, e.problems[0].1))).collect()
 }
 
 /// An edit of a text: delete a span, duplicate it, or insert a PDDL-ish token.
@@ -106,7 +106,7 @@ proptest! {
         let dialect = if learnact { learnact::env::Dialect::Learnact } else { learnact::env::Dialect::Clean };
         for name in ["blockworld", "barman"] {
             let opened = catalog::open(&catalog::Selection { env: Some(name.into()), dialect, ..Default::default() }).unwrap();
-            let mut env = PddlEnv::new(opened.world.clone());
+            let mut env = PddlEnv::new(opened.pddl().unwrap().clone());
             for line in &lines {
                 let r = env.step(line);
                 prop_assert!(!r.observation.is_empty());

@@ -8,7 +8,7 @@ use learnact::env::{Dialect, Environment};
 
 #[test]
 fn checked_in_problems_match_the_generator() {
-    for env in catalog::builtin() {
+    for env in catalog::builtin().iter().filter(|e| !e.is_household()) {
         let generated = generate::problem_set(&env.config.name).expect("a generator for every shipped domain");
         let shipped: Vec<(&str, &str)> = env.problems.iter().map(|(n, t)| (n.as_str(), *t)).collect();
         let expected: Vec<(&str, &str)> = generated.iter().map(|g| (g.name.as_str(), g.pddl.as_str())).collect();
@@ -18,16 +18,16 @@ fn checked_in_problems_match_the_generator() {
 
 #[test]
 fn every_shipped_problem_is_solvable_in_both_dialects() {
-    for env in catalog::builtin() {
+    for env in catalog::builtin().iter().filter(|e| !e.is_household()) {
         assert!(env.problems.len() >= 20, "{} has {} problems", env.config.name, env.problems.len());
         for (name, _) in &env.problems {
             let sel = |dialect| Selection { env: Some(env.config.name.clone()), problem: Some(name.clone()), dialect, ..Default::default() };
             let opened = catalog::open(&sel(Dialect::Clean)).unwrap();
-            let plan = planner::plan(&opened.world.task, 200_000).unwrap_or_else(|e| panic!("{}/{name}: {e}", env.config.name));
-            let lines: Vec<String> = plan.iter().map(|&a| opened.world.call_text(a)).collect();
+            let plan = planner::plan(&opened.pddl().unwrap().task, 200_000).unwrap_or_else(|e| panic!("{}/{name}: {e}", env.config.name));
+            let lines: Vec<String> = plan.iter().map(|&a| opened.pddl().unwrap().call_text(a)).collect();
             for dialect in [Dialect::Clean, Dialect::Learnact] {
                 let opened = catalog::open(&sel(dialect)).unwrap();
-                let mut e = PddlEnv::new(opened.world.clone());
+                let mut e = PddlEnv::new(opened.pddl().unwrap().clone());
                 e.reset();
                 assert!(!e.success(), "{}/{name}: the goal must not hold initially", env.config.name);
                 let mut quirk = false;
@@ -35,7 +35,7 @@ fn every_shipped_problem_is_solvable_in_both_dialects() {
                     let r = e.step(line);
                     // The original cannot parse an action whose only applicable grounding repeats
                     // an object (barman's empty-shaker from l0 to l0); only that may fail there.
-                    if !r.valid && dialect == Dialect::Learnact && opened.world.task.actions[action as usize].has_repeated_args() {
+                    if !r.valid && dialect == Dialect::Learnact && opened.pddl().unwrap().task.actions[action as usize].has_repeated_args() {
                         quirk = true;
                         break;
                     }
@@ -51,7 +51,7 @@ fn every_shipped_problem_is_solvable_in_both_dialects() {
 
 #[test]
 fn default_split_is_three_distinct_shipped_problems() {
-    for env in catalog::builtin() {
+    for env in catalog::builtin().iter().filter(|e| !e.is_household()) {
         let train = &env.config.train;
         assert_eq!(train.len(), 3, "{}", env.config.name);
         for t in train {
@@ -66,13 +66,13 @@ fn default_split_is_three_distinct_shipped_problems() {
 
 #[test]
 fn basic_actions_have_documentation_and_every_predicate_a_sentence() {
-    for env in catalog::builtin() {
+    for env in catalog::builtin().iter().filter(|e| !e.is_household()) {
         let opened = catalog::open(&Selection { env: Some(env.config.name.clone()), ..Default::default() }).unwrap();
         let e = opened.environment();
         for a in e.basic_actions() {
             assert!(!a.doc.is_empty(), "{}: {} has no doc", env.config.name, a.name);
         }
-        for p in &opened.world.task.domain.predicates {
+        for p in &opened.pddl().unwrap().task.domain.predicates {
             assert!(env.config.clean.predicates.contains_key(&p.name), "{}: predicate {} has no clean sentence", env.config.name, p.name);
         }
         assert!(!env.config.instruction.trim().is_empty() && !env.config.system.trim().is_empty());
@@ -83,7 +83,7 @@ fn basic_actions_have_documentation_and_every_predicate_a_sentence() {
 /// exactly its observations.
 #[test]
 fn in_context_examples_replay_exactly() {
-    for env in catalog::builtin() {
+    for env in catalog::builtin().iter().filter(|e| !e.is_household()) {
         let example = &env.config.example;
         assert!(!example.trim().is_empty(), "{} has no example", env.config.name);
         let problem = env.config.example_problem.clone();

@@ -6,6 +6,7 @@ use std::io::Write;
 use serde::Serialize;
 
 use crate::env::catalog::{self, Selection};
+use crate::env::alfworld;
 use crate::env::pddl::planner;
 
 #[derive(Serialize)]
@@ -57,7 +58,14 @@ pub fn run(json: bool) -> anyhow::Result<()> {
                 ..Default::default()
             })?;
             let Some(world) = opened.pddl() else {
-                details.push(ProblemInfo { name: name.clone(), objects: 0, goal_conditions: 0, plan_length: None });
+                if let catalog::World::Household { game, grammar, .. } = &opened.world {
+                    details.push(ProblemInfo {
+                        name: name.clone(),
+                        objects: game.objects.len() + game.receptacles.len(),
+                        goal_conditions: 1,
+                        plan_length: alfworld::solver::solve(game, *grammar, 200_000).map(|p| p.len()),
+                    });
+                }
                 continue;
             };
             let task = &world.task;

@@ -327,7 +327,8 @@ fn agent(k: &Knowledge, prompt: &str, rng: &mut fastrand::Rng) -> String {
     let tail = prompt.rfind("Now do the following task.").map(|i| &prompt[i..]).unwrap_or(prompt);
     let s = situation(prompt, "Now do the following task.");
     let turns: Vec<&str> = tail.lines().filter(|l| l.starts_with("Action: ") || l.starts_with("Think: ")).collect();
-    let Some(plan) = plan_from_text(k, &s) else {
+    let planned = if k.name == "alfworld" { household_plan(k, tail, &s) } else { plan_from_text(k, &s) };
+    let Some(plan) = planned else {
         return "Action: look()".into();
     };
     if plan.is_empty() {
@@ -376,8 +377,30 @@ fn agent(k: &Knowledge, prompt: &str, rng: &mut fastrand::Rng) -> String {
 fn looks_like_state(k: &Knowledge, observation: &str) -> bool {
     match &k.pddl {
         Some(p) => p.read_state(observation).is_some(),
-        None => !observation.contains("not"),
+        None => !(observation.starts_with("Nothing happens") || observation.contains("not valid") || observation.contains(" failed at step ")),
     }
+}
+
+/// The household game's next actions from the episode so far; learned calls in the history
+/// are read as the basic actions they stand for.
+fn household_plan(k: &Knowledge, tail: &str, s: &Situation) -> Option<Vec<String>> {
+    let opening = s.observations.first()?;
+    let lines: Vec<&str> = tail.lines().collect();
+    let mut history: Vec<(String, String)> = Vec::new();
+    for (i, line) in lines.iter().enumerate() {
+        let Some(action) = line.strip_prefix("Action: ") else { continue };
+        let observation = lines.get(i + 1).and_then(|l| l.strip_prefix("Observation: ")).unwrap_or("").to_string();
+        let expanded = split_call(action).and_then(|(name, args)| {
+            let f = k.repertoire.get(&name)?;
+            let args: Vec<String> = args.iter().map(|a| a.trim_matches(['\'', '"']).to_string()).collect();
+            Some(f.expand(&args))
+        });
+        match expanded {
+            Some(calls) => history.extend(calls.into_iter().map(|c| (c, observation.clone()))),
+            None => history.push((action.to_string(), observation)),
+        }
+    }
+    super::household::next_calls(&s.goal, opening, &history)
 }
 
 #[cfg(test)]

@@ -6,6 +6,7 @@
 //! numbers are labelled `scripted` wherever results are shown.
 
 mod answers;
+mod household;
 pub mod repertoire;
 pub mod world;
 
