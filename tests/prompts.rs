@@ -130,7 +130,7 @@ fn baseline_prompts_render_and_get_usable_answers() {
 
 #[test]
 fn the_scripted_model_plans_every_shipped_environment_from_text() {
-    for env in ["blockworld", "gripper", "barman", "tyreworld"] {
+    for env in ["blockworld", "gripper", "barman", "tyreworld", "alfworld"] {
         let p = parts(env);
         let e = catalog::find(env).unwrap();
         let opened = catalog::open(&catalog::Selection { env: Some(env.into()), problem: Some(e.config.train[0].clone()), ..Default::default() }).unwrap();

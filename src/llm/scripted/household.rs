@@ -101,7 +101,26 @@ impl Memory {
         let Some((name, args)) = split_call(call) else { return };
         let args: Vec<String> = args.iter().map(|a| a.trim_matches(['\'', '"']).to_string()).collect();
         let arg = |i: usize| args.get(i).cloned().unwrap_or_default();
-        if observation.starts_with("Nothing happens") || observation.contains("not valid") || observation.contains(" failed at step ") {
+        // A failed learned call still says where it left us.
+        if let Some((_, state)) = observation.split_once("Current state: ") {
+            if let Some(rest) = state.split_once("You are facing the ").map(|(_, r)| r) {
+                let at = rest.split(['.', ',']).next().unwrap_or("").trim().to_string();
+                if state.contains(&format!("The {at} is closed")) {
+                    self.closed.insert(at.clone());
+                }
+                self.visited.insert(at.clone());
+                self.at = Some(at);
+            }
+            return;
+        }
+        if observation.starts_with("Nothing happens") {
+            // The game refuses to go where you already are.
+            if name == "goto" {
+                self.at = Some(arg(0));
+            }
+            return;
+        }
+        if observation.contains("not valid") {
             return;
         }
         match name.as_str() {
