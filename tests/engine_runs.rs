@@ -191,3 +191,28 @@ fn a_dead_model_server_leaves_a_resumable_run_and_one_clear_message() {
     let run_toml = std::fs::read_to_string(dir.join("run.toml")).unwrap();
     assert!(!run_toml.to_lowercase().contains("api_key"), "{run_toml}");
 }
+
+#[test]
+fn replay_runs_from_the_cache_alone() {
+    let root = temp("replay");
+    let first = root.join("first");
+    let out = run(&["train", "--env", "blockworld", "--method", "act", "--model", "scripted", "--headless", "--test", "p01,p02", "--run-dir", first.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    // A new run directory with the same settings and only the cache: every call is replayed.
+    let again = root.join("again");
+    std::fs::create_dir_all(&again).unwrap();
+    std::fs::copy(first.join("run.toml"), again.join("run.toml")).unwrap();
+    std::fs::copy(first.join("model-cache.jsonl"), again.join("model-cache.jsonl")).unwrap();
+    let out = run(&["resume", again.to_str().unwrap(), "--replay"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(results(&again)["problems"], results(&first)["problems"]);
+    // Without the cache, replay mode refuses to ask the model.
+    let empty = root.join("empty");
+    std::fs::create_dir_all(&empty).unwrap();
+    std::fs::copy(first.join("run.toml"), empty.join("run.toml")).unwrap();
+    let out = run(&["resume", empty.to_str().unwrap(), "--replay"]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    let last = err.lines().last().unwrap_or("");
+    assert!(last.starts_with("learnact: error: ") && last.contains("replay mode"), "{err}");
+}

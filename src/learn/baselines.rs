@@ -270,7 +270,7 @@ pub fn retrieve(library: &Library, goal: &str, top: usize) -> Library {
         .iter()
         .map(|a| (words(&format!("{} {}", a.name.replace('_', " "), a.description)).intersection(&goal_words).count(), a))
         .collect();
-    ranked.sort_by(|a, b| b.0.cmp(&a.0));
+    ranked.sort_by_key(|r| std::cmp::Reverse(r.0));
     Library { actions: ranked.into_iter().take(top).map(|(_, a)| a.clone()).collect(), usage: library.usage.clone(), policy: vec![] }
 }
 

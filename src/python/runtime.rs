@@ -341,8 +341,7 @@ impl ActionRuntime {
 fn python_error_text(kind: &str, message: &str, traceback: &str) -> String {
     let line = traceback
         .lines()
-        .filter(|l| l.contains("learned_actions.py"))
-        .last()
+        .rfind(|l| l.contains("learned_actions.py"))
         .and_then(|l| l.split("line ").nth(1))
         .and_then(|rest| rest.split(|c: char| !c.is_ascii_digit()).next())
         .map(|n| format!(" (line {n})"))

@@ -273,7 +273,7 @@ fn gripper(rng: &mut Rng, index: usize) -> Problem {
     // Every fourth problem starts with all balls in one room (the classic
     // "carry everything over"); the others spread them over both rooms, so the
     // robot has to carry balls in both directions.
-    let start: Vec<usize> = if index % 4 == 0 {
+    let start: Vec<usize> = if index.is_multiple_of(4) {
         vec![(index / 4) % 2; n]
     } else {
         loop {

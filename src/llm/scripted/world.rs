@@ -62,7 +62,7 @@ impl PddlKnowledge {
                 (p.clone(), arity, re, literal_len)
             })
             .collect();
-        sentences.sort_by(|a, b| b.3.cmp(&a.3));
+        sentences.sort_by_key(|s| std::cmp::Reverse(s.3));
         let python_names =
             env.config.actions.iter().map(|a| (a.pddl.clone(), a.name.clone())).collect::<BTreeMap<_, _>>();
         Some(PddlKnowledge {
