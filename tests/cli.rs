@@ -50,8 +50,8 @@ fn envs_json_has_split_and_plan_lengths() {
     for e in envs {
         let problems = e["problems"].as_u64().unwrap();
         assert!(problems >= 20, "{}", e["name"]);
-        // Three training problems per task type: the household game has six types.
-        let train = if e["kind"] == "household" { 18 } else { 3 };
+        // Three training problems per task type: the whole household game has six types.
+        let train = if e["name"] == "alfworld" { 18 } else { 3 };
         assert_eq!(e["train"].as_array().unwrap().len(), train);
         assert_eq!(e["test"].as_array().unwrap().len() as u64, problems - train as u64);
         for p in e["problem_details"].as_array().unwrap() {

@@ -35,11 +35,11 @@ const PLAN_BUDGET: usize = 200_000;
 pub fn run(json: bool) -> anyhow::Result<()> {
     let mut out = std::io::stdout().lock();
     if !json {
-        writeln!(out, "{:<12} {:>8}  {:<18} summary", "name", "problems", "train")?;
+        writeln!(out, "{:<16} {:>8}  {:<32} summary", "name", "problems", "train")?;
         for e in catalog::builtin() {
             writeln!(
                 out,
-                "{:<12} {:>8}  {:<18} {}",
+                "{:<16} {:>8}  {:<32} {}",
                 e.config.name,
                 e.problems.len(),
                 if e.config.train.len() > 4 { format!("{} problems", e.config.train.len()) } else { e.config.train.join(",") },

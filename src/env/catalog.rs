@@ -111,9 +111,41 @@ static BUILTIN: LazyLock<Vec<BuiltinEnv>> = LazyLock::new(|| {
             Some(BuiltinEnv { config, domain_text, problems, scripted })
         })
         .collect();
+    let per_type = envs.iter().find(|e| e.config.name == "alfworld").map(household_task_types).unwrap_or_default();
+    envs.extend(per_type);
     envs.sort_by(|a, b| a.config.name.cmp(&b.config.name));
     envs
 });
+
+/// The household task types as environments of their own (`alfworld-heat`, …), as the paper
+/// learns and reports them: each with its own scenes and its three training scenes.
+fn household_task_types(all: &BuiltinEnv) -> Vec<BuiltinEnv> {
+    const TYPES: [(&str, &str); 6] = [
+        ("put", "pick and place"),
+        ("clean", "clean, then place"),
+        ("heat", "heat, then place"),
+        ("cool", "cool, then place"),
+        ("examine", "look at an object under a lamp"),
+        ("puttwo", "pick two objects and place them"),
+    ];
+    TYPES
+        .iter()
+        .map(|(ty, what)| {
+            let prefix = format!("{ty}-");
+            let mut config = all.config.clone();
+            config.name = format!("alfworld-{ty}");
+            config.title = format!("{} ({what})", all.config.title);
+            config.summary = format!("Household tasks of one type: {what}.");
+            config.train.retain(|t| t.starts_with(&prefix));
+            BuiltinEnv {
+                config,
+                domain_text: None,
+                problems: all.problems.iter().filter(|(n, _)| n.starts_with(&prefix)).cloned().collect(),
+                scripted: all.scripted,
+            }
+        })
+        .collect()
+}
 
 pub fn builtin() -> &'static [BuiltinEnv] {
     &BUILTIN
@@ -181,12 +213,19 @@ impl Opened {
     }
 }
 
-fn open_household(sel: &Selection, name: &str) -> Result<Opened, OpenError> {
+fn open_household(sel: &Selection, env: &BuiltinEnv) -> Result<Opened, OpenError> {
+    let name = env.config.name.as_str();
     if sel.domain.is_some() {
         return Err(OpenError::Household("the household game takes no --domain".into()));
     }
-    let game = alfworld::open_game(sel.problem.as_deref()).map_err(|e| OpenError::Household(e.to_string()))?;
-    let problem_name = sel.problem.clone().unwrap_or_else(|| alfworld::builtin_scenes().first().map(|s| s.name.clone()).unwrap_or_default());
+    // A number counts within this environment's scenes (`alfworld-heat` 2 is heat-02).
+    let problem = match &sel.problem {
+        Some(p) if !looks_like_path(p) => Some(env.problem(p).map(|(n, _)| n.clone()).unwrap_or_else(|| p.clone())),
+        Some(p) => Some(p.clone()),
+        None => env.problems.first().map(|(n, _)| n.clone()),
+    };
+    let game = alfworld::open_game(problem.as_deref()).map_err(|e| OpenError::Household(e.to_string()))?;
+    let problem_name = problem.unwrap_or_default();
     Ok(Opened {
         world: World::Household { game, grammar: sel.grammar.unwrap_or(Grammar::V035), harness: sel.dialect == Dialect::Learnact },
         env_name: name.to_string(),
@@ -211,7 +250,7 @@ pub fn open(sel: &Selection) -> Result<Opened, OpenError> {
         None => None,
     };
     if let Some(b) = builtin.filter(|b| b.is_household()) {
-        return open_household(sel, &b.config.name);
+        return open_household(sel, b);
     }
     if sel.grammar.is_some() {
         return Err(OpenError::Household("the alfworld-* dialects are for --env alfworld; PDDL environments speak clean or learnact".into()));
