@@ -42,11 +42,9 @@ fn critical_calls(events: &[EventRecord]) -> u64 {
     let mut episodes_in_phase: Vec<u64> = Vec::new();
     for r in events {
         match &r.event {
-            Event::PhaseStarted { .. } => {
-                if !episodes_in_phase.is_empty() {
-                    phase_solve_max.push(episodes_in_phase.iter().map(|e| per_episode[e]).max().unwrap_or(0));
-                    episodes_in_phase.clear();
-                }
+            Event::PhaseStarted { .. } if !episodes_in_phase.is_empty() => {
+                phase_solve_max.push(episodes_in_phase.iter().map(|e| per_episode[e]).max().unwrap_or(0));
+                episodes_in_phase.clear();
             }
             Event::EpisodeStarted { episode, .. } => {
                 per_episode.insert(*episode, 0);

@@ -150,9 +150,12 @@ pub struct Views {
 }
 
 /// Diffs and highlights keyed by what they were computed from; drawing reuses them.
+/// A computed library diff: what it was computed from (screen, version, base) and the result.
+pub type CachedDiff = ((usize, usize, usize), Arc<DiffDocument>, Arc<DiffColors>);
+
 #[derive(Default)]
 pub struct ViewCache {
-    pub lib_diff: Option<((usize, usize, usize), Arc<DiffDocument>, Arc<DiffColors>)>,
+    pub lib_diff: Option<CachedDiff>,
 }
 
 pub struct App {

@@ -52,7 +52,7 @@ use std::path::{Path, PathBuf};
 pub use color::ColorChoice;
 
 use crate::learn::review::ReviewTicket;
-use crate::run::events::{EventRecord, ReviewRequest};
+use crate::run::events::EventRecord;
 
 /// A run the engine is executing, as the UI receives it.
 pub struct LiveRun {
@@ -64,7 +64,7 @@ pub struct LiveRun {
     pub reviews: tokio::sync::mpsc::UnboundedReceiver<ReviewTicket>,
     /// Validates an edited proposal text before the decision is sent: Ok(()) or Err(one-sentence
     /// reason).
-    pub validate_edit: Box<dyn Fn(&ReviewRequest, &str) -> Result<(), String> + Send>,
+    pub validate_edit: app::Validator,
 }
 
 /// The settings of a run started from the home screen.

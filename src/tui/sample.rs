@@ -215,7 +215,10 @@ pub fn plan_request() -> ReviewRequest {
     }
 }
 
-fn good_steps() -> Vec<(&'static str, &'static str, bool, Vec<SubStep>, Option<&'static str>)> {
+/// (action, observation, valid, sub-steps, error) of one sample step.
+type SampleStep = (&'static str, &'static str, bool, Vec<SubStep>, Option<&'static str>);
+
+fn good_steps() -> Vec<SampleStep> {
     vec![
         (
             "find_and_take('apple 1', ['countertop 1', 'fridge 1'])",
@@ -235,7 +238,7 @@ fn good_steps() -> Vec<(&'static str, &'static str, bool, Vec<SubStep>, Option<&
     ]
 }
 
-fn failing_steps() -> Vec<(&'static str, &'static str, bool, Vec<SubStep>, Option<&'static str>)> {
+fn failing_steps() -> Vec<SampleStep> {
     let mut steps = good_steps();
     steps[2] = (
         "put_in('apple 1', 'cabinet 1')",
@@ -354,8 +357,7 @@ pub fn live_events() -> Vec<EventRecord> {
 /// A run with one episode of `n` steps (every 10th a learned call with sub-steps, every 97th
 /// invalid), for the long-trajectory test and the frame benchmark.
 pub fn long_trajectory(n: u32) -> Vec<EventRecord> {
-    let mut s = Script::default();
-    s.records = sample_events()[..1].to_vec();
+    let mut s = Script { records: sample_events()[..1].to_vec(), ..Script::default() };
     s.push(Event::EpisodeStarted {
         episode: 1,
         iteration: 0,
