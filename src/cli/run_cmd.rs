@@ -271,7 +271,7 @@ pub fn train(args: &TrainArgs) -> Result<()> {
     }
     let settings = settings_from(args, &file, &path)?;
     let dir = RunDir::create(&path)?;
-    if !args.headless && std::io::stdout().is_terminal() && std::io::stdin().is_terminal() {
+    if !args.headless && !args.json && std::io::stdout().is_terminal() && std::io::stdin().is_terminal() {
         return super::ui::train_in_tui(settings, dir, file, args.ui.options());
     }
     run_headless(settings, dir, file, false, args.json)
