@@ -21,12 +21,12 @@ pub mod text;
 
 use std::sync::{Arc, LazyLock};
 
-use serde::Deserialize;
 
 pub use game::{build_game, load_game_path, load_game_text, Game, GameSource, TaskType};
 pub use rules::{Act, State};
 pub use scenes::{builtin_scene, builtin_scenes, BuiltinScene};
 
+use super::catalog::EnvConfig;
 use super::{ActionSpec, Call, Environment, ParamSpec, Reset, StepResult, Value};
 
 /// ALFWorld's per-episode step limit (`max_nb_steps_per_episode` in its configs).
@@ -83,31 +83,9 @@ pub fn learnact_process(observation: &str) -> String {
     }
 }
 
-/// `envs/alfworld/env.toml`: the prompt texts and the basic actions (same layout as the other
-/// shipped environments).
-#[derive(Debug, Clone, Deserialize)]
-pub struct EnvText {
-    pub name: String,
-    pub title: String,
-    pub summary: String,
-    pub system: String,
-    pub instruction: String,
-    pub train: Vec<String>,
-    pub actions: Vec<ActionText>,
-}
-
-#[derive(Debug, Clone, Deserialize)]
-pub struct ActionText {
-    pub name: String,
-    /// The PDDL action of the ALFRED domain it stands for.
-    pub pddl: String,
-    pub params: Vec<String>,
-    pub doc: String,
-    /// The command the call becomes, `{}` per argument (0.3.5 form).
-    pub learnact: String,
-}
-
-pub static ENV_TEXT: LazyLock<EnvText> = LazyLock::new(|| {
+/// `envs/alfworld/env.toml`: the prompt texts and the basic actions, in the layout of every
+/// shipped environment.
+pub static ENV_TEXT: LazyLock<EnvConfig> = LazyLock::new(|| {
     toml::from_str(include_str!("../../../envs/alfworld/env.toml")).expect("envs/alfworld/env.toml is valid")
 });
 
@@ -416,6 +394,24 @@ impl AlfworldEnv {
     }
 }
 
+impl AlfworldEnv {
+    /// Runs a command (or reports why a line or call is not one) in the episode's dialect.
+    fn run_command(&mut self, command: Result<String, String>) -> StepResult {
+        match command {
+            Ok(command) if self.harness => self.harness_step(&command),
+            Ok(command) => {
+                let valid = self.step_command(&command);
+                self.result(valid)
+            }
+            Err(message) => {
+                self.steps += 1;
+                self.observation = if self.harness { LEARNACT_INVALID.to_string() } else { message };
+                self.result(false)
+            }
+        }
+    }
+}
+
 impl Environment for AlfworldEnv {
     fn reset(&mut self) -> Reset {
         self.state.clone_from(&self.game.initial);
@@ -430,39 +426,13 @@ impl Environment for AlfworldEnv {
     }
 
     fn step(&mut self, action: &str) -> StepResult {
-        match self.line_to_command(action) {
-            Ok(command) => {
-                if self.harness {
-                    self.harness_step(&command)
-                } else {
-                    let valid = self.step_command(&command);
-                    self.result(valid)
-                }
-            }
-            Err(message) => {
-                self.steps += 1;
-                self.observation = if self.harness { LEARNACT_INVALID.to_string() } else { message };
-                self.result(false)
-            }
-        }
+        let command = self.line_to_command(action);
+        self.run_command(command)
     }
 
     fn step_call(&mut self, call: &Call) -> StepResult {
-        match self.command_for_call(call) {
-            Ok(command) => {
-                if self.harness {
-                    self.harness_step(&command)
-                } else {
-                    let valid = self.step_command(&command);
-                    self.result(valid)
-                }
-            }
-            Err(message) => {
-                self.steps += 1;
-                self.observation = if self.harness { LEARNACT_INVALID.to_string() } else { message };
-                self.result(false)
-            }
-        }
+        let command = self.command_for_call(call);
+        self.run_command(command)
     }
 
     fn basic_actions(&self) -> &[ActionSpec] {
