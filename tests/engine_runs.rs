@@ -10,7 +10,7 @@ use std::time::{Duration, Instant};
 
 use learnact::learn::emitter::canonical;
 use learnact::run::events::{Event, Library};
-use learnact::run::store::read_log;
+use learnact::run::store::{read_log, RunDir};
 
 fn bin() -> Command {
     let mut c = Command::new(env!("CARGO_BIN_EXE_learnact"));
@@ -34,16 +34,7 @@ fn results(dir: &Path) -> serde_json::Value {
 }
 
 fn final_library(dir: &Path) -> Library {
-    read_log(&dir.join("events.jsonl"))
-        .unwrap()
-        .records
-        .iter()
-        .rev()
-        .find_map(|r| match &r.event {
-            Event::LibraryAdopted { library, .. } => Some(library.clone()),
-            _ => None,
-        })
-        .unwrap_or_default()
+    RunDir { path: dir.to_path_buf() }.final_library().unwrap()
 }
 
 /// The run's events as a multiset of identities, without the ones a resume adds.

@@ -17,7 +17,7 @@ use crate::llm::cache::ModelCache;
 use crate::llm::config::FileConfig;
 use crate::python::runtime::RuntimeConfig;
 use crate::run::events::{Event, EventRecord, Library, Results};
-use crate::run::store::{new_run_id, read_log, results_markdown, EventLog, RunDir};
+use crate::run::store::{new_run_id, results_markdown, EventLog, RunDir};
 
 use super::models::{self, ModelArgs};
 
@@ -300,16 +300,7 @@ pub fn resume(args: &ResumeArgs) -> Result<()> {
 
 /// The last library a run adopted (empty for methods that learn none).
 pub fn final_library(dir: &RunDir) -> Result<Library> {
-    let log = read_log(&dir.events_path())?;
-    Ok(log
-        .records
-        .iter()
-        .rev()
-        .find_map(|r| match &r.event {
-            Event::LibraryAdopted { library, .. } => Some(library.clone()),
-            _ => None,
-        })
-        .unwrap_or_default())
+    Ok(dir.final_library()?)
 }
 
 #[derive(Debug, Clone, clap::Args)]

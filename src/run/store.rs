@@ -177,6 +177,20 @@ impl RunDir {
         write_atomic(&self.path.join("results.md"), results_markdown(results).as_bytes())
     }
 
+    /// The last library the run adopted (empty for methods that learn none).
+    pub fn final_library(&self) -> Result<Library, StoreError> {
+        let log = read_log(&self.events_path())?;
+        Ok(log
+            .records
+            .iter()
+            .rev()
+            .find_map(|r| match &r.event {
+                Event::LibraryAdopted { library, .. } => Some(library.clone()),
+                _ => None,
+            })
+            .unwrap_or_default())
+    }
+
     pub fn read_results(&self) -> Option<Results> {
         let text = fs::read_to_string(self.path.join("results.json")).ok()?;
         serde_json::from_str(&text).ok()
