@@ -207,3 +207,23 @@ fn replay_runs_from_the_cache_alone() {
     let last = err.lines().last().unwrap_or("");
     assert!(last.starts_with("learnact: error: ") && last.contains("replay mode"), "{err}");
 }
+
+#[test]
+fn bench_prints_a_table_with_the_spread_over_seeds() {
+    let root = temp("bench");
+    let out_file = root.join("table.json");
+    let out = run(&[
+        "bench", "--env", "blockworld,gripper", "--methods", "act,codeaspolicy", "--model", "scripted", "--seeds", "2",
+        "--runs-dir", root.join("runs").to_str().unwrap(), "--out", out_file.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let table = String::from_utf8_lossy(&out.stdout);
+    assert!(table.contains("| method | blockworld | gripper | average |"), "{table}");
+    assert!(table.contains("| act |") && table.contains("| codeaspolicy |") && table.contains(" ± "), "{table}");
+    assert!(table.contains("agent model: scripted"), "{table}");
+    let cells: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&out_file).unwrap()).unwrap();
+    assert_eq!(cells.as_array().unwrap().len(), 4);
+    assert!(cells.as_array().unwrap().iter().all(|c| c["success"].as_array().unwrap().len() == 2));
+    let bad = run(&["bench", "--env", "blockworld", "--methods", "telepathy", "--model", "scripted"]);
+    assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("unknown method 'telepathy'"));
+}
