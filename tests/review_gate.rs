@@ -68,7 +68,7 @@ async fn each_mode_asks_about_every_proposal_and_checks_edits() {
     assert_eq!(created[0].actions.len(), 1);
     assert_eq!(created[0].actions[0].name, "lift_and_place");
     assert!(!created[0].actions[0].description.is_empty(), "the edited function was described");
-    assert!(library.get("lift_and_place").is_some() || !library.actions.is_empty());
+    assert!(library.get("lift_and_place").is_some(), "the edited library was adopted: {library:?}");
 }
 
 #[tokio::test(flavor = "multi_thread")]

@@ -137,7 +137,7 @@ pub fn main() -> ExitCode {
         Some(Command::Show { dir, follow, ui }) => ui::show(&dir, follow, &ui),
         Some(Command::GenerateProblems { out }) => generate_problems(&out),
         Some(Command::SandboxWorker) => return ExitCode::from(crate::python::worker::worker_main() as u8),
-        None if std::io::IsTerminal::is_terminal(&std::io::stdout()) && std::io::IsTerminal::is_terminal(&std::io::stdin()) => ui::home(&cli.ui, 0),
+        None if std::io::IsTerminal::is_terminal(&std::io::stdout()) && std::io::IsTerminal::is_terminal(&std::io::stdin()) => ui::home(&cli.ui),
         None => {
             println!("learnact: LLM agents that learn their own actions.\n");
             println!("Run `learnact` in a terminal for the interactive UI, `learnact train --env blockworld --headless`");

@@ -138,7 +138,7 @@ pub async fn execute(launch: Launch) -> Result<Results> {
         Event::RunFinished { results } => Some(results.clone()),
         _ => None,
     });
-    let resumed = !earlier.is_empty();
+    let resumed_from = (!earlier.is_empty()).then(|| log.next_seq());
     let emitter = Arc::new(Emitter::with_log(log, earlier));
     for w in watchers {
         emitter.watch(w);
@@ -148,8 +148,8 @@ pub async fn execute(launch: Launch) -> Result<Results> {
     }
     let mut ctx = Context::new(settings, Arc::new(agent), Arc::new(learner), emitter.clone(), reviewer, RuntimeConfig::default())?;
     ctx.run_dir = Some(dir);
-    if resumed {
-        ctx.emit(Event::RunResumed { from_seq: 0 })?;
+    if let Some(from_seq) = resumed_from {
+        ctx.emit(Event::RunResumed { from_seq })?;
     }
     Ok(learn::run(&ctx).await?)
 }

@@ -126,12 +126,11 @@ impl Launcher for EngineLauncher {
 }
 
 /// `learnact` with no arguments.
-pub fn home(ui: &UiArgs, scripted_latency_ms: u64) -> Result<()> {
+pub fn home(ui: &UiArgs) -> Result<()> {
     let models_args = ModelArgs::default();
     let file = models::load_config(&models_args)?;
     let (agent, learner) = models::choices(&models_args, &file)?;
     let offline = agent.model == "scripted";
-    let _ = scripted_latency_ms;
     let home = HomeOptions {
         envs: catalog::builtin().iter().map(|e| (e.config.name.clone(), e.config.summary.clone())).collect(),
         methods: Method::ALL.iter().map(|m| m.name().to_string()).collect(),

@@ -88,10 +88,13 @@ impl Emitter {
         let record = if !event.is_durable() {
             EventRecord { seq: s.next_live_seq, time_ms: now_ms(), event }
         } else {
-            let key = canonical(&event);
-            if let Some(n) = s.pending.get_mut(&key) {
-                if *n > 0 {
+            if !s.pending.is_empty() {
+                let key = canonical(&event);
+                if let Some(n) = s.pending.get_mut(&key) {
                     *n -= 1;
+                    if *n == 0 {
+                        s.pending.remove(&key);
+                    }
                     return Ok(());
                 }
             }

@@ -49,12 +49,8 @@ async fn apply_edit(ctx: &Context, request: &ReviewRequest, text: &str) -> Resul
         return Ok(library);
     }
     let functions = validate(ctx, &request.current, text).await?;
+    // A creation proposal is judged against the empty library, so merging yields exactly the
+    // edited functions; an Update's edit joins the current library.
     let (library, _) = merge(&request.current, &functions);
-    // Functions the edit dropped from a creation proposal leave the proposal too.
-    let library = if request.kind == ProposalKind::Creation {
-        Library { actions: library.actions.into_iter().filter(|a| functions.iter().any(|f| f.name == a.name)).collect(), ..library }
-    } else {
-        library
-    };
     describe(ctx, library).await.map_err(|e| e.to_string())
 }

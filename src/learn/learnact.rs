@@ -7,6 +7,7 @@ use serde::Serialize;
 
 use crate::agent::{render, Template};
 use crate::llm::Message;
+use crate::python::source::FunctionInfo;
 use crate::run::events::{Event, Library, ModelRole, Phase, ProposalKind, ReviewRequest, Stage};
 
 use super::context::{setup, Context, EngineError};
@@ -51,7 +52,7 @@ async fn code_until_valid(
     scope: &str,
     sample: u32,
     extract: impl Fn(&str) -> Result<String, String>,
-) -> Result<Result<(Vec<crate::python::source::FunctionInfo>, String), String>, EngineError> {
+) -> Result<Result<Vec<FunctionInfo>, String>, EngineError> {
     let mut last_error = String::new();
     for attempt in 0..ctx.settings.code_tries.max(1) {
         let reply = ctx
@@ -59,7 +60,7 @@ async fn code_until_valid(
             .await?;
         let error = match extract(&reply) {
             Ok(code) => match validate(ctx, base, &code).await {
-                Ok(functions) => return Ok(Ok((functions, reply))),
+                Ok(functions) => return Ok(Ok(functions)),
                 Err(e) => e,
             },
             Err(e) => return Ok(Err(e)),
@@ -88,7 +89,7 @@ async fn create_candidate(ctx: &Context, k: u32) -> Result<Option<Library>, Engi
         }
     };
     match code_until_valid(ctx, &Library::default(), messages, &format!("create actions #{k}"), &format!("create/{k}"), k, extract).await? {
-        Ok((functions, _)) => Ok(Some(describe(ctx, merge(&Library::default(), &functions).0).await?)),
+        Ok(functions) => Ok(Some(describe(ctx, merge(&Library::default(), &functions).0).await?)),
         Err(reason) => {
             ctx.emit(Event::ProposalDiscarded { iteration: 0, candidate: k, reason, reply: String::new() })?;
             Ok(None)
@@ -177,7 +178,7 @@ async fn propose(ctx: &Context, iteration: u32, k: u32, incumbent: &Library, epi
             // The first answer is checked as is; failures are fed back for more tries.
             let code = format!("{}\n{}", improvement.content, improvement.test_case.clone().unwrap_or_default());
             let checked = match validate(ctx, incumbent, &code).await {
-                Ok(functions) => Ok((functions, first)),
+                Ok(functions) => Ok(functions),
                 Err(error) => {
                     let mut retry = messages;
                     retry.push(Message::assistant(first));
@@ -194,7 +195,7 @@ async fn propose(ctx: &Context, iteration: u32, k: u32, incumbent: &Library, epi
                 }
             };
             match checked {
-                Ok((functions, _)) => {
+                Ok(functions) => {
                     let (merged, _) = merge(incumbent, &functions);
                     let library = describe(ctx, merged).await?;
                     request.kind = ProposalKind::Update;

@@ -157,17 +157,13 @@ impl Model {
                 (completion, response.usage)
             }
             Backend::Scripted { model, latency } => {
-                let mut one = request.clone();
-                one.n = sample + 1;
-                let response = model.chat(&one);
-                let completion = response.completions.into_iter().nth(sample as usize).expect("n samples");
+                let (completion, usage) = model.sample(request, sample);
                 if !latency.is_zero() {
                     tokio::time::sleep(*latency).await;
                 }
                 for chunk in completion.text.split_inclusive(' ') {
                     on_delta(chunk);
                 }
-                let usage = Usage { prompt_tokens: response.usage.prompt_tokens, completion_tokens: estimate_tokens(&completion.text) };
                 (completion, usage)
             }
         };

@@ -10,7 +10,6 @@ mod household;
 pub mod repertoire;
 pub mod world;
 
-use std::collections::HashMap;
 use std::sync::LazyLock;
 
 use sha2::{Digest, Sha256};
@@ -46,17 +45,14 @@ static KNOWLEDGE: LazyLock<Vec<Knowledge>> = LazyLock::new(|| {
         .collect()
 });
 
-static BY_NAME: LazyLock<HashMap<&'static str, usize>> =
-    LazyLock::new(|| KNOWLEDGE.iter().enumerate().map(|(i, k)| (k.name.as_str(), i)).collect());
-
 fn knowledge_for(text: &str) -> Option<&'static Knowledge> {
     KNOWLEDGE.iter().find(|k| !k.instruction.is_empty() && text.contains(k.instruction.as_str()))
 }
 
-/// Looks an environment's knowledge up by name (tests and benchmarks).
-#[allow(dead_code)]
+/// Looks an environment's knowledge up by name.
+#[cfg(test)]
 pub(crate) fn knowledge(name: &str) -> Option<&'static Knowledge> {
-    BY_NAME.get(name).map(|&i| &KNOWLEDGE[i])
+    KNOWLEDGE.iter().find(|k| k.name == name)
 }
 
 /// The scripted model. `seed` changes its choices the way a sampling seed would.
@@ -78,20 +74,30 @@ impl ScriptedModel {
     /// Answers a request: `n` samples. At temperature 0 every sample is the same answer, as a
     /// greedy decoder would give.
     pub fn chat(&self, request: &ChatRequest) -> ChatResponse {
+        let mut completions = Vec::new();
+        let mut usage = Usage::default();
+        for sample in 0..request.n.max(1) {
+            let (completion, u) = self.sample(request, sample);
+            completions.push(completion);
+            usage.prompt_tokens = u.prompt_tokens;
+            usage.completion_tokens += u.completion_tokens;
+        }
+        ChatResponse { completions, usage, attempts: 1 }
+    }
+
+    /// Sample `sample` of `request` alone (`request.n` is ignored).
+    pub fn sample(&self, request: &ChatRequest, sample: u32) -> (Completion, Usage) {
         let digest = Sha256::digest(serde_json::to_vec(&request.messages).unwrap_or_default());
         let base = u64::from_le_bytes(digest[..8].try_into().expect("8 bytes"));
         let seed = base ^ self.seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ request.sampling.seed.unwrap_or(0);
-        let mut completions = Vec::new();
-        let mut usage = Usage { prompt_tokens: request.messages.iter().map(|m| estimate_tokens(&m.content)).sum(), completion_tokens: 0 };
-        for sample in 0..request.n.max(1) {
-            let sample_seed = if request.sampling.temperature > 0.0 { seed.wrapping_add(u64::from(sample) * 0x2545_F491) } else { seed };
-            let mut rng = fastrand::Rng::with_seed(sample_seed);
-            let text = answer(&request.messages, &mut rng);
-            let text = apply_stops(text, &request.sampling.stop);
-            usage.completion_tokens += estimate_tokens(&text);
-            completions.push(Completion { text, finish_reason: Some("stop".into()) });
-        }
-        ChatResponse { completions, usage, attempts: 1 }
+        let sample_seed = if request.sampling.temperature > 0.0 { seed.wrapping_add(u64::from(sample) * 0x2545_F491) } else { seed };
+        let mut rng = fastrand::Rng::with_seed(sample_seed);
+        let text = apply_stops(answer(&request.messages, &mut rng), &request.sampling.stop);
+        let usage = Usage {
+            prompt_tokens: request.messages.iter().map(|m| estimate_tokens(&m.content)).sum(),
+            completion_tokens: estimate_tokens(&text),
+        };
+        (Completion { text, finish_reason: Some("stop".into()) }, usage)
     }
 }
 
