@@ -1,0 +1,19 @@
+//! The integration tests, as one test binary: the embedded Python interpreter is linked once
+//! instead of once per file. Each module is one area; `support` holds what several share.
+
+mod alfworld_env;
+mod alfworld_fidelity;
+mod alfworld_play_contract;
+mod alfworld_scenes;
+mod cli;
+mod engine_runs;
+mod external_env;
+mod fidelity_pddl;
+mod fuzz_parsers;
+mod llm_fakellm;
+mod llm_http;
+mod prompts;
+mod review_gate;
+mod sandbox;
+mod shipped_envs;
+mod terminal;
