@@ -2,8 +2,8 @@
 //! 1.7.0, both grammars) through our engine and requires identical observations, admissible
 //! command lists and won flags at every step.
 //!
-//! Sources: the shared public set (`../shared/fidelity/alfworld/public`, skipped with a message
-//! when absent) and our own cases in `tests/data/alfworld` (made with the oracle's
+//! Sources: the public set (vendored in `tests/data/fidelity/alfworld-public`)
+//! and our own cases in `tests/data/alfworld` (made with the oracle's
 //! `make_cases.py`).
 
 use std::path::{Path, PathBuf};
@@ -101,31 +101,19 @@ fn check(traces: PathBuf) {
 
 #[test]
 fn public_traces_replay_identically() {
-    let traces = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/fidelity/alfworld/public/traces.jsonl");
-    if !traces.is_file() {
-        println!("skipped: {} not found (the shared fidelity set is not checked out next to this crate)", traces.display());
-        return;
-    }
-    check(traces);
+    check(super::support::data("fidelity/alfworld-public/traces.jsonl"));
 }
 
 #[test]
 fn own_traces_replay_identically() {
-    let traces = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/alfworld/traces.jsonl");
-    if !traces.is_file() {
-        println!("skipped: {} not found", traces.display());
-        return;
-    }
-    check(traces);
+    check(super::support::data("alfworld/traces.jsonl"));
 }
 
 /// Extra traces given by path, e.g. a freshly recorded set:
-/// `LEARNACT_ALFWORLD_TRACES=/tmp/out/traces.jsonl cargo test --test alfworld_fidelity extra`.
+/// `LEARNACT_ALFWORLD_TRACES=/tmp/out/traces.jsonl cargo test --test all extra_traces -- --ignored`.
 #[test]
+#[ignore = "opt-in: set LEARNACT_ALFWORLD_TRACES to a traces.jsonl file and run with --ignored"]
 fn extra_traces_replay_identically() {
-    let Some(path) = std::env::var_os("LEARNACT_ALFWORLD_TRACES") else {
-        println!("skipped: LEARNACT_ALFWORLD_TRACES is not set");
-        return;
-    };
+    let path = std::env::var_os("LEARNACT_ALFWORLD_TRACES").expect("LEARNACT_ALFWORLD_TRACES names the traces to replay");
     check(PathBuf::from(path));
 }

@@ -10,11 +10,8 @@ use serde_json::Value;
 
 #[test]
 fn every_public_trace_replays_identically_through_play() {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/fidelity/alfworld/public");
-    let Ok(text) = std::fs::read_to_string(dir.join("traces.jsonl")) else {
-        eprintln!("skipping: ../shared/fidelity/alfworld/public is not here");
-        return;
-    };
+    let dir: PathBuf = super::support::data("fidelity/alfworld-public");
+    let text = std::fs::read_to_string(dir.join("traces.jsonl")).unwrap_or_else(|e| panic!("cannot read the vendored traces in {}: {e}", dir.display()));
     let mut checked = 0;
     for line in text.lines().filter(|l| !l.trim().is_empty()) {
         let case: Value = serde_json::from_str(line).unwrap();

@@ -1,8 +1,9 @@
 //! Differential test against traces recorded from the original LearnAct PDDL environment
-//! (`../shared/fidelity/learnact-pddl`): every observation, validity flag, progress value and
+//! (vendored in `tests/data/fidelity/learnact-pddl`): every observation, validity flag, progress value and
 //! done flag must be identical in the `learnact` dialect.
 
 use std::path::{Path, PathBuf};
+
 
 use learnact::env::catalog::{self, Selection};
 use learnact::env::Dialect;
@@ -28,18 +29,14 @@ struct Step {
     done: bool,
 }
 
+/// The vendored copies of the traces and of AgentBoard's problem files (`tests/data`).
 fn shared() -> Option<PathBuf> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared");
-    if dir.join("fidelity/learnact-pddl/public.jsonl").is_file() {
-        Some(dir)
-    } else {
-        eprintln!("SKIPPED: ../shared/fidelity/learnact-pddl is absent, so the fidelity traces cannot be replayed");
-        None
-    }
+    Some(super::support::data(""))
 }
 
 fn cases(shared: &Path) -> Vec<Case> {
-    let text = std::fs::read_to_string(shared.join("fidelity/learnact-pddl/public.jsonl")).unwrap();
+    let path = shared.join("fidelity/learnact-pddl/public.jsonl");
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()));
     text.lines().filter(|l| !l.trim().is_empty()).map(|l| serde_json::from_str(l).unwrap()).collect()
 }
 
@@ -50,7 +47,7 @@ fn replays_every_public_trace_identically() {
     assert_eq!(cases.len(), 90, "the public trace file has 90 cases");
     let mut failures = Vec::new();
     for case in &cases {
-        let data = shared.join("data/agentboard-pddl").join(&case.domain);
+        let data = shared.join("agentboard-pddl").join(&case.domain);
         let opened = catalog::open(&Selection {
             env: Some(case.domain.clone()),
             domain: Some(data.join("domain.pddl").to_string_lossy().into_owned()),
@@ -93,7 +90,7 @@ fn raw_commands_replay_identically_too() {
     // The same traces driven by the raw command text instead of the Python call.
     let Some(shared) = shared() else { return };
     for case in cases(&shared).iter().filter(|c| c.case_id.ends_with("/random")) {
-        let data = shared.join("data/agentboard-pddl").join(&case.domain);
+        let data = shared.join("agentboard-pddl").join(&case.domain);
         let opened = catalog::open(&Selection {
             env: Some(case.domain.clone()),
             domain: Some(data.join("domain.pddl").to_string_lossy().into_owned()),
@@ -126,7 +123,7 @@ fn the_binary_replays_every_public_trace_identically() {
     use std::process::{Command, Stdio};
     let Some(shared) = shared() else { return };
     for case in cases(&shared) {
-        let data = shared.join("data/agentboard-pddl").join(&case.domain);
+        let data = shared.join("agentboard-pddl").join(&case.domain);
         let mut child = Command::new(env!("CARGO_BIN_EXE_learnact"))
             .args(["play", "--env", &case.domain, "--dialect", "learnact", "--json", "--domain"])
             .arg(data.join("domain.pddl"))

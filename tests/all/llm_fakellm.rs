@@ -1,6 +1,6 @@
 //! The HTTP client and the engine against a real third-party OpenAI-compatible mock server,
-//! `fakellm` from PyPI (installed by `.ci/run` into `.ci/venv`). Skips with a message when the
-//! server is not installed.
+//! `fakellm` from PyPI (installed by `.ci/run` into `.ci/venv`). Without the server the tests
+//! fail under CI=true and are listed as skipped elsewhere.
 
 use std::net::TcpListener;
 use std::path::PathBuf;
@@ -33,11 +33,13 @@ impl Drop for Server {
     }
 }
 
-fn start() -> Option<Server> {
-    let Some(bin) = fakellm_binary() else {
-        eprintln!("skipping: fakellm is not installed (run .ci/run, or pip install fakellm==0.3.5)");
+fn start(test: &str) -> Option<Server> {
+    let bin = fakellm_binary();
+    let what = "fakellm is not installed (.ci/run installs it into .ci/venv; or pip install fakellm==0.3.5)";
+    if !super::support::require(test, what, bin.is_some()) {
         return None;
-    };
+    }
+    let bin = bin?;
     let port = TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port();
     let config = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/fakellm.yaml");
     let child = Command::new(bin)
@@ -56,7 +58,7 @@ fn start() -> Option<Server> {
 
 #[tokio::test(flavor = "multi_thread")]
 async fn streams_and_plain_requests_work_against_fakellm() {
-    let Some(server) = start() else { return };
+    let Some(server) = start("llm_fakellm::streams_and_plain_requests_work_against_fakellm") else { return };
     let client = OpenAiClient::new(ClientConfig::new(&server.url, "mock-model")).unwrap();
     let request = ChatRequest { messages: vec![Message::user("hello there")], sampling: Sampling::default(), n: 1 };
     let mut deltas = String::new();
@@ -74,7 +76,7 @@ async fn streams_and_plain_requests_work_against_fakellm() {
 
 #[test]
 fn the_engine_runs_an_agent_against_fakellm() {
-    let Some(server) = start() else { return };
+    let Some(server) = start("llm_fakellm::the_engine_runs_an_agent_against_fakellm") else { return };
     let dir = std::env::temp_dir().join(format!("learnact-fakellm-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     let out = Command::new(env!("CARGO_BIN_EXE_learnact"))

@@ -30,8 +30,7 @@ fn wait_for_any(session: &str, needles: &[&str]) -> (usize, String) {
 
 #[test]
 fn interactive_play_in_a_terminal() {
-    if Command::new("tmux").arg("-V").output().is_err() {
-        eprintln!("SKIPPED: tmux is not installed, so the terminal test cannot run");
+    if !super::support::require("terminal::interactive_play_in_a_terminal", "tmux is not installed", super::support::has_program("tmux")) {
         return;
     }
     let session = format!("learnact-test-{}", std::process::id());
@@ -61,8 +60,7 @@ fn interactive_play_in_a_terminal() {
 
 #[test]
 fn the_offline_default_runs_with_a_review_and_restores_the_terminal() {
-    if Command::new("tmux").arg("-V").output().is_err() {
-        eprintln!("SKIPPED: tmux is not installed, so the terminal test cannot run");
+    if !super::support::require("terminal::the_offline_default_runs_with_a_review_and_restores_the_terminal", "tmux is not installed", super::support::has_program("tmux")) {
         return;
     }
     let session = format!("learnact-tui-{}", std::process::id());
@@ -108,4 +106,99 @@ fn the_offline_default_runs_with_a_review_and_restores_the_terminal() {
     assert!(log.contains("\"type\":\"review_decided\""), "the decision was recorded");
     assert!(log.contains("\"type\":\"run_finished\""));
     tmux(&["kill-session", "-t", &session]);
+}
+
+/// The whole pane with its scrollback, so that lines which scrolled away still count.
+fn history(session: &str) -> String {
+    tmux(&["capture-pane", "-p", "-J", "-S", "-5000", "-t", session])
+}
+
+#[test]
+fn the_console_reviewer_asks_and_reports_in_sentences() {
+    if !super::support::require("terminal::the_console_reviewer_asks_and_reports_in_sentences", "tmux is not installed", super::support::has_program("tmux")) {
+        return;
+    }
+    let session = format!("learnact-console-{}", std::process::id());
+    let dir = std::env::temp_dir().join(format!("learnact-console-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let bin = env!("CARGO_BIN_EXE_learnact");
+    let cmd = format!(
+        "env -u OPENAI_API_KEY XDG_CONFIG_HOME=/nonexistent {bin} train --env gripper --headless --review best --samples 2 --iterations 1 --run-dir {}; echo EXITED-$?; sleep 60",
+        dir.join("run").display()
+    );
+    assert!(Command::new("tmux").args(["new-session", "-d", "-s", &session, "-x", "120", "-y", "40", &cmd]).status().unwrap().success());
+    let prompt = "[a]ccept, [r]eject, [e]dit?";
+    let (mut answered, start) = (0, Instant::now());
+    let screen = loop {
+        let screen = history(&session);
+        if screen.contains("EXITED-") {
+            break screen;
+        }
+        if screen.matches(prompt).count() > answered {
+            tmux(&["send-keys", "-t", &session, "a", "Enter"]);
+            answered += 1;
+        }
+        assert!(start.elapsed() < Duration::from_secs(300), "the run did not finish; screen:\n{screen}");
+        std::thread::sleep(Duration::from_millis(100));
+    };
+    tmux(&["kill-session", "-t", &session]);
+    assert!(answered >= 1, "the reviewer was asked: {screen}");
+    assert!(screen.contains("EXITED-0"), "{screen}");
+    assert!(screen.contains("review: console accepted the proposal."), "{screen}");
+    for debug in [": Accept", "Edit {", "Creation proposal", "Update proposal", "Incumbent proposal"] {
+        assert!(!screen.contains(debug), "a Rust Debug form ({debug}) reached the user:\n{screen}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn resume_opens_the_ui_in_a_terminal_and_stays_headless_when_asked() {
+    if !super::support::require("terminal::resume_opens_the_ui_in_a_terminal_and_stays_headless_when_asked", "tmux is not installed", super::support::has_program("tmux")) {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("learnact-resume-tui-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let bin = env!("CARGO_BIN_EXE_learnact");
+    let run = dir.join("run");
+    // An unfinished run: train headless and stop it once its log has some events.
+    let mut child = Command::new(bin)
+        .args(["train", "--env", "blockworld", "--headless", "--samples", "1", "--iterations", "1", "--scripted-latency-ms", "20", "--run-dir"])
+        .arg(&run)
+        .env("XDG_CONFIG_HOME", "/nonexistent")
+        .env_remove("OPENAI_API_KEY")
+        .stdin(std::process::Stdio::null())
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let start = Instant::now();
+    while std::fs::read_to_string(run.join("events.jsonl")).map(|t| t.lines().count()).unwrap_or(0) < 20 {
+        assert!(child.try_wait().unwrap().is_none(), "the run ended before it could be interrupted");
+        assert!(start.elapsed() < Duration::from_secs(120), "the run wrote no events");
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+
+    let session = format!("learnact-resume-{}", std::process::id());
+    let cmd = format!("env -u OPENAI_API_KEY XDG_CONFIG_HOME=/nonexistent TERM=xterm-256color {bin} resume {}; echo EXITED-$?; sleep 60", run.display());
+    assert!(Command::new("tmux").args(["new-session", "-d", "-s", &session, "-x", "80", "-y", "24", &cmd]).status().unwrap().success());
+    // The live view: its screen tabs and, at the end, the finished run.
+    let screen = wait_for(&session, "finished");
+    assert!(screen.contains("Episodes"), "{screen}");
+    tmux(&["send-keys", "-t", &session, "q", ""]);
+    let screen = wait_for(&session, "EXITED-");
+    assert!(screen.contains("EXITED-0"), "{screen}");
+    tmux(&["kill-session", "-t", &session]);
+    assert!(std::fs::read_to_string(run.join("events.jsonl")).unwrap().contains("\"type\":\"run_resumed\""));
+
+    // `--headless` on a terminal prints the results instead of opening the UI.
+    let session = format!("learnact-resume-headless-{}", std::process::id());
+    let cmd = format!("env -u OPENAI_API_KEY XDG_CONFIG_HOME=/nonexistent {bin} resume {} --headless; echo EXITED-$?; sleep 60", run.display());
+    assert!(Command::new("tmux").args(["new-session", "-d", "-s", &session, "-x", "120", "-y", "40", &cmd]).status().unwrap().success());
+    let screen = wait_for(&session, "EXITED-");
+    tmux(&["kill-session", "-t", &session]);
+    assert!(screen.contains("EXITED-0") && screen.contains("Run directory:"), "{screen}");
+    assert!(!screen.contains("Episodes"), "{screen}");
+    let _ = std::fs::remove_dir_all(&dir);
 }

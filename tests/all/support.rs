@@ -1,0 +1,78 @@
+//! What several test modules share: where the vendored data is, and prerequisites outside the
+//! crate (tmux, python3, the `fakellm` venv). A test whose prerequisite is missing fails under
+//! `CI=true` with a sentence naming it; elsewhere it returns early and is listed by name as
+//! SKIPPED at the end of the run, so a skip never looks like a pass.
+
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+static SKIPPED: Mutex<Vec<String>> = Mutex::new(Vec::new());
+
+/// `tests/data/<rel>`.
+pub fn data(rel: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data").join(rel)
+}
+
+/// Whether the run is a CI run, where nothing may be skipped.
+pub fn in_ci() -> bool {
+    std::env::var("CI").is_ok_and(|v| !v.is_empty() && v != "0" && v != "false")
+}
+
+/// Returns true when `present`; otherwise fails the test under CI, or records `test` as
+/// skipped for lack of `what` and returns false.
+pub fn require(test: &str, what: &str, present: bool) -> bool {
+    if present {
+        return true;
+    }
+    assert!(!in_ci(), "{test} cannot run: {what} (under CI=true a missing prerequisite is a failure)");
+    let mut skipped = SKIPPED.lock().unwrap_or_else(|p| p.into_inner());
+    if skipped.is_empty() {
+        // SAFETY: registering a plain extern "C" function with atexit has no preconditions.
+        unsafe {
+            libc::atexit(report_skips);
+        }
+    }
+    skipped.push(format!("{test}: {what}"));
+    eprintln!("SKIPPED {test}: {what}");
+    false
+}
+
+/// Runs when the test binary exits, after libtest's summary, so the list is the last thing seen.
+extern "C" fn report_skips() {
+    let skipped = SKIPPED.lock().unwrap_or_else(|p| p.into_inner());
+    if skipped.is_empty() {
+        return;
+    }
+    eprintln!("\n{} test(s) were SKIPPED for missing prerequisites (they passed nothing):", skipped.len());
+    for s in skipped.iter() {
+        eprintln!("  SKIPPED {s}");
+    }
+    eprintln!("Run .ci/run to install them; under CI=true these are failures.");
+}
+
+/// Whether a program answers `--version` (or `-V`).
+pub fn has_program(name: &str) -> bool {
+    std::process::Command::new(name).arg("-V").stdout(std::process::Stdio::null()).stderr(std::process::Stdio::null()).status().is_ok()
+}
+
+#[test]
+fn a_missing_prerequisite_is_listed_by_name_or_fails_under_ci() {
+    let me = std::env::current_exe().expect("the test binary");
+    let run = |ci: Option<&str>| {
+        let mut c = std::process::Command::new(&me);
+        c.args(["terminal::interactive_play_in_a_terminal", "--exact", "--test-threads=1"]).env("PATH", "/nonexistent");
+        match ci {
+            Some(v) => c.env("CI", v),
+            None => c.env_remove("CI"),
+        };
+        c.output().expect("the test binary runs")
+    };
+    let local = run(None);
+    let err = String::from_utf8_lossy(&local.stderr);
+    assert!(local.status.success(), "{err}");
+    assert!(err.contains("SKIPPED terminal::interactive_play_in_a_terminal: tmux is not installed"), "{err}");
+    let ci = run(Some("true"));
+    let out = String::from_utf8_lossy(&ci.stdout);
+    assert!(!ci.status.success(), "under CI the missing tmux fails the test:\n{out}");
+    assert!(out.contains("terminal::interactive_play_in_a_terminal cannot run: tmux is not installed"), "{out}");
+}
