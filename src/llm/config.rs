@@ -9,6 +9,7 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use super::model_id::{ModelId, Provider};
+use super::secret::ApiKey;
 use super::types::{LlmError, Sampling};
 
 /// Settings of one model role (the agent or the learner), every field optional so that layers
@@ -45,7 +46,7 @@ impl ModelSettings {
 #[serde(deny_unknown_fields)]
 pub struct ProviderSettings {
     pub base_url: Option<String>,
-    pub api_key: Option<String>,
+    pub api_key: Option<ApiKey>,
     pub api_version: Option<String>,
 }
 
@@ -139,25 +140,13 @@ pub fn default_path(env: &dyn Fn(&str) -> Option<String>) -> Option<PathBuf> {
 }
 
 /// Everything needed to talk to one model.
-#[derive(Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct ResolvedModel {
     pub id: ModelId,
     pub base_url: Option<String>,
-    pub api_key: Option<String>,
+    pub api_key: Option<ApiKey>,
     pub api_version: Option<String>,
     pub sampling: Sampling,
-}
-
-impl std::fmt::Debug for ResolvedModel {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("ResolvedModel")
-            .field("id", &self.id)
-            .field("base_url", &self.base_url)
-            .field("api_key", &self.api_key.as_ref().map(|_| "<set>"))
-            .field("api_version", &self.api_version)
-            .field("sampling", &self.sampling)
-            .finish()
-    }
 }
 
 /// Settings from the environment variables the OpenAI and Azure tools use.
@@ -166,10 +155,10 @@ fn env_settings(provider: Provider, env: &dyn Fn(&str) -> Option<String>) -> Pro
     match provider {
         Provider::Azure => ProviderSettings {
             base_url: get("AZURE_OPENAI_ENDPOINT"),
-            api_key: get("AZURE_OPENAI_API_KEY"),
+            api_key: get("AZURE_OPENAI_API_KEY").map(ApiKey::new),
             api_version: get("OPENAI_API_VERSION"),
         },
-        Provider::OpenAi | Provider::Custom => ProviderSettings { base_url: get("OPENAI_BASE_URL"), api_key: get("OPENAI_API_KEY"), api_version: None },
+        Provider::OpenAi | Provider::Custom => ProviderSettings { base_url: get("OPENAI_BASE_URL"), api_key: get("OPENAI_API_KEY").map(ApiKey::new), api_version: None },
         Provider::Ollama | Provider::Vllm | Provider::Scripted => ProviderSettings::default(),
     }
 }
@@ -247,7 +236,7 @@ api_key = "file-key"
         let file = FileConfig::parse(FILE, "config.toml").unwrap();
         let env = env_of(&[("OPENAI_API_KEY", "env-key")]);
         let learner = resolve(&ModelSettings::default(), &file.learner, &file, &env).unwrap();
-        assert_eq!(learner.api_key.as_deref(), Some("env-key"), "the environment wins over the file");
+        assert_eq!(learner.api_key.as_ref().map(ApiKey::expose), Some("env-key"), "the environment wins over the file");
         assert_eq!((learner.sampling.temperature, learner.sampling.seed), (0.7, Some(3)));
         let flags = ModelSettings { temperature: Some(0.0), base_url: Some("http://127.0.0.1:9/v1".into()), ..Default::default() };
         let learner = resolve(&flags, &file.learner, &file, &env).unwrap();
@@ -265,8 +254,31 @@ api_key = "file-key"
         assert_eq!(m.id.provider, Provider::Scripted);
         let m = resolve(&ModelSettings::default(), &file.agent, &file, &env_of(&[("OPENAI_API_KEY", "sk-very-secret")])).unwrap();
         assert_eq!(m.id.provider, Provider::OpenAi);
-        assert_eq!(m.api_key.as_deref(), Some("sk-very-secret"));
+        assert_eq!(m.api_key.as_ref().map(ApiKey::expose), Some("sk-very-secret"));
         assert!(!format!("{m:?}").contains("sk-very-secret"), "keys never reach debug output");
+    }
+
+    #[test]
+    fn no_configuration_type_prints_a_key() {
+        let file = FileConfig::parse("[providers.openai]\napi_key = \"sk-file-secret\"\n[providers.azure]\napi_key = \"az-file-secret\"\nbase_url = \"https://x\"\n", "config.toml").unwrap();
+        let env = env_of(&[("OPENAI_API_KEY", "sk-env-secret"), ("AZURE_OPENAI_API_KEY", "az-env-secret"), ("AZURE_OPENAI_ENDPOINT", "https://x")]);
+        let openai = resolve(&ModelSettings { model: Some("openai/gpt-4o".into()), ..Default::default() }, &file.agent, &file, &env).unwrap();
+        let azure = resolve(&ModelSettings { model: Some("azure/dep".into()), ..Default::default() }, &file.agent, &file, &env).unwrap();
+        let mut client = crate::llm::openai::ClientConfig::new("https://x", "gpt-4o");
+        client.api_key = openai.api_key.clone();
+        let printed = [
+            format!("{file:?}"),
+            format!("{file:#?}"),
+            format!("{:?}", file.providers["openai"]),
+            format!("{openai:?}"),
+            format!("{azure:#?}"),
+            format!("{client:?}"),
+            format!("{}", openai.api_key.as_ref().unwrap()),
+        ];
+        for text in printed {
+            assert!(!text.contains("secret"), "a key leaked: {text}");
+        }
+        assert_eq!(openai.api_key.as_ref().map(ApiKey::expose), Some("sk-env-secret"));
     }
 
     #[test]

@@ -11,6 +11,7 @@ use futures_util::StreamExt;
 use serde_json::{json, Value as Json};
 use tokio::sync::Semaphore;
 
+use super::secret::ApiKey;
 use super::types::{ChatRequest, ChatResponse, Completion, LlmError, StreamEvent, Usage};
 
 /// Where and how to reach a server. The API key is kept out of `Debug` output.
@@ -18,7 +19,7 @@ use super::types::{ChatRequest, ChatResponse, Completion, LlmError, StreamEvent,
 pub struct ClientConfig {
     pub base_url: String,
     pub model: String,
-    pub api_key: Option<String>,
+    pub api_key: Option<ApiKey>,
     /// Azure: the deployment is `model`, and requests carry this `api-version`.
     pub azure_api_version: Option<String>,
     pub connect_timeout: Duration,
@@ -233,8 +234,8 @@ impl OpenAiClient {
         let mut r = self.http.post(self.url()).json(body);
         if let Some(key) = &self.config.api_key {
             r = match self.config.azure_api_version {
-                Some(_) => r.header("api-key", key),
-                None => r.bearer_auth(key),
+                Some(_) => r.header("api-key", key.expose()),
+                None => r.bearer_auth(key.expose()),
             };
         }
         r

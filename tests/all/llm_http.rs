@@ -129,10 +129,18 @@ fn good_stream(text: &str) -> Reply {
     }
 }
 
+/// A client for answers that arrive: its timeout is far above any scheduling delay of a busy
+/// machine, so a slow test thread never looks like a stalled server.
 fn client(url: &str) -> OpenAiClient {
+    client_waiting(url, Duration::from_secs(20))
+}
+
+/// A client for the stall tests: the stalled server sleeps 30 s, so anything well below that
+/// tells a stall from an answer.
+fn client_waiting(url: &str, first_token_timeout: Duration) -> OpenAiClient {
     let mut c = ClientConfig::new(url, "test-model");
-    c.api_key = Some("sk-secret-key".into());
-    c.first_token_timeout = Duration::from_millis(400);
+    c.api_key = Some(learnact::llm::secret::ApiKey::new("sk-secret-key"));
+    c.first_token_timeout = first_token_timeout;
     c.total_timeout = Duration::from_secs(20);
     c.max_retries = 2;
     c.backoff_base = Duration::from_millis(10);
@@ -195,7 +203,7 @@ async fn rate_limits_and_server_errors_are_retried() {
 #[tokio::test]
 async fn a_stalled_stream_times_out_and_is_retried() {
     let server = serve(vec![Reply::Stream { events: vec![delta(0, "Act")], stall: true }, good_stream("done")]).await;
-    let (r, events) = run(&client(&server.url), &request(1), true).await;
+    let (r, events) = run(&client_waiting(&server.url, Duration::from_secs(3)), &request(1), true).await;
     assert_eq!(r.unwrap().completions[0].text, "done");
     assert_eq!(events[..2], ["0:Act", "retry1"], "the caller is told that the partial text is void");
 }
@@ -204,7 +212,7 @@ async fn a_stalled_stream_times_out_and_is_retried() {
 async fn a_stream_that_always_stalls_ends_in_one_clear_error() {
     let stall = Reply::Stream { events: vec![], stall: true };
     let server = serve(vec![stall.clone(), stall.clone(), stall]).await;
-    let (r, _) = run(&client(&server.url), &request(1), true).await;
+    let (r, _) = run(&client_waiting(&server.url, Duration::from_secs(2)), &request(1), true).await;
     let e = r.unwrap_err();
     assert!(matches!(e, LlmError::GaveUp { attempts: 3, .. }), "{e}");
     assert!(e.to_string().contains("stalled") || e.to_string().contains("no response"), "{e}");
@@ -280,7 +288,7 @@ async fn azure_requests_use_deployments_and_the_api_key_header() {
     let server = serve(vec![good_stream("az")]).await;
     let base = server.url.trim_end_matches("/v1").to_string();
     let mut cfg = ClientConfig::new(base, "my-deployment");
-    cfg.api_key = Some("azure-key".into());
+    cfg.api_key = Some(learnact::llm::secret::ApiKey::new("azure-key"));
     cfg.azure_api_version = Some("2024-06-01".into());
     let c = OpenAiClient::new(cfg).unwrap();
     assert_eq!(run(&c, &request(1), true).await.0.unwrap().completions[0].text, "az");
