@@ -10,6 +10,8 @@ use anyhow::{Context as _, Result};
 use crate::learn::settings::ModelChoice;
 use crate::llm::cache::ModelCache;
 use crate::llm::config::{default_price, resolve, FileConfig, ModelSettings};
+use crate::llm::limits::shared_gate;
+use crate::llm::secret::ApiKey;
 use crate::llm::model_id::Provider;
 use crate::llm::openai::{ClientConfig, OpenAiClient};
 use crate::llm::provider::{Backend, Model};
@@ -81,14 +83,35 @@ pub fn build(choice: &ModelChoice, file: &FileConfig, seed: u64, latency_ms: u64
         Model::scripted(seed, Duration::from_millis(latency_ms))
     } else {
         let base_url = resolved.base_url.clone().context("no server address for this model")?;
-        let mut config = ClientConfig::new(base_url, resolved.id.model.clone());
+        let mut config = ClientConfig::new(base_url.clone(), resolved.id.model.clone());
         config.api_key = resolved.api_key.clone();
+        let gate = shared_gate(&base_url, resolved.api_key.as_ref().map(ApiKey::expose), file.limits);
         config.azure_api_version = (resolved.id.provider == Provider::Azure).then(|| resolved.api_version.clone()).flatten();
         config.max_concurrent = file.limits.max_concurrent.max(1);
         let client = OpenAiClient::new(config)?;
         let label = label_of(&resolved);
         let price = file.prices.get(&label).copied().or_else(|| default_price(&label));
-        Model::new(label, Backend::Http(client), file.limits, price)
+        Model::new(label, Backend::Http(client), gate, price)
     };
     Ok(model.with_cache(cache, replay))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_agent_and_a_learner_on_one_key_share_their_limits() {
+        let file = FileConfig::parse("[limits]\nmax_concurrent = 2\nrequests_per_minute = 7\n[providers.vllm]\nbase_url = \"http://shared-limits-test:8000/v1\"\n", "config.toml").unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let cache = Arc::new(Mutex::new(ModelCache::open(&dir.path().join("cache.jsonl")).unwrap()));
+        let agent = ModelChoice { model: "vllm/m".into(), ..ModelChoice::scripted() };
+        let learner = ModelChoice { model: "vllm/other".into(), ..ModelChoice::scripted() };
+        let a = build(&agent, &file, 0, 0, cache.clone(), false).unwrap();
+        let b = build(&learner, &file, 0, 0, cache.clone(), false).unwrap();
+        assert!(Arc::ptr_eq(a.gate(), b.gate()), "two roles on one endpoint and key get one gate");
+        let elsewhere = ModelChoice { model: "vllm/m".into(), base_url: Some("http://shared-limits-test:9000/v1".into()), ..ModelChoice::scripted() };
+        let c = build(&elsewhere, &file, 0, 0, cache, false).unwrap();
+        assert!(!Arc::ptr_eq(a.gate(), c.gate()));
+    }
 }

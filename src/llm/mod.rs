@@ -4,10 +4,12 @@
 
 pub mod cache;
 pub mod config;
+pub mod limits;
 pub mod model_id;
 pub mod openai;
 pub mod provider;
 pub mod scripted;
+pub mod secret;
 pub mod types;
 
 pub use types::{ChatRequest, ChatResponse, Completion, LlmError, Message, Role, Sampling, StreamEvent, Usage};

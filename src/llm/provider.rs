@@ -2,16 +2,12 @@
 //! with the run's record/replay cache in front, the request and token limits, and usage and cost
 //! accounting per call. `replay` mode answers from the cache alone and fails clearly on a miss.
 
-use std::collections::VecDeque;
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
-use tokio::time::Instant;
-
-use tokio::sync::Semaphore;
-
 use super::cache::{CallKey, ModelCache};
 use super::config::{Limits, Price};
+use super::limits::Gate;
 use super::openai::OpenAiClient;
 use super::scripted::{estimate_tokens, ScriptedModel};
 use super::types::{ChatRequest, Completion, LlmError, StreamEvent, Usage};
@@ -32,45 +28,6 @@ pub struct SampleAnswer {
     pub cost_usd: f64,
 }
 
-/// Requests and tokens per minute, over a sliding window.
-struct RateLimiter {
-    rpm: Option<u32>,
-    tpm: Option<u64>,
-    window: Mutex<VecDeque<(Instant, u64)>>,
-}
-
-impl RateLimiter {
-    /// Waits until a request of about `tokens` tokens fits in the last minute's budget, then
-    /// books it.
-    async fn acquire(&self, tokens: u64) {
-        if self.rpm.is_none() && self.tpm.is_none() {
-            return;
-        }
-        loop {
-            let wait = {
-                let mut w = self.window.lock().expect("rate window");
-                let now = Instant::now();
-                while w.front().is_some_and(|(t, _)| now.duration_since(*t) >= Duration::from_secs(60)) {
-                    w.pop_front();
-                }
-                let used: u64 = w.iter().map(|(_, n)| n).sum();
-                let too_many = self.rpm.is_some_and(|r| w.len() as u32 >= r);
-                let too_big = self.tpm.is_some_and(|t| !w.is_empty() && used + tokens > t);
-                if !too_many && !too_big {
-                    w.push_back((now, tokens));
-                    None
-                } else {
-                    w.front().map(|(t, _)| Duration::from_secs(60).saturating_sub(now.duration_since(*t)) + Duration::from_millis(5))
-                }
-            };
-            match wait {
-                None => return,
-                Some(d) => tokio::time::sleep(d).await,
-            }
-        }
-    }
-}
-
 /// A model with its cache, limits and prices.
 pub struct Model {
     /// `provider/model` as shown wherever results appear (`scripted` for the offline model).
@@ -79,25 +36,23 @@ pub struct Model {
     cache: Option<Arc<Mutex<ModelCache>>>,
     replay: bool,
     price: Option<Price>,
-    concurrency: Arc<Semaphore>,
-    limiter: RateLimiter,
+    /// Shared with every model on the same endpoint and key (see `limits`).
+    gate: Arc<Gate>,
 }
 
 impl Model {
-    pub fn new(label: impl Into<String>, backend: Backend, limits: Limits, price: Option<Price>) -> Model {
-        Model {
-            label: label.into(),
-            backend,
-            cache: None,
-            replay: false,
-            price,
-            concurrency: Arc::new(Semaphore::new(limits.max_concurrent.max(1))),
-            limiter: RateLimiter { rpm: limits.requests_per_minute, tpm: limits.tokens_per_minute, window: Mutex::new(VecDeque::new()) },
-        }
+    pub fn new(label: impl Into<String>, backend: Backend, gate: Arc<Gate>, price: Option<Price>) -> Model {
+        Model { label: label.into(), backend, cache: None, replay: false, price, gate }
     }
 
     pub fn scripted(seed: u64, latency: Duration) -> Model {
-        Model::new("scripted", Backend::Scripted { model: ScriptedModel::new(seed), latency }, Limits { max_concurrent: 64, ..Limits::default() }, None)
+        let gate = Arc::new(Gate::new(Limits { max_concurrent: 64, ..Limits::default() }));
+        Model::new("scripted", Backend::Scripted { model: ScriptedModel::new(seed), latency }, gate, None)
+    }
+
+    /// The limits this model shares with others on its endpoint and key.
+    pub fn gate(&self) -> &Arc<Gate> {
+        &self.gate
     }
 
     pub fn with_cache(mut self, cache: Arc<Mutex<ModelCache>>, replay: bool) -> Model {
@@ -135,10 +90,9 @@ impl Model {
                 self.label
             )));
         }
-        let _permit = self.concurrency.acquire().await.map_err(|_| LlmError::Config("the model is shut down".into()))?;
         let estimate: u64 = request.messages.iter().map(|m| estimate_tokens(&m.content)).sum::<u64>()
             + u64::from(request.sampling.max_tokens.unwrap_or(256));
-        self.limiter.acquire(estimate).await;
+        let _permit = self.gate.enter(estimate).await.ok_or_else(|| LlmError::Config("the model is shut down".into()))?;
         let (completion, usage) = match &self.backend {
             Backend::Http(client) => {
                 let mut one = request.clone();
@@ -207,19 +161,6 @@ mod tests {
         let miss = replay.sample(&request(0.0), 7, &mut |_| {}).await.unwrap_err();
         assert!(miss.to_string().contains("replay mode"), "{miss}");
         std::fs::remove_dir_all(&dir).ok();
-    }
-
-    #[tokio::test(start_paused = true)]
-    async fn requests_per_minute_are_limited() {
-        let limiter = RateLimiter { rpm: Some(2), tpm: None, window: Mutex::new(VecDeque::new()) };
-        let start = tokio::time::Instant::now();
-        limiter.acquire(1).await;
-        limiter.acquire(1).await;
-        assert!(start.elapsed() < Duration::from_secs(1));
-        // The third request in a minute waits for the window to move; with paused time the
-        // sleep completes at once, so only the ordering is checked here.
-        limiter.acquire(1).await;
-        assert_eq!(limiter.window.lock().unwrap().len(), 1);
     }
 
     #[test]

@@ -1,0 +1,124 @@
+//! Request limits of one provider endpoint and key: how many requests may be under way at once,
+//! and how many requests and tokens per minute. Limits belong to the account, not to a role, so
+//! every model that talks to the same endpoint with the same key (an agent and a learner, or the
+//! cells of a bench) shares one [`Gate`], found in a process-wide registry.
+
+use std::collections::{HashMap, VecDeque};
+use std::sync::{Arc, Mutex, OnceLock};
+use std::time::Duration;
+
+use sha2::{Digest, Sha256};
+use tokio::sync::{Semaphore, SemaphorePermit};
+use tokio::time::Instant;
+
+use super::config::Limits;
+
+/// Requests and tokens per minute over a sliding window, and a concurrency cap.
+pub struct Gate {
+    slots: Semaphore,
+    rpm: Option<u32>,
+    tpm: Option<u64>,
+    window: Mutex<VecDeque<(Instant, u64)>>,
+}
+
+impl Gate {
+    pub fn new(limits: Limits) -> Gate {
+        Gate { slots: Semaphore::new(limits.max_concurrent.max(1)), rpm: limits.requests_per_minute, tpm: limits.tokens_per_minute, window: Mutex::new(VecDeque::new()) }
+    }
+
+    /// Waits for a free slot and for room in the last minute's budget for a request of about
+    /// `tokens` tokens, then books it. The slot is held until the permit is dropped.
+    pub async fn enter(&self, tokens: u64) -> Option<SemaphorePermit<'_>> {
+        let permit = self.slots.acquire().await.ok()?;
+        self.book(tokens).await;
+        Some(permit)
+    }
+
+    async fn book(&self, tokens: u64) {
+        if self.rpm.is_none() && self.tpm.is_none() {
+            return;
+        }
+        loop {
+            let wait = {
+                // A poisoned lock only means another request panicked while booking; the
+                // window itself is still a valid list of bookings.
+                let mut w = self.window.lock().unwrap_or_else(|p| p.into_inner());
+                let now = Instant::now();
+                while w.front().is_some_and(|(t, _)| now.duration_since(*t) >= Duration::from_secs(60)) {
+                    w.pop_front();
+                }
+                let used: u64 = w.iter().map(|(_, n)| n).sum();
+                let too_many = self.rpm.is_some_and(|r| w.len() as u32 >= r);
+                let too_big = self.tpm.is_some_and(|t| !w.is_empty() && used + tokens > t);
+                if !too_many && !too_big {
+                    w.push_back((now, tokens));
+                    None
+                } else {
+                    w.front().map(|(t, _)| Duration::from_secs(60).saturating_sub(now.duration_since(*t)) + Duration::from_millis(5))
+                }
+            };
+            match wait {
+                None => return,
+                Some(d) => tokio::time::sleep(d).await,
+            }
+        }
+    }
+
+    /// Requests booked in the last minute.
+    pub fn booked(&self) -> usize {
+        self.window.lock().unwrap_or_else(|p| p.into_inner()).len()
+    }
+}
+
+/// Who is being limited: the endpoint and a digest of the key (the key itself is not kept).
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+struct Account {
+    base_url: String,
+    key_digest: [u8; 32],
+    limits: (usize, Option<u32>, Option<u64>),
+}
+
+/// The gate shared by every model of this process that uses `base_url` with `key` under
+/// `limits`.
+pub fn shared_gate(base_url: &str, key: Option<&str>, limits: Limits) -> Arc<Gate> {
+    static GATES: OnceLock<Mutex<HashMap<Account, Arc<Gate>>>> = OnceLock::new();
+    let account = Account {
+        base_url: base_url.trim_end_matches('/').to_string(),
+        key_digest: Sha256::digest(key.unwrap_or("").as_bytes()).into(),
+        limits: (limits.max_concurrent, limits.requests_per_minute, limits.tokens_per_minute),
+    };
+    let mut gates = GATES.get_or_init(Default::default).lock().unwrap_or_else(|p| p.into_inner());
+    gates.entry(account).or_insert_with(|| Arc::new(Gate::new(limits))).clone()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn per_minute(rpm: u32) -> Limits {
+        Limits { requests_per_minute: Some(rpm), ..Limits::default() }
+    }
+
+    #[tokio::test(start_paused = true)]
+    async fn requests_per_minute_are_limited() {
+        let gate = Gate::new(per_minute(2));
+        let start = Instant::now();
+        drop(gate.enter(1).await);
+        drop(gate.enter(1).await);
+        assert!(start.elapsed() < Duration::from_secs(1));
+        // With paused time the sleep ends at once; the clock still shows the wait.
+        drop(gate.enter(1).await);
+        assert!(start.elapsed() >= Duration::from_secs(60));
+        assert_eq!(gate.booked(), 1);
+    }
+
+    #[test]
+    fn one_gate_per_endpoint_and_key() {
+        let a = shared_gate("http://limits-test:1/v1", Some("k1"), per_minute(5));
+        let b = shared_gate("http://limits-test:1/v1/", Some("k1"), per_minute(5));
+        let other_key = shared_gate("http://limits-test:1/v1", Some("k2"), per_minute(5));
+        let other_host = shared_gate("http://limits-test:2/v1", Some("k1"), per_minute(5));
+        assert!(Arc::ptr_eq(&a, &b));
+        assert!(!Arc::ptr_eq(&a, &other_key) && !Arc::ptr_eq(&a, &other_host));
+    }
+}
