@@ -15,19 +15,9 @@ fn diff(old: &str, new: &str) -> String {
     d.unified_diff().context_radius(3).header("current", "proposed").to_string()
 }
 
-fn edit_in_editor(initial: &str) -> Option<String> {
-    let editor = std::env::var("VISUAL").or_else(|_| std::env::var("EDITOR")).unwrap_or_else(|_| "vi".into());
-    let path = std::env::temp_dir().join(format!("learnact-review-{}.py", std::process::id()));
-    std::fs::write(&path, initial).ok()?;
-    let status = std::process::Command::new("sh").arg("-c").arg(format!("{editor} \"$1\"")).arg("sh").arg(&path).status().ok()?;
-    let text = std::fs::read_to_string(&path).ok();
-    let _ = std::fs::remove_file(&path);
-    status.success().then_some(text).flatten()
-}
-
 fn ask_console(request: &ReviewRequest) -> ReviewDecision {
     let mut err = std::io::stderr().lock();
-    let _ = writeln!(err, "\n── review: {:?} proposal, iteration {}, candidate {} ──", request.kind, request.iteration, request.candidate);
+    let _ = writeln!(err, "\n── review: {} proposal, iteration {}, candidate {} ──", request.kind, request.iteration, request.candidate);
     if let Some(r) = &request.reason {
         let _ = writeln!(err, "reason: {r}");
     }
@@ -56,8 +46,12 @@ fn ask_console(request: &ReviewRequest) -> ReviewDecision {
                 } else {
                     request.proposed.module_source()
                 };
-                if let Some(text) = edit_in_editor(&initial) {
-                    return ReviewDecision::Edit { text };
+                let suffix = if request.kind == ProposalKind::Plan { ".txt" } else { ".py" };
+                match crate::tui::editor::edit_text(&initial, suffix) {
+                    Ok(text) => return ReviewDecision::Edit { text },
+                    Err(e) => {
+                        let _ = writeln!(err, "{e}");
+                    }
                 }
             }
             _ => {}
