@@ -28,7 +28,8 @@ pub struct BenchArgs {
     /// Seeds per cell.
     #[arg(long, default_value_t = 1)]
     pub seeds: u64,
-    #[arg(long)]
+    /// K: samples per creation and learning step (at least 1).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
     pub samples: Option<u32>,
     #[arg(long)]
     pub iterations: Option<u32>,

@@ -33,8 +33,8 @@ pub struct TrainArgs {
     /// When a person is asked about proposals: auto (never), each, or best.
     #[arg(long, value_enum, default_value_t = ReviewMode::Auto)]
     pub review: ReviewMode,
-    /// K: samples per creation and learning step (default 4).
-    #[arg(long)]
+    /// K: samples per creation and learning step (default 4; at least 1).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
     pub samples: Option<u32>,
     /// Learning iterations (default 2).
     #[arg(long)]
@@ -100,7 +100,10 @@ pub fn settings_from(args: &TrainArgs, file: &FileConfig, dir: &Path) -> Result<
     s.learner = learner;
     s.review = args.review;
     s.seed = args.seed;
-    s.samples = args.samples.unwrap_or(s.samples).max(1);
+    s.samples = args.samples.unwrap_or(s.samples);
+    if s.samples == 0 {
+        bail!("--samples must be at least 1");
+    }
     s.iterations = args.iterations.unwrap_or(s.iterations);
     if let Some(d) = args.dialect {
         s.dialect = d;
@@ -204,7 +207,7 @@ pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool) 
             }
             Event::ErrorCaseSelected { function, info, .. } => format!("  error case: {function}: {info}"),
             Event::ProposalDiscarded { candidate, reason, .. } => format!("  proposal {candidate} discarded: {reason}"),
-            Event::ReviewDecided { decision, reviewer, .. } => format!("  review by {reviewer}: {decision:?}"),
+            Event::ReviewDecided { decision, reviewer, .. } => format!("  review: {reviewer} {}.", decision.sentence()),
             Event::LearningConverged { iteration } => format!("  no error case left after iteration {iteration}"),
             Event::Notice { message } => format!("  note: {message}"),
             Event::ModelCallFailed { error, .. } => format!("  model call failed: {error}"),
@@ -271,7 +274,7 @@ pub fn train(args: &TrainArgs) -> Result<()> {
     }
     let settings = settings_from(args, &file, &path)?;
     let dir = RunDir::create(&path)?;
-    if !args.headless && !args.json && std::io::stdout().is_terminal() && std::io::stdin().is_terminal() {
+    if wants_tui(args.headless, args.json) {
         return super::ui::train_in_tui(settings, dir, file, args.ui.options());
     }
     run_headless(settings, dir, file, false, args.json)
@@ -284,18 +287,37 @@ pub struct ResumeArgs {
     /// Answer every model call from the run's cache, with no network.
     #[arg(long)]
     pub replay: bool,
+    /// Run without the terminal UI (the default when stdin or stdout is not a terminal).
+    #[arg(long)]
+    pub headless: bool,
+    /// Headless output as JSON lines (one event per line) on stdout.
     #[arg(long)]
     pub json: bool,
     /// A configuration file instead of the default one.
     #[arg(long)]
     pub config: Option<PathBuf>,
+    #[command(flatten)]
+    pub ui: super::ui::UiArgs,
 }
 
+/// Continues a run where it stopped, in the UI on a terminal like `train`, else headless.
 pub fn resume(args: &ResumeArgs) -> Result<()> {
     let dir = RunDir::open(&args.dir)?;
     let settings: RunSettings = dir.read_config()?;
     let file = FileConfig::load(args.config.as_deref(), &|k| std::env::var(k).ok())?;
+    if wants_tui(args.headless, args.json) {
+        // A finished run has nothing left to do: open it as `show` would.
+        if dir.read_results().is_some() {
+            return super::ui::show(&dir.path, false, &args.ui);
+        }
+        return super::ui::resume_in_tui(settings, dir, file, args.replay, args.ui.options());
+    }
     run_headless(settings, dir, file, args.replay, args.json)
+}
+
+/// The UI runs when neither flag asks otherwise and both ends of the terminal are one.
+fn wants_tui(headless: bool, json: bool) -> bool {
+    !headless && !json && std::io::stdout().is_terminal() && std::io::stdin().is_terminal()
 }
 
 /// The last library a run adopted (empty for methods that learn none).

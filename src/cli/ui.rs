@@ -58,13 +58,13 @@ fn validate_edit(request: &ReviewRequest, text: &str) -> Result<(), String> {
 }
 
 /// Starts the engine on `settings` as a task and returns what the UI watches.
-fn start(settings: RunSettings, dir: RunDir, file: FileConfig) -> LiveRun {
+fn start(settings: RunSettings, dir: RunDir, file: FileConfig, replay: bool) -> LiveRun {
     let (events_tx, events_rx) = unbounded_channel();
     let (channel, tickets) = ChannelReviewer::new();
     let reviewer: Arc<dyn Reviewer> = if settings.review == ReviewMode::Auto { Arc::new(AutoReviewer) } else { Arc::new(channel) };
     tokio::spawn(async move {
         // The outcome reaches the UI as run_finished / run_failed events.
-        let _ = execute(Launch { settings, dir, file, reviewer, replay: false, watchers: vec![events_tx] }).await;
+        let _ = execute(Launch { settings, dir, file, reviewer, replay, watchers: vec![events_tx] }).await;
     });
     LiveRun { events: events_rx, reviews: tickets, validate_edit: Box::new(validate_edit) }
 }
@@ -77,7 +77,17 @@ fn tokio_runtime() -> Result<tokio::runtime::Runtime> {
 pub fn train_in_tui(settings: RunSettings, dir: RunDir, file: FileConfig, ui: UiOptions) -> Result<()> {
     let path = dir.path.clone();
     let rt = tokio_runtime()?;
-    rt.block_on(async { tui::run_live(start(settings, dir, file), ui).await })?;
+    rt.block_on(async { tui::run_live(start(settings, dir, file, false), ui).await })?;
+    rt.shutdown_background();
+    eprintln!("Run directory: {} (continue an unfinished run with `learnact resume {}`)", path.display(), path.display());
+    Ok(())
+}
+
+/// `learnact resume` in a terminal: the same live view, the engine continuing the run.
+pub fn resume_in_tui(settings: RunSettings, dir: RunDir, file: FileConfig, replay: bool, ui: UiOptions) -> Result<()> {
+    let path = dir.path.clone();
+    let rt = tokio_runtime()?;
+    rt.block_on(async { tui::run_live(start(settings, dir, file, replay), ui).await })?;
     rt.shutdown_background();
     eprintln!("Run directory: {} (continue an unfinished run with `learnact resume {}`)", path.display(), path.display());
     Ok(())
@@ -121,7 +131,7 @@ impl Launcher for EngineLauncher {
         };
         let settings = settings_from(&args, &self.file, &path)?;
         let dir = RunDir::create(&path)?;
-        Ok(start(settings, dir, self.file.clone()))
+        Ok(start(settings, dir, self.file.clone(), false))
     }
 }
 

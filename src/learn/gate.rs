@@ -1,6 +1,7 @@
 //! Asking the reviewer about a proposal and applying the answer. An edit is checked like
 //! learner code before it counts; a refused edit goes back to the reviewer with the reason.
-//! Decisions taken by an earlier process of a resumed run are reused, not asked again.
+//! An edit that passes the check is adopted as it is. Decisions taken by an earlier process of a
+//! resumed run are reused, not asked again.
 
 use crate::run::events::{Event, Library, ProposalKind, ReviewDecision, ReviewRequest};
 
@@ -23,12 +24,10 @@ pub async fn review(ctx: &Context, scope: &str, mut request: ReviewRequest) -> R
         match decision {
             ReviewDecision::Accept => return Ok(Some(request.proposed)),
             ReviewDecision::Reject => return Ok(None),
+            // The reviewer wrote the edit, so once it passes the check it is their decision:
+            // asking them to accept their own text again would only repeat the question.
             ReviewDecision::Edit { text } => match apply_edit(ctx, &request, &text).await {
-                Ok(library) => {
-                    // The edited proposal is shown again so that what is accepted is what was seen.
-                    request.proposed = library;
-                    request.edit_error = None;
-                }
+                Ok(library) => return Ok(Some(library)),
                 Err(error) => request.edit_error = Some(error),
             },
         }

@@ -256,7 +256,8 @@ pub fn analyze(src: &str, allowed_imports: &[String]) -> Result<LearnedModule, S
                 let params = slice(src, def.parameters.range);
                 let signature = format!("{}{}", def.name.as_str(), params.split_whitespace().collect::<Vec<_>>().join(" "));
                 functions.retain(|f: &FunctionInfo| f.name != def.name.as_str());
-                functions.push(FunctionInfo { name: def.name.to_string(), signature, docstring, source: text.to_string(), line });
+                let source = with_comments(src, stmt.range()).to_string();
+                functions.push(FunctionInfo { name: def.name.to_string(), signature, docstring, source, line });
                 kept.push(text);
             }
             Stmt::ClassDef(_) | Stmt::Pass(_) => kept.push(text),
@@ -287,9 +288,51 @@ pub fn analyze(src: &str, allowed_imports: &[String]) -> Result<LearnedModule, S
     Ok(LearnedModule { runnable: kept.join("\n\n") + "\n", functions, dropped, names })
 }
 
+/// A function's text with the comments that belong to it: the comment lines right above its
+/// `def` (or decorators), a comment at the end of its last line, and comment lines indented
+/// into its block after its last statement. The parser's range stops at the last statement, so
+/// without this a reviewer's comments would be lost when their edit is adopted.
+fn with_comments(src: &str, range: TextRange) -> &str {
+    let (start, end) = (range.start().to_usize(), range.end().to_usize());
+    let def_line = src[..start].rfind('\n').map_or(0, |i| i + 1);
+    let indent = start - def_line;
+    let mut first = def_line;
+    while first > 0 {
+        let above = src[..first - 1].rfind('\n').map_or(0, |i| i + 1);
+        if !src[above..first - 1].trim_start().starts_with('#') {
+            break;
+        }
+        first = above;
+    }
+    let line_end = |from: usize| src[from..].find('\n').map_or(src.len(), |i| from + i);
+    let mut last = line_end(end);
+    while last < src.len() {
+        let next = line_end(last + 1);
+        let line = &src[last + 1..next];
+        let body = line.trim_start();
+        if !(body.starts_with('#') && line.len() - body.len() > indent) {
+            break;
+        }
+        last = next;
+    }
+    &src[first..last]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_function_keeps_its_comments() {
+        let src = "# Moves one block.\n# Two lines of it.\ndef move(b, x):\n    # lift it first\n    Unstack(b, x)  # from x\n    Putdown(b)  # then down\n    # done\n# not mine\nmove('a', 'b')\n";
+        let m = analyze(src, &[]).unwrap();
+        assert_eq!(
+            m.functions[0].source,
+            "# Moves one block.\n# Two lines of it.\ndef move(b, x):\n    # lift it first\n    Unstack(b, x)  # from x\n    Putdown(b)  # then down\n    # done"
+        );
+        let plain = analyze("x = 1\n\ndef f():\n    return 1\n", &[]).unwrap();
+        assert_eq!(plain.functions[0].source, "def f():\n    return 1");
+    }
 
     #[test]
     fn extracts_functions_and_drops_top_level_calls() {

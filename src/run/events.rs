@@ -159,6 +159,31 @@ pub enum ReviewDecision {
     Edit { text: String },
 }
 
+impl ReviewDecision {
+    /// What the reviewer did, as the end of a sentence: "accepted the proposal".
+    pub fn sentence(&self) -> String {
+        match self {
+            ReviewDecision::Accept => "accepted the proposal".into(),
+            ReviewDecision::Reject => "rejected the proposal".into(),
+            ReviewDecision::Edit { text } => {
+                let lines = text.lines().count();
+                format!("replaced the proposal with their own edit ({lines} line{})", if lines == 1 { "" } else { "s" })
+            }
+        }
+    }
+}
+
+impl std::fmt::Display for ProposalKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            ProposalKind::Creation => "creation",
+            ProposalKind::Update => "update",
+            ProposalKind::Plan => "plan",
+            ProposalKind::Incumbent => "incumbent",
+        })
+    }
+}
+
 /// One test-stage (or evaluation) result row.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ProblemResult {
