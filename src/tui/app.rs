@@ -327,7 +327,7 @@ impl App {
         self.status = None;
         // Text fields take every key first.
         if let Some(input) = &mut self.note_input {
-            match input.handle(&key) {
+            match input.handle(&key, &self.keymap) {
                 InputOutcome::Confirmed => {
                     let text = self.note_input.take().map(|i| i.text).unwrap_or_default();
                     if let Some(r) = self.reviews.front() {
@@ -341,7 +341,7 @@ impl App {
             return;
         }
         if let Some(input) = &mut self.views.search_input {
-            match input.handle(&key) {
+            match input.handle(&key, &self.keymap) {
                 InputOutcome::Confirmed => {
                     let q = self.views.search_input.take().map(|i| i.text).unwrap_or_default();
                     self.views.search = if q.trim().is_empty() { None } else { Some(q) };
@@ -354,7 +354,7 @@ impl App {
         }
         if let Some(home) = &mut self.home {
             if let Some(input) = &mut home.editing {
-                match input.handle(&key) {
+                match input.handle(&key, &self.keymap) {
                     InputOutcome::Confirmed => home.commit_edit(),
                     InputOutcome::Cancelled => home.editing = None,
                     _ => {}
@@ -370,7 +370,7 @@ impl App {
                 Some(Command::PageDown) => self.help_scroll += 10,
                 Some(Command::PageUp) => self.help_scroll = self.help_scroll.saturating_sub(10),
                 Some(Command::Quit) | Some(Command::Help) => self.help_visible = false,
-                _ if key.code == crossterm::event::KeyCode::Esc => self.help_visible = false,
+                _ if self.keymap.lookup(Context::Input, k) == Some(Command::Cancel) => self.help_visible = false,
                 _ => {}
             }
             return;
@@ -504,7 +504,7 @@ impl App {
                     let seed = front.edited.clone().unwrap_or_else(|| edit_seed(&front.request));
                     self.note_input = Some(TextInput::new(seed.trim()));
                 } else {
-                    self.status = Some("inline edit is for Plan notes; press e to edit code in your editor".into());
+                    self.status = Some(format!("inline edit is for Plan notes; press {} to edit code in your editor", self.keymap.hint(Context::Review, Command::Edit)));
                 }
             }
             Command::UndoEdit => front.undo_edit(),
@@ -551,7 +551,8 @@ impl App {
                 match (self.validate)(&r.request, &trimmed) {
                     Ok(()) => {
                         r.set_edit(trimmed);
-                        self.status = Some("edit checked: press a to accept it, u to go back to the proposal".into());
+                        let (accept, undo) = (self.keymap.hint(Context::Review, Command::Accept), self.keymap.hint(Context::Review, Command::UndoEdit));
+                        self.status = Some(format!("edit checked: press {accept} to accept it, {undo} to go back to the proposal"));
                     }
                     Err(reason) => {
                         r.rejected_edit = Some((trimmed, reason));

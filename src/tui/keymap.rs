@@ -388,6 +388,15 @@ mod tests {
     }
 
     #[test]
+    fn bindings_keep_the_order_of_the_file() {
+        let map = Keymap::default();
+        let global: Vec<Command> = map.bindings(Context::Global).iter().map(|b| b.command).collect();
+        assert_eq!(&global[..4], &[Command::Quit, Command::Help, Command::NextScreen, Command::PrevScreen]);
+        let review: Vec<Command> = map.bindings(Context::Review).iter().map(|b| b.command).take(3).collect();
+        assert_eq!(review, vec![Command::Accept, Command::Reject, Command::Edit]);
+    }
+
+    #[test]
     fn capitals_match_with_or_without_shift() {
         let map = Keymap::default();
         let plain = Key::new(KeyCode::Char('G'), KeyModifiers::NONE);

@@ -318,6 +318,31 @@ fn invalid_edit_keeps_the_overlay_with_the_reason() {
 }
 
 #[test]
+fn messages_name_the_keys_of_the_users_keymap() {
+    let mut warnings = Vec::new();
+    let keymap = Keymap::load(Some("[review]\naccept = \"A\"\nreject = \"R\"\nedit = \"E\"\nundo_edit = \"U\"\n[input]\ncancel = \"ctrl-g\"\n"), &mut warnings);
+    assert!(warnings.is_empty(), "{warnings:?}");
+    let level = ColorLevel::TrueColor;
+    let theme = Theme::built_in("dark", level);
+    let hl = Arc::new(Highlighter::new(&theme.syntax, level, None));
+    let mut app = App::new(keymap, theme, hl, validator());
+    for e in sample::live_events() {
+        app.handle(Action::Engine(e));
+    }
+    let (t, _rx) = ticket(7, sample::update_request());
+    app.handle(Action::Review(t));
+    app.handle(Action::EditorDone { review: 7, result: Ok("def put_in(obj, receptacle):\n    return (put(obj\n".into()) });
+    let text = screen_text(&app, 160, 48);
+    assert!(text.contains("Press E to edit again, A to accept the original, R to reject."), "{text}");
+    app.handle(Action::EditorDone { review: 7, result: Ok("def put_in(obj, receptacle):\n    return put(obj, receptacle)\n".into()) });
+    assert_eq!(app.status.as_deref(), Some("edit checked: press A to accept it, U to go back to the proposal"));
+    assert!(screen_text(&app, 160, 48).contains("(U drops the edit)"));
+    app.handle(code(KeyCode::Esc)); // hide the overlay
+    app.handle(key('?'));
+    assert!(screen_text(&app, 160, 48).contains("^g closes"));
+}
+
+#[test]
 fn editor_failure_changes_nothing() {
     let mut app = app_with(sample::live_events());
     let (t, mut rx) = ticket(7, sample::update_request());

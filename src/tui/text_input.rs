@@ -3,6 +3,8 @@
 
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
+use super::keymap::{Command, Context, Key, Keymap};
+
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct TextInput {
     pub text: String,
@@ -28,12 +30,16 @@ impl TextInput {
         self.text.char_indices().nth(char_idx).map(|(b, _)| b).unwrap_or(self.text.len())
     }
 
-    pub fn handle(&mut self, key: &KeyEvent) -> InputOutcome {
+    /// Applies one key. Confirming and cancelling use the `[input]` keys of the keymap; the
+    /// editing keys are fixed.
+    pub fn handle(&mut self, key: &KeyEvent, keymap: &Keymap) -> InputOutcome {
+        match keymap.lookup(Context::Input, Key::from_event(key)) {
+            Some(Command::Confirm) => return InputOutcome::Confirmed,
+            Some(Command::Cancel) => return InputOutcome::Cancelled,
+            _ => {}
+        }
         let ctrl = key.modifiers.contains(KeyModifiers::CONTROL);
         match key.code {
-            KeyCode::Enter => InputOutcome::Confirmed,
-            KeyCode::Esc => InputOutcome::Cancelled,
-            KeyCode::Char('c') if ctrl => InputOutcome::Cancelled,
             KeyCode::Char('u') if ctrl => {
                 self.text.clear();
                 self.cursor = 0;
@@ -74,5 +80,30 @@ impl TextInput {
             }
             _ => InputOutcome::Ignored,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn press(code: KeyCode, mods: KeyModifiers) -> KeyEvent {
+        KeyEvent::new(code, mods)
+    }
+
+    #[test]
+    fn confirm_and_cancel_follow_the_input_keys_of_the_keymap() {
+        let builtin = Keymap::default();
+        let mut input = TextInput::new("ab");
+        assert_eq!(input.handle(&press(KeyCode::Enter, KeyModifiers::NONE), &builtin), InputOutcome::Confirmed);
+        assert_eq!(input.handle(&press(KeyCode::Esc, KeyModifiers::NONE), &builtin), InputOutcome::Cancelled);
+        let mut warnings = Vec::new();
+        let rebound = Keymap::load(Some("[input]\nconfirm = [\"ctrl-s\"]\ncancel = [\"ctrl-g\"]\n"), &mut warnings);
+        assert!(warnings.is_empty(), "{warnings:?}");
+        assert_eq!(input.handle(&press(KeyCode::Enter, KeyModifiers::NONE), &rebound), InputOutcome::Ignored);
+        assert_eq!(input.handle(&press(KeyCode::Char('s'), KeyModifiers::CONTROL), &rebound), InputOutcome::Confirmed);
+        assert_eq!(input.handle(&press(KeyCode::Char('g'), KeyModifiers::CONTROL), &rebound), InputOutcome::Cancelled);
+        assert_eq!(input.handle(&press(KeyCode::Esc, KeyModifiers::NONE), &rebound), InputOutcome::Ignored);
+        assert_eq!(input.text, "ab");
     }
 }

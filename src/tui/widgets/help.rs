@@ -8,7 +8,7 @@ use ratatui::widgets::{Block, Borders, Clear, Paragraph};
 use ratatui::Frame;
 
 use crate::tui::app::App;
-use crate::tui::keymap::Context;
+use crate::tui::keymap::{Command, Context};
 use crate::tui::ui::centered;
 
 pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
@@ -18,7 +18,7 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
     let block = Block::default()
         .borders(Borders::ALL)
         .border_style(t.overlay_border())
-        .title(Line::styled(" Keys (from keymap.toml) · Esc closes ", t.overlay_border()));
+        .title(Line::styled(format!(" Keys (from keymap.toml) · {} closes ", app.keymap.hint(Context::Input, Command::Cancel)), t.overlay_border()));
     let inner = block.inner(box_area);
     frame.render_widget(block, box_area);
     let mut lines = Vec::new();

@@ -43,10 +43,13 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
         }
     }
     if r.edited.is_some() {
-        lines.push(Line::styled("✎ Edited and checked: the diff shows your version; accept sends it (u drops the edit).", t.info().add_modifier(Modifier::BOLD)));
+        let undo = app.keymap.hint(X::Review, C::UndoEdit);
+        lines.push(Line::styled(format!("✎ Edited and checked: the diff shows your version; accept sends it ({undo} drops the edit)."), t.info().add_modifier(Modifier::BOLD)));
     }
     if let Some((_, why)) = &r.rejected_edit {
-        for l in wrap(&format!("✘ Edit refused: {why} Press e to edit again, a to accept the original, r to reject."), width) {
+        let key = |c| app.keymap.hint(X::Review, c);
+        let (edit, accept, reject) = (key(C::Edit), key(C::Accept), key(C::Reject));
+        for l in wrap(&format!("✘ Edit refused: {why} Press {edit} to edit again, {accept} to accept the original, {reject} to reject."), width) {
             lines.push(Line::styled(l, t.failure().add_modifier(Modifier::BOLD)));
         }
     }
