@@ -271,6 +271,13 @@ impl ActionRuntime {
         };
         let (report, error) = match result {
             Ok(report) => {
+                // A call stopped at its budget may have swallowed interrupts or half-built its
+                // data anywhere in the interpreter, and whether the interpreter stopped it or the
+                // parent had to kill it depends on timing. Either way the next call gets a fresh
+                // worker, so what follows an overrun never depends on how busy the machine was.
+                if report.error.as_ref().is_some_and(|e| e.kind == "TimeoutError" || e.kind == "MemoryError") {
+                    self.replace_worker();
+                }
                 let error = report.error.as_ref().map(|e| python_error_text(e.kind.as_str(), &e.message, &e.traceback));
                 (report, error)
             }

@@ -148,6 +148,9 @@ pub struct Worker {
     stdin: ChildStdin,
     lines: LineReader<ChildStdout>,
     stderr: Arc<Mutex<String>>,
+    /// Closed by the stderr reader when the pipe ends, i.e. when all of the worker's stderr
+    /// has been read.
+    stderr_done: std::sync::mpsc::Receiver<()>,
     memory_mb: u64,
 }
 
@@ -167,13 +170,15 @@ impl Worker {
         let lines = LineReader { out: stdout, buf: Vec::new() };
         let stderr = Arc::new(Mutex::new(String::new()));
         let tail = stderr.clone();
+        let (done_tx, stderr_done) = std::sync::mpsc::channel::<()>();
         std::thread::spawn(move || {
+            let _done = done_tx;
             let mut buf = [0u8; 4096];
             while let Ok(n) = stderr_pipe.read(&mut buf) {
                 if n == 0 {
                     break;
                 }
-                let mut t = tail.lock().unwrap();
+                let mut t = tail.lock().unwrap_or_else(|p| p.into_inner());
                 t.push_str(&String::from_utf8_lossy(&buf[..n]));
                 if t.len() > 8192 {
                     let cut = t.len() - 4096;
@@ -182,7 +187,7 @@ impl Worker {
                 }
             }
         });
-        let mut worker = Worker { child, stdin, lines, stderr, memory_mb: config.memory_mb };
+        let mut worker = Worker { child, stdin, lines, stderr, stderr_done, memory_mb: config.memory_mb };
         worker.send(&ToWorker::Init { actions: config.actions.clone(), strict: config.strict, memory_mb: config.memory_mb })?;
         match worker.recv(Instant::now() + START_TIMEOUT, 0)? {
             FromWorker::Ready => Ok(worker),
@@ -200,9 +205,11 @@ impl Worker {
     fn death(&mut self) -> WorkerError {
         let _ = self.child.kill();
         let _ = self.child.wait();
-        // The stderr reader may still be draining the pipe.
-        std::thread::sleep(Duration::from_millis(20));
-        let err = self.stderr.lock().unwrap().clone();
+        // Wait until the reader has drained the pipe (it ends once the dead worker's end is
+        // closed), so that how the worker died never depends on how busy the machine is. The
+        // bound only matters if something else still holds the pipe open.
+        let _ = self.stderr_done.recv_timeout(Duration::from_secs(5));
+        let err = self.stderr.lock().unwrap_or_else(|p| p.into_inner()).clone();
         if err.contains("memory allocation") || err.contains("out of memory") || err.contains("MemoryError") {
             WorkerError::OutOfMemory(self.memory_mb)
         } else {
