@@ -16,4 +16,5 @@ mod prompts;
 mod review_gate;
 mod sandbox;
 mod shipped_envs;
+mod support;
 mod terminal;
