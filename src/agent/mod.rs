@@ -11,7 +11,7 @@ use crate::env::catalog::EnvConfig;
 use crate::llm::Message;
 use crate::run::events::{LearnedAction, Library};
 
-pub use parse::{parse_reply, AgentMove};
+pub use parse::{parse_reply, AgentTurn};
 pub use prompts::{render, RenderError, Template};
 
 /// The per-environment parts every prompt uses.
@@ -24,6 +24,8 @@ pub struct EnvParts {
     pub example: String,
     /// One basic-action call, for "for example" lines.
     pub action_example: String,
+    /// The environment's own example of learned functions (may be empty).
+    pub function_example: String,
 }
 
 impl EnvParts {
@@ -41,6 +43,7 @@ impl EnvParts {
             instruction: config.instruction.trim().to_string(),
             example,
             action_example,
+            function_example: config.function_example.trim().to_string(),
         }
     }
 }

@@ -22,10 +22,11 @@ pub enum Template {
     Reflexion,
     CodeAsPolicy,
     VoyagerSkill,
+    Revise,
 }
 
 impl Template {
-    pub const ALL: [Template; 9] = [
+    pub const ALL: [Template; 10] = [
         Template::Agent,
         Template::CreateActions,
         Template::DescribeAction,
@@ -35,6 +36,7 @@ impl Template {
         Template::Reflexion,
         Template::CodeAsPolicy,
         Template::VoyagerSkill,
+        Template::Revise,
     ];
 
     pub fn file_name(self) -> &'static str {
@@ -48,6 +50,7 @@ impl Template {
             Template::Reflexion => "reflexion.j2",
             Template::CodeAsPolicy => "code_as_policy.j2",
             Template::VoyagerSkill => "voyager_skill.j2",
+            Template::Revise => "revise.j2",
         }
     }
 }

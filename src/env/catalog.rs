@@ -41,6 +41,9 @@ pub struct EnvConfig {
     pub example: String,
     #[serde(default)]
     pub example_problem: String,
+    /// An in-context example of learned functions for ActionCreation (empty: none is shown).
+    #[serde(default)]
+    pub function_example: String,
 }
 
 /// A shipped environment with its domain and problems.

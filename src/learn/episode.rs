@@ -4,7 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::agent::{agent_messages, parse_reply, AgentMove, HistoryEntry};
+use crate::agent::{agent_messages, parse_reply, HistoryEntry};
 use crate::python::runtime::{ActionKind, ActionRuntime};
 use crate::run::events::{Event, Library, ModelRole, Stage, SubStep};
 
@@ -71,6 +71,9 @@ impl EpisodeRecord {
     }
 }
 
+/// How a turn without an action appears in the history and the log.
+pub const NO_ACTION: &str = "(no action)";
+
 /// Runs one episode.
 pub async fn run_episode(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRecord, EngineError> {
     let id = spec.id();
@@ -105,8 +108,10 @@ pub async fn run_episode(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRec
         let reply = ctx
             .ask(ModelRole::Agent, &format!("agent {} step {}", spec.problem, step + 1), &format!("{id}/step/{step}"), messages, None, 0)
             .await?;
-        let record = match parse_reply(&reply) {
-            Some(AgentMove::Think(thought)) => StepRecord {
+        let turn = parse_reply(&reply);
+        let mut records = Vec::new();
+        if let Some(thought) = &turn.thought {
+            records.push(StepRecord {
                 reply: reply.clone(),
                 line: format!("Think: {thought}"),
                 action: None,
@@ -115,9 +120,11 @@ pub async fn run_episode(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRec
                 function: None,
                 substeps: vec![],
                 error: None,
-            },
-            Some(AgentMove::Act(line)) => {
-                let rt = runtime.take().expect("runtime is returned after each step");
+            });
+        }
+        match turn.action {
+            Some(line) => {
+                let rt = runtime.take().ok_or_else(|| EngineError::Setup("the action runner was lost".into()))?;
                 let to_run = line.clone();
                 let (rt, outcome) = tokio::task::spawn_blocking(move || {
                     let mut rt = rt;
@@ -132,7 +139,7 @@ pub async fn run_episode(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRec
                     .filter(|f| learned.contains(f));
                 progress = outcome.progress;
                 success = outcome.done;
-                StepRecord {
+                records.push(StepRecord {
                     reply: reply.clone(),
                     line: format!("Action: {line}"),
                     action: Some(line),
@@ -141,32 +148,37 @@ pub async fn run_episode(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRec
                     function,
                     substeps: outcome.substeps.into_iter().map(|s| SubStep { action: s.action, observation: s.observation, valid: s.valid }).collect(),
                     error: outcome.error,
-                }
+                });
             }
-            None => StepRecord {
+            // A thought alone is a ReAct turn of its own; a reply with neither is a wasted
+            // turn, recorded as no action (the reply itself stays in the record).
+            None if turn.thought.is_some() => {}
+            None => records.push(StepRecord {
                 reply: reply.clone(),
-                line: format!("Action: {}", reply.lines().next().unwrap_or("").trim()),
+                line: NO_ACTION.into(),
                 action: None,
                 observation: "That reply holds no action. Write one action per turn as: Action: <python call>".into(),
                 valid: false,
                 function: None,
                 substeps: vec![],
                 error: None,
-            },
-        };
-        ctx.emit(Event::EpisodeStep {
-            episode: id,
-            step: step + 1,
-            reply: record.reply.clone(),
-            action: record.action.clone().unwrap_or_else(|| record.line.clone()),
-            observation: record.observation.clone(),
-            valid: record.valid,
-            progress,
-            substeps: record.substeps.clone(),
-            error: record.error.clone(),
-        })?;
-        history.push(HistoryEntry { line: record.line.clone(), observation: record.observation.clone() });
-        steps.push(record);
+            }),
+        }
+        for record in records {
+            ctx.emit(Event::EpisodeStep {
+                episode: id,
+                step: steps.len() as u32 + 1,
+                reply: record.reply.clone(),
+                action: record.action.clone().unwrap_or_else(|| record.line.clone()),
+                observation: record.observation.clone(),
+                valid: record.valid,
+                progress,
+                substeps: record.substeps.clone(),
+                error: record.error.clone(),
+            })?;
+            history.push(HistoryEntry { line: record.line.clone(), observation: record.observation.clone() });
+            steps.push(record);
+        }
         if success {
             break;
         }

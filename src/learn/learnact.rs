@@ -16,13 +16,14 @@ use super::gate::review;
 use super::library::{describe, merge, validate};
 use super::proposal::{code_blocks, parse_improvement, ImproveKind};
 use super::review::ReviewMode;
-use super::score::{best, score, select_error_case, ErrorCase, Score};
+use super::score::{best, score, select_basic_error_case, select_error_case, ErrorCase, Score};
 
 #[derive(Serialize)]
 struct CreateContext<'a> {
     instruction: &'a str,
     example: &'a str,
     action_example: &'a str,
+    function_example: &'a str,
 }
 
 #[derive(Serialize)]
@@ -58,12 +59,14 @@ async fn code_until_valid(
         let reply = ctx
             .ask(ModelRole::Learner, purpose, &format!("{scope}/try/{attempt}"), messages.clone(), Some(ctx.settings.sample_temperature), sample)
             .await?;
+        // A reply without code is fed back like any other failure: small models often answer
+        // in prose first and write the code when told.
         let error = match extract(&reply) {
             Ok(code) => match validate(ctx, base, &code).await {
                 Ok(functions) => return Ok(Ok(functions)),
                 Err(e) => e,
             },
-            Err(e) => return Ok(Err(e)),
+            Err(e) => e,
         };
         last_error = error.clone();
         messages.push(Message::assistant(reply));
@@ -76,7 +79,12 @@ async fn code_until_valid(
 async fn create_candidate(ctx: &Context, k: u32) -> Result<Option<Library>, EngineError> {
     let prompt = render(
         Template::CreateActions,
-        &CreateContext { instruction: &ctx.parts.instruction, example: &ctx.parts.example, action_example: &ctx.parts.action_example },
+        &CreateContext {
+            instruction: &ctx.parts.instruction,
+            example: &ctx.parts.example,
+            action_example: &ctx.parts.action_example,
+            function_example: &ctx.parts.function_example,
+        },
     )
     .map_err(setup)?;
     let messages = vec![Message::system(ctx.parts.system.clone()), Message::user(prompt)];
@@ -149,7 +157,11 @@ async fn propose(ctx: &Context, iteration: u32, k: u32, incumbent: &Library, epi
             return Ok(None);
         }
     };
-    let failed_case = format!("{trajectory}\n\nAtomic steps of {}:\n{substeps}", case.function);
+    let failed_case = if case.function.is_empty() {
+        format!("{trajectory}\n\n(a basic action failed: {})", case.info)
+    } else {
+        format!("{trajectory}\n\nAtomic steps of {}:\n{substeps}", case.function)
+    };
     let mut request = ReviewRequest {
         iteration,
         candidate: k,
@@ -167,9 +179,13 @@ async fn propose(ctx: &Context, iteration: u32, k: u32, incumbent: &Library, epi
             let named = improvement.target.as_deref().filter(|t| incumbent.get(t).is_some());
             let target = if ctx.settings.note_to_named_function { named.unwrap_or(&case.function) } else { &case.function };
             let mut library = incumbent.clone();
-            if let Some(a) = library.actions.iter_mut().find(|a| a.name == target) {
-                a.notes.push(improvement.content.clone());
-            }
+            let Some(a) = library.actions.iter_mut().find(|a| a.name == target) else {
+                // A failed basic step has no function to attach a note to unless the reply names one.
+                let reason = format!("the Plan's note names no function of the library ({})", improvement.target.as_deref().unwrap_or("none"));
+                ctx.emit(Event::ProposalDiscarded { iteration, candidate: k, reason, reply: first })?;
+                return Ok(None);
+            };
+            a.notes.push(improvement.content.clone());
             request.target = Some(target.to_string());
             request.proposed = library.clone();
             Ok(Some((request, library)))
@@ -273,7 +289,14 @@ pub async fn learn(ctx: &Context) -> Result<Library, EngineError> {
         kinds.push(ProposalKind::Creation);
     }
     if pool.is_empty() {
-        return Err(EngineError::NoCandidates(format!("all {k} samples were discarded or rejected")));
+        // One bad sample must not cost a whole run: go on as Act would, with the basic actions
+        // alone, and let ActionLearn add functions from the failures it sees.
+        ctx.emit(Event::Notice {
+            message: format!("no candidate action library survived creation (all {k} samples were discarded or rejected); learning goes on with the basic actions only, and ActionLearn may add functions")
+        })?;
+        ctx.emit(Event::CandidateAdded { iteration: 0, candidate: 0, kind: ProposalKind::Creation, library: Library::default() })?;
+        pool.push(Library::default());
+        kinds.push(ProposalKind::Creation);
     }
     let mut incumbent: Option<Library> = None;
     let mut version = 0;
@@ -311,6 +334,7 @@ pub async fn learn(ctx: &Context) -> Result<Library, EngineError> {
         let Some((c, library)) = chosen else {
             return Err(EngineError::NoCandidates("every candidate was rejected".into()));
         };
+        let failed = results[c].0.iter().filter(|e| !e.success).count();
         let (episodes, s) = &results[c];
         let changed = incumbent.as_ref() != Some(&library);
         if changed || version == 0 {
@@ -324,7 +348,17 @@ pub async fn learn(ctx: &Context) -> Result<Library, EngineError> {
         if iteration == ctx.settings.iterations {
             break;
         }
-        let Some(case) = select_error_case(episodes, ctx.settings.scoring) else {
+        let case = select_error_case(episodes, ctx.settings.scoring)
+            .or_else(|| ctx.settings.learn_from_basic_failures.then(|| select_basic_error_case(episodes)).flatten());
+        let Some(case) = case else {
+            if failed > 0 {
+                ctx.emit(Event::Notice {
+                    message: format!(
+                        "learning stopped after iteration {iteration} with {failed} of {} training episodes unsolved: none of them failed in a learned call, and this preset learns only from failed learned calls",
+                        episodes.len()
+                    ),
+                })?;
+            }
             ctx.emit(Event::LearningConverged { iteration })?;
             break;
         };

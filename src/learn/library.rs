@@ -1,7 +1,10 @@
-//! Building action libraries from learner code: checking the code in the sandbox (it must
-//! define functions, load next to the library it joins, and its test calls must run without a
-//! Python error on a training problem), merging functions into a library by name, and writing
-//! descriptions and the usage example with the learner.
+//! Building action libraries from learner code: checking the code (it must define functions of
+//! its own, use only names that exist, load next to the library it joins, and its test case
+//! must run without a Python error on a training problem), merging functions into a library by
+//! name, and writing descriptions and the usage example with the learner, each checked for what
+//! it must be (prose; a trajectory whose actions parse) before it is adopted.
+
+use std::collections::HashSet;
 
 use futures_util::future::join_all;
 use serde::Serialize;
@@ -9,39 +12,82 @@ use serde::Serialize;
 use crate::agent::{render, Template};
 use crate::llm::Message;
 use crate::python::runtime::ActionRuntime;
+use crate::python::names::undefined_names;
 use crate::python::source::{analyze, FunctionInfo};
-use crate::run::events::{LearnedAction, Library, ModelRole};
+use crate::env::parse_call;
+use crate::run::events::{Event, LearnedAction, Library, ModelRole};
 
 use super::context::{stable_id, Context, EngineError};
 use super::proposal::clean_description;
 
+/// The name a reviewer's or learner's test-case block runs under in the checker's sandbox.
+const TEST_CASE_FUNCTION: &str = "_learnact_test_case";
+
+/// Functions named in the format example of `prompts/learn_action.j2`: a reply that hands them
+/// back copied the example instead of writing code for the task.
+const FORMAT_EXAMPLE_FUNCTIONS: &[&str] = &["fill_kettle", "boil_water"];
+
 /// Checks `code` as an addition to `base`. Returns the functions it defines.
+///
+/// The checks, in order: it parses and defines functions; no function takes the name of one in
+/// the prompt's examples; every name a function reads exists (a static check over the whole
+/// body, with the line of the first unknown name); and the statements after the functions (the
+/// test case) run, as one block inside the sandbox, on a reset training problem without a
+/// Python error, as the original ran them.
 pub async fn validate(ctx: &Context, base: &Library, code: &str) -> Result<Vec<FunctionInfo>, String> {
     let module = analyze(code, &ctx.runtime.allowed_imports).map_err(|e| e.to_string())?;
     if module.functions.is_empty() {
         return Err("the code defines no function".into());
     }
+    let copied = example_names(&ctx.parts.function_example);
+    if let Some(f) = module.functions.iter().find(|f| copied.contains(&f.name) || FORMAT_EXAMPLE_FUNCTIONS.contains(&f.name.as_str())) {
+        return Err(format!("{}() is the name of a function in the prompt's example; write functions for this task under names of your own", f.name));
+    }
     let functions = module.functions.clone();
     let merged = merge(base, &functions).0.module_source();
-    let tests: Vec<String> = module.dropped.iter().map(|d| d.text.trim().to_string()).filter(|t| t.ends_with(')')).collect();
     let Some(problem) = ctx.settings.train.first() else { return Ok(functions) };
     let env = ctx.environment(problem).map_err(|e| e.to_string())?;
+    let mut known: HashSet<String> = env.basic_actions().iter().map(|a| a.name.clone()).collect();
+    known.extend(base.actions.iter().map(|a| a.name.clone()));
+    known.extend(functions.iter().map(|f| f.name.clone()));
+    if let Some(undefined) = undefined_names(code, &known).into_iter().next() {
+        return Err(undefined.to_string());
+    }
+    let test_case = test_case_block(&module.dropped.iter().map(|d| d.text.as_str()).collect::<Vec<_>>());
     let config = ctx.runtime.clone();
     let dialect = ctx.settings.dialect;
     tokio::task::spawn_blocking(move || {
         let mut runtime = ActionRuntime::new(env, dialect, config);
-        runtime.load(&merged).map_err(|e| e.to_string())?;
+        let Some((wrapper, block)) = test_case else {
+            runtime.load(&merged).map_err(|e| e.to_string())?;
+            return Ok(functions);
+        };
+        runtime.load(&format!("{merged}\n\n{wrapper}")).map_err(|e| format!("the test case does not load: {e}"))?;
         runtime.reset();
-        for test in tests {
-            let outcome = runtime.execute(&test);
-            if let Some(error) = outcome.error {
-                return Err(format!("running {test} raised {error}"));
-            }
+        let outcome = runtime.execute(&format!("{TEST_CASE_FUNCTION}()"));
+        match outcome.error {
+            Some(error) => Err(format!("running the test case raised {error}. The test case was:\n{block}")),
+            None => Ok(functions),
         }
-        Ok(functions)
     })
     .await
     .map_err(|e| format!("the checker crashed: {e}"))?
+}
+
+/// The names of the functions in an example (empty when it has none or does not parse).
+fn example_names(example: &str) -> Vec<String> {
+    analyze(example, &[]).map(|m| m.functions.into_iter().map(|f| f.name).collect()).unwrap_or_default()
+}
+
+/// The statements after the functions, as one function the sandbox can run (its source and the
+/// block as written), or `None` when there are none.
+fn test_case_block(statements: &[&str]) -> Option<(String, String)> {
+    let block = statements.iter().map(|s| s.trim_end()).filter(|s| !s.trim().is_empty()).collect::<Vec<_>>().join("\n");
+    if block.trim().is_empty() {
+        return None;
+    }
+    let body: String = block.lines().map(|l| format!("    {l}\n")).collect();
+    Some((format!("def {TEST_CASE_FUNCTION}():\n{body}"), block))
 }
 
 /// `base` with `functions` replacing same-named ones (their descriptions and notes cleared) or
@@ -86,16 +132,97 @@ fn learner_messages(ctx: &Context, user: String) -> Vec<Message> {
     vec![Message::system(ctx.parts.system.clone()), Message::user(user)]
 }
 
-/// Fills in missing descriptions and writes the library's usage example.
+/// Longest description kept, in characters: anything longer is not the short instruction
+/// that was asked for.
+const MAX_DESCRIPTION_CHARS: usize = 800;
+
+/// Why a reply is not a usable description, if it is not.
+pub fn description_problem(reply: &str) -> Option<&'static str> {
+    let text = clean_description(reply);
+    if text.is_empty() {
+        Some("the description is empty")
+    } else if reply.contains("```") || reply.contains("~~~") {
+        Some("the description is a code block, not prose")
+    } else if reply.lines().any(|l| l.trim_start().starts_with("def ") || l.trim_start().starts_with("return ")) {
+        Some("the description contains code")
+    } else if text.chars().count() > MAX_DESCRIPTION_CHARS {
+        Some("the description is longer than a few sentences")
+    } else {
+        None
+    }
+}
+
+/// Why a reply is not a usable example trajectory, if it is not: it must hold Action lines in
+/// the agent's own format whose calls parse, and no code.
+pub fn usage_problem(reply: &str) -> Option<String> {
+    let lines: Vec<&str> = reply.lines().map(str::trim).collect();
+    if lines.iter().any(|l| l.starts_with("def ") || l.starts_with("```") || l.starts_with("~~~") || l.starts_with("import ")) {
+        return Some("the example is Python code, not a trajectory".into());
+    }
+    let actions: Vec<&str> = lines.iter().filter_map(|l| l.strip_prefix("Action:")).map(str::trim).collect();
+    if actions.is_empty() {
+        return Some("the example has no Action lines".into());
+    }
+    // Environments that take text commands (the household game's own grammar) have actions
+    // without parentheses; only what is written as a call has to parse as one.
+    actions.iter().find(|a| a.contains('(') && parse_call(a).is_err()).map(|a| format!("the action `{a}` is not one call with literal arguments"))
+}
+
+#[derive(Serialize)]
+struct ReviseContext<'a> {
+    problem: &'a str,
+    kind: &'a str,
+    name: &'a str,
+    action_example: &'a str,
+}
+
+/// Asks once more after an unusable answer, with the reason. Returns the second answer.
+async fn ask_again(ctx: &Context, mut messages: Vec<Message>, first: String, problem: &str, kind: &str, name: &str, purpose: &str, scope: &str) -> Result<String, EngineError> {
+    let revise = render(Template::Revise, &ReviseContext { problem, kind, name, action_example: &ctx.parts.action_example }).map_err(|e| EngineError::Setup(e.to_string()))?;
+    messages.push(Message::assistant(first));
+    messages.push(Message::user(revise));
+    ctx.ask(ModelRole::Learner, purpose, scope, messages, None, 0).await
+}
+
+/// A description built from the code, for when the learner wrote none that can be used. It
+/// says so, so that neither the agent nor a reviewer takes it for the learner's words.
+fn description_from_code(action: &crate::run::events::LearnedAction, basics: &HashSet<String>) -> String {
+    let signature = crate::agent::signature(action);
+    let mut calls: Vec<String> = Vec::new();
+    for word in action.source.split(|c: char| !(c.is_alphanumeric() || c == '_')) {
+        if basics.contains(word) && !calls.iter().any(|c| c == word) {
+            calls.push(word.to_string());
+        }
+    }
+    let calls = if calls.is_empty() { String::new() } else { format!(" It calls {}.", calls.join(", ")) };
+    format!("{signature} is a learned action.{calls} (Written by learnact from the code: the learner gave no usable description.)")
+}
+
+/// Fills in missing descriptions and writes the library's usage example. Each answer is
+/// checked; an unusable one is asked for once more with the reason, and if the second is no
+/// better the description is built from the code and the usage example is left out (each said
+/// in a notice).
 pub async fn describe(ctx: &Context, mut library: Library) -> Result<Library, EngineError> {
+    let basics: HashSet<String> = match ctx.settings.train.first() {
+        Some(p) => ctx.environment(p)?.basic_actions().iter().map(|a| a.name.clone()).collect(),
+        None => HashSet::new(),
+    };
     let jobs = library.actions.iter().enumerate().filter(|(_, a)| a.description.is_empty()).map(|(i, a)| {
         let prompt = render(Template::DescribeAction, &DescribeContext { instruction: &ctx.parts.instruction, name: &a.name, source: &a.source });
         let scope = format!("describe/{}", stable_id(&a.source));
         let purpose = format!("describe {}", a.name);
+        let basics = &basics;
         async move {
             let prompt = prompt.map_err(|e| EngineError::Setup(e.to_string()))?;
-            let reply = ctx.ask(ModelRole::Learner, &purpose, &scope, learner_messages(ctx, prompt), None, 0).await?;
-            Ok::<_, EngineError>((i, clean_description(&reply)))
+            let messages = learner_messages(ctx, prompt);
+            let reply = ctx.ask(ModelRole::Learner, &purpose, &scope, messages.clone(), None, 0).await?;
+            let Some(problem) = description_problem(&reply) else { return Ok::<_, EngineError>((i, clean_description(&reply))) };
+            let again = ask_again(ctx, messages, reply, problem, "description", &a.name, &purpose, &format!("{scope}/again")).await?;
+            if description_problem(&again).is_none() {
+                return Ok((i, clean_description(&again)));
+            }
+            ctx.emit(Event::Notice { message: format!("the learner's description of {} was not usable twice ({problem}); learnact wrote one from the code", a.name) })?;
+            Ok((i, description_from_code(a, basics)))
         }
     });
     for result in join_all(jobs).await {
@@ -106,8 +233,59 @@ pub async fn describe(ctx: &Context, mut library: Library) -> Result<Library, En
         let module = library.module_source();
         let prompt = render(Template::UsageExample, &UsageContext { instruction: &ctx.parts.instruction, example: &ctx.parts.example, module: &module })
             .map_err(|e| EngineError::Setup(e.to_string()))?;
-        let reply = ctx.ask(ModelRole::Learner, "usage example", &format!("usage/{}", stable_id(&module)), learner_messages(ctx, prompt), None, 0).await?;
-        library.usage = reply.trim().trim_start_matches("Example:").trim().to_string();
+        let messages = learner_messages(ctx, prompt);
+        let scope = format!("usage/{}", stable_id(&module));
+        let reply = ctx.ask(ModelRole::Learner, "usage example", &scope, messages.clone(), None, 0).await?;
+        let cleaned = |r: &str| r.trim().trim_start_matches("Example:").trim().to_string();
+        library.usage = match usage_problem(&reply) {
+            None => cleaned(&reply),
+            Some(problem) => {
+                let again = ask_again(ctx, messages, reply, &problem, "usage", "", "usage example", &format!("{scope}/again")).await?;
+                if usage_problem(&again).is_none() {
+                    cleaned(&again)
+                } else {
+                    ctx.emit(Event::Notice { message: format!("the learner's usage example was not usable twice ({problem}); the library goes without one") })?;
+                    String::new()
+                }
+            }
+        };
     }
     Ok(library)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn descriptions_must_be_prose() {
+        assert_eq!(description_problem(""), Some("the description is empty"));
+        assert_eq!(description_problem("```python\ndef f():\n    pass\n```"), Some("the description is a code block, not prose"));
+        assert_eq!(description_problem("def f(a):\n    Pickup(a)"), Some("the description contains code"));
+        assert_eq!(description_problem(&"word ".repeat(400)), Some("the description is longer than a few sentences"));
+        assert_eq!(description_problem("Instruction: Use lift(b) to pick up a clear block b from the table."), None);
+    }
+
+    #[test]
+    fn usage_examples_must_be_trajectories_whose_actions_parse() {
+        assert!(usage_problem("```python\nclear_off('b1', 'b2')\n```").unwrap().contains("code"));
+        assert!(usage_problem("def f():\n    pass").unwrap().contains("code"));
+        assert!(usage_problem("Goal: b1 on b2.\nObservation: b1 is clear.").unwrap().contains("no Action lines"));
+        assert!(usage_problem("Goal: x\nAction: clear_off(b1, \nObservation: y").unwrap().contains("not one call"));
+        assert_eq!(usage_problem("Goal: b1 on b2.\nObservation: b1 is clear.\nAction: move_block('b1', 'b3', 'b2')\nObservation: b1 is on b2."), None);
+    }
+
+    #[test]
+    fn a_test_case_becomes_one_function() {
+        let (wrapper, block) = test_case_block(&["for b in ['b1', 'b2']:\n    lift(b)", "", "put('b1')"]).unwrap();
+        assert_eq!(block, "for b in ['b1', 'b2']:\n    lift(b)\nput('b1')");
+        assert_eq!(wrapper, "def _learnact_test_case():\n    for b in ['b1', 'b2']:\n        lift(b)\n    put('b1')\n");
+        assert!(test_case_block(&["  "]).is_none());
+    }
+
+    #[test]
+    fn example_function_names_are_read_from_the_example() {
+        assert_eq!(example_names("def clear_off(b, x):\n    pass\n\nclear_off('a', 'b')\n"), vec!["clear_off".to_string()]);
+        assert!(example_names("").is_empty());
+    }
 }

@@ -6,10 +6,35 @@
 use regex::Regex;
 use std::sync::LazyLock;
 
-/// Every fenced code block that is Python or unlabelled, in order.
+/// Every fenced code block that is Python or unlabelled, in order. Fences may be backticks or
+/// tildes with an info string in any case (```` ```Python ````); a last fence that is never
+/// closed runs to the end of the reply, as models cut off by a token limit leave it.
 pub fn code_blocks(text: &str) -> Vec<String> {
-    static FENCE: LazyLock<Regex> = LazyLock::new(|| Regex::new(r"(?s)```[ \t]*(python|py|python3)?[ \t]*\r?\n(.*?)```").unwrap());
-    FENCE.captures_iter(text).map(|c| c[2].trim_end().to_string() + "\n").collect()
+    let mut blocks = Vec::new();
+    let mut open: Option<(&str, bool, Vec<&str>)> = None;
+    for line in text.lines() {
+        let trimmed = line.trim_start();
+        let fence = ["```", "~~~"].into_iter().find(|f| trimmed.starts_with(f));
+        match (&mut open, fence) {
+            (Some((marker, keep, body)), Some(f)) if f == *marker && trimmed.trim_start_matches(f).trim().is_empty() => {
+                if *keep {
+                    blocks.push(std::mem::take(body));
+                }
+                open = None;
+            }
+            (Some((_, _, body)), _) => body.push(line),
+            (None, Some(f)) => {
+                let info = trimmed.trim_start_matches(f).trim().to_ascii_lowercase();
+                let python = matches!(info.split_whitespace().next().unwrap_or(""), "" | "python" | "py" | "python3" | "py3");
+                open = Some((f, python, Vec::new()));
+            }
+            (None, None) => {}
+        }
+    }
+    if let Some((_, true, body)) = open {
+        blocks.push(body);
+    }
+    blocks.into_iter().filter(|b| b.iter().any(|l| !l.trim().is_empty())).map(|b| b.join("\n").trim_end().to_string() + "\n").collect()
 }
 
 /// The kind of improvement.
@@ -119,6 +144,15 @@ mod tests {
     fn finds_every_python_block() {
         let t = "a\n```python\ndef f():\n    pass\n```\ntext\n```\nf()\n```\n```json\n{}\n```";
         assert_eq!(code_blocks(t), vec!["def f():\n    pass\n".to_string(), "f()\n".to_string()]);
+    }
+
+    #[test]
+    fn fences_in_any_case_tildes_and_an_unclosed_last_fence() {
+        assert_eq!(code_blocks("```Python\nf()\n```"), vec!["f()\n".to_string()]);
+        assert_eq!(code_blocks("~~~py\nf()\n~~~\n"), vec!["f()\n".to_string()]);
+        assert_eq!(code_blocks("Here:\n```PYTHON\ndef f():\n    return 1\n"), vec!["def f():\n    return 1\n".to_string()]);
+        assert_eq!(code_blocks("```\n```"), Vec::<String>::new(), "an empty block is no code");
+        assert_eq!(code_blocks("```bash\nls\n```\n```python\nx = '```'\n```"), vec!["x = '```'\n".to_string()]);
     }
 
     #[test]

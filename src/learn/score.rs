@@ -94,6 +94,28 @@ pub fn select_error_case(episodes: &[EpisodeRecord], scoring: Scoring) -> Option
     None
 }
 
+/// When no learned call failed: the first unsolved episode's first invalid step, or its last
+/// step when every step was valid (it ran out of steps), so that ActionLearn can add or change
+/// functions for what the basic actions alone did not manage. `function` is empty: no learned
+/// function was involved.
+pub fn select_basic_error_case(episodes: &[EpisodeRecord]) -> Option<ErrorCase> {
+    let (ei, episode) = episodes.iter().enumerate().find(|(_, e)| !e.success && e.acting_steps().next().is_some())?;
+    let acting = |s: &&StepRecord| !s.line.starts_with("Think:");
+    let (si, step) = episode
+        .steps
+        .iter()
+        .enumerate()
+        .filter(|(_, s)| acting(s))
+        .find(|(_, s)| !s.valid)
+        .or_else(|| episode.steps.iter().enumerate().filter(|(_, s)| acting(s)).last())?;
+    let info = if step.valid {
+        format!("the episode ran out of steps after {} without reaching the goal", episode.acting_steps().count())
+    } else {
+        step.observation.split(['.', '\n']).next().unwrap_or("").trim().to_string()
+    };
+    Some(ErrorCase { episode: ei, step: si, substep: None, function: String::new(), info })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -127,6 +149,22 @@ mod tests {
         assert!(select_error_case(&eps, Scoring::OriginalCallRatio).is_none());
         let case = select_error_case(&eps, Scoring::SuccessPlusStepAccuracy).unwrap();
         assert_eq!((case.step, case.substep, case.function.as_str()), (0, Some(0), "f"));
+    }
+
+    #[test]
+    fn a_failed_basic_step_is_an_error_case_when_no_learned_call_failed() {
+        let ok = step(None, true, &[]);
+        let bad = StepRecord { observation: "The action is not valid. b1 is not clear.".into(), ..step(None, false, &[]) };
+        let episodes = vec![episode(true, vec![ok.clone()]), episode(false, vec![ok.clone(), bad, ok.clone()])];
+        assert_eq!(select_error_case(&episodes, Scoring::SuccessPlusStepAccuracy), None);
+        let case = select_basic_error_case(&episodes).unwrap();
+        assert_eq!((case.episode, case.step, case.function.as_str(), case.info.as_str()), (1, 1, "", "The action is not valid"));
+        // Every step valid but the goal not reached: the last step.
+        let ran_out = vec![episode(false, vec![ok.clone(), ok.clone()])];
+        let case = select_basic_error_case(&ran_out).unwrap();
+        assert_eq!(case.step, 1);
+        assert!(case.info.contains("ran out of steps"), "{}", case.info);
+        assert_eq!(select_basic_error_case(&[episode(true, vec![ok])]), None);
     }
 
     #[test]

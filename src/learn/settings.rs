@@ -139,9 +139,17 @@ pub struct RunSettings {
     pub scoring: Scoring,
     /// Plan notes go to the function the reply names (else to the function that failed).
     pub note_to_named_function: bool,
+    /// When no learned call failed, learn from the first failed basic step of an unsolved
+    /// episode (the original learns only from failed learned calls).
+    #[serde(default = "yes")]
+    pub learn_from_basic_failures: bool,
     /// Simulated latency of the scripted model per call, in milliseconds.
     #[serde(default)]
     pub scripted_latency_ms: u64,
+}
+
+fn yes() -> bool {
+    true
 }
 
 impl RunSettings {
@@ -171,6 +179,7 @@ impl RunSettings {
             sample_temperature: if paper { 0.0 } else { 0.7 },
             scoring: if paper { Scoring::OriginalCallRatio } else { Scoring::SuccessPlusStepAccuracy },
             note_to_named_function: !paper,
+            learn_from_basic_failures: !paper,
             scripted_latency_ms: 0,
         }
     }

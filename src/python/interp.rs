@@ -199,7 +199,7 @@ fn watchdog_loop(
 }
 
 /// Builtins that learned code may not use (files, input, dynamic code, imports, the REPL).
-const REMOVED_BUILTINS: &[&str] =
+pub(crate) const REMOVED_BUILTINS: &[&str] =
     &["open", "input", "eval", "exec", "compile", "__import__", "breakpoint", "help", "exit", "quit", "memoryview"];
 
 /// Python run once when the interpreter starts: output capture and guarded attribute access.

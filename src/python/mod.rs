@@ -4,6 +4,7 @@
 //! episode (`runtime`).
 
 pub mod interp;
+pub mod names;
 pub mod runtime;
 pub mod source;
 pub mod worker;

@@ -512,7 +512,7 @@ impl RunState {
             }
             Event::LearningConverged { iteration } => {
                 self.converged = true;
-                self.push_history(t, HistoryKind::Notice, format!("iteration {iteration}: no failure at a learned call; learning stops"));
+                self.push_history(t, HistoryKind::Notice, format!("iteration {iteration}: no error case left to learn from; learning stops"));
             }
             Event::Notice { message } => self.push_history(t, HistoryKind::Notice, message.clone()),
             Event::RunFinished { results } => {

@@ -2,7 +2,7 @@
 //! model's answer to each: it must understand every prompt this program sends and answer in
 //! the format the engine parses.
 
-use learnact::agent::{agent_messages, parse_reply, render, AgentMove, EnvParts, HistoryEntry, Template};
+use learnact::agent::{agent_messages, parse_reply, render, EnvParts, HistoryEntry, Template};
 use learnact::env::catalog;
 use learnact::learn::proposal::{code_blocks, parse_improvement};
 use learnact::llm::scripted::ScriptedModel;
@@ -47,12 +47,13 @@ fn the_agent_prompt_and_the_scripted_agent() {
     assert_eq!(messages[0].content, p.system);
     insta::assert_snapshot!("agent_act", messages[1].content);
     let reply = ask(&p, messages[1].content.clone(), 0.0, 0);
-    assert_eq!(parse_reply(&reply), Some(AgentMove::Act("Stack('b2', 'b3')".into())), "{reply}");
+    assert_eq!(parse_reply(&reply).action.as_deref(), Some("Stack('b2', 'b3')"), "{reply}");
 
     let react = agent_messages(&p, &Library::default(), goal, obs, &[], true, 20).unwrap();
     insta::assert_snapshot!("agent_react", react[1].content);
     let reply = ask(&p, react[1].content.clone(), 0.0, 0);
-    assert!(matches!(parse_reply(&reply), Some(AgentMove::Think(_))), "ReAct thinks first: {reply}");
+    let turn = parse_reply(&reply);
+    assert!(turn.thought.is_some() && turn.action.is_none(), "ReAct thinks first: {reply}");
 }
 
 #[test]
@@ -138,7 +139,7 @@ fn the_scripted_model_plans_every_shipped_environment_from_text() {
         let reset = world.reset();
         let messages = agent_messages(&p, &Library::default(), &reset.goal, &reset.observation, &[], false, 20).unwrap();
         let reply = ask(&p, messages[1].content.clone(), 0.0, 0);
-        let Some(AgentMove::Act(action)) = parse_reply(&reply) else { panic!("{env}: {reply}") };
+        let Some(action) = parse_reply(&reply).action else { panic!("{env}: {reply}") };
         assert!(world.step(&action).valid, "{env}: the first planned action {action} is valid");
     }
 }
