@@ -2,6 +2,11 @@
 //! `pddl_problem` of a `game.tw-pddl`): object declarations, the initial facts and the goal
 //! formula. Names are lower-cased on reading, as Fast Downward does, because the real engine's
 //! entity names, numbering and list order all derive from the lower-cased ids.
+//!
+//! This is a second s-expression reader beside `env::pddl::sexpr`: it keeps every top-level
+//! expression, drops positions, and splits atoms exactly where ALFWorld's files need. Like that
+//! one it reads with an explicit stack and refuses lists nested deeper than [`MAX_DEPTH`], since
+//! the goal compiler and `Drop` recurse over the tree.
 
 use super::AlfworldError;
 
@@ -33,6 +38,9 @@ impl Sexpr {
     }
 }
 
+/// How deep lists may nest (ALFRED goals nest about six deep); the same bound as the PDDL reader.
+pub const MAX_DEPTH: usize = crate::env::pddl::sexpr::MAX_DEPTH;
+
 /// Parses every top-level s-expression of `text` (lower-cased, `;` comments dropped).
 pub fn parse_sexprs(text: &str) -> Result<Vec<Sexpr>, AlfworldError> {
     let mut stack: Vec<Vec<Sexpr>> = vec![Vec::new()];
@@ -51,6 +59,10 @@ pub fn parse_sexprs(text: &str) -> Result<Vec<Sexpr>, AlfworldError> {
                 }
             }
             '(' => {
+                // `stack` holds the top level too, so it is one longer than the open lists.
+                if stack.len() > MAX_DEPTH {
+                    return Err(AlfworldError::Pddl(format!("lists are nested deeper than {MAX_DEPTH} levels on line {line}")));
+                }
                 stack.push(Vec::new());
                 open_lines.push(line);
             }
@@ -182,6 +194,15 @@ mod tests {
         assert_eq!(p.objects[1], ("apple_bar_1".into(), "object".into()));
         assert_eq!(p.init, vec![vec!["atlocation".to_string(), "agent1".into(), "loc_bar_1".into()]]);
         assert!(p.goal.is_some());
+    }
+
+    #[test]
+    fn deep_nesting_is_one_sentence() {
+        let deep = format!("(define (problem p) (:init) (:goal {}{}))", "(".repeat(100_000), ")".repeat(100_000));
+        let e = parse_problem(&deep).unwrap_err().to_string();
+        assert_eq!(e, format!("malformed PDDL problem: lists are nested deeper than {MAX_DEPTH} levels on line 1"));
+        let at_limit = format!("{}{}", "(".repeat(MAX_DEPTH), ")".repeat(MAX_DEPTH));
+        assert_eq!(parse_sexprs(&at_limit).unwrap().len(), 1);
     }
 
     #[test]

@@ -1,5 +1,9 @@
 //! Tokeniser and s-expression reader for PDDL text, keeping line and column of every token so
 //! that malformed input can be reported precisely.
+//!
+//! Lists are read with an explicit stack and may nest at most [`MAX_DEPTH`] deep: every later
+//! pass over the tree (the formula builders, and `Drop` itself) recurses, so a file of a hundred
+//! thousand `(` must be refused here, with one sentence, instead of overflowing the stack later.
 
 use std::fmt;
 
@@ -132,13 +136,17 @@ fn tokenize(src: &str) -> Result<Vec<Token>, PddlError> {
     Ok(tokens)
 }
 
+/// How deep lists may nest. Real domains and problems stay below 20; the limit only has to keep
+/// the recursive passes over the tree well inside a thread's stack (2 MiB for test threads).
+pub const MAX_DEPTH: usize = 500;
+
 /// Reads exactly one top-level s-expression (a `(define ...)`), rejecting trailing content.
 pub fn parse_one(src: &str) -> Result<Sexpr, PddlError> {
     let tokens = tokenize(src)?;
     let mut iter = tokens.into_iter().peekable();
     let expr = match iter.next() {
         None => return Err(PddlError::new(Pos { line: 1, col: 1 }, "the file is empty")),
-        Some(Token::Open(pos)) => read_list(pos, &mut iter)?,
+        Some(Token::Open(pos)) => read_list(pos, &mut iter, MAX_DEPTH)?,
         Some(Token::Close(pos)) => return Err(PddlError::new(pos, "unexpected ')'")),
         Some(Token::Atom(text, pos)) => {
             return Err(PddlError::new(pos, format!("expected '(' but found '{text}'")))
@@ -155,17 +163,36 @@ pub fn parse_one(src: &str) -> Result<Sexpr, PddlError> {
     Ok(expr)
 }
 
+/// Reads the list opened at `open` up to its closing parenthesis, refusing to nest more than
+/// `max_depth` lists (the outermost counts as one).
 fn read_list(
     open: Pos,
     iter: &mut std::iter::Peekable<std::vec::IntoIter<Token>>,
+    max_depth: usize,
 ) -> Result<Sexpr, PddlError> {
-    let mut items = Vec::new();
+    // The lists still open, innermost last, each with its position and the items read so far.
+    let mut stack: Vec<(Pos, Vec<Sexpr>)> = vec![(open, Vec::new())];
     loop {
         match iter.next() {
-            None => return Err(PddlError::new(open, "this '(' is never closed")),
-            Some(Token::Close(end)) => return Ok(Sexpr::List { items, pos: open, end }),
-            Some(Token::Open(pos)) => items.push(read_list(pos, iter)?),
-            Some(Token::Atom(text, pos)) => items.push(Sexpr::Atom { text, pos }),
+            None => {
+                let (innermost, _) = stack.last().expect("an open list");
+                return Err(PddlError::new(*innermost, "this '(' is never closed"));
+            }
+            Some(Token::Close(end)) => {
+                let (pos, items) = stack.pop().expect("an open list");
+                let list = Sexpr::List { items, pos, end };
+                match stack.last_mut() {
+                    Some((_, parent)) => parent.push(list),
+                    None => return Ok(list),
+                }
+            }
+            Some(Token::Open(pos)) => {
+                if stack.len() >= max_depth {
+                    return Err(PddlError::new(pos, format!("lists are nested deeper than {max_depth} levels")));
+                }
+                stack.push((pos, Vec::new()));
+            }
+            Some(Token::Atom(text, pos)) => stack.last_mut().expect("an open list").1.push(Sexpr::Atom { text, pos }),
         }
     }
 }
@@ -187,6 +214,18 @@ mod tests {
         assert_eq!(err.pos, Pos { line: 3, col: 3 }, "the innermost unclosed list");
         let err = parse_one("(define (domain x)) )").unwrap_err();
         assert_eq!(err.pos, Pos { line: 1, col: 21 });
+    }
+
+    #[test]
+    fn deep_nesting_is_one_error_not_a_stack_overflow() {
+        let deep = format!("{}{}", "(".repeat(100_000), ")".repeat(100_000));
+        let err = parse_one(&deep).unwrap_err();
+        assert_eq!(err.to_string(), format!("line 1, column {}: lists are nested deeper than {MAX_DEPTH} levels", MAX_DEPTH + 1));
+        let unclosed = "(".repeat(100_000);
+        assert!(parse_one(&unclosed).unwrap_err().message.contains("nested deeper"));
+        // The limit itself is accepted, and the tree it gives drops without trouble.
+        let at_limit = format!("{}{}", "(".repeat(MAX_DEPTH), ")".repeat(MAX_DEPTH));
+        assert!(parse_one(&at_limit).is_ok());
     }
 
     #[test]
