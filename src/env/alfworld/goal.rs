@@ -149,10 +149,15 @@ impl Compiler<'_> {
 
     fn node(&mut self, e: &Sexpr) -> Result<Node, AlfworldError> {
         let items = e.list().ok_or_else(|| self.err(format!("expected a formula, found '{}'", e.atom().unwrap_or(""))))?;
+        // Fast Downward refuses an empty formula too (it reads the head of every list).
+        if items.is_empty() {
+            return Err(self.err("an empty formula '()'".into()));
+        }
         let head = items.first().and_then(Sexpr::atom).unwrap_or("and");
+        let rest = &items[1..];
         let formula = match head {
             "and" | "or" => {
-                let parts = items[1..].iter().map(|x| self.node(x)).collect::<Result<Vec<_>, _>>()?;
+                let parts = rest.iter().map(|x| self.node(x)).collect::<Result<Vec<_>, _>>()?;
                 if head == "and" {
                     Formula::And(parts)
                 } else {
@@ -183,7 +188,7 @@ impl Compiler<'_> {
                 Formula::Eq(a, b)
             }
             name => {
-                let args = items[1..]
+                let args = rest
                     .iter()
                     .map(|x| x.atom().ok_or_else(|| self.err(format!("nested list inside ({name} ...)"))).and_then(|a| self.term(a)))
                     .collect::<Result<Vec<_>, _>>()?;
