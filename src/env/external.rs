@@ -81,6 +81,29 @@ struct WireAction {
     doc: String,
 }
 
+/// The longest reply line accepted. A process that writes without end (or without newlines)
+/// must become an error, not a reader thread that eats all memory.
+pub const MAX_REPLY_BYTES: usize = 16 << 20;
+
+/// Reads one reply line (newline included), `None` at the end of the output, or an error when the
+/// line is longer than [`MAX_REPLY_BYTES`] or not UTF-8.
+fn read_reply_line(reader: &mut impl BufRead) -> std::io::Result<Option<String>> {
+    let mut bytes = Vec::new();
+    let n = reader.by_ref().take(MAX_REPLY_BYTES as u64 + 1).read_until(b'\n', &mut bytes)?;
+    if n == 0 {
+        return Ok(None);
+    }
+    if bytes.len() > MAX_REPLY_BYTES {
+        return Err(std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            format!("a reply line is longer than {} MiB", MAX_REPLY_BYTES >> 20),
+        ));
+    }
+    String::from_utf8(bytes)
+        .map(Some)
+        .map_err(|_| std::io::Error::new(std::io::ErrorKind::InvalidData, "a reply line is not UTF-8 text"))
+}
+
 /// An environment served by a child process.
 pub struct ExternalEnv {
     program: String,
@@ -118,10 +141,9 @@ impl ExternalEnv {
         std::thread::spawn(move || {
             let mut reader = BufReader::new(stdout);
             loop {
-                let mut line = String::new();
-                match reader.read_line(&mut line) {
-                    Ok(0) => break,
-                    Ok(_) => {
+                match read_reply_line(&mut reader) {
+                    Ok(None) => break,
+                    Ok(Some(line)) => {
                         if tx.send(Ok(line)).is_err() {
                             break;
                         }

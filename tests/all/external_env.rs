@@ -120,6 +120,25 @@ fn start_up_failures() {
     assert!(e.to_string().starts_with("cannot start external environment '/nonexistent/program'"), "{e}");
 }
 
+/// A reply nested 100000 deep, and one longer than the limit with no newline: both are clear
+/// errors at start-up (the second without reading the whole line into memory first).
+#[test]
+fn deep_and_huge_replies_are_errors() {
+    let sh = |script: &str| {
+        let opts = ExternalOptions { timeout: Duration::from_secs(20), ..Default::default() };
+        ExternalEnv::spawn("sh", &["-c".to_string(), script.to_string()], opts).err().expect("fails").to_string()
+    };
+    let e = sh("read l; head -c 100000 /dev/zero | tr '\\0' '['; echo");
+    assert!(e.starts_with("the external environment's reply to 'hello' is not valid") && e.contains("recursion limit"), "{e}");
+    let e = sh("read l; printf '{\"name\": '; head -c 100000 /dev/zero | tr '\\0' '{'; echo");
+    assert!(e.contains("is not valid"), "{e}");
+    let limit = learnact::env::external::MAX_REPLY_BYTES;
+    let e = sh(&format!("read l; head -c {} /dev/zero | tr '\\0' 'x'", limit + (4 << 20)));
+    assert_eq!(e, format!("the external environment's reply to 'hello' is not valid: a reply line is longer than {} MiB", limit >> 20));
+    let e = sh("read l; printf '\\377\\376\\n'");
+    assert!(e.contains("not UTF-8"), "{e}");
+}
+
 /// The real ALFWorld engine behind `tests/data/alfworld_bridge.py` answers exactly like our
 /// native engine, including Python calls. Needs the oracle's venv:
 /// `LEARNACT_ALFWORLD_PYTHON=../shared/tools/alfworld-oracle/venv/bin/python` (skipped otherwise).
