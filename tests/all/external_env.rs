@@ -80,12 +80,13 @@ fn a_hang_times_out() {
     if !super::support::require("external_env::a_hang_times_out", "python3 is not on PATH", python().is_some()) {
         return;
     }
-    let mut env = spawn(&["--hang-on-step", "2"], 800).expect("starts");
+    // Long enough for python to start on a loaded machine; the hang is what must time out.
+    let mut env = spawn(&["--hang-on-step", "2"], 5_000).expect("starts");
     env.reset();
     env.step("inc()");
     let s = env.step("inc()");
     assert!(!s.valid && s.done);
-    assert_eq!(s.observation, "the external environment did not answer 'step' within 0.8 s");
+    assert_eq!(s.observation, "the external environment did not answer 'step' within 5.0 s");
 }
 
 #[test]

@@ -13,6 +13,7 @@ mod fuzz_parsers;
 mod llm_fakellm;
 mod llm_http;
 mod prompts;
+mod real_replies;
 mod review_gate;
 mod sandbox;
 mod shipped_envs;

@@ -59,7 +59,7 @@ fn the_agent_prompt_and_the_scripted_agent() {
 #[test]
 fn learner_prompts_render_and_get_usable_answers() {
     let p = parts("blockworld");
-    let create = render(Template::CreateActions, &json!({"instruction": p.instruction, "example": p.example, "action_example": p.action_example})).unwrap();
+    let create = render(Template::CreateActions, &json!({"instruction": p.instruction, "example": p.example, "action_example": p.action_example, "function_example": p.function_example})).unwrap();
     insta::assert_snapshot!("create_actions", create);
     for sample in 0..4 {
         let reply = ask(&p, create.clone(), 0.7, sample);

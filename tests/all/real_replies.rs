@@ -1,0 +1,179 @@
+//! A whole learning run over real model replies: a fixture recorded from SmolLM2-135M behind
+//! llama-cpp-python's server (`tests/data/real-replies/`, made with its `extract.py`), served by
+//! a small server of ours that answers each request with a recorded reply of the same kind
+//! (creation, description, usage example, ActionLearn, their follow-ups, agent turns) and, like
+//! that server, sends no usage figures in streams. The run must finish with nothing unusable
+//! adopted: no undefined names, descriptions that are prose, usage examples that are
+//! trajectories, and token counts on every call.
+
+use std::collections::HashSet;
+use std::io::{BufRead, BufReader, Read, Write};
+use std::net::{TcpListener, TcpStream};
+use std::path::Path;
+use std::process::{Command, Stdio};
+
+use learnact::learn::library::{description_problem, usage_problem};
+use learnact::python::names::undefined_names;
+use serde_json::{json, Value};
+
+const HEADINGS: &[(&str, &str)] = &[
+    ("## Task: write high-level actions", "create"),
+    ("## Task: describe a high-level action", "describe"),
+    ("## Task: write a usage example", "usage"),
+    ("## Task: improve the high-level actions", "learn"),
+];
+
+/// What a request asks for, read from its messages as `extract.py` reads a recorded one.
+fn kind_of(messages: &[Value]) -> String {
+    let users: Vec<&str> = messages.iter().filter(|m| m["role"] == "user").filter_map(|m| m["content"].as_str()).collect();
+    let first = users.first().copied().unwrap_or("");
+    let kind = HEADINGS.iter().find(|(h, _)| first.contains(h)).map(|(_, k)| *k).unwrap_or("agent");
+    if kind != "agent" && users.len() > 1 {
+        format!("{kind}-again")
+    } else {
+        kind.to_string()
+    }
+}
+
+fn fixture(name: &str) -> Vec<(String, String)> {
+    let path = super::support::data(&format!("real-replies/{name}"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()));
+    text.lines()
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| {
+            let v: Value = serde_json::from_str(l).expect("a fixture line");
+            (v["kind"].as_str().unwrap_or("").to_string(), v["reply"].as_str().unwrap_or("").to_string())
+        })
+        .collect()
+}
+
+/// The reply for a request: one of the recorded replies of its kind (the first kind that has
+/// any of `kind`, its base kind, `agent`), chosen by a digest of the request so that the same
+/// request always gets the same reply whatever order the engine sends them in.
+fn choose<'a>(replies: &'a [(String, String)], kind: &str, body: &str) -> &'a str {
+    let base = kind.trim_end_matches("-again");
+    for k in [kind, base, "agent"] {
+        let of_kind: Vec<&str> = replies.iter().filter(|(rk, _)| rk == k).map(|(_, r)| r.as_str()).collect();
+        if !of_kind.is_empty() {
+            let digest = body.bytes().fold(0xcbf29ce484222325u64, |h, b| (h ^ u64::from(b)).wrapping_mul(0x100000001b3));
+            return of_kind[(digest % of_kind.len() as u64) as usize];
+        }
+    }
+    ""
+}
+
+fn handle(mut sock: TcpStream, replies: &[(String, String)]) {
+    let mut reader = BufReader::new(sock.try_clone().expect("a socket"));
+    let mut length = 0usize;
+    loop {
+        let mut line = String::new();
+        if reader.read_line(&mut line).unwrap_or(0) == 0 {
+            return;
+        }
+        if let Some(v) = line.to_ascii_lowercase().strip_prefix("content-length:") {
+            length = v.trim().parse().unwrap_or(0);
+        }
+        if line == "\r\n" {
+            break;
+        }
+    }
+    let mut body = vec![0u8; length];
+    if reader.read_exact(&mut body).is_err() {
+        return;
+    }
+    let body = String::from_utf8_lossy(&body).to_string();
+    let request: Value = serde_json::from_str(&body).unwrap_or(Value::Null);
+    let messages = request["messages"].as_array().cloned().unwrap_or_default();
+    let reply = choose(replies, &kind_of(&messages), &body);
+    let stream = request["stream"].as_bool().unwrap_or(false);
+    let out = if stream {
+        // As llama-cpp-python streams: chunks of text, a finish reason, no usage at all.
+        let mut events = String::new();
+        let chars: Vec<char> = reply.chars().collect();
+        for piece in chars.chunks(16) {
+            let chunk = json!({"object": "chat.completion.chunk", "choices": [{"index": 0, "delta": {"content": piece.iter().collect::<String>()}, "finish_reason": null}]});
+            events.push_str(&format!("data: {chunk}\n\n"));
+        }
+        events.push_str(&format!("data: {}\n\n", json!({"object": "chat.completion.chunk", "choices": [{"index": 0, "delta": {}, "finish_reason": "stop"}]})));
+        events.push_str("data: [DONE]\n\n");
+        format!("HTTP/1.1 200 OK\r\nContent-Type: text/event-stream\r\nContent-Length: {}\r\nConnection: close\r\n\r\n{events}", events.len())
+    } else {
+        let answer = json!({"object": "chat.completion", "choices": [{"index": 0, "message": {"role": "assistant", "content": reply}, "finish_reason": "stop"}]}).to_string();
+        format!("HTTP/1.1 200 OK\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n{answer}", answer.len())
+    };
+    let _ = sock.write_all(out.as_bytes());
+}
+
+/// Serves `replies` on a free port until the test process ends; returns the base URL.
+fn serve(replies: Vec<(String, String)>) -> String {
+    let listener = TcpListener::bind("127.0.0.1:0").expect("a free port");
+    let url = format!("http://{}/v1", listener.local_addr().expect("an address"));
+    let replies = std::sync::Arc::new(replies);
+    std::thread::spawn(move || {
+        for sock in listener.incoming().flatten() {
+            let replies = replies.clone();
+            std::thread::spawn(move || handle(sock, &replies));
+        }
+    });
+    url
+}
+
+fn events(dir: &Path) -> Vec<Value> {
+    std::fs::read_to_string(dir.join("events.jsonl")).unwrap().lines().filter_map(|l| serde_json::from_str(l).ok()).collect()
+}
+
+#[test]
+fn the_fixture_covers_every_kind_of_reply_the_issue_lists() {
+    let replies = fixture("smollm2.jsonl");
+    let kinds: HashSet<&str> = replies.iter().map(|(k, _)| k.as_str()).collect();
+    for k in ["create", "describe", "usage", "agent"] {
+        assert!(kinds.contains(k), "the fixture has {k} replies: {kinds:?}");
+    }
+}
+
+#[test]
+fn a_run_over_real_replies_finishes_and_adopts_nothing_unusable() {
+    let url = serve(fixture("smollm2.jsonl"));
+    let dir = std::env::temp_dir().join(format!("learnact-real-replies-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let out = Command::new(env!("CARGO_BIN_EXE_learnact"))
+        .args(["train", "--env", "blockworld", "--model", "smollm2", "--base-url", &url, "--samples", "2", "--iterations", "1"])
+        .args(["--train", "p04", "--test", "p01", "--max-steps", "4", "--headless", "--run-dir"])
+        .arg(&dir)
+        .env_remove("OPENAI_API_KEY")
+        .env("XDG_CONFIG_HOME", "/nonexistent-learnact-test")
+        .stdin(Stdio::null())
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    let results: Value = serde_json::from_str(&std::fs::read_to_string(dir.join("results.json")).unwrap()).unwrap();
+    assert_eq!(results["problems"].as_array().map(Vec::len), Some(1), "the held-out problem was tested");
+    let log = events(&dir);
+    let basics: HashSet<String> = ["Pickup", "Putdown", "Stack", "Unstack"].iter().map(|s| s.to_string()).collect();
+    for e in log.iter().filter(|e| e["type"] == "library_adopted") {
+        let library = &e["library"];
+        let actions = library["actions"].as_array().cloned().unwrap_or_default();
+        let mut known = basics.clone();
+        known.extend(actions.iter().filter_map(|a| a["name"].as_str().map(String::from)));
+        for a in &actions {
+            let source = a["source"].as_str().unwrap_or("");
+            assert!(undefined_names(source, &known).is_empty(), "an adopted function uses an undefined name:\n{source}");
+            let description = a["description"].as_str().unwrap_or("");
+            assert_eq!(description_problem(description), None, "an adopted description is not prose: {description:?}");
+        }
+        let usage = library["usage"].as_str().unwrap_or("");
+        assert!(usage.is_empty() || usage_problem(usage).is_none(), "an adopted usage example is not a trajectory: {usage:?}");
+    }
+    for e in log.iter().filter(|e| e["type"] == "model_call_finished") {
+        assert!(e["prompt_tokens"].as_u64().unwrap_or(0) > 0 && e["completion_tokens"].as_u64().unwrap_or(0) > 0, "a call without token counts: {e}");
+    }
+    for e in log.iter().filter(|e| e["type"] == "episode_step") {
+        assert!(e["action"] != "Action: " && e["action"] != "Action: ```", "a turn without an action was recorded as one: {e}");
+    }
+    let failed_training = log.iter().any(|e| e["type"] == "episode_finished" && e["success"] == false);
+    if failed_training {
+        assert!(log.iter().any(|e| e["type"] == "phase_started" && e["phase"] == "learn"), "a failed training episode makes the learner try to improve");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
