@@ -152,3 +152,14 @@ fn play_with_learned_actions_reports_substeps() {
     assert!(!out.status.success() && !String::from_utf8_lossy(&out.stderr).contains("panicked"));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn zero_samples_are_refused() {
+    for cmd in ["train", "bench"] {
+        let out = learnact(&[cmd, "--samples", "0", "--headless"][..if cmd == "train" { 4 } else { 3 }], "");
+        assert!(!out.status.success(), "{cmd} --samples 0 must fail");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains("--samples") && err.contains("'0'"), "{cmd}: {err}");
+        assert!(!err.contains("panicked"), "{err}");
+    }
+}

@@ -96,3 +96,24 @@ async fn best_mode_asks_only_about_winners() {
     });
     assert_eq!(adopted, Some(asked[1].candidate));
 }
+
+#[tokio::test(flavor = "multi_thread")]
+async fn an_accepted_edit_is_adopted_with_its_comments_and_not_asked_again() {
+    let commented = "# Lift the block off the one below, then put it on the target.\ndef lift_and_place(block, below, target):\n    Unstack(block, below)  # the arm must be empty here\n    Stack(block, target)\n";
+    let reviewer = Arc::new(ScriptedReviewer::new([ReviewDecision::Edit { text: commented.into() }]));
+    let (ctx, mut rx) = context(ReviewMode::Each, reviewer.clone());
+    let library = learn(&ctx).await.unwrap();
+    let asked = reviewer.asked.lock().unwrap().clone();
+    let first = (asked[0].iteration, asked[0].candidate, asked[0].kind);
+    assert_eq!(asked.iter().filter(|r| (r.iteration, r.candidate, r.kind) == first).count(), 1, "the edited proposal was not put to the reviewer again");
+    let events = drain(&mut rx);
+    let added = events.iter().find_map(|e| match e {
+        Event::CandidateAdded { iteration: 0, candidate: 0, library, .. } => Some(library.clone()),
+        _ => None,
+    });
+    let source = &added.expect("the edit entered the pool").actions[0].source;
+    assert!(source.contains("# Lift the block off") && source.contains("# the arm must be empty here"), "{source}");
+    if let Some(a) = library.get("lift_and_place") {
+        assert!(a.source.contains("# the arm must be empty here"), "the adopted library keeps the comments");
+    }
+}
