@@ -10,7 +10,7 @@ use crate::agent::EnvParts;
 use crate::env::catalog::{self, Opened, Selection};
 use crate::env::Environment;
 use crate::llm::provider::Model;
-use crate::llm::{ChatRequest, LlmError, Message, Sampling};
+use crate::llm::{ChatRequest, LlmError, Message, Sampling, Usage, UsageSource};
 use crate::python::runtime::RuntimeConfig;
 use crate::run::events::{Event, ModelRole, Phase, PhaseUsage};
 use crate::run::store::{RunDir, StoreError};
@@ -92,7 +92,7 @@ impl Context {
         u
     }
 
-    fn count(&self, prompt: u64, completion: u64, cost: f64) {
+    fn count(&self, call: Usage, cost: f64, truncated: bool) {
         let phase = *self.phase.lock().expect("phase");
         let mut usage = self.usage.lock().expect("usage");
         let entry = match usage.iter_mut().position(|p| p.phase == phase) {
@@ -103,9 +103,13 @@ impl Context {
             }
         };
         entry.calls += 1;
-        entry.prompt_tokens += prompt;
-        entry.completion_tokens += completion;
+        entry.prompt_tokens += call.prompt_tokens;
+        entry.completion_tokens += call.completion_tokens;
+        entry.cached_prompt_tokens += call.cached_prompt_tokens;
         entry.cost_usd += cost;
+        entry.counted_calls += u64::from(!call.source.is_reported());
+        entry.estimated_calls += u64::from(call.source == UsageSource::Estimated);
+        entry.truncated_calls += u64::from(truncated);
     }
 
     /// A fresh environment on `problem` (the parsed problem is shared between episodes).
@@ -160,7 +164,8 @@ impl Context {
         };
         match model.sample(&request, sample, &mut on_delta).await {
             Ok(answer) => {
-                self.count(answer.usage.prompt_tokens, answer.usage.completion_tokens, answer.cost_usd);
+                let truncated = answer.completion.finish_reason.as_deref() == Some("length");
+                self.count(answer.usage, answer.cost_usd, truncated);
                 self.emit(Event::ModelCallFinished {
                     call,
                     text: answer.completion.text.clone(),
@@ -169,6 +174,9 @@ impl Context {
                     cost_usd: answer.cost_usd,
                     cached: answer.cached,
                     duration_ms: started.elapsed().as_millis() as u64,
+                    usage_source: answer.usage.source,
+                    cached_prompt_tokens: answer.usage.cached_prompt_tokens,
+                    finish_reason: answer.completion.finish_reason.clone(),
                 })?;
                 Ok(answer.completion.text)
             }

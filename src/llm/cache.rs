@@ -128,6 +128,22 @@ mod tests {
     }
 
     #[test]
+    fn records_written_before_usage_had_a_source_still_load() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("llm-cache.jsonl");
+        let m = vec![Message::user("hello")];
+        let s = Sampling::default();
+        let digest = key(&m, &s, 0).digest();
+        let old = format!("{{\"key\":\"{digest}\",\"model\":\"openai/gpt-4o\",\"completion\":{{\"text\":\"hi\",\"finish_reason\":\"stop\"}},\"usage\":{{\"prompt_tokens\":3,\"completion_tokens\":1}}}}\n");
+        std::fs::write(&path, old).unwrap();
+        let c = ModelCache::open(&path).unwrap();
+        assert_eq!(c.skipped_lines, 0);
+        let hit = c.get(&key(&m, &s, 0)).unwrap();
+        assert_eq!(hit.usage, Usage { prompt_tokens: 3, completion_tokens: 1, ..Usage::default() });
+        assert!(hit.usage.source.is_reported());
+    }
+
+    #[test]
     fn survives_reopening_and_a_line_cut_off_by_a_kill() {
         let dir = std::env::temp_dir().join(format!("learnact-cache-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
@@ -138,7 +154,7 @@ mod tests {
         {
             let mut c = ModelCache::open(&path).unwrap();
             assert!(c.get(&key(&m, &s, 0)).is_none());
-            c.put(&key(&m, &s, 0), Completion { text: "hi".into(), finish_reason: Some("stop".into()) }, Usage { prompt_tokens: 3, completion_tokens: 1 }).unwrap();
+            c.put(&key(&m, &s, 0), Completion { text: "hi".into(), finish_reason: Some("stop".into()) }, Usage { prompt_tokens: 3, completion_tokens: 1, ..Usage::default() }).unwrap();
         }
         // A kill in the middle of writing the next record.
         std::fs::OpenOptions::new().append(true).open(&path).unwrap().write_all(b"{\"key\":\"abc\",\"mod").unwrap();

@@ -10,6 +10,7 @@ pub mod openai;
 pub mod provider;
 pub mod scripted;
 pub mod secret;
+pub mod tokens;
 pub mod types;
 
-pub use types::{ChatRequest, ChatResponse, Completion, LlmError, Message, Role, Sampling, StreamEvent, Usage};
+pub use types::{ChatRequest, ChatResponse, Completion, LlmError, Message, Role, Sampling, StreamEvent, Usage, UsageSource};

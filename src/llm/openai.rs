@@ -167,10 +167,14 @@ impl StreamState {
     }
 }
 
+/// The server's figures. Missing fields read as zero, which `provider` takes for "not told"
+/// and counts itself.
 fn usage_of(u: &Json) -> Usage {
     Usage {
         prompt_tokens: u.get("prompt_tokens").and_then(Json::as_u64).unwrap_or(0),
         completion_tokens: u.get("completion_tokens").and_then(Json::as_u64).unwrap_or(0),
+        cached_prompt_tokens: u.pointer("/prompt_tokens_details/cached_tokens").and_then(Json::as_u64).unwrap_or(0),
+        source: super::types::UsageSource::Reported,
     }
 }
 

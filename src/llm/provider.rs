@@ -2,7 +2,7 @@
 //! with the run's record/replay cache in front, the request and token limits, and usage and cost
 //! accounting per call. `replay` mode answers from the cache alone and fails clearly on a miss.
 
-use std::sync::{Arc, Mutex};
+use std::sync::{Arc, Mutex, OnceLock};
 use std::time::Duration;
 
 use super::cache::{CallKey, ModelCache};
@@ -10,7 +10,8 @@ use super::config::{Limits, Price};
 use super::limits::Gate;
 use super::openai::OpenAiClient;
 use super::scripted::{estimate_tokens, ScriptedModel};
-use super::types::{ChatRequest, Completion, LlmError, StreamEvent, Usage};
+use super::tokens::TokenCounter;
+use super::types::{ChatRequest, Completion, LlmError, Message, StreamEvent, Usage};
 
 /// What answers the requests.
 pub enum Backend {
@@ -38,11 +39,14 @@ pub struct Model {
     price: Option<Price>,
     /// Shared with every model on the same endpoint and key (see `limits`).
     gate: Arc<Gate>,
+    /// Built on first use: loading a tokenizer's tables takes a moment, and most servers report
+    /// usage themselves.
+    counter: OnceLock<TokenCounter>,
 }
 
 impl Model {
     pub fn new(label: impl Into<String>, backend: Backend, gate: Arc<Gate>, price: Option<Price>) -> Model {
-        Model { label: label.into(), backend, cache: None, replay: false, price, gate }
+        Model { label: label.into(), backend, cache: None, replay: false, price, gate, counter: OnceLock::new() }
     }
 
     pub fn scripted(seed: u64, latency: Duration) -> Model {
@@ -63,6 +67,11 @@ impl Model {
 
     pub fn is_scripted(&self) -> bool {
         matches!(self.backend, Backend::Scripted { .. })
+    }
+
+    /// How this model's tokens are counted when its server does not say.
+    pub fn counter(&self) -> &TokenCounter {
+        self.counter.get_or_init(|| if self.is_scripted() { TokenCounter::estimate() } else { TokenCounter::for_model(&self.label) })
     }
 
     fn cost(&self, usage: Usage) -> f64 {
@@ -108,7 +117,8 @@ impl Model {
                 };
                 let response = client.chat(&one, true, &mut forward).await?;
                 let completion = response.completions.into_iter().next().ok_or_else(|| LlmError::BadResponse("no choices in the answer".into()))?;
-                (completion, response.usage)
+                let usage = fill_usage(response.usage, &request.messages, &completion.text, self.counter());
+                (completion, usage)
             }
             Backend::Scripted { model, latency } => {
                 let (completion, usage) = model.sample(request, sample);
@@ -130,6 +140,22 @@ impl Model {
         }
         Ok(SampleAnswer { cost_usd: self.cost(usage), completion, usage, cached: false })
     }
+}
+
+/// The server's usage with what it left out counted here. A zero is taken for "not told": no
+/// prompt is empty, and a reply with text took tokens. Servers that stream without usage
+/// (llama-cpp-python ignores `stream_options.include_usage`) send nothing at all.
+pub fn fill_usage(reported: Usage, messages: &[Message], reply: &str, counter: &TokenCounter) -> Usage {
+    let mut usage = reported;
+    if usage.prompt_tokens == 0 {
+        usage.prompt_tokens = counter.count_messages(messages);
+        usage.source = usage.source.max(counter.source());
+    }
+    if usage.completion_tokens == 0 && !reply.is_empty() {
+        usage.completion_tokens = counter.count(reply);
+        usage.source = usage.source.max(counter.source());
+    }
+    usage
 }
 
 #[cfg(test)]
@@ -166,7 +192,22 @@ mod tests {
     #[test]
     fn costs_follow_the_price_table() {
         let p = Price { prompt: 2.5, completion: 10.0 };
-        let c = p.cost(Usage { prompt_tokens: 1_000_000, completion_tokens: 100_000 });
+        let c = p.cost(Usage { prompt_tokens: 1_000_000, completion_tokens: 100_000, ..Usage::default() });
         assert!((c - 3.5).abs() < 1e-9);
+    }
+
+    #[test]
+    fn missing_figures_are_counted_and_marked() {
+        use crate::llm::UsageSource;
+        let messages = [Message::user("hello world")];
+        let gpt = TokenCounter::for_model("openai/gpt-4o");
+        let told = Usage { prompt_tokens: 9, completion_tokens: 2, cached_prompt_tokens: 4, source: UsageSource::Reported };
+        assert_eq!(fill_usage(told, &messages, "hi there", &gpt), told, "the server's figures are kept");
+        let counted = fill_usage(Usage::default(), &messages, "hi there", &gpt);
+        assert_eq!((counted.prompt_tokens, counted.completion_tokens, counted.source), (3 + 2 + 3, 2, UsageSource::Counted));
+        let half = fill_usage(Usage { prompt_tokens: 9, ..Usage::default() }, &messages, "hi there", &TokenCounter::estimate());
+        assert_eq!((half.prompt_tokens, half.completion_tokens, half.source), (9, 2, UsageSource::Estimated));
+        let empty = fill_usage(Usage { prompt_tokens: 9, ..Usage::default() }, &messages, "", &gpt);
+        assert_eq!(empty.source, UsageSource::Reported, "an empty reply took no tokens");
     }
 }

@@ -58,16 +58,52 @@ pub struct Completion {
     pub finish_reason: Option<String>,
 }
 
+/// Where a call's token figures come from. Old logs and caches carry no source: their figures
+/// were the server's, so that is the default.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum UsageSource {
+    /// The server said how many tokens the call took.
+    #[default]
+    Reported,
+    /// The server said nothing (or zero), and the tokens were counted here with the model's own
+    /// tokenizer.
+    Counted,
+    /// The server said nothing and the model's tokenizer is unknown here: a rough estimate
+    /// (see `llm::tokens`).
+    Estimated,
+}
+
+impl UsageSource {
+    /// Whether the figures are the server's own.
+    pub fn is_reported(&self) -> bool {
+        *self == UsageSource::Reported
+    }
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub struct Usage {
     pub prompt_tokens: u64,
     pub completion_tokens: u64,
+    /// Prompt tokens the server answered from its prompt cache, where it tells
+    /// (`usage.prompt_tokens_details.cached_tokens`); part of `prompt_tokens`.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub cached_prompt_tokens: u64,
+    #[serde(default)]
+    pub source: UsageSource,
+}
+
+fn is_zero(n: &u64) -> bool {
+    *n == 0
 }
 
 impl Usage {
     pub fn add(&mut self, other: Usage) {
         self.prompt_tokens += other.prompt_tokens;
         self.completion_tokens += other.completion_tokens;
+        self.cached_prompt_tokens += other.cached_prompt_tokens;
+        // A sum is only as trustworthy as its least trustworthy part.
+        self.source = self.source.max(other.source);
     }
 }
 

@@ -5,7 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::llm::types::Message;
+use crate::llm::types::{Message, UsageSource};
 
 /// The version written into `run_started`. Bump it when an event changes shape; keep the reader
 /// able to load older logs.
@@ -194,6 +194,10 @@ pub struct ProblemResult {
     pub valid_steps: u32,
 }
 
+fn is_zero(n: &u64) -> bool {
+    *n == 0
+}
+
 /// Model use in one phase of a run.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct PhaseUsage {
@@ -202,6 +206,19 @@ pub struct PhaseUsage {
     pub prompt_tokens: u64,
     pub completion_tokens: u64,
     pub cost_usd: f64,
+    /// Prompt tokens the servers answered from their prompt caches.
+    #[serde(default)]
+    pub cached_prompt_tokens: u64,
+    /// Calls whose figures were counted here rather than reported by the server (estimates
+    /// included).
+    #[serde(default)]
+    pub counted_calls: u64,
+    /// Calls of those whose figures are only an estimate (no tokenizer for the model).
+    #[serde(default)]
+    pub estimated_calls: u64,
+    /// Replies cut at the token limit.
+    #[serde(default)]
+    pub truncated_calls: u64,
 }
 
 /// The results of a run's test stage.
@@ -261,6 +278,17 @@ pub enum Event {
         /// Answered from the record/replay cache.
         cached: bool,
         duration_ms: u64,
+        /// Whether the token figures are the server's or were counted here (absent in logs
+        /// written before they could be counted: those are the server's).
+        #[serde(default, skip_serializing_if = "UsageSource::is_reported")]
+        usage_source: UsageSource,
+        /// Prompt tokens served from the server's prompt cache, where it tells.
+        #[serde(default, skip_serializing_if = "is_zero")]
+        cached_prompt_tokens: u64,
+        /// Why the reply ended as the server said: `stop`, or `length` for a reply cut at the
+        /// token limit (used as far as it goes).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        finish_reason: Option<String>,
     },
     ModelCallFailed { call: u64, error: String },
     /// A candidate library entered the pool of iteration `iteration`.

@@ -255,7 +255,28 @@ pub fn results_markdown(r: &Results) -> String {
     if !r.usage.is_empty() {
         out.push_str("\n| phase | model calls | prompt tokens | completion tokens | cost (USD) |\n|---|---|---|---|---|\n");
         for u in &r.usage {
-            out.push_str(&format!("| {:?} | {} | {} | {} | {:.4} |\n", u.phase, u.calls, u.prompt_tokens, u.completion_tokens, u.cost_usd).to_lowercase());
+            let m = if u.counted_calls > 0 { "~" } else { "" };
+            out.push_str(&format!("| {:?} | {} | {m}{} | {m}{} | {m}{:.4} |\n", u.phase, u.calls, u.prompt_tokens, u.completion_tokens, u.cost_usd).to_lowercase());
+        }
+        let sum = |f: fn(&super::events::PhaseUsage) -> u64| r.usage.iter().map(f).sum::<u64>();
+        let (calls, counted, estimated) = (sum(|u| u.calls), sum(|u| u.counted_calls), sum(|u| u.estimated_calls));
+        if counted > 0 {
+            let how = if estimated == counted {
+                "estimated at four characters a token".to_string()
+            } else if estimated > 0 {
+                format!("{estimated} of them estimated at four characters a token, the rest with the model's tokenizer")
+            } else {
+                "with the model's tokenizer".to_string()
+            };
+            out.push_str(&format!("\n~ counted, not reported: the server gave no token figures for {counted} of {calls} calls; they were counted here, {how}.\n"));
+        }
+        let cached = sum(|u| u.cached_prompt_tokens);
+        if cached > 0 {
+            out.push_str(&format!("\n{cached} prompt tokens were answered from the servers' prompt caches.\n"));
+        }
+        let cut = sum(|u| u.truncated_calls);
+        if cut > 0 {
+            out.push_str(&format!("\n{cut} replies were cut at their token limit.\n"));
         }
     }
     out

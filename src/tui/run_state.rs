@@ -8,7 +8,7 @@
 
 use std::collections::HashMap;
 
-use crate::llm::types::Message;
+use crate::llm::types::{Message, UsageSource};
 use crate::run::events::{
     Event, EventRecord, Library, ModelRole, Phase, ProposalKind, ReviewDecision, ReviewRequest, Results, Stage, SubStep,
 };
@@ -62,6 +62,11 @@ pub struct ModelCall {
     pub cost_usd: f64,
     pub cached: bool,
     pub duration_ms: u64,
+    /// Whether the token figures are the server's or were counted here.
+    pub usage_source: UsageSource,
+    pub cached_prompt_tokens: u64,
+    /// `length` when the reply was cut at the token limit.
+    pub finish_reason: Option<String>,
     /// The episode whose next step this agent call produces (see `assign_agent_call`).
     pub episode: Option<u64>,
 }
@@ -206,6 +211,8 @@ pub struct RunState {
     pub prompt_tokens: u64,
     pub completion_tokens: u64,
     pub cost_usd: f64,
+    /// Finished calls whose token figures were counted here, not reported by the server.
+    pub counted_calls: u64,
     pub episodes: Vec<Episode>,
     episode_index: HashMap<u64, usize>,
     pub candidates: Vec<Candidate>,
@@ -237,6 +244,7 @@ impl Default for RunState {
             prompt_tokens: 0,
             completion_tokens: 0,
             cost_usd: 0.0,
+            counted_calls: 0,
             episodes: Vec::new(),
             episode_index: HashMap::new(),
             candidates: Vec::new(),
@@ -359,6 +367,9 @@ impl RunState {
                     cost_usd: 0.0,
                     cached: false,
                     duration_ms: 0,
+                    usage_source: UsageSource::Reported,
+                    cached_prompt_tokens: 0,
+                    finish_reason: None,
                     episode: None,
                 };
                 if *role == ModelRole::Agent {
@@ -377,10 +388,11 @@ impl RunState {
                     }
                 }
             }
-            Event::ModelCallFinished { call, text, prompt_tokens, completion_tokens, cost_usd, cached, duration_ms } => {
+            Event::ModelCallFinished { call, text, prompt_tokens, completion_tokens, cost_usd, cached, duration_ms, usage_source, cached_prompt_tokens, finish_reason } => {
                 self.prompt_tokens += prompt_tokens;
                 self.completion_tokens += completion_tokens;
                 self.cost_usd += cost_usd;
+                self.counted_calls += u64::from(!usage_source.is_reported());
                 if let Some(&i) = self.call_index.get(call) {
                     let c = &mut self.calls[i];
                     c.reply = text.clone();
@@ -390,6 +402,9 @@ impl RunState {
                     c.cost_usd = *cost_usd;
                     c.cached = *cached;
                     c.duration_ms = *duration_ms;
+                    c.usage_source = *usage_source;
+                    c.cached_prompt_tokens = *cached_prompt_tokens;
+                    c.finish_reason = finish_reason.clone();
                 }
             }
             Event::ModelCallFailed { call, error } => {

@@ -62,6 +62,9 @@ impl Script {
             cost_usd: 0.0,
             cached: false,
             duration_ms: 12,
+            usage_source: Default::default(),
+            cached_prompt_tokens: 0,
+            finish_reason: Some("stop".into()),
         });
     }
 

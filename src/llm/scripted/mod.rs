@@ -61,10 +61,7 @@ pub struct ScriptedModel {
     pub seed: u64,
 }
 
-/// A rough token count (four characters a token), so usage numbers have the right scale.
-pub fn estimate_tokens(text: &str) -> u64 {
-    (text.chars().count() as u64).div_ceil(4)
-}
+pub use crate::llm::tokens::estimate_tokens;
 
 impl ScriptedModel {
     pub fn new(seed: u64) -> ScriptedModel {
@@ -81,6 +78,7 @@ impl ScriptedModel {
             completions.push(completion);
             usage.prompt_tokens = u.prompt_tokens;
             usage.completion_tokens += u.completion_tokens;
+            usage.source = u.source;
         }
         ChatResponse { completions, usage, attempts: 1 }
     }
@@ -96,6 +94,8 @@ impl ScriptedModel {
         let usage = Usage {
             prompt_tokens: request.messages.iter().map(|m| estimate_tokens(&m.content)).sum(),
             completion_tokens: estimate_tokens(&text),
+            cached_prompt_tokens: 0,
+            source: crate::llm::UsageSource::Estimated,
         };
         (Completion { text, finish_reason: Some("stop".into()) }, usage)
     }

@@ -42,11 +42,14 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
         Span::styled(format!(" iteration {}/{} · {phase}", run.iteration, iters), base.add_modifier(Modifier::BOLD)),
         Span::styled(
             format!(
-                " · calls {} · tokens {} in / {} out · ${:.4}",
+                " · calls {} · tokens {mark}{} in / {mark}{} out · {mark}${:.4}",
                 run.calls.len(),
                 human_count(run.prompt_tokens),
                 human_count(run.completion_tokens),
-                run.cost_usd
+                run.cost_usd,
+                // Some figures were counted here, not reported by the server.
+                mark = if run.counted_calls > 0 { "~" } else { "" }
+            
             ),
             base,
         ),

@@ -7,7 +7,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Cell, Paragraph, Row, Table, TableState};
 use ratatui::Frame;
 
-use crate::llm::types::Role;
+use crate::llm::types::{Role, UsageSource};
 use crate::run::events::ModelRole;
 use crate::tui::app::{App, Pane};
 use crate::tui::run_state::CallStatus;
@@ -33,6 +33,7 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
             let status = match c.status {
                 CallStatus::Streaming => Span::styled("…", t.running()),
                 CallStatus::Done if c.cached => Span::styled("⟲", t.muted()),
+                CallStatus::Done if c.finish_reason.as_deref() == Some("length") => Span::styled("✂", t.warning()),
                 CallStatus::Done => Span::styled("✓", t.success()),
                 CallStatus::Failed => Span::styled("✗", t.failure()),
             };
@@ -45,7 +46,9 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
                 Cell::from(c.purpose.clone()),
             ];
             if left_w >= 50 {
-                cells.push(Cell::from(format!("{:>6}", human_count(c.prompt_tokens + c.completion_tokens))));
+                // `~`: counted here, not reported by the server.
+                let mark = if c.usage_source.is_reported() { "" } else { "~" };
+                cells.push(Cell::from(format!("{:>6}", format!("{mark}{}", human_count(c.prompt_tokens + c.completion_tokens)))));
             }
             Row::new(cells).style(style)
         })
@@ -105,7 +108,28 @@ fn draw_detail(app: &App, frame: &mut Frame, area: Rect) {
         frame.render_widget(Paragraph::new(Line::styled("No model call yet.", t.muted())).block(pane_block(app, " Call ", focused)), area);
         return;
     };
-    let title = format!(" #{} {} · {} · {} in / {} out · {} ms{} ", c.id, c.purpose, c.model, c.prompt_tokens, c.completion_tokens, c.duration_ms, if c.cached { " · cached" } else { "" });
+    let mut notes = String::new();
+    match c.usage_source {
+        UsageSource::Reported => {}
+        UsageSource::Counted => notes.push_str(" (counted)"),
+        UsageSource::Estimated => notes.push_str(" (estimated)"),
+    }
+    if c.cached_prompt_tokens > 0 {
+        notes.push_str(&format!(" · {} prompt tokens cached", c.cached_prompt_tokens));
+    }
+    if c.finish_reason.as_deref() == Some("length") {
+        notes.push_str(" · cut at the token limit");
+    }
+    let title = format!(
+        " #{} {} · {} · {} in / {} out{notes} · {} ms{} ",
+        c.id,
+        c.purpose,
+        c.model,
+        c.prompt_tokens,
+        c.completion_tokens,
+        c.duration_ms,
+        if c.cached { " · cached" } else { "" }
+    );
     let block = pane_block(app, title, focused);
     let inner = block.inner(area);
     frame.render_widget(block, area);
@@ -131,6 +155,7 @@ fn draw_detail(app: &App, frame: &mut Frame, area: Rect) {
     }
     let reply_label = match c.status {
         CallStatus::Streaming => "── reply (streaming)",
+        CallStatus::Done if c.finish_reason.as_deref() == Some("length") => "── reply (cut at the token limit)",
         CallStatus::Done => "── reply",
         CallStatus::Failed => "── failed",
     };
