@@ -103,11 +103,29 @@ pub struct ModelChoice {
     pub stop: Vec<String>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub seed: Option<u64>,
+    /// The context window in tokens, when it is set rather than known from the model's name.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub context_window: Option<u64>,
 }
 
+/// The agent writes one line a turn, so its reply ends where the environment would answer;
+/// without a stop a model goes on to invent observations and whole trajectories.
+pub const AGENT_STOP: [&str; 2] = ["\nObservation", "\nObs:"];
+/// One line of action, or a short thought, fits well within this.
+pub const AGENT_MAX_TOKENS: u32 = 256;
+/// The learner writes whole functions; this bounds a reply that never ends.
+pub const LEARNER_MAX_TOKENS: u32 = 2048;
+
 impl ModelChoice {
+    /// The offline model without role limits (tests and fixtures; runs get the role defaults
+    /// through the command line's model settings).
     pub fn scripted() -> ModelChoice {
-        ModelChoice { model: "scripted".into(), base_url: None, temperature: 0.0, top_p: 1.0, max_tokens: None, stop: vec![], seed: None }
+        ModelChoice { model: "scripted".into(), base_url: None, temperature: 0.0, top_p: 1.0, max_tokens: None, stop: vec![], seed: None, context_window: None }
+    }
+
+    /// The context window: as set, else known from the model's name.
+    pub fn window(&self) -> Option<u64> {
+        self.context_window.or_else(|| crate::llm::tokens::known_context_window(&self.model))
     }
 }
 

@@ -24,6 +24,9 @@ pub struct ModelSettings {
     pub max_tokens: Option<u32>,
     pub stop: Option<Vec<String>>,
     pub seed: Option<u64>,
+    /// The model's context window in tokens, prompt and reply together (default: the known
+    /// window of well-known models, else no limit is applied).
+    pub context_window: Option<u64>,
 }
 
 impl ModelSettings {
@@ -37,6 +40,7 @@ impl ModelSettings {
             max_tokens: self.max_tokens.or(lower.max_tokens),
             stop: self.stop.or_else(|| lower.stop.clone()),
             seed: self.seed.or(lower.seed),
+            context_window: self.context_window.or(lower.context_window),
         }
     }
 }
