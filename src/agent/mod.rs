@@ -8,6 +8,7 @@ pub mod prompts;
 use serde::Serialize;
 
 use crate::env::catalog::EnvConfig;
+use crate::llm::tokens::TokenCounter;
 use crate::llm::Message;
 use crate::run::events::{LearnedAction, Library};
 
@@ -64,7 +65,7 @@ pub struct HistoryEntry {
     pub observation: String,
 }
 
-#[derive(Serialize)]
+#[derive(Clone, Serialize)]
 struct ActionLine {
     signature: String,
     description: String,
@@ -83,6 +84,21 @@ struct AgentContext<'a> {
     goal: &'a str,
     observation: &'a str,
     history: &'a [HistoryEntry],
+    /// Earlier steps left out to fit the model's context window.
+    omitted: usize,
+}
+
+/// How many prompt tokens a request may take, and how to count them.
+#[derive(Debug, Clone, Copy)]
+pub struct PromptBudget<'a> {
+    pub tokens: u64,
+    pub counter: &'a TokenCounter,
+}
+
+impl PromptBudget<'_> {
+    pub fn fits(&self, messages: &[Message]) -> bool {
+        self.counter.count_messages(messages) <= self.tokens
+    }
 }
 
 /// The messages of one agent turn: the system message and one user message ending where the
@@ -96,27 +112,89 @@ pub fn agent_messages(
     react: bool,
     memory: usize,
 ) -> Result<Vec<Message>, RenderError> {
-    let shown = &history[history.len().saturating_sub(memory)..];
+    agent_messages_within(parts, library, goal, observation, history, react, memory, None)
+}
+
+/// [`agent_messages`] within a prompt budget: the oldest shown turns are left out, one at a
+/// time, until the prompt fits (the prompt then says how many), keeping the instruction, the
+/// library, the goal and the first observation. A prompt that does not fit even with no turns
+/// is sent as it is: the server's own error says more than a guess here would.
+#[allow(clippy::too_many_arguments)]
+pub fn agent_messages_within(
+    parts: &EnvParts,
+    library: &Library,
+    goal: &str,
+    observation: &str,
+    history: &[HistoryEntry],
+    react: bool,
+    memory: usize,
+    budget: Option<PromptBudget>,
+) -> Result<Vec<Message>, RenderError> {
+    let mut shown = &history[history.len().saturating_sub(memory)..];
     let actions: Vec<ActionLine> = library
         .actions
         .iter()
         .map(|a| ActionLine { signature: signature(a), description: a.description.clone(), notes: a.notes.clone() })
         .collect();
     let has_notes = actions.iter().any(|a| !a.notes.is_empty());
-    let user = render(
-        Template::Agent,
-        &AgentContext {
-            instruction: &parts.instruction,
-            actions,
-            has_notes,
-            policy: &library.policy,
-            usage: library.usage.trim(),
-            example: &parts.example,
-            react,
-            goal,
-            observation,
-            history: shown,
-        },
-    )?;
-    Ok(vec![Message::system(parts.system.clone()), Message::user(user)])
+    let mut omitted = 0;
+    loop {
+        let user = render(
+            Template::Agent,
+            &AgentContext {
+                instruction: &parts.instruction,
+                actions: actions.clone(),
+                has_notes,
+                policy: &library.policy,
+                usage: library.usage.trim(),
+                example: &parts.example,
+                react,
+                goal,
+                observation,
+                history: shown,
+                omitted,
+            },
+        )?;
+        let messages = vec![Message::system(parts.system.clone()), Message::user(user)];
+        match budget {
+            Some(b) if !shown.is_empty() && !b.fits(&messages) => {
+                shown = &shown[1..];
+                omitted += 1;
+            }
+            _ => return Ok(messages),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parts() -> EnvParts {
+        EnvParts { name: "t".into(), system: "You act.".into(), instruction: "Stack blocks.".into(), example: "Action: Stack('a', 'b')".into(), action_example: "Stack('a', 'b')".into() }
+    }
+
+    #[test]
+    fn a_small_window_leaves_out_the_oldest_steps_and_says_so() {
+        let history: Vec<HistoryEntry> =
+            (0..30).map(|i| HistoryEntry { line: format!("Action: Stack('b{i}', 'b{}')", i + 1), observation: format!("b{i} is on b{}. Nothing else changed at all.", i + 1) }).collect();
+        let counter = TokenCounter::estimate();
+        let full = agent_messages(&parts(), &Library::default(), "The goal is a tower.", "All blocks are on the table.", &history, false, 50).unwrap();
+        let whole = counter.count_messages(&full);
+        let budget = PromptBudget { tokens: whole - 100, counter: &counter };
+        let cut = agent_messages_within(&parts(), &Library::default(), "The goal is a tower.", "All blocks are on the table.", &history, false, 50, Some(budget)).unwrap();
+        assert!(budget.fits(&cut));
+        let user = &cut[1].content;
+        assert!(user.contains("Stack blocks.") && user.contains("Goal: The goal is a tower.") && user.contains("Observation: All blocks are on the table."), "{user}");
+        assert!(user.contains("Stack('b29', 'b30')"), "the latest step stays");
+        assert!(!user.contains("Stack('b0', 'b1')"), "the oldest step goes");
+        let omitted = (0..30).take_while(|i| !user.contains(&format!("Stack('b{i}', "))).count();
+        assert!(omitted > 0 && user.contains(&format!("({omitted} earlier steps are not shown.)")), "{user}");
+        let roomy = PromptBudget { tokens: whole, counter: &counter };
+        let same = agent_messages_within(&parts(), &Library::default(), "The goal is a tower.", "All blocks are on the table.", &history, false, 50, Some(roomy)).unwrap();
+        assert_eq!(same, full, "a prompt that fits is left as it is");
+        let tiny = PromptBudget { tokens: 1, counter: &counter };
+        let bare = agent_messages_within(&parts(), &Library::default(), "The goal is a tower.", "All blocks are on the table.", &history, false, 50, Some(tiny)).unwrap();
+        assert!(bare[1].content.contains("(30 earlier steps are not shown.)") && bare[1].content.ends_with("Action:"), "{}", bare[1].content);
+    }
 }

@@ -6,7 +6,7 @@ use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
-use crate::agent::EnvParts;
+use crate::agent::{EnvParts, PromptBudget};
 use crate::env::catalog::{self, Opened, Selection};
 use crate::env::Environment;
 use crate::llm::provider::Model;
@@ -127,6 +127,20 @@ impl Context {
             }
         };
         Ok(opened.environment())
+    }
+
+    /// The prompt tokens a request of `role` may take: the context window less the reply's
+    /// token limit and a margin for the chat format and for counting that is only an estimate.
+    /// None when the window is unknown.
+    pub fn prompt_budget(&self, role: ModelRole) -> Option<PromptBudget<'_>> {
+        let (model, choice) = match role {
+            ModelRole::Agent => (&self.agent, &self.settings.agent),
+            ModelRole::Learner => (&self.learner, &self.settings.learner),
+        };
+        let window = choice.window()?;
+        let margin = (window / 20).max(64);
+        let reply = u64::from(choice.max_tokens.unwrap_or(0));
+        Some(PromptBudget { tokens: window.saturating_sub(reply + margin), counter: model.counter() })
     }
 
     fn sampling(choice: &ModelChoice, temperature: Option<f32>) -> Sampling {

@@ -4,7 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::agent::{agent_messages, parse_reply, AgentMove, HistoryEntry};
+use crate::agent::{agent_messages_within, parse_reply, AgentMove, HistoryEntry};
 use crate::python::runtime::{ActionKind, ActionRuntime};
 use crate::run::events::{Event, Library, ModelRole, Stage, SubStep};
 
@@ -100,7 +100,8 @@ pub async fn run_episode(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRec
     let mut progress = 0.0;
     let mut runtime = Some(runtime);
     for step in 0..spec.max_steps {
-        let messages = agent_messages(&ctx.parts, &spec.library, &reset.goal, &reset.observation, &history, spec.react, ctx.settings.memory)
+        let budget = ctx.prompt_budget(ModelRole::Agent);
+        let messages = agent_messages_within(&ctx.parts, &spec.library, &reset.goal, &reset.observation, &history, spec.react, ctx.settings.memory, budget)
             .map_err(|e| EngineError::Setup(e.to_string()))?;
         let reply = ctx
             .ask(ModelRole::Agent, &format!("agent {} step {}", spec.problem, step + 1), &format!("{id}/step/{step}"), messages, None, 0)

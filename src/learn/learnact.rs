@@ -5,7 +5,7 @@
 use futures_util::future::join_all;
 use serde::Serialize;
 
-use crate::agent::{render, Template};
+use crate::agent::{render, PromptBudget, Template};
 use crate::llm::Message;
 use crate::python::source::FunctionInfo;
 use crate::run::events::{Event, Library, ModelRole, Phase, ProposalKind, ReviewRequest, Stage};
@@ -97,12 +97,30 @@ async fn create_candidate(ctx: &Context, k: u32) -> Result<Option<Library>, Engi
     }
 }
 
-fn trajectory_text(episode: &EpisodeRecord, upto: usize) -> String {
+/// The episode up to step `upto`, with the first `omit` steps left out (and said to be).
+fn trajectory_text(episode: &EpisodeRecord, upto: usize, omit: usize) -> String {
     let mut out = format!("Goal: {}\nObservation: {}\n", episode.goal, episode.initial);
-    for s in episode.steps.iter().take(upto + 1) {
+    if omit > 0 {
+        out.push_str(&format!("({omit} earlier steps are not shown.)\n"));
+    }
+    for s in episode.steps.iter().take(upto + 1).skip(omit) {
         out.push_str(&format!("{}\nObservation: {}\n", s.line, s.observation));
     }
     out.trim_end().to_string()
+}
+
+/// The ActionLearn prompt with as much of the trajectory as the learner's context window
+/// takes: the oldest steps go first, the failed step always stays.
+fn fit_trajectory(episode: &EpisodeRecord, upto: usize, budget: Option<PromptBudget>, prompt: impl Fn(&str) -> Result<Vec<Message>, EngineError>) -> Result<Vec<Message>, EngineError> {
+    let shown = episode.steps.len().min(upto + 1);
+    let mut omit = 0;
+    loop {
+        let messages = prompt(&trajectory_text(episode, upto, omit))?;
+        match budget {
+            Some(b) if omit + 1 < shown && !b.fits(&messages) => omit += 1,
+            _ => return Ok(messages),
+        }
+    }
 }
 
 fn substeps_text(episode: &EpisodeRecord, case: &ErrorCase) -> String {
@@ -121,23 +139,26 @@ fn substeps_text(episode: &EpisodeRecord, case: &ErrorCase) -> String {
 /// One ActionLearn proposal (sample `k`) for the error case.
 async fn propose(ctx: &Context, iteration: u32, k: u32, incumbent: &Library, episode: &EpisodeRecord, case: &ErrorCase) -> Result<Option<(ReviewRequest, Library)>, EngineError> {
     let module = incumbent.module_source();
-    let trajectory = trajectory_text(episode, case.step);
+    let trajectory = trajectory_text(episode, case.step, 0);
     let substeps = substeps_text(episode, case);
-    let prompt = render(
-        Template::LearnAction,
-        &LearnContext {
-            instruction: &ctx.parts.instruction,
-            action_example: &ctx.parts.action_example,
-            goal: &episode.goal,
-            module: &module,
-            trajectory: &trajectory,
-            function: &case.function,
-            error_info: &case.info,
-            substeps: &substeps,
-        },
-    )
-    .map_err(setup)?;
-    let messages = vec![Message::system(ctx.parts.system.clone()), Message::user(prompt)];
+    let prompt = |trajectory: &str| -> Result<Vec<Message>, EngineError> {
+        let user = render(
+            Template::LearnAction,
+            &LearnContext {
+                instruction: &ctx.parts.instruction,
+                action_example: &ctx.parts.action_example,
+                goal: &episode.goal,
+                module: &module,
+                trajectory,
+                function: &case.function,
+                error_info: &case.info,
+                substeps: &substeps,
+            },
+        )
+        .map_err(setup)?;
+        Ok(vec![Message::system(ctx.parts.system.clone()), Message::user(user)])
+    };
+    let messages = fit_trajectory(episode, case.step, ctx.prompt_budget(ModelRole::Learner), prompt)?;
     let scope = format!("learn/{iteration}/{k}");
     let first = ctx
         .ask(ModelRole::Learner, &format!("learn #{k}"), &format!("{scope}/try/0"), messages.clone(), Some(ctx.settings.sample_temperature), k)
@@ -359,4 +380,44 @@ pub async fn learn(ctx: &Context) -> Result<Library, EngineError> {
         }
     }
     Ok(incumbent.unwrap_or_default())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::learn::episode::StepRecord;
+    use crate::llm::tokens::TokenCounter;
+
+    fn episode(steps: usize) -> EpisodeRecord {
+        let step = |i: usize| StepRecord {
+            reply: String::new(),
+            line: format!("Action: step_{i}()"),
+            action: Some(format!("step_{i}()")),
+            observation: format!("Observation text number {i}, long enough to count."),
+            valid: true,
+            function: None,
+            substeps: vec![],
+            error: None,
+        };
+        EpisodeRecord { id: 1, problem: "p".into(), goal: "The goal.".into(), initial: "The start.".into(), steps: (0..steps).map(step).collect(), success: false, progress: 0.0 }
+    }
+
+    #[test]
+    fn a_small_window_shortens_the_trajectory_but_keeps_the_failed_step() {
+        let ep = episode(40);
+        let prompt = |t: &str| Ok(vec![Message::user(format!("Fix this.\n{t}\nFailed reason:"))]);
+        let counter = TokenCounter::estimate();
+        let full = fit_trajectory(&ep, 30, None, prompt).unwrap();
+        let whole = counter.count_messages(&full);
+        assert!(!full[0].content.contains("not shown") && full[0].content.contains("step_0()") && !full[0].content.contains("step_31()"));
+        let budget = PromptBudget { tokens: whole / 2, counter: &counter };
+        let cut = fit_trajectory(&ep, 30, Some(budget), prompt).unwrap();
+        let text = &cut[0].content;
+        assert!(budget.fits(&cut), "{text}");
+        assert!(text.contains("Goal: The goal.\nObservation: The start.\n(") && text.contains("earlier steps are not shown.)"), "{text}");
+        assert!(!text.contains("step_0()") && text.contains("step_30()"), "{text}");
+        let tiny = PromptBudget { tokens: 1, counter: &counter };
+        let bare = fit_trajectory(&ep, 30, Some(tiny), prompt).unwrap();
+        assert!(bare[0].content.contains("(30 earlier steps are not shown.)\nAction: step_30()"), "{}", bare[0].content);
+    }
 }
