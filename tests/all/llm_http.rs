@@ -296,3 +296,59 @@ async fn azure_requests_use_deployments_and_the_api_key_header() {
     assert!(head.starts_with("POST /openai/deployments/my-deployment/chat/completions?api-version=2024-06-01"), "{head}");
     assert!(head.to_ascii_lowercase().contains("api-key: azure-key"), "{head}");
 }
+
+/// A stream as llama-cpp-python's server sends it: text and a finish reason, never any usage,
+/// whatever `stream_options` asked for.
+fn stream_without_usage(text: &str, reason: &str) -> Reply {
+    Reply::Stream { events: vec![delta(0, text), finish(0, reason), "[DONE]".into()], stall: false }
+}
+
+fn http_model(url: &str, label: &str) -> learnact::llm::provider::Model {
+    use learnact::llm::config::{default_price, Limits};
+    use learnact::llm::limits::Gate;
+    use learnact::llm::provider::{Backend, Model};
+    let mut cfg = ClientConfig::new(url, label.rsplit('/').next().unwrap());
+    cfg.total_timeout = Duration::from_secs(20);
+    let gate = Arc::new(Gate::new(Limits::default()));
+    Model::new(label, Backend::Http(OpenAiClient::new(cfg).unwrap()), gate, default_price(label))
+}
+
+fn agent_request() -> ChatRequest {
+    ChatRequest {
+        messages: vec![Message::system("You act."), Message::user("Goal: b1 on b2.\nObservation: b1 is clear.\nAction:")],
+        sampling: Sampling { max_tokens: Some(256), stop: vec!["\nObservation".into()], ..Sampling::default() },
+        n: 1,
+    }
+}
+
+#[tokio::test]
+async fn a_stream_without_usage_is_counted_and_marked_so() {
+    use learnact::llm::UsageSource;
+    let server = serve(vec![stream_without_usage(" Stack('b1', 'b2')", "stop"), stream_without_usage(" Stack('b1', 'b2')", "stop")]).await;
+    let gpt = http_model(&server.url, "openai/gpt-4o");
+    let answer = gpt.sample(&agent_request(), 0, &mut |_| {}).await.unwrap();
+    assert_eq!(answer.completion.text, " Stack('b1', 'b2')");
+    assert_eq!(answer.usage.source, UsageSource::Counted);
+    assert!(answer.usage.prompt_tokens > 10 && answer.usage.completion_tokens > 3, "{:?}", answer.usage);
+    assert!(answer.cost_usd > 0.0, "costs come from the counted tokens");
+    let body: serde_json::Value = serde_json::from_str(&server.seen.lock().unwrap()[0].body).unwrap();
+    assert_eq!(body["stream_options"]["include_usage"], true);
+    assert_eq!((body["max_tokens"].as_u64(), body["stop"][0].as_str()), (Some(256), Some("\nObservation")));
+
+    let local = http_model(&server.url, "local-llama");
+    let answer = local.sample(&agent_request(), 0, &mut |_| {}).await.unwrap();
+    assert_eq!(answer.usage.source, UsageSource::Estimated, "no tokenizer is known for this name");
+    assert!(answer.usage.prompt_tokens > 0 && answer.usage.completion_tokens > 0);
+}
+
+#[tokio::test]
+async fn reported_usage_is_kept_with_its_cached_tokens_and_a_cut_reply_says_so() {
+    use learnact::llm::UsageSource;
+    let usage = serde_json::json!({"choices": [], "usage": {"prompt_tokens": 40, "completion_tokens": 256, "prompt_tokens_details": {"cached_tokens": 32}}}).to_string();
+    let cut = Reply::Stream { events: vec![delta(0, " Stack('b1', 'b2')\nObs"), finish(0, "length"), usage, "[DONE]".into()], stall: false };
+    let server = serve(vec![cut]).await;
+    let answer = http_model(&server.url, "openai/gpt-4o").sample(&agent_request(), 0, &mut |_| {}).await.unwrap();
+    assert_eq!(answer.usage.source, UsageSource::Reported);
+    assert_eq!((answer.usage.prompt_tokens, answer.usage.completion_tokens, answer.usage.cached_prompt_tokens), (40, 256, 32));
+    assert_eq!(answer.completion.finish_reason.as_deref(), Some("length"));
+}
