@@ -371,6 +371,30 @@ mod tests {
     }
 
     #[test]
+    fn a_finished_call_from_an_older_log_loads_as_reported() {
+        let old = r#"{"seq":9,"time_ms":1,"type":"model_call_finished","call":4,"text":"hi","prompt_tokens":10,"completion_tokens":2,"cost_usd":0.0,"cached":false,"duration_ms":5}"#;
+        let back: EventRecord = serde_json::from_str(old).unwrap();
+        let Event::ModelCallFinished { usage_source, cached_prompt_tokens, finish_reason, .. } = &back.event else { panic!("{back:?}") };
+        assert_eq!((*usage_source, *cached_prompt_tokens, finish_reason.clone()), (UsageSource::Reported, 0, None));
+        assert_eq!(serde_json::to_string(&back).unwrap(), old, "reported figures are written as before");
+        let counted = Event::ModelCallFinished {
+            call: 4,
+            text: "hi".into(),
+            prompt_tokens: 10,
+            completion_tokens: 2,
+            cost_usd: 0.0,
+            cached: false,
+            duration_ms: 5,
+            usage_source: UsageSource::Counted,
+            cached_prompt_tokens: 3,
+            finish_reason: Some("length".into()),
+        };
+        let line = serde_json::to_string(&counted).unwrap();
+        assert!(line.contains(r#""usage_source":"counted","cached_prompt_tokens":3,"finish_reason":"length""#), "{line}");
+        assert_eq!(serde_json::from_str::<Event>(&line).unwrap(), counted);
+    }
+
+    #[test]
     fn review_decisions_are_tagged() {
         let edit = ReviewDecision::Edit { text: "def f():\n    pass\n".into() };
         let json = serde_json::to_string(&edit).unwrap();

@@ -443,6 +443,21 @@ mod tests {
     }
 
     #[test]
+    fn counted_figures_are_marked_in_the_results() {
+        use super::super::events::{Phase, PhaseUsage};
+        let told = PhaseUsage { phase: Phase::Create, calls: 2, prompt_tokens: 100, completion_tokens: 20, cost_usd: 0.01, cached_prompt_tokens: 64, ..PhaseUsage::default() };
+        let counted = PhaseUsage { phase: Phase::Solve, calls: 3, prompt_tokens: 300, completion_tokens: 9, counted_calls: 3, truncated_calls: 1, ..PhaseUsage::default() };
+        let r = Results { usage: vec![told, counted], ..Results::default() };
+        let md = results_markdown(&r);
+        assert!(md.contains("| create | 2 | 100 | 20 | 0.0100 |") && md.contains("| solve | 3 | ~300 | ~9 | ~0.0000 |"), "{md}");
+        assert!(md.contains("no token figures for 3 of 5 calls; they were counted here, with the model's tokenizer."), "{md}");
+        assert!(md.contains("64 prompt tokens were answered") && md.contains("1 replies were cut"), "{md}");
+        // results.json written before these fields existed still loads.
+        let old: PhaseUsage = serde_json::from_str(r#"{"phase":"solve","calls":1,"prompt_tokens":5,"completion_tokens":1,"cost_usd":0.0}"#).unwrap();
+        assert_eq!((old.counted_calls, old.cached_prompt_tokens), (0, 0));
+    }
+
+    #[test]
     fn run_ids_sort_by_time() {
         assert_eq!(civil_from_unix(0), (1970, 1, 1, 0, 0, 0));
         assert_eq!(civil_from_unix(1_797_157_000).0, 2026);
