@@ -255,7 +255,28 @@ pub fn results_markdown(r: &Results) -> String {
     if !r.usage.is_empty() {
         out.push_str("\n| phase | model calls | prompt tokens | completion tokens | cost (USD) |\n|---|---|---|---|---|\n");
         for u in &r.usage {
-            out.push_str(&format!("| {:?} | {} | {} | {} | {:.4} |\n", u.phase, u.calls, u.prompt_tokens, u.completion_tokens, u.cost_usd).to_lowercase());
+            let m = if u.counted_calls > 0 { "~" } else { "" };
+            out.push_str(&format!("| {:?} | {} | {m}{} | {m}{} | {m}{:.4} |\n", u.phase, u.calls, u.prompt_tokens, u.completion_tokens, u.cost_usd).to_lowercase());
+        }
+        let sum = |f: fn(&super::events::PhaseUsage) -> u64| r.usage.iter().map(f).sum::<u64>();
+        let (calls, counted, estimated) = (sum(|u| u.calls), sum(|u| u.counted_calls), sum(|u| u.estimated_calls));
+        if counted > 0 {
+            let how = if estimated == counted {
+                "estimated at four characters a token".to_string()
+            } else if estimated > 0 {
+                format!("{estimated} of them estimated at four characters a token, the rest with the model's tokenizer")
+            } else {
+                "with the model's tokenizer".to_string()
+            };
+            out.push_str(&format!("\n~ counted, not reported: the server gave no token figures for {counted} of {calls} calls; they were counted here, {how}.\n"));
+        }
+        let cached = sum(|u| u.cached_prompt_tokens);
+        if cached > 0 {
+            out.push_str(&format!("\n{cached} prompt tokens were answered from the servers' prompt caches.\n"));
+        }
+        let cut = sum(|u| u.truncated_calls);
+        if cut > 0 {
+            out.push_str(&format!("\n{cut} replies were cut at their token limit.\n"));
         }
     }
     out
@@ -419,6 +440,21 @@ mod tests {
         assert_eq!(dir.read_results().unwrap(), r);
         let md = fs::read_to_string(dir.path.join("results.md")).unwrap();
         assert!(md.contains("agent model: scripted") && md.contains("| p01 | yes | 1.00 | 4 | 4 |"), "{md}");
+    }
+
+    #[test]
+    fn counted_figures_are_marked_in_the_results() {
+        use super::super::events::{Phase, PhaseUsage};
+        let told = PhaseUsage { phase: Phase::Create, calls: 2, prompt_tokens: 100, completion_tokens: 20, cost_usd: 0.01, cached_prompt_tokens: 64, ..PhaseUsage::default() };
+        let counted = PhaseUsage { phase: Phase::Solve, calls: 3, prompt_tokens: 300, completion_tokens: 9, counted_calls: 3, truncated_calls: 1, ..PhaseUsage::default() };
+        let r = Results { usage: vec![told, counted], ..Results::default() };
+        let md = results_markdown(&r);
+        assert!(md.contains("| create | 2 | 100 | 20 | 0.0100 |") && md.contains("| solve | 3 | ~300 | ~9 | ~0.0000 |"), "{md}");
+        assert!(md.contains("no token figures for 3 of 5 calls; they were counted here, with the model's tokenizer."), "{md}");
+        assert!(md.contains("64 prompt tokens were answered") && md.contains("1 replies were cut"), "{md}");
+        // results.json written before these fields existed still loads.
+        let old: PhaseUsage = serde_json::from_str(r#"{"phase":"solve","calls":1,"prompt_tokens":5,"completion_tokens":1,"cost_usd":0.0}"#).unwrap();
+        assert_eq!((old.counted_calls, old.cached_prompt_tokens), (0, 0));
     }
 
     #[test]
