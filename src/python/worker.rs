@@ -1,7 +1,7 @@
 //! The worker process that hosts the sandbox interpreter, and the parent's handle on it. The
 //! worker is this same binary started with a hidden subcommand; it limits its own address
-//! space, file creation and open files before it runs any learned code, and the parent kills it
-//! when a call overruns. Messages are JSON lines on the worker's stdin and stdout; every basic
+//! space, file creation and open files, and filters its own system calls, before it runs any
+//! learned code, and the parent kills it when a call overruns. Messages are JSON lines on the worker's stdin and stdout; every basic
 //! action the learned code calls is a round trip to the parent, which owns the environment.
 
 use std::cell::RefCell;
@@ -343,6 +343,20 @@ fn set_limit(resource: libc::__rlimit_resource_t, value: u64) {
     }
 }
 
+/// Locks the calling process down as a worker, once its interpreter is set up: resource limits
+/// (address space, CPU time, no file creation, few descriptors, no core dumps), an exit when the
+/// parent is gone, and last the system-call filter (see `seccomp`). Irreversible. The worker
+/// calls this before it reports `Ready`, and the sandbox tests' probe calls exactly this, so
+/// what they find refused is what the worker is refused.
+///
+/// Fails when the filter cannot be installed (a kernel without seccomp filters, or before 3.17
+/// without TSYNC); the worker then refuses to run rather than run learned code unfiltered. On
+/// platforms without seccomp the filter is a no-op and this cannot fail.
+pub fn lock_down(memory_mb: u64) -> Result<(), String> {
+    confine(memory_mb);
+    super::seccomp::install()
+}
+
 /// Limits the worker itself: address space (memory budget on top of what the interpreter
 /// already uses), no file creation, no new file descriptors, no core dumps.
 fn confine(memory_mb: u64) {
@@ -351,6 +365,7 @@ fn confine(memory_mb: u64) {
     }
     // Never more than an hour of CPU in all, whatever the parent does.
     set_limit(libc::RLIMIT_CPU, 3600);
+    // Started before the filter, which allows no new processes but still allows new threads.
     exit_with_parent();
     set_limit(libc::RLIMIT_FSIZE, 0);
     set_limit(libc::RLIMIT_CORE, 0);
@@ -387,7 +402,10 @@ fn serve() -> i32 {
             return 70;
         }
     };
-    confine(memory_mb);
+    if let Err(e) = lock_down(memory_mb) {
+        eprintln!("sandbox refused to start: {e}");
+        return 71;
+    }
     io.borrow_mut().write(&FromWorker::Ready);
     loop {
         let Some(msg) = io.borrow_mut().read() else { return 0 };
