@@ -260,3 +260,115 @@ fn printed_output_is_truncated_at_its_budget() {
     assert!(out.valid, "{}", out.observation);
     assert_eq!(out.output.len(), 4096);
 }
+
+// ---- the system-call filter ---------------------------------------------------------------
+
+/// The `Seccomp` and `Seccomp_filters` lines of a process's status.
+fn seccomp_status(pid: &str) -> (String, u32) {
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).unwrap();
+    let field = |name: &str| status.lines().find_map(|l| l.strip_prefix(name)).unwrap_or_default().trim().to_string();
+    (field("Seccomp:"), field("Seccomp_filters:").parse().unwrap_or(0))
+}
+
+#[test]
+#[cfg(target_os = "linux")]
+fn the_worker_runs_under_a_system_call_filter() {
+    let mut rt = runtime(Dialect::Clean);
+    rt.load(GOOD).unwrap();
+    assert!(rt.execute("lift('b1')").valid);
+    let pid = rt.worker_pid().expect("a worker is running").to_string();
+    let (mode, filters) = seccomp_status(&pid);
+    let (_, ours) = seccomp_status("self");
+    assert_eq!(mode, "2", "the worker is in seccomp filter mode");
+    // Counted against this process, in case the test itself runs under a container's filter.
+    assert!(filters >= ours + 2, "the worker has its own two filters on top of ours ({filters} vs {ours})");
+    // And it still works normally afterwards, across episodes.
+    for _ in 0..3 {
+        rt.reset();
+        let out = rt.execute("lift('b1')");
+        assert!(out.valid && out.substeps.len() == 1, "{}", out.observation);
+    }
+    assert_eq!(rt.restarts(), 0);
+}
+
+/// Set in the probe's environment: the directory it tries to write into.
+const PROBE_DIR: &str = "LEARNACT_SANDBOX_PROBE_DIR";
+const PROBE_MARK: &str = "PROBE ";
+
+/// The probe: locks this process down exactly as a worker is locked down, tries what a flaw in
+/// the interpreter would try, prints the errno of each attempt (0 when it succeeded) as JSON
+/// and ends the process. Runs in a child started by the test below, never in the test process.
+#[cfg(target_os = "linux")]
+fn probe(dir: std::path::PathBuf) -> ! {
+    use std::ffi::CString;
+    let errno = |ok: bool| if ok { 0 } else { std::io::Error::last_os_error().raw_os_error().unwrap_or(-1) };
+    let target = CString::new(dir.join("written").into_os_string().into_encoded_bytes()).unwrap();
+    let exe = CString::new("/bin/true").unwrap();
+    let mut results = serde_json::Map::new();
+    if let Err(e) = learnact::python::worker::lock_down(128) {
+        println!("{PROBE_MARK}{}", serde_json::json!({ "lock_down": e }));
+        unsafe { libc::_exit(3) };
+    }
+    let mut record = |name: &str, errno: i32| {
+        results.insert(name.to_string(), errno.into());
+    };
+    // SAFETY (all below): plain system calls with valid arguments; a child that a fork might
+    // create leaves at once without touching the parent's state.
+    unsafe {
+        let fd = libc::socket(libc::AF_INET, libc::SOCK_STREAM, 0);
+        record("socket", errno(fd >= 0));
+        let mut pair = [0; 2];
+        record("socketpair", errno(libc::socketpair(libc::AF_UNIX, libc::SOCK_STREAM, 0, pair.as_mut_ptr()) == 0));
+        let pid = libc::fork();
+        if pid == 0 {
+            libc::_exit(0);
+        }
+        record("fork", errno(pid > 0));
+        let fd = libc::open(target.as_ptr(), libc::O_WRONLY | libc::O_CREAT | libc::O_TRUNC, 0o600);
+        record("open_for_writing", errno(fd >= 0));
+        let fd = libc::open(c"/etc/passwd".as_ptr(), libc::O_RDONLY);
+        record("open_for_reading", errno(fd >= 0));
+        record("ptrace_traceme", errno(libc::ptrace(libc::PTRACE_TRACEME, 0, 0, 0) == 0));
+        record("kill_parent", errno(libc::kill(libc::getppid(), 0) == 0));
+        let argv = [exe.as_ptr(), std::ptr::null()];
+        let envp = [std::ptr::null()];
+        record("execve", errno(libc::execve(exe.as_ptr(), argv.as_ptr(), envp.as_ptr()) == 0));
+    }
+    // Threads are still allowed (glibc's clone3 falls back to clone with CLONE_THREAD).
+    let thread = std::thread::spawn(|| 7).join().map(|n| n == 7).unwrap_or(false);
+    results.insert("thread".into(), thread.into());
+    println!("{PROBE_MARK}{}", serde_json::Value::Object(results));
+    // SAFETY: ends the process without running the test harness any further.
+    unsafe { libc::_exit(0) }
+}
+
+/// Runs the probe in a child process: this test binary itself, started again on this one test
+/// with the probe's directory in its environment. The probe is compiled only into the tests,
+/// and is always built from the same source as the library it locks down.
+#[test]
+#[cfg(target_os = "linux")]
+fn a_locked_down_worker_is_refused_sockets_processes_writes_and_ptrace() {
+    if let Some(dir) = std::env::var_os(PROBE_DIR) {
+        probe(dir.into());
+    }
+    let dir = std::env::temp_dir().join(format!("learnact-probe-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let name = format!("{}::a_locked_down_worker_is_refused_sockets_processes_writes_and_ptrace", module_path!().split_once("::").map_or("", |(_, m)| m));
+    let out = std::process::Command::new(std::env::current_exe().unwrap())
+        .args([name.as_str(), "--exact", "--nocapture", "--test-threads=1"])
+        .env(PROBE_DIR, &dir)
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let line = stdout.lines().find_map(|l| l.strip_prefix(PROBE_MARK)).unwrap_or_else(|| {
+        panic!("the probe printed no result ({}): {stdout}\n{}", out.status, String::from_utf8_lossy(&out.stderr))
+    });
+    let results: serde_json::Value = serde_json::from_str(line).unwrap();
+    assert!(out.status.success(), "{}: {results}", out.status);
+    for call in ["socket", "socketpair", "fork", "open_for_writing", "open_for_reading", "ptrace_traceme", "kill_parent", "execve"] {
+        assert_eq!(results[call], libc::EPERM, "{call} should fail with EPERM: {results}");
+    }
+    assert_eq!(results["thread"], true, "threads still start: {results}");
+    assert!(!dir.join("written").exists(), "the probe created a file");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
