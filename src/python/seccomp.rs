@@ -40,8 +40,15 @@ mod imp {
     use seccompiler::{BpfProgram, SeccompAction, SeccompCmpArgLen, SeccompCmpOp, SeccompCondition, SeccompFilter, SeccompRule};
 
     /// Calls allowed whatever their arguments: memory, time, signals of the process itself,
-    /// I/O on descriptors it already has, and ending. Found by tracing the worker through the
-    /// sandbox test suite (`strace -f`), not guessed; keep it that way when it grows.
+    /// I/O on descriptors it already has, and ending. Found by tracing a worker (`strace -f`)
+    /// through ordinary calls, errors, recursion, a timeout and a memory bomb, and a thread
+    /// started after the lock-down; the few not seen there (vectored I/O, other clocks and
+    /// sleeps, signal return and restart) are of the same kind as calls that were.
+    ///
+    /// Not here, so refused: every `open`, even read-only. The worker opens nothing once it is
+    /// set up; only rustpython's tracebacks try to read the learned code's "file" from the
+    /// working directory, and a refused open reads as a missing file to them. So is the
+    /// backtrace Rust prints when an allocation fails, which is not needed to classify it.
     const ALWAYS: &[i64] = &[
         // The pipes to the parent (and stderr).
         libc::SYS_read,
@@ -143,12 +150,20 @@ mod imp {
         // Signals only to this process itself: `abort` after a failed allocation raises
         // SIGABRT with tgkill, which is how the parent learns the memory budget was hit.
         rules.insert(libc::SYS_tgkill, vec![rule(vec![cond(0, SeccompCmpOp::Eq, me)?])?]);
-        rules.insert(libc::SYS_kill, vec![rule(vec![cond(0, SeccompCmpOp::Eq, me)?])?]);
-        // Naming a thread is harmless; every other prctl (dumpable, no-new-privs games, ...) is not
-        // needed.
-        rules.insert(libc::SYS_prctl, vec![rule(vec![cond(0, SeccompCmpOp::Eq, libc::PR_SET_NAME as u64)?])?]);
         let filter = SeccompFilter::new(rules, SeccompAction::Errno(libc::EPERM as u32), SeccompAction::Allow, arch()?)
             .map_err(|e| e.to_string())?;
         filter.try_into().map_err(|e: seccompiler::BackendError| e.to_string())
+    }
+}
+
+#[cfg(all(test, target_os = "linux", any(target_arch = "x86_64", target_arch = "aarch64", target_arch = "riscv64")))]
+mod tests {
+    #[test]
+    fn the_filters_build_for_this_architecture() {
+        // Building is checked here; installing is irreversible, so the integration tests do it
+        // in child processes (the worker, and a probe).
+        let programs = super::imp::programs().unwrap();
+        assert_eq!(programs.len(), 2);
+        assert!(programs.iter().all(|p| !p.is_empty() && p.len() < 4096), "within the kernel's BPF length limit");
     }
 }

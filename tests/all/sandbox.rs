@@ -218,7 +218,8 @@ fn memory_stays_flat_over_many_episodes() {
     let run = |rt: &mut ActionRuntime, n: usize| {
         for _ in 0..n {
             rt.reset();
-            assert!(rt.execute("cycle('b1')").valid);
+            let out = rt.execute("cycle('b1')");
+            assert!(out.valid, "{:?}: {}", out.error, out.observation);
         }
     };
     run(&mut rt, 500);
@@ -306,7 +307,7 @@ fn probe(dir: std::path::PathBuf) -> ! {
     let exe = CString::new("/bin/true").unwrap();
     let mut results = serde_json::Map::new();
     if let Err(e) = learnact::python::worker::lock_down(128) {
-        println!("{PROBE_MARK}{}", serde_json::json!({ "lock_down": e }));
+        println!("\n{PROBE_MARK}{}", serde_json::json!({ "lock_down": e }));
         unsafe { libc::_exit(3) };
     }
     let mut record = |name: &str, errno: i32| {
@@ -337,7 +338,8 @@ fn probe(dir: std::path::PathBuf) -> ! {
     // Threads are still allowed (glibc's clone3 falls back to clone with CLONE_THREAD).
     let thread = std::thread::spawn(|| 7).join().map(|n| n == 7).unwrap_or(false);
     results.insert("thread".into(), thread.into());
-    println!("{PROBE_MARK}{}", serde_json::Value::Object(results));
+    // On a line of its own: the test harness has already printed the test's name.
+    println!("\n{PROBE_MARK}{}", serde_json::Value::Object(results));
     // SAFETY: ends the process without running the test harness any further.
     unsafe { libc::_exit(0) }
 }
@@ -360,7 +362,7 @@ fn a_locked_down_worker_is_refused_sockets_processes_writes_and_ptrace() {
         .output()
         .unwrap();
     let stdout = String::from_utf8_lossy(&out.stdout);
-    let line = stdout.lines().find_map(|l| l.strip_prefix(PROBE_MARK)).unwrap_or_else(|| {
+    let line = stdout.lines().find_map(|l| l.split_once(PROBE_MARK).map(|(_, json)| json)).unwrap_or_else(|| {
         panic!("the probe printed no result ({}): {stdout}\n{}", out.status, String::from_utf8_lossy(&out.stderr))
     });
     let results: serde_json::Value = serde_json::from_str(line).unwrap();
