@@ -208,7 +208,12 @@ fn printed_output_and_return_values_are_reported() {
 
 #[test]
 fn memory_stays_flat_over_many_episodes() {
-    let mut rt = runtime(Dialect::Clean);
+    // Ten thousand calls that must all succeed: a budget far above any scheduling delay of a
+    // loaded machine, so one slow call is never taken for an overrun.
+    let opened = catalog::open(&Selection { env: Some("blockworld".into()), problem: Some("p01".into()), dialect: Dialect::Clean, ..Default::default() }).unwrap();
+    let patient = RuntimeConfig { budget: Budget { wall_ms: 30_000, ..config().budget }, ..config() };
+    let mut rt = ActionRuntime::new(opened.environment(), Dialect::Clean, patient);
+    rt.reset();
     rt.load("def cycle(block):\n    Pickup(block)\n    Putdown(block)\n    return [block] * 10\n").unwrap();
     let rss = |rt: &ActionRuntime| -> u64 {
         let pid = rt.worker_pid().expect("a worker is running");
