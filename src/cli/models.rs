@@ -35,6 +35,10 @@ pub struct ModelArgs {
     /// A configuration file instead of $XDG_CONFIG_HOME/learnact/config.toml.
     #[arg(long)]
     pub config: Option<std::path::PathBuf>,
+    /// Requests under way at once per endpoint and key (overrides `[limits] max_concurrent`);
+    /// 1 for servers that serve one request at a time, such as llama-cpp-python's.
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    pub max_concurrent: Option<u64>,
     /// Most tokens of one agent reply (default 256: a turn is one line).
     #[arg(long, value_name = "N")]
     pub agent_max_tokens: Option<u32>,
@@ -83,7 +87,11 @@ fn env_var(k: &str) -> Option<String> {
 }
 
 pub fn load_config(args: &ModelArgs) -> Result<FileConfig> {
-    Ok(FileConfig::load(args.config.as_deref(), &env_var)?)
+    let mut file = FileConfig::load(args.config.as_deref(), &env_var)?;
+    if let Some(n) = args.max_concurrent {
+        file.limits.max_concurrent = n as usize;
+    }
+    Ok(file)
 }
 
 /// The agent's and the learner's choices from flags, environment and file.

@@ -205,6 +205,7 @@ pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool) 
                 let names: Vec<&str> = library.actions.iter().map(|a| a.name.as_str()).collect();
                 format!("  adopted v{version} (iteration {iteration}, candidate {candidate}): {}", names.join(", "))
             }
+            Event::ErrorCaseSelected { function, info, .. } if function.is_empty() => format!("  error case (a basic action): {info}"),
             Event::ErrorCaseSelected { function, info, .. } => format!("  error case: {function}: {info}"),
             Event::ProposalDiscarded { candidate, reason, .. } => format!("  proposal {candidate} discarded: {reason}"),
             Event::ReviewDecided { decision, reviewer, .. } => format!("  review: {reviewer} {}.", decision.sentence()),

@@ -27,6 +27,14 @@ struct CreateContext<'a> {
 }
 
 #[derive(Serialize)]
+struct ReviseContext<'a> {
+    problem: &'a str,
+    kind: &'a str,
+    name: &'a str,
+    action_example: &'a str,
+}
+
+#[derive(Serialize)]
 struct FixContext<'a> {
     error: &'a str,
 }
@@ -171,11 +179,27 @@ async fn propose(ctx: &Context, iteration: u32, k: u32, incumbent: &Library, epi
     let first = ctx
         .ask(ModelRole::Learner, &format!("learn #{k}"), &format!("{scope}/try/0"), messages.clone(), Some(ctx.settings.sample_temperature), k)
         .await?;
-    let improvement = match parse_improvement(&first) {
-        Ok(i) => i,
-        Err(reason) => {
-            ctx.emit(Event::ProposalDiscarded { iteration, candidate: k, reason: format!("unreadable answer: {reason}"), reply: first })?;
-            return Ok(None);
+    // An answer that cannot be read is asked for again with the reason, up to the code tries,
+    // as a failed code check is; the conversation that follows is the one that was read.
+    let mut first = first;
+    let mut messages = messages;
+    let mut tries = 1;
+    let improvement = loop {
+        match parse_improvement(&first) {
+            Ok(i) => break i,
+            Err(reason) if tries < ctx.settings.code_tries.max(1) => {
+                let revise = render(Template::Revise, &ReviseContext { problem: &reason, kind: "improvement", name: "", action_example: &ctx.parts.action_example }).map_err(setup)?;
+                messages.push(Message::assistant(first));
+                messages.push(Message::user(revise));
+                first = ctx
+                    .ask(ModelRole::Learner, &format!("learn #{k} again"), &format!("{scope}/read/{tries}"), messages.clone(), Some(ctx.settings.sample_temperature), k)
+                    .await?;
+                tries += 1;
+            }
+            Err(reason) => {
+                ctx.emit(Event::ProposalDiscarded { iteration, candidate: k, reason: format!("unreadable answer after {tries} tries: {reason}"), reply: first })?;
+                return Ok(None);
+            }
         }
     };
     let failed_case = if case.function.is_empty() {

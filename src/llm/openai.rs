@@ -163,6 +163,12 @@ impl StreamState {
         if !self.done && self.finish.iter().any(Option::is_none) {
             return Err(LlmError::BadResponse("the stream ended before the answer was complete".into()));
         }
+        // llama-cpp-python's server ends a stream this way when another request takes the model
+        // from it: a role chunk, then [DONE], with neither text nor a finish reason. That is no
+        // answer, not an empty one.
+        if self.texts.iter().zip(&self.finish).any(|(t, f)| t.is_empty() && f.is_none()) {
+            return Err(LlmError::BadResponse("the stream ended with no text and no finish reason (the server may have given the model to another request; --max-concurrent 1 avoids that)".into()));
+        }
         completions(self.texts.into_iter().zip(self.finish).collect(), self.usage)
     }
 }

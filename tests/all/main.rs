@@ -14,6 +14,7 @@ mod llm_fakellm;
 mod llm_http;
 mod prompts;
 mod real_replies;
+mod reply_corpus;
 mod review_gate;
 mod sandbox;
 mod shipped_envs;

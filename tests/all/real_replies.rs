@@ -1,12 +1,13 @@
 //! A whole learning run over real model replies: a fixture recorded from SmolLM2-135M behind
 //! llama-cpp-python's server (`tests/data/real-replies/`, made with its `extract.py`), served by
 //! a small server of ours that answers each request with a recorded reply of the same kind
-//! (creation, description, usage example, ActionLearn, their follow-ups, agent turns) and, like
+//! (creation, description, usage example, ActionLearn, their follow-ups, agent turns), in turn, and, like
 //! that server, sends no usage figures in streams. The run must finish with nothing unusable
 //! adopted: no undefined names, descriptions that are prose, usage examples that are
 //! trajectories, and token counts on every call.
 
-use std::collections::HashSet;
+use std::collections::{HashMap, HashSet};
+use std::sync::{Arc, Mutex};
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::{TcpListener, TcpStream};
 use std::path::Path;
@@ -47,22 +48,23 @@ fn fixture(name: &str) -> Vec<(String, String)> {
         .collect()
 }
 
-/// The reply for a request: one of the recorded replies of its kind (the first kind that has
-/// any of `kind`, its base kind, `agent`), chosen by a digest of the request so that the same
-/// request always gets the same reply whatever order the engine sends them in.
-fn choose<'a>(replies: &'a [(String, String)], kind: &str, body: &str) -> &'a str {
+/// The reply for a request: the next recorded reply of its kind, in turn (the first kind that
+/// has any of `kind`, its base kind, `agent`), so that every reply of a kind gets used.
+fn choose<'a>(replies: &'a [(String, String)], kind: &str, turns: &Mutex<HashMap<String, usize>>) -> &'a str {
     let base = kind.trim_end_matches("-again");
     for k in [kind, base, "agent"] {
         let of_kind: Vec<&str> = replies.iter().filter(|(rk, _)| rk == k).map(|(_, r)| r.as_str()).collect();
         if !of_kind.is_empty() {
-            let digest = body.bytes().fold(0xcbf29ce484222325u64, |h, b| (h ^ u64::from(b)).wrapping_mul(0x100000001b3));
-            return of_kind[(digest % of_kind.len() as u64) as usize];
+            let mut turns = turns.lock().unwrap_or_else(|p| p.into_inner());
+            let turn = turns.entry(k.to_string()).or_insert(0);
+            *turn += 1;
+            return of_kind[(*turn - 1) % of_kind.len()];
         }
     }
     ""
 }
 
-fn handle(mut sock: TcpStream, replies: &[(String, String)]) {
+fn handle(mut sock: TcpStream, replies: &[(String, String)], turns: &Mutex<HashMap<String, usize>>) {
     let mut reader = BufReader::new(sock.try_clone().expect("a socket"));
     let mut length = 0usize;
     loop {
@@ -84,7 +86,7 @@ fn handle(mut sock: TcpStream, replies: &[(String, String)]) {
     let body = String::from_utf8_lossy(&body).to_string();
     let request: Value = serde_json::from_str(&body).unwrap_or(Value::Null);
     let messages = request["messages"].as_array().cloned().unwrap_or_default();
-    let reply = choose(replies, &kind_of(&messages), &body);
+    let reply = choose(replies, &kind_of(&messages), turns);
     let stream = request["stream"].as_bool().unwrap_or(false);
     let out = if stream {
         // As llama-cpp-python streams: chunks of text, a finish reason, no usage at all.
@@ -108,11 +110,12 @@ fn handle(mut sock: TcpStream, replies: &[(String, String)]) {
 fn serve(replies: Vec<(String, String)>) -> String {
     let listener = TcpListener::bind("127.0.0.1:0").expect("a free port");
     let url = format!("http://{}/v1", listener.local_addr().expect("an address"));
-    let replies = std::sync::Arc::new(replies);
+    let replies = Arc::new(replies);
+    let turns = Arc::new(Mutex::new(HashMap::new()));
     std::thread::spawn(move || {
         for sock in listener.incoming().flatten() {
-            let replies = replies.clone();
-            std::thread::spawn(move || handle(sock, &replies));
+            let (replies, turns) = (replies.clone(), turns.clone());
+            std::thread::spawn(move || handle(sock, &replies, &turns));
         }
     });
     url
@@ -131,10 +134,10 @@ fn the_fixture_covers_every_kind_of_reply_the_issue_lists() {
     }
 }
 
-#[test]
-fn a_run_over_real_replies_finishes_and_adopts_nothing_unusable() {
-    let url = serve(fixture("smollm2.jsonl"));
-    let dir = std::env::temp_dir().join(format!("learnact-real-replies-{}", std::process::id()));
+/// Runs a training against `replies` and checks what the issue asks of it.
+fn run_and_check(replies: Vec<(String, String)>, tag: &str) -> Vec<Value> {
+    let url = serve(replies);
+    let dir = std::env::temp_dir().join(format!("learnact-real-replies-{tag}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     let out = Command::new(env!("CARGO_BIN_EXE_learnact"))
         .args(["train", "--env", "blockworld", "--model", "smollm2", "--base-url", &url, "--samples", "2", "--iterations", "1"])
@@ -166,7 +169,10 @@ fn a_run_over_real_replies_finishes_and_adopts_nothing_unusable() {
         assert!(usage.is_empty() || usage_problem(usage).is_none(), "an adopted usage example is not a trajectory: {usage:?}");
     }
     for e in log.iter().filter(|e| e["type"] == "model_call_finished") {
-        assert!(e["prompt_tokens"].as_u64().unwrap_or(0) > 0 && e["completion_tokens"].as_u64().unwrap_or(0) > 0, "a call without token counts: {e}");
+        // The fixture holds real empty replies; only those may count no completion tokens.
+        let empty = e["text"].as_str().is_some_and(str::is_empty);
+        assert!(e["prompt_tokens"].as_u64().unwrap_or(0) > 0 && (empty || e["completion_tokens"].as_u64().unwrap_or(0) > 0), "a call without token counts: {e}");
+        assert_ne!(e["usage_source"], "reported", "the server reported nothing, so the figures are marked as counted: {e}");
     }
     for e in log.iter().filter(|e| e["type"] == "episode_step") {
         assert!(e["action"] != "Action: " && e["action"] != "Action: ```", "a turn without an action was recorded as one: {e}");
@@ -176,4 +182,52 @@ fn a_run_over_real_replies_finishes_and_adopts_nothing_unusable() {
         assert!(log.iter().any(|e| e["type"] == "phase_started" && e["phase"] == "learn"), "a failed training episode makes the learner try to improve");
     }
     let _ = std::fs::remove_dir_all(&dir);
+    log
+}
+
+/// The local model never wrote code that passes the check, so creation fails and the run goes
+/// on with the basic actions, as a run with Qwen and one sample did in the issue.
+#[test]
+fn a_run_over_real_replies_finishes_and_adopts_nothing_unusable() {
+    let log = run_and_check(fixture("smollm2.jsonl"), "smollm2");
+    assert!(log.iter().any(|e| e["type"] == "notice" && e["message"].as_str().unwrap_or("").contains("basic actions only")), "the log says creation failed");
+}
+
+/// With one creation reply that passes the check (written in a chat model's habits), the real
+/// descriptions and usage examples of the local model (code where prose was asked) meet their
+/// checks: asked again, then replaced by a description from the code, and the usage left out.
+#[test]
+fn real_descriptions_and_usage_examples_are_checked_before_they_are_adopted() {
+    let mut replies = fixture("smollm2.jsonl");
+    replies.retain(|(k, _)| !k.starts_with("create"));
+    replies.extend(fixture("realistic.jsonl"));
+    let log = run_and_check(replies, "described");
+    let adopted: Vec<&Value> = log.iter().filter(|e| e["type"] == "library_adopted").collect();
+    assert!(adopted.iter().any(|e| e["library"]["actions"].as_array().is_some_and(|a| !a.is_empty())), "a library with functions was adopted");
+    let fed_back = log.iter().filter(|e| e["type"] == "model_call_started").any(|e| e["messages"].to_string().contains("uses 'is_on_table'"));
+    assert!(fed_back, "the undefined helper was caught by the name check and fed back to the learner");
+}
+
+/// A tiny training against any OpenAI-compatible server, for checking a setup by hand:
+/// `LEARNACT_LIVE_BASE_URL=http://127.0.0.1:8766/v1 LEARNACT_LIVE_MODEL=smollm2 cargo test --test all live -- --ignored`.
+#[test]
+#[ignore = "opt-in: set LEARNACT_LIVE_BASE_URL and LEARNACT_LIVE_MODEL and run with --ignored"]
+fn a_tiny_training_against_a_live_server() {
+    let url = std::env::var("LEARNACT_LIVE_BASE_URL").expect("LEARNACT_LIVE_BASE_URL names the server, e.g. http://127.0.0.1:8766/v1");
+    let model = std::env::var("LEARNACT_LIVE_MODEL").expect("LEARNACT_LIVE_MODEL names the model the server serves");
+    let dir = std::env::temp_dir().join(format!("learnact-live-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let out = Command::new(env!("CARGO_BIN_EXE_learnact"))
+        .args(["train", "--env", "blockworld", "--model", &model, "--base-url", &url, "--samples", "1", "--iterations", "1"])
+        .args(["--train", "p04", "--test", "p01", "--max-steps", "4", "--max-concurrent", "1", "--headless", "--run-dir"])
+        .arg(&dir)
+        .stdin(Stdio::null())
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let log = events(&dir);
+    assert!(log.iter().any(|e| e["type"] == "run_finished"), "the run finished");
+    for e in log.iter().filter(|e| e["type"] == "model_call_finished") {
+        assert!(e["prompt_tokens"].as_u64().unwrap_or(0) > 0, "a call without token counts: {e}");
+    }
 }
