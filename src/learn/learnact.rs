@@ -13,7 +13,7 @@ use crate::run::events::{Event, Library, ModelRole, Phase, ProposalKind, ReviewR
 use super::context::{setup, Context, EngineError};
 use super::episode::{run_episode, EpisodeRecord, EpisodeSpec};
 use super::gate::review;
-use super::library::{describe, merge, validate};
+use super::library::{describe, merge, validate, ReviseContext};
 use super::proposal::{code_blocks, parse_improvement, ImproveKind};
 use super::review::ReviewMode;
 use super::score::{best, score, select_basic_error_case, select_error_case, ErrorCase, Score};
@@ -24,14 +24,6 @@ struct CreateContext<'a> {
     example: &'a str,
     action_example: &'a str,
     function_example: &'a str,
-}
-
-#[derive(Serialize)]
-struct ReviseContext<'a> {
-    problem: &'a str,
-    kind: &'a str,
-    name: &'a str,
-    action_example: &'a str,
 }
 
 #[derive(Serialize)]

@@ -168,12 +168,14 @@ pub fn usage_problem(reply: &str) -> Option<String> {
     actions.iter().find(|a| a.contains('(') && parse_call(a).is_err()).map(|a| format!("the action `{a}` is not one call with literal arguments"))
 }
 
+/// What `prompts/revise.j2` needs to ask again after an unusable answer.
 #[derive(Serialize)]
-struct ReviseContext<'a> {
-    problem: &'a str,
-    kind: &'a str,
-    name: &'a str,
-    action_example: &'a str,
+pub(super) struct ReviseContext<'a> {
+    pub problem: &'a str,
+    /// `description`, `usage` or `improvement`.
+    pub kind: &'a str,
+    pub name: &'a str,
+    pub action_example: &'a str,
 }
 
 /// Asks once more after an unusable answer, with the reason. Returns the second answer.
