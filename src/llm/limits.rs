@@ -16,6 +16,10 @@ use super::config::Limits;
 /// Requests and tokens per minute over a sliding window, and a concurrency cap.
 pub struct Gate {
     slots: Semaphore,
+    /// Set once the endpoint is seen cutting one stream off for another: from then on its
+    /// requests go one at a time, under `solo`.
+    serial: std::sync::atomic::AtomicBool,
+    solo: tokio::sync::Mutex<()>,
     rpm: Option<u32>,
     tpm: Option<u64>,
     window: Mutex<VecDeque<(Instant, u64)>>,
@@ -23,7 +27,32 @@ pub struct Gate {
 
 impl Gate {
     pub fn new(limits: Limits) -> Gate {
-        Gate { slots: Semaphore::new(limits.max_concurrent.max(1)), rpm: limits.requests_per_minute, tpm: limits.tokens_per_minute, window: Mutex::new(VecDeque::new()) }
+        Gate {
+            slots: Semaphore::new(limits.max_concurrent.max(1)),
+            serial: std::sync::atomic::AtomicBool::new(false),
+            solo: tokio::sync::Mutex::new(()),
+            rpm: limits.requests_per_minute,
+            tpm: limits.tokens_per_minute,
+            window: Mutex::new(VecDeque::new()),
+        }
+    }
+
+    /// From now on, one request at a time.
+    pub fn make_serial(&self) {
+        self.serial.store(true, std::sync::atomic::Ordering::SeqCst);
+    }
+
+    pub fn is_serial(&self) -> bool {
+        self.serial.load(std::sync::atomic::Ordering::SeqCst)
+    }
+
+    /// Held for the whole of a request once the gate is serial; `None` otherwise.
+    pub async fn solo(&self) -> Option<tokio::sync::MutexGuard<'_, ()>> {
+        if self.is_serial() {
+            Some(self.solo.lock().await)
+        } else {
+            None
+        }
     }
 
     /// Waits for a free slot and for room in the last minute's budget for a request of about
@@ -120,5 +149,22 @@ mod tests {
         let other_host = shared_gate("http://limits-test:2/v1", Some("k1"), per_minute(5));
         assert!(Arc::ptr_eq(&a, &b));
         assert!(!Arc::ptr_eq(&a, &other_key) && !Arc::ptr_eq(&a, &other_host));
+    }
+}
+
+#[cfg(test)]
+mod serial_tests {
+    use super::*;
+
+    #[tokio::test]
+    async fn a_serial_gate_lets_one_request_through_at_a_time() {
+        let gate = Gate::new(Limits::default());
+        assert!(gate.solo().await.is_none(), "requests run side by side until told otherwise");
+        gate.make_serial();
+        let first = gate.solo().await;
+        assert!(first.is_some());
+        assert!(gate.solo.try_lock().is_err(), "a second request waits while the first holds the gate");
+        drop(first);
+        assert!(gate.solo().await.is_some());
     }
 }

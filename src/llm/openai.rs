@@ -107,6 +107,10 @@ fn parse_retry_after(headers: &reqwest::header::HeaderMap) -> Option<Duration> {
     v.trim().parse::<f64>().ok().filter(|s| s.is_finite() && *s >= 0.0).map(|s| Duration::from_secs_f64(s.min(300.0)))
 }
 
+/// How a stream that a one-request-at-a-time server cut off for another request is reported.
+/// It is not retried here: the caller retries it with its endpoint's requests one at a time.
+pub const INTERRUPTED: &str = "the server closed the stream with no text and no finish reason, as a server that serves one request at a time does when another request arrives";
+
 /// Accumulates the chunks of a streamed answer.
 #[derive(Default)]
 struct StreamState {
@@ -167,7 +171,7 @@ impl StreamState {
         // from it: a role chunk, then [DONE], with neither text nor a finish reason. That is no
         // answer, not an empty one.
         if self.texts.iter().zip(&self.finish).any(|(t, f)| t.is_empty() && f.is_none()) {
-            return Err(LlmError::BadResponse("the stream ended with no text and no finish reason (the server may have given the model to another request; --max-concurrent 1 avoids that)".into()));
+            return Err(LlmError::BadResponse(INTERRUPTED.into()));
         }
         completions(self.texts.into_iter().zip(self.finish).collect(), self.usage)
     }

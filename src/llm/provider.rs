@@ -115,7 +115,15 @@ impl Model {
                         on_delta(text);
                     }
                 };
-                let response = client.chat(&one, true, &mut forward).await?;
+                let response = loop {
+                    let alone = self.gate.solo().await;
+                    match client.chat(&one, true, &mut forward).await {
+                        // The server serves one request at a time and gave the model to another
+                        // one: from now on this endpoint gets one request at a time.
+                        Err(LlmError::BadResponse(m)) if m == super::openai::INTERRUPTED && alone.is_none() => self.gate.make_serial(),
+                        other => break other?,
+                    }
+                };
                 let completion = response.completions.into_iter().next().ok_or_else(|| LlmError::BadResponse("no choices in the answer".into()))?;
                 let usage = fill_usage(response.usage, &request.messages, &completion.text, self.counter());
                 (completion, usage)

@@ -352,3 +352,16 @@ async fn reported_usage_is_kept_with_its_cached_tokens_and_a_cut_reply_says_so()
     assert_eq!((answer.usage.prompt_tokens, answer.usage.completion_tokens, answer.usage.cached_prompt_tokens), (40, 256, 32));
     assert_eq!(answer.completion.finish_reason.as_deref(), Some("length"));
 }
+
+/// llama-cpp-python's server ends a stream it gives up for another request with a role chunk
+/// and [DONE]: that is no answer, reported at once (the caller then goes one request at a time),
+/// not an empty reply and not a retry that would collide again.
+#[tokio::test]
+async fn a_stream_cut_off_for_another_request_is_reported_not_taken_for_an_empty_reply() {
+    let role_only = serde_json::json!({"choices": [{"index": 0, "delta": {"role": "assistant"}, "finish_reason": null}]}).to_string();
+    let server = serve(vec![Reply::Stream { events: vec![role_only, "[DONE]".into()], stall: false }, good_stream("late")]).await;
+    let (r, events) = run(&client(&server.url), &request(1), true).await;
+    let e = r.unwrap_err();
+    assert_eq!(e, LlmError::BadResponse(learnact::llm::openai::INTERRUPTED.into()));
+    assert!(events.iter().all(|e| !e.starts_with("retry")), "{events:?}");
+}
