@@ -185,18 +185,22 @@ fn run_and_check(replies: Vec<(String, String)>, tag: &str) -> Vec<Value> {
     log
 }
 
-/// The local model rarely wrote code that passes the check, so creation usually fails and the
-/// run goes on with the basic actions, as a run with Qwen and one sample did in the issue.
+/// Every creation reply of the local model that defines no function (prose, empty replies, a
+/// bare fence) fails, so creation fails and the run goes on with the basic actions, as a run
+/// with Qwen and one sample did in the issue.
 #[test]
 fn a_run_over_real_replies_finishes_and_adopts_nothing_unusable() {
-    let log = run_and_check(fixture("smollm2.jsonl"), "smollm2");
-    // Most of the model's creation replies fail the check; which sample gets which depends on
-    // the order the requests arrive in, so the property is conditional: if no function
-    // survived creation, the run went on without and said so.
-    let created = log.iter().any(|e| e["type"] == "candidate_added" && e["iteration"] == 0 && e["library"]["actions"].as_array().is_some_and(|a| !a.is_empty()));
-    if !created {
-        assert!(log.iter().any(|e| e["type"] == "notice" && e["message"].as_str().unwrap_or("").contains("basic actions only")), "the log says creation failed");
-    }
+    let mut replies = fixture("smollm2.jsonl");
+    replies.retain(|(k, r)| !k.starts_with("create") || !r.contains("def "));
+    let log = run_and_check(replies, "smollm2");
+    assert!(log.iter().any(|e| e["type"] == "notice" && e["message"].as_str().unwrap_or("").contains("basic actions only")), "the log says creation failed");
+}
+
+/// The whole fixture, in whatever order the requests arrive: the run finishes and adopts
+/// nothing unusable, whichever samples get the one creation that passes.
+#[test]
+fn a_run_over_every_real_reply_finishes_and_adopts_nothing_unusable() {
+    run_and_check(fixture("smollm2.jsonl"), "all");
 }
 
 /// With one creation reply that passes the check (written in a chat model's habits), the real
