@@ -213,8 +213,11 @@ impl Worker {
         if err.contains("memory allocation") || err.contains("out of memory") || err.contains("MemoryError") {
             WorkerError::OutOfMemory(self.memory_mb)
         } else {
-            let last = err.lines().rev().find(|l| !l.trim().is_empty()).unwrap_or("no message").trim().to_string();
-            WorkerError::Crashed(last.chars().take(200).collect())
+            // A panic's own line says what happened; the "note: run with RUST_BACKTRACE" line
+            // after it does not.
+            let lines: Vec<&str> = err.lines().map(str::trim).filter(|l| !l.is_empty() && !l.starts_with("note: run with")).collect();
+            let said = lines.iter().position(|l| l.contains("panicked at")).map(|i| lines[i..].iter().take(2).copied().collect::<Vec<_>>().join(" ")).or_else(|| lines.last().map(|l| l.to_string()));
+            WorkerError::Crashed(said.unwrap_or_else(|| "no message".into()).chars().take(300).collect())
         }
     }
 

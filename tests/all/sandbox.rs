@@ -237,13 +237,20 @@ fn memory_stays_flat_over_many_episodes() {
 
 #[test]
 fn a_killed_worker_is_replaced_and_the_next_call_works() {
+    // Each overrun in a runtime of its own, so that neither depends on how the other ended.
     let mut rt = runtime(Dialect::Clean);
-    rt.load(&format!("def stubborn():\n    while True:\n        try:\n            while True:\n                pass\n        except BaseException:\n            pass\n\ndef bomb():\n    return 'ab' * 10**10\n\n{GOOD}")).unwrap();
+    rt.load(&format!("def stubborn():\n    while True:\n        try:\n            while True:\n                pass\n        except BaseException:\n            pass\n\n{GOOD}")).unwrap();
     let out = rt.execute("stubborn()");
     assert!(out.error.as_deref().unwrap_or("").starts_with("TimeoutError"), "{:?}", out.error);
+    assert_eq!(rt.restarts(), 1, "a call stopped at its budget always gets a fresh worker");
+    let again = rt.execute("lift('b1')");
+    assert!(again.valid && again.substeps.len() == 1, "{}", again.observation);
+
+    let mut rt = runtime(Dialect::Clean);
+    rt.load(&format!("def bomb():\n    return 'ab' * 10**10\n\n{GOOD}")).unwrap();
     let out = rt.execute("bomb()");
     assert!(out.error.as_deref().unwrap_or("").starts_with("MemoryError"), "{:?}", out.error);
-    assert_eq!(rt.restarts(), 2);
+    assert_eq!(rt.restarts(), 1);
     let again = rt.execute("lift('b1')");
     assert!(again.valid && again.substeps.len() == 1, "{}", again.observation);
 }
