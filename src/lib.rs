@@ -1,7 +1,24 @@
 //! learnact: LLM agents that learn their own actions (the LearnAct method), with the
-//! environments they learn in. Layers, from the bottom: `env` (environments) and `llm` (model
-//! providers), `python` (the sandboxed runtime of learned actions), then the command line in
-//! `cli`.
+//! environments they learn in, the engine that learns, and the terminal UI that lets a person
+//! watch and steer it.
+//!
+//! Eight layers, each a module; a layer uses only layers below it:
+//!
+//! | layer | what it is |
+//! |---|---|
+//! | [`cli`] | the command line: parses flags, loads configuration, calls the layers below |
+//! | [`tui`] | the terminal UI: screens, widgets, review overlay; fed by events and tickets |
+//! | [`learn`] | the engine: ActionCreation, SolveProblem, scoring, SelectErrorCase, ActionLearn, baselines, the review gate |
+//! | [`agent`] | the acting agent's prompts and the parsing of its replies |
+//! | [`llm`] | model providers (OpenAI-compatible HTTP, the offline scripted model), limits, the record/replay cache |
+//! | [`python`] | the sandboxed runtime of learned actions (rustpython in a worker process) |
+//! | [`run`] | the event schema, the run directory and its log, review decisions filed from elsewhere |
+//! | [`env`] | environments: PDDL, the household game, external JSON-lines processes |
+//!
+//! `cli → tui → learn → agent → (llm, python, run) → env`: the engine never knows the UI; it
+//! emits events and asks a [`learn::review::Reviewer`]. `docs/architecture.md` draws the
+//! layers and the event flow, and lists the files to touch to add an environment, a method, a
+//! provider or a screen.
 
 pub mod agent;
 pub mod cli;

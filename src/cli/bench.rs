@@ -135,6 +135,8 @@ pub fn run(args: &BenchArgs) -> Result<()> {
                     train: None,
                     test: None,
                     max_steps: None,
+                    review_timeout: None,
+                    on_timeout: None,
                     headless: true,
                     json: false,
                     scripted_latency_ms: 0,

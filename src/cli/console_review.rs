@@ -1,61 +1,136 @@
-//! Reviewing proposals on a plain terminal (headless runs with `--review each|best`): the
-//! proposal's diff and reason on stderr, the decision read from stdin, edits in $EDITOR.
+//! Reviewing proposals on a plain terminal (headless runs with `--review each|best` started
+//! from a terminal): the proposal's diff and reason on stderr, the decision read from stdin,
+//! edits in $EDITOR. The same review can be answered from another terminal meanwhile
+//! (`learnact show --follow DIR --review`); then this prompt says so and stops asking.
 
 use std::io::{BufRead, Write};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
 
-use tokio::sync::oneshot;
+use tokio::sync::{mpsc, oneshot, Mutex};
 
 use crate::learn::review::Reviewer;
 use crate::run::events::{ProposalKind, ReviewDecision, ReviewRequest};
 
-pub struct ConsoleReviewer;
+/// Lines from stdin, read one at a time and only when a question wants one, so that nothing
+/// reads the terminal while an editor has it. `None` is the end of input.
+struct StdinLines {
+    wanted: std::sync::mpsc::Sender<()>,
+    lines: Mutex<mpsc::UnboundedReceiver<Option<String>>>,
+    /// A line was asked for and has not arrived yet (its question may have been answered
+    /// elsewhere meanwhile; the line then goes to the next question).
+    outstanding: AtomicBool,
+}
+
+impl StdinLines {
+    fn start() -> StdinLines {
+        let (wanted, want_rx) = std::sync::mpsc::channel::<()>();
+        let (line_tx, lines) = mpsc::unbounded_channel();
+        std::thread::spawn(move || {
+            while want_rx.recv().is_ok() {
+                let mut line = String::new();
+                let n = std::io::stdin().lock().read_line(&mut line).unwrap_or(0);
+                let eof = n == 0;
+                if line_tx.send((!eof).then_some(line)).is_err() || eof {
+                    return;
+                }
+            }
+        });
+        StdinLines { wanted, lines: Mutex::new(lines), outstanding: AtomicBool::new(false) }
+    }
+}
+
+pub struct ConsoleReviewer {
+    stdin: Arc<StdinLines>,
+}
+
+impl ConsoleReviewer {
+    pub fn new() -> ConsoleReviewer {
+        ConsoleReviewer { stdin: Arc::new(StdinLines::start()) }
+    }
+}
 
 fn diff(old: &str, new: &str) -> String {
     let d = similar::TextDiff::from_lines(old, new);
     d.unified_diff().context_radius(3).header("current", "proposed").to_string()
 }
 
-fn ask_console(request: &ReviewRequest) -> ReviewDecision {
+fn say(text: &str) {
     let mut err = std::io::stderr().lock();
-    let _ = writeln!(err, "\n── review: {} proposal, iteration {}, candidate {} ──", request.kind, request.iteration, request.candidate);
+    let _ = write!(err, "{text}");
+    let _ = err.flush();
+}
+
+fn describe(review: u64, request: &ReviewRequest) -> String {
+    let mut out = format!("\n── review #{review}: {} proposal, iteration {}, candidate {} ──\n", request.kind, request.iteration, request.candidate);
     if let Some(r) = &request.reason {
-        let _ = writeln!(err, "reason: {r}");
+        out += &format!("reason: {r}\n");
     }
     if let Some(e) = &request.edit_error {
-        let _ = writeln!(err, "your edit was refused: {e}");
+        out += &format!("your edit was refused: {e}\n");
     }
-    let _ = writeln!(err, "{}", diff(&request.current.module_source(), &request.proposed.module_source()));
+    out += &diff(&request.current.module_source(), &request.proposed.module_source());
+    out.push('\n');
     for a in &request.proposed.actions {
         if !a.notes.is_empty() {
-            let _ = writeln!(err, "notes on {}: {}", a.name, a.notes.join(" / "));
+            out += &format!("notes on {}: {}\n", a.name, a.notes.join(" / "));
         }
     }
+    out
+}
+
+fn edit_seed(request: &ReviewRequest) -> (String, &'static str) {
+    if request.kind == ProposalKind::Plan {
+        (request.proposed.actions.iter().flat_map(|a| a.notes.last()).next().cloned().unwrap_or_default(), ".txt")
+    } else {
+        (request.proposed.module_source(), ".py")
+    }
+}
+
+/// Asks until a decision is typed, the review is decided elsewhere (`reply` closed), or stdin
+/// ends (then the review is left to other terminals).
+async fn ask_console(stdin: Arc<StdinLines>, review: u64, request: ReviewRequest, mut reply: oneshot::Sender<ReviewDecision>) {
+    say(&describe(review, &request));
     loop {
-        let _ = write!(err, "[a]ccept, [r]eject, [e]dit? ");
-        let _ = err.flush();
-        let mut line = String::new();
-        if std::io::stdin().lock().read_line(&mut line).unwrap_or(0) == 0 {
-            return ReviewDecision::Reject;
+        say("[a]ccept, [r]eject, [e]dit? ");
+        let mut lines = tokio::select! {
+            guard = stdin.lines.lock() => guard,
+            _ = reply.closed() => { say("\n(decided elsewhere)\n"); return; }
+        };
+        if !stdin.outstanding.swap(true, Ordering::SeqCst) && stdin.wanted.send(()).is_err() {
+            stdin.outstanding.store(false, Ordering::SeqCst);
         }
-        match line.trim() {
-            "a" | "accept" => return ReviewDecision::Accept,
-            "r" | "reject" => return ReviewDecision::Reject,
+        let line = tokio::select! {
+            line = lines.recv() => line.flatten(),
+            _ = reply.closed() => { say("\n(decided elsewhere)\n"); return; }
+        };
+        stdin.outstanding.store(false, Ordering::SeqCst);
+        drop(lines);
+        let Some(line) = line else {
+            say("\nstdin is closed: the review waits for a decision from `learnact show --follow DIR --review`\n");
+            return;
+        };
+        let decision = match line.trim() {
+            "a" | "accept" => ReviewDecision::Accept,
+            "r" | "reject" => ReviewDecision::Reject,
             "e" | "edit" => {
-                let initial = if request.kind == ProposalKind::Plan {
-                    request.proposed.actions.iter().flat_map(|a| a.notes.last()).next().cloned().unwrap_or_default()
-                } else {
-                    request.proposed.module_source()
-                };
-                let suffix = if request.kind == ProposalKind::Plan { ".txt" } else { ".py" };
-                match crate::tui::editor::edit_text(&initial, suffix) {
-                    Ok(text) => return ReviewDecision::Edit { text },
+                let (seed, suffix) = edit_seed(&request);
+                match tokio::task::spawn_blocking(move || crate::tui::editor::edit_text(&seed, suffix)).await {
+                    Ok(Ok(text)) => ReviewDecision::Edit { text },
+                    Ok(Err(e)) => {
+                        say(&format!("{e}\n"));
+                        continue;
+                    }
                     Err(e) => {
-                        let _ = writeln!(err, "{e}");
+                        say(&format!("the editor failed: {e}\n"));
+                        continue;
                     }
                 }
             }
-            _ => {}
-        }
+            _ => continue,
+        };
+        let _ = reply.send(decision);
+        return;
     }
 }
 
@@ -63,12 +138,9 @@ impl Reviewer for ConsoleReviewer {
     fn name(&self) -> &str {
         "console"
     }
-    fn ask(&self, _review: u64, request: &ReviewRequest) -> oneshot::Receiver<ReviewDecision> {
+    fn ask(&self, review: u64, request: &ReviewRequest) -> oneshot::Receiver<ReviewDecision> {
         let (tx, rx) = oneshot::channel();
-        let request = request.clone();
-        std::thread::spawn(move || {
-            let _ = tx.send(ask_console(&request));
-        });
+        tokio::spawn(ask_console(self.stdin.clone(), review, request.clone(), tx));
         rx
     }
 }

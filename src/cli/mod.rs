@@ -50,14 +50,11 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Open a run in the terminal UI; with --follow, watch a run another process is writing.
-    Show {
-        dir: std::path::PathBuf,
-        #[arg(long)]
-        follow: bool,
-        #[command(flatten)]
-        ui: ui::UiArgs,
-    },
+    /// Open a run in the terminal UI; with --follow, watch a run another process is writing;
+    /// with --review, also decide its waiting reviews from here.
+    Show(ui::ShowArgs),
+    /// Watch a run another process is writing (`show --follow`); --review to decide its reviews.
+    Attach(ui::ShowArgs),
     /// Write a run's learned actions as a Python module (stdout, or FILE plus FILE.json).
     Export {
         dir: std::path::PathBuf,
@@ -134,7 +131,8 @@ pub fn main() -> ExitCode {
         Some(Command::Bench(args)) => bench::run(&args),
         Some(Command::Runs { root, json }) => runs::list(&root, json),
         Some(Command::Export { dir, out }) => runs::export(&dir, out.as_ref()),
-        Some(Command::Show { dir, follow, ui }) => ui::show(&dir, follow, &ui),
+        Some(Command::Show(args)) => ui::show(&args),
+        Some(Command::Attach(args)) => ui::show(&ui::ShowArgs { follow: true, ..args }),
         Some(Command::GenerateProblems { out }) => generate_problems(&out),
         Some(Command::SandboxWorker) => return ExitCode::from(crate::python::worker::worker_main() as u8),
         None if std::io::IsTerminal::is_terminal(&std::io::stdout()) && std::io::IsTerminal::is_terminal(&std::io::stdin()) => ui::home(&cli.ui),

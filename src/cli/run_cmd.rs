@@ -10,13 +10,15 @@ use tokio::sync::mpsc::{unbounded_channel, UnboundedReceiver, UnboundedSender};
 
 use crate::env::{catalog, Dialect};
 use crate::learn::emitter::Emitter;
-use crate::learn::review::{AutoReviewer, ReviewMode, Reviewer};
+use crate::learn::review::{AutoReviewer, DetachedReviewer, ReviewMode, Reviewer};
+use crate::learn::review_rules::{parse_duration, OnTimeout, ReviewConfig};
 use crate::learn::settings::{Method, Preset, RunSettings};
 use crate::learn::{self, Context};
 use crate::llm::cache::ModelCache;
 use crate::llm::config::FileConfig;
 use crate::python::runtime::RuntimeConfig;
 use crate::run::events::{Event, EventRecord, Library, Results};
+use crate::run::liveness;
 use crate::run::store::{new_run_id, results_markdown, EventLog, RunDir};
 
 use super::models::{self, ModelArgs};
@@ -59,6 +61,13 @@ pub struct TrainArgs {
     /// Step limit of the test episodes.
     #[arg(long)]
     pub max_steps: Option<u32>,
+    /// How long a review waits for a person, e.g. 30m (default: forever, or the
+    /// configuration's `[review] timeout`).
+    #[arg(long, value_parser = parse_review_timeout)]
+    pub review_timeout: Option<u64>,
+    /// What a review that timed out becomes: accept, reject, or pause (keep waiting).
+    #[arg(long, value_enum)]
+    pub on_timeout: Option<OnTimeout>,
     /// Run without the terminal UI.
     #[arg(long)]
     pub headless: bool,
@@ -115,7 +124,20 @@ pub fn settings_from(args: &TrainArgs, file: &FileConfig, dir: &Path) -> Result<
         }
     }
     s.scripted_latency_ms = args.scripted_latency_ms;
+    let policy = ReviewConfig::from_value(file.review.as_ref()).map_err(anyhow::Error::msg)?;
+    s.review_rules = policy.rules;
+    s.review_timeout_secs = match (args.review_timeout, &policy.timeout) {
+        (Some(secs), _) => Some(secs),
+        (None, Some(text)) => Some(parse_review_timeout(text).map_err(anyhow::Error::msg)?),
+        (None, None) => None,
+    };
+    s.on_timeout = args.on_timeout.or(policy.on_timeout).unwrap_or_default();
     Ok(s)
+}
+
+/// A review timeout in whole seconds (at least one).
+fn parse_review_timeout(text: &str) -> Result<u64, String> {
+    parse_duration(text).map(|d| d.as_secs().max(1))
 }
 
 /// Everything a run needs besides its settings.
@@ -131,6 +153,8 @@ pub struct Launch {
 /// Opens the run's cache and log, then runs the engine to the end.
 pub async fn execute(launch: Launch) -> Result<Results> {
     let Launch { settings, dir, file, reviewer, replay, watchers } = launch;
+    // Held to the end: `learnact runs` reads it as "live", and a second engine is refused.
+    let _lock = liveness::hold(&dir.path)?;
     dir.write_config(&settings)?;
     let cache = Arc::new(Mutex::new(ModelCache::open(&dir.cache_path()).with_context(|| format!("cannot open the model cache in {}", dir.path.display()))?));
     let agent = models::build(&settings.agent, &file, settings.seed, settings.scripted_latency_ms, cache.clone(), replay)?;
@@ -208,6 +232,13 @@ pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool) 
             Event::ErrorCaseSelected { function, info, .. } if function.is_empty() => format!("  error case (a basic action): {info}"),
             Event::ErrorCaseSelected { function, info, .. } => format!("  error case: {function}: {info}"),
             Event::ProposalDiscarded { candidate, reason, .. } => format!("  proposal {candidate} discarded: {reason}"),
+            Event::ReviewRequested { review, request } if request.edit_error.is_some() => {
+                format!("  review #{review} waiting: the edit of the {} proposal was refused ({})", request.kind, request.edit_error.as_deref().unwrap_or(""))
+            }
+            Event::ReviewRequested { review, request } => {
+                format!("  review #{review} waiting: {} proposal, iteration {}, candidate {}", request.kind, request.iteration, request.candidate)
+            }
+            Event::ReviewTimedOut { review, waited_secs, outcome } => format!("  review #{review}: nobody answered in {waited_secs} s; {outcome}"),
             Event::ReviewDecided { decision, reviewer, .. } => format!("  review: {reviewer} {}.", decision.sentence()),
             Event::LearningConverged { iteration } => format!("  no error case left after iteration {iteration}"),
             Event::Notice { message } => format!("  note: {message}"),
@@ -229,14 +260,20 @@ fn runtime() -> Result<tokio::runtime::Runtime> {
     Ok(tokio::runtime::Builder::new_multi_thread().enable_all().build()?)
 }
 
-fn reviewer_for(mode: ReviewMode) -> Result<Arc<dyn Reviewer>> {
+/// Who answers reviews in a headless run: the person at this terminal if there is one; in
+/// every case also anyone attached with `learnact show --follow DIR --review`.
+fn reviewer_for(mode: ReviewMode, dir: &RunDir, json: bool) -> Arc<dyn Reviewer> {
     if mode == ReviewMode::Auto {
-        return Ok(Arc::new(AutoReviewer));
+        return Arc::new(AutoReviewer);
     }
-    if !std::io::stdin().is_terminal() {
-        bail!("--review {mode} needs a person: run in a terminal (the TUI), or use --review auto");
+    let attach = format!("learnact show --follow {} --review", dir.path.display());
+    if std::io::stdin().is_terminal() && !json {
+        eprintln!("Reviews are asked here; they can also be answered from another terminal with `{attach}`.");
+        Arc::new(super::console_review::ConsoleReviewer::new())
+    } else {
+        eprintln!("No terminal to ask on: reviews wait in the run directory; answer them with `{attach}`.");
+        Arc::new(DetachedReviewer)
     }
-    Ok(Arc::new(super::console_review::ConsoleReviewer))
 }
 
 fn report(results: &Results, dir: &RunDir, json: bool) {
@@ -249,7 +286,7 @@ fn report(results: &Results, dir: &RunDir, json: bool) {
 
 /// Runs to the end without the UI, printing progress and then the results table.
 fn run_headless(settings: RunSettings, dir: RunDir, file: FileConfig, replay: bool, json: bool) -> Result<()> {
-    let reviewer = reviewer_for(settings.review)?;
+    let reviewer = reviewer_for(settings.review, &dir, json);
     let (tx, rx) = unbounded_channel();
     let rt = runtime()?;
     let results = rt.block_on(async {
@@ -309,7 +346,8 @@ pub fn resume(args: &ResumeArgs) -> Result<()> {
     if wants_tui(args.headless, args.json) {
         // A finished run has nothing left to do: open it as `show` would.
         if dir.read_results().is_some() {
-            return super::ui::show(&dir.path, false, &args.ui);
+            let show = super::ui::ShowArgs { dir: dir.path.clone(), follow: false, review: false, reviewer_name: None, ui: args.ui.clone() };
+            return super::ui::show(&show);
         }
         return super::ui::resume_in_tui(settings, dir, file, args.replay, args.ui.options());
     }

@@ -14,6 +14,7 @@ use crate::learn::settings::{Method, Preset, RunSettings};
 use crate::llm::config::FileConfig;
 use crate::python::source::analyze;
 use crate::run::events::{ProposalKind, ReviewRequest};
+use crate::run::review_files::local_reviewer_name;
 use crate::run::store::{new_run_id, RunDir};
 use crate::tui::{self, ColorChoice, HomeOptions, Launcher, LiveRun, RunChoice, UiOptions};
 
@@ -124,6 +125,8 @@ impl Launcher for EngineLauncher {
             train: None,
             test: None,
             max_steps: None,
+            review_timeout: None,
+            on_timeout: None,
             headless: false,
             json: false,
             scripted_latency_ms: 0,
@@ -165,11 +168,37 @@ pub fn home(ui: &UiArgs) -> Result<()> {
     Ok(())
 }
 
-/// `learnact show DIR [--follow]`.
-pub fn show(dir: &std::path::Path, follow: bool, ui: &UiArgs) -> Result<()> {
-    let run = RunDir::open(dir)?;
+/// `learnact show DIR [--follow] [--review]` and `learnact attach DIR`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct ShowArgs {
+    /// The run directory.
+    pub dir: PathBuf,
+    /// Keep watching: show what the run's process writes as it happens.
+    #[arg(long)]
+    pub follow: bool,
+    /// Decide the run's waiting reviews from here (implies --follow); without it a viewer
+    /// only watches.
+    #[arg(long)]
+    pub review: bool,
+    /// The name your decisions are recorded under (default: user@host (attach)).
+    #[arg(long = "as", value_name = "NAME")]
+    pub reviewer_name: Option<String>,
+    #[command(flatten)]
+    pub ui: UiArgs,
+}
+
+/// Opens a run in the UI: finished, or followed as another process writes it.
+pub fn show(args: &ShowArgs) -> Result<()> {
+    let run = RunDir::open(&args.dir)?;
+    let review_as = args.review.then(|| args.reviewer_name.clone().unwrap_or_else(|| local_reviewer_name("attach")));
+    if let Some(name) = &review_as {
+        if name.trim().is_empty() || name.len() > 200 || name.contains('\n') {
+            anyhow::bail!("--as needs a short one-line name");
+        }
+    }
+    let follow = args.follow || args.review;
     let rt = tokio_runtime()?;
-    rt.block_on(tui::show_run(&run.path, follow, ui.options()))?;
+    rt.block_on(tui::show_run(&run.path, follow, review_as, Box::new(validate_edit), args.ui.options()))?;
     rt.shutdown_background();
     Ok(())
 }

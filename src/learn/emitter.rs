@@ -36,7 +36,7 @@ struct State {
 
 pub struct Emitter {
     state: Mutex<State>,
-    decisions: HashMap<u64, ReviewDecision>,
+    decisions: HashMap<u64, (ReviewDecision, String)>,
     /// The earlier process's events, sent to watchers that join later.
     history: Vec<EventRecord>,
 }
@@ -57,10 +57,11 @@ impl Emitter {
         let mut decisions = HashMap::new();
         for r in &earlier {
             match &r.event {
-                Event::ReviewDecided { review, decision, .. } => {
-                    decisions.insert(*review, decision.clone());
+                Event::ReviewDecided { review, decision, reviewer } => {
+                    decisions.insert(*review, (decision.clone(), reviewer.clone()));
                 }
-                Event::RunResumed { .. } | Event::RunFailed { .. } | Event::Notice { .. } => continue,
+                // Events that depend on when things happened, not on what the run computed.
+                Event::RunResumed { .. } | Event::RunFailed { .. } | Event::Notice { .. } | Event::ReviewTimedOut { .. } => continue,
                 _ => {}
             }
             *pending.entry(canonical(&r.event)).or_insert(0) += 1;
@@ -77,8 +78,8 @@ impl Emitter {
         self.state.lock().expect("emitter").watchers.push(tx);
     }
 
-    /// A decision the earlier process already recorded for this review.
-    pub fn earlier_decision(&self, review: u64) -> Option<ReviewDecision> {
+    /// A decision the earlier process already recorded for this review, and who took it.
+    pub fn earlier_decision(&self, review: u64) -> Option<(ReviewDecision, String)> {
         self.decisions.get(&review).cloned()
     }
 

@@ -1,26 +1,33 @@
-//! Asking the reviewer about a proposal and applying the answer. An edit is checked like
-//! learner code before it counts; a refused edit goes back to the reviewer with the reason.
-//! An edit that passes the check is adopted as it is. Decisions taken by an earlier process of a
-//! resumed run are reused, not asked again.
+//! Asking about a proposal and applying the answer. The answer is the first of: a decision
+//! the earlier process of a resumed run recorded, a rule of the run's review policy, the
+//! reviewer in this process, a decision filed in the run directory by a person attached from
+//! another terminal, or the review timeout. Whatever answers is filed in the run directory
+//! too, so two answers at once cannot both count, and is recorded as an event with who gave it.
+//! An edit is checked like learner code before it counts; a refused edit goes back to the
+//! reviewer with the reason. An edit that passes the check is adopted as it is.
+
+use std::time::Duration;
 
 use crate::run::events::{Event, Library, ProposalKind, ReviewDecision, ReviewRequest};
+use crate::run::review_files::{file_decision, read_ballot, Ballot, Filing};
 
 use super::context::{stable_id, Context, EngineError};
 use super::library::{describe, merge, validate};
+use super::review_rules::{first_match, OnTimeout};
 
 /// How many times an edit may be refused before the proposal is rejected.
 const MAX_EDIT_ROUNDS: u32 = 8;
+
+/// How often the run directory is looked at for a decision from elsewhere.
+const BALLOT_POLL: Duration = Duration::from_millis(200);
 
 /// Asks about `request`. Returns the library to use, or `None` when the proposal is rejected.
 pub async fn review(ctx: &Context, scope: &str, mut request: ReviewRequest) -> Result<Option<Library>, EngineError> {
     for round in 0..MAX_EDIT_ROUNDS {
         let review = stable_id(&format!("review/{scope}/{round}"));
         ctx.emit(Event::ReviewRequested { review, request: request.clone() })?;
-        let decision = match ctx.emitter.earlier_decision(review) {
-            Some(d) => d,
-            None => ctx.reviewer.ask(review, &request).await.map_err(|_| EngineError::ReviewAbandoned)?,
-        };
-        ctx.emit(Event::ReviewDecided { review, decision: decision.clone(), reviewer: ctx.reviewer.name().to_string() })?;
+        let (decision, reviewer) = decide(ctx, review, &request).await?;
+        ctx.emit(Event::ReviewDecided { review, decision: decision.clone(), reviewer })?;
         match decision {
             ReviewDecision::Accept => return Ok(Some(request.proposed)),
             ReviewDecision::Reject => return Ok(None),
@@ -33,6 +40,76 @@ pub async fn review(ctx: &Context, scope: &str, mut request: ReviewRequest) -> R
         }
     }
     Ok(None)
+}
+
+/// The decision about one review and who took it.
+async fn decide(ctx: &Context, review: u64, request: &ReviewRequest) -> Result<(ReviewDecision, String), EngineError> {
+    if let Some(earlier) = ctx.emitter.earlier_decision(review) {
+        return Ok(earlier);
+    }
+    let inbox = ctx.run_dir.as_ref().map(|d| d.path.clone());
+    // Filed while no engine was running (the run was killed while it waited).
+    if let Some(dir) = &inbox {
+        if let Ballot::Decided(filed) = read_ballot(dir, review) {
+            return Ok((filed.decision, filed.reviewer));
+        }
+    }
+    if let Some(rule) = first_match(&ctx.settings.review_rules, request) {
+        return Ok(claim(ctx, review, rule.decision(), rule.reviewer()));
+    }
+    if !ctx.reviewer.attached() && inbox.is_none() {
+        return Err(EngineError::ReviewAbandoned);
+    }
+    let mut asked = ctx.reviewer.attached().then(|| ctx.reviewer.ask(review, request));
+    let timeout = ctx.settings.review_timeout_secs.map(Duration::from_secs);
+    let deadline = timeout.map(|t| tokio::time::Instant::now() + t);
+    let mut timed_out = false;
+    let mut poll = tokio::time::interval(BALLOT_POLL);
+    poll.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+    loop {
+        tokio::select! {
+            answer = async { match asked.as_mut() { Some(rx) => rx.await, None => std::future::pending().await } } => match answer {
+                Ok(decision) => return Ok(claim(ctx, review, decision, ctx.reviewer.name().to_string())),
+                Err(_) if inbox.is_some() => {
+                    asked = None;
+                    ctx.emit(Event::Notice { message: format!("the reviewer in this process went away; review #{review} waits for a decision from `learnact show --follow DIR --review`") })?;
+                }
+                Err(_) => return Err(EngineError::ReviewAbandoned),
+            },
+            _ = poll.tick(), if inbox.is_some() => {
+                let Some(dir) = &inbox else { continue };
+                match read_ballot(dir, review) {
+                    Ballot::Decided(filed) => return Ok((filed.decision, filed.reviewer)),
+                    Ballot::Garbled { reason, set_aside } => ctx.emit(Event::Notice {
+                        message: format!("a decision file for review #{review} could not be read ({reason}); it was moved to {} and the review still waits", set_aside.display()),
+                    })?,
+                    Ballot::Empty => {}
+                }
+            }
+            _ = async { match deadline { Some(d) => tokio::time::sleep_until(d).await, None => std::future::pending().await } }, if !timed_out => {
+                timed_out = true;
+                let waited_secs = timeout.map(|t| t.as_secs()).unwrap_or(0);
+                let on_timeout = ctx.settings.on_timeout;
+                ctx.emit(Event::ReviewTimedOut { review, waited_secs, outcome: on_timeout.outcome().into() })?;
+                match on_timeout {
+                    OnTimeout::Accept => return Ok(claim(ctx, review, ReviewDecision::Accept, "timeout".into())),
+                    OnTimeout::Reject => return Ok(claim(ctx, review, ReviewDecision::Reject, "timeout".into())),
+                    OnTimeout::Pause => {}
+                }
+            }
+        }
+    }
+}
+
+/// Files a decision taken here. If a decision from elsewhere got there first, that one counts.
+fn claim(ctx: &Context, review: u64, decision: ReviewDecision, reviewer: String) -> (ReviewDecision, String) {
+    let Some(dir) = &ctx.run_dir else { return (decision, reviewer) };
+    match file_decision(&dir.path, review, &decision, &reviewer) {
+        Ok(Filing::Filed) => (decision, reviewer),
+        Ok(Filing::AlreadyDecided(first)) => (first.decision, first.reviewer),
+        // A run directory we cannot write to must not stop the run: the event still records it.
+        Err(_) => (decision, reviewer),
+    }
 }
 
 async fn apply_edit(ctx: &Context, request: &ReviewRequest, text: &str) -> Result<Library, String> {

@@ -210,6 +210,8 @@ async fn propose(ctx: &Context, iteration: u32, k: u32, incumbent: &Library, epi
         current: incumbent.clone(),
         proposed: incumbent.clone(),
         edit_error: None,
+        mu: None,
+        current_mu: None,
     };
     match improvement.kind {
         ImproveKind::Plan => {
@@ -313,6 +315,8 @@ pub async fn learn(ctx: &Context) -> Result<Library, EngineError> {
                 current: Library::default(),
                 proposed: library,
                 edit_error: None,
+                mu: None,
+                current_mu: None,
             };
             match review(ctx, &format!("create/{i}"), request).await? {
                 Some(l) => l,
@@ -362,6 +366,9 @@ pub async fn learn(ctx: &Context) -> Result<Library, EngineError> {
                 current: incumbent.clone().unwrap_or_default(),
                 proposed: pool[c].clone(),
                 edit_error: None,
+                mu: Some(scores[c].mu),
+                // The incumbent is the pool's first library from the second round on.
+                current_mu: incumbent.is_some().then(|| scores[0].mu),
             };
             if let Some(l) = review(ctx, &format!("best/{iteration}/{c}"), request).await? {
                 chosen = Some((c, l));

@@ -11,6 +11,7 @@ pub mod learnact;
 pub mod library;
 pub mod proposal;
 pub mod review;
+pub mod review_rules;
 pub mod score;
 pub mod settings;
 

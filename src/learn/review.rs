@@ -1,6 +1,8 @@
 //! The human review gate: before a proposal enters the candidate pool or the action space the
 //! engine asks a [`Reviewer`]. Reviewers answer through a oneshot channel, so the interactive
-//! one (the TUI) can take its time while the engine waits without blocking a thread.
+//! one (the TUI) can take its time while the engine waits without blocking a thread. Besides
+//! the reviewer in the process, a decision may come through the run directory
+//! (`run::review_files`), from a rule, or from a timeout (`gate`).
 
 use std::collections::VecDeque;
 use std::sync::Mutex;
@@ -40,6 +42,28 @@ pub trait Reviewer: Send + Sync {
     /// Asks about one proposal; the answer arrives on the returned channel. A dropped sender
     /// means the reviewer went away (the run stops and can be resumed).
     fn ask(&self, review: u64, request: &ReviewRequest) -> oneshot::Receiver<ReviewDecision>;
+    /// Whether someone in this process can answer at all. When not, reviews wait for a
+    /// decision filed in the run directory (`learnact show --follow DIR --review`).
+    fn attached(&self) -> bool {
+        true
+    }
+}
+
+/// No reviewer in this process (a headless run without a terminal): every review waits in the
+/// run directory for a person attached from elsewhere.
+pub struct DetachedReviewer;
+
+impl Reviewer for DetachedReviewer {
+    fn name(&self) -> &str {
+        "nobody"
+    }
+    fn ask(&self, _review: u64, _request: &ReviewRequest) -> oneshot::Receiver<ReviewDecision> {
+        // Never called while `attached` is false; a dropped sender reads as "went away".
+        oneshot::channel().1
+    }
+    fn attached(&self) -> bool {
+        false
+    }
 }
 
 /// Accepts everything.

@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 use crate::env::Dialect;
 
 use super::review::ReviewMode;
+use super::review_rules::{OnTimeout, ReviewRule};
 
 /// The learning method or baseline.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
@@ -164,6 +165,14 @@ pub struct RunSettings {
     /// Simulated latency of the scripted model per call, in milliseconds.
     #[serde(default)]
     pub scripted_latency_ms: u64,
+    /// How long a review may wait for a person before `on_timeout` applies (none: forever).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub review_timeout_secs: Option<u64>,
+    #[serde(default)]
+    pub on_timeout: OnTimeout,
+    /// Rules that decide some proposals without asking (first match wins).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub review_rules: Vec<ReviewRule>,
 }
 
 fn yes() -> bool {
@@ -199,6 +208,9 @@ impl RunSettings {
             note_to_named_function: !paper,
             learn_from_basic_failures: !paper,
             scripted_latency_ms: 0,
+            review_timeout_secs: None,
+            on_timeout: OnTimeout::default(),
+            review_rules: Vec::new(),
         }
     }
 }

@@ -69,6 +69,10 @@ pub struct FileConfig {
     pub prices: BTreeMap<String, Price>,
     #[serde(default)]
     pub limits: Limits,
+    /// The `[review]` section (timeout and rules), kept raw here: it belongs to the engine's
+    /// review policy (`learn::review_rules::ReviewConfig`), which reads it.
+    #[serde(default)]
+    pub review: Option<toml::Value>,
 }
 
 /// US dollars per million tokens.

@@ -146,6 +146,19 @@ pub struct ReviewRequest {
     /// Set when a previous edit of this proposal was refused: why.
     #[serde(default)]
     pub edit_error: Option<String>,
+    /// The proposal's score μ, when it was scored before the question (an iteration's winner).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mu: Option<f64>,
+    /// The score of the action space now, when there is one to compare with.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub current_mu: Option<f64>,
+}
+
+impl ReviewRequest {
+    /// Names of functions the proposal would take out of the action space.
+    pub fn removed_functions(&self) -> Vec<&str> {
+        self.current.actions.iter().map(|a| a.name.as_str()).filter(|n| self.proposed.get(n).is_none()).collect()
+    }
 }
 
 /// A reviewer's answer.
@@ -297,6 +310,9 @@ pub enum Event {
     ProposalDiscarded { iteration: u32, candidate: u32, reason: String, reply: String },
     ReviewRequested { review: u64, request: ReviewRequest },
     ReviewDecided { review: u64, decision: ReviewDecision, reviewer: String },
+    /// Nobody answered a review within `--review-timeout`; `outcome` is what happened then
+    /// (`accepted`, `rejected`, or `paused`: still waiting for a person).
+    ReviewTimedOut { review: u64, waited_secs: u64, outcome: String },
     EpisodeStarted {
         episode: u64,
         iteration: u32,

@@ -2,4 +2,6 @@
 //! watchers), the run directory with its append-only log, resume, and results tables.
 
 pub mod events;
+pub mod liveness;
+pub mod review_files;
 pub mod store;

@@ -20,7 +20,7 @@ use super::text_input::{InputOutcome, TextInput};
 use super::theme::Theme;
 use super::{HomeOptions, RunChoice};
 use crate::learn::review::ReviewTicket;
-use crate::run::events::{EventRecord, Library, ProposalKind, ReviewDecision, ReviewRequest};
+use crate::run::events::{Event, EventRecord, Library, ProposalKind, ReviewDecision, ReviewRequest};
 
 /// Checks an edited proposal: Ok, or a one-sentence reason.
 pub type Validator = Box<dyn Fn(&ReviewRequest, &str) -> Result<(), String> + Send>;
@@ -44,6 +44,21 @@ pub enum Action {
     EngineClosed,
     /// A message for the footer (e.g. the follow tailer's problems).
     Status(String),
+    /// A decision sent through the run directory was filed (`Ok(None)`), lost to one filed
+    /// first (`Ok(Some(who))`), or could not be written.
+    DecisionFiled { review: u64, outcome: Result<Option<String>, String> },
+}
+
+/// Who answers the reviews this UI shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ReviewAccess {
+    /// An engine in this process asks through tickets.
+    #[default]
+    Live,
+    /// A followed run's waiting reviews are shown; this viewer cannot decide.
+    Watch,
+    /// A followed run's waiting reviews are shown and decided through the run directory.
+    Decide,
 }
 
 /// What the runtime must do after an action.
@@ -52,6 +67,8 @@ pub enum Effect {
     Quit,
     OpenEditor { review: u64, seed: String },
     Launch(RunChoice),
+    /// File a decision in the followed run's directory (review from another terminal).
+    FileDecision { review: u64, decision: ReviewDecision },
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -181,6 +198,11 @@ pub struct App {
     pub live: bool,
     /// The run is watched read-only (`show --follow`).
     pub read_only: bool,
+    pub review_access: ReviewAccess,
+    /// Reviews decided here and sent through the run directory, until the run takes them.
+    sent_reviews: Vec<PendingReview>,
+    /// The text of the last edit sent from here, to start from if the run refuses it.
+    last_sent_edit: Option<String>,
     /// Startup problems (bad config files) for the banner.
     pub warnings: Vec<String>,
     pub status: Option<String>,
@@ -213,6 +235,9 @@ impl App {
             now_ms: 0,
             live: false,
             read_only: false,
+            review_access: ReviewAccess::Live,
+            sent_reviews: Vec::new(),
+            last_sent_edit: None,
             warnings: Vec::new(),
             status: None,
             mouse: false,
@@ -254,6 +279,11 @@ impl App {
             Action::Mouse(m) => self.on_mouse(m),
             Action::Engine(record) => {
                 self.run.apply(&record);
+                self.track_review(&record);
+                true
+            }
+            Action::DecisionFiled { review, outcome } => {
+                self.on_decision_filed(review, outcome);
                 true
             }
             Action::Review(ticket) => {
@@ -482,15 +512,20 @@ impl App {
 
     fn on_review_command(&mut self, cmd: Command, effects: &mut Vec<Effect>) {
         let Some(front) = self.reviews.front_mut() else { return };
+        let deciding = matches!(cmd, Command::Accept | Command::Reject | Command::Edit | Command::EditNote);
+        if deciding && front.reply.is_none() && self.review_access != ReviewAccess::Decide {
+            self.status = Some("read-only: attach with `learnact show --follow DIR --review` to decide".into());
+            return;
+        }
         match cmd {
             Command::Accept => {
                 let decision = match &front.edited {
                     Some(text) => ReviewDecision::Edit { text: text.clone() },
                     None => ReviewDecision::Accept,
                 };
-                self.decide(decision);
+                self.decide(decision, effects);
             }
-            Command::Reject => self.decide(ReviewDecision::Reject),
+            Command::Reject => self.decide(ReviewDecision::Reject, effects),
             Command::Edit => {
                 let seed = front
                     .edited
@@ -525,17 +560,84 @@ impl App {
     }
 
     /// Send a decision for the front review and record it in the history.
-    fn decide(&mut self, decision: ReviewDecision) {
+    fn decide(&mut self, decision: ReviewDecision, effects: &mut Vec<Effect>) {
         let Some(mut r) = self.reviews.pop_front() else { return };
         let summary = review_summary(&r.request);
         let stat = r.diff.stat();
-        let sent = r.reply.take().map(|tx| tx.send(decision.clone()).is_ok()).unwrap_or(false);
         self.run.decided_here.insert(r.review);
         let time = self.now_ms.max(self.run.last_event_ms);
+        self.review_scroll = 0;
+        if r.reply.is_none() {
+            // From another terminal: the run takes it from its directory; until it does, the
+            // review is kept in case the decision cannot be filed.
+            if let ReviewDecision::Edit { text } = &decision {
+                self.last_sent_edit = Some(text.clone());
+            }
+            effects.push(Effect::FileDecision { review: r.review, decision: decision.clone() });
+            self.run.push_history(time, HistoryKind::Decision, format!("{} {summary} ({stat}) (you)", decision_text(&decision)));
+            self.status = Some(format!("{} review #{}: sent to the run", decision_text(&decision), r.review));
+            self.sent_reviews.push(r);
+            return;
+        }
+        let sent = r.reply.take().map(|tx| tx.send(decision.clone()).is_ok()).unwrap_or(false);
         let note = if sent { "" } else { " — the run had already stopped" };
         self.run.push_history(time, HistoryKind::Decision, format!("{} {summary} ({stat}) (you){note}", decision_text(&decision)));
-        self.review_scroll = 0;
         self.status = Some(format!("{} review #{}", decision_text(&decision), r.review));
+    }
+
+    /// Keeps the queue of a followed run's reviews in step with its log, and drops any review
+    /// (live or followed) once the log says someone decided it.
+    fn track_review(&mut self, record: &EventRecord) {
+        match &record.event {
+            Event::ReviewRequested { review, request } if self.review_access != ReviewAccess::Live => {
+                let known = self.reviews.iter().chain(&self.sent_reviews).any(|r| r.review == *review);
+                let decided = self.run.reviews.iter().any(|r| r.review == *review && r.decision.is_some());
+                if known || decided {
+                    return;
+                }
+                if self.reviews.is_empty() {
+                    self.review_scroll = 0;
+                }
+                let mut pending = PendingReview::new(*review, request.clone(), None);
+                if let (Some(why), Some(text)) = (&request.edit_error, self.last_sent_edit.take()) {
+                    pending.rejected_edit = Some((text, why.clone()));
+                }
+                self.reviews.push_back(pending);
+                self.review_visible = true;
+            }
+            Event::ReviewDecided { review, decision, reviewer } => {
+                self.sent_reviews.retain(|r| r.review != *review);
+                if let Some(pos) = self.reviews.iter().position(|r| r.review == *review) {
+                    self.reviews.remove(pos);
+                    if pos == 0 {
+                        self.review_scroll = 0;
+                    }
+                    self.status = Some(format!("review #{review} was decided by {reviewer}: {}", decision_text(decision)));
+                }
+            }
+            _ => {}
+        }
+    }
+
+    fn on_decision_filed(&mut self, review: u64, outcome: Result<Option<String>, String>) {
+        match outcome {
+            Ok(None) => {}
+            Ok(Some(first)) => {
+                // Theirs counts; the log's decision event will say so in the history.
+                self.run.decided_here.remove(&review);
+                self.sent_reviews.retain(|r| r.review != review);
+                self.status = Some(format!("review #{review} had already been decided by {first}; your decision was not used"));
+            }
+            Err(e) => {
+                self.run.decided_here.remove(&review);
+                if let Some(pos) = self.sent_reviews.iter().position(|r| r.review == review) {
+                    let r = self.sent_reviews.remove(pos);
+                    self.reviews.push_front(r);
+                    self.review_visible = true;
+                }
+                self.status = Some(format!("the decision could not be sent: {e}"));
+            }
+        }
     }
 
     fn on_editor_done(&mut self, review: u64, result: Result<String, String>) {

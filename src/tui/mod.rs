@@ -12,7 +12,7 @@
 //! - [`run_home`]: `learnact` with no arguments: a form to choose env, method, models and
 //!   settings; Enter calls [`Launcher::launch`] and switches to the live view.
 //! - [`run_live`]: `learnact train …`: the live view on a run that is starting.
-//! - [`show_run`]: `learnact show DIR [--follow]`: a finished run from `DIR/events.jsonl`, or
+//! - [`show_run`]: `learnact show DIR [--follow] [--review]`: a finished run from `DIR/events.jsonl`, or
 //!   (follow) a run another process is writing, read-only.
 //!
 //! When the user quits these return; the receivers in [`LiveRun`] are dropped (the engine
@@ -135,18 +135,21 @@ pub async fn run_live(run: LiveRun, ui: UiOptions) -> anyhow::Result<()> {
     runtime::run(app, sources, ui.mouse).await
 }
 
-/// `learnact show DIR [--follow]`: open a run from its event log; with `follow`, keep reading
-/// what another process appends (read-only: reviews are answered by that process).
-pub async fn show_run(run_dir: &Path, follow: bool, ui: UiOptions) -> anyhow::Result<()> {
+/// `learnact show DIR [--follow] [--review]`: open a run from its event log; with `follow`,
+/// keep reading what another process appends. Its waiting reviews are shown; with `review_as`
+/// (a reviewer name) this viewer decides them through the run directory, else it only watches.
+pub async fn show_run(run_dir: &Path, follow: bool, review_as: Option<String>, validate: app::Validator, ui: UiOptions) -> anyhow::Result<()> {
     let path = run_dir.join("events.jsonl");
     let mut reader = loader::LogReader::open(&path)?;
     // Load before taking over the terminal so a bad log is a plain one-line error.
     let records = reader.poll(!follow)?;
-    let mut app = new_app(&ui, no_edits());
-    app.read_only = true;
+    let mut app = new_app(&ui, if review_as.is_some() { validate } else { no_edits() });
+    app.read_only = review_as.is_none();
+    app.review_access = if review_as.is_some() { app::ReviewAccess::Decide } else { app::ReviewAccess::Watch };
     for r in records {
         app.handle(app::Action::Engine(r));
     }
-    let sources = runtime::Sources { tail: follow.then_some(reader), ..Default::default() };
+    let inbox = review_as.map(|name| (run_dir.to_path_buf(), name));
+    let sources = runtime::Sources { tail: follow.then_some(reader), inbox, ..Default::default() };
     runtime::run(app, sources, ui.mouse).await
 }

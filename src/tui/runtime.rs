@@ -17,6 +17,7 @@ use super::terminal::TerminalGuard;
 use super::{editor, ui, Launcher};
 use crate::learn::review::ReviewTicket;
 use crate::run::events::EventRecord;
+use crate::run::review_files::{file_decision, Filing};
 
 const FRAME: Duration = Duration::from_millis(33);
 const TAIL_POLL: Duration = Duration::from_millis(250);
@@ -28,6 +29,8 @@ pub struct Sources {
     pub reviews: Option<UnboundedReceiver<ReviewTicket>>,
     pub tail: Option<LogReader>,
     pub launcher: Option<Box<dyn Launcher>>,
+    /// The followed run's directory and the name this viewer decides under (`--review`).
+    pub inbox: Option<(std::path::PathBuf, String)>,
 }
 
 async fn recv_or_pending<T>(rx: &mut Option<UnboundedReceiver<T>>) -> Option<T> {
@@ -128,6 +131,17 @@ async fn event_loop(app: &mut App, sources: &mut Sources, guard: &mut TerminalGu
                     guard.resume()?;
                     input = Some(EventStream::new());
                     app.handle(Action::EditorDone { review, result });
+                }
+                Effect::FileDecision { review, decision } => {
+                    let outcome = match sources.inbox.as_ref() {
+                        None => Err("this viewer cannot decide (attach with --review)".to_string()),
+                        Some((dir, name)) => match file_decision(dir, review, &decision, name) {
+                            Ok(Filing::Filed) => Ok(None),
+                            Ok(Filing::AlreadyDecided(first)) => Ok(Some(first.reviewer)),
+                            Err(e) => Err(e.to_string()),
+                        },
+                    };
+                    app.handle(Action::DecisionFiled { review, outcome });
                 }
                 Effect::Launch(choice) => {
                     let Some(launcher) = sources.launcher.as_mut() else { continue };

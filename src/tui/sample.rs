@@ -199,6 +199,8 @@ pub fn update_request() -> ReviewRequest {
         current: library_v0(),
         proposed: library_v1(),
         edit_error: None,
+        mu: None,
+        current_mu: None,
     }
 }
 
@@ -215,6 +217,8 @@ pub fn plan_request() -> ReviewRequest {
         current: library_v1(),
         proposed: library_v2(),
         edit_error: None,
+        mu: None,
+        current_mu: None,
     }
 }
 

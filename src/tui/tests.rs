@@ -503,3 +503,71 @@ fn no_color_draws_without_colours() {
     let buf = t.backend().buffer();
     assert!(buf.content().iter().all(|c| c.fg == ratatui::style::Color::Reset && c.bg == ratatui::style::Color::Reset));
 }
+
+fn record(seq: u64, event: crate::run::events::Event) -> crate::run::events::EventRecord {
+    crate::run::events::EventRecord { seq, time_ms: 1_000 + seq, event }
+}
+
+#[test]
+fn a_reviewing_viewer_sends_decisions_through_the_run_directory() {
+    use super::app::ReviewAccess;
+    use crate::run::events::Event;
+    let mut app = app_with(sample::live_events());
+    app.review_access = ReviewAccess::Decide;
+    app.handle(Action::Engine(record(900, Event::ReviewRequested { review: 41, request: sample::update_request() })));
+    assert_eq!(app.reviews.len(), 1, "the followed run's waiting review is shown");
+    // The same request seen again (a resumed run) is not queued twice.
+    app.handle(Action::Engine(record(901, Event::ReviewRequested { review: 41, request: sample::update_request() })));
+    assert_eq!(app.reviews.len(), 1);
+    let effects = app.handle(key('a'));
+    assert_eq!(effects, vec![Effect::FileDecision { review: 41, decision: ReviewDecision::Accept }]);
+    assert!(app.reviews.is_empty());
+    // Someone else had decided first: the viewer is told, and the review is not shown again.
+    app.handle(Action::DecisionFiled { review: 41, outcome: Ok(Some("bob@box (attach)".into())) });
+    assert!(app.status.as_deref().unwrap_or("").contains("already been decided by bob"), "{:?}", app.status);
+    app.handle(Action::Engine(record(902, Event::ReviewDecided { review: 41, decision: ReviewDecision::Reject, reviewer: "bob@box (attach)".into() })));
+    assert!(app.reviews.is_empty());
+    let history: Vec<&str> = app.run.history.iter().map(|h| h.text.as_str()).collect();
+    assert!(history.iter().any(|h| h.contains("bob@box")), "{history:?}");
+}
+
+#[test]
+fn a_refused_remote_edit_comes_back_with_the_text_that_was_sent() {
+    use super::app::ReviewAccess;
+    use crate::run::events::Event;
+    let mut app = app_with(sample::live_events());
+    app.review_access = ReviewAccess::Decide;
+    app.handle(Action::Engine(record(900, Event::ReviewRequested { review: 5, request: sample::update_request() })));
+    let edit = "def mine():\n    pass\n".to_string();
+    app.handle(Action::EditorDone { review: 5, result: Ok(edit.clone()) });
+    let effects = app.handle(key('a'));
+    assert_eq!(effects, vec![Effect::FileDecision { review: 5, decision: ReviewDecision::Edit { text: edit.clone() } }]);
+    app.handle(Action::DecisionFiled { review: 5, outcome: Ok(None) });
+    app.handle(Action::Engine(record(901, Event::ReviewDecided { review: 5, decision: ReviewDecision::Edit { text: edit.clone() }, reviewer: "me".into() })));
+    let mut again = sample::update_request();
+    again.edit_error = Some("NameError: name 'Fly' is not defined".into());
+    app.handle(Action::Engine(record(902, Event::ReviewRequested { review: 6, request: again })));
+    let front = app.reviews.front().expect("the refused edit is asked about again");
+    assert_eq!(front.rejected_edit.as_ref().map(|(t, _)| t.as_str()), Some(edit.as_str()));
+    let text = screen_text(&app, 80, 24);
+    assert!(text.contains("Edit refused"), "{text}");
+}
+
+#[test]
+fn a_spectator_sees_waiting_reviews_but_cannot_decide() {
+    use super::app::ReviewAccess;
+    use crate::run::events::Event;
+    let mut app = app_with(sample::live_events());
+    app.read_only = true;
+    app.review_access = ReviewAccess::Watch;
+    app.handle(Action::Engine(record(900, Event::ReviewRequested { review: 3, request: sample::update_request() })));
+    assert_eq!(app.reviews.len(), 1);
+    for c in ['a', 'r', 'e'] {
+        assert!(app.handle(key(c)).is_empty(), "{c} did something");
+    }
+    assert_eq!(app.reviews.len(), 1);
+    assert!(app.status.as_deref().unwrap_or("").contains("read-only"));
+    app.handle(Action::Engine(record(901, Event::ReviewDecided { review: 3, decision: ReviewDecision::Accept, reviewer: "ann".into() })));
+    assert!(app.reviews.is_empty());
+    assert!(app.status.as_deref().unwrap_or("").contains("decided by ann"));
+}

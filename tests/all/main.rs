@@ -15,6 +15,7 @@ mod llm_http;
 mod prompts;
 mod real_replies;
 mod reply_corpus;
+mod remote_review;
 mod review_gate;
 mod sandbox;
 mod shipped_envs;

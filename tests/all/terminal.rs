@@ -202,3 +202,77 @@ fn resume_opens_the_ui_in_a_terminal_and_stays_headless_when_asked() {
     assert!(!screen.contains("Episodes"), "{screen}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The demo of docs/remote-review: a run started headless under nohup (no terminal), a
+/// reviewer attached from a second terminal who edits the first proposal and accepts the rest,
+/// and a spectator in a third who sees the decisions arrive. The edited function is what the
+/// run adopts and exports.
+#[test]
+fn a_headless_run_is_reviewed_from_another_terminal_while_a_spectator_watches() {
+    if !super::support::require("terminal::a_headless_run_is_reviewed_from_another_terminal_while_a_spectator_watches", "tmux is not installed", super::support::has_program("tmux")) {
+        return;
+    }
+    let session = format!("learnact-remote-{}", std::process::id());
+    let dir = std::env::temp_dir().join(format!("learnact-remote-tmux-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let run = dir.join("run");
+    let bin = env!("CARGO_BIN_EXE_learnact");
+    // The reviewer's "editor" adds a comment under the first function's signature.
+    let editor = dir.join("edit.sh");
+    std::fs::write(&editor, "#!/bin/sh\nsed -i '0,/^def .*:$/s//&\\n    # checked by ann/' \"$1\"\n").unwrap();
+    std::fs::set_permissions(&editor, std::os::unix::fs::PermissionsExt::from_mode(0o755)).unwrap();
+    let env = "env -u OPENAI_API_KEY -u VISUAL XDG_CONFIG_HOME=/nonexistent TERM=xterm-256color";
+    let engine = format!(
+        "{env} nohup {bin} train --env gripper --headless --review best --samples 2 --iterations 1 --run-dir {} < /dev/null > {} 2>&1; echo ENGINE-EXITED-$?; sleep 120",
+        run.display(),
+        dir.join("engine.log").display()
+    );
+    assert!(Command::new("tmux").args(["new-session", "-d", "-s", &session, "-x", "120", "-y", "80", &engine]).status().unwrap().success());
+    let (engine_pane, reviewer_pane, spectator_pane) = (format!("{session}:0.0"), format!("{session}:0.1"), format!("{session}:0.2"));
+    // The run directory exists once the engine has started.
+    let start = Instant::now();
+    while !run.join("events.jsonl").exists() {
+        assert!(start.elapsed() < Duration::from_secs(120), "the engine did not start");
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    let reviewer = format!("{env} EDITOR={} {bin} show --follow {} --review --as ann; sleep 120", editor.display(), run.display());
+    let spectator = format!("{env} {bin} show --follow {}; sleep 120", run.display());
+    assert!(Command::new("tmux").args(["split-window", "-v", "-t", &engine_pane, "-l", "70", &reviewer]).status().unwrap().success());
+    assert!(Command::new("tmux").args(["split-window", "-v", "-t", &reviewer_pane, "-l", "35", &spectator]).status().unwrap().success());
+
+    // The first proposal reaches both viewers; only the reviewer may decide.
+    wait_for(&reviewer_pane, "Review 1 of");
+    wait_for(&spectator_pane, "Review 1 of");
+    tmux(&["send-keys", "-t", &spectator_pane, "a", ""]);
+    wait_for(&spectator_pane, "read-only");
+    tmux(&["send-keys", "-t", &reviewer_pane, "e", ""]);
+    wait_for(&reviewer_pane, "edit checked");
+    tmux(&["send-keys", "-t", &reviewer_pane, "a", ""]);
+    wait_for(&spectator_pane, "decided by ann");
+    // Accept whatever else is asked until the engine finishes.
+    let start = Instant::now();
+    loop {
+        let engine_screen = tmux(&["capture-pane", "-p", "-t", &engine_pane]);
+        if engine_screen.contains("ENGINE-EXITED-") {
+            assert!(engine_screen.contains("ENGINE-EXITED-0"), "{engine_screen}\n{}", std::fs::read_to_string(dir.join("engine.log")).unwrap_or_default());
+            break;
+        }
+        let screen = tmux(&["capture-pane", "-p", "-t", &reviewer_pane]);
+        if screen.contains("Review 1 of") && !screen.contains("edit checked") {
+            tmux(&["send-keys", "-t", &reviewer_pane, "a", ""]);
+            std::thread::sleep(Duration::from_millis(500));
+        }
+        assert!(start.elapsed() < Duration::from_secs(300), "the run did not finish; reviewer:\n{screen}");
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    let spectator_screen = tmux(&["capture-pane", "-p", "-t", &spectator_pane]);
+    tmux(&["kill-session", "-t", &session]);
+    assert!(spectator_screen.contains("finished"), "the spectator saw the run finish: {spectator_screen}");
+    let export = Command::new(bin).args(["export"]).arg(&run).output().unwrap();
+    let module = String::from_utf8_lossy(&export.stdout);
+    assert!(module.contains("# checked by ann"), "the edited function was adopted:\n{module}");
+    let log = std::fs::read_to_string(run.join("events.jsonl")).unwrap();
+    assert!(log.contains("\"reviewer\":\"ann\""), "the decision is recorded under the reviewer's name");
+    let _ = std::fs::remove_dir_all(&dir);
+}
