@@ -9,7 +9,7 @@
 use std::time::Duration;
 
 use crate::run::events::{Event, Library, ProposalKind, ReviewDecision, ReviewRequest};
-use crate::run::review_files::{file_decision, read_ballot, Ballot, Filing};
+use crate::run::review_files::{file_decision, read_ballot, reviews_dir, Ballot, Filing};
 
 use super::context::{stable_id, Context, EngineError};
 use super::library::{describe, merge, validate};
@@ -59,6 +59,10 @@ async fn decide(ctx: &Context, review: u64, request: &ReviewRequest) -> Result<(
     }
     if !ctx.reviewer.attached() && inbox.is_none() {
         return Err(EngineError::ReviewAbandoned);
+    }
+    if let Some(dir) = &inbox {
+        // Where a decision from elsewhere goes; made now so that people and scripts find it.
+        let _ = std::fs::create_dir_all(reviews_dir(dir));
     }
     let mut asked = ctx.reviewer.attached().then(|| ctx.reviewer.ask(review, request));
     let timeout = ctx.settings.review_timeout_secs.map(Duration::from_secs);

@@ -163,6 +163,7 @@ mod tests {
                 .iter()
                 .map(|n| LearnedAction { name: n.to_string(), source: format!("def {n}():\n    pass\n"), description: String::new(), notes: vec![] })
                 .collect(),
+            ..Library::default()
         }
     }
 

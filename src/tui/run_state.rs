@@ -436,6 +436,9 @@ impl RunState {
             Event::ReviewRequested { review, request } => {
                 self.reviews.push(ReviewRecord { review: *review, request: request.clone(), decision: None });
             }
+            Event::ReviewTimedOut { review, waited_secs, outcome } => {
+                self.push_history(t, HistoryKind::Notice, format!("review #{review}: nobody answered in {waited_secs} s; {outcome}"));
+            }
             Event::ReviewDecided { review, decision, reviewer } => {
                 let summary = match self.reviews.iter_mut().find(|r| r.review == *review) {
                     Some(r) => {

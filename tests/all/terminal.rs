@@ -245,9 +245,9 @@ fn a_headless_run_is_reviewed_from_another_terminal_while_a_spectator_watches() 
     wait_for(&reviewer_pane, "Review 1 of");
     wait_for(&spectator_pane, "Review 1 of");
     tmux(&["send-keys", "-t", &spectator_pane, "a", ""]);
-    wait_for(&spectator_pane, "read-only");
+    wait_for(&spectator_pane, "read-only: attach with");
     tmux(&["send-keys", "-t", &reviewer_pane, "e", ""]);
-    wait_for(&reviewer_pane, "edit checked");
+    wait_for(&reviewer_pane, "Edited and checked");
     tmux(&["send-keys", "-t", &reviewer_pane, "a", ""]);
     wait_for(&spectator_pane, "decided by ann");
     // Accept whatever else is asked until the engine finishes.
@@ -259,16 +259,16 @@ fn a_headless_run_is_reviewed_from_another_terminal_while_a_spectator_watches() 
             break;
         }
         let screen = tmux(&["capture-pane", "-p", "-t", &reviewer_pane]);
-        if screen.contains("Review 1 of") && !screen.contains("edit checked") {
+        if screen.contains("Review 1 of") && !screen.contains("Edited and checked") {
             tmux(&["send-keys", "-t", &reviewer_pane, "a", ""]);
             std::thread::sleep(Duration::from_millis(500));
         }
         assert!(start.elapsed() < Duration::from_secs(300), "the run did not finish; reviewer:\n{screen}");
         std::thread::sleep(Duration::from_millis(100));
     }
-    let spectator_screen = tmux(&["capture-pane", "-p", "-t", &spectator_pane]);
+    // The spectator catches up with the end of the log.
+    wait_for(&spectator_pane, "✔ finished");
     tmux(&["kill-session", "-t", &session]);
-    assert!(spectator_screen.contains("finished"), "the spectator saw the run finish: {spectator_screen}");
     let export = Command::new(bin).args(["export"]).arg(&run).output().unwrap();
     let module = String::from_utf8_lossy(&export.stdout);
     assert!(module.contains("# checked by ann"), "the edited function was adopted:\n{module}");

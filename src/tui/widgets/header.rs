@@ -6,7 +6,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 use ratatui::Frame;
 
-use crate::tui::app::{App, RUN_SCREENS};
+use crate::tui::app::{App, ReviewAccess, RUN_SCREENS};
 use crate::tui::run_state::{phase_name, RunStatus};
 use crate::tui::ui::{clip, hms, human_count};
 
@@ -20,7 +20,7 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
     };
     let status = match &run.status {
         RunStatus::Waiting => Span::styled("◌ waiting", base.patch(t.muted())),
-        RunStatus::Running if app.read_only => Span::styled("● following", base.patch(t.running())),
+        RunStatus::Running if app.read_only || app.review_access == ReviewAccess::Decide => Span::styled("● following", base.patch(t.running())),
         RunStatus::Running if app.live => Span::styled("● running", base.patch(t.running())),
         RunStatus::Running => Span::styled("■ stopped", base.patch(t.muted())),
         RunStatus::Finished => Span::styled("✔ finished", base.patch(t.success())),

@@ -9,7 +9,7 @@ use ratatui::widgets::{Block, Borders, Clear, Paragraph};
 use ratatui::Frame;
 
 use crate::run::events::ProposalKind;
-use crate::tui::app::App;
+use crate::tui::app::{App, ReviewAccess};
 use crate::tui::diff::{DiffColors, DiffPainter};
 use crate::tui::keymap::{Command as C, Context as X};
 use crate::tui::run_state::review_summary;
@@ -89,8 +89,15 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
         let line = Line::from(vec![Span::styled("note> ", t.accent()), Span::raw(note.text.clone()), Span::styled("▏", t.accent())]);
         frame.render_widget(Paragraph::new(line), input_area);
     }
-    let mut items = vec![(X::Review, C::Accept, "accept"), (X::Review, C::Reject, "reject"), (X::Review, C::Edit, "edit")];
-    if r.request.kind == ProposalKind::Plan {
+    // The overlay covers the footer, so its messages (a refused or late decision, a decision
+    // taken elsewhere) are shown here instead of the keys until the next key.
+    if let Some(msg) = &app.status {
+        frame.render_widget(Paragraph::new(Line::styled(msg.clone(), t.info())), keys);
+        return;
+    }
+    let watching = app.review_access == ReviewAccess::Watch;
+    let mut items = if watching { vec![] } else { vec![(X::Review, C::Accept, "accept"), (X::Review, C::Reject, "reject"), (X::Review, C::Edit, "edit")] };
+    if r.request.kind == ProposalKind::Plan && !watching {
         items.push((X::Review, C::EditNote, "note"));
     }
     if app.reviews.len() > 1 {
@@ -98,5 +105,9 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
     }
     items.push((X::Review, C::ScrollDown, "scroll"));
     items.push((X::Review, C::Hide, "hide"));
-    frame.render_widget(Paragraph::new(Line::from(hints(app, &items))), keys);
+    let mut line = hints(app, &items);
+    if watching {
+        line.insert(0, Span::styled("read-only: decided from a terminal attached with --review · ", t.muted()));
+    }
+    frame.render_widget(Paragraph::new(Line::from(line)), keys);
 }
