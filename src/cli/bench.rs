@@ -159,9 +159,17 @@ pub fn run(args: &BenchArgs) -> Result<()> {
     }
     let text = table(&cells, &args.env, &methods);
     println!("{text}");
+    // The cells as JSON, for `learnact plot` and other tools: in the runs folder, and beside a
+    // Markdown table.
+    let json = serde_json::to_vec_pretty(&cells)?;
+    write_atomic(&root.join("bench.json"), &json)?;
     if let Some(out) = &args.out {
-        let bytes = if out.extension().is_some_and(|e| e == "json") { serde_json::to_vec_pretty(&cells)? } else { text.into_bytes() };
-        write_atomic(out, &bytes)?;
+        if out.extension().is_some_and(|e| e == "json") {
+            write_atomic(out, &json)?;
+        } else {
+            write_atomic(out, text.as_bytes())?;
+            write_atomic(&out.with_extension("json"), &json)?;
+        }
     }
     Ok(())
 }

@@ -2,6 +2,7 @@
 //! Every failure reaches the user as one sentence on stderr and a non-zero exit status.
 
 mod bench;
+mod compare;
 mod console_review;
 mod envs;
 mod models;
@@ -64,6 +65,10 @@ enum Command {
         #[arg(long)]
         out: Option<std::path::PathBuf>,
     },
+    /// Compare runs side by side: settings, results per test problem, libraries, learning, spend.
+    Compare(compare::CompareArgs),
+    /// Draw a run's learning curve, or a bench's bars, as an SVG picture.
+    Plot(compare::PlotArgs),
     /// Internal: write the shipped problem sets from the seeded generators.
     #[command(name = "__generate-problems", hide = true)]
     GenerateProblems {
@@ -135,6 +140,8 @@ pub fn main() -> ExitCode {
         Some(Command::Runs { root, json }) => runs::list(&root, json),
         Some(Command::Export { dir, out }) => runs::export(&dir, out.as_ref()),
         Some(Command::Show { dir, follow, ui }) => ui::show(&dir, follow, &ui),
+        Some(Command::Compare(args)) => compare::compare(&args),
+        Some(Command::Plot(args)) => compare::plot(&args),
         Some(Command::GenerateProblems { out }) => generate_problems(&out),
         Some(Command::SandboxWorker) => return ExitCode::from(crate::python::worker::worker_main() as u8),
         None if std::io::IsTerminal::is_terminal(&std::io::stdout()) && std::io::IsTerminal::is_terminal(&std::io::stdin()) => ui::home(&cli.ui),

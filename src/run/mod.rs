@@ -1,5 +1,9 @@
 //! Runs on disk and in flight: the event stream (the contract between the engine and its
-//! watchers), the run directory with its append-only log, resume, and results tables.
+//! watchers), the run directory with its append-only log, resume, and results tables; and
+//! what is read back from finished runs: learning curves, comparisons and their pictures.
 
+pub mod compare;
+pub mod curve;
 pub mod events;
+pub mod plot;
 pub mod store;

@@ -171,10 +171,25 @@ impl RunDir {
         write_atomic(&dir.join(format!("v{version}.json")), json.as_bytes())
     }
 
+    /// `results.json` and `results.md`; for a run that scored learning iterations also its
+    /// learning curve, `learning-curve.svg`, which `results.md` links.
     pub fn write_results(&self, results: &Results) -> Result<(), StoreError> {
         let json = serde_json::to_string_pretty(results).expect("results serialize");
         write_atomic(&self.path.join("results.json"), json.as_bytes())?;
-        write_atomic(&self.path.join("results.md"), results_markdown(results).as_bytes())
+        let mut md = results_markdown(results);
+        if let Some(svg) = self.learning_curve_svg(results) {
+            write_atomic(&self.path.join(LEARNING_CURVE), svg.as_bytes())?;
+            md.push_str(&format!("\n![Learning curve: best μ, training success and step accuracy per iteration]({LEARNING_CURVE})\n"));
+        }
+        write_atomic(&self.path.join("results.md"), md.as_bytes())
+    }
+
+    /// The learning curve from the run's log, when it has scored iterations (the baselines
+    /// score none). A log that cannot be read gives no picture rather than failing the run.
+    fn learning_curve_svg(&self, results: &Results) -> Option<String> {
+        let log = read_log(&self.events_path()).ok()?;
+        let curve = super::curve::learning_curve(&log.records);
+        (!curve.is_empty()).then(|| super::plot::learning_curve_svg(&curve_title(&results.method, &results.env, &results.model), &curve))
     }
 
     /// The last library the run adopted (empty for methods that learn none).
@@ -195,6 +210,14 @@ impl RunDir {
         let text = fs::read_to_string(self.path.join("results.json")).ok()?;
         serde_json::from_str(&text).ok()
     }
+}
+
+/// The learning curve's file in a run directory.
+pub const LEARNING_CURVE: &str = "learning-curve.svg";
+
+/// "learnact on gripper: learning curve (agent model: scripted)"
+pub fn curve_title(method: &str, env: &str, model: &str) -> String {
+    format!("{method} on {env}: learning curve (agent model: {model})")
 }
 
 /// Writes through a temporary file and a rename, so a kill never leaves half a file.

@@ -63,6 +63,8 @@ pub enum Screen {
     ModelLog,
     Results,
     History,
+    /// `learnact compare`: runs side by side (see `tui::compare`).
+    Compare,
 }
 
 pub const RUN_SCREENS: [Screen; 6] =
@@ -78,6 +80,7 @@ impl Screen {
             Screen::ModelLog => "Model log",
             Screen::Results => "Results",
             Screen::History => "History",
+            Screen::Compare => "Compare",
         }
     }
 }
@@ -174,6 +177,8 @@ pub struct App {
     pub help_visible: bool,
     pub help_scroll: usize,
     pub home: Option<HomeState>,
+    /// The Compare screen's component (`learnact compare`).
+    pub compare: Option<super::compare::CompareScreen>,
     validate: Validator,
     /// Wall clock for the elapsed time (set by ticks; fixed in tests).
     pub now_ms: u64,
@@ -209,6 +214,7 @@ impl App {
             help_visible: false,
             help_scroll: 0,
             home: None,
+            compare: None,
             validate,
             now_ms: 0,
             live: false,
@@ -226,6 +232,14 @@ impl App {
     pub fn with_home(mut self, options: HomeOptions) -> App {
         self.home = Some(HomeState::new(options));
         self.screen = Screen::Home;
+        self
+    }
+
+    /// Start on the Compare screen.
+    pub fn with_compare(mut self, compare: super::compare::CompareScreen) -> App {
+        self.compare = Some(compare);
+        self.screen = Screen::Compare;
+        self.read_only = true;
         self
     }
 
@@ -372,6 +386,17 @@ impl App {
                 Some(Command::Quit) | Some(Command::Help) => self.help_visible = false,
                 _ if self.keymap.lookup(Context::Input, k) == Some(Command::Cancel) => self.help_visible = false,
                 _ => {}
+            }
+            return;
+        }
+        if let (Screen::Compare, Some(compare)) = (self.screen, self.compare.as_mut()) {
+            match self.keymap.lookup(Context::Compare, k) {
+                Some(Command::Quit) => effects.push(Effect::Quit),
+                Some(Command::Help) => self.help_visible = true,
+                Some(cmd) => {
+                    compare.handle(cmd);
+                }
+                None => {}
             }
             return;
         }

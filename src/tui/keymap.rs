@@ -23,10 +23,11 @@ pub enum Context {
     Review,
     Home,
     Input,
+    Compare,
 }
 
 impl Context {
-    pub const ALL: [Context; 8] = [
+    pub const ALL: [Context; 9] = [
         Context::Global,
         Context::Navigate,
         Context::Episodes,
@@ -35,6 +36,7 @@ impl Context {
         Context::Review,
         Context::Home,
         Context::Input,
+        Context::Compare,
     ];
     pub fn title(self) -> &'static str {
         match self {
@@ -46,6 +48,7 @@ impl Context {
             Context::Review => "Review overlay",
             Context::Home => "Home screen",
             Context::Input => "Text input",
+            Context::Compare => "Compare screen",
         }
     }
 }
@@ -102,6 +105,9 @@ pub enum Command {
     Start,
     Confirm,
     Cancel,
+    OnlyDifferences,
+    NextPair,
+    PrevPair,
 }
 
 /// One key with its modifiers, normalized so `G` and `shift-g` are the same key.
@@ -348,6 +354,7 @@ impl Keymap {
             Context::Episodes => &[Context::Episodes, Context::Navigate, Context::Global],
             Context::Library => &[Context::Library, Context::Navigate, Context::Global],
             Context::ModelLog => &[Context::ModelLog, Context::Navigate, Context::Global],
+            Context::Compare => &[Context::Compare, Context::Navigate, Context::Global],
             Context::Navigate => &[Context::Navigate, Context::Global],
             Context::Global => &[Context::Global],
             Context::Review => &[Context::Review],

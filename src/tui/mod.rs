@@ -14,6 +14,7 @@
 //! - [`run_live`]: `learnact train …`: the live view on a run that is starting.
 //! - [`show_run`]: `learnact show DIR [--follow]`: a finished run from `DIR/events.jsonl`, or
 //!   (follow) a run another process is writing, read-only.
+//! - [`show_comparison`]: `learnact compare RUN…`: the Compare screen on runs read beforehand.
 //!
 //! When the user quits these return; the receivers in [`LiveRun`] are dropped (the engine
 //! notices) and unanswered review tickets are dropped with them.
@@ -22,10 +23,11 @@
 //! `app` (state + update), `run_state` (events folded into data), `runtime` (event loop),
 //! `terminal` (take over / restore), `ui` + `widgets/` (drawing), `keymap`, `theme`, `color`,
 //! `config`, `highlight` (syntect), `diff` (similar), `library_text`, `editor`, `loader`,
-//! `home`, `text_input`; `sample` builds a realistic run for tests and benchmarks.
+//! `home`, `text_input`, `compare` (the Compare screen); `sample` builds a realistic run for tests and benchmarks.
 
 pub mod app;
 pub mod color;
+pub mod compare;
 pub mod config;
 pub mod diff;
 pub mod editor;
@@ -149,4 +151,11 @@ pub async fn show_run(run_dir: &Path, follow: bool, ui: UiOptions) -> anyhow::Re
     }
     let sources = runtime::Sources { tail: follow.then_some(reader), ..Default::default() };
     runtime::run(app, sources, ui.mouse).await
+}
+
+/// `learnact compare RUN…` in a terminal: the Compare screen (read-only; the runs were read
+/// before the terminal was taken over, so a bad run directory is a plain one-line error).
+pub async fn show_comparison(comparison: crate::run::compare::Comparison, ui: UiOptions) -> anyhow::Result<()> {
+    let app = new_app(&ui, no_edits()).with_compare(compare::CompareScreen::new(comparison));
+    runtime::run(app, runtime::Sources::default(), ui.mouse).await
 }

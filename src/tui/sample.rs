@@ -403,3 +403,59 @@ pub fn big_library_pair() -> (Library, Library) {
     let lib = |src: String| Library { actions: vec![action("long_plan", &src, "A long plan.", &[])], usage: String::new(), policy: vec![] };
     (lib(old), lib(new))
 }
+
+/// The sample run (A, learnact) beside an Act run on the same problems (B), as `compare` reads
+/// them: differing settings, results that differ on two problems, a library against none.
+pub fn comparison() -> crate::run::compare::Comparison {
+    use crate::run::compare::{Comparison, RunSummary};
+    let events = sample_events();
+    let results_a = events
+        .iter()
+        .find_map(|r| match &r.event {
+            Event::RunFinished { results } => Some(results.clone()),
+            _ => None,
+        })
+        .expect("the sample run finishes");
+    let usage = |phase: Phase, calls: u64, prompt: u64, completion: u64| PhaseUsage { phase, calls, prompt_tokens: prompt, completion_tokens: completion, ..PhaseUsage::default() };
+    let results_a = Results {
+        usage: vec![usage(Phase::Create, 4, 3_200, 900), usage(Phase::Describe, 6, 2_400, 600), usage(Phase::Solve, 48, 30_500, 700), usage(Phase::Learn, 4, 5_100, 1_300), usage(Phase::Test, 12, 9_000, 180)],
+        ..results_a
+    };
+    let results_b = Results {
+        method: "act".into(),
+        problems: vec![
+            ProblemResult { problem: "cool-3".into(), success: true, progress: 1.0, steps: 6, valid_steps: 5 },
+            ProblemResult { problem: "cool-4".into(), success: false, progress: 0.5, steps: 30, valid_steps: 21 },
+            ProblemResult { problem: "cool-5".into(), success: false, progress: 0.5, steps: 30, valid_steps: 18 },
+        ],
+        success_rate: 1.0 / 3.0,
+        progress_rate: 2.0 / 3.0,
+        step_accuracy: 44.0 / 66.0,
+        usage: vec![usage(Phase::Test, 66, 41_000, 990)],
+        ..results_a.clone()
+    };
+    let settings = |method: &str, samples: &str| -> std::collections::BTreeMap<String, String> {
+        [("env", "alfworld-cool"), ("method", method), ("samples", samples), ("iterations", "2"), ("agent.model", "scripted"), ("test", "cool-3, cool-4, cool-5")]
+            .into_iter()
+            .map(|(k, v)| (k.to_string(), v.to_string()))
+            .collect()
+    };
+    let summary = |dir: &str, letter: &str, method: &str, samples: &str, results: Results, library: Library, records: &[EventRecord]| RunSummary {
+        dir: std::path::PathBuf::from(format!("runs/{dir}")),
+        letter: letter.into(),
+        env: "alfworld-cool".into(),
+        method: method.into(),
+        agent_model: "scripted".into(),
+        learner_model: "scripted".into(),
+        settings: settings(method, samples),
+        test: results.problems.iter().map(|p| p.problem.clone()).collect(),
+        results: Some(results),
+        curve: crate::run::curve::learning_curve(records),
+        library,
+        failed: false,
+    };
+    Comparison::of(vec![
+        summary("20261213-101500-alfworld-cool-learnact", "A", "learnact", "4", results_a, library_v2(), &events),
+        summary("20261213-103000-alfworld-cool-act", "B", "act", "1", results_b, Library::default(), &[]),
+    ])
+}

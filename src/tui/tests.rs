@@ -503,3 +503,79 @@ fn no_color_draws_without_colours() {
     let buf = t.backend().buffer();
     assert!(buf.content().iter().all(|c| c.fg == ratatui::style::Color::Reset && c.bg == ratatui::style::Color::Reset));
 }
+
+// ---------------------------------------------------------------- compare
+
+fn compare_app() -> App {
+    new_app().with_compare(super::compare::CompareScreen::new(sample::comparison()))
+}
+
+#[test]
+fn snapshot_compare_problems_and_library() {
+    let app = compare_app();
+    let text = screen_text(&app, 80, 24);
+    assert!(text.contains("cool-5") && text.contains("≠"), "{text}");
+    // Wide enough: the library diff shares the screen with the table.
+    let wide = screen_text(&app, 160, 48);
+    assert!(wide.contains("Library · A → B") && wide.contains("find_and_take"), "{wide}");
+    snap("compare_problems", &app);
+}
+
+#[test]
+fn snapshot_compare_sections() {
+    let mut app = compare_app();
+    app.handle(code(KeyCode::Tab));
+    let text = screen_text(&app, 80, 24);
+    assert!(text.contains("B (act) learned no actions."), "{text}");
+    snap("compare_library", &app);
+    app.handle(code(KeyCode::Tab));
+    assert!(screen_text(&app, 80, 24).contains("samples"));
+    snap("compare_settings", &app);
+    app.handle(code(KeyCode::Tab));
+    assert!(screen_text(&app, 80, 24).contains("2.000"));
+    snap("compare_iterations", &app);
+    app.handle(code(KeyCode::Tab));
+    assert!(screen_text(&app, 80, 24).contains("total"));
+    snap("compare_usage", &app);
+    app.handle(code(KeyCode::Tab));
+    assert_eq!(app.compare.as_ref().map(|c| c.section), Some(super::compare::Section::Problems));
+}
+
+#[test]
+fn compare_filters_to_differences_and_quits() {
+    let mut app = compare_app();
+    app.handle(key('d'));
+    let text = screen_text(&app, 80, 24);
+    assert!(text.contains("only ≠") && text.contains("cool-5") && !text.contains("cool-3"), "{text}");
+    app.handle(key('j'));
+    app.handle(key('G'));
+    assert_eq!(app.handle(key('q')), vec![Effect::Quit]);
+}
+
+#[test]
+fn compare_cycles_the_library_pair_with_three_runs() {
+    let mut c = sample::comparison();
+    let mut third = c.runs[1].clone();
+    third.letter = "C".into();
+    third.library = sample::library_v0();
+    c = crate::run::compare::Comparison::of(vec![c.runs[0].clone(), c.runs[1].clone(), third]);
+    let mut app = new_app().with_compare(super::compare::CompareScreen::new(c));
+    app.handle(code(KeyCode::Tab));
+    assert!(screen_text(&app, 80, 24).contains("A → B"));
+    app.handle(key(']'));
+    assert!(screen_text(&app, 80, 24).contains("A → C"));
+    app.handle(key('['));
+    assert!(screen_text(&app, 80, 24).contains("A → B"));
+}
+
+#[test]
+fn compare_never_panics_at_small_sizes() {
+    let mut app = compare_app();
+    for _ in 0..5 {
+        for (w, h) in [(20, 5), (1, 1), (59, 15), (60, 16), (61, 17), (100, 20)] {
+            let _ = screen_text(&app, w, h);
+        }
+        app.handle(code(KeyCode::Tab));
+    }
+    assert!(screen_text(&app, 20, 5).contains("small"));
+}

@@ -20,6 +20,13 @@ pub fn draw(app: &App, frame: &mut Frame) {
         too_small(app, frame, area);
         return;
     }
+    if let (Screen::Compare, Some(compare)) = (app.screen, &app.compare) {
+        compare.draw(app, frame, area);
+        if app.help_visible {
+            widgets::help::draw(app, frame, area);
+        }
+        return;
+    }
     if app.screen == Screen::Home {
         widgets::home::draw(app, frame, area);
         if app.help_visible {
@@ -38,7 +45,7 @@ pub fn draw(app: &App, frame: &mut Frame) {
         Screen::ModelLog => widgets::model_log::draw(app, frame, body),
         Screen::Results => widgets::results::draw(app, frame, body),
         Screen::History => widgets::history::draw(app, frame, body),
-        Screen::Home => {}
+        Screen::Home | Screen::Compare => {}
     }
     widgets::footer::draw(app, frame, footer);
     if app.active_review().is_some() {

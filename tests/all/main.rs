@@ -6,6 +6,7 @@ mod alfworld_fidelity;
 mod alfworld_play_contract;
 mod alfworld_scenes;
 mod cli;
+mod compare_plot;
 mod engine_runs;
 mod external_env;
 mod fidelity_pddl;
