@@ -69,12 +69,13 @@ fn svg_elements(path: &Path) -> Vec<(String, HashMap<String, String>)> {
     loop {
         match reader.read_event().unwrap_or_else(|e| panic!("{} is not well-formed XML: {e}", path.display())) {
             Event::Start(e) | Event::Empty(e) => {
-                let name = String::from_utf8_lossy(e.name().as_ref()).to_string();
+                let name = e.name().0.to_string();
                 let attrs = e
                     .attributes()
                     .map(|a| {
                         let a = a.unwrap();
-                        (String::from_utf8_lossy(a.key.as_ref()).to_string(), a.unescape_value().unwrap().to_string())
+                        // The raw value: the data attributes hold plain numbers and names.
+                        (a.key.0.to_string(), a.value.to_string())
                     })
                     .collect();
                 out.push((name, attrs));
@@ -136,7 +137,7 @@ fn a_finished_run_links_its_learning_curve_and_plot_redraws_it() {
     ok(learnact(&["plot", s(&r.learnact), "--out", s(&out)]));
     assert_eq!(std::fs::read(&out).unwrap(), std::fs::read(&beside).unwrap(), "the same picture as the one beside results.md");
     let elements = svg_elements(&out);
-    let series: Vec<&str> = with_class(&elements, "series").iter().map(|a| a["data-series"].as_str()).collect();
+    let series: Vec<&str> = with_class(&elements, "series").into_iter().map(|a| a["data-series"].as_str()).collect();
     assert_eq!(series, vec!["best-mu", "train-success", "step-accuracy"]);
     let points = with_class(&elements, "point");
     assert!(!points.is_empty() && points.len() % 3 == 0, "{points:?}");
