@@ -229,14 +229,9 @@ impl CompareScreen {
         frame.render_widget(Paragraph::new(Line::styled(msg.to_string(), app.theme.muted())).wrap(Wrap { trim: true }).block(pane_block(app, title.to_string(), focused)), area);
     }
 
-    /// A table with a row selected (kept in view by ratatui).
-    fn table(&self, app: &App, frame: &mut Frame, area: Rect, table: Table, section: Section, rows: usize, focused: bool) {
-        let mut state = TableState::default();
-        if focused && rows > 0 {
-            state.select(Some(self.selected[section.index()].min(rows - 1)));
-        }
-        let table = table.row_highlight_style(if focused { app.theme.selection() } else { Style::new() });
-        frame.render_stateful_widget(table, area, &mut state);
+    /// The selected row of a section's table of `rows` rows (none when it lacks focus).
+    fn selection(&self, section: Section, rows: usize, focused: bool) -> Option<usize> {
+        (focused && rows > 0).then(|| self.selected[section.index()].min(rows - 1))
     }
 
     fn letters_header(&self, app: &App, first: &str, extra: &[&str]) -> Row<'static> {
@@ -287,7 +282,7 @@ impl CompareScreen {
         // The ≠ column takes the rest, so the runs' columns stay next to the names.
         widths.push(Constraint::Fill(1));
         let table = Table::new(rows, widths).header(self.letters_header(app, "problem", &[""])).block(pane_block(app, title, focused));
-        self.table(app, frame, area, table, Section::Problems, n, focused);
+        render_table(app, frame, area, table, self.selection(Section::Problems, n, focused));
     }
 
     fn draw_library(&self, app: &App, frame: &mut Frame, area: Rect, focused: bool) {
@@ -343,7 +338,7 @@ impl CompareScreen {
         let mut widths = vec![Constraint::Length(22)];
         widths.extend(c.runs.iter().map(|_| Constraint::Fill(1)));
         let table = Table::new(rows, widths).header(self.letters_header(app, "setting", &[])).block(pane_block(app, title, true));
-        self.table(app, frame, area, table, Section::Settings, c.settings.len(), true);
+        render_table(app, frame, area, table, self.selection(Section::Settings, c.settings.len(), true));
     }
 
     fn draw_iterations(&self, app: &App, frame: &mut Frame, area: Rect) {
@@ -368,7 +363,7 @@ impl CompareScreen {
         let mut widths = vec![Constraint::Length(10)];
         widths.extend(c.runs.iter().map(|_| Constraint::Length(20)));
         let table = Table::new(rows, widths).header(self.letters_header(app, "iteration", &[])).block(pane_block(app, title, true));
-        self.table(app, frame, area, table, Section::Iterations, c.iterations.len(), true);
+        render_table(app, frame, area, table, self.selection(Section::Iterations, c.iterations.len(), true));
     }
 
     fn draw_usage(&self, app: &App, frame: &mut Frame, area: Rect) {
@@ -400,6 +395,14 @@ impl CompareScreen {
         widths.extend(c.runs.iter().map(|_| Constraint::Fill(1)));
         let n = rows.len();
         let table = Table::new(rows, widths).header(self.letters_header(app, "phase", &[])).block(pane_block(app, title, true));
-        self.table(app, frame, area, table, Section::Usage, n, true);
+        render_table(app, frame, area, table, self.selection(Section::Usage, n, true));
     }
+}
+
+/// A table with its selected row highlighted and kept in view (ratatui scrolls to it).
+fn render_table(app: &App, frame: &mut Frame, area: Rect, table: Table, selected: Option<usize>) {
+    let mut state = TableState::default();
+    state.select(selected);
+    let style = if selected.is_some() { app.theme.selection() } else { Style::new() };
+    frame.render_stateful_widget(table.row_highlight_style(style), area, &mut state);
 }
