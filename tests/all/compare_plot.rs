@@ -206,3 +206,34 @@ fn plot_refuses_bad_input_in_one_sentence() {
     assert_one_line_error(&learnact(&["plot", s(&r.learnact.join("actions")), "--out", s(&out)]), "holds no finished runs");
     assert!(!out.exists());
 }
+
+#[test]
+fn compare_opens_the_compare_screen_in_a_terminal() {
+    if !super::support::require("compare_plot::compare_opens_the_compare_screen_in_a_terminal", "tmux is not installed", super::support::has_program("tmux")) {
+        return;
+    }
+    let r = runs();
+    let tmux = |args: &[&str]| String::from_utf8_lossy(&Command::new("tmux").args(args).output().expect("tmux runs").stdout).into_owned();
+    let session = format!("learnact-compare-{}", std::process::id());
+    let wait_for = |needle: &str| -> String {
+        let start = std::time::Instant::now();
+        loop {
+            let screen = tmux(&["capture-pane", "-p", "-t", &session]);
+            if screen.contains(needle) {
+                return screen;
+            }
+            assert!(start.elapsed() < std::time::Duration::from_secs(60), "timed out waiting for {needle:?}; screen:\n{screen}");
+            std::thread::sleep(std::time::Duration::from_millis(100));
+        }
+    };
+    let cmd = format!("{} compare {} {}; echo EXITED-$?; sleep 30", env!("CARGO_BIN_EXE_learnact"), s(&r.learnact), s(&r.act));
+    assert!(Command::new("tmux").args(["new-session", "-d", "-s", &session, "-x", "100", "-y", "30", &cmd]).status().unwrap().success());
+    let screen = wait_for("Test problems");
+    assert!(screen.contains("p13") && screen.contains("learnact · compare · 2 runs · gripper"), "{screen}");
+    tmux(&["send-keys", "-t", &session, "Tab", ""]);
+    let screen = wait_for("Library · A → B");
+    assert!(screen.contains("B (act) learned no actions."), "{screen}");
+    tmux(&["send-keys", "-t", &session, "q", ""]);
+    wait_for("EXITED-0");
+    tmux(&["kill-session", "-t", &session]);
+}
