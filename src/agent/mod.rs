@@ -49,6 +49,87 @@ impl EnvParts {
     }
 }
 
+#[derive(Serialize)]
+struct DomainAction {
+    signature: String,
+    requires: Vec<String>,
+    adds: Vec<String>,
+    deletes: Vec<String>,
+}
+
+#[derive(Serialize)]
+struct DomainInstruction<'a> {
+    domain: &'a str,
+    actions: Vec<DomainAction>,
+    stated_once: Vec<String>,
+    action_example: &'a str,
+}
+
+/// An in-context example for a domain no environment file describes: the first steps of the
+/// planner's plan for `world` (a training problem), which show the format, not a solution.
+const DERIVED_EXAMPLE_STEPS: usize = 2;
+
+impl EnvParts {
+    /// The prompt parts of a STRIPS domain that ships no `env.toml`: the instruction lists the
+    /// basic actions with their conditions and effects written as the state writes facts, and
+    /// the example is the opening of a plan on one of the problems.
+    pub fn for_domain(world: &std::sync::Arc<crate::env::pddl::PddlWorld>) -> Result<EnvParts, RenderError> {
+        use crate::env::pddl::ast::{AtomPattern, Term};
+        use crate::env::Environment;
+        let domain = &world.task.domain;
+        let actions = domain
+            .actions
+            .iter()
+            .zip(&world.actions)
+            .map(|(schema, spec)| {
+                let fact = |p: &AtomPattern| {
+                    let args: Vec<String> = p
+                        .args
+                        .iter()
+                        .map(|t| match t {
+                            Term::Param(i) => spec.params.get(*i).map(|p| p.name.clone()).unwrap_or_default(),
+                            Term::Const(c) => format!("'{c}'"),
+                        })
+                        .collect();
+                    format!("{}({})", p.predicate, args.join(", "))
+                };
+                DomainAction {
+                    signature: spec.signature(),
+                    requires: schema.precondition.iter().map(fact).collect(),
+                    adds: schema.add.iter().map(fact).collect(),
+                    deletes: schema.delete.iter().map(fact).collect(),
+                }
+            })
+            .collect();
+        let mut env = crate::env::pddl::PddlEnv::new(world.clone());
+        let reset = env.reset();
+        let plan = crate::env::pddl::planner::plan(&world.task, 50_000).unwrap_or_default();
+        let first_valid = || world.task.applicable(&world.task.init).next();
+        let steps: Vec<_> = if plan.is_empty() { first_valid().into_iter().collect() } else { plan.into_iter().take(DERIVED_EXAMPLE_STEPS).collect() };
+        let mut example = format!("Goal: {}\nObservation: {}", reset.goal, reset.observation);
+        for a in &steps {
+            let call = world.call_text(*a);
+            let r = env.step(&call);
+            example.push_str(&format!("\nAction: {call}\nObservation: {}", r.observation));
+        }
+        let action_example = steps.first().map(|&a| world.call_text(a)).or_else(|| world.actions.first().map(|a| format!("{}()", a.name))).unwrap_or_default();
+        let mut stated_once: Vec<String> = world.spec.stated_once.iter().cloned().collect();
+        stated_once.sort();
+        let instruction = render(
+            Template::DomainInstruction,
+            &DomainInstruction { domain: &domain.name, actions, stated_once, action_example: &action_example },
+        )?;
+        Ok(EnvParts {
+            name: domain.name.clone(),
+            system: "You are an expert planner who solves problems step by step.".into(),
+            instruction,
+            example,
+            action_example,
+            function_example: String::new(),
+        })
+    }
+}
+
 /// `name(a, b)` from a function's source, for the action list of the agent prompt.
 pub fn signature(action: &LearnedAction) -> String {
     let pattern = format!(r"def\s+{}\s*\(([^)]*)\)", regex::escape(&action.name));

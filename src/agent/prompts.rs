@@ -23,10 +23,11 @@ pub enum Template {
     CodeAsPolicy,
     VoyagerSkill,
     Revise,
+    DomainInstruction,
 }
 
 impl Template {
-    pub const ALL: [Template; 10] = [
+    pub const ALL: [Template; 11] = [
         Template::Agent,
         Template::CreateActions,
         Template::DescribeAction,
@@ -37,6 +38,7 @@ impl Template {
         Template::CodeAsPolicy,
         Template::VoyagerSkill,
         Template::Revise,
+        Template::DomainInstruction,
     ];
 
     pub fn file_name(self) -> &'static str {
@@ -51,6 +53,7 @@ impl Template {
             Template::CodeAsPolicy => "code_as_policy.j2",
             Template::VoyagerSkill => "voyager_skill.j2",
             Template::Revise => "revise.j2",
+            Template::DomainInstruction => "domain_instruction.j2",
         }
     }
 }

@@ -2,23 +2,24 @@
 //! directory, summarised as a table like the paper's (success and progress rate per environment
 //! and their average, mean ± spread over seeds).
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use anyhow::{bail, Result};
-use serde::Serialize;
+use anyhow::{bail, Context as _, Result};
+use serde::{Deserialize, Serialize};
 
+use crate::env::Dialect;
 use crate::learn::review::{AutoReviewer, ReviewMode};
 use crate::learn::settings::{Method, Preset};
 use crate::run::store::{new_run_id, write_atomic, RunDir};
 
 use super::models::{self, ModelArgs};
-use super::run_cmd::{execute, settings_from, Launch, TrainArgs};
+use super::run_cmd::{execute, problems_from, settings_from, DataArgs, Launch, TrainArgs};
 
 #[derive(Debug, Clone, clap::Args)]
 pub struct BenchArgs {
-    /// Environments, comma-separated.
-    #[arg(long, value_delimiter = ',', required = true)]
+    /// Environments, comma-separated (not needed with --domain or --merge).
+    #[arg(long, value_delimiter = ',', required_unless_present_any = ["domain", "merge"])]
     pub env: Vec<String>,
     /// Methods, comma-separated (default: all).
     #[arg(long, value_delimiter = ',')]
@@ -35,13 +36,67 @@ pub struct BenchArgs {
     pub iterations: Option<u32>,
     #[arg(long, value_enum, default_value_t = Preset::Improved)]
     pub preset: Preset,
-    /// Write the table here (Markdown, or JSON when the name ends in .json).
+    /// Environment text: clean (default) or learnact.
+    #[arg(long, value_enum)]
+    pub dialect: Option<Dialect>,
+    #[command(flatten)]
+    pub data: DataArgs,
+    /// Run only share I of N (0 ≤ I < N) of the (method × environment × seed) runs, e.g. 3/8;
+    /// combine the shards' folders with --merge.
+    #[arg(long, value_name = "I/N", value_parser = parse_shard)]
+    pub shard: Option<Shard>,
+    /// Combine the run folders of a sharded bench into one table: --merge OUT DIR...
+    #[arg(long, num_args = 2.., value_names = ["OUT", "DIR"], conflicts_with_all = ["shard", "env"])]
+    pub merge: Option<Vec<PathBuf>>,
+    /// Write the table here (Markdown with a CSV beside it, or JSON when the name ends in .json).
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Where the runs go (default: runs/bench-<time>).
     #[arg(long)]
     pub runs_dir: Option<PathBuf>,
 }
+
+/// One share of a bench: runs whose position in the fixed order is `index` modulo `count`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Shard {
+    pub index: u64,
+    pub count: u64,
+}
+
+fn parse_shard(text: &str) -> std::result::Result<Shard, String> {
+    let (i, n) = text.split_once('/').ok_or_else(|| format!("'{text}' is not I/N (for example 0/4)"))?;
+    let index: u64 = i.trim().parse().map_err(|_| format!("'{i}' in --shard {text} is not a number"))?;
+    let count: u64 = n.trim().parse().map_err(|_| format!("'{n}' in --shard {text} is not a number"))?;
+    if count == 0 || index >= count {
+        return Err(format!("--shard {text}: I must be at least 0 and less than N (0-based, as a Kubernetes Indexed Job numbers its pods)"));
+    }
+    Ok(Shard { index, count })
+}
+
+/// The result of one run of a bench.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunOutcome {
+    pub env: String,
+    pub method: String,
+    pub seed: u64,
+    pub model: String,
+    pub success: f64,
+    pub progress: f64,
+}
+
+/// `bench.json` in a bench's runs folder: what the bench was asked for and what its runs gave,
+/// which is all `--merge` needs.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct BenchRecord {
+    pub envs: Vec<String>,
+    pub methods: Vec<String>,
+    pub seeds: u64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shard: Option<Shard>,
+    pub runs: Vec<RunOutcome>,
+}
+
+const RECORD: &str = "bench.json";
 
 #[derive(Debug, Clone, Serialize)]
 pub struct Cell {
@@ -101,26 +156,116 @@ pub fn table(cells: &[Cell], envs: &[String], methods: &[Method]) -> String {
     out
 }
 
+/// The table as CSV: one row per method and environment, means and spreads in percent.
+pub fn csv(cells: &[Cell], envs: &[String], methods: &[Method]) -> String {
+    let mut out = String::from("method,env,model,runs,success_mean,success_sd,progress_mean,progress_sd\n");
+    let quote = |s: &str| if s.contains([',', '"', '\n']) { format!("\"{}\"", s.replace('"', "\"\"")) } else { s.to_string() };
+    for m in methods {
+        for e in envs {
+            if let Some(c) = cells.iter().find(|c| &c.env == e && c.method == m.name()) {
+                let (sm, ss) = mean_sd(&c.success);
+                let (pm, ps) = mean_sd(&c.progress);
+                out.push_str(&format!(
+                    "{},{},{},{},{:.1},{:.1},{:.1},{:.1}\n",
+                    quote(m.name()),
+                    quote(e),
+                    quote(&c.model),
+                    c.success.len(),
+                    100.0 * sm,
+                    100.0 * ss,
+                    100.0 * pm,
+                    100.0 * ps
+                ));
+            }
+        }
+    }
+    out
+}
+
+/// The cells of a table from run outcomes, seeds in order.
+fn cells_from(runs: &[RunOutcome], envs: &[String], methods: &[Method]) -> Vec<Cell> {
+    let mut cells = Vec::new();
+    for e in envs {
+        for m in methods {
+            let mut mine: Vec<&RunOutcome> = runs.iter().filter(|r| &r.env == e && r.method == m.name()).collect();
+            if mine.is_empty() {
+                continue;
+            }
+            mine.sort_by_key(|r| r.seed);
+            cells.push(Cell {
+                env: e.clone(),
+                method: m.name().into(),
+                model: mine[0].model.clone(),
+                success: mine.iter().map(|r| r.success).collect(),
+                progress: mine.iter().map(|r| r.progress).collect(),
+            });
+        }
+    }
+    cells
+}
+
+fn parse_methods(names: &[String]) -> Result<Vec<Method>> {
+    names
+        .iter()
+        .map(|n| Method::parse(n).ok_or_else(|| anyhow::anyhow!("unknown method '{n}'; methods: {}", Method::ALL.map(|m| m.name()).join(", "))))
+        .collect()
+}
+
+/// Prints the table and writes it to `out` (Markdown with CSV beside it, or JSON) and into the
+/// runs folder.
+fn publish(cells: &[Cell], envs: &[String], methods: &[Method], out: Option<&Path>, folder: Option<&Path>) -> Result<()> {
+    let text = table(cells, envs, methods);
+    println!("{text}");
+    let csv = csv(cells, envs, methods);
+    if let Some(folder) = folder {
+        write_atomic(&folder.join("table.md"), text.as_bytes())?;
+        write_atomic(&folder.join("table.csv"), csv.as_bytes())?;
+    }
+    if let Some(out) = out {
+        if out.extension().is_some_and(|e| e == "json") {
+            write_atomic(out, &serde_json::to_vec_pretty(cells)?)?;
+        } else {
+            write_atomic(out, text.as_bytes())?;
+            write_atomic(&out.with_extension("csv"), csv.as_bytes())?;
+        }
+    }
+    Ok(())
+}
+
 pub fn run(args: &BenchArgs) -> Result<()> {
+    if let Some(paths) = &args.merge {
+        return merge(&paths[0], &paths[1..]);
+    }
     let methods: Vec<Method> = match &args.methods {
         None => Method::ALL.to_vec(),
-        Some(names) => names
-            .iter()
-            .map(|n| Method::parse(n).ok_or_else(|| anyhow::anyhow!("unknown method '{n}'; methods: {}", Method::ALL.map(|m| m.name()).join(", "))))
-            .collect::<Result<_>>()?,
+        Some(names) => parse_methods(names)?,
     };
     if args.seeds == 0 {
         bail!("--seeds must be at least 1");
     }
+    // With --domain the one column is the domain, named as the PDDL names it.
+    let envs: Vec<String> = match &args.data.domain {
+        Some(_) => vec![problems_from("", &args.data)?.env],
+        None => args.env.clone(),
+    };
+    if args.data.problems.is_some() && envs.len() != 1 {
+        bail!("--problems DIR goes with one environment; run one bench per folder and merge them, or list one --env");
+    }
     let file = models::load_config(&args.models)?;
     let root = args.runs_dir.clone().unwrap_or_else(|| PathBuf::from("runs").join(new_run_id("bench", "all")));
+    std::fs::create_dir_all(&root).with_context(|| format!("cannot create {}", root.display()))?;
     let rt = tokio::runtime::Builder::new_multi_thread().enable_all().build()?;
-    let mut cells: Vec<Cell> = Vec::new();
-    for env in &args.env {
+    let mut outcomes: Vec<RunOutcome> = Vec::new();
+    let mut position = 0u64;
+    for env in &envs {
         for &method in &methods {
-            let mut cell = Cell { env: env.clone(), method: method.name().into(), model: String::new(), success: vec![], progress: vec![] };
             for seed in 0..args.seeds {
-                let path = root.join(format!("{env}-{}-s{seed}", method.name().replace('+', "-")));
+                let mine = args.shard.is_none_or(|s| position % s.count == s.index);
+                position += 1;
+                if !mine {
+                    continue;
+                }
+                let path = root.join(format!("{}-{}-s{seed}", env.replace('/', "-"), method.name().replace('+', "-")));
                 let train = TrainArgs {
                     env: env.clone(),
                     method,
@@ -131,17 +276,19 @@ pub fn run(args: &BenchArgs) -> Result<()> {
                     seed,
                     run_dir: Some(path.clone()),
                     preset: args.preset,
-                    dialect: None,
+                    dialect: args.dialect,
                     train: None,
                     test: None,
                     max_steps: None,
                     headless: true,
                     json: false,
                     scripted_latency_ms: 0,
+                    data: args.data.clone(),
                     ui: Default::default(),
                 };
                 let settings = settings_from(&train, &file, &path)?;
-                let dir = RunDir::create(&path)?;
+                // A shard that is run again (a retried pod) picks up its finished runs.
+                let dir = if path.join("events.jsonl").exists() { RunDir::open(&path)? } else { RunDir::create(&path)? };
                 let launch = Launch { settings, dir, file: file.clone(), reviewer: Arc::new(AutoReviewer), replay: false, watchers: vec![] };
                 let results = rt.block_on(execute(launch)).map_err(|e| e.context(format!("the run in {} stopped", path.display())))?;
                 eprintln!(
@@ -150,20 +297,79 @@ pub fn run(args: &BenchArgs) -> Result<()> {
                     100.0 * results.success_rate,
                     100.0 * results.progress_rate
                 );
-                cell.model = results.model.clone();
-                cell.success.push(results.success_rate);
-                cell.progress.push(results.progress_rate);
+                outcomes.push(RunOutcome {
+                    env: env.clone(),
+                    method: method.name().into(),
+                    seed,
+                    model: results.model.clone(),
+                    success: results.success_rate,
+                    progress: results.progress_rate,
+                });
             }
-            cells.push(cell);
         }
     }
-    let text = table(&cells, &args.env, &methods);
-    println!("{text}");
-    if let Some(out) = &args.out {
-        let bytes = if out.extension().is_some_and(|e| e == "json") { serde_json::to_vec_pretty(&cells)? } else { text.into_bytes() };
-        write_atomic(out, &bytes)?;
+    let record = BenchRecord {
+        envs: envs.clone(),
+        methods: methods.iter().map(|m| m.name().to_string()).collect(),
+        seeds: args.seeds,
+        shard: args.shard,
+        runs: outcomes,
+    };
+    write_atomic(&root.join(RECORD), &serde_json::to_vec_pretty(&record)?)?;
+    if let Some(s) = args.shard {
+        eprintln!(
+            "shard {}/{}: {} of {position} runs; combine the shards with `learnact bench --merge OUT {} ...`",
+            s.index,
+            s.count,
+            record.runs.len(),
+            root.display()
+        );
     }
-    Ok(())
+    let cells = cells_from(&record.runs, &envs, &methods);
+    publish(&cells, &envs, &methods, args.out.as_deref(), Some(&root))
+}
+
+/// `bench --merge OUT DIR...`: the shards' runs folders into the table one bench would print.
+pub fn merge(out: &Path, dirs: &[PathBuf]) -> Result<()> {
+    let mut first: Option<BenchRecord> = None;
+    let mut runs: Vec<RunOutcome> = Vec::new();
+    let mut shards: Vec<u64> = Vec::new();
+    for dir in dirs {
+        let path = dir.join(RECORD);
+        let text = std::fs::read_to_string(&path).with_context(|| format!("{} holds no {RECORD}; is it a bench's runs folder (--runs-dir)?", dir.display()))?;
+        let record: BenchRecord = serde_json::from_str(&text).with_context(|| format!("malformed {}", path.display()))?;
+        if let Some(f) = &first {
+            if (&f.envs, &f.methods, f.seeds) != (&record.envs, &record.methods, record.seeds) {
+                bail!("{} is a shard of another bench (other environments, methods or seeds than {})", dir.display(), dirs[0].display());
+            }
+            if f.shard.map(|s| s.count) != record.shard.map(|s| s.count) {
+                bail!("{} was split into another number of shards than {}", dir.display(), dirs[0].display());
+            }
+        }
+        if let Some(s) = record.shard {
+            if shards.contains(&s.index) {
+                bail!("shard {}/{} is given twice ({})", s.index, s.count, dir.display());
+            }
+            shards.push(s.index);
+        }
+        for r in &record.runs {
+            if runs.iter().any(|x| (&x.env, &x.method, x.seed) == (&r.env, &r.method, r.seed)) {
+                bail!("the run {} {} seed {} is in more than one of the folders", r.env, r.method, r.seed);
+            }
+        }
+        runs.extend(record.runs.iter().cloned());
+        first.get_or_insert(record);
+    }
+    let Some(record) = first else { bail!("--merge needs OUT and at least one DIR") };
+    if let Some(s) = record.shard {
+        let missing: Vec<String> = (0..s.count).filter(|i| !shards.contains(i)).map(|i| format!("{i}/{}", s.count)).collect();
+        if !missing.is_empty() {
+            bail!("shards {} are missing; give every shard's folder", missing.join(", "));
+        }
+    }
+    let methods = parse_methods(&record.methods)?;
+    let cells = cells_from(&runs, &record.envs, &methods);
+    publish(&cells, &record.envs, &methods, Some(out), None)
 }
 
 #[cfg(test)]

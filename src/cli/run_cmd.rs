@@ -8,6 +8,8 @@ use std::sync::{Arc, Mutex};
 use anyhow::{bail, Context as _, Result};
 use tokio::sync::mpsc::{unbounded_channel, UnboundedReceiver, UnboundedSender};
 
+use crate::env::alfworld::TaskType;
+use crate::env::problem_set::{self, ProblemSet, SplitFile};
 use crate::env::{catalog, Dialect};
 use crate::learn::emitter::Emitter;
 use crate::learn::review::{AutoReviewer, ReviewMode, Reviewer};
@@ -69,32 +71,133 @@ pub struct TrainArgs {
     #[arg(long, default_value_t = 0, hide = true)]
     pub scripted_latency_ms: u64,
     #[command(flatten)]
+    pub data: DataArgs,
+    #[command(flatten)]
     pub ui: super::ui::UiArgs,
+}
+
+/// Where a run's problems come from when they are not a shipped environment's own.
+#[derive(Debug, Clone, Default, clap::Args)]
+pub struct DataArgs {
+    /// A folder of problems: PDDL problem files (for --env NAME or --domain FILE), or real
+    /// ALFWorld games found below it (for --env alfworld or alfworld-TYPE).
+    #[arg(long, value_name = "DIR")]
+    pub problems: Option<PathBuf>,
+    /// Any STRIPS domain, with --problems: the Python names and sentences come from the PDDL
+    /// (--env is then not used).
+    #[arg(long, value_name = "FILE")]
+    pub domain: Option<PathBuf>,
+    /// The training/test split: a TOML file (`train = [...]`, `test = [...]`), or `paper` for
+    /// the original code's training problems (needs --problems with the paper's files).
+    #[arg(long, value_name = "FILE|paper")]
+    pub split: Option<String>,
+}
+
+/// The problems a run may use: all names in order, the default training split, and the set
+/// read from a folder (if any).
+pub struct Problems {
+    pub env: String,
+    pub all: Vec<String>,
+    pub default_train: Vec<String>,
+    pub set: Option<ProblemSet>,
+}
+
+/// Without --train, the first three problems of a folder train (as the paper's M = 3).
+const DEFAULT_TRAIN: usize = 3;
+
+fn unknown_env(name: &str) -> anyhow::Error {
+    let names: Vec<&str> = catalog::builtin().iter().map(|e| e.config.name.as_str()).collect();
+    anyhow::anyhow!("unknown environment '{name}'; known environments: {}", names.join(", "))
+}
+
+/// Reads the problems an `--env`/`--domain`/`--problems` choice names.
+pub fn problems_from(env: &str, data: &DataArgs) -> Result<Problems> {
+    let from_set = |env: String, set: ProblemSet| {
+        let all = set.names();
+        let default_train = all.iter().take(DEFAULT_TRAIN).cloned().collect();
+        Problems { env, all, default_train, set: Some(set) }
+    };
+    match (&data.problems, &data.domain) {
+        (None, Some(_)) => bail!("--domain FILE needs --problems DIR, the folder of its problem files"),
+        (Some(dir), Some(domain)) => {
+            let (set, d) = problem_set::scan_pddl(dir, Some(domain), None)?;
+            Ok(from_set(d.name, set))
+        }
+        (Some(dir), None) => {
+            let b = catalog::find(env).ok_or_else(|| unknown_env(env))?;
+            let set = if b.is_household() {
+                let only = env.strip_prefix("alfworld-").and_then(TaskType::from_id);
+                problem_set::scan_household(dir, only)?
+            } else {
+                problem_set::scan_pddl(dir, None, Some(b))?.0
+            };
+            Ok(from_set(env.to_string(), set))
+        }
+        (None, None) => {
+            let b = catalog::find(env).ok_or_else(|| unknown_env(env))?;
+            Ok(Problems { env: env.to_string(), all: b.problems.iter().map(|(n, _)| n.clone()).collect(), default_train: b.config.train.clone(), set: None })
+        }
+    }
+}
+
+/// The training and test problems from --split, --train and --test; `None` for a test list
+/// means the preset's default (the rest, or all problems).
+fn split_from(problems: &Problems, data: &DataArgs, train: Option<&Vec<String>>, test: Option<&Vec<String>>) -> Result<(Vec<String>, Option<Vec<String>>)> {
+    let (train, test) = match data.split.as_deref() {
+        Some(_) if train.is_some() || test.is_some() => bail!("give --split or --train/--test, not both"),
+        Some("paper") => {
+            let Some(set) = &problems.set else {
+                bail!(
+                    "--split paper needs --problems DIR with the paper's problem files (AgentBoard's folder for {}, or ALFWorld's valid_unseen games)",
+                    problems.env
+                );
+            };
+            (problem_set::paper_training(&problems.env, set).map_err(anyhow::Error::msg)?, None)
+        }
+        Some(file) => {
+            let split = SplitFile::read(Path::new(file)).map_err(anyhow::Error::msg)?;
+            (split.train, split.test)
+        }
+        None => (train.cloned().unwrap_or_else(|| problems.default_train.clone()), test.cloned()),
+    };
+    let label = match &problems.set {
+        Some(set) => format!("the folder {}", set.dir.display()),
+        None => format!("environment '{}'", problems.env),
+    };
+    // A shipped environment's problems may also be named by their 1-based number.
+    let resolve = |list: Vec<String>| -> Vec<String> {
+        if problems.set.is_some() {
+            return list;
+        }
+        let b = catalog::find(&problems.env);
+        list.into_iter().map(|p| b.and_then(|b| b.problem(&p)).map(|(n, _)| n.clone()).unwrap_or(p)).collect()
+    };
+    let train = resolve(train);
+    problem_set::check_names("the training problems", &train, &problems.all, &label).map_err(anyhow::Error::msg)?;
+    let test = test.map(resolve);
+    if let Some(t) = &test {
+        problem_set::check_names("the test problems", t, &problems.all, &label).map_err(anyhow::Error::msg)?;
+    }
+    Ok((train, test))
 }
 
 /// Settings for a new run from the flags.
 pub fn settings_from(args: &TrainArgs, file: &FileConfig, dir: &Path) -> Result<RunSettings> {
-    let env = catalog::find(&args.env).with_context(|| {
-        let names: Vec<&str> = catalog::builtin().iter().map(|e| e.config.name.as_str()).collect();
-        format!("unknown environment '{}'; known environments: {}", args.env, names.join(", "))
-    })?;
-    let all: Vec<String> = env.problems.iter().map(|(n, _)| n.clone()).collect();
-    let check = |list: &[String]| -> Result<()> {
-        for p in list {
-            if env.problem(p).is_none() {
-                bail!("environment '{}' has no problem '{p}'", args.env);
-            }
-        }
-        Ok(())
-    };
-    let train = args.train.clone().unwrap_or_else(|| env.config.train.clone());
-    check(&train)?;
-    let run_id = dir.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_else(|| new_run_id(&args.env, args.method.name()));
-    let mut s = RunSettings::new(run_id, &args.env, args.method, args.preset, train, &all);
-    if let Some(test) = &args.test {
-        check(test)?;
-        s.test = test.clone();
+    let problems = problems_from(&args.env, &args.data)?;
+    let (train, test) = split_from(&problems, &args.data, args.train.as_ref(), args.test.as_ref())?;
+    let run_id = dir.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_else(|| new_run_id(&problems.env, args.method.name()));
+    let mut s = RunSettings::new(run_id, &problems.env, args.method, args.preset, train, &problems.all);
+    if let Some(test) = test {
+        s.test = test;
     }
+    if s.test.is_empty() {
+        bail!(
+            "no problem is left to test on: {} problems, {} of them training; give --test (or --split FILE), or add problems",
+            problems.all.len(),
+            s.train.len()
+        );
+    }
+    s.problem_set = problems.set;
     let (agent, learner) = models::choices(&args.models, file)?;
     s.agent = agent;
     s.learner = learner;
@@ -269,7 +372,12 @@ fn failed(e: anyhow::Error, dir: &RunDir) -> anyhow::Error {
 
 pub fn train(args: &TrainArgs) -> Result<()> {
     let file = models::load_config(&args.models)?;
-    let path = args.run_dir.clone().unwrap_or_else(|| PathBuf::from("runs").join(new_run_id(&args.env, args.method.name())));
+    // A run on a domain of one's own is named after the domain file.
+    let label = match &args.data.domain {
+        Some(d) => d.file_stem().map(|s| s.to_string_lossy().to_string()).unwrap_or_else(|| args.env.clone()),
+        None => args.env.clone(),
+    };
+    let path = args.run_dir.clone().unwrap_or_else(|| PathBuf::from("runs").join(new_run_id(&label, args.method.name())));
     if path.join("events.jsonl").exists() {
         bail!("{} already holds a run; use `learnact resume {}` or another --run-dir", path.display(), path.display());
     }

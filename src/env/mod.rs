@@ -7,6 +7,7 @@ pub mod call;
 pub mod catalog;
 pub mod external;
 pub mod pddl;
+pub mod problem_set;
 
 use serde::Serialize;
 

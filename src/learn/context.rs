@@ -49,6 +49,28 @@ pub fn stable_id(scope: &str) -> u64 {
     h & ((1 << 53) - 1)
 }
 
+fn builtin(name: &str) -> Result<&'static catalog::BuiltinEnv, EngineError> {
+    catalog::find(name).ok_or_else(|| EngineError::Setup(format!("unknown environment '{name}'")))
+}
+
+/// How to open one of the run's problems: by name in a shipped environment, or by the path
+/// its problem set recorded.
+fn selection(settings: &RunSettings, problem: &str) -> Result<Selection, EngineError> {
+    let Some(set) = &settings.problem_set else {
+        return Ok(Selection { env: Some(settings.env.clone()), problem: Some(problem.to_string()), dialect: settings.dialect, ..Default::default() });
+    };
+    let file = set.get(problem).ok_or_else(|| {
+        EngineError::Setup(format!("the run's problems (from {}) have no problem '{problem}'", set.dir.display()))
+    })?;
+    Ok(Selection {
+        env: set.domain.is_none().then(|| settings.env.clone()),
+        domain: set.domain.as_ref().map(|d| d.path.display().to_string()),
+        problem: Some(file.path.display().to_string()),
+        dialect: settings.dialect,
+        grammar: None,
+    })
+}
+
 pub struct Context {
     pub settings: RunSettings,
     pub agent: Arc<Model>,
@@ -73,8 +95,22 @@ impl Context {
         reviewer: Arc<dyn Reviewer>,
         runtime: RuntimeConfig,
     ) -> Result<Context, EngineError> {
-        let env = catalog::find(&settings.env).ok_or_else(|| EngineError::Setup(format!("unknown environment '{}'", settings.env)))?;
-        let parts = EnvParts::from_config(&env.config);
+        let parts = match &settings.problem_set {
+            Some(set) => {
+                // `eval` and `resume` must run on the files the run started with.
+                set.verify().map_err(setup)?;
+                if set.domain.is_some() {
+                    let first = settings.train.first().or(settings.test.first()).or(set.problems.first().map(|p| &p.name));
+                    let first = first.ok_or_else(|| EngineError::Setup("the run's problem set is empty".into()))?;
+                    let opened = catalog::open(&selection(&settings, first)?).map_err(setup)?;
+                    let world = opened.pddl().ok_or_else(|| EngineError::Setup(format!("{first} is not a PDDL problem")))?;
+                    EnvParts::for_domain(world).map_err(setup)?
+                } else {
+                    EnvParts::from_config(&builtin(&settings.env)?.config)
+                }
+            }
+            None => EnvParts::from_config(&builtin(&settings.env)?.config),
+        };
         Ok(Context { settings, agent, learner, emitter, reviewer, runtime, parts, run_dir: None, opened: Mutex::new(HashMap::new()), phase: Mutex::new(Phase::Create), usage: Mutex::new(Vec::new()) })
     }
 
@@ -119,8 +155,7 @@ impl Context {
             match cache.get(problem) {
                 Some(o) => o.clone(),
                 None => {
-                    let sel = Selection { env: Some(self.settings.env.clone()), problem: Some(problem.to_string()), dialect: self.settings.dialect, ..Default::default() };
-                    let o = Arc::new(catalog::open(&sel).map_err(|e| EngineError::Setup(e.to_string()))?);
+                    let o = Arc::new(catalog::open(&selection(&self.settings, problem)?).map_err(|e| EngineError::Setup(e.to_string()))?);
                     cache.insert(problem.to_string(), o.clone());
                     o
                 }

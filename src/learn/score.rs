@@ -14,9 +14,15 @@ pub struct Score {
 }
 
 fn step_ok(step: &StepRecord, scoring: Scoring) -> bool {
-    match scoring {
-        Scoring::SuccessPlusStepAccuracy => step.valid && !step.failed_inside(),
-        Scoring::OriginalCallRatio => step.valid,
+    if !scoring.judges_last_substep() {
+        return step.valid && !step.failed_inside();
+    }
+    // The original reads only a learned call's final observation, which in its environment
+    // is the last sub-step's; in the clean dialect the call itself is marked invalid as soon
+    // as any sub-step fails, so the last sub-step decides here whatever the dialect.
+    match (&step.function, step.substeps.last()) {
+        (Some(_), Some(last)) if step.error.is_none() => last.valid,
+        _ => step.valid,
     }
 }
 
@@ -32,12 +38,12 @@ pub fn score(episodes: &[EpisodeRecord], scoring: Scoring) -> Score {
             let p_stepacc = if steps.is_empty() { 0.0 } else { ok as f64 / steps.len() as f64 };
             Score { p_succ, p_stepacc, mu: p_succ + p_stepacc }
         }
-        Scoring::OriginalCallRatio => {
+        Scoring::OriginalCallRatio | Scoring::OriginalCallRatioSuccess => {
             let calls: Vec<&&StepRecord> = steps.iter().filter(|s| s.function.is_some()).collect();
             let good = calls.iter().filter(|s| step_ok(s, scoring)).count() as f64;
             let correction = if calls.is_empty() { 0.0 } else { good / calls.len() as f64 };
             let call_ratio = if steps.is_empty() { 0.0 } else { good / steps.len() as f64 };
-            let p_stepacc = correction + call_ratio;
+            let p_stepacc = if scoring == Scoring::OriginalCallRatio { correction + call_ratio } else { call_ratio };
             Score { p_succ, p_stepacc, mu: p_succ + p_stepacc }
         }
     }
@@ -149,6 +155,28 @@ mod tests {
         assert!(select_error_case(&eps, Scoring::OriginalCallRatio).is_none());
         let case = select_error_case(&eps, Scoring::SuccessPlusStepAccuracy).unwrap();
         assert_eq!((case.step, case.substep, case.function.as_str()), (0, Some(0), "f"));
+    }
+
+    #[test]
+    fn the_paper_scores_judge_a_learned_call_by_its_last_sub_step_whatever_the_dialect() {
+        // The clean dialect marks the whole call invalid when its first sub-step failed; the
+        // learnact dialect marks it valid. Both score the same under the paper's scores.
+        for call_valid in [false, true] {
+            let eps = vec![episode(false, vec![step(Some("f"), call_valid, &[false, true]), step(None, true, &[])])];
+            let planning = score(&eps, Scoring::OriginalCallRatio);
+            assert_eq!(planning.p_stepacc, 1.0 + 0.5, "call marked {call_valid}");
+            let household = score(&eps, Scoring::OriginalCallRatioSuccess);
+            assert_eq!(household.p_stepacc, 0.5, "call marked {call_valid}");
+            for scoring in [Scoring::OriginalCallRatio, Scoring::OriginalCallRatioSuccess] {
+                assert_eq!(select_error_case(&eps, scoring), None, "a hidden failure is never an error case");
+            }
+            let improved = score(&eps, Scoring::SuccessPlusStepAccuracy);
+            assert_eq!(improved.p_stepacc, 0.5);
+            assert!(select_error_case(&eps, Scoring::SuccessPlusStepAccuracy).is_some());
+        }
+        // A failed last sub-step, or an exception, fails the call under every score.
+        let eps = vec![episode(false, vec![step(Some("f"), false, &[true, false])])];
+        assert_eq!(select_error_case(&eps, Scoring::OriginalCallRatio).map(|c| c.substep), Some(Some(1)));
     }
 
     #[test]

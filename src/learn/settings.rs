@@ -4,6 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::env::problem_set::ProblemSet;
 use crate::env::Dialect;
 
 use super::review::ReviewMode;
@@ -84,9 +85,27 @@ pub enum Scoring {
     /// μ = success rate + share of valid steps, where a learned call counts as invalid when any
     /// of its sub-steps failed.
     SuccessPlusStepAccuracy,
-    /// The original code: success + (valid learned calls / learned calls) + (valid learned
-    /// calls / all steps), judging a learned call by its final observation only.
+    /// The original code's `step_correction_call_ratio_success` (its planning domains):
+    /// success + (valid learned calls / learned calls) + (valid learned calls / all steps),
+    /// judging a learned call by its last sub-step only.
     OriginalCallRatio,
+    /// The original code's `call_ratio_success` (its ALFWorld runs): success + (valid learned
+    /// calls / all steps), judging a learned call by its last sub-step only.
+    OriginalCallRatioSuccess,
+}
+
+impl Scoring {
+    /// Whether a learned call counts as valid when its last sub-step is, whatever failed
+    /// before it (the original looks only at the call's final observation).
+    pub fn judges_last_substep(self) -> bool {
+        matches!(self, Scoring::OriginalCallRatio | Scoring::OriginalCallRatioSuccess)
+    }
+}
+
+/// The family of an environment, which the original code configured separately (A7 of the
+/// reference): the household game, or PDDL planning (any other domain).
+pub fn is_household(env: &str) -> bool {
+    env == "alfworld" || env.starts_with("alfworld-")
 }
 
 /// One model role as configured (no secrets).
@@ -164,6 +183,10 @@ pub struct RunSettings {
     /// Simulated latency of the scripted model per call, in milliseconds.
     #[serde(default)]
     pub scripted_latency_ms: u64,
+    /// Problems read from a folder (`--problems DIR`) with their paths and content hashes;
+    /// absent when the run uses a shipped environment's own problems.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub problem_set: Option<ProblemSet>,
 }
 
 fn yes() -> bool {
@@ -175,6 +198,7 @@ impl RunSettings {
     /// environment's default split and all its problems.
     pub fn new(run_id: String, env: &str, method: Method, preset: Preset, train: Vec<String>, all: &[String]) -> RunSettings {
         let paper = preset == Preset::LearnactPaper;
+        let household = is_household(env);
         let test: Vec<String> = if paper { all.to_vec() } else { all.iter().filter(|p| !train.contains(p)).cloned().collect() };
         RunSettings {
             run_id,
@@ -191,14 +215,26 @@ impl RunSettings {
             train,
             test,
             learn_max_steps: if paper { 10 } else { 30 },
-            test_max_steps: 30,
-            memory: 20,
+            // The original: `--max_steps 30` for planning, 20 for ALFWorld.
+            test_max_steps: if paper && household { 20 } else { 30 },
+            // The original's `--memory_size` (20 planning, 50 ALFWorld) counts messages, an
+            // Action and an Observation each; `memory` counts turns.
+            memory: match (paper, household) {
+                (true, false) => 10,
+                (true, true) => 25,
+                (false, _) => 20,
+            },
             code_tries: 4,
             sample_temperature: if paper { 0.0 } else { 0.7 },
-            scoring: if paper { Scoring::OriginalCallRatio } else { Scoring::SuccessPlusStepAccuracy },
+            scoring: match (paper, household) {
+                (true, false) => Scoring::OriginalCallRatio,
+                (true, true) => Scoring::OriginalCallRatioSuccess,
+                (false, _) => Scoring::SuccessPlusStepAccuracy,
+            },
             note_to_named_function: !paper,
             learn_from_basic_failures: !paper,
             scripted_latency_ms: 0,
+            problem_set: None,
         }
     }
 }

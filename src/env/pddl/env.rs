@@ -127,7 +127,7 @@ impl PddlEnv {
                 self.state = next;
                 self.progress = self.progress.max(self.goal_share());
                 self.done = self.world.task.is_goal(&self.state);
-                let mut obs = self.world.text.render_with_capacity(&self.state, self.observation.len() + 32);
+                let mut obs = self.world.text.render_after_step(&self.state, self.observation.len() + 32);
                 if self.done {
                     match self.world.dialect {
                         Dialect::Learnact => obs.push_str(&LEARNACT.goal_suffix),

@@ -46,6 +46,9 @@ pub struct PddlSpec {
     pub actions: Vec<ActionText>,
     pub clean: BTreeMap<String, String>,
     pub hidden: HashSet<String>,
+    /// Predicates stated in the first observation only (clean dialect): static facts that no
+    /// action changes, which a derived domain would otherwise repeat after every step.
+    pub stated_once: HashSet<String>,
     /// The original environment appends "look around" to its valid-action list in these domains.
     pub lists_look_around: bool,
 }
@@ -71,7 +74,10 @@ impl PddlSpec {
                 ActionText { python: python_name(&a.name), params, doc, learnact }
             })
             .collect();
-        PddlSpec { actions, clean: BTreeMap::new(), hidden: HashSet::new(), lists_look_around: false }
+        let changed: HashSet<&str> =
+            domain.actions.iter().flat_map(|a| a.add.iter().chain(&a.delete)).map(|p| p.predicate.as_str()).collect();
+        let stated_once = domain.predicates.iter().map(|p| p.name.clone()).filter(|p| !changed.contains(p.as_str())).collect();
+        PddlSpec { actions, clean: BTreeMap::new(), hidden: HashSet::new(), stated_once, lists_look_around: false }
     }
 
     /// Names from an environment's configuration; actions it does not describe keep derived names.
@@ -101,6 +107,8 @@ impl PddlSpec {
                 learnact: cfg.learnact.clone(),
             };
         }
+        // A shipped environment words its own state and hides what it does not want repeated.
+        spec.stated_once.clear();
         spec.clean = clean.predicates.clone();
         spec.hidden = clean.hidden.iter().cloned().collect();
         spec.lists_look_around = matches!(env_name, "barman" | "tyreworld");

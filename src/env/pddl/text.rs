@@ -129,6 +129,8 @@ pub fn clean_literal(spec: &PddlSpec, name: &str, args: &[&str]) -> String {
 pub struct StateText {
     texts: Vec<String>,
     order: Vec<AtomId>,
+    /// `order` without the atoms stated in the first observation only.
+    order_after_reset: Vec<AtomId>,
     pub goal: String,
 }
 
@@ -177,7 +179,21 @@ impl StateText {
             Dialect::Learnact => shown.sort_by(|&a, &b| texts[a as usize].cmp(&texts[b as usize])),
             Dialect::Clean => shown.sort_by(|&a, &b| natural_cmp(&texts[a as usize], &texts[b as usize])),
         }
-        StateText { texts, order: shown, goal }
+        let order_after_reset = match dialect {
+            Dialect::Clean if !spec.stated_once.is_empty() => shown
+                .iter()
+                .copied()
+                .filter(|&a| !spec.stated_once.contains(&task.domain.predicates[task.atoms[a as usize].0 as usize].name))
+                .collect(),
+            _ => shown.clone(),
+        };
+        StateText { texts, order: shown, order_after_reset, goal }
+    }
+
+    /// The text of every atom that holds after a step: static facts stated at the reset are
+    /// not repeated.
+    pub fn render_after_step(&self, state: &State, capacity: usize) -> String {
+        self.render_order(&self.order_after_reset, state, capacity)
     }
 
     /// The text of every atom that holds, in display order.
@@ -186,8 +202,12 @@ impl StateText {
     }
 
     pub fn render_with_capacity(&self, state: &State, capacity: usize) -> String {
+        self.render_order(&self.order, state, capacity)
+    }
+
+    fn render_order(&self, order: &[AtomId], state: &State, capacity: usize) -> String {
         let mut out = String::with_capacity(capacity);
-        for &atom in &self.order {
+        for &atom in order {
             if state.contains(atom) {
                 if !out.is_empty() {
                     out.push(' ');
