@@ -91,3 +91,49 @@ pub fn run(json: bool) -> anyhow::Result<()> {
     writeln!(out)?;
     Ok(())
 }
+
+#[derive(Serialize)]
+struct FolderInfo<'a> {
+    name: &'a str,
+    kind: &'static str,
+    folder: String,
+    problems: Vec<FolderProblem<'a>>,
+    train: &'a [String],
+    test: Vec<&'a str>,
+}
+
+#[derive(Serialize)]
+struct FolderProblem<'a> {
+    name: &'a str,
+    path: String,
+    sha256: &'a str,
+}
+
+/// `learnact envs --problems DIR` (with --env or --domain): the problems found, in order, and
+/// the split a run would use without --train.
+pub fn folder(env: Option<&str>, data: &super::run_cmd::DataArgs, json: bool) -> anyhow::Result<()> {
+    if env.is_none() && data.domain.is_none() {
+        anyhow::bail!("give --env NAME or --domain FILE with --problems DIR");
+    }
+    let problems = super::run_cmd::problems_from(env.unwrap_or(""), data)?;
+    let set = problems.set.as_ref().ok_or_else(|| anyhow::anyhow!("--domain FILE needs --problems DIR"))?;
+    let test: Vec<&str> = problems.all.iter().map(String::as_str).filter(|n| !problems.default_train.iter().any(|t| t == n)).collect();
+    let mut out = std::io::stdout().lock();
+    if json {
+        let info = FolderInfo {
+            name: &problems.env,
+            kind: if set.household { "household" } else { "pddl" },
+            folder: set.dir.display().to_string(),
+            problems: set.problems.iter().map(|p| FolderProblem { name: &p.name, path: p.path.display().to_string(), sha256: &p.sha256 }).collect(),
+            train: &problems.default_train,
+            test,
+        };
+        serde_json::to_writer_pretty(&mut out, &info)?;
+        writeln!(out)?;
+        return Ok(());
+    }
+    writeln!(out, "{}: {} problems in {}", problems.env, set.problems.len(), set.dir.display())?;
+    writeln!(out, "train (default): {}", problems.default_train.join(", "))?;
+    writeln!(out, "test (default): {}", test.join(", "))?;
+    Ok(())
+}

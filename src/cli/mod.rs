@@ -32,6 +32,11 @@ enum Command {
         /// Print JSON instead of a table (includes reference plan lengths).
         #[arg(long)]
         json: bool,
+        /// With --problems: the environment whose texts the problems use.
+        #[arg(long)]
+        env: Option<String>,
+        #[command(flatten)]
+        data: run_cmd::DataArgs,
     },
     /// Play an environment by hand, or drive it with one action per line on stdin.
     Play(play::PlayArgs),
@@ -126,7 +131,8 @@ impl EnvArgs {
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Some(Command::Envs { json }) => envs::run(json),
+        Some(Command::Envs { json, env, data }) if data.problems.is_some() || data.domain.is_some() => envs::folder(env.as_deref(), &data, json),
+        Some(Command::Envs { json, .. }) => envs::run(json),
         Some(Command::Play(args)) => play::run(&args),
         Some(Command::Train(args)) => run_cmd::train(&args),
         Some(Command::Resume(args)) => run_cmd::resume(&args),

@@ -112,6 +112,15 @@ fn summarize(ctx: &Context, problems: Vec<ProblemResult>) -> Results {
 /// failure is logged as `run_failed` (the run stays resumable) and returned.
 pub async fn run(ctx: &Context) -> Result<Results, EngineError> {
     ctx.emit(run_started(ctx))?;
+    let scripted = [&ctx.agent, &ctx.learner].iter().any(|m| m.is_scripted());
+    if scripted && !crate::llm::scripted::knows_environment(&ctx.parts.instruction) {
+        ctx.emit(Event::Notice {
+            message: format!(
+                "the scripted model has no repertoire for '{}': it acts from the text with the basic actions and writes no functions",
+                ctx.settings.env
+            ),
+        })?;
+    }
     let outcome = async {
         let library = train(ctx).await?;
         let results = test(ctx, &library).await?;

@@ -35,11 +35,19 @@ fn classify(prompt: &str) -> PromptKind {
         .unwrap_or(if prompt.contains("Now do the following task.") { PromptKind::Agent } else { PromptKind::Unknown })
 }
 
+/// The scripted model's answer wherever it would write code for a domain it has no repertoire for.
+pub(super) const UNKNOWN_DOMAIN: &str = "The scripted model has no repertoire for this domain, so it writes no functions here; as the agent it acts from the text with the basic actions.";
+
 /// `attempts` is how many answers the conversation already holds (a retry after failed code).
 pub(super) fn respond(prompt: &str, attempts: usize, knowledge: Option<&Knowledge>, rng: &mut fastrand::Rng) -> String {
     let Some(k) = knowledge else {
+        // A domain without a repertoire: act from the text, write no functions, and say so.
         return match classify(prompt) {
-            PromptKind::Agent => "Action: look()".into(),
+            PromptKind::Agent => match super::generic::next_action(prompt, rng) {
+                Some(call) => format!("Action: {call}"),
+                None => "Action: look()".into(),
+            },
+            PromptKind::Create | PromptKind::Voyager | PromptKind::CodeAsPolicy | PromptKind::Learn => UNKNOWN_DOMAIN.into(),
             _ => "I do not know this environment well enough to help.".into(),
         };
     };

@@ -6,6 +6,7 @@
 //! numbers are labelled `scripted` wherever results are shown.
 
 mod answers;
+mod generic;
 mod household;
 pub mod repertoire;
 pub mod world;
@@ -47,6 +48,12 @@ static KNOWLEDGE: LazyLock<Vec<Knowledge>> = LazyLock::new(|| {
 
 fn knowledge_for(text: &str) -> Option<&'static Knowledge> {
     KNOWLEDGE.iter().find(|k| !k.instruction.is_empty() && text.contains(k.instruction.as_str()))
+}
+
+/// Whether the scripted model has a repertoire for the environment this instruction describes
+/// (on any other it acts from the text and writes no functions).
+pub fn knows_environment(instruction: &str) -> bool {
+    knowledge_for(instruction).is_some()
 }
 
 /// Looks an environment's knowledge up by name.
