@@ -329,47 +329,65 @@ pub fn run(args: &BenchArgs) -> Result<()> {
     publish(&cells, &envs, &methods, args.out.as_deref(), Some(&root))
 }
 
-/// `bench --merge OUT DIR...`: the shards' runs folders into the table one bench would print.
+/// `bench --merge OUT DIR...`: the runs folders of a bench's shards (or of benches over other
+/// environments with the same methods and seeds) into the table one bench would print.
 pub fn merge(out: &Path, dirs: &[PathBuf]) -> Result<()> {
-    let mut first: Option<BenchRecord> = None;
-    let mut runs: Vec<RunOutcome> = Vec::new();
-    let mut shards: Vec<u64> = Vec::new();
+    let mut records: Vec<(PathBuf, BenchRecord)> = Vec::new();
     for dir in dirs {
         let path = dir.join(RECORD);
         let text = std::fs::read_to_string(&path).with_context(|| format!("{} holds no {RECORD}; is it a bench's runs folder (--runs-dir)?", dir.display()))?;
         let record: BenchRecord = serde_json::from_str(&text).with_context(|| format!("malformed {}", path.display()))?;
-        if let Some(f) = &first {
-            if (&f.envs, &f.methods, f.seeds) != (&record.envs, &record.methods, record.seeds) {
-                bail!("{} is a shard of another bench (other environments, methods or seeds than {})", dir.display(), dirs[0].display());
-            }
-            if f.shard.map(|s| s.count) != record.shard.map(|s| s.count) {
-                bail!("{} was split into another number of shards than {}", dir.display(), dirs[0].display());
+        if let Some((first_dir, first)) = records.first() {
+            if (&first.methods, first.seeds) != (&record.methods, record.seeds) {
+                bail!("{} is a bench of other methods or seeds than {}", dir.display(), first_dir.display());
             }
         }
-        if let Some(s) = record.shard {
-            if shards.contains(&s.index) {
-                bail!("shard {}/{} is given twice ({})", s.index, s.count, dir.display());
+        records.push((dir.clone(), record));
+    }
+    let Some((_, first)) = records.first() else { bail!("--merge needs OUT and at least one DIR") };
+    let methods = parse_methods(&first.methods)?;
+    // Shards of one bench share its environments; each bench must be complete.
+    let mut envs: Vec<String> = Vec::new();
+    let mut runs: Vec<RunOutcome> = Vec::new();
+    let mut groups: Vec<(&Vec<String>, Option<u64>, Vec<u64>)> = Vec::new();
+    for (dir, record) in &records {
+        let count = record.shard.map(|s| s.count);
+        match groups.iter_mut().find(|g| g.0 == &record.envs) {
+            Some(g) if g.1 != count => bail!("{} was split into another number of shards than the other folders of its bench", dir.display()),
+            Some(g) => {
+                if let Some(s) = record.shard {
+                    if g.2.contains(&s.index) {
+                        bail!("shard {}/{} is given twice ({})", s.index, s.count, dir.display());
+                    }
+                    g.2.push(s.index);
+                } else {
+                    bail!("{} holds a whole bench of the same environments as another folder", dir.display());
+                }
             }
-            shards.push(s.index);
+            None => groups.push((&record.envs, count, record.shard.map(|s| vec![s.index]).unwrap_or_default())),
+        }
+        for e in &record.envs {
+            if !envs.contains(e) {
+                envs.push(e.clone());
+            }
         }
         for r in &record.runs {
             if runs.iter().any(|x| (&x.env, &x.method, x.seed) == (&r.env, &r.method, r.seed)) {
                 bail!("the run {} {} seed {} is in more than one of the folders", r.env, r.method, r.seed);
             }
-        }
-        runs.extend(record.runs.iter().cloned());
-        first.get_or_insert(record);
-    }
-    let Some(record) = first else { bail!("--merge needs OUT and at least one DIR") };
-    if let Some(s) = record.shard {
-        let missing: Vec<String> = (0..s.count).filter(|i| !shards.contains(i)).map(|i| format!("{i}/{}", s.count)).collect();
-        if !missing.is_empty() {
-            bail!("shards {} are missing; give every shard's folder", missing.join(", "));
+            runs.push(r.clone());
         }
     }
-    let methods = parse_methods(&record.methods)?;
-    let cells = cells_from(&runs, &record.envs, &methods);
-    publish(&cells, &record.envs, &methods, Some(out), None)
+    for (_, count, seen) in &groups {
+        if let Some(n) = count {
+            let missing: Vec<String> = (0..*n).filter(|i| !seen.contains(i)).map(|i| format!("{i}/{n}")).collect();
+            if !missing.is_empty() {
+                bail!("shards {} are missing; give every shard's folder", missing.join(", "));
+            }
+        }
+    }
+    let cells = cells_from(&runs, &envs, &methods);
+    publish(&cells, &envs, &methods, Some(out), None)
 }
 
 #[cfg(test)]

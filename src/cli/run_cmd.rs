@@ -234,6 +234,10 @@ pub struct Launch {
 /// Opens the run's cache and log, then runs the engine to the end.
 pub async fn execute(launch: Launch) -> Result<Results> {
     let Launch { settings, dir, file, reviewer, replay, watchers } = launch;
+    // A resumed run, finished or not, must be on the files it started with.
+    if let Some(set) = &settings.problem_set {
+        set.verify()?;
+    }
     dir.write_config(&settings)?;
     let cache = Arc::new(Mutex::new(ModelCache::open(&dir.cache_path()).with_context(|| format!("cannot open the model cache in {}", dir.path.display()))?));
     let agent = models::build(&settings.agent, &file, settings.seed, settings.scripted_latency_ms, cache.clone(), replay)?;

@@ -12,6 +12,7 @@ mod fidelity_pddl;
 mod fuzz_parsers;
 mod llm_fakellm;
 mod llm_http;
+mod own_benchmark;
 mod prompts;
 mod real_replies;
 mod reply_corpus;
