@@ -394,6 +394,41 @@ pub fn merge(out: &Path, dirs: &[PathBuf]) -> Result<()> {
 mod tests {
     use super::*;
 
+    fn record(dir: &Path, envs: &[&str], shard: Option<(u64, u64)>, runs: &[(&str, u64, f64)]) {
+        std::fs::create_dir_all(dir).unwrap();
+        let record = BenchRecord {
+            envs: envs.iter().map(|e| e.to_string()).collect(),
+            methods: vec!["act".into()],
+            seeds: 2,
+            shard: shard.map(|(index, count)| Shard { index, count }),
+            runs: runs
+                .iter()
+                .map(|&(env, seed, success)| RunOutcome { env: env.into(), method: "act".into(), seed, model: "m".into(), success, progress: 1.0 })
+                .collect(),
+        };
+        std::fs::write(dir.join(RECORD), serde_json::to_vec(&record).unwrap()).unwrap();
+    }
+
+    #[test]
+    fn merging_joins_shards_and_benches_of_other_environments() {
+        let root = std::env::temp_dir().join(format!("learnact-merge-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&root);
+        record(&root.join("a0"), &["gripper"], Some((0, 2)), &[("gripper", 0, 1.0)]);
+        record(&root.join("a1"), &["gripper"], Some((1, 2)), &[("gripper", 1, 0.0)]);
+        record(&root.join("b"), &["barman"], None, &[("barman", 0, 0.5), ("barman", 1, 0.5)]);
+        let out = root.join("t.md");
+        merge(&out, &[root.join("a0"), root.join("a1"), root.join("b")]).unwrap();
+        let t = std::fs::read_to_string(&out).unwrap();
+        assert!(t.contains("| method | gripper | barman | average |"), "{t}");
+        assert!(t.contains("| act | 50.0 ± 70.7 / 100.0 ± 0.0 | 50.0 ± 0.0 / 100.0 ± 0.0 | 50.0 / 100.0 |"), "{t}");
+        let e = merge(&out, &[root.join("a0"), root.join("b")]).unwrap_err().to_string();
+        assert!(e.contains("shards 1/2 are missing"), "{e}");
+        let e = merge(&out, &[root.join("b"), root.join("b")]).unwrap_err().to_string();
+        assert!(e.contains("whole bench of the same environments"), "{e}");
+        assert!(parse_shard("2/2").is_err() && parse_shard("x").is_err());
+        assert_eq!(parse_shard("1/4"), Ok(Shard { index: 1, count: 4 }));
+    }
+
     #[test]
     fn tables_show_mean_and_spread() {
         let cells = vec![Cell { env: "gripper".into(), method: "act".into(), model: "scripted".into(), success: vec![0.5, 1.0], progress: vec![1.0, 1.0] }];

@@ -174,6 +174,17 @@ mod tests {
             assert_eq!(improved.p_stepacc, 0.5);
             assert!(select_error_case(&eps, Scoring::SuccessPlusStepAccuracy).is_some());
         }
+        // The paper preset picks these scores per family, and the cap and memory with them.
+        use crate::learn::settings::{Method, Preset, RunSettings};
+        let paper = |env: &str| RunSettings::new("r".into(), env, Method::Learnact, Preset::LearnactPaper, vec!["a".into()], &["a".into(), "b".into()]);
+        let (planning, household) = (paper("blockworld"), paper("alfworld-heat"));
+        assert_eq!((planning.scoring, planning.test_max_steps, planning.memory), (Scoring::OriginalCallRatio, 30, 10));
+        assert_eq!((household.scoring, household.test_max_steps, household.memory), (Scoring::OriginalCallRatioSuccess, 20, 25));
+        assert_eq!(planning.test, ["a", "b"], "the paper tests on all problems");
+        let eps = vec![episode(false, vec![step(Some("f"), false, &[false, true])])];
+        for s in [planning.scoring, household.scoring] {
+            assert!(score(&eps, s).p_stepacc > 0.0 && select_error_case(&eps, s).is_none());
+        }
         // A failed last sub-step, or an exception, fails the call under every score.
         let eps = vec![episode(false, vec![step(Some("f"), false, &[true, false])])];
         assert_eq!(select_error_case(&eps, Scoring::OriginalCallRatio).map(|c| c.substep), Some(Some(1)));
