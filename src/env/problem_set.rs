@@ -322,11 +322,15 @@ impl ProblemSet {
         Ok(())
     }
 
-    /// The problems in the order a sorted glob of their paths lists them (byte order), which
-    /// is the order the original code indexes.
+    /// The problems in the order the original code indexes them: its sorted list of file path
+    /// strings (a game's `game.tw-pddl` path for the household game), in byte order.
     pub fn byte_order(&self) -> Vec<&ProblemFile> {
+        let key = |p: &ProblemFile| {
+            let path = if self.household { p.path.join("game.tw-pddl") } else { p.path.clone() };
+            path.to_string_lossy().into_owned()
+        };
         let mut v: Vec<&ProblemFile> = self.problems.iter().collect();
-        v.sort_by(|a, b| a.path.cmp(&b.path));
+        v.sort_by_cached_key(|p| key(p));
         v
     }
 }

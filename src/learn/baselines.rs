@@ -60,6 +60,7 @@ pub async fn reflexion_policy(ctx: &Context, react: bool) -> Result<Library, Eng
                 react,
                 library: library.clone(),
                 tag: "reflexion".into(),
+                loaded: None,
             };
             async move { run_episode(ctx, &spec).await }
         }))
@@ -158,6 +159,7 @@ pub async fn code_as_policy(ctx: &Context, problem: &str) -> Result<ProblemResul
         react: false,
         library: Library::default(),
         tag: "codeaspolicy".into(),
+        loaded: None,
     };
     let id = spec.id();
     let mut env = ctx.environment(problem)?;

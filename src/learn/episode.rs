@@ -22,6 +22,9 @@ pub struct EpisodeSpec {
     pub library: Library,
     /// Distinguishes episodes that would otherwise share all of the above (e.g. baselines).
     pub tag: String,
+    /// The functions loaded into the runtime when they are more than the prompt shows
+    /// (Voyager's whole skill library behind its retrieved skills); `None`: `library`.
+    pub loaded: Option<Library>,
 }
 
 impl EpisodeSpec {
@@ -79,7 +82,8 @@ pub async fn run_episode(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRec
     let id = spec.id();
     let env = ctx.environment(&spec.problem)?;
     let mut runtime = ActionRuntime::new(env, ctx.settings.dialect, ctx.runtime.clone());
-    let source = spec.library.module_source();
+    let loaded = spec.loaded.as_ref().unwrap_or(&spec.library);
+    let source = loaded.module_source();
     if !source.trim().is_empty() {
         if let Err(e) = runtime.load(&source) {
             ctx.emit(Event::Notice { message: format!("the action library does not load ({e}); episode {id} uses basic actions only") })?;
@@ -96,7 +100,7 @@ pub async fn run_episode(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRec
         observation: reset.observation.clone(),
         max_steps: spec.max_steps,
     })?;
-    let learned: Vec<String> = spec.library.actions.iter().map(|a| a.name.clone()).collect();
+    let learned: Vec<String> = loaded.actions.iter().map(|a| a.name.clone()).collect();
     let mut history: Vec<HistoryEntry> = Vec::new();
     let mut steps: Vec<StepRecord> = Vec::new();
     let mut success = false;

@@ -278,6 +278,7 @@ async fn evaluate(ctx: &Context, iteration: u32, pool: &[Library]) -> Result<Vec
                 react: false,
                 library: library.clone(),
                 tag: String::new(),
+                loaded: None,
             };
             async move { run_episode(ctx, &spec).await }
         }))

@@ -62,11 +62,13 @@ pub async fn test(ctx: &Context, library: &Library) -> Result<Results, EngineErr
         if s.method == Method::Codeaspolicy {
             return baselines::code_as_policy(ctx, problem).await;
         }
-        let library = if s.method == Method::Voyager {
+        // Voyager shows the retrieved skills only, but every verified skill stays callable: a
+        // retrieved skill may call one that was not retrieved.
+        let (library, loaded) = if s.method == Method::Voyager {
             let goal = ctx.environment(problem)?.reset().goal;
-            baselines::retrieve(library, &goal, 3)
+            (baselines::retrieve(library, &goal, 3), Some(library.clone()))
         } else {
-            library.clone()
+            (library.clone(), None)
         };
         let spec = EpisodeSpec {
             iteration: s.iterations,
@@ -77,6 +79,7 @@ pub async fn test(ctx: &Context, library: &Library) -> Result<Results, EngineErr
             react: s.method.reacts(),
             library,
             tag: String::new(),
+            loaded,
         };
         let e = run_episode(ctx, &spec).await?;
         let acting: Vec<_> = e.acting_steps().collect();

@@ -5,6 +5,7 @@ mod alfworld_env;
 mod alfworld_fidelity;
 mod alfworld_play_contract;
 mod alfworld_scenes;
+mod baselines;
 mod cli;
 mod engine_runs;
 mod external_env;

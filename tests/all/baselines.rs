@@ -1,0 +1,56 @@
+//! The baselines inside the engine: Voyager shows only the retrieved skills in the prompt, but
+//! every verified skill stays callable, so a retrieved skill that calls one that was not
+//! retrieved runs instead of failing its name check.
+
+use std::sync::Arc;
+
+use learnact::learn::emitter::Emitter;
+use learnact::learn::review::AutoReviewer;
+use learnact::learn::settings::{Method, Preset, RunSettings};
+use learnact::learn::Context;
+use learnact::llm::provider::Model;
+use learnact::python::runtime::RuntimeConfig;
+use learnact::run::events::{Event, LearnedAction, Library};
+
+fn skill(name: &str, source: &str, description: &str) -> LearnedAction {
+    LearnedAction { name: name.into(), source: source.into(), description: description.into(), notes: vec![] }
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn a_retrieved_voyager_skill_may_call_one_that_was_not_retrieved() {
+    let all: Vec<String> = (1..=20).map(|i| format!("p{i:02}")).collect();
+    let mut s = RunSettings::new("voyager".into(), "blockworld", Method::Voyager, Preset::Improved, vec!["p04".into()], &all);
+    s.test = vec!["p01".into(), "p02".into(), "p03".into()];
+    let emitter = Arc::new(Emitter::detached());
+    let (tx, mut rx) = tokio::sync::mpsc::unbounded_channel();
+    emitter.watch(tx);
+    let runtime = RuntimeConfig { worker_exe: Some(env!("CARGO_BIN_EXE_learnact").into()), ..RuntimeConfig::default() };
+    let ctx = Context::new(s, Arc::new(Model::scripted(3, Default::default())), Arc::new(Model::scripted(4, Default::default())), emitter, Arc::new(AutoReviewer), runtime).unwrap();
+    // The helper's name and description share no word with any goal, so it is never retrieved.
+    let goal_words = "the goal is that b1 b2 b3 on and";
+    let library = Library {
+        actions: vec![
+            skill("unstack_and_putdown", "def unstack_and_putdown(block, below):\n    lift_clear(block, below)\n    Putdown(block)\n", goal_words),
+            skill("pickup_and_stack", "def pickup_and_stack(block, target):\n    Pickup(block)\n    Stack(block, target)\n", goal_words),
+            skill("move_block", "def move_block(block, below, target):\n    Unstack(block, below)\n    Stack(block, target)\n", goal_words),
+            skill("lift_clear", "def lift_clear(block, below):\n    Unstack(block, below)\n", "zzz"),
+        ],
+        ..Library::default()
+    };
+    let results = learnact::learn::test(&ctx, &library).await.unwrap();
+    assert_eq!(results.problems.len(), 3);
+    let mut shown = false;
+    while let Ok(r) = rx.try_recv() {
+        match &r.event {
+            Event::Notice { message } => assert!(!message.contains("does not load"), "{message}"),
+            Event::ModelCallStarted { messages, .. } => {
+                let prompt = &messages.last().unwrap().content;
+                assert!(!prompt.contains("lift_clear("), "an unretrieved skill is not shown");
+                shown |= prompt.contains("unstack_and_putdown(");
+            }
+            Event::EpisodeStep { error: Some(e), .. } => assert!(!e.contains("NameError"), "{e}"),
+            _ => {}
+        }
+    }
+    assert!(shown, "the retrieved skills are shown");
+}
