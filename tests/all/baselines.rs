@@ -20,7 +20,7 @@ fn skill(name: &str, source: &str, description: &str) -> LearnedAction {
 async fn a_retrieved_voyager_skill_may_call_one_that_was_not_retrieved() {
     let all: Vec<String> = (1..=20).map(|i| format!("p{i:02}")).collect();
     let mut s = RunSettings::new("voyager".into(), "blockworld", Method::Voyager, Preset::Improved, vec!["p04".into()], &all);
-    s.test = vec!["p01".into(), "p02".into(), "p03".into()];
+    s.test = (1..=8).map(|i| format!("p{i:02}")).collect();
     let emitter = Arc::new(Emitter::detached());
     let (tx, mut rx) = tokio::sync::mpsc::unbounded_channel();
     emitter.watch(tx);
@@ -32,14 +32,14 @@ async fn a_retrieved_voyager_skill_may_call_one_that_was_not_retrieved() {
         actions: vec![
             skill("unstack_and_putdown", "def unstack_and_putdown(block, below):\n    lift_clear(block, below)\n    Putdown(block)\n", goal_words),
             skill("pickup_and_stack", "def pickup_and_stack(block, target):\n    Pickup(block)\n    Stack(block, target)\n", goal_words),
-            skill("move_block", "def move_block(block, below, target):\n    Unstack(block, below)\n    Stack(block, target)\n", goal_words),
+            skill("stack_all", "def stack_all(block, target):\n    Stack(block, target)\n    Stack(block, target)\n", goal_words),
             skill("lift_clear", "def lift_clear(block, below):\n    Unstack(block, below)\n", "zzz"),
         ],
         ..Library::default()
     };
     let results = learnact::learn::test(&ctx, &library).await.unwrap();
-    assert_eq!(results.problems.len(), 3);
-    let mut shown = false;
+    assert_eq!(results.problems.len(), 8);
+    let (mut shown, mut called) = (false, 0);
     while let Ok(r) = rx.try_recv() {
         match &r.event {
             Event::Notice { message } => assert!(!message.contains("does not load"), "{message}"),
@@ -48,9 +48,14 @@ async fn a_retrieved_voyager_skill_may_call_one_that_was_not_retrieved() {
                 assert!(!prompt.contains("lift_clear("), "an unretrieved skill is not shown");
                 shown |= prompt.contains("unstack_and_putdown(");
             }
-            Event::EpisodeStep { error: Some(e), .. } => assert!(!e.contains("NameError"), "{e}"),
+            Event::EpisodeStep { action, error, substeps, .. } if action.starts_with("unstack_and_putdown(") => {
+                assert!(error.is_none(), "{action}: {error:?}");
+                assert!(substeps.first().is_some_and(|s| s.action.starts_with("Unstack(")), "{action}: the helper ran");
+                called += 1;
+            }
             _ => {}
         }
     }
     assert!(shown, "the retrieved skills are shown");
+    assert!(called > 0, "the agent called the skill that calls the unretrieved helper");
 }
