@@ -2,23 +2,24 @@
 //! directory, summarised as a table like the paper's (success and progress rate per environment
 //! and their average, mean ± spread over seeds).
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use anyhow::{bail, Result};
-use serde::Serialize;
+use anyhow::{bail, Context as _, Result};
+use serde::{Deserialize, Serialize};
 
+use crate::env::Dialect;
 use crate::learn::review::{AutoReviewer, ReviewMode};
 use crate::learn::settings::{Method, Preset};
 use crate::run::store::{new_run_id, write_atomic, RunDir};
 
 use super::models::{self, ModelArgs};
-use super::run_cmd::{execute, settings_from, Launch, TrainArgs};
+use super::run_cmd::{execute, problems_from, settings_from, DataArgs, Launch, TrainArgs};
 
 #[derive(Debug, Clone, clap::Args)]
 pub struct BenchArgs {
-    /// Environments, comma-separated.
-    #[arg(long, value_delimiter = ',', required = true)]
+    /// Environments, comma-separated (not needed with --domain or --merge).
+    #[arg(long, value_delimiter = ',', required_unless_present_any = ["domain", "merge"])]
     pub env: Vec<String>,
     /// Methods, comma-separated (default: all).
     #[arg(long, value_delimiter = ',')]
@@ -35,13 +36,67 @@ pub struct BenchArgs {
     pub iterations: Option<u32>,
     #[arg(long, value_enum, default_value_t = Preset::Improved)]
     pub preset: Preset,
-    /// Write the table here (Markdown, or JSON when the name ends in .json).
+    /// Environment text: clean (default) or learnact.
+    #[arg(long, value_enum)]
+    pub dialect: Option<Dialect>,
+    #[command(flatten)]
+    pub data: DataArgs,
+    /// Run only share I of N (0 ≤ I < N) of the (method × environment × seed) runs, e.g. 3/8;
+    /// combine the shards' folders with --merge.
+    #[arg(long, value_name = "I/N", value_parser = parse_shard)]
+    pub shard: Option<Shard>,
+    /// Combine the run folders of a sharded bench into one table: --merge OUT DIR...
+    #[arg(long, num_args = 2.., value_names = ["OUT", "DIR"], conflicts_with_all = ["shard", "env"])]
+    pub merge: Option<Vec<PathBuf>>,
+    /// Write the table here (Markdown with a CSV beside it, or JSON when the name ends in .json).
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Where the runs go (default: runs/bench-<time>).
     #[arg(long)]
     pub runs_dir: Option<PathBuf>,
 }
+
+/// One share of a bench: runs whose position in the fixed order is `index` modulo `count`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Shard {
+    pub index: u64,
+    pub count: u64,
+}
+
+fn parse_shard(text: &str) -> std::result::Result<Shard, String> {
+    let (i, n) = text.split_once('/').ok_or_else(|| format!("'{text}' is not I/N (for example 0/4)"))?;
+    let index: u64 = i.trim().parse().map_err(|_| format!("'{i}' in --shard {text} is not a number"))?;
+    let count: u64 = n.trim().parse().map_err(|_| format!("'{n}' in --shard {text} is not a number"))?;
+    if count == 0 || index >= count {
+        return Err(format!("--shard {text}: I must be at least 0 and less than N (0-based, as a Kubernetes Indexed Job numbers its pods)"));
+    }
+    Ok(Shard { index, count })
+}
+
+/// The result of one run of a bench.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunOutcome {
+    pub env: String,
+    pub method: String,
+    pub seed: u64,
+    pub model: String,
+    pub success: f64,
+    pub progress: f64,
+}
+
+/// `bench.json` in a bench's runs folder: what the bench was asked for and what its runs gave,
+/// which is all `--merge` needs.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct BenchRecord {
+    pub envs: Vec<String>,
+    pub methods: Vec<String>,
+    pub seeds: u64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shard: Option<Shard>,
+    pub runs: Vec<RunOutcome>,
+}
+
+const RECORD: &str = "bench.json";
 
 #[derive(Debug, Clone, Serialize)]
 pub struct Cell {
@@ -101,26 +156,120 @@ pub fn table(cells: &[Cell], envs: &[String], methods: &[Method]) -> String {
     out
 }
 
+/// The table as CSV: one row per method and environment, means and spreads in percent.
+pub fn csv(cells: &[Cell], envs: &[String], methods: &[Method]) -> String {
+    let mut out = String::from("method,env,model,runs,success_mean,success_sd,progress_mean,progress_sd\n");
+    let quote = |s: &str| if s.contains([',', '"', '\n']) { format!("\"{}\"", s.replace('"', "\"\"")) } else { s.to_string() };
+    for m in methods {
+        for e in envs {
+            if let Some(c) = cells.iter().find(|c| &c.env == e && c.method == m.name()) {
+                let (sm, ss) = mean_sd(&c.success);
+                let (pm, ps) = mean_sd(&c.progress);
+                out.push_str(&format!(
+                    "{},{},{},{},{:.1},{:.1},{:.1},{:.1}\n",
+                    quote(m.name()),
+                    quote(e),
+                    quote(&c.model),
+                    c.success.len(),
+                    100.0 * sm,
+                    100.0 * ss,
+                    100.0 * pm,
+                    100.0 * ps
+                ));
+            }
+        }
+    }
+    out
+}
+
+/// The cells of a table from run outcomes, seeds in order.
+fn cells_from(runs: &[RunOutcome], envs: &[String], methods: &[Method]) -> Vec<Cell> {
+    let mut cells = Vec::new();
+    for e in envs {
+        for m in methods {
+            let mut mine: Vec<&RunOutcome> = runs.iter().filter(|r| &r.env == e && r.method == m.name()).collect();
+            if mine.is_empty() {
+                continue;
+            }
+            mine.sort_by_key(|r| r.seed);
+            cells.push(Cell {
+                env: e.clone(),
+                method: m.name().into(),
+                model: mine[0].model.clone(),
+                success: mine.iter().map(|r| r.success).collect(),
+                progress: mine.iter().map(|r| r.progress).collect(),
+            });
+        }
+    }
+    cells
+}
+
+fn parse_methods(names: &[String]) -> Result<Vec<Method>> {
+    names
+        .iter()
+        .map(|n| Method::parse(n).ok_or_else(|| anyhow::anyhow!("unknown method '{n}'; methods: {}", Method::ALL.map(|m| m.name()).join(", "))))
+        .collect()
+}
+
+/// Prints the table and writes it to `out` (Markdown with CSV beside it, or JSON) and into the
+/// runs folder.
+fn publish(cells: &[Cell], envs: &[String], methods: &[Method], out: Option<&Path>, folder: Option<&Path>) -> Result<()> {
+    let text = table(cells, envs, methods);
+    println!("{text}");
+    let csv = csv(cells, envs, methods);
+    // The cells as JSON too, for `learnact plot` and other tools.
+    let json = serde_json::to_vec_pretty(cells)?;
+    if let Some(folder) = folder {
+        write_atomic(&folder.join("table.md"), text.as_bytes())?;
+        write_atomic(&folder.join("table.csv"), csv.as_bytes())?;
+        write_atomic(&folder.join("table.json"), &json)?;
+    }
+    if let Some(out) = out {
+        if out.extension().is_some_and(|e| e == "json") {
+            write_atomic(out, &json)?;
+        } else {
+            write_atomic(out, text.as_bytes())?;
+            write_atomic(&out.with_extension("csv"), csv.as_bytes())?;
+            write_atomic(&out.with_extension("json"), &json)?;
+        }
+    }
+    Ok(())
+}
+
 pub fn run(args: &BenchArgs) -> Result<()> {
+    if let Some(paths) = &args.merge {
+        return merge(&paths[0], &paths[1..]);
+    }
     let methods: Vec<Method> = match &args.methods {
         None => Method::ALL.to_vec(),
-        Some(names) => names
-            .iter()
-            .map(|n| Method::parse(n).ok_or_else(|| anyhow::anyhow!("unknown method '{n}'; methods: {}", Method::ALL.map(|m| m.name()).join(", "))))
-            .collect::<Result<_>>()?,
+        Some(names) => parse_methods(names)?,
     };
     if args.seeds == 0 {
         bail!("--seeds must be at least 1");
     }
+    // With --domain the one column is the domain, named as the PDDL names it.
+    let envs: Vec<String> = match &args.data.domain {
+        Some(_) => vec![problems_from("", &args.data)?.env],
+        None => args.env.clone(),
+    };
+    if args.data.problems.is_some() && envs.len() != 1 {
+        bail!("--problems DIR goes with one environment; run one bench per folder and merge them, or list one --env");
+    }
     let file = models::load_config(&args.models)?;
     let root = args.runs_dir.clone().unwrap_or_else(|| PathBuf::from("runs").join(new_run_id("bench", "all")));
+    std::fs::create_dir_all(&root).with_context(|| format!("cannot create {}", root.display()))?;
     let rt = tokio::runtime::Builder::new_multi_thread().enable_all().build()?;
-    let mut cells: Vec<Cell> = Vec::new();
-    for env in &args.env {
+    let mut outcomes: Vec<RunOutcome> = Vec::new();
+    let mut position = 0u64;
+    for env in &envs {
         for &method in &methods {
-            let mut cell = Cell { env: env.clone(), method: method.name().into(), model: String::new(), success: vec![], progress: vec![] };
             for seed in 0..args.seeds {
-                let path = root.join(format!("{env}-{}-s{seed}", method.name().replace('+', "-")));
+                let mine = args.shard.is_none_or(|s| position % s.count == s.index);
+                position += 1;
+                if !mine {
+                    continue;
+                }
+                let path = root.join(format!("{}-{}-s{seed}", env.replace('/', "-"), method.name().replace('+', "-")));
                 let train = TrainArgs {
                     env: env.clone(),
                     method,
@@ -131,7 +280,7 @@ pub fn run(args: &BenchArgs) -> Result<()> {
                     seed,
                     run_dir: Some(path.clone()),
                     preset: args.preset,
-                    dialect: None,
+                    dialect: args.dialect,
                     train: None,
                     test: None,
                     max_steps: None,
@@ -140,10 +289,12 @@ pub fn run(args: &BenchArgs) -> Result<()> {
                     headless: true,
                     json: false,
                     scripted_latency_ms: 0,
+                    data: args.data.clone(),
                     ui: Default::default(),
                 };
                 let settings = settings_from(&train, &file, &path)?;
-                let dir = RunDir::create(&path)?;
+                // A shard that is run again (a retried pod) picks up its finished runs.
+                let dir = if path.join("events.jsonl").exists() { RunDir::open(&path)? } else { RunDir::create(&path)? };
                 let launch = Launch { settings, dir, file: file.clone(), reviewer: Arc::new(AutoReviewer), replay: false, watchers: vec![] };
                 let results = rt.block_on(execute(launch)).map_err(|e| e.context(format!("the run in {} stopped", path.display())))?;
                 eprintln!(
@@ -152,33 +303,137 @@ pub fn run(args: &BenchArgs) -> Result<()> {
                     100.0 * results.success_rate,
                     100.0 * results.progress_rate
                 );
-                cell.model = results.model.clone();
-                cell.success.push(results.success_rate);
-                cell.progress.push(results.progress_rate);
+                outcomes.push(RunOutcome {
+                    env: env.clone(),
+                    method: method.name().into(),
+                    seed,
+                    model: results.model.clone(),
+                    success: results.success_rate,
+                    progress: results.progress_rate,
+                });
             }
-            cells.push(cell);
         }
     }
-    let text = table(&cells, &args.env, &methods);
-    println!("{text}");
-    // The cells as JSON, for `learnact plot` and other tools: in the runs folder, and beside a
-    // Markdown table.
-    let json = serde_json::to_vec_pretty(&cells)?;
-    write_atomic(&root.join("bench.json"), &json)?;
-    if let Some(out) = &args.out {
-        if out.extension().is_some_and(|e| e == "json") {
-            write_atomic(out, &json)?;
-        } else {
-            write_atomic(out, text.as_bytes())?;
-            write_atomic(&out.with_extension("json"), &json)?;
+    let record = BenchRecord {
+        envs: envs.clone(),
+        methods: methods.iter().map(|m| m.name().to_string()).collect(),
+        seeds: args.seeds,
+        shard: args.shard,
+        runs: outcomes,
+    };
+    write_atomic(&root.join(RECORD), &serde_json::to_vec_pretty(&record)?)?;
+    if let Some(s) = args.shard {
+        eprintln!(
+            "shard {}/{}: {} of {position} runs; combine the shards with `learnact bench --merge OUT {} ...`",
+            s.index,
+            s.count,
+            record.runs.len(),
+            root.display()
+        );
+    }
+    let cells = cells_from(&record.runs, &envs, &methods);
+    publish(&cells, &envs, &methods, args.out.as_deref(), Some(&root))
+}
+
+/// `bench --merge OUT DIR...`: the runs folders of a bench's shards (or of benches over other
+/// environments with the same methods and seeds) into the table one bench would print.
+pub fn merge(out: &Path, dirs: &[PathBuf]) -> Result<()> {
+    let mut records: Vec<(PathBuf, BenchRecord)> = Vec::new();
+    for dir in dirs {
+        let path = dir.join(RECORD);
+        let text = std::fs::read_to_string(&path).with_context(|| format!("{} holds no {RECORD}; is it a bench's runs folder (--runs-dir)?", dir.display()))?;
+        let record: BenchRecord = serde_json::from_str(&text).with_context(|| format!("malformed {}", path.display()))?;
+        if let Some((first_dir, first)) = records.first() {
+            if (&first.methods, first.seeds) != (&record.methods, record.seeds) {
+                bail!("{} is a bench of other methods or seeds than {}", dir.display(), first_dir.display());
+            }
+        }
+        records.push((dir.clone(), record));
+    }
+    let Some((_, first)) = records.first() else { bail!("--merge needs OUT and at least one DIR") };
+    let methods = parse_methods(&first.methods)?;
+    // Shards of one bench share its environments; each bench must be complete.
+    let mut envs: Vec<String> = Vec::new();
+    let mut runs: Vec<RunOutcome> = Vec::new();
+    let mut groups: Vec<(&Vec<String>, Option<u64>, Vec<u64>)> = Vec::new();
+    for (dir, record) in &records {
+        let count = record.shard.map(|s| s.count);
+        match groups.iter_mut().find(|g| g.0 == &record.envs) {
+            Some(g) if g.1 != count => bail!("{} was split into another number of shards than the other folders of its bench", dir.display()),
+            Some(g) => {
+                if let Some(s) = record.shard {
+                    if g.2.contains(&s.index) {
+                        bail!("shard {}/{} is given twice ({})", s.index, s.count, dir.display());
+                    }
+                    g.2.push(s.index);
+                } else {
+                    bail!("{} holds a whole bench of the same environments as another folder", dir.display());
+                }
+            }
+            None => groups.push((&record.envs, count, record.shard.map(|s| vec![s.index]).unwrap_or_default())),
+        }
+        for e in &record.envs {
+            if !envs.contains(e) {
+                envs.push(e.clone());
+            }
+        }
+        for r in &record.runs {
+            if runs.iter().any(|x| (&x.env, &x.method, x.seed) == (&r.env, &r.method, r.seed)) {
+                bail!("the run {} {} seed {} is in more than one of the folders", r.env, r.method, r.seed);
+            }
+            runs.push(r.clone());
         }
     }
-    Ok(())
+    for (_, count, seen) in &groups {
+        if let Some(n) = count {
+            let missing: Vec<String> = (0..*n).filter(|i| !seen.contains(i)).map(|i| format!("{i}/{n}")).collect();
+            if !missing.is_empty() {
+                bail!("shards {} are missing; give every shard's folder", missing.join(", "));
+            }
+        }
+    }
+    let cells = cells_from(&runs, &envs, &methods);
+    publish(&cells, &envs, &methods, Some(out), None)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn record(dir: &Path, envs: &[&str], shard: Option<(u64, u64)>, runs: &[(&str, u64, f64)]) {
+        std::fs::create_dir_all(dir).unwrap();
+        let record = BenchRecord {
+            envs: envs.iter().map(|e| e.to_string()).collect(),
+            methods: vec!["act".into()],
+            seeds: 2,
+            shard: shard.map(|(index, count)| Shard { index, count }),
+            runs: runs
+                .iter()
+                .map(|&(env, seed, success)| RunOutcome { env: env.into(), method: "act".into(), seed, model: "m".into(), success, progress: 1.0 })
+                .collect(),
+        };
+        std::fs::write(dir.join(RECORD), serde_json::to_vec(&record).unwrap()).unwrap();
+    }
+
+    #[test]
+    fn merging_joins_shards_and_benches_of_other_environments() {
+        let root = std::env::temp_dir().join(format!("learnact-merge-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&root);
+        record(&root.join("a0"), &["gripper"], Some((0, 2)), &[("gripper", 0, 1.0)]);
+        record(&root.join("a1"), &["gripper"], Some((1, 2)), &[("gripper", 1, 0.0)]);
+        record(&root.join("b"), &["barman"], None, &[("barman", 0, 0.5), ("barman", 1, 0.5)]);
+        let out = root.join("t.md");
+        merge(&out, &[root.join("a0"), root.join("a1"), root.join("b")]).unwrap();
+        let t = std::fs::read_to_string(&out).unwrap();
+        assert!(t.contains("| method | gripper | barman | average |"), "{t}");
+        assert!(t.contains("| act | 50.0 ± 70.7 / 100.0 ± 0.0 | 50.0 ± 0.0 / 100.0 ± 0.0 | 50.0 / 100.0 |"), "{t}");
+        let e = merge(&out, &[root.join("a0"), root.join("b")]).unwrap_err().to_string();
+        assert!(e.contains("shards 1/2 are missing"), "{e}");
+        let e = merge(&out, &[root.join("b"), root.join("b")]).unwrap_err().to_string();
+        assert!(e.contains("whole bench of the same environments"), "{e}");
+        assert!(parse_shard("2/2").is_err() && parse_shard("x").is_err());
+        assert_eq!(parse_shard("1/4"), Ok(Shard { index: 1, count: 4 }));
+    }
 
     #[test]
     fn tables_show_mean_and_spread() {

@@ -100,8 +100,9 @@ fn run_curve(dir: &Path) -> Result<String> {
 /// The cells of a bench from what `bench` leaves behind.
 fn bench_cells(input: &Path) -> Result<Vec<BenchCell>> {
     if input.is_dir() {
-        let json = input.join("bench.json");
-        if let Some(cells) = read_cells(&json).ok().flatten() {
+        // `table.json` is the cells `bench` writes beside its table in the runs folder (its
+        // `bench.json` lists the runs, for `--merge`).
+        if let Some(cells) = read_cells(&input.join("table.json")).ok().flatten() {
             return Ok(cells);
         }
         return cells_from_runs(input);
@@ -129,7 +130,7 @@ fn read_cells(path: &Path) -> Result<Option<Vec<BenchCell>>> {
     Ok(serde_json::from_slice::<Vec<BenchCell>>(&bytes).ok().filter(|cells| !cells.is_empty()))
 }
 
-/// A bench's runs folder without bench.json (a bench from an older build): one cell per
+/// A bench's runs folder without table.json (a bench from an older build): one cell per
 /// environment and method, a value per finished run.
 fn cells_from_runs(root: &Path) -> Result<Vec<BenchCell>> {
     let mut runs = list_runs(root);

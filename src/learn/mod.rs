@@ -63,11 +63,13 @@ pub async fn test(ctx: &Context, library: &Library) -> Result<Results, EngineErr
         if s.method == Method::Codeaspolicy {
             return baselines::code_as_policy(ctx, problem).await;
         }
-        let library = if s.method == Method::Voyager {
+        // Voyager shows the retrieved skills only, but every verified skill stays callable: a
+        // retrieved skill may call one that was not retrieved.
+        let (library, loaded) = if s.method == Method::Voyager {
             let goal = ctx.environment(problem)?.reset().goal;
-            baselines::retrieve(library, &goal, 3)
+            (baselines::retrieve(library, &goal, 3), Some(library.clone()))
         } else {
-            library.clone()
+            (library.clone(), None)
         };
         let spec = EpisodeSpec {
             iteration: s.iterations,
@@ -78,6 +80,7 @@ pub async fn test(ctx: &Context, library: &Library) -> Result<Results, EngineErr
             react: s.method.reacts(),
             library,
             tag: String::new(),
+            loaded,
         };
         let e = run_episode(ctx, &spec).await?;
         let acting: Vec<_> = e.acting_steps().collect();
@@ -113,6 +116,15 @@ fn summarize(ctx: &Context, problems: Vec<ProblemResult>) -> Results {
 /// failure is logged as `run_failed` (the run stays resumable) and returned.
 pub async fn run(ctx: &Context) -> Result<Results, EngineError> {
     ctx.emit(run_started(ctx))?;
+    let scripted = [&ctx.agent, &ctx.learner].iter().any(|m| m.is_scripted());
+    if scripted && !crate::llm::scripted::knows_environment(&ctx.parts.instruction) {
+        ctx.emit(Event::Notice {
+            message: format!(
+                "the scripted model has no repertoire for '{}': it acts from the text with the basic actions and writes no functions",
+                ctx.settings.env
+            ),
+        })?;
+    }
     let outcome = async {
         let library = train(ctx).await?;
         let results = test(ctx, &library).await?;
