@@ -13,7 +13,7 @@ use crate::learn::settings::{Method, Preset};
 use crate::run::store::{new_run_id, write_atomic, RunDir};
 
 use super::models::{self, ModelArgs};
-use super::run_cmd::{execute, settings_from, Launch, TrainArgs};
+use super::run_cmd::{budget_reached, execute, settings_from, BudgetArgs, Launch, TrainArgs};
 
 #[derive(Debug, Clone, clap::Args)]
 pub struct BenchArgs {
@@ -41,6 +41,9 @@ pub struct BenchArgs {
     /// Where the runs go (default: runs/bench-<time>).
     #[arg(long)]
     pub runs_dir: Option<PathBuf>,
+    /// A budget for each run of the bench (each method, environment and seed).
+    #[command(flatten)]
+    pub budget: BudgetArgs,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -50,6 +53,8 @@ pub struct Cell {
     pub model: String,
     pub success: Vec<f64>,
     pub progress: Vec<f64>,
+    /// Runs of this cell that stopped at their budget (their figures are not in the lists).
+    pub budget_stopped: u64,
 }
 
 fn mean_sd(v: &[f64]) -> (f64, f64) {
@@ -88,8 +93,10 @@ pub fn table(cells: &[Cell], envs: &[String], methods: &[Method]) -> String {
         let mut avg_p = Vec::new();
         for e in envs {
             match cells.iter().find(|c| &c.env == e && c.method == m.name()) {
+                Some(c) if c.success.is_empty() && c.budget_stopped > 0 => out.push_str(" budget † |"),
                 Some(c) => {
-                    out.push_str(&format!(" {} / {} |", fmt(&c.success), fmt(&c.progress)));
+                    let mark = if c.budget_stopped > 0 { " †" } else { "" };
+                    out.push_str(&format!(" {} / {}{mark} |", fmt(&c.success), fmt(&c.progress)));
                     avg_s.push(mean_sd(&c.success).0);
                     avg_p.push(mean_sd(&c.progress).0);
                 }
@@ -97,6 +104,10 @@ pub fn table(cells: &[Cell], envs: &[String], methods: &[Method]) -> String {
             }
         }
         out.push_str(&format!(" {:.1} / {:.1} |\n", 100.0 * mean_sd(&avg_s).0, 100.0 * mean_sd(&avg_p).0));
+    }
+    let stopped: u64 = cells.iter().map(|c| c.budget_stopped).sum();
+    if stopped > 0 {
+        out.push_str(&format!("\n† {stopped} run(s) stopped at their budget; a cell marked so shows only the runs that finished (resume the others with a larger budget).\n"));
     }
     out
 }
@@ -118,7 +129,7 @@ pub fn run(args: &BenchArgs) -> Result<()> {
     let mut cells: Vec<Cell> = Vec::new();
     for env in &args.env {
         for &method in &methods {
-            let mut cell = Cell { env: env.clone(), method: method.name().into(), model: String::new(), success: vec![], progress: vec![] };
+            let mut cell = Cell { env: env.clone(), method: method.name().into(), model: String::new(), success: vec![], progress: vec![], budget_stopped: 0 };
             for seed in 0..args.seeds {
                 let path = root.join(format!("{env}-{}-s{seed}", method.name().replace('+', "-")));
                 let train = TrainArgs {
@@ -138,12 +149,21 @@ pub fn run(args: &BenchArgs) -> Result<()> {
                     headless: true,
                     json: false,
                     scripted_latency_ms: 0,
+                    budget: args.budget.clone(),
                     ui: Default::default(),
                 };
                 let settings = settings_from(&train, &file, &path)?;
                 let dir = RunDir::create(&path)?;
                 let launch = Launch { settings, dir, file: file.clone(), reviewer: Arc::new(AutoReviewer), replay: false, watchers: vec![] };
-                let results = rt.block_on(execute(launch)).map_err(|e| e.context(format!("the run in {} stopped", path.display())))?;
+                let results = match rt.block_on(execute(launch)) {
+                    Ok(r) => r,
+                    Err(e) if budget_reached(&e) => {
+                        eprintln!("{env} {} seed {seed}: stopped: {e}", method.name());
+                        cell.budget_stopped += 1;
+                        continue;
+                    }
+                    Err(e) => return Err(e.context(format!("the run in {} stopped", path.display()))),
+                };
                 eprintln!(
                     "{env} {} seed {seed}: success {:.1}%, progress {:.1}%",
                     method.name(),
@@ -172,10 +192,23 @@ mod tests {
 
     #[test]
     fn tables_show_mean_and_spread() {
-        let cells = vec![Cell { env: "gripper".into(), method: "act".into(), model: "scripted".into(), success: vec![0.5, 1.0], progress: vec![1.0, 1.0] }];
+        let cells = vec![Cell { env: "gripper".into(), method: "act".into(), model: "scripted".into(), success: vec![0.5, 1.0], progress: vec![1.0, 1.0], budget_stopped: 0 }];
         let t = table(&cells, &["gripper".into()], &[Method::Act, Method::Learnact]);
         assert!(t.contains("| act | 75.0 ± 35.4 / 100.0 ± 0.0 | 75.0 / 100.0 |"), "{t}");
         assert!(t.contains("| learnact | – |"), "{t}");
         assert!(t.contains("agent model: scripted"));
+        assert!(!t.contains('†'));
+    }
+
+    #[test]
+    fn cells_that_hit_their_budget_are_marked() {
+        let cells = vec![
+            Cell { env: "gripper".into(), method: "act".into(), model: "scripted".into(), success: vec![1.0], progress: vec![1.0], budget_stopped: 1 },
+            Cell { env: "gripper".into(), method: "learnact".into(), model: "scripted".into(), success: vec![], progress: vec![], budget_stopped: 2 },
+        ];
+        let t = table(&cells, &["gripper".into()], &[Method::Act, Method::Learnact]);
+        assert!(t.contains("| act | 100.0 / 100.0 † |"), "{t}");
+        assert!(t.contains("| learnact | budget † |"), "{t}");
+        assert!(t.contains("† 3 run(s) stopped at their budget"), "{t}");
     }
 }

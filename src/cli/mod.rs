@@ -4,10 +4,12 @@
 mod bench;
 mod console_review;
 mod envs;
+mod fork;
 mod models;
 mod play;
 mod run_cmd;
 mod runs;
+mod transcripts;
 mod ui;
 
 use std::process::ExitCode;
@@ -39,6 +41,8 @@ enum Command {
     Train(run_cmd::TrainArgs),
     /// Continue a stopped or killed run without repeating finished model calls.
     Resume(run_cmd::ResumeArgs),
+    /// A new run that starts a run's iteration N again (from its library then, or from a file).
+    Fork(fork::ForkArgs),
     /// Run the test stage again with a run's learned actions.
     Eval(run_cmd::EvalArgs),
     /// Methods × environments × seeds, summarised as a results table.
@@ -58,11 +62,16 @@ enum Command {
         #[command(flatten)]
         ui: ui::UiArgs,
     },
-    /// Write a run's learned actions as a Python module (stdout, or FILE plus FILE.json).
+    /// Write a run's learned actions as a Python module (stdout, or FILE plus FILE.json);
+    /// with --transcripts, what happened in it instead.
     Export {
         dir: std::path::PathBuf,
         #[arg(long)]
         out: Option<std::path::PathBuf>,
+        /// Every episode (goal, steps, sub-steps, observations) and every learner exchange
+        /// (prompt and reply), as Markdown or JSON lines.
+        #[arg(long, value_enum, value_name = "FORMAT")]
+        transcripts: Option<transcripts::Format>,
     },
     /// Internal: write the shipped problem sets from the seeded generators.
     #[command(name = "__generate-problems", hide = true)]
@@ -130,10 +139,12 @@ pub fn main() -> ExitCode {
         Some(Command::Play(args)) => play::run(&args),
         Some(Command::Train(args)) => run_cmd::train(&args),
         Some(Command::Resume(args)) => run_cmd::resume(&args),
+        Some(Command::Fork(args)) => fork::run(&args),
         Some(Command::Eval(args)) => run_cmd::eval(&args),
         Some(Command::Bench(args)) => bench::run(&args),
         Some(Command::Runs { root, json }) => runs::list(&root, json),
-        Some(Command::Export { dir, out }) => runs::export(&dir, out.as_ref()),
+        Some(Command::Export { dir, out, transcripts: Some(format) }) => transcripts::export(&dir, format, out.as_ref()),
+        Some(Command::Export { dir, out, transcripts: None }) => runs::export(&dir, out.as_ref()),
         Some(Command::Show { dir, follow, ui }) => ui::show(&dir, follow, &ui),
         Some(Command::GenerateProblems { out }) => generate_problems(&out),
         Some(Command::SandboxWorker) => return ExitCode::from(crate::python::worker::worker_main() as u8),
@@ -148,6 +159,10 @@ pub fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) if is_broken_pipe(&e) => ExitCode::SUCCESS,
+        Err(e) if e.downcast_ref::<run_cmd::BudgetStop>().is_some() => {
+            eprintln!("learnact: {e}");
+            ExitCode::from(2)
+        }
         Err(e) => {
             eprintln!("learnact: error: {}", one_sentence(&e));
             ExitCode::FAILURE

@@ -12,7 +12,11 @@ use crate::env::{catalog, Dialect};
 use crate::learn::emitter::Emitter;
 use crate::learn::review::{AutoReviewer, ReviewMode, Reviewer};
 use crate::learn::settings::{Method, Preset, RunSettings};
-use crate::learn::{self, Context};
+use crate::learn::context::earlier_spend;
+use crate::learn::fork::ForkStart;
+use crate::learn::settings::ForkOrigin;
+use crate::learn::{self, Context, EngineError};
+use crate::llm::budget::{Budget, Ledger};
 use crate::llm::cache::ModelCache;
 use crate::llm::config::FileConfig;
 use crate::python::runtime::RuntimeConfig;
@@ -69,7 +73,37 @@ pub struct TrainArgs {
     #[arg(long, default_value_t = 0, hide = true)]
     pub scripted_latency_ms: u64,
     #[command(flatten)]
+    pub budget: BudgetArgs,
+    #[command(flatten)]
     pub ui: super::ui::UiArgs,
+}
+
+/// Limits of a run's model use, shared by `train`, `resume`, `fork` and `bench`. What counts:
+/// calls a model answered for this run, each once (answers from the run's cache are free).
+#[derive(Debug, Clone, Default, clap::Args)]
+pub struct BudgetArgs {
+    /// Stop cleanly once the run's model calls cost this many US dollars (needs prices).
+    #[arg(long, value_name = "USD", value_parser = positive_usd)]
+    pub max_cost_usd: Option<f64>,
+    /// Stop cleanly once the run's model calls took this many tokens (prompt and completion).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]
+    pub max_tokens: Option<u64>,
+    /// Stop cleanly after this many model calls.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]
+    pub max_model_calls: Option<u64>,
+}
+
+impl BudgetArgs {
+    pub fn budget(&self) -> Budget {
+        Budget { max_cost_usd: self.max_cost_usd, max_tokens: self.max_tokens, max_model_calls: self.max_model_calls }
+    }
+}
+
+fn positive_usd(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
+        _ => Err(format!("'{s}' is not an amount of US dollars above 0")),
+    }
 }
 
 /// Settings for a new run from the flags.
@@ -115,6 +149,7 @@ pub fn settings_from(args: &TrainArgs, file: &FileConfig, dir: &Path) -> Result<
         }
     }
     s.scripted_latency_ms = args.scripted_latency_ms;
+    s.budget = args.budget.budget().over(&file.budget);
     Ok(s)
 }
 
@@ -141,7 +176,14 @@ pub async fn execute(launch: Launch) -> Result<Results> {
         Event::RunFinished { results } => Some(results.clone()),
         _ => None,
     });
-    let resumed_from = (!earlier.is_empty()).then(|| log.next_seq());
+    // A fork's first process finds only its parent's events and the fork point: not a resume.
+    let fresh_fork = matches!(earlier.last().map(|r| &r.event), Some(Event::RunForked { .. }));
+    let resumed_from = (!earlier.is_empty() && !fresh_fork).then(|| log.next_seq());
+    let spent = earlier_spend(&earlier);
+    let fork = match &settings.fork {
+        Some(origin) => Some(fork_start(&dir, origin, &earlier, &settings.train)?),
+        None => None,
+    };
     let emitter = Arc::new(Emitter::with_log(log, earlier));
     for w in watchers {
         emitter.watch(w);
@@ -151,10 +193,43 @@ pub async fn execute(launch: Launch) -> Result<Results> {
     }
     let mut ctx = Context::new(settings, Arc::new(agent), Arc::new(learner), emitter.clone(), reviewer, RuntimeConfig::default())?;
     ctx.run_dir = Some(dir);
+    ctx.ledger = Ledger::new(ctx.settings.budget, spent);
+    ctx.fork = fork;
     if let Some(from_seq) = resumed_from {
         ctx.emit(Event::RunResumed { from_seq })?;
     }
     Ok(learn::run(&ctx).await?)
+}
+
+/// The state a fork starts from, rebuilt from the parent's events at the head of its log.
+fn fork_start(dir: &RunDir, origin: &ForkOrigin, earlier: &[EventRecord], train: &[String]) -> Result<ForkStart> {
+    let parents = earlier.iter().rposition(|r| matches!(r.event, Event::RunForked { .. })).unwrap_or(earlier.len());
+    let code = match &origin.library {
+        Some(file) => {
+            let path = dir.path.join(file);
+            Some(std::fs::read_to_string(&path).with_context(|| format!("cannot read the fork's library {}", path.display()))?)
+        }
+        None => None,
+    };
+    Ok(learn::fork::start(&earlier[..parents], origin.iteration, train, code)?)
+}
+
+/// A run that stopped at its budget: not a failure, but not finished either, so the command
+/// says so in one sentence and exits with status 2.
+#[derive(Debug)]
+pub struct BudgetStop(pub String);
+
+impl std::fmt::Display for BudgetStop {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for BudgetStop {}
+
+/// Whether `e` is the engine stopping at a budget limit.
+pub fn budget_reached(e: &anyhow::Error) -> bool {
+    matches!(e.downcast_ref::<EngineError>(), Some(EngineError::BudgetReached { .. }))
 }
 
 /// Prints events as progress lines on stderr (under a live status line when stderr is a
@@ -213,6 +288,8 @@ pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool) 
             Event::Notice { message } => format!("  note: {message}"),
             Event::ModelCallFailed { error, .. } => format!("  model call failed: {error}"),
             Event::RunFailed { error } => format!("run stopped: {error}"),
+            Event::BudgetSet { budget } => format!("budget: {}", budget.summary()),
+            Event::RunForked { parent_run_id, iteration, .. } => format!("forked from {parent_run_id} at iteration {iteration}"),
             _ => continue,
         };
         match &bar {
@@ -225,7 +302,7 @@ pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool) 
     }
 }
 
-fn runtime() -> Result<tokio::runtime::Runtime> {
+pub(super) fn runtime() -> Result<tokio::runtime::Runtime> {
     Ok(tokio::runtime::Builder::new_multi_thread().enable_all().build()?)
 }
 
@@ -248,7 +325,7 @@ fn report(results: &Results, dir: &RunDir, json: bool) {
 }
 
 /// Runs to the end without the UI, printing progress and then the results table.
-fn run_headless(settings: RunSettings, dir: RunDir, file: FileConfig, replay: bool, json: bool) -> Result<()> {
+pub(super) fn run_headless(settings: RunSettings, dir: RunDir, file: FileConfig, replay: bool, json: bool) -> Result<()> {
     let reviewer = reviewer_for(settings.review)?;
     let (tx, rx) = unbounded_channel();
     let rt = runtime()?;
@@ -264,6 +341,10 @@ fn run_headless(settings: RunSettings, dir: RunDir, file: FileConfig, replay: bo
 }
 
 fn failed(e: anyhow::Error, dir: &RunDir) -> anyhow::Error {
+    if let Some(EngineError::BudgetReached { limit, .. }) = e.downcast_ref::<EngineError>() {
+        let d = dir.path.display();
+        return BudgetStop(format!("the run in {d} stopped: {e}: `learnact resume {d} {} N`", limit.flag())).into();
+    }
     e.context(format!("the run in {} stopped; continue it with `learnact resume {}`", dir.path.display(), dir.path.display()))
 }
 
@@ -297,6 +378,9 @@ pub struct ResumeArgs {
     /// A configuration file instead of the default one.
     #[arg(long)]
     pub config: Option<PathBuf>,
+    /// A new budget; limits not given stay as the run had them.
+    #[command(flatten)]
+    pub budget: BudgetArgs,
     #[command(flatten)]
     pub ui: super::ui::UiArgs,
 }
@@ -304,7 +388,8 @@ pub struct ResumeArgs {
 /// Continues a run where it stopped, in the UI on a terminal like `train`, else headless.
 pub fn resume(args: &ResumeArgs) -> Result<()> {
     let dir = RunDir::open(&args.dir)?;
-    let settings: RunSettings = dir.read_config()?;
+    let mut settings: RunSettings = dir.read_config()?;
+    settings.budget = args.budget.budget().over(&settings.budget);
     let file = FileConfig::load(args.config.as_deref(), &|k| std::env::var(k).ok())?;
     if wants_tui(args.headless, args.json) {
         // A finished run has nothing left to do: open it as `show` would.
@@ -317,7 +402,7 @@ pub fn resume(args: &ResumeArgs) -> Result<()> {
 }
 
 /// The UI runs when neither flag asks otherwise and both ends of the terminal are one.
-fn wants_tui(headless: bool, json: bool) -> bool {
+pub(super) fn wants_tui(headless: bool, json: bool) -> bool {
     !headless && !json && std::io::stdout().is_terminal() && std::io::stdin().is_terminal()
 }
 

@@ -127,6 +127,7 @@ impl Launcher for EngineLauncher {
             headless: false,
             json: false,
             scripted_latency_ms: 0,
+            budget: Default::default(),
             ui: UiArgs::default(),
         };
         let settings = settings_from(&args, &self.file, &path)?;

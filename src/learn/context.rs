@@ -9,13 +9,15 @@ use std::time::Instant;
 use crate::agent::{EnvParts, PromptBudget};
 use crate::env::catalog::{self, Opened, Selection};
 use crate::env::Environment;
+use crate::llm::budget::{budget_sentence, Budget, BudgetLimit, Ledger, Spend};
 use crate::llm::provider::Model;
 use crate::llm::{ChatRequest, LlmError, Message, Sampling, Usage, UsageSource};
 use crate::python::runtime::RuntimeConfig;
-use crate::run::events::{Event, ModelRole, Phase, PhaseUsage};
+use crate::run::events::{Event, EventRecord, ModelRole, Phase, PhaseUsage};
 use crate::run::store::{RunDir, StoreError};
 
 use super::emitter::Emitter;
+use super::fork::ForkStart;
 use super::review::Reviewer;
 use super::settings::{ModelChoice, RunSettings};
 
@@ -32,6 +34,9 @@ pub enum EngineError {
     ReviewAbandoned,
     #[error("no candidate action library survived creation: {0}")]
     NoCandidates(String),
+    /// Not a failure: the run stopped where its budget says, and resumes with a larger one.
+    #[error("{}", budget_sentence(*.limit, .budget, .spent))]
+    BudgetReached { limit: BudgetLimit, budget: Budget, spent: Spend },
 }
 
 /// A setup error from anything printable (a template that does not render, a bad problem).
@@ -59,6 +64,10 @@ pub struct Context {
     pub parts: EnvParts,
     /// Where libraries and results are written (none for detached runs).
     pub run_dir: Option<RunDir>,
+    /// What the run has spent on models against its budget.
+    pub ledger: Ledger,
+    /// Set for a fork: the state it starts iteration `iteration` from.
+    pub fork: Option<ForkStart>,
     opened: Mutex<HashMap<String, Arc<Opened>>>,
     phase: Mutex<Phase>,
     usage: Mutex<Vec<PhaseUsage>>,
@@ -75,7 +84,8 @@ impl Context {
     ) -> Result<Context, EngineError> {
         let env = catalog::find(&settings.env).ok_or_else(|| EngineError::Setup(format!("unknown environment '{}'", settings.env)))?;
         let parts = EnvParts::from_config(&env.config);
-        Ok(Context { settings, agent, learner, emitter, reviewer, runtime, parts, run_dir: None, opened: Mutex::new(HashMap::new()), phase: Mutex::new(Phase::Create), usage: Mutex::new(Vec::new()) })
+        let ledger = Ledger::new(settings.budget, Spend::default());
+        Ok(Context { settings, agent, learner, emitter, reviewer, runtime, parts, run_dir: None, ledger, fork: None, opened: Mutex::new(HashMap::new()), phase: Mutex::new(Phase::Create), usage: Mutex::new(Vec::new()) })
     }
 
     pub fn emit(&self, event: Event) -> Result<(), EngineError> {
@@ -170,6 +180,14 @@ impl Context {
         };
         let call = stable_id(scope);
         let request = ChatRequest { messages, sampling: Self::sampling(choice, temperature), n: 1 };
+        // Only a call the cache cannot answer is booked against the budget; it is booked before
+        // it starts, so calls under way together never pass the call limit.
+        let booked = !model.has_answer(&request, sample);
+        if booked {
+            if let Err(limit) = self.ledger.book() {
+                return Err(EngineError::BudgetReached { limit, budget: *self.ledger.budget(), spent: self.ledger.spent() });
+            }
+        }
         self.emit(Event::ModelCallStarted { call, role, purpose: purpose.to_string(), model: model.label.clone(), messages: request.messages.clone() })?;
         let started = Instant::now();
         let emitter = self.emitter.clone();
@@ -178,6 +196,11 @@ impl Context {
         };
         match model.sample(&request, sample, &mut on_delta).await {
             Ok(answer) => {
+                match (booked, answer.cached) {
+                    (true, false) => self.ledger.settle(answer.usage.prompt_tokens + answer.usage.completion_tokens, answer.cost_usd),
+                    (true, true) => self.ledger.release(),
+                    (false, _) => {}
+                }
                 let truncated = answer.completion.finish_reason.as_deref() == Some("length");
                 self.count(answer.usage, answer.cost_usd, truncated);
                 self.emit(Event::ModelCallFinished {
@@ -195,9 +218,26 @@ impl Context {
                 Ok(answer.completion.text)
             }
             Err(error) => {
+                if booked {
+                    self.ledger.release();
+                }
                 self.emit(Event::ModelCallFailed { call, error: error.to_string() })?;
                 Err(EngineError::Model { purpose: purpose.to_string(), error })
             }
         }
     }
+}
+
+/// What the earlier processes of a run asked of models (the calls its log shows answered by a
+/// model rather than the cache), counted from its last `run_forked` event on: a fork's budget
+/// covers the fork's own calls, not its parent's.
+pub fn earlier_spend(records: &[EventRecord]) -> Spend {
+    let start = records.iter().rposition(|r| matches!(r.event, Event::RunForked { .. })).map_or(0, |i| i + 1);
+    let mut spent = Spend::default();
+    for r in &records[start..] {
+        if let Event::ModelCallFinished { cached: false, prompt_tokens, completion_tokens, cost_usd, .. } = &r.event {
+            spent.add(prompt_tokens + completion_tokens, *cost_usd);
+        }
+    }
+    spent
 }

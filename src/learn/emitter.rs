@@ -55,12 +55,15 @@ impl Emitter {
     pub fn with_log(log: EventLog, earlier: Vec<EventRecord>) -> Emitter {
         let mut pending = HashMap::new();
         let mut decisions = HashMap::new();
-        for r in &earlier {
+        // A fork's log begins with its parent's events, which its engine never emits again:
+        // only what follows the fork point is waiting to be met.
+        let own = earlier.iter().rposition(|r| matches!(r.event, Event::RunForked { .. })).map_or(0, |i| i + 1);
+        for r in &earlier[own..] {
             match &r.event {
                 Event::ReviewDecided { review, decision, .. } => {
                     decisions.insert(*review, decision.clone());
                 }
-                Event::RunResumed { .. } | Event::RunFailed { .. } | Event::Notice { .. } => continue,
+                Event::RunResumed { .. } | Event::RunFailed { .. } | Event::BudgetReached { .. } | Event::Notice { .. } => continue,
                 _ => {}
             }
             *pending.entry(canonical(&r.event)).or_insert(0) += 1;

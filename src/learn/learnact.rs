@@ -265,9 +265,12 @@ async fn propose(ctx: &Context, iteration: u32, k: u32, incumbent: &Library, epi
 }
 
 /// Runs every candidate on every training problem and scores it.
-async fn evaluate(ctx: &Context, iteration: u32, pool: &[Library]) -> Result<Vec<(Vec<EpisodeRecord>, Score)>, EngineError> {
+/// Candidates are numbered from `first` (0 but for a fork's own library, which joins the
+/// parent's candidates of its iteration).
+async fn evaluate(ctx: &Context, iteration: u32, pool: &[Library], first: u32) -> Result<Vec<(Vec<EpisodeRecord>, Score)>, EngineError> {
     ctx.emit(Event::PhaseStarted { iteration, phase: Phase::Solve })?;
     let jobs = pool.iter().enumerate().map(|(c, library)| async move {
+        let c = first as usize + c;
         let episodes = join_all(ctx.settings.train.iter().map(|problem| {
             let spec = EpisodeSpec {
                 iteration,
@@ -291,8 +294,8 @@ async fn evaluate(ctx: &Context, iteration: u32, pool: &[Library]) -> Result<Vec
     join_all(jobs).await.into_iter().collect()
 }
 
-/// The learning stage of LearnAct. Returns the learned library.
-pub async fn learn(ctx: &Context) -> Result<Library, EngineError> {
+/// ActionCreation: the first pool of candidates, with their kinds.
+async fn create_pool(ctx: &Context) -> Result<(Vec<Library>, Vec<ProposalKind>), EngineError> {
     let k = ctx.settings.samples.max(1);
     let ask_each = ctx.settings.review == ReviewMode::Each;
     ctx.emit(Event::PhaseStarted { iteration: 0, phase: Phase::Create })?;
@@ -335,52 +338,54 @@ pub async fn learn(ctx: &Context) -> Result<Library, EngineError> {
         pool.push(Library::default());
         kinds.push(ProposalKind::Creation);
     }
+    Ok((pool, kinds))
+}
+
+/// The learning stage of LearnAct. Returns the learned library.
+///
+/// A fork enters the loop at iteration N-1, after that iteration's library was chosen: with the
+/// parent's library its episodes are taken from the parent's events; with a person's library
+/// that library alone is scored, as one more candidate of iteration N-1, and adopted.
+pub async fn learn(ctx: &Context) -> Result<Library, EngineError> {
+    let k = ctx.settings.samples.max(1);
+    let ask_each = ctx.settings.review == ReviewMode::Each;
     let mut incumbent: Option<Library> = None;
     let mut version = 0;
-    for iteration in 0..=ctx.settings.iterations {
-        let results = evaluate(ctx, iteration, &pool).await?;
-        let scores: Vec<Score> = results.iter().map(|(_, s)| *s).collect();
-        let mut order: Vec<usize> = (0..pool.len()).collect();
-        // Best first, ties in pool order (the incumbent is first from the second round on).
-        order.sort_by(|&a, &b| scores[b].mu.partial_cmp(&scores[a].mu).unwrap_or(std::cmp::Ordering::Equal).then(a.cmp(&b)));
-        debug_assert_eq!(Some(order[0]), best(&scores));
-        let mut chosen = None;
-        for &c in &order {
-            let is_incumbent = incumbent.is_some() && c == 0;
-            if ctx.settings.review != ReviewMode::Best || is_incumbent {
-                chosen = Some((c, pool[c].clone()));
-                break;
-            }
-            let request = ReviewRequest {
-                iteration,
-                candidate: c as u32,
-                kind: kinds[c],
-                target: None,
-                reason: Some(format!("the best candidate of round {iteration} (μ = {:.3})", scores[c].mu)),
-                failed_case: None,
-                test_case: None,
-                current: incumbent.clone().unwrap_or_default(),
-                proposed: pool[c].clone(),
-                edit_error: None,
-            };
-            if let Some(l) = review(ctx, &format!("best/{iteration}/{c}"), request).await? {
-                chosen = Some((c, l));
-                break;
+    let mut first_number = 0;
+    let mut carried: Option<(Vec<EpisodeRecord>, Library)> = None;
+    let (mut pool, mut kinds, first_iteration) = match &ctx.fork {
+        None => {
+            let (pool, kinds) = create_pool(ctx).await?;
+            (pool, kinds, 0)
+        }
+        Some(fork) => {
+            incumbent = Some(fork.library.clone());
+            version = fork.version;
+            let previous = fork.iteration.saturating_sub(1);
+            match &fork.code {
+                None => {
+                    carried = Some((fork.episodes.clone(), fork.library.clone()));
+                    (vec![], vec![], previous)
+                }
+                Some(code) => {
+                    let library = super::fork::edited_library(ctx, fork, code).await?;
+                    first_number = fork.candidates;
+                    ctx.emit(Event::CandidateAdded { iteration: previous, candidate: first_number, kind: ProposalKind::Forked, library: library.clone() })?;
+                    (vec![library], vec![ProposalKind::Forked], previous)
+                }
             }
         }
-        let Some((c, library)) = chosen else {
-            return Err(EngineError::NoCandidates("every candidate was rejected".into()));
+    };
+    for iteration in first_iteration..=ctx.settings.iterations {
+        let (episodes, library) = match carried.take() {
+            Some(state) => state,
+            None => {
+                choose(ctx, iteration, &pool, &kinds, first_number, incumbent.as_ref(), &mut version).await?
+            }
         };
-        let failed = results[c].0.iter().filter(|e| !e.success).count();
-        let (episodes, s) = &results[c];
-        let changed = incumbent.as_ref() != Some(&library);
-        if changed || version == 0 {
-            version += 1;
-            if let Some(dir) = &ctx.run_dir {
-                dir.write_library(version, &library)?;
-            }
-            ctx.emit(Event::LibraryAdopted { iteration, candidate: c as u32, version, mu: s.mu, library: library.clone() })?;
-        }
+        first_number = 0;
+        let failed = episodes.iter().filter(|e| !e.success).count();
+        let episodes = &episodes;
         incumbent = Some(library.clone());
         if iteration == ctx.settings.iterations {
             break;
@@ -430,6 +435,65 @@ pub async fn learn(ctx: &Context) -> Result<Library, EngineError> {
         }
     }
     Ok(incumbent.unwrap_or_default())
+}
+
+
+/// Scores the pool and adopts the best candidate (asking the reviewer about it in `best` mode).
+/// Returns the adopted library's training episodes and the library.
+async fn choose(
+    ctx: &Context,
+    iteration: u32,
+    pool: &[Library],
+    kinds: &[ProposalKind],
+    first_number: u32,
+    incumbent: Option<&Library>,
+    version: &mut u32,
+) -> Result<(Vec<EpisodeRecord>, Library), EngineError> {
+    let results = evaluate(ctx, iteration, pool, first_number).await?;
+    let scores: Vec<Score> = results.iter().map(|(_, s)| *s).collect();
+    let mut order: Vec<usize> = (0..pool.len()).collect();
+    // Best first, ties in pool order (the incumbent is first from the second round on).
+    order.sort_by(|&a, &b| scores[b].mu.partial_cmp(&scores[a].mu).unwrap_or(std::cmp::Ordering::Equal).then(a.cmp(&b)));
+    debug_assert_eq!(Some(order[0]), best(&scores));
+    let mut chosen = None;
+    for &c in &order {
+        // The first of a pool that has an incumbent is taken without asking: the incumbent, or
+        // the library a person gave a fork (alone in its pool).
+        let is_incumbent = incumbent.is_some() && c == 0;
+        if ctx.settings.review != ReviewMode::Best || is_incumbent {
+            chosen = Some((c, pool[c].clone()));
+            break;
+        }
+        let request = ReviewRequest {
+            iteration,
+            candidate: first_number + c as u32,
+            kind: kinds[c],
+            target: None,
+            reason: Some(format!("the best candidate of round {iteration} (μ = {:.3})", scores[c].mu)),
+            failed_case: None,
+            test_case: None,
+            current: incumbent.cloned().unwrap_or_default(),
+            proposed: pool[c].clone(),
+            edit_error: None,
+        };
+        if let Some(l) = review(ctx, &format!("best/{iteration}/{c}"), request).await? {
+            chosen = Some((c, l));
+            break;
+        }
+    }
+    let Some((c, library)) = chosen else {
+        return Err(EngineError::NoCandidates("every candidate was rejected".into()));
+    };
+    let (episodes, s) = &results[c];
+    let changed = incumbent != Some(&library);
+    if changed || *version == 0 {
+        *version += 1;
+        if let Some(dir) = &ctx.run_dir {
+            dir.write_library(*version, &library)?;
+        }
+        ctx.emit(Event::LibraryAdopted { iteration, candidate: first_number + c as u32, version: *version, mu: s.mu, library: library.clone() })?;
+    }
+    Ok((episodes.clone(), library))
 }
 
 #[cfg(test)]

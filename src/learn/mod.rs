@@ -6,6 +6,7 @@ pub mod baselines;
 pub mod context;
 pub mod emitter;
 pub mod episode;
+pub mod fork;
 pub mod gate;
 pub mod learnact;
 pub mod library;
@@ -112,6 +113,9 @@ fn summarize(ctx: &Context, problems: Vec<ProblemResult>) -> Results {
 /// failure is logged as `run_failed` (the run stays resumable) and returned.
 pub async fn run(ctx: &Context) -> Result<Results, EngineError> {
     ctx.emit(run_started(ctx))?;
+    if !ctx.settings.budget.is_unlimited() {
+        ctx.emit(Event::BudgetSet { budget: ctx.settings.budget })?;
+    }
     let outcome = async {
         let library = train(ctx).await?;
         let results = test(ctx, &library).await?;
@@ -122,8 +126,16 @@ pub async fn run(ctx: &Context) -> Result<Results, EngineError> {
         Ok::<_, EngineError>(results)
     }
     .await;
-    if let Err(e) = &outcome {
-        let _ = ctx.emit(Event::RunFailed { error: e.to_string() });
+    match &outcome {
+        // Calls that were under way when the limit was reached have finished by now: the
+        // event says what was spent in the end.
+        Err(EngineError::BudgetReached { limit, budget, .. }) => {
+            let _ = ctx.emit(Event::BudgetReached { limit: *limit, budget: *budget, spent: ctx.ledger.spent() });
+        }
+        Err(e) => {
+            let _ = ctx.emit(Event::RunFailed { error: e.to_string() });
+        }
+        Ok(_) => {}
     }
     outcome
 }

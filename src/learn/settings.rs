@@ -5,6 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::env::Dialect;
+use crate::llm::budget::Budget;
 
 use super::review::ReviewMode;
 
@@ -164,6 +165,29 @@ pub struct RunSettings {
     /// Simulated latency of the scripted model per call, in milliseconds.
     #[serde(default)]
     pub scripted_latency_ms: u64,
+    /// Limits of model use (`[budget]` in `run.toml`); a resume may raise them.
+    #[serde(default, skip_serializing_if = "Budget::is_unlimited")]
+    pub budget: Budget,
+    /// Set when the run is a fork of another (`[fork]` in `run.toml`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fork: Option<ForkOrigin>,
+}
+
+/// Where a forked run comes from: its parent and the point it forked at. The fork's
+/// `events.jsonl` begins with the parent's first `parent_events` events (then a `run_forked`
+/// event), and its model cache begins as a copy of the parent's.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ForkOrigin {
+    /// The parent's run directory, as given to `learnact fork`.
+    pub parent: String,
+    pub parent_run_id: String,
+    /// The iteration the fork starts again (the parent's events before its start are kept).
+    pub iteration: u32,
+    pub parent_events: u64,
+    /// The library file the fork starts from, relative to the fork's directory; none when it
+    /// starts from the parent's library at that point.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub library: Option<String>,
 }
 
 fn yes() -> bool {
@@ -199,6 +223,8 @@ impl RunSettings {
             note_to_named_function: !paper,
             learn_from_basic_failures: !paper,
             scripted_latency_ms: 0,
+            budget: Budget::default(),
+            fork: None,
         }
     }
 }

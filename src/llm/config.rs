@@ -69,6 +69,10 @@ pub struct FileConfig {
     pub prices: BTreeMap<String, Price>,
     #[serde(default)]
     pub limits: Limits,
+    /// A budget for every run (`max_cost_usd`, `max_tokens`, `max_model_calls`); the flags
+    /// of `train`, `bench` and `fork` win over it.
+    #[serde(default)]
+    pub budget: super::budget::Budget,
 }
 
 /// US dollars per million tokens.

@@ -1,7 +1,8 @@
 //! Model providers: model names (`provider/model`), configuration, the OpenAI-compatible HTTP
 //! client with streaming and retries, the offline scripted model, the record/replay cache of
-//! model calls, and `provider::Model`, which puts them behind one call with limits and costs.
+//! model calls, budgets of model use, and `provider::Model`, which puts them behind one call with limits and costs.
 
+pub mod budget;
 pub mod cache;
 pub mod config;
 pub mod limits;

@@ -78,6 +78,13 @@ impl Model {
         self.price.map(|p| p.cost(usage)).unwrap_or(0.0)
     }
 
+    /// Whether the run's cache already holds the answer to sample `sample` of `request` (so
+    /// asking costs nothing).
+    pub fn has_answer(&self, request: &ChatRequest, sample: u32) -> bool {
+        let key = CallKey { model: &self.label, messages: &request.messages, sampling: &request.sampling, sample };
+        self.cache.as_ref().is_some_and(|c| c.lock().expect("cache lock").get(&key).is_some())
+    }
+
     /// Answers sample `sample` of `request` (request.n is ignored). Streamed text is passed to
     /// `on_delta` as it arrives; an answer from the cache is passed whole.
     pub async fn sample(

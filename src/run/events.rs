@@ -5,6 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::llm::budget::{Budget, BudgetLimit, Spend};
 use crate::llm::types::{Message, UsageSource};
 
 /// The version written into `run_started`. Bump it when an event changes shape; keep the reader
@@ -67,6 +68,8 @@ pub enum ProposalKind {
     Plan,
     /// The incumbent best library carried into the next round.
     Incumbent,
+    /// The library a person gave when forking the run (`learnact fork --library`).
+    Forked,
 }
 
 /// One learned action as the agent sees it.
@@ -180,6 +183,7 @@ impl std::fmt::Display for ProposalKind {
             ProposalKind::Update => "update",
             ProposalKind::Plan => "plan",
             ProposalKind::Incumbent => "incumbent",
+            ProposalKind::Forked => "forked",
         })
     }
 }
@@ -344,6 +348,24 @@ pub enum Event {
     RunFinished { results: Results },
     /// The run stopped on an error; it can be resumed.
     RunFailed { error: String },
+    /// The run's budget (logged when a run starts with one, and again whenever a resume
+    /// changes it).
+    BudgetSet { budget: Budget },
+    /// The run stopped at a limit of its budget; it can be resumed with a larger one.
+    BudgetReached { limit: BudgetLimit, budget: Budget, spent: Spend },
+    /// This run is a fork: the events before this one are its parent's, up to the start of
+    /// iteration `iteration`; what follows is the fork's own.
+    RunForked {
+        /// The parent's run directory, as given to `learnact fork`.
+        parent: String,
+        parent_run_id: String,
+        iteration: u32,
+        /// How many of the parent's events were taken over.
+        parent_events: u64,
+        /// The library file the fork starts from (inside the fork's directory), if one was given.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        library: Option<String>,
+    },
 }
 
 impl Event {

@@ -106,7 +106,13 @@ impl EventLog {
 
     /// Appends an event and syncs it to disk.
     pub fn append(&mut self, event: Event) -> Result<EventRecord, StoreError> {
-        let record = EventRecord { seq: self.next_seq, time_ms: now_ms(), event };
+        self.append_at(event, now_ms())
+    }
+
+    /// Appends an event with the time it first happened (a fork taking over its parent's
+    /// events) and syncs it to disk.
+    pub fn append_at(&mut self, event: Event, time_ms: u64) -> Result<EventRecord, StoreError> {
+        let record = EventRecord { seq: self.next_seq, time_ms, event };
         let mut line = serde_json::to_string(&record).expect("events serialize");
         line.push('\n');
         self.file.write_all(line.as_bytes()).map_err(io_err(&self.path))?;

@@ -8,6 +8,7 @@
 
 use std::collections::HashMap;
 
+use crate::llm::budget::{budget_sentence, Budget, Spend};
 use crate::llm::types::{Message, UsageSource};
 use crate::run::events::{
     Event, EventRecord, Library, ModelRole, Phase, ProposalKind, ReviewDecision, ReviewRequest, Results, Stage, SubStep,
@@ -37,6 +38,8 @@ pub enum RunStatus {
     Running,
     Finished,
     Failed(String),
+    /// Stopped at a limit of its budget (the sentence says which); resumable.
+    OverBudget(String),
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -186,6 +189,8 @@ pub enum HistoryKind {
     ErrorCase,
     Notice,
     Problem,
+    /// Where a forked run's own events begin.
+    Fork,
 }
 
 /// One line of the run history screen.
@@ -222,6 +227,13 @@ pub struct RunState {
     pub results: Option<Results>,
     pub converged: bool,
     pub resumed: bool,
+    /// The run's budget, when it has one.
+    pub budget: Option<Budget>,
+    /// What counts against the budget: calls a model answered (not the cache), from the fork
+    /// point on for a fork.
+    pub budget_spent: Spend,
+    /// For a fork: the parent's run id and the iteration it forked at.
+    pub forked: Option<(String, u32)>,
     /// Events applied so far (durable and live); a cheap change counter for caches.
     pub revision: u64,
     /// Reviews decided in this UI: their history line is written when the key is pressed, so
@@ -254,6 +266,9 @@ impl Default for RunState {
             results: None,
             converged: false,
             resumed: false,
+            budget: None,
+            budget_spent: Spend::default(),
+            forked: None,
             revision: 0,
             decided_here: Default::default(),
         }
@@ -393,6 +408,9 @@ impl RunState {
                 self.completion_tokens += completion_tokens;
                 self.cost_usd += cost_usd;
                 self.counted_calls += u64::from(!usage_source.is_reported());
+                if !cached {
+                    self.budget_spent.add(prompt_tokens + completion_tokens, *cost_usd);
+                }
                 if let Some(&i) = self.call_index.get(call) {
                     let c = &mut self.calls[i];
                     c.reply = text.clone();
@@ -548,6 +566,26 @@ impl RunState {
                 self.status = RunStatus::Failed(error.clone());
                 self.push_history(t, HistoryKind::Problem, format!("run failed: {error}"));
             }
+            Event::BudgetSet { budget } => {
+                self.budget = Some(*budget);
+                self.push_history(t, HistoryKind::Notice, format!("budget: {}", budget.summary()));
+            }
+            Event::BudgetReached { limit, budget, spent } => {
+                let sentence = budget_sentence(*limit, budget, spent);
+                self.status = RunStatus::OverBudget(sentence.clone());
+                self.push_history(t, HistoryKind::Problem, format!("stopped: {sentence}"));
+            }
+            Event::RunForked { parent_run_id, iteration, parent_events, .. } => {
+                self.forked = Some((parent_run_id.clone(), *iteration));
+                // The parent's spending and its end of learning are not the fork's.
+                self.budget_spent = Spend::default();
+                self.converged = false;
+                self.push_history(
+                    t,
+                    HistoryKind::Fork,
+                    format!("⑂ forked from {parent_run_id} at iteration {iteration}: the {parent_events} events above are the parent's, what follows is this run's"),
+                );
+            }
         }
     }
 
@@ -597,6 +635,7 @@ pub fn kind_name(k: ProposalKind) -> &'static str {
         ProposalKind::Update => "Update",
         ProposalKind::Plan => "Plan",
         ProposalKind::Incumbent => "Incumbent",
+        ProposalKind::Forked => "Forked",
     }
 }
 

@@ -6,6 +6,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 use ratatui::Frame;
 
+use crate::llm::budget::{Budget, Spend};
 use crate::tui::app::{App, RUN_SCREENS};
 use crate::tui::run_state::{phase_name, RunStatus};
 use crate::tui::ui::{clip, hms, human_count};
@@ -25,6 +26,7 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
         RunStatus::Running => Span::styled("■ stopped", base.patch(t.muted())),
         RunStatus::Finished => Span::styled("✔ finished", base.patch(t.success())),
         RunStatus::Failed(_) => Span::styled("✘ failed", base.patch(t.failure())),
+        RunStatus::OverBudget(_) => Span::styled("■ budget reached", base.patch(t.warning())),
     };
     let clock = format!(" {} ", hms(app.elapsed_secs()));
     let right_w = status.content.chars().count() + clock.len() + 1;
@@ -54,6 +56,12 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
             base,
         ),
     ];
+    if let Some(budget) = &run.budget {
+        parts.push(Span::styled(format!(" · spent/budget {}", spent_of_budget(budget, &run.budget_spent)), base.patch(t.warning())));
+    }
+    if let Some((parent, iteration)) = &run.forked {
+        parts.push(Span::styled(format!(" · ⑂ {parent}@{iteration}"), base.patch(t.muted())));
+    }
     if !app.reviews.is_empty() {
         parts.push(Span::styled(" · ", base));
         parts.push(Span::styled(format!("⚑ {} review(s) waiting (v)", app.reviews.len()), base.patch(t.warning())));
@@ -75,4 +83,19 @@ pub fn draw_tabs(app: &App, frame: &mut Frame, area: Rect) {
         spans.push(Span::raw("  "));
     }
     frame.render_widget(Paragraph::new(Line::from(spans)), area);
+}
+
+/// "12/50 calls, $0.20/$1.00": each limit that is set, what counts against it over the limit.
+fn spent_of_budget(budget: &Budget, spent: &Spend) -> String {
+    let mut parts = Vec::new();
+    if let Some(m) = budget.max_model_calls {
+        parts.push(format!("{}/{m} calls", spent.calls));
+    }
+    if let Some(m) = budget.max_tokens {
+        parts.push(format!("{}/{} tokens", human_count(spent.tokens), human_count(m)));
+    }
+    if let Some(m) = budget.max_cost_usd {
+        parts.push(format!("${:.2}/${m:.2}", spent.cost_usd));
+    }
+    parts.join(", ")
 }

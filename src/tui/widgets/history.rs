@@ -28,6 +28,7 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
                 HistoryKind::ErrorCase => t.failure(),
                 HistoryKind::Notice => t.info(),
                 HistoryKind::Problem => t.failure(),
+                HistoryKind::Fork => t.title(),
             };
             let when = hms(h.time_ms.saturating_sub(start) / 1000);
             ListItem::new(Line::from(vec![Span::styled(format!("{when}  "), t.muted()), Span::styled(clip(&h.text, width), style)]))

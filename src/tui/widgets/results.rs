@@ -15,6 +15,7 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
     let Some(r) = &app.run.results else {
         let msg = match &app.run.status {
             crate::tui::run_state::RunStatus::Failed(e) => format!("The run failed before its test stage: {e}"),
+            crate::tui::run_state::RunStatus::OverBudget(e) => format!("The run stopped before its test stage: {e}"),
             _ => "Results appear when the test stage has finished.".to_string(),
         };
         frame.render_widget(Paragraph::new(Line::styled(msg, t.muted())).block(pane_block(app, " Results ", true)), area);

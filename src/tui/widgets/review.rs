@@ -34,6 +34,7 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
         ProposalKind::Plan => "Plan: adds a note to a function's description",
         ProposalKind::Creation => "Creation: a new set of functions",
         ProposalKind::Incumbent => "Incumbent",
+        ProposalKind::Forked => "Forked: the library given to `learnact fork`",
     };
     lines.push(Line::from(vec![Span::styled("Kind    ", t.muted()), Span::styled(kind.to_string(), t.title())]));
     if let Some(reason) = &r.request.reason {

@@ -1,0 +1,326 @@
+//! Transcripts of a run, from its event log alone: every episode (goal, first observation, each
+//! step with the agent's action, its atomic sub-steps and the observation) and every exchange
+//! with the learner (the prompt's messages and the reply), in the order they began. Written as
+//! Markdown for people or as JSON lines (one item a line, tagged by `kind`) for tools.
+
+use std::collections::HashMap;
+
+use serde::Serialize;
+
+use crate::llm::types::Message;
+
+use super::events::{Event, EventRecord, ModelRole, Stage, SubStep};
+
+/// One step of an episode as it was taken.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StepText {
+    pub step: u32,
+    /// The agent's whole reply.
+    pub reply: String,
+    pub action: String,
+    pub observation: String,
+    pub valid: bool,
+    pub progress: f64,
+    pub substeps: Vec<SubStep>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+}
+
+/// How an episode ended.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Outcome {
+    pub success: bool,
+    pub steps: u32,
+    pub valid_steps: u32,
+    pub progress: f64,
+}
+
+/// One item of a transcript.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Item {
+    Episode {
+        episode: u64,
+        iteration: u32,
+        candidate: Option<u32>,
+        stage: Stage,
+        problem: String,
+        goal: String,
+        observation: String,
+        steps: Vec<StepText>,
+        /// None when the run stopped during the episode.
+        outcome: Option<Outcome>,
+    },
+    LearnerExchange {
+        call: u64,
+        purpose: String,
+        model: String,
+        messages: Vec<Message>,
+        /// None when the call failed or the run stopped during it.
+        reply: Option<String>,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        error: Option<String>,
+        /// Answered from the run's cache.
+        cached: bool,
+        prompt_tokens: u64,
+        completion_tokens: u64,
+    },
+    /// Where a forked run's own events begin.
+    Fork { parent_run_id: String, iteration: u32 },
+}
+
+/// A run's transcript.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct Transcript {
+    pub run_id: String,
+    pub env: String,
+    pub method: String,
+    pub items: Vec<Item>,
+}
+
+impl Transcript {
+    /// Folds a run's events into its transcript.
+    pub fn from_events(records: &[EventRecord]) -> Transcript {
+        let mut t = Transcript::default();
+        let mut episodes: HashMap<u64, usize> = HashMap::new();
+        let mut calls: HashMap<u64, usize> = HashMap::new();
+        for r in records {
+            match &r.event {
+                // A fork's log holds its parent's start first: the fork's own names the run.
+                Event::RunStarted { run_id, env, method, .. } => {
+                    t.run_id = run_id.clone();
+                    t.env = env.clone();
+                    t.method = method.clone();
+                }
+                Event::RunForked { parent_run_id, iteration, .. } => {
+                    t.items.push(Item::Fork { parent_run_id: parent_run_id.clone(), iteration: *iteration });
+                }
+                Event::EpisodeStarted { episode, iteration, candidate, stage, problem, goal, observation, .. } => {
+                    episodes.insert(*episode, t.items.len());
+                    t.items.push(Item::Episode {
+                        episode: *episode,
+                        iteration: *iteration,
+                        candidate: *candidate,
+                        stage: *stage,
+                        problem: problem.clone(),
+                        goal: goal.clone(),
+                        observation: observation.clone(),
+                        steps: vec![],
+                        outcome: None,
+                    });
+                }
+                Event::EpisodeStep { episode, step, reply, action, observation, valid, progress, substeps, error } => {
+                    if let Some(Item::Episode { steps, .. }) = episodes.get(episode).and_then(|&i| t.items.get_mut(i)) {
+                        steps.push(StepText {
+                            step: *step,
+                            reply: reply.clone(),
+                            action: action.clone(),
+                            observation: observation.clone(),
+                            valid: *valid,
+                            progress: *progress,
+                            substeps: substeps.clone(),
+                            error: error.clone(),
+                        });
+                    }
+                }
+                Event::EpisodeFinished { episode, success, steps, valid_steps, progress } => {
+                    if let Some(Item::Episode { outcome, .. }) = episodes.get(episode).and_then(|&i| t.items.get_mut(i)) {
+                        *outcome = Some(Outcome { success: *success, steps: *steps, valid_steps: *valid_steps, progress: *progress });
+                    }
+                }
+                Event::ModelCallStarted { call, role: ModelRole::Learner, purpose, model, messages } => {
+                    calls.insert(*call, t.items.len());
+                    t.items.push(Item::LearnerExchange {
+                        call: *call,
+                        purpose: purpose.clone(),
+                        model: model.clone(),
+                        messages: messages.clone(),
+                        reply: None,
+                        error: None,
+                        cached: false,
+                        prompt_tokens: 0,
+                        completion_tokens: 0,
+                    });
+                }
+                Event::ModelCallFinished { call, text, prompt_tokens: p, completion_tokens: c, cached: from_cache, .. } => {
+                    if let Some(Item::LearnerExchange { reply, cached, prompt_tokens, completion_tokens, .. }) = calls.get(call).and_then(|&i| t.items.get_mut(i)) {
+                        *reply = Some(text.clone());
+                        *cached = *from_cache;
+                        *prompt_tokens = *p;
+                        *completion_tokens = *c;
+                    }
+                }
+                Event::ModelCallFailed { call, error: e } => {
+                    if let Some(Item::LearnerExchange { error, .. }) = calls.get(call).and_then(|&i| t.items.get_mut(i)) {
+                        *error = Some(e.clone());
+                    }
+                }
+                _ => {}
+            }
+        }
+        t
+    }
+
+    /// One JSON object a line: the run first (`kind: run`), then the items.
+    pub fn to_json_lines(&self) -> String {
+        let head = serde_json::json!({"kind": "run", "run_id": self.run_id, "env": self.env, "method": self.method});
+        let mut out = format!("{head}\n");
+        for item in &self.items {
+            out.push_str(&serde_json::to_string(item).expect("transcripts serialize"));
+            out.push('\n');
+        }
+        out
+    }
+
+    /// The transcript as a Markdown document: one `## Episode` or `## Learner exchange`
+    /// section per item.
+    pub fn to_markdown(&self) -> String {
+        let count = |f: fn(&Item) -> bool| self.items.iter().filter(|i| f(i)).count();
+        let mut out = format!("# Transcripts of run {}\n\n", self.run_id);
+        out.push_str(&format!(
+            "{} on {}: {} episodes and {} learner exchanges, in the order they began.\n",
+            self.method,
+            self.env,
+            count(|i| matches!(i, Item::Episode { .. })),
+            count(|i| matches!(i, Item::LearnerExchange { .. }))
+        ));
+        for item in &self.items {
+            out.push('\n');
+            match item {
+                Item::Fork { parent_run_id, iteration } => {
+                    out.push_str(&format!("---\n\n**Forked from run {parent_run_id} at iteration {iteration}:** everything above is the parent's; what follows is this run's own.\n"));
+                }
+                Item::Episode { episode, iteration, candidate, stage, problem, goal, observation, steps, outcome } => {
+                    let stage = match stage {
+                        Stage::Train => "training",
+                        Stage::Test => "test",
+                    };
+                    let candidate = candidate.map(|c| format!(", candidate {c}")).unwrap_or_default();
+                    out.push_str(&format!("## Episode {episode}: {problem} ({stage}, iteration {iteration}{candidate})\n\n"));
+                    out.push_str(&format!("**Goal:** {}\n\n", goal.trim()));
+                    out.push_str(&quote("Observation", observation));
+                    for s in steps {
+                        out.push_str(&format!("\n**Step {}** `{}` · {}\n\n", s.step, s.action.replace('`', "'"), if s.valid { "valid" } else { "invalid" }));
+                        let plain = format!("Action: {}", s.action);
+                        if s.reply.trim() != plain && s.reply.trim() != s.action.trim() {
+                            out.push_str(&fenced("Reply", &s.reply));
+                        }
+                        for sub in &s.substeps {
+                            out.push_str(&format!("- sub-step `{}` {}: {}\n", sub.action.replace('`', "'"), if sub.valid { "✔" } else { "✘" }, one_line(&sub.observation)));
+                        }
+                        if !s.substeps.is_empty() {
+                            out.push('\n');
+                        }
+                        if let Some(e) = &s.error {
+                            out.push_str(&format!("Python error: {}\n\n", one_line(e)));
+                        }
+                        out.push_str(&quote("Observation", &s.observation));
+                    }
+                    out.push('\n');
+                    out.push_str(&match outcome {
+                        Some(o) => format!(
+                            "**{}** in {} steps ({} valid), progress {:.2}.\n",
+                            if o.success { "Solved" } else { "Not solved" },
+                            o.steps,
+                            o.valid_steps,
+                            o.progress
+                        ),
+                        None => "**Unfinished** (the run stopped during this episode).\n".to_string(),
+                    });
+                }
+                Item::LearnerExchange { call, purpose, model, messages, reply, error, cached, prompt_tokens, completion_tokens } => {
+                    out.push_str(&format!("## Learner exchange {call}: {purpose}\n\n"));
+                    let from = if *cached { ", answered from the cache" } else { "" };
+                    out.push_str(&format!("Model {model}, {prompt_tokens} prompt and {completion_tokens} completion tokens{from}.\n\n### Prompt\n\n"));
+                    for m in messages {
+                        out.push_str(&fenced(&format!("{:?}", m.role).to_lowercase(), &m.content));
+                    }
+                    out.push_str("### Reply\n\n");
+                    match (reply, error) {
+                        (Some(r), _) => out.push_str(&fenced("", r)),
+                        (None, Some(e)) => out.push_str(&format!("The call failed: {}\n", one_line(e))),
+                        (None, None) => out.push_str("No reply (the run stopped during this call).\n"),
+                    }
+                }
+            }
+        }
+        out
+    }
+}
+
+fn one_line(text: &str) -> String {
+    text.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+/// `label:` and the text as a block quote, line by line.
+fn quote(label: &str, text: &str) -> String {
+    let mut out = format!("{label}:\n\n");
+    for line in text.trim_end().lines() {
+        out.push_str(&format!("> {line}\n"));
+    }
+    out
+}
+
+/// The text in a fence longer than any run of backticks inside it, under an optional label.
+fn fenced(label: &str, text: &str) -> String {
+    let longest = text.split(|c| c != '`').map(str::len).max().unwrap_or(0);
+    let fence = "`".repeat(longest.max(2) + 1);
+    let head = if label.is_empty() { String::new() } else { format!("**{label}**\n\n") };
+    format!("{head}{fence}text\n{}\n{fence}\n\n", text.trim_end())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rec(seq: u64, event: Event) -> EventRecord {
+        EventRecord { seq, time_ms: 0, event }
+    }
+
+    fn sample() -> Vec<EventRecord> {
+        vec![
+            rec(0, Event::ModelCallStarted { call: 7, role: ModelRole::Learner, purpose: "create actions #0".into(), model: "scripted".into(), messages: vec![Message::system("sys"), Message::user("Write ```code```")] }),
+            rec(1, Event::ModelCallFinished { call: 7, text: "```python\ndef f(x):\n    Pickup(x)\n```".into(), prompt_tokens: 5, completion_tokens: 9, cost_usd: 0.0, cached: false, duration_ms: 1, usage_source: Default::default(), cached_prompt_tokens: 0, finish_reason: None }),
+            rec(2, Event::EpisodeStarted { episode: 3, iteration: 0, candidate: Some(0), stage: Stage::Train, problem: "p01".into(), goal: "b1 on b2".into(), observation: "b1 is clear.\nb2 is clear.".into(), max_steps: 5 }),
+            rec(3, Event::ModelCallStarted { call: 8, role: ModelRole::Agent, purpose: "agent".into(), model: "scripted".into(), messages: vec![] }),
+            rec(4, Event::EpisodeStep {
+                episode: 3,
+                step: 1,
+                reply: "Action: f('b1')".into(),
+                action: "f('b1')".into(),
+                observation: "Nothing happens.".into(),
+                valid: false,
+                progress: 0.0,
+                substeps: vec![SubStep { action: "Pickup('b1')".into(), observation: "You cannot.".into(), valid: false }],
+                error: None,
+            }),
+            rec(5, Event::EpisodeFinished { episode: 3, success: false, steps: 1, valid_steps: 0, progress: 0.0 }),
+            rec(6, Event::ModelCallStarted { call: 9, role: ModelRole::Learner, purpose: "learn #0".into(), model: "scripted".into(), messages: vec![Message::user("why?")] }),
+        ]
+    }
+
+    #[test]
+    fn episodes_and_learner_exchanges_are_kept_in_order() {
+        let t = Transcript::from_events(&sample());
+        let kinds: Vec<&str> = t.items.iter().map(|i| match i {
+            Item::Episode { .. } => "episode",
+            Item::LearnerExchange { .. } => "learner",
+            Item::Fork { .. } => "fork",
+        }).collect();
+        assert_eq!(kinds, ["learner", "episode", "learner"], "agent calls are the episodes' steps, not exchanges");
+        let md = t.to_markdown();
+        assert_eq!(md.matches("\n## Episode ").count(), 1);
+        assert_eq!(md.matches("\n## Learner exchange ").count(), 2);
+        assert!(md.contains("**Goal:** b1 on b2") && md.contains("> b1 is clear.\n> b2 is clear.\n"), "{md}");
+        assert!(md.contains("**Step 1** `f('b1')` · invalid") && md.contains("- sub-step `Pickup('b1')` ✘: You cannot."), "{md}");
+        assert!(md.contains("````text\nWrite ```code```\n````"), "a fence longer than the backticks inside: {md}");
+        assert!(md.contains("No reply (the run stopped during this call)."), "{md}");
+        let lines: Vec<serde_json::Value> = t.to_json_lines().lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+        assert_eq!(lines.len(), 4);
+        assert_eq!(lines[1]["kind"], "learner_exchange");
+        assert_eq!(lines[1]["reply"].as_str().unwrap().lines().count(), 4);
+        assert_eq!(lines[2]["kind"], "episode");
+        assert_eq!(lines[2]["steps"][0]["substeps"][0]["valid"], false);
+        assert_eq!(lines[2]["outcome"]["success"], false);
+    }
+}
