@@ -22,6 +22,7 @@ pub fn list(root: &Path, json: bool) -> Result<()> {
             Some(r) => match &r.event {
                 Event::RunFinished { results } => format!("finished: {:.1}% success", 100.0 * results.success_rate),
                 Event::RunFailed { .. } => "stopped (resumable)".into(),
+                Event::BudgetReached { .. } => "stopped at its budget (resumable with a larger one)".into(),
                 _ => "incomplete (resumable)".into(),
             },
         };

@@ -18,5 +18,6 @@ mod reply_corpus;
 mod review_gate;
 mod sandbox;
 mod shipped_envs;
+mod steering;
 mod support;
 mod terminal;
