@@ -571,6 +571,8 @@ impl RunState {
                 self.push_history(t, HistoryKind::Notice, format!("budget: {}", budget.summary()));
             }
             Event::BudgetReached { limit, budget, spent } => {
+                // The engine's own account, which includes what earlier processes spent.
+                self.budget_spent = *spent;
                 let sentence = budget_sentence(*limit, budget, spent);
                 self.status = RunStatus::OverBudget(sentence.clone());
                 self.push_history(t, HistoryKind::Problem, format!("stopped: {sentence}"));

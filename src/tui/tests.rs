@@ -171,6 +171,36 @@ fn snapshot_history() {
     snap("history", &app);
 }
 
+/// A fork's log with a budget, stopped at it: the header shows the fork, the budget's status
+/// and spent / budget; the History screen shows where the fork's own events begin.
+#[test]
+fn snapshot_history_of_a_fork_stopped_at_its_budget() {
+    use crate::llm::budget::{Budget, BudgetLimit, Spend};
+    use crate::run::events::{Event, EventRecord};
+    let mut events = sample::sample_events();
+    let at = events.iter().position(|r| matches!(r.event, Event::PhaseStarted { iteration: 1, .. })).expect("an iteration 1");
+    let budget = Budget { max_model_calls: Some(40), max_cost_usd: Some(1.5), ..Budget::default() };
+    let t = events[at - 1].time_ms;
+    let extra = [
+        Event::RunForked { parent: "runs/parent".into(), parent_run_id: "20261212-alfworld-cool".into(), iteration: 1, parent_events: at as u64, library: Some("fork-library.py".into()) },
+        Event::BudgetSet { budget },
+    ];
+    for (i, e) in extra.into_iter().enumerate() {
+        events.insert(at + i, EventRecord { seq: 0, time_ms: t, event: e });
+    }
+    events.retain(|r| !matches!(r.event, Event::RunFinished { .. }));
+    let last = events.last().map(|r| r.time_ms).unwrap_or(t);
+    events.push(EventRecord { seq: 0, time_ms: last, event: Event::BudgetReached { limit: BudgetLimit::ModelCalls, budget, spent: Spend { calls: 40, tokens: 9000, cost_usd: 0.25 } } });
+    for (i, r) in events.iter_mut().enumerate() {
+        r.seq = i as u64;
+    }
+    let mut app = app_with(events);
+    app.handle(key('6'));
+    let text = screen_text(&app, 160, 48);
+    assert!(text.contains("budget reached") && text.contains("spent/budget") && text.contains("forked from 20261212-alfworld-cool at iteration 1"), "{text}");
+    snap("fork_budget_history", &app);
+}
+
 #[test]
 fn snapshot_review_update_overlay() {
     let mut app = app_with(sample::live_events());

@@ -40,8 +40,14 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
         Span::styled(clock, base),
     ]);
     let phase = run.phase.map(phase_name).unwrap_or("starting");
-    let mut parts = vec![
-        Span::styled(format!(" iteration {}/{} · {phase}", run.iteration, iters), base.add_modifier(Modifier::BOLD)),
+    let mut parts = vec![Span::styled(format!(" iteration {}/{} · {phase}", run.iteration, iters), base.add_modifier(Modifier::BOLD))];
+    // Before the totals: with a budget, what counts against it is what matters most, and it
+    // must show at 80 columns.
+    if let Some(budget) = &run.budget {
+        parts.push(Span::styled(format!(" · spent/budget {}", spent_of_budget(budget, &run.budget_spent)), base.patch(t.warning())));
+    }
+    parts.extend([
+
         Span::styled(
             format!(
                 " · calls {} · tokens {mark}{} in / {mark}{} out · {mark}${:.4}",
@@ -55,10 +61,7 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
             ),
             base,
         ),
-    ];
-    if let Some(budget) = &run.budget {
-        parts.push(Span::styled(format!(" · spent/budget {}", spent_of_budget(budget, &run.budget_spent)), base.patch(t.warning())));
-    }
+    ]);
     if let Some((parent, iteration)) = &run.forked {
         parts.push(Span::styled(format!(" · ⑂ {parent}@{iteration}"), base.patch(t.muted())));
     }
