@@ -145,4 +145,20 @@ mod tests {
         }
         assert_eq!(seen, vec![0, 1, 2], "history first, then only the new event");
     }
+
+    #[test]
+    fn a_forks_parent_events_are_not_waited_for() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("events.jsonl");
+        {
+            let (mut log, _) = EventLog::open(&path).unwrap();
+            log.append(Event::PhaseStarted { iteration: 0, phase: Phase::Describe }).unwrap();
+            log.append(Event::RunForked { parent: "p".into(), parent_run_id: "p".into(), iteration: 1, parent_events: 1, library: None }).unwrap();
+        }
+        let (log, contents) = EventLog::open(&path).unwrap();
+        let e = Emitter::with_log(log, contents.records);
+        // The same event as one of the parent's, met after the fork point, is the fork's own.
+        e.emit(Event::PhaseStarted { iteration: 0, phase: Phase::Describe }).unwrap();
+        assert_eq!(crate::run::store::read_log(&path).unwrap().records.len(), 3);
+    }
 }
