@@ -9,8 +9,9 @@ use crate::llm::budget::{Budget, BudgetLimit, Spend};
 use crate::llm::types::{Message, UsageSource};
 
 /// The version written into `run_started`. Bump it when an event changes shape; keep the reader
-/// able to load older logs.
-pub const EVENT_SCHEMA: u32 = 1;
+/// able to load older logs. 2: `budget_set`, `budget_reached`, `run_forked` and the `forked`
+/// proposal kind.
+pub const EVENT_SCHEMA: u32 = 2;
 
 /// One line of `events.jsonl`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
