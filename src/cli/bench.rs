@@ -14,7 +14,7 @@ use crate::learn::settings::{Method, Preset};
 use crate::run::store::{new_run_id, write_atomic, RunDir};
 
 use super::models::{self, ModelArgs};
-use super::run_cmd::{execute, problems_from, settings_from, DataArgs, Launch, TrainArgs};
+use super::run_cmd::{budget_reached, execute, problems_from, settings_from, BudgetArgs, DataArgs, Launch, TrainArgs};
 
 #[derive(Debug, Clone, clap::Args)]
 pub struct BenchArgs {
@@ -54,6 +54,9 @@ pub struct BenchArgs {
     /// Where the runs go (default: runs/bench-<time>).
     #[arg(long)]
     pub runs_dir: Option<PathBuf>,
+    /// A budget for each run of the bench (each method, environment and seed).
+    #[command(flatten)]
+    pub budget: BudgetArgs,
 }
 
 /// One share of a bench: runs whose position in the fixed order is `index` modulo `count`.
@@ -82,6 +85,9 @@ pub struct RunOutcome {
     pub model: String,
     pub success: f64,
     pub progress: f64,
+    /// The run stopped at its budget; its figures are not counted.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub budget_stopped: bool,
 }
 
 /// `bench.json` in a bench's runs folder: what the bench was asked for and what its runs gave,
@@ -105,6 +111,8 @@ pub struct Cell {
     pub model: String,
     pub success: Vec<f64>,
     pub progress: Vec<f64>,
+    /// Runs of this cell that stopped at their budget (their figures are not in the lists).
+    pub budget_stopped: u64,
 }
 
 fn mean_sd(v: &[f64]) -> (f64, f64) {
@@ -143,8 +151,10 @@ pub fn table(cells: &[Cell], envs: &[String], methods: &[Method]) -> String {
         let mut avg_p = Vec::new();
         for e in envs {
             match cells.iter().find(|c| &c.env == e && c.method == m.name()) {
+                Some(c) if c.success.is_empty() && c.budget_stopped > 0 => out.push_str(" budget † |"),
                 Some(c) => {
-                    out.push_str(&format!(" {} / {} |", fmt(&c.success), fmt(&c.progress)));
+                    let mark = if c.budget_stopped > 0 { " †" } else { "" };
+                    out.push_str(&format!(" {} / {}{mark} |", fmt(&c.success), fmt(&c.progress)));
                     avg_s.push(mean_sd(&c.success).0);
                     avg_p.push(mean_sd(&c.progress).0);
                 }
@@ -152,6 +162,10 @@ pub fn table(cells: &[Cell], envs: &[String], methods: &[Method]) -> String {
             }
         }
         out.push_str(&format!(" {:.1} / {:.1} |\n", 100.0 * mean_sd(&avg_s).0, 100.0 * mean_sd(&avg_p).0));
+    }
+    let stopped: u64 = cells.iter().map(|c| c.budget_stopped).sum();
+    if stopped > 0 {
+        out.push_str(&format!("\n† {stopped} run(s) stopped at their budget; a cell marked so shows only the runs that finished (resume the others with a larger budget).\n"));
     }
     out
 }
@@ -192,12 +206,14 @@ fn cells_from(runs: &[RunOutcome], envs: &[String], methods: &[Method]) -> Vec<C
                 continue;
             }
             mine.sort_by_key(|r| r.seed);
+            let finished: Vec<&&RunOutcome> = mine.iter().filter(|r| !r.budget_stopped).collect();
             cells.push(Cell {
                 env: e.clone(),
                 method: m.name().into(),
-                model: mine[0].model.clone(),
-                success: mine.iter().map(|r| r.success).collect(),
-                progress: mine.iter().map(|r| r.progress).collect(),
+                model: finished.first().map(|r| r.model.clone()).unwrap_or_default(),
+                success: finished.iter().map(|r| r.success).collect(),
+                progress: finished.iter().map(|r| r.progress).collect(),
+                budget_stopped: mine.iter().filter(|r| r.budget_stopped).count() as u64,
             });
         }
     }
@@ -290,13 +306,22 @@ pub fn run(args: &BenchArgs) -> Result<()> {
                     json: false,
                     scripted_latency_ms: 0,
                     data: args.data.clone(),
+                    budget: args.budget.clone(),
                     ui: Default::default(),
                 };
                 let settings = settings_from(&train, &file, &path)?;
                 // A shard that is run again (a retried pod) picks up its finished runs.
                 let dir = if path.join("events.jsonl").exists() { RunDir::open(&path)? } else { RunDir::create(&path)? };
                 let launch = Launch { settings, dir, file: file.clone(), reviewer: Arc::new(AutoReviewer), replay: false, watchers: vec![] };
-                let results = rt.block_on(execute(launch)).map_err(|e| e.context(format!("the run in {} stopped", path.display())))?;
+                let results = match rt.block_on(execute(launch)) {
+                    Ok(r) => r,
+                    Err(e) if budget_reached(&e) => {
+                        eprintln!("{env} {} seed {seed}: stopped: {e}", method.name());
+                        outcomes.push(RunOutcome { env: env.clone(), method: method.name().into(), seed, model: String::new(), success: 0.0, progress: 0.0, budget_stopped: true });
+                        continue;
+                    }
+                    Err(e) => return Err(e.context(format!("the run in {} stopped", path.display()))),
+                };
                 eprintln!(
                     "{env} {} seed {seed}: success {:.1}%, progress {:.1}%",
                     method.name(),
@@ -310,6 +335,7 @@ pub fn run(args: &BenchArgs) -> Result<()> {
                     model: results.model.clone(),
                     success: results.success_rate,
                     progress: results.progress_rate,
+                    budget_stopped: false,
                 });
             }
         }
@@ -409,7 +435,7 @@ mod tests {
             shard: shard.map(|(index, count)| Shard { index, count }),
             runs: runs
                 .iter()
-                .map(|&(env, seed, success)| RunOutcome { env: env.into(), method: "act".into(), seed, model: "m".into(), success, progress: 1.0 })
+                .map(|&(env, seed, success)| RunOutcome { env: env.into(), method: "act".into(), seed, model: "m".into(), success, progress: 1.0, budget_stopped: false })
                 .collect(),
         };
         std::fs::write(dir.join(RECORD), serde_json::to_vec(&record).unwrap()).unwrap();
@@ -437,10 +463,23 @@ mod tests {
 
     #[test]
     fn tables_show_mean_and_spread() {
-        let cells = vec![Cell { env: "gripper".into(), method: "act".into(), model: "scripted".into(), success: vec![0.5, 1.0], progress: vec![1.0, 1.0] }];
+        let cells = vec![Cell { env: "gripper".into(), method: "act".into(), model: "scripted".into(), success: vec![0.5, 1.0], progress: vec![1.0, 1.0], budget_stopped: 0 }];
         let t = table(&cells, &["gripper".into()], &[Method::Act, Method::Learnact]);
         assert!(t.contains("| act | 75.0 ± 35.4 / 100.0 ± 0.0 | 75.0 / 100.0 |"), "{t}");
         assert!(t.contains("| learnact | – |"), "{t}");
         assert!(t.contains("agent model: scripted"));
+        assert!(!t.contains('†'));
+    }
+
+    #[test]
+    fn cells_that_hit_their_budget_are_marked() {
+        let cells = vec![
+            Cell { env: "gripper".into(), method: "act".into(), model: "scripted".into(), success: vec![1.0], progress: vec![1.0], budget_stopped: 1 },
+            Cell { env: "gripper".into(), method: "learnact".into(), model: "scripted".into(), success: vec![], progress: vec![], budget_stopped: 2 },
+        ];
+        let t = table(&cells, &["gripper".into()], &[Method::Act, Method::Learnact]);
+        assert!(t.contains("| act | 100.0 / 100.0 † |"), "{t}");
+        assert!(t.contains("| learnact | budget † |"), "{t}");
+        assert!(t.contains("† 3 run(s) stopped at their budget"), "{t}");
     }
 }

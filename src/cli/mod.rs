@@ -5,10 +5,12 @@ mod bench;
 mod compare;
 mod console_review;
 mod envs;
+mod fork;
 mod models;
 mod play;
 mod run_cmd;
 mod runs;
+mod transcripts;
 mod ui;
 
 use std::process::ExitCode;
@@ -45,6 +47,8 @@ enum Command {
     Train(run_cmd::TrainArgs),
     /// Continue a stopped or killed run without repeating finished model calls.
     Resume(run_cmd::ResumeArgs),
+    /// A new run that starts a run's iteration N again (from its library then, or from a file).
+    Fork(fork::ForkArgs),
     /// Run the test stage again with a run's learned actions.
     Eval(run_cmd::EvalArgs),
     /// Methods × environments × seeds, summarised as a results table.
@@ -61,11 +65,16 @@ enum Command {
     Show(ui::ShowArgs),
     /// Watch a run another process is writing (`show --follow`); --review to decide its reviews.
     Attach(ui::ShowArgs),
-    /// Write a run's learned actions as a Python module (stdout, or FILE plus FILE.json).
+    /// Write a run's learned actions as a Python module (stdout, or FILE plus FILE.json);
+    /// with --transcripts, what happened in it instead.
     Export {
         dir: std::path::PathBuf,
         #[arg(long)]
         out: Option<std::path::PathBuf>,
+        /// Every episode (goal, steps, sub-steps, observations) and every learner exchange
+        /// (prompt and reply), as Markdown or JSON lines.
+        #[arg(long, value_enum, value_name = "FORMAT")]
+        transcripts: Option<transcripts::Format>,
     },
     /// Compare runs side by side: settings, results per test problem, libraries, learning, spend.
     Compare(compare::CompareArgs),
@@ -138,10 +147,12 @@ pub fn main() -> ExitCode {
         Some(Command::Play(args)) => play::run(&args),
         Some(Command::Train(args)) => run_cmd::train(&args),
         Some(Command::Resume(args)) => run_cmd::resume(&args),
+        Some(Command::Fork(args)) => fork::run(&args),
         Some(Command::Eval(args)) => run_cmd::eval(&args),
         Some(Command::Bench(args)) => bench::run(&args),
         Some(Command::Runs { root, json }) => runs::list(&root, json),
-        Some(Command::Export { dir, out }) => runs::export(&dir, out.as_ref()),
+        Some(Command::Export { dir, out, transcripts: Some(format) }) => transcripts::export(&dir, format, out.as_ref()),
+        Some(Command::Export { dir, out, transcripts: None }) => runs::export(&dir, out.as_ref()),
         Some(Command::Show(args)) => ui::show(&args),
         Some(Command::Attach(args)) => ui::show(&ui::ShowArgs { follow: true, ..args }),
         Some(Command::Compare(args)) => compare::compare(&args),
@@ -159,6 +170,10 @@ pub fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) if is_broken_pipe(&e) => ExitCode::SUCCESS,
+        Err(e) if e.downcast_ref::<run_cmd::BudgetStop>().is_some() => {
+            eprintln!("learnact: {e}");
+            ExitCode::from(2)
+        }
         Err(e) => {
             eprintln!("learnact: error: {}", one_sentence(&e));
             ExitCode::FAILURE

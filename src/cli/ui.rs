@@ -131,6 +131,7 @@ impl Launcher for EngineLauncher {
             json: false,
             scripted_latency_ms: 0,
             data: Default::default(),
+            budget: Default::default(),
             ui: UiArgs::default(),
         };
         let settings = settings_from(&args, &self.file, &path)?;

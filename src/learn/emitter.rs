@@ -55,13 +55,16 @@ impl Emitter {
     pub fn with_log(log: EventLog, earlier: Vec<EventRecord>) -> Emitter {
         let mut pending = HashMap::new();
         let mut decisions = HashMap::new();
-        for r in &earlier {
+        // A fork's log begins with its parent's events, which its engine never emits again:
+        // only what follows the fork point is waiting to be met.
+        let own = earlier.iter().rposition(|r| matches!(r.event, Event::RunForked { .. })).map_or(0, |i| i + 1);
+        for r in &earlier[own..] {
             match &r.event {
                 Event::ReviewDecided { review, decision, reviewer } => {
                     decisions.insert(*review, (decision.clone(), reviewer.clone()));
                 }
                 // Events that depend on when things happened, not on what the run computed.
-                Event::RunResumed { .. } | Event::RunFailed { .. } | Event::Notice { .. } | Event::ReviewTimedOut { .. } => continue,
+                Event::RunResumed { .. } | Event::RunFailed { .. } | Event::BudgetReached { .. } | Event::Notice { .. } | Event::ReviewTimedOut { .. } => continue,
                 _ => {}
             }
             *pending.entry(canonical(&r.event)).or_insert(0) += 1;
@@ -142,5 +145,21 @@ mod tests {
             seen.push(r.seq);
         }
         assert_eq!(seen, vec![0, 1, 2], "history first, then only the new event");
+    }
+
+    #[test]
+    fn a_forks_parent_events_are_not_waited_for() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("events.jsonl");
+        {
+            let (mut log, _) = EventLog::open(&path).unwrap();
+            log.append(Event::PhaseStarted { iteration: 0, phase: Phase::Describe }).unwrap();
+            log.append(Event::RunForked { parent: "p".into(), parent_run_id: "p".into(), iteration: 1, parent_events: 1, library: None }).unwrap();
+        }
+        let (log, contents) = EventLog::open(&path).unwrap();
+        let e = Emitter::with_log(log, contents.records);
+        // The same event as one of the parent's, met after the fork point, is the fork's own.
+        e.emit(Event::PhaseStarted { iteration: 0, phase: Phase::Describe }).unwrap();
+        assert_eq!(crate::run::store::read_log(&path).unwrap().records.len(), 3);
     }
 }

@@ -73,6 +73,10 @@ pub struct FileConfig {
     /// review policy (`learn::review_rules::ReviewConfig`), which reads it.
     #[serde(default)]
     pub review: Option<toml::Value>,
+    /// A budget for every run (`max_cost_usd`, `max_tokens`, `max_model_calls`); the flags
+    /// of `train`, `bench` and `fork` win over it.
+    #[serde(default)]
+    pub budget: super::budget::Budget,
 }
 
 /// US dollars per million tokens.

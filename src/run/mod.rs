@@ -1,6 +1,7 @@
 //! Runs on disk and in flight: the event stream (the contract between the engine and its
-//! watchers), the run directory with its append-only log, resume, and results tables; and
-//! what is read back from finished runs: learning curves, comparisons and their pictures.
+//! watchers), the run directory with its append-only log, resume, results tables, and
+//! transcripts of what happened; and what is read back from finished runs: learning curves,
+//! comparisons and their pictures.
 
 pub mod compare;
 pub mod curve;
@@ -9,3 +10,4 @@ pub mod liveness;
 pub mod review_files;
 pub mod plot;
 pub mod store;
+pub mod transcript;

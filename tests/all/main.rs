@@ -22,5 +22,6 @@ mod remote_review;
 mod review_gate;
 mod sandbox;
 mod shipped_envs;
+mod steering;
 mod support;
 mod terminal;
