@@ -76,11 +76,8 @@ fn bench_game(c: &mut Criterion, label: &str, name: &str) {
 fn recorded_walk(case_id: &str) -> Vec<String> {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/alfworld/traces.jsonl");
     let text = std::fs::read_to_string(path).expect("traces");
-    let case: serde_json::Value = text
-        .lines()
-        .map(|l| serde_json::from_str::<serde_json::Value>(l).unwrap())
-        .find(|c| c["case_id"] == case_id)
-        .expect("recorded case");
+    let case: serde_json::Value =
+        text.lines().map(|l| serde_json::from_str::<serde_json::Value>(l).unwrap()).find(|c| c["case_id"] == case_id).expect("recorded case");
     case["steps"].as_array().unwrap().iter().map(|s| s["command"].as_str().unwrap().to_string()).collect()
 }
 

@@ -18,11 +18,7 @@ struct Case {
 
 fn largest_shipped(env: &str) -> String {
     let b = catalog::find(env).expect("built-in env");
-    b.problems
-        .iter()
-        .max_by_key(|(_, text)| text.len())
-        .map(|(n, _)| n.clone())
-        .unwrap()
+    b.problems.iter().max_by_key(|(_, text)| text.len()).map(|(n, _)| n.clone()).unwrap()
 }
 
 fn cases(dialect: Dialect) -> Vec<Case> {
@@ -122,9 +118,7 @@ fn bench_grounding(c: &mut Criterion) {
         };
         let domain = Domain::parse(&domain_text).unwrap();
         let problem = Problem::parse(&problem_text, &domain).unwrap();
-        group.bench_function(BenchmarkId::from_parameter(&case.label), |b| {
-            b.iter(|| Task::new(domain.clone(), problem.clone()).unwrap())
-        });
+        group.bench_function(BenchmarkId::from_parameter(&case.label), |b| b.iter(|| Task::new(domain.clone(), problem.clone()).unwrap()));
     }
     group.finish();
 }

@@ -60,16 +60,22 @@ fn bench(c: &mut Criterion) {
 
     let traj = trajectory_app();
     c.bench_function("frame: episodes, 10,000-step trajectory, 160x48", |b| {
-        b.iter(|| { terminal.draw(|f| learnact::tui::ui::draw(&traj, f)).unwrap(); })
+        b.iter(|| {
+            terminal.draw(|f| learnact::tui::ui::draw(&traj, f)).unwrap();
+        })
     });
     c.bench_function("frame: library, 500-line diff unified, 160x48", |b| {
-        b.iter(|| { terminal.draw(|f| learnact::tui::ui::draw(&app, f)).unwrap(); })
+        b.iter(|| {
+            terminal.draw(|f| learnact::tui::ui::draw(&app, f)).unwrap();
+        })
     });
     let mut split = diff_app();
     split.views.split = true;
     terminal.draw(|f| learnact::tui::ui::draw(&split, f)).unwrap();
     c.bench_function("frame: library, 500-line diff side by side, 160x48", |b| {
-        b.iter(|| { terminal.draw(|f| learnact::tui::ui::draw(&split, f)).unwrap(); })
+        b.iter(|| {
+            terminal.draw(|f| learnact::tui::ui::draw(&split, f)).unwrap();
+        })
     });
     let home = app_home();
     let t = Instant::now();

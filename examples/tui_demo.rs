@@ -27,7 +27,8 @@ async fn main() -> anyhow::Result<()> {
             tokio::time::sleep(std::time::Duration::from_millis(if pause { 1500 } else { 60 })).await;
         }
     });
-    let live = LiveRun { events: erx, reviews: rrx, validate_edit: Box::new(|_, t| if t.contains("def ") || !t.is_empty() { Ok(()) } else { Err("empty".into()) }) };
+    let live =
+        LiveRun { events: erx, reviews: rrx, validate_edit: Box::new(|_, t| if t.contains("def ") || !t.is_empty() { Ok(()) } else { Err("empty".into()) }) };
     run_live(live, UiOptions { color, ..Default::default() }).await?;
     match drx.await {
         Ok(d) => println!("decision sent: {d:?}"),

@@ -115,10 +115,8 @@ impl EnvParts {
         let action_example = steps.first().map(|&a| world.call_text(a)).or_else(|| world.actions.first().map(|a| format!("{}()", a.name))).unwrap_or_default();
         let mut stated_once: Vec<String> = world.spec.stated_once.iter().cloned().collect();
         stated_once.sort();
-        let instruction = render(
-            Template::DomainInstruction,
-            &DomainInstruction { domain: &domain.name, actions, stated_once, action_example: &action_example },
-        )?;
+        let instruction =
+            render(Template::DomainInstruction, &DomainInstruction { domain: &domain.name, actions, stated_once, action_example: &action_example })?;
         Ok(EnvParts {
             name: domain.name.clone(),
             system: "You are an expert planner who solves problems step by step.".into(),
@@ -133,10 +131,7 @@ impl EnvParts {
 /// `name(a, b)` from a function's source, for the action list of the agent prompt.
 pub fn signature(action: &LearnedAction) -> String {
     let pattern = format!(r"def\s+{}\s*\(([^)]*)\)", regex::escape(&action.name));
-    let params = regex::Regex::new(&pattern)
-        .ok()
-        .and_then(|re| re.captures(&action.source).map(|c| c[1].to_string()))
-        .unwrap_or_default();
+    let params = regex::Regex::new(&pattern).ok().and_then(|re| re.captures(&action.source).map(|c| c[1].to_string())).unwrap_or_default();
     let params: Vec<&str> = params.split(',').map(str::trim).filter(|p| !p.is_empty()).collect();
     format!("{}({})", action.name, params.join(", "))
 }
@@ -215,11 +210,8 @@ pub fn agent_messages_within(
     budget: Option<PromptBudget>,
 ) -> Result<Vec<Message>, RenderError> {
     let mut shown = &history[history.len().saturating_sub(memory)..];
-    let actions: Vec<ActionLine> = library
-        .actions
-        .iter()
-        .map(|a| ActionLine { signature: signature(a), description: a.description.clone(), notes: a.notes.clone() })
-        .collect();
+    let actions: Vec<ActionLine> =
+        library.actions.iter().map(|a| ActionLine { signature: signature(a), description: a.description.clone(), notes: a.notes.clone() }).collect();
     let has_notes = actions.iter().any(|a| !a.notes.is_empty());
     let mut omitted = 0;
     loop {
@@ -255,30 +247,50 @@ mod tests {
     use super::*;
 
     fn parts() -> EnvParts {
-        EnvParts { name: "t".into(), system: "You act.".into(), instruction: "Stack blocks.".into(), function_example: String::new(), example: "Action: Stack('a', 'b')".into(), action_example: "Stack('a', 'b')".into() }
+        EnvParts {
+            name: "t".into(),
+            system: "You act.".into(),
+            instruction: "Stack blocks.".into(),
+            function_example: String::new(),
+            example: "Action: Stack('a', 'b')".into(),
+            action_example: "Stack('a', 'b')".into(),
+        }
     }
 
     #[test]
     fn a_small_window_leaves_out_the_oldest_steps_and_says_so() {
-        let history: Vec<HistoryEntry> =
-            (0..30).map(|i| HistoryEntry { line: format!("Action: Stack('b{i}', 'b{}')", i + 1), observation: format!("b{i} is on b{}. Nothing else changed at all.", i + 1) }).collect();
+        let history: Vec<HistoryEntry> = (0..30)
+            .map(|i| HistoryEntry {
+                line: format!("Action: Stack('b{i}', 'b{}')", i + 1),
+                observation: format!("b{i} is on b{}. Nothing else changed at all.", i + 1),
+            })
+            .collect();
         let counter = TokenCounter::estimate();
         let full = agent_messages(&parts(), &Library::default(), "The goal is a tower.", "All blocks are on the table.", &history, false, 50).unwrap();
         let whole = counter.count_messages(&full);
         let budget = PromptBudget { tokens: whole - 100, counter: &counter };
-        let cut = agent_messages_within(&parts(), &Library::default(), "The goal is a tower.", "All blocks are on the table.", &history, false, 50, Some(budget)).unwrap();
+        let cut =
+            agent_messages_within(&parts(), &Library::default(), "The goal is a tower.", "All blocks are on the table.", &history, false, 50, Some(budget))
+                .unwrap();
         assert!(budget.fits(&cut));
         let user = &cut[1].content;
-        assert!(user.contains("Stack blocks.") && user.contains("Goal: The goal is a tower.") && user.contains("Observation: All blocks are on the table."), "{user}");
+        assert!(
+            user.contains("Stack blocks.") && user.contains("Goal: The goal is a tower.") && user.contains("Observation: All blocks are on the table."),
+            "{user}"
+        );
         assert!(user.contains("Stack('b29', 'b30')"), "the latest step stays");
         assert!(!user.contains("Stack('b0', 'b1')"), "the oldest step goes");
         let omitted = (0..30).take_while(|i| !user.contains(&format!("Stack('b{i}', "))).count();
         assert!(omitted > 0 && user.contains(&format!("({omitted} earlier steps are not shown.)")), "{user}");
         let roomy = PromptBudget { tokens: whole, counter: &counter };
-        let same = agent_messages_within(&parts(), &Library::default(), "The goal is a tower.", "All blocks are on the table.", &history, false, 50, Some(roomy)).unwrap();
+        let same =
+            agent_messages_within(&parts(), &Library::default(), "The goal is a tower.", "All blocks are on the table.", &history, false, 50, Some(roomy))
+                .unwrap();
         assert_eq!(same, full, "a prompt that fits is left as it is");
         let tiny = PromptBudget { tokens: 1, counter: &counter };
-        let bare = agent_messages_within(&parts(), &Library::default(), "The goal is a tower.", "All blocks are on the table.", &history, false, 50, Some(tiny)).unwrap();
+        let bare =
+            agent_messages_within(&parts(), &Library::default(), "The goal is a tower.", "All blocks are on the table.", &history, false, 50, Some(tiny))
+                .unwrap();
         assert!(bare[1].content.contains("(30 earlier steps are not shown.)") && bare[1].content.ends_with("Action:"), "{}", bare[1].content);
     }
 }

@@ -165,7 +165,9 @@ pub fn table(cells: &[Cell], envs: &[String], methods: &[Method]) -> String {
     }
     let stopped: u64 = cells.iter().map(|c| c.budget_stopped).sum();
     if stopped > 0 {
-        out.push_str(&format!("\n† {stopped} run(s) stopped at their budget; a cell marked so shows only the runs that finished (resume the others with a larger budget).\n"));
+        out.push_str(&format!(
+            "\n† {stopped} run(s) stopped at their budget; a cell marked so shows only the runs that finished (resume the others with a larger budget).\n"
+        ));
     }
     out
 }
@@ -317,17 +319,20 @@ pub fn run(args: &BenchArgs) -> Result<()> {
                     Ok(r) => r,
                     Err(e) if budget_reached(&e) => {
                         eprintln!("{env} {} seed {seed}: stopped: {e}", method.name());
-                        outcomes.push(RunOutcome { env: env.clone(), method: method.name().into(), seed, model: String::new(), success: 0.0, progress: 0.0, budget_stopped: true });
+                        outcomes.push(RunOutcome {
+                            env: env.clone(),
+                            method: method.name().into(),
+                            seed,
+                            model: String::new(),
+                            success: 0.0,
+                            progress: 0.0,
+                            budget_stopped: true,
+                        });
                         continue;
                     }
                     Err(e) => return Err(e.context(format!("the run in {} stopped", path.display()))),
                 };
-                eprintln!(
-                    "{env} {} seed {seed}: success {:.1}%, progress {:.1}%",
-                    method.name(),
-                    100.0 * results.success_rate,
-                    100.0 * results.progress_rate
-                );
+                eprintln!("{env} {} seed {seed}: success {:.1}%, progress {:.1}%", method.name(), 100.0 * results.success_rate, 100.0 * results.progress_rate);
                 outcomes.push(RunOutcome {
                     env: env.clone(),
                     method: method.name().into(),
@@ -435,7 +440,15 @@ mod tests {
             shard: shard.map(|(index, count)| Shard { index, count }),
             runs: runs
                 .iter()
-                .map(|&(env, seed, success)| RunOutcome { env: env.into(), method: "act".into(), seed, model: "m".into(), success, progress: 1.0, budget_stopped: false })
+                .map(|&(env, seed, success)| RunOutcome {
+                    env: env.into(),
+                    method: "act".into(),
+                    seed,
+                    model: "m".into(),
+                    success,
+                    progress: 1.0,
+                    budget_stopped: false,
+                })
                 .collect(),
         };
         std::fs::write(dir.join(RECORD), serde_json::to_vec(&record).unwrap()).unwrap();
@@ -463,7 +476,14 @@ mod tests {
 
     #[test]
     fn tables_show_mean_and_spread() {
-        let cells = vec![Cell { env: "gripper".into(), method: "act".into(), model: "scripted".into(), success: vec![0.5, 1.0], progress: vec![1.0, 1.0], budget_stopped: 0 }];
+        let cells = vec![Cell {
+            env: "gripper".into(),
+            method: "act".into(),
+            model: "scripted".into(),
+            success: vec![0.5, 1.0],
+            progress: vec![1.0, 1.0],
+            budget_stopped: 0,
+        }];
         let t = table(&cells, &["gripper".into()], &[Method::Act, Method::Learnact]);
         assert!(t.contains("| act | 75.0 ± 35.4 / 100.0 ± 0.0 | 75.0 / 100.0 |"), "{t}");
         assert!(t.contains("| learnact | – |"), "{t}");

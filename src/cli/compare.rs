@@ -65,7 +65,9 @@ pub struct PlotArgs {
 pub fn plot(args: &PlotArgs) -> Result<()> {
     match args.out.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
         Some("svg") => {}
-        Some("png") => bail!("PNG is not supported: plot writes SVG only (no font or image library is built in); use --out FILE.svg and convert it if you need a bitmap"),
+        Some("png") => {
+            bail!("PNG is not supported: plot writes SVG only (no font or image library is built in); use --out FILE.svg and convert it if you need a bitmap")
+        }
         _ => bail!("--out must name an .svg file, not {}", args.out.display()),
     }
     let input = &args.input;
@@ -86,13 +88,18 @@ pub fn plot(args: &PlotArgs) -> Result<()> {
 
 fn run_curve(dir: &Path) -> Result<String> {
     let run = RunDir::open(dir)?;
-    let settings: toml::Table = toml::from_str(&std::fs::read_to_string(run.config_path())?).with_context(|| format!("{} is not a readable run configuration", run.config_path().display()))?;
+    let settings: toml::Table = toml::from_str(&std::fs::read_to_string(run.config_path())?)
+        .with_context(|| format!("{} is not a readable run configuration", run.config_path().display()))?;
     let text = |k: &str| settings.get(k).and_then(|v| v.as_str()).unwrap_or("").to_string();
     let model = settings.get("agent").and_then(|a| a.get("model")).and_then(|m| m.as_str()).unwrap_or("").to_string();
     let records = if run.events_path().exists() { read_log(&run.events_path())?.records } else { Vec::new() };
     let curve = learning_curve(&records);
     if curve.is_empty() {
-        bail!("{} has no scored learning iterations ({} scores no candidates, or the run has not scored any yet), so it has no learning curve", dir.display(), text("method"));
+        bail!(
+            "{} has no scored learning iterations ({} scores no candidates, or the run has not scored any yet), so it has no learning curve",
+            dir.display(),
+            text("method")
+        );
     }
     Ok(learning_curve_svg(&curve_title(&text("method"), &text("env"), &model), &curve))
 }

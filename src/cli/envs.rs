@@ -5,8 +5,8 @@ use std::io::Write;
 
 use serde::Serialize;
 
-use crate::env::catalog::{self, Selection};
 use crate::env::alfworld;
+use crate::env::catalog::{self, Selection};
 use crate::env::pddl::planner;
 
 #[derive(Serialize)]
@@ -52,11 +52,7 @@ pub fn run(json: bool) -> anyhow::Result<()> {
     for e in catalog::builtin() {
         let mut details = Vec::new();
         for (name, _) in &e.problems {
-            let opened = catalog::open(&Selection {
-                env: Some(e.config.name.clone()),
-                problem: Some(name.clone()),
-                ..Default::default()
-            })?;
+            let opened = catalog::open(&Selection { env: Some(e.config.name.clone()), problem: Some(name.clone()), ..Default::default() })?;
             let Some(world) = opened.pddl() else {
                 if let catalog::World::Household { game, grammar, .. } = &opened.world {
                     details.push(ProblemInfo {

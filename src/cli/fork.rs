@@ -72,8 +72,18 @@ pub struct ForkArgs {
 fn fork_settings(args: &ForkArgs, parent: &RunSettings, file: &crate::llm::config::FileConfig) -> Result<RunSettings> {
     let mut s = parent.clone();
     let m = &args.models;
-    let agent_flag = m.model.is_some() || m.base_url.is_some() || m.temperature.is_some() || m.agent_max_tokens.is_some() || !m.agent_stop.is_empty() || m.agent_context_window.is_some();
-    let learner_flag = m.model.is_some() || m.learner_model.is_some() || m.base_url.is_some() || m.learner_max_tokens.is_some() || !m.learner_stop.is_empty() || m.learner_context_window.is_some();
+    let agent_flag = m.model.is_some()
+        || m.base_url.is_some()
+        || m.temperature.is_some()
+        || m.agent_max_tokens.is_some()
+        || !m.agent_stop.is_empty()
+        || m.agent_context_window.is_some();
+    let learner_flag = m.model.is_some()
+        || m.learner_model.is_some()
+        || m.base_url.is_some()
+        || m.learner_max_tokens.is_some()
+        || !m.learner_stop.is_empty()
+        || m.learner_context_window.is_some();
     // Resolved only when asked for: the parent's models need no key to be taken over.
     if agent_flag || learner_flag {
         let (agent, learner) = models::choices(m, file)?;

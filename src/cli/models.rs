@@ -11,10 +11,10 @@ use crate::learn::settings::{ModelChoice, AGENT_MAX_TOKENS, AGENT_STOP, LEARNER_
 use crate::llm::cache::ModelCache;
 use crate::llm::config::{default_price, resolve, FileConfig, ModelSettings};
 use crate::llm::limits::shared_gate;
-use crate::llm::secret::ApiKey;
 use crate::llm::model_id::Provider;
 use crate::llm::openai::{ClientConfig, OpenAiClient};
 use crate::llm::provider::{Backend, Model};
+use crate::llm::secret::ApiKey;
 
 /// Flags that choose models, shared by `train`, `bench` and the home screen.
 #[derive(Debug, Clone, Default, clap::Args)]
@@ -73,11 +73,7 @@ fn stops(flags: &[String]) -> Option<Vec<String>> {
 
 /// What each role gets when neither the flags nor the file say.
 fn role_defaults() -> (ModelSettings, ModelSettings) {
-    let agent = ModelSettings {
-        max_tokens: Some(AGENT_MAX_TOKENS),
-        stop: Some(AGENT_STOP.iter().map(|s| s.to_string()).collect()),
-        ..Default::default()
-    };
+    let agent = ModelSettings { max_tokens: Some(AGENT_MAX_TOKENS), stop: Some(AGENT_STOP.iter().map(|s| s.to_string()).collect()), ..Default::default() };
     let learner = ModelSettings { max_tokens: Some(LEARNER_MAX_TOKENS), ..Default::default() };
     (agent, learner)
 }
@@ -195,7 +191,11 @@ mod tests {
 
     #[test]
     fn an_agent_and_a_learner_on_one_key_share_their_limits() {
-        let file = FileConfig::parse("[limits]\nmax_concurrent = 2\nrequests_per_minute = 7\n[providers.vllm]\nbase_url = \"http://shared-limits-test:8000/v1\"\n", "config.toml").unwrap();
+        let file = FileConfig::parse(
+            "[limits]\nmax_concurrent = 2\nrequests_per_minute = 7\n[providers.vllm]\nbase_url = \"http://shared-limits-test:8000/v1\"\n",
+            "config.toml",
+        )
+        .unwrap();
         let dir = tempfile::tempdir().unwrap();
         let cache = Arc::new(Mutex::new(ModelCache::open(&dir.path().join("cache.jsonl")).unwrap()));
         let agent = ModelChoice { model: "vllm/m".into(), ..ModelChoice::scripted() };

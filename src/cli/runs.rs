@@ -66,7 +66,9 @@ fn status_of(live: bool, records: &[EventRecord]) -> (String, Waiting) {
         (true, None) => "live".into(),
         (false, None) if records.is_empty() => "new".into(),
         (false, None) if waiting.count > 0 => format!("stopped while waiting for {} (resumable; resume asks again)", reviews(&waiting)),
-        (false, None) if matches!(records.last().map(|r| &r.event), Some(Event::BudgetReached { .. })) => "stopped at its budget (resumable with a larger one)".into(),
+        (false, None) if matches!(records.last().map(|r| &r.event), Some(Event::BudgetReached { .. })) => {
+            "stopped at its budget (resumable with a larger one)".into()
+        }
         (false, None) if matches!(records.last().map(|r| &r.event), Some(Event::RunFailed { .. })) => "stopped (resumable)".into(),
         (false, None) => "incomplete (resumable)".into(),
     };

@@ -160,9 +160,8 @@ pub fn home(ui: &UiArgs) -> Result<()> {
             review: "best".into(),
             seed: 0,
         },
-        offline_notice: offline.then(|| {
-            "No API key found: using the offline `scripted` model, a deterministic stand-in (its results are not an LLM's).".to_string()
-        }),
+        offline_notice: offline
+            .then(|| "No API key found: using the offline `scripted` model, a deterministic stand-in (its results are not an LLM's).".to_string()),
     };
     let rt = tokio_runtime()?;
     rt.block_on(tui::run_home(home, Box::new(EngineLauncher { file, models: models_args }), ui.options()))?;

@@ -7,8 +7,8 @@ use std::sync::{Arc, LazyLock};
 use include_dir::{include_dir, Dir};
 use serde::Deserialize;
 
-use super::pddl::spec::{ActionConfig, CleanConfig, PddlSpec};
 use super::alfworld::{self, AlfworldEnv, Game, Grammar};
+use super::pddl::spec::{ActionConfig, CleanConfig, PddlSpec};
 use super::pddl::{self, LoadError, PddlEnv, PddlWorld, Source};
 use super::{Dialect, Environment};
 
@@ -87,8 +87,7 @@ static BUILTIN: LazyLock<Vec<BuiltinEnv>> = LazyLock::new(|| {
         .dirs()
         .filter_map(|dir| {
             let config_text = dir.get_file(dir.path().join("env.toml"))?.contents_utf8()?;
-            let config: EnvConfig = toml::from_str(config_text)
-                .unwrap_or_else(|e| panic!("built-in {}/env.toml is invalid: {e}", dir.path().display()));
+            let config: EnvConfig = toml::from_str(config_text).unwrap_or_else(|e| panic!("built-in {}/env.toml is invalid: {e}", dir.path().display()));
             let domain_text = dir.get_file(dir.path().join("domain.pddl")).and_then(|f| f.contents_utf8());
             let mut problems: Vec<(String, &'static str)> = match domain_text {
                 Some(_) => dir
@@ -104,9 +103,7 @@ static BUILTIN: LazyLock<Vec<BuiltinEnv>> = LazyLock::new(|| {
                     })
                     .unwrap_or_default(),
                 // The household game's problems are its scenes.
-                None if dir.get_dir(dir.path().join("scenes")).is_some() => {
-                    alfworld::builtin_scenes().iter().map(|s| (s.name.clone(), s.text)).collect()
-                }
+                None if dir.get_dir(dir.path().join("scenes")).is_some() => alfworld::builtin_scenes().iter().map(|s| (s.name.clone(), s.text)).collect(),
                 None => return None,
             };
             problems.sort_by(|a, b| a.0.cmp(&b.0));

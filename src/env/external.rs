@@ -94,14 +94,9 @@ fn read_reply_line(reader: &mut impl BufRead) -> std::io::Result<Option<String>>
         return Ok(None);
     }
     if bytes.len() > MAX_REPLY_BYTES {
-        return Err(std::io::Error::new(
-            std::io::ErrorKind::InvalidData,
-            format!("a reply line is longer than {} MiB", MAX_REPLY_BYTES >> 20),
-        ));
+        return Err(std::io::Error::new(std::io::ErrorKind::InvalidData, format!("a reply line is longer than {} MiB", MAX_REPLY_BYTES >> 20)));
     }
-    String::from_utf8(bytes)
-        .map(Some)
-        .map_err(|_| std::io::Error::new(std::io::ErrorKind::InvalidData, "a reply line is not UTF-8 text"))
+    String::from_utf8(bytes).map(Some).map_err(|_| std::io::Error::new(std::io::ErrorKind::InvalidData, "a reply line is not UTF-8 text"))
 }
 
 /// An environment served by a child process.
@@ -196,8 +191,8 @@ impl ExternalEnv {
             env.name = n.to_string();
         }
         let actions = hello.get("actions").cloned().unwrap_or(Json::Array(vec![]));
-        let actions: Vec<WireAction> = serde_json::from_value(actions)
-            .map_err(|e| ExternalError::Garbled { op: "hello".into(), detail: format!("\"actions\": {e}") })?;
+        let actions: Vec<WireAction> =
+            serde_json::from_value(actions).map_err(|e| ExternalError::Garbled { op: "hello".into(), detail: format!("\"actions\": {e}") })?;
         env.actions = actions
             .into_iter()
             .map(|a| ActionSpec {
@@ -274,15 +269,11 @@ impl ExternalEnv {
         let reply = match self.lines.recv_timeout(self.timeout) {
             Ok(Ok(l)) => l,
             Ok(Err(e)) => return Err(ExternalError::Garbled { op: op.into(), detail: e.to_string() }),
-            Err(RecvTimeoutError::Timeout) => {
-                return Err(ExternalError::Timeout { op: op.into(), secs: self.timeout.as_secs_f64() })
-            }
+            Err(RecvTimeoutError::Timeout) => return Err(ExternalError::Timeout { op: op.into(), secs: self.timeout.as_secs_f64() }),
             Err(RecvTimeoutError::Disconnected) => return Err(self.exited_error()),
         };
-        let value: Json = serde_json::from_str(reply.trim()).map_err(|e| ExternalError::Garbled {
-            op: op.into(),
-            detail: format!("{e} in {:?}", reply.trim().chars().take(120).collect::<String>()),
-        })?;
+        let value: Json = serde_json::from_str(reply.trim())
+            .map_err(|e| ExternalError::Garbled { op: op.into(), detail: format!("{e} in {:?}", reply.trim().chars().take(120).collect::<String>()) })?;
         if !value.is_object() {
             return Err(ExternalError::Garbled { op: op.into(), detail: "the reply is not a JSON object".into() });
         }
@@ -294,10 +285,7 @@ impl ExternalEnv {
     }
 
     fn field_str(op: &str, v: &Json, key: &str) -> Result<String, ExternalError> {
-        v.get(key)
-            .and_then(Json::as_str)
-            .map(str::to_string)
-            .ok_or_else(|| ExternalError::Garbled { op: op.into(), detail: format!("no \"{key}\" text") })
+        v.get(key).and_then(Json::as_str).map(str::to_string).ok_or_else(|| ExternalError::Garbled { op: op.into(), detail: format!("no \"{key}\" text") })
     }
 
     fn failed_step(&mut self, e: ExternalError) -> StepResult {
@@ -465,10 +453,7 @@ fn call_json(call: &Call) -> Json {
 }
 
 fn string_list(v: &Json, key: &str) -> Vec<String> {
-    v.get(key)
-        .and_then(Json::as_array)
-        .map(|a| a.iter().filter_map(|x| x.as_str().map(str::to_string)).collect())
-        .unwrap_or_default()
+    v.get(key).and_then(Json::as_array).map(|a| a.iter().filter_map(|x| x.as_str().map(str::to_string)).collect()).unwrap_or_default()
 }
 
 /// A Python literal as plain JSON (tuples become arrays; dicts with non-string keys become

@@ -130,9 +130,10 @@ fn defines(text: &str) -> Option<Defines> {
     match head.first()?.atom()?.to_ascii_lowercase().as_str() {
         "domain" => Some(Defines::Domain),
         "problem" => {
-            let domain = items[2..].iter().filter_map(Sexpr::list).find_map(|section| {
-                (section.first()?.atom()?.eq_ignore_ascii_case(":domain")).then(|| section.get(1)?.atom().map(str::to_string))?
-            });
+            let domain = items[2..]
+                .iter()
+                .filter_map(Sexpr::list)
+                .find_map(|section| (section.first()?.atom()?.eq_ignore_ascii_case(":domain")).then(|| section.get(1)?.atom().map(str::to_string))?);
             Some(Defines::Problem { domain })
         }
         _ => None,
@@ -204,7 +205,8 @@ pub fn scan_pddl(dir: &Path, domain_file: Option<&Path>, builtin: Option<&Builti
             }
             _ => {}
         }
-        let parsed = Problem::parse(&text, &domain).map_err(|error| SetError::Malformed(pddl::LoadError::Problem { source_name: label.clone(), error }.to_string()))?;
+        let parsed =
+            Problem::parse(&text, &domain).map_err(|error| SetError::Malformed(pddl::LoadError::Problem { source_name: label.clone(), error }.to_string()))?;
         pddl::Task::new(domain.clone(), parsed)
             .map_err(|error| SetError::Malformed(pddl::LoadError::Ground { source_name: label.clone(), error }.to_string()))?;
         let name = path.file_stem().map(|s| s.to_string_lossy().to_string()).unwrap_or_default();
@@ -362,16 +364,8 @@ pub fn paper_training(env: &str, set: &ProblemSet) -> Result<Vec<String>, String
     };
     let ordered = set.byte_order();
     if ordered.len() != n {
-        let source = if set.household {
-            format!("ALFWorld's valid_unseen games of this type ({n})")
-        } else {
-            format!("AgentBoard's {n} {env} problem files")
-        };
-        return Err(format!(
-            "--split paper indexes {source}, but {} holds {}; point --problems at that folder",
-            set.dir.display(),
-            ordered.len()
-        ));
+        let source = if set.household { format!("ALFWorld's valid_unseen games of this type ({n})") } else { format!("AgentBoard's {n} {env} problem files") };
+        return Err(format!("--split paper indexes {source}, but {} holds {}; point --problems at that folder", set.dir.display(), ordered.len()));
     }
     Ok(indices.iter().map(|&i| ordered[i].name.clone()).collect())
 }

@@ -44,7 +44,6 @@ struct SkillContext<'a> {
     feedback: &'a str,
 }
 
-
 /// Reflexion: rounds of training episodes; after each, a plan written from the first failure.
 pub async fn reflexion_policy(ctx: &Context, react: bool) -> Result<Library, EngineError> {
     let mut library = Library::default();
@@ -79,7 +78,14 @@ pub async fn reflexion_policy(ctx: &Context, react: bool) -> Result<Library, Eng
         trajectory.push_str("The task was not completed.");
         let prompt = render(Template::Reflexion, &ReflexionContext { instruction: &ctx.parts.instruction, trajectory: &trajectory }).map_err(setup)?;
         let reply = ctx
-            .ask(ModelRole::Learner, "reflexion plan", &format!("reflexion/{round}"), vec![Message::system(ctx.parts.system.clone()), Message::user(prompt)], None, 0)
+            .ask(
+                ModelRole::Learner,
+                "reflexion plan",
+                &format!("reflexion/{round}"),
+                vec![Message::system(ctx.parts.system.clone()), Message::user(prompt)],
+                None,
+                0,
+            )
             .await?;
         let plan = reply.trim().trim_start_matches("Plan:").trim().to_string();
         if !plan.is_empty() {
@@ -180,7 +186,14 @@ pub async fn code_as_policy(ctx: &Context, problem: &str) -> Result<ProblemResul
     )
     .map_err(setup)?;
     let reply = ctx
-        .ask(ModelRole::Agent, &format!("program for {problem}"), &format!("{id}/program"), vec![Message::system(ctx.parts.system.clone()), Message::user(prompt)], None, 0)
+        .ask(
+            ModelRole::Agent,
+            &format!("program for {problem}"),
+            &format!("{id}/program"),
+            vec![Message::system(ctx.parts.system.clone()), Message::user(prompt)],
+            None,
+            0,
+        )
         .await?;
     let code = code_blocks(&reply).join("\n");
     let (defs, body) = split_program(&code);
@@ -267,11 +280,8 @@ fn words(text: &str) -> BTreeSet<String> {
 /// The `top` skills whose names and descriptions share the most words with the goal.
 pub fn retrieve(library: &Library, goal: &str, top: usize) -> Library {
     let goal_words = words(goal);
-    let mut ranked: Vec<(usize, &LearnedAction)> = library
-        .actions
-        .iter()
-        .map(|a| (words(&format!("{} {}", a.name.replace('_', " "), a.description)).intersection(&goal_words).count(), a))
-        .collect();
+    let mut ranked: Vec<(usize, &LearnedAction)> =
+        library.actions.iter().map(|a| (words(&format!("{} {}", a.name.replace('_', " "), a.description)).intersection(&goal_words).count(), a)).collect();
     ranked.sort_by_key(|r| std::cmp::Reverse(r.0));
     Library { actions: ranked.into_iter().take(top).map(|(_, a)| a.clone()).collect(), usage: library.usage.clone(), policy: vec![] }
 }

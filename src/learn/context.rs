@@ -64,9 +64,7 @@ fn selection(settings: &RunSettings, problem: &str) -> Result<Selection, EngineE
     let Some(set) = &settings.problem_set else {
         return Ok(Selection { env: Some(settings.env.clone()), problem: Some(problem.to_string()), dialect: settings.dialect, ..Default::default() });
     };
-    let file = set.get(problem).ok_or_else(|| {
-        EngineError::Setup(format!("the run's problems (from {}) have no problem '{problem}'", set.dir.display()))
-    })?;
+    let file = set.get(problem).ok_or_else(|| EngineError::Setup(format!("the run's problems (from {}) have no problem '{problem}'", set.dir.display())))?;
     Ok(Selection {
         env: set.domain.is_none().then(|| settings.env.clone()),
         domain: set.domain.as_ref().map(|d| d.path.display().to_string()),
@@ -121,7 +119,21 @@ impl Context {
             None => EnvParts::from_config(&builtin(&settings.env)?.config),
         };
         let ledger = Ledger::new(settings.budget, Spend::default());
-        Ok(Context { settings, agent, learner, emitter, reviewer, runtime, parts, run_dir: None, ledger, fork: None, opened: Mutex::new(HashMap::new()), phase: Mutex::new(Phase::Create), usage: Mutex::new(Vec::new()) })
+        Ok(Context {
+            settings,
+            agent,
+            learner,
+            emitter,
+            reviewer,
+            runtime,
+            parts,
+            run_dir: None,
+            ledger,
+            fork: None,
+            opened: Mutex::new(HashMap::new()),
+            phase: Mutex::new(Phase::Create),
+            usage: Mutex::new(Vec::new()),
+        })
     }
 
     pub fn emit(&self, event: Event) -> Result<(), EngineError> {

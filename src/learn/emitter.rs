@@ -64,7 +64,9 @@ impl Emitter {
                     decisions.insert(*review, (decision.clone(), reviewer.clone()));
                 }
                 // Events that depend on when things happened, not on what the run computed.
-                Event::RunResumed { .. } | Event::RunFailed { .. } | Event::BudgetReached { .. } | Event::Notice { .. } | Event::ReviewTimedOut { .. } => continue,
+                Event::RunResumed { .. } | Event::RunFailed { .. } | Event::BudgetReached { .. } | Event::Notice { .. } | Event::ReviewTimedOut { .. } => {
+                    continue
+                }
                 _ => {}
             }
             *pending.entry(canonical(&r.event)).or_insert(0) += 1;
@@ -129,14 +131,38 @@ mod tests {
             let (log, _) = EventLog::open(&path).unwrap();
             let e = Emitter::with_log(log, vec![]);
             e.emit(Event::PhaseStarted { iteration: 0, phase: Phase::Create }).unwrap();
-            e.emit(Event::ModelCallFinished { call: 1, text: "x".into(), prompt_tokens: 1, completion_tokens: 1, cost_usd: 0.5, cached: false, duration_ms: 900, usage_source: Default::default(), cached_prompt_tokens: 0, finish_reason: None }).unwrap();
+            e.emit(Event::ModelCallFinished {
+                call: 1,
+                text: "x".into(),
+                prompt_tokens: 1,
+                completion_tokens: 1,
+                cost_usd: 0.5,
+                cached: false,
+                duration_ms: 900,
+                usage_source: Default::default(),
+                cached_prompt_tokens: 0,
+                finish_reason: None,
+            })
+            .unwrap();
         }
         let (log, contents) = EventLog::open(&path).unwrap();
         let e = Emitter::with_log(log, contents.records);
         let (tx, mut rx) = tokio::sync::mpsc::unbounded_channel();
         e.watch(tx);
         e.emit(Event::PhaseStarted { iteration: 0, phase: Phase::Create }).unwrap();
-        e.emit(Event::ModelCallFinished { call: 1, text: "x".into(), prompt_tokens: 1, completion_tokens: 1, cost_usd: 0.0, cached: true, duration_ms: 1, usage_source: Default::default(), cached_prompt_tokens: 0, finish_reason: None }).unwrap();
+        e.emit(Event::ModelCallFinished {
+            call: 1,
+            text: "x".into(),
+            prompt_tokens: 1,
+            completion_tokens: 1,
+            cost_usd: 0.0,
+            cached: true,
+            duration_ms: 1,
+            usage_source: Default::default(),
+            cached_prompt_tokens: 0,
+            finish_reason: None,
+        })
+        .unwrap();
         e.emit(Event::PhaseStarted { iteration: 0, phase: Phase::Solve }).unwrap();
         let logged = crate::run::store::read_log(&path).unwrap().records;
         assert_eq!(logged.len(), 3);

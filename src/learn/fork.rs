@@ -37,7 +37,9 @@ pub struct ForkStart {
 /// case in it. Errors are sentences for the person who asked for the fork.
 pub fn cut_point(records: &[EventRecord], iteration: u32) -> Result<usize, String> {
     if iteration == 0 {
-        return Err("a fork starts again at iteration 1 or later (iteration 0 creates the first actions: start a new run with `learnact train` for that)".into());
+        return Err(
+            "a fork starts again at iteration 1 or later (iteration 0 creates the first actions: start a new run with `learnact train` for that)".into()
+        );
     }
     let previous = iteration - 1;
     let scored = |r: &EventRecord, i: u32| matches!(r.event, Event::CandidateScored { iteration, .. } if iteration == i);
@@ -47,7 +49,9 @@ pub fn cut_point(records: &[EventRecord], iteration: u32) -> Result<usize, Strin
             _ => None,
         });
         return Err(match reached.max() {
-            Some(m) => format!("the run has no iteration {iteration} to fork from: its last scored iteration is {m}, so it can be forked at iterations 1 to {}", m + 1),
+            Some(m) => {
+                format!("the run has no iteration {iteration} to fork from: its last scored iteration is {m}, so it can be forked at iterations 1 to {}", m + 1)
+            }
             None => format!("the run has no iteration {iteration} to fork from: it never finished scoring its first candidates"),
         });
     };
@@ -57,9 +61,13 @@ pub fn cut_point(records: &[EventRecord], iteration: u32) -> Result<usize, Strin
         Event::RunFinished { .. } => true,
         _ => false,
     };
-    let at = records.iter().enumerate().skip(last_scored + 1).find(|(_, r)| ends_choice(&r.event)).map(|(i, _)| i).ok_or_else(|| {
-        format!("the run stopped before it chose its library in iteration {previous}; resume it first, or fork at an earlier iteration")
-    })?;
+    let at = records
+        .iter()
+        .enumerate()
+        .skip(last_scored + 1)
+        .find(|(_, r)| ends_choice(&r.event))
+        .map(|(i, _)| i)
+        .ok_or_else(|| format!("the run stopped before it chose its library in iteration {previous}; resume it first, or fork at an earlier iteration"))?;
     // The note that learning stops belongs to the decision that follows it.
     let converged_note = matches!(records[at].event, Event::LearningConverged { .. }) && at > 0 && matches!(records[at - 1].event, Event::Notice { .. });
     Ok(if converged_note { at - 1 } else { at })
@@ -72,7 +80,9 @@ pub fn start(records: &[EventRecord], iteration: u32, train: &[String], code: Op
     let lost = || EngineError::Setup(format!("the fork's log does not show the library of iteration {previous}"));
     let adopted = |only: Option<u32>| {
         records.iter().rev().find_map(|r| match &r.event {
-            Event::LibraryAdopted { iteration, candidate, version, library, .. } if only.is_none_or(|i| i == *iteration) => Some((*candidate, *version, library.clone())),
+            Event::LibraryAdopted { iteration, candidate, version, library, .. } if only.is_none_or(|i| i == *iteration) => {
+                Some((*candidate, *version, library.clone()))
+            }
             _ => None,
         })
     };
@@ -106,8 +116,18 @@ fn episodes_of(records: &[EventRecord], iteration: u32, candidate: u32, library:
     let mut episodes: Vec<EpisodeRecord> = Vec::new();
     for r in records {
         match &r.event {
-            Event::EpisodeStarted { episode, iteration: i, candidate: Some(c), stage: Stage::Train, problem, goal, observation, .. } if *i == iteration && *c == candidate => {
-                episodes.push(EpisodeRecord { id: *episode, problem: problem.clone(), goal: goal.clone(), initial: observation.clone(), steps: vec![], success: false, progress: 0.0 });
+            Event::EpisodeStarted { episode, iteration: i, candidate: Some(c), stage: Stage::Train, problem, goal, observation, .. }
+                if *i == iteration && *c == candidate =>
+            {
+                episodes.push(EpisodeRecord {
+                    id: *episode,
+                    problem: problem.clone(),
+                    goal: goal.clone(),
+                    initial: observation.clone(),
+                    steps: vec![],
+                    success: false,
+                    progress: 0.0,
+                });
             }
             Event::EpisodeStep { episode, reply, action, observation, valid, substeps, error, .. } => {
                 let Some(e) = episodes.iter_mut().find(|e| e.id == *episode) else { continue };
@@ -162,7 +182,10 @@ mod tests {
     }
 
     fn library(name: &str) -> Library {
-        Library { actions: vec![LearnedAction { name: name.into(), source: format!("def {name}(x):\n    Pickup(x)\n"), description: "d".into(), notes: vec![] }], ..Library::default() }
+        Library {
+            actions: vec![LearnedAction { name: name.into(), source: format!("def {name}(x):\n    Pickup(x)\n"), description: "d".into(), notes: vec![] }],
+            ..Library::default()
+        }
     }
 
     /// Iteration 0 with two candidates (1 adopted), its error case, iteration 1 won by the incumbent.
@@ -174,7 +197,16 @@ mod tests {
             Event::PhaseStarted { iteration: 0, phase: Phase::Solve },
         ];
         for (id, c, problem) in [(10, 0, "p01"), (11, 1, "p02"), (12, 1, "p01")] {
-            events.push(Event::EpisodeStarted { episode: id, iteration: 0, candidate: Some(c), stage: Stage::Train, problem: problem.into(), goal: "g".into(), observation: "o".into(), max_steps: 5 });
+            events.push(Event::EpisodeStarted {
+                episode: id,
+                iteration: 0,
+                candidate: Some(c),
+                stage: Stage::Train,
+                problem: problem.into(),
+                goal: "g".into(),
+                observation: "o".into(),
+                max_steps: 5,
+            });
             events.push(Event::EpisodeStep {
                 episode: id,
                 step: 1,
@@ -186,7 +218,17 @@ mod tests {
                 substeps: vec![SubStep { action: "Pickup('x')".into(), observation: "no".into(), valid: false }],
                 error: None,
             });
-            events.push(Event::EpisodeStep { episode: id, step: 2, reply: "hm".into(), action: NO_ACTION.into(), observation: "write one".into(), valid: false, progress: 0.0, substeps: vec![], error: None });
+            events.push(Event::EpisodeStep {
+                episode: id,
+                step: 2,
+                reply: "hm".into(),
+                action: NO_ACTION.into(),
+                observation: "write one".into(),
+                valid: false,
+                progress: 0.0,
+                substeps: vec![],
+                error: None,
+            });
             events.push(Event::EpisodeFinished { episode: id, success: false, steps: 2, valid_steps: 0, progress: 0.0 });
         }
         events.extend([

@@ -43,7 +43,6 @@ struct LearnContext<'a> {
     substeps: &'a str,
 }
 
-
 /// Asks for code until it passes the checks (or the tries run out), feeding each failure back.
 async fn code_until_valid(
     ctx: &Context,
@@ -56,9 +55,8 @@ async fn code_until_valid(
 ) -> Result<Result<Vec<FunctionInfo>, String>, EngineError> {
     let mut last_error = String::new();
     for attempt in 0..ctx.settings.code_tries.max(1) {
-        let reply = ctx
-            .ask(ModelRole::Learner, purpose, &format!("{scope}/try/{attempt}"), messages.clone(), Some(ctx.settings.sample_temperature), sample)
-            .await?;
+        let reply =
+            ctx.ask(ModelRole::Learner, purpose, &format!("{scope}/try/{attempt}"), messages.clone(), Some(ctx.settings.sample_temperature), sample).await?;
         // A reply without code is fed back like any other failure: small models often answer
         // in prose first and write the code when told.
         let error = match extract(&reply) {
@@ -119,7 +117,12 @@ fn trajectory_text(episode: &EpisodeRecord, upto: usize, omit: usize) -> String 
 
 /// The ActionLearn prompt with as much of the trajectory as the learner's context window
 /// takes: the oldest steps go first, the failed step always stays.
-fn fit_trajectory(episode: &EpisodeRecord, upto: usize, budget: Option<PromptBudget>, prompt: impl Fn(&str) -> Result<Vec<Message>, EngineError>) -> Result<Vec<Message>, EngineError> {
+fn fit_trajectory(
+    episode: &EpisodeRecord,
+    upto: usize,
+    budget: Option<PromptBudget>,
+    prompt: impl Fn(&str) -> Result<Vec<Message>, EngineError>,
+) -> Result<Vec<Message>, EngineError> {
     let shown = episode.steps.len().min(upto + 1);
     let mut omit = 0;
     loop {
@@ -145,7 +148,14 @@ fn substeps_text(episode: &EpisodeRecord, case: &ErrorCase) -> String {
 }
 
 /// One ActionLearn proposal (sample `k`) for the error case.
-async fn propose(ctx: &Context, iteration: u32, k: u32, incumbent: &Library, episode: &EpisodeRecord, case: &ErrorCase) -> Result<Option<(ReviewRequest, Library)>, EngineError> {
+async fn propose(
+    ctx: &Context,
+    iteration: u32,
+    k: u32,
+    incumbent: &Library,
+    episode: &EpisodeRecord,
+    case: &ErrorCase,
+) -> Result<Option<(ReviewRequest, Library)>, EngineError> {
     let module = incumbent.module_source();
     let trajectory = trajectory_text(episode, case.step, 0);
     let substeps = substeps_text(episode, case);
@@ -168,9 +178,8 @@ async fn propose(ctx: &Context, iteration: u32, k: u32, incumbent: &Library, epi
     };
     let messages = fit_trajectory(episode, case.step, ctx.prompt_budget(ModelRole::Learner), prompt)?;
     let scope = format!("learn/{iteration}/{k}");
-    let first = ctx
-        .ask(ModelRole::Learner, &format!("learn #{k}"), &format!("{scope}/try/0"), messages.clone(), Some(ctx.settings.sample_temperature), k)
-        .await?;
+    let first =
+        ctx.ask(ModelRole::Learner, &format!("learn #{k}"), &format!("{scope}/try/0"), messages.clone(), Some(ctx.settings.sample_temperature), k).await?;
     // An answer that cannot be read is asked for again with the reason, up to the code tries,
     // as a failed code check is; the conversation that follows is the one that was read.
     let mut first = first;
@@ -180,16 +189,30 @@ async fn propose(ctx: &Context, iteration: u32, k: u32, incumbent: &Library, epi
         match parse_improvement(&first) {
             Ok(i) => break i,
             Err(reason) if tries < ctx.settings.code_tries.max(1) => {
-                let revise = render(Template::Revise, &ReviseContext { problem: &reason, kind: "improvement", name: "", action_example: &ctx.parts.action_example }).map_err(setup)?;
+                let revise =
+                    render(Template::Revise, &ReviseContext { problem: &reason, kind: "improvement", name: "", action_example: &ctx.parts.action_example })
+                        .map_err(setup)?;
                 messages.push(Message::assistant(first));
                 messages.push(Message::user(revise));
                 first = ctx
-                    .ask(ModelRole::Learner, &format!("learn #{k} again"), &format!("{scope}/read/{tries}"), messages.clone(), Some(ctx.settings.sample_temperature), k)
+                    .ask(
+                        ModelRole::Learner,
+                        &format!("learn #{k} again"),
+                        &format!("{scope}/read/{tries}"),
+                        messages.clone(),
+                        Some(ctx.settings.sample_temperature),
+                        k,
+                    )
                     .await?;
                 tries += 1;
             }
             Err(reason) => {
-                ctx.emit(Event::ProposalDiscarded { iteration, candidate: k, reason: format!("unreadable answer after {tries} tries: {reason}"), reply: first })?;
+                ctx.emit(Event::ProposalDiscarded {
+                    iteration,
+                    candidate: k,
+                    reason: format!("unreadable answer after {tries} tries: {reason}"),
+                    reply: first,
+                })?;
                 return Ok(None);
             }
         }
@@ -384,9 +407,7 @@ pub async fn learn(ctx: &Context) -> Result<Library, EngineError> {
     for iteration in first_iteration..=ctx.settings.iterations {
         let (episodes, library) = match carried.take() {
             Some(state) => state,
-            None => {
-                choose(ctx, iteration, &pool, &kinds, first_number, incumbent.as_ref(), &mut version).await?
-            }
+            None => choose(ctx, iteration, &pool, &kinds, first_number, incumbent.as_ref(), &mut version).await?,
         };
         first_number = 0;
         let failed = episodes.iter().filter(|e| !e.success).count();
@@ -441,7 +462,6 @@ pub async fn learn(ctx: &Context) -> Result<Library, EngineError> {
     }
     Ok(incumbent.unwrap_or_default())
 }
-
 
 /// Scores the pool and adopts the best candidate (asking the reviewer about it in `best` mode).
 /// Returns the adopted library's training episodes and the library.
@@ -521,7 +541,15 @@ mod tests {
             substeps: vec![],
             error: None,
         };
-        EpisodeRecord { id: 1, problem: "p".into(), goal: "The goal.".into(), initial: "The start.".into(), steps: (0..steps).map(step).collect(), success: false, progress: 0.0 }
+        EpisodeRecord {
+            id: 1,
+            problem: "p".into(),
+            goal: "The goal.".into(),
+            initial: "The start.".into(),
+            steps: (0..steps).map(step).collect(),
+            success: false,
+            progress: 0.0,
+        }
     }
 
     #[test]

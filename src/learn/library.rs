@@ -10,11 +10,11 @@ use futures_util::future::join_all;
 use serde::Serialize;
 
 use crate::agent::{render, Template};
-use crate::llm::Message;
-use crate::python::runtime::ActionRuntime;
-use crate::python::names::undefined_names;
-use crate::python::source::{analyze, FunctionInfo};
 use crate::env::parse_call;
+use crate::llm::Message;
+use crate::python::names::undefined_names;
+use crate::python::runtime::ActionRuntime;
+use crate::python::source::{analyze, FunctionInfo};
 use crate::run::events::{Event, LearnedAction, Library, ModelRole};
 
 use super::context::{stable_id, Context, EngineError};
@@ -179,8 +179,18 @@ pub(super) struct ReviseContext<'a> {
 }
 
 /// Asks once more after an unusable answer, with the reason. Returns the second answer.
-async fn ask_again(ctx: &Context, mut messages: Vec<Message>, first: String, problem: &str, kind: &str, name: &str, purpose: &str, scope: &str) -> Result<String, EngineError> {
-    let revise = render(Template::Revise, &ReviseContext { problem, kind, name, action_example: &ctx.parts.action_example }).map_err(|e| EngineError::Setup(e.to_string()))?;
+async fn ask_again(
+    ctx: &Context,
+    mut messages: Vec<Message>,
+    first: String,
+    problem: &str,
+    kind: &str,
+    name: &str,
+    purpose: &str,
+    scope: &str,
+) -> Result<String, EngineError> {
+    let revise = render(Template::Revise, &ReviseContext { problem, kind, name, action_example: &ctx.parts.action_example })
+        .map_err(|e| EngineError::Setup(e.to_string()))?;
     messages.push(Message::assistant(first));
     messages.push(Message::user(revise));
     ctx.ask(ModelRole::Learner, purpose, scope, messages, None, 0).await
@@ -223,7 +233,9 @@ pub async fn describe(ctx: &Context, mut library: Library) -> Result<Library, En
             if description_problem(&again).is_none() {
                 return Ok((i, clean_description(&again)));
             }
-            ctx.emit(Event::Notice { message: format!("the learner's description of {} was not usable twice ({problem}); learnact wrote one from the code", a.name) })?;
+            ctx.emit(Event::Notice {
+                message: format!("the learner's description of {} was not usable twice ({problem}); learnact wrote one from the code", a.name),
+            })?;
             Ok((i, description_from_code(a, basics)))
         }
     });

@@ -124,7 +124,8 @@ impl ReviewConfig {
         match value {
             None => Ok(ReviewConfig::default()),
             Some(v) => {
-                let config: ReviewConfig = v.clone().try_into().map_err(|e: toml::de::Error| format!("the [review] section of the configuration: {}", e.message()))?;
+                let config: ReviewConfig =
+                    v.clone().try_into().map_err(|e: toml::de::Error| format!("the [review] section of the configuration: {}", e.message()))?;
                 let mut names = std::collections::HashSet::new();
                 for rule in &config.rules {
                     if rule.name.trim().is_empty() {
@@ -185,7 +186,14 @@ mod tests {
     }
 
     fn gain_rule() -> ReviewRule {
-        ReviewRule { name: "gain".into(), decide: RuleDecision::Accept, kinds: vec![], min_mu_gain: Some(0.1), max_mu_gain: None, removes_functions: Some(false) }
+        ReviewRule {
+            name: "gain".into(),
+            decide: RuleDecision::Accept,
+            kinds: vec![],
+            min_mu_gain: Some(0.1),
+            max_mu_gain: None,
+            removes_functions: Some(false),
+        }
     }
 
     #[test]
@@ -204,7 +212,14 @@ mod tests {
 
     #[test]
     fn kinds_and_upper_bounds_narrow_a_rule() {
-        let rule = ReviewRule { name: "drop".into(), decide: RuleDecision::Reject, kinds: vec![ProposalKind::Update], min_mu_gain: None, max_mu_gain: Some(-0.2), removes_functions: None };
+        let rule = ReviewRule {
+            name: "drop".into(),
+            decide: RuleDecision::Reject,
+            kinds: vec![ProposalKind::Update],
+            min_mu_gain: None,
+            max_mu_gain: Some(-0.2),
+            removes_functions: None,
+        };
         assert!(rule.matches(&request(ProposalKind::Update, &["a"], &["a"], Some(0.5), Some(1.0))));
         assert!(!rule.matches(&request(ProposalKind::Plan, &["a"], &["a"], Some(0.5), Some(1.0))));
         assert!(!rule.matches(&request(ProposalKind::Update, &["a"], &["a"], Some(0.9), Some(1.0))));

@@ -208,7 +208,10 @@ mod tests {
     fn the_sentence_names_the_limit_and_the_flag() {
         let b = Budget { max_model_calls: Some(50), ..Budget::default() };
         let s = budget_sentence(BudgetLimit::ModelCalls, &b, &Spend { calls: 50, tokens: 1234, cost_usd: 0.0 });
-        assert_eq!(s, "the run reached its budget of 50 model calls (50 calls, 1234 tokens, $0.0000 spent); resume it with a larger --max-model-calls to go on");
+        assert_eq!(
+            s,
+            "the run reached its budget of 50 model calls (50 calls, 1234 tokens, $0.0000 spent); resume it with a larger --max-model-calls to go on"
+        );
         assert_eq!(Budget { max_cost_usd: Some(2.0), max_model_calls: Some(9), ..b }.summary(), "9 model calls, $2.00");
         let lower = Budget { max_tokens: Some(7), max_model_calls: Some(1), ..Budget::default() };
         assert_eq!(b.over(&lower), Budget { max_tokens: Some(7), max_model_calls: Some(50), max_cost_usd: None });

@@ -154,7 +154,12 @@ mod tests {
         {
             let mut c = ModelCache::open(&path).unwrap();
             assert!(c.get(&key(&m, &s, 0)).is_none());
-            c.put(&key(&m, &s, 0), Completion { text: "hi".into(), finish_reason: Some("stop".into()) }, Usage { prompt_tokens: 3, completion_tokens: 1, ..Usage::default() }).unwrap();
+            c.put(
+                &key(&m, &s, 0),
+                Completion { text: "hi".into(), finish_reason: Some("stop".into()) },
+                Usage { prompt_tokens: 3, completion_tokens: 1, ..Usage::default() },
+            )
+            .unwrap();
         }
         // A kill in the middle of writing the next record.
         std::fs::OpenOptions::new().append(true).open(&path).unwrap().write_all(b"{\"key\":\"abc\",\"mod").unwrap();

@@ -170,7 +170,9 @@ fn env_settings(provider: Provider, env: &dyn Fn(&str) -> Option<String>) -> Pro
             api_key: get("AZURE_OPENAI_API_KEY").map(ApiKey::new),
             api_version: get("OPENAI_API_VERSION"),
         },
-        Provider::OpenAi | Provider::Custom => ProviderSettings { base_url: get("OPENAI_BASE_URL"), api_key: get("OPENAI_API_KEY").map(ApiKey::new), api_version: None },
+        Provider::OpenAi | Provider::Custom => {
+            ProviderSettings { base_url: get("OPENAI_BASE_URL"), api_key: get("OPENAI_API_KEY").map(ApiKey::new), api_version: None }
+        }
         Provider::Ollama | Provider::Vllm | Provider::Scripted => ProviderSettings::default(),
     }
 }
@@ -198,7 +200,8 @@ pub fn resolve(flags: &ModelSettings, file_role: &ModelSettings, file: &FileConf
     let id = ModelId::parse(&model)?;
     let from_file = file.providers.get(provider_key(id.provider)).cloned().unwrap_or_default();
     let from_env = env_settings(id.provider, env);
-    let base_url = flags.base_url.clone().or(from_env.base_url).or(file_role.base_url.clone()).or(from_file.base_url).or_else(|| id.default_base_url().map(String::from));
+    let base_url =
+        flags.base_url.clone().or(from_env.base_url).or(file_role.base_url.clone()).or(from_file.base_url).or_else(|| id.default_base_url().map(String::from));
     let api_key = from_env.api_key.or(from_file.api_key);
     let api_version = from_env.api_version.or(from_file.api_version).or_else(|| (id.provider == Provider::Azure).then(|| "2024-06-01".to_string()));
     if matches!(id.provider, Provider::Azure | Provider::Custom) && base_url.is_none() {
@@ -272,7 +275,11 @@ api_key = "file-key"
 
     #[test]
     fn no_configuration_type_prints_a_key() {
-        let file = FileConfig::parse("[providers.openai]\napi_key = \"sk-file-secret\"\n[providers.azure]\napi_key = \"az-file-secret\"\nbase_url = \"https://x\"\n", "config.toml").unwrap();
+        let file = FileConfig::parse(
+            "[providers.openai]\napi_key = \"sk-file-secret\"\n[providers.azure]\napi_key = \"az-file-secret\"\nbase_url = \"https://x\"\n",
+            "config.toml",
+        )
+        .unwrap();
         let env = env_of(&[("OPENAI_API_KEY", "sk-env-secret"), ("AZURE_OPENAI_API_KEY", "az-env-secret"), ("AZURE_OPENAI_ENDPOINT", "https://x")]);
         let openai = resolve(&ModelSettings { model: Some("openai/gpt-4o".into()), ..Default::default() }, &file.agent, &file, &env).unwrap();
         let azure = resolve(&ModelSettings { model: Some("azure/dep".into()), ..Default::default() }, &file.agent, &file, &env).unwrap();

@@ -109,7 +109,8 @@ fn parse_retry_after(headers: &reqwest::header::HeaderMap) -> Option<Duration> {
 
 /// How a stream that a one-request-at-a-time server cut off for another request is reported.
 /// It is not retried here: the caller retries it with its endpoint's requests one at a time.
-pub const INTERRUPTED: &str = "the server closed the stream with no text and no finish reason, as a server that serves one request at a time does when another request arrives";
+pub const INTERRUPTED: &str =
+    "the server closed the stream with no text and no finish reason, as a server that serves one request at a time does when another request arrives";
 
 /// Accumulates the chunks of a streamed answer.
 #[derive(Default)]
@@ -280,9 +281,8 @@ impl OpenAiClient {
         let mut state = StreamState::default();
         let mut pending: Vec<u8> = Vec::new();
         loop {
-            let next = tokio::time::timeout(idle, stream.next())
-                .await
-                .map_err(|_| LlmError::Timeout(format!("the stream stalled for {} s", idle.as_secs_f64())))?;
+            let next =
+                tokio::time::timeout(idle, stream.next()).await.map_err(|_| LlmError::Timeout(format!("the stream stalled for {} s", idle.as_secs_f64())))?;
             let Some(chunk) = next else { break };
             pending.extend_from_slice(&chunk.map_err(classify)?);
             while let Some(i) = pending.iter().position(|&b| b == b'\n') {

@@ -17,7 +17,10 @@ use super::types::{ChatRequest, Completion, LlmError, Message, StreamEvent, Usag
 pub enum Backend {
     Http(OpenAiClient),
     /// The offline model, with an optional simulated latency per call (benchmarks, demos).
-    Scripted { model: ScriptedModel, latency: Duration },
+    Scripted {
+        model: ScriptedModel,
+        latency: Duration,
+    },
 }
 
 /// The answer to one sample of a request.
@@ -87,12 +90,7 @@ impl Model {
 
     /// Answers sample `sample` of `request` (request.n is ignored). Streamed text is passed to
     /// `on_delta` as it arrives; an answer from the cache is passed whole.
-    pub async fn sample(
-        &self,
-        request: &ChatRequest,
-        sample: u32,
-        on_delta: &mut (dyn FnMut(&str) + Send),
-    ) -> Result<SampleAnswer, LlmError> {
+    pub async fn sample(&self, request: &ChatRequest, sample: u32, on_delta: &mut (dyn FnMut(&str) + Send)) -> Result<SampleAnswer, LlmError> {
         let key = CallKey { model: &self.label, messages: &request.messages, sampling: &request.sampling, sample };
         if let Some(cache) = &self.cache {
             if let Some(hit) = cache.lock().expect("cache lock").get(&key) {
@@ -106,8 +104,7 @@ impl Model {
                 self.label
             )));
         }
-        let estimate: u64 = request.messages.iter().map(|m| estimate_tokens(&m.content)).sum::<u64>()
-            + u64::from(request.sampling.max_tokens.unwrap_or(256));
+        let estimate: u64 = request.messages.iter().map(|m| estimate_tokens(&m.content)).sum::<u64>() + u64::from(request.sampling.max_tokens.unwrap_or(256));
         let _permit = self.gate.enter(estimate).await.ok_or_else(|| LlmError::Config("the model is shut down".into()))?;
         let (completion, usage) = match &self.backend {
             Backend::Http(client) => {
@@ -179,11 +176,7 @@ mod tests {
     use crate::llm::types::{Message, Sampling};
 
     fn request(temperature: f32) -> ChatRequest {
-        ChatRequest {
-            messages: vec![Message::user("Could you help?")],
-            sampling: Sampling { temperature, ..Sampling::default() },
-            n: 1,
-        }
+        ChatRequest { messages: vec![Message::user("Could you help?")], sampling: Sampling { temperature, ..Sampling::default() }, n: 1 }
     }
 
     #[tokio::test]

@@ -53,9 +53,14 @@ pub struct BasicSignature {
 /// What the host answers when learned code calls a basic action.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum HostReply {
-    Done { observation: String, valid: bool },
+    Done {
+        observation: String,
+        valid: bool,
+    },
     /// Stop the call (the sub-step budget is spent, or the host gave up).
-    Abort { reason: String },
+    Abort {
+        reason: String,
+    },
 }
 
 /// How a call ended, as Python saw it.
@@ -111,10 +116,7 @@ impl Watchdog {
         let shared = Arc::new((Mutex::new(WatchState::default()), Condvar::new()));
         let generation = Arc::new(AtomicU64::new(0));
         let (s, g) = (shared.clone(), generation.clone());
-        std::thread::Builder::new()
-            .name("learnact-watchdog".into())
-            .spawn(move || watchdog_loop(s, g, tx, reason))
-            .expect("watchdog thread starts");
+        std::thread::Builder::new().name("learnact-watchdog".into()).spawn(move || watchdog_loop(s, g, tx, reason)).expect("watchdog thread starts");
         Watchdog { shared, generation }
     }
 
@@ -155,12 +157,7 @@ impl Watchdog {
     }
 }
 
-fn watchdog_loop(
-    shared: Arc<(Mutex<WatchState>, Condvar)>,
-    generation: Arc<AtomicU64>,
-    tx: UserSignalSender,
-    reason: Arc<Mutex<String>>,
-) {
+fn watchdog_loop(shared: Arc<(Mutex<WatchState>, Condvar)>, generation: Arc<AtomicU64>, tx: UserSignalSender, reason: Arc<Mutex<String>>) {
     let (lock, cv) = &*shared;
     let mut st = lock.lock().unwrap();
     loop {
@@ -199,8 +196,7 @@ fn watchdog_loop(
 }
 
 /// Builtins that learned code may not use (files, input, dynamic code, imports, the REPL).
-pub(crate) const REMOVED_BUILTINS: &[&str] =
-    &["open", "input", "eval", "exec", "compile", "__import__", "breakpoint", "help", "exit", "quit", "memoryview"];
+pub(crate) const REMOVED_BUILTINS: &[&str] = &["open", "input", "eval", "exec", "compile", "__import__", "breakpoint", "help", "exit", "quit", "memoryview"];
 
 /// Python run once when the interpreter starts: output capture and guarded attribute access.
 const PRELUDE: &str = include_str!("prelude.py");
@@ -292,10 +288,7 @@ fn to_value(vm: &VirtualMachine, obj: &PyObjectRef, depth: usize) -> PyResult<Va
         }
         return Ok(Value::Dict(items));
     }
-    Err(vm.new_type_error(format!(
-        "basic actions take strings, numbers, booleans, None, lists, tuples or dicts, not {}",
-        obj.class().name()
-    )))
+    Err(vm.new_type_error(format!("basic actions take strings, numbers, booleans, None, lists, tuples or dicts, not {}", obj.class().name())))
 }
 
 /// Limits on what learned code may pass to a basic action, so that it cannot make the host
@@ -413,8 +406,7 @@ impl Sandbox {
             prelude_scope.globals.set_item("_learnact_attr_ok", attr_ok.into(), vm)?;
             Ok((safe, snapshot, (native.into(), code)))
         });
-        let (safe_builtins, builtins_snapshot, basics) =
-            setup.map_err(|e| interp.enter(|vm| err_text(vm, &e).traceback))?;
+        let (safe_builtins, builtins_snapshot, basics) = setup.map_err(|e| interp.enter(|vm| err_text(vm, &e).traceback))?;
         Ok(Sandbox {
             interp,
             state,
@@ -482,9 +474,8 @@ impl Sandbox {
         let code = match self.call_cache.get(line) {
             Some(c) => c.clone(),
             None => {
-                let compiled = self.interp.enter(|vm| {
-                    vm.compile(line, Mode::Eval, "<action>".to_owned()).map_err(|e| err_text(vm, &vm.new_syntax_error(&e, Some(line))))
-                });
+                let compiled =
+                    self.interp.enter(|vm| vm.compile(line, Mode::Eval, "<action>".to_owned()).map_err(|e| err_text(vm, &vm.new_syntax_error(&e, Some(line)))));
                 match compiled {
                     Ok(c) => {
                         if self.call_cache.len() > 1024 {
@@ -567,7 +558,6 @@ impl Sandbox {
             }
         });
     }
-
 }
 
 impl Drop for Sandbox {

@@ -107,12 +107,7 @@ impl ActionRuntime {
         let module = analyze(source, &self.config.allowed_imports)?;
         if let Some(name) = module.names.iter().find(|n| self.env.basic_actions().iter().any(|b| &b.name == *n)) {
             let line = module.function(name).map(|f| f.line).unwrap_or(1);
-            return Err(SourceError {
-                kind: "NameError".into(),
-                line,
-                col: 1,
-                message: format!("'{name}' is a basic action and cannot be redefined"),
-            });
+            return Err(SourceError { kind: "NameError".into(), line, col: 1, message: format!("'{name}' is a basic action and cannot be redefined") });
         }
         if let Some(w) = self.worker.as_mut() {
             match w.load(&module.runnable) {
@@ -149,7 +144,12 @@ impl ActionRuntime {
     }
 
     fn worker_config(&self) -> WorkerConfig {
-        let exe = self.config.worker_exe.clone().or_else(|| std::env::var_os("LEARNACT_WORKER_EXE").map(PathBuf::from)).unwrap_or_else(|| std::env::current_exe().unwrap_or_else(|_| PathBuf::from("learnact")));
+        let exe = self
+            .config
+            .worker_exe
+            .clone()
+            .or_else(|| std::env::var_os("LEARNACT_WORKER_EXE").map(PathBuf::from))
+            .unwrap_or_else(|| std::env::current_exe().unwrap_or_else(|_| PathBuf::from("learnact")));
         WorkerConfig {
             exe,
             memory_mb: self.config.memory_mb,
@@ -303,11 +303,7 @@ impl ActionRuntime {
     /// The original harness: the last sub-step's text (or its Python-error message), the last
     /// good state appended to an error, and "does not change any state" when the text is as before.
     fn learnact_observation(&self, before: &str, substeps: &[SubStep], raised: bool) -> (String, bool) {
-        let mut state = if raised {
-            LEARNACT.python_error.clone()
-        } else {
-            self.env.observation().to_string()
-        };
+        let mut state = if raised { LEARNACT.python_error.clone() } else { self.env.observation().to_string() };
         if state.contains("not valid") {
             if let Some(good) = substeps.iter().rev().find(|s| !s.observation.contains("not valid")) {
                 state = format!("{state} {}", good.observation);
@@ -333,7 +329,8 @@ impl ActionRuntime {
             return (format!("{obs} Current state: {state}"), false);
         }
         if let Some(e) = error {
-            let done = if substeps.is_empty() { String::new() } else { format!(" after {} valid step{}", substeps.len(), if substeps.len() == 1 { "" } else { "s" }) };
+            let done =
+                if substeps.is_empty() { String::new() } else { format!(" after {} valid step{}", substeps.len(), if substeps.len() == 1 { "" } else { "s" }) };
             return (format!("{line} stopped with {e}{done}. Current state: {state}"), false);
         }
         if substeps.is_empty() {

@@ -97,13 +97,9 @@ mod imp {
 
     /// Namespace flags a thread must not ask for (the kernel refuses most of them together with
     /// CLONE_THREAD anyway; the filter does not rely on that).
-    const CLONE_NAMESPACES: u64 = (libc::CLONE_NEWNS
-        | libc::CLONE_NEWUTS
-        | libc::CLONE_NEWIPC
-        | libc::CLONE_NEWUSER
-        | libc::CLONE_NEWPID
-        | libc::CLONE_NEWNET
-        | libc::CLONE_NEWCGROUP) as u64;
+    const CLONE_NAMESPACES: u64 =
+        (libc::CLONE_NEWNS | libc::CLONE_NEWUTS | libc::CLONE_NEWIPC | libc::CLONE_NEWUSER | libc::CLONE_NEWPID | libc::CLONE_NEWNET | libc::CLONE_NEWCGROUP)
+            as u64;
 
     fn cond(arg: u8, op: SeccompCmpOp, value: u64) -> Result<SeccompCondition, String> {
         SeccompCondition::new(arg, SeccompCmpArgLen::Qword, op, value).map_err(|e| e.to_string())
@@ -131,8 +127,7 @@ mod imp {
 
     fn clone3_enosys() -> Result<BpfProgram, String> {
         let rules: BTreeMap<i64, Vec<SeccompRule>> = [(libc::SYS_clone3, vec![])].into_iter().collect();
-        let filter = SeccompFilter::new(rules, SeccompAction::Allow, SeccompAction::Errno(libc::ENOSYS as u32), arch()?)
-            .map_err(|e| e.to_string())?;
+        let filter = SeccompFilter::new(rules, SeccompAction::Allow, SeccompAction::Errno(libc::ENOSYS as u32), arch()?).map_err(|e| e.to_string())?;
         filter.try_into().map_err(|e: seccompiler::BackendError| e.to_string())
     }
 
@@ -150,8 +145,7 @@ mod imp {
         // Signals only to this process itself: `abort` after a failed allocation raises
         // SIGABRT with tgkill, which is how the parent learns the memory budget was hit.
         rules.insert(libc::SYS_tgkill, vec![rule(vec![cond(0, SeccompCmpOp::Eq, me)?])?]);
-        let filter = SeccompFilter::new(rules, SeccompAction::Errno(libc::EPERM as u32), SeccompAction::Allow, arch()?)
-            .map_err(|e| e.to_string())?;
+        let filter = SeccompFilter::new(rules, SeccompAction::Errno(libc::EPERM as u32), SeccompAction::Allow, arch()?).map_err(|e| e.to_string())?;
         filter.try_into().map_err(|e: seccompiler::BackendError| e.to_string())
     }
 }

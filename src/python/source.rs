@@ -71,9 +71,33 @@ const ALLOWED_DUNDERS: &[&str] = &["__name__", "__doc__", "__init__", "__str__",
 /// Attributes of frames, code objects, tracebacks and generators: they lead to other
 /// namespaces (`gen.gi_frame.f_back.f_globals`), so learned code may not touch them.
 const FRAME_ATTRIBUTES: &[&str] = &[
-    "gi_frame", "gi_code", "gi_yieldfrom", "gi_running", "cr_frame", "cr_code", "cr_await", "cr_origin", "ag_frame", "ag_code",
-    "ag_await", "f_back", "f_globals", "f_locals", "f_builtins", "f_code", "f_trace", "f_lasti", "tb_frame", "tb_next", "tb_lasti",
-    "co_code", "co_consts", "co_names", "co_varnames", "func_globals", "func_code",
+    "gi_frame",
+    "gi_code",
+    "gi_yieldfrom",
+    "gi_running",
+    "cr_frame",
+    "cr_code",
+    "cr_await",
+    "cr_origin",
+    "ag_frame",
+    "ag_code",
+    "ag_await",
+    "f_back",
+    "f_globals",
+    "f_locals",
+    "f_builtins",
+    "f_code",
+    "f_trace",
+    "f_lasti",
+    "tb_frame",
+    "tb_next",
+    "tb_lasti",
+    "co_code",
+    "co_consts",
+    "co_names",
+    "co_varnames",
+    "func_globals",
+    "func_code",
 ];
 
 /// Whether learned code may read or write this attribute name.
@@ -109,12 +133,7 @@ fn check_nesting(src: &str) -> Result<(), SourceError> {
                 depth += 1;
                 if depth > MAX_NESTING {
                     let (line, col) = line_col(src, i);
-                    return Err(SourceError {
-                        kind: "SyntaxError".into(),
-                        line,
-                        col,
-                        message: format!("brackets are nested more than {MAX_NESTING} deep"),
-                    });
+                    return Err(SourceError { kind: "SyntaxError".into(), line, col, message: format!("brackets are nested more than {MAX_NESTING} deep") });
                 }
             }
             ')' | ']' | '}' => depth = depth.saturating_sub(1),
@@ -228,8 +247,7 @@ pub fn analyze(src: &str, allowed_imports: &[String]) -> Result<LearnedModule, S
         });
     }
     check_nesting(src)?;
-    let parsed = rustpython_ruff_python_parser::parse_module(src)
-        .map_err(|e| error_at(src, e.location, "SyntaxError", e.error.to_string()))?;
+    let parsed = rustpython_ruff_python_parser::parse_module(src).map_err(|e| error_at(src, e.location, "SyntaxError", e.error.to_string()))?;
     let body = &parsed.syntax().body;
     let mut check = DunderCheck { src, error: None, depth: 0, nested: 0 };
     for stmt in body {

@@ -216,7 +216,11 @@ impl Worker {
             // A panic's own line says what happened; the "note: run with RUST_BACKTRACE" line
             // after it does not.
             let lines: Vec<&str> = err.lines().map(str::trim).filter(|l| !l.is_empty() && !l.starts_with("note: run with")).collect();
-            let said = lines.iter().position(|l| l.contains("panicked at")).map(|i| lines[i..].iter().take(2).copied().collect::<Vec<_>>().join(" ")).or_else(|| lines.last().map(|l| l.to_string()));
+            let said = lines
+                .iter()
+                .position(|l| l.contains("panicked at"))
+                .map(|i| lines[i..].iter().take(2).copied().collect::<Vec<_>>().join(" "))
+                .or_else(|| lines.last().map(|l| l.to_string()));
             WorkerError::Crashed(said.unwrap_or_else(|| "no message".into()).chars().take(300).collect())
         }
     }
@@ -256,12 +260,7 @@ impl Worker {
     }
 
     /// Runs one call; `host` performs the basic actions it asks for.
-    pub fn call(
-        &mut self,
-        line: &str,
-        budget: &Budget,
-        host: &mut dyn FnMut(&str, Vec<Value>) -> HostReply,
-    ) -> Result<CallReport, WorkerError> {
+    pub fn call(&mut self, line: &str, budget: &Budget, host: &mut dyn FnMut(&str, Vec<Value>) -> HostReply) -> Result<CallReport, WorkerError> {
         self.send(&ToWorker::Call { line: line.to_string(), budget: budget.clone() })?;
         let started = Instant::now();
         // Time spent in the host (the environment) does not count against the code.
@@ -444,4 +443,3 @@ fn serve() -> i32 {
         }
     }
 }
-

@@ -52,8 +52,10 @@ impl RunSummary {
     /// Reads a run directory: `run.toml`, `events.jsonl`, `results.json`.
     pub fn load(path: &Path, letter: &str) -> Result<RunSummary, CompareError> {
         let dir = RunDir::open(path)?;
-        let text = std::fs::read_to_string(dir.config_path()).map_err(|e| CompareError::Config { path: dir.config_path().display().to_string(), error: e.to_string() })?;
-        let table: toml::Table = toml::from_str(&text).map_err(|e| CompareError::Config { path: dir.config_path().display().to_string(), error: e.message().to_string() })?;
+        let text = std::fs::read_to_string(dir.config_path())
+            .map_err(|e| CompareError::Config { path: dir.config_path().display().to_string(), error: e.to_string() })?;
+        let table: toml::Table =
+            toml::from_str(&text).map_err(|e| CompareError::Config { path: dir.config_path().display().to_string(), error: e.message().to_string() })?;
         let mut settings = BTreeMap::new();
         flatten("", &toml::Value::Table(table.clone()), &mut settings);
         let get = |key: &str| settings.get(key).cloned().unwrap_or_default();
@@ -201,7 +203,11 @@ const IGNORED_SETTINGS: [&str; 1] = ["run_id"];
 /// Letters for runs: A…Z, then A1, B1, ….
 pub fn letter(i: usize) -> String {
     let c = (b'A' + (i % 26) as u8) as char;
-    if i < 26 { c.to_string() } else { format!("{c}{}", i / 26) }
+    if i < 26 {
+        c.to_string()
+    } else {
+        format!("{c}{}", i / 26)
+    }
 }
 
 impl Comparison {
@@ -256,14 +262,17 @@ impl Comparison {
             })
             .collect();
 
-        let test_sets: Vec<Vec<String>> = runs.iter().map(|r| {
-            let mut t = match &r.results {
-                Some(res) => res.problems.iter().map(|p| p.problem.clone()).collect(),
-                None => r.test.clone(),
-            };
-            t.sort();
-            t
-        }).collect();
+        let test_sets: Vec<Vec<String>> = runs
+            .iter()
+            .map(|r| {
+                let mut t = match &r.results {
+                    Some(res) => res.problems.iter().map(|p| p.problem.clone()).collect(),
+                    None => r.test.clone(),
+                };
+                t.sort();
+                t
+            })
+            .collect();
         let problems_note = (!test_sets.windows(2).all(|w| w[0] == w[1])).then(|| {
             let parts: Vec<String> = runs.iter().zip(&test_sets).map(|(r, t)| format!("{} {}", r.letter, t.len())).collect();
             format!(
@@ -364,10 +373,7 @@ impl Comparison {
         if self.problems.is_empty() {
             out.push_str("No run has test results yet.\n");
         } else {
-            out.push_str(&format!(
-                "Success (✔/✘) and progress per problem; ≠ marks the {} problem(s) where the runs differ.\n\n",
-                self.differing_problems()
-            ));
+            out.push_str(&format!("Success (✔/✘) and progress per problem; ≠ marks the {} problem(s) where the runs differ.\n\n", self.differing_problems()));
             out.push_str(&header_with("problem", true));
             for p in &self.problems {
                 out.push_str(&format!("| {} |", p.problem));
@@ -387,10 +393,7 @@ impl Comparison {
             for it in &self.iterations {
                 out.push_str(&format!("| {} |", it.iteration));
                 for p in &it.points {
-                    out.push_str(&format!(
-                        " {} |",
-                        p.map(|p| format!("{:.3} ({:.2} + {:.2})", p.mu, p.p_succ, p.p_stepacc)).unwrap_or_else(|| "–".into())
-                    ));
+                    out.push_str(&format!(" {} |", p.map(|p| format!("{:.3} ({:.2} + {:.2})", p.mu, p.p_succ, p.p_stepacc)).unwrap_or_else(|| "–".into())));
                 }
                 out.push('\n');
             }

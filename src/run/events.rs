@@ -173,7 +173,9 @@ pub enum ReviewDecision {
     Reject,
     /// Replace the proposal: for code proposals the Python source of all proposed functions, for
     /// a Plan the note's text.
-    Edit { text: String },
+    Edit {
+        text: String,
+    },
 }
 
 impl ReviewDecision {
@@ -275,8 +277,13 @@ pub enum Event {
         test: Vec<String>,
     },
     /// The process was restarted on this run; events before `seq` are from the earlier process.
-    RunResumed { from_seq: u64 },
-    PhaseStarted { iteration: u32, phase: Phase },
+    RunResumed {
+        from_seq: u64,
+    },
+    PhaseStarted {
+        iteration: u32,
+        phase: Phase,
+    },
     ModelCallStarted {
         call: u64,
         role: ModelRole,
@@ -286,7 +293,10 @@ pub enum Event {
     },
     /// A piece of a streamed reply. Live only: never written to the log (the finished call
     /// carries the whole text).
-    ModelToken { call: u64, text: String },
+    ModelToken {
+        call: u64,
+        text: String,
+    },
     ModelCallFinished {
         call: u64,
         text: String,
@@ -308,16 +318,40 @@ pub enum Event {
         #[serde(default, skip_serializing_if = "Option::is_none")]
         finish_reason: Option<String>,
     },
-    ModelCallFailed { call: u64, error: String },
+    ModelCallFailed {
+        call: u64,
+        error: String,
+    },
     /// A candidate library entered the pool of iteration `iteration`.
-    CandidateAdded { iteration: u32, candidate: u32, kind: ProposalKind, library: Library },
+    CandidateAdded {
+        iteration: u32,
+        candidate: u32,
+        kind: ProposalKind,
+        library: Library,
+    },
     /// A learner reply that could not be used (no code, no known format, code that never ran).
-    ProposalDiscarded { iteration: u32, candidate: u32, reason: String, reply: String },
-    ReviewRequested { review: u64, request: ReviewRequest },
-    ReviewDecided { review: u64, decision: ReviewDecision, reviewer: String },
+    ProposalDiscarded {
+        iteration: u32,
+        candidate: u32,
+        reason: String,
+        reply: String,
+    },
+    ReviewRequested {
+        review: u64,
+        request: ReviewRequest,
+    },
+    ReviewDecided {
+        review: u64,
+        decision: ReviewDecision,
+        reviewer: String,
+    },
     /// Nobody answered a review within `--review-timeout`; `outcome` is what happened then
     /// (`accepted`, `rejected`, or `paused`: still waiting for a person).
-    ReviewTimedOut { review: u64, waited_secs: u64, outcome: String },
+    ReviewTimedOut {
+        review: u64,
+        waited_secs: u64,
+        outcome: String,
+    },
     EpisodeStarted {
         episode: u64,
         iteration: u32,
@@ -345,10 +379,28 @@ pub enum Event {
         #[serde(default)]
         error: Option<String>,
     },
-    EpisodeFinished { episode: u64, success: bool, steps: u32, valid_steps: u32, progress: f64 },
-    CandidateScored { iteration: u32, candidate: u32, p_succ: f64, p_stepacc: f64, mu: f64 },
+    EpisodeFinished {
+        episode: u64,
+        success: bool,
+        steps: u32,
+        valid_steps: u32,
+        progress: f64,
+    },
+    CandidateScored {
+        iteration: u32,
+        candidate: u32,
+        p_succ: f64,
+        p_stepacc: f64,
+        mu: f64,
+    },
     /// The best candidate of an iteration, adopted as the action space.
-    LibraryAdopted { iteration: u32, candidate: u32, version: u32, mu: f64, library: Library },
+    LibraryAdopted {
+        iteration: u32,
+        candidate: u32,
+        version: u32,
+        mu: f64,
+        library: Library,
+    },
     ErrorCaseSelected {
         iteration: u32,
         episode: u64,
@@ -359,17 +411,31 @@ pub enum Event {
         info: String,
     },
     /// No training episode failed at a learned call: learning stops early.
-    LearningConverged { iteration: u32 },
+    LearningConverged {
+        iteration: u32,
+    },
     /// Free text worth showing (a retry, a skipped step).
-    Notice { message: String },
-    RunFinished { results: Results },
+    Notice {
+        message: String,
+    },
+    RunFinished {
+        results: Results,
+    },
     /// The run stopped on an error; it can be resumed.
-    RunFailed { error: String },
+    RunFailed {
+        error: String,
+    },
     /// The run's budget (logged when a run starts with one, and again whenever a resume
     /// changes it).
-    BudgetSet { budget: Budget },
+    BudgetSet {
+        budget: Budget,
+    },
     /// The run stopped at a limit of its budget; it can be resumed with a larger one.
-    BudgetReached { limit: BudgetLimit, budget: Budget, spent: Spend },
+    BudgetReached {
+        limit: BudgetLimit,
+        budget: Budget,
+        spent: Spend,
+    },
     /// This run is a fork: the events before this one are its parent's, up to the start of
     /// iteration `iteration`; what follows is the fork's own.
     RunForked {
@@ -398,11 +464,7 @@ mod tests {
 
     #[test]
     fn records_round_trip_as_flat_json() {
-        let record = EventRecord {
-            seq: 3,
-            time_ms: 1_700_000_000_000,
-            event: Event::PhaseStarted { iteration: 1, phase: Phase::Solve },
-        };
+        let record = EventRecord { seq: 3, time_ms: 1_700_000_000_000, event: Event::PhaseStarted { iteration: 1, phase: Phase::Solve } };
         let line = serde_json::to_string(&record).unwrap();
         assert_eq!(line, r#"{"seq":3,"time_ms":1700000000000,"type":"phase_started","iteration":1,"phase":"solve"}"#);
         let back: EventRecord = serde_json::from_str(&line).unwrap();

@@ -58,7 +58,12 @@ impl Svg {
         );
         let _ = write!(out, "\n<title>{}</title>\n", esc(title));
         let _ = write!(out, r#"<rect width="100%" height="100%" fill="white"/>"#);
-        let _ = write!(out, "\n<text class=\"title\" x=\"{}\" y=\"22\" text-anchor=\"middle\" font-size=\"15\" font-weight=\"bold\">{}</text>\n", WIDTH / 2.0, esc(title));
+        let _ = write!(
+            out,
+            "\n<text class=\"title\" x=\"{}\" y=\"22\" text-anchor=\"middle\" font-size=\"15\" font-weight=\"bold\">{}</text>\n",
+            WIDTH / 2.0,
+            esc(title)
+        );
         Svg { out }
     }
 
@@ -105,7 +110,11 @@ impl Frame {
         svg.line((self.left, self.top), (self.left, self.top + self.height), "#333333", "axis");
         svg.line((self.left, self.top + self.height), (self.left + self.width, self.top + self.height), "#333333", "axis");
         let (x, y) = (self.left - 42.0, self.top + self.height / 2.0);
-        let _ = writeln!(svg.out, r#"<text class="axis-label" x="{x:.1}" y="{y:.1}" text-anchor="middle" transform="rotate(-90 {x:.1} {y:.1})">{}</text>"#, esc(label));
+        let _ = writeln!(
+            svg.out,
+            r#"<text class="axis-label" x="{x:.1}" y="{y:.1}" text-anchor="middle" transform="rotate(-90 {x:.1} {y:.1})">{}</text>"#,
+            esc(label)
+        );
     }
 }
 
@@ -113,7 +122,12 @@ impl Frame {
 fn legend(svg: &mut Svg, y: f64, entries: &[(String, &str)]) {
     let mut x = 70.0;
     for (name, color) in entries {
-        let _ = writeln!(svg.out, r#"<g class="legend-entry" data-name="{}"><rect x="{x:.1}" y="{:.1}" width="12" height="12" fill="{color}"/>"#, esc(name), y - 10.0);
+        let _ = writeln!(
+            svg.out,
+            r#"<g class="legend-entry" data-name="{}"><rect x="{x:.1}" y="{:.1}" width="12" height="12" fill="{color}"/>"#,
+            esc(name),
+            y - 10.0
+        );
         svg.text(x + 16.0, y, "start", "legend", name);
         svg.raw("</g>");
         x += 28.0 + 7.0 * name.chars().count() as f64;
@@ -179,7 +193,8 @@ pub fn bench_svg(title: &str, cells: &[BenchCell]) -> String {
     let panel_h = 220.0;
     let height = 70.0 + 2.0 * (panel_h + 50.0) + 30.0;
     let mut svg = Svg::new(height, title);
-    let metrics: [(&str, &str, fn(&BenchCell) -> &[f64]); 2] = [("success", "success rate %", |c| &c.success), ("progress", "progress rate %", |c| &c.progress)];
+    let metrics: [(&str, &str, fn(&BenchCell) -> &[f64]); 2] =
+        [("success", "success rate %", |c| &c.success), ("progress", "progress rate %", |c| &c.progress)];
     for (k, (metric, label, values)) in metrics.iter().enumerate() {
         let frame = Frame { left: 70.0, top: 50.0 + k as f64 * (panel_h + 50.0), width: WIDTH - 100.0, height: panel_h, y_max: 1.0 };
         let _ = writeln!(svg.out, r#"<g class="panel" data-metric="{metric}">"#);

@@ -50,7 +50,10 @@ pub enum Ballot {
     Decided(FiledDecision),
     /// A file that is not a decision (written by hand, or damaged). It has been moved aside to
     /// `set_aside` so that a proper decision can still be filed.
-    Garbled { reason: String, set_aside: PathBuf },
+    Garbled {
+        reason: String,
+        set_aside: PathBuf,
+    },
 }
 
 #[derive(Debug, thiserror::Error)]

@@ -285,7 +285,9 @@ pub fn results_markdown(r: &Results) -> String {
         out.push_str("\n| phase | model calls | prompt tokens | completion tokens | cost (USD) |\n|---|---|---|---|---|\n");
         for u in &r.usage {
             let m = if u.counted_calls > 0 { "~" } else { "" };
-            out.push_str(&format!("| {:?} | {} | {m}{} | {m}{} | {m}{:.4} |\n", u.phase, u.calls, u.prompt_tokens, u.completion_tokens, u.cost_usd).to_lowercase());
+            out.push_str(
+                &format!("| {:?} | {} | {m}{} | {m}{} | {m}{:.4} |\n", u.phase, u.calls, u.prompt_tokens, u.completion_tokens, u.cost_usd).to_lowercase(),
+            );
         }
         let sum = |f: fn(&super::events::PhaseUsage) -> u64| r.usage.iter().map(f).sum::<u64>();
         let (calls, counted, estimated) = (sum(|u| u.calls), sum(|u| u.counted_calls), sum(|u| u.estimated_calls));
@@ -297,7 +299,9 @@ pub fn results_markdown(r: &Results) -> String {
             } else {
                 "with the model's tokenizer".to_string()
             };
-            out.push_str(&format!("\n~ counted, not reported: the server gave no token figures for {counted} of {calls} calls; they were counted here, {how}.\n"));
+            out.push_str(&format!(
+                "\n~ counted, not reported: the server gave no token figures for {counted} of {calls} calls; they were counted here, {how}.\n"
+            ));
         }
         let cached = sum(|u| u.cached_prompt_tokens);
         if cached > 0 {
@@ -336,9 +340,8 @@ fn civil_from_unix(secs: u64) -> (i64, u32, u32, u32, u32, u32) {
 
 /// The runs under `root`, newest first.
 pub fn list_runs(root: &Path) -> Vec<PathBuf> {
-    let mut runs: Vec<PathBuf> = fs::read_dir(root)
-        .map(|rd| rd.filter_map(|e| e.ok()).map(|e| e.path()).filter(|p| p.join("run.toml").is_file()).collect())
-        .unwrap_or_default();
+    let mut runs: Vec<PathBuf> =
+        fs::read_dir(root).map(|rd| rd.filter_map(|e| e.ok()).map(|e| e.path()).filter(|p| p.join("run.toml").is_file()).collect()).unwrap_or_default();
     runs.sort();
     runs.reverse();
     runs
@@ -404,7 +407,11 @@ mod tests {
     fn a_bad_line_in_the_middle_is_an_error() {
         let dir = temp("bad");
         let path = dir.join("events.jsonl");
-        fs::write(&path, "{\"seq\":0,\"time_ms\":1,\"type\":\"notice\",\"message\":\"a\"}\nnot json\n{\"seq\":1,\"time_ms\":1,\"type\":\"notice\",\"message\":\"b\"}\n").unwrap();
+        fs::write(
+            &path,
+            "{\"seq\":0,\"time_ms\":1,\"type\":\"notice\",\"message\":\"a\"}\nnot json\n{\"seq\":1,\"time_ms\":1,\"type\":\"notice\",\"message\":\"b\"}\n",
+        )
+        .unwrap();
         let err = read_log(&path).unwrap_err().to_string();
         assert!(err.contains("line 2"), "{err}");
     }
@@ -474,8 +481,24 @@ mod tests {
     #[test]
     fn counted_figures_are_marked_in_the_results() {
         use super::super::events::{Phase, PhaseUsage};
-        let told = PhaseUsage { phase: Phase::Create, calls: 2, prompt_tokens: 100, completion_tokens: 20, cost_usd: 0.01, cached_prompt_tokens: 64, ..PhaseUsage::default() };
-        let counted = PhaseUsage { phase: Phase::Solve, calls: 3, prompt_tokens: 300, completion_tokens: 9, counted_calls: 3, truncated_calls: 1, ..PhaseUsage::default() };
+        let told = PhaseUsage {
+            phase: Phase::Create,
+            calls: 2,
+            prompt_tokens: 100,
+            completion_tokens: 20,
+            cost_usd: 0.01,
+            cached_prompt_tokens: 64,
+            ..PhaseUsage::default()
+        };
+        let counted = PhaseUsage {
+            phase: Phase::Solve,
+            calls: 3,
+            prompt_tokens: 300,
+            completion_tokens: 9,
+            counted_calls: 3,
+            truncated_calls: 1,
+            ..PhaseUsage::default()
+        };
         let r = Results { usage: vec![told, counted], ..Results::default() };
         let md = results_markdown(&r);
         assert!(md.contains("| create | 2 | 100 | 20 | 0.0100 |") && md.contains("| solve | 3 | ~300 | ~9 | ~0.0000 |"), "{md}");

@@ -143,7 +143,9 @@ impl Transcript {
                     });
                 }
                 Event::ModelCallFinished { call, text, prompt_tokens: p, completion_tokens: c, cached: from_cache, .. } => {
-                    if let Some(Item::LearnerExchange { reply, cached, prompt_tokens, completion_tokens, .. }) = calls.get(call).and_then(|&i| t.items.get_mut(i)) {
+                    if let Some(Item::LearnerExchange { reply, cached, prompt_tokens, completion_tokens, .. }) =
+                        calls.get(call).and_then(|&i| t.items.get_mut(i))
+                    {
                         *reply = Some(text.clone());
                         *cached = *from_cache;
                         *prompt_tokens = *p;
@@ -206,7 +208,12 @@ impl Transcript {
                             out.push_str(&fenced("Reply", &s.reply));
                         }
                         for sub in &s.substeps {
-                            out.push_str(&format!("- sub-step `{}` {}: {}\n", sub.action.replace('`', "'"), if sub.valid { "✔" } else { "✘" }, one_line(&sub.observation)));
+                            out.push_str(&format!(
+                                "- sub-step `{}` {}: {}\n",
+                                sub.action.replace('`', "'"),
+                                if sub.valid { "✔" } else { "✘" },
+                                one_line(&sub.observation)
+                            ));
                         }
                         if !s.substeps.is_empty() {
                             out.push('\n');
@@ -279,34 +286,85 @@ mod tests {
 
     fn sample() -> Vec<EventRecord> {
         vec![
-            rec(0, Event::ModelCallStarted { call: 7, role: ModelRole::Learner, purpose: "create actions #0".into(), model: "scripted".into(), messages: vec![Message::system("sys"), Message::user("Write ```code```")] }),
-            rec(1, Event::ModelCallFinished { call: 7, text: "```python\ndef f(x):\n    Pickup(x)\n```".into(), prompt_tokens: 5, completion_tokens: 9, cost_usd: 0.0, cached: false, duration_ms: 1, usage_source: Default::default(), cached_prompt_tokens: 0, finish_reason: None }),
-            rec(2, Event::EpisodeStarted { episode: 3, iteration: 0, candidate: Some(0), stage: Stage::Train, problem: "p01".into(), goal: "b1 on b2".into(), observation: "b1 is clear.\nb2 is clear.".into(), max_steps: 5 }),
+            rec(
+                0,
+                Event::ModelCallStarted {
+                    call: 7,
+                    role: ModelRole::Learner,
+                    purpose: "create actions #0".into(),
+                    model: "scripted".into(),
+                    messages: vec![Message::system("sys"), Message::user("Write ```code```")],
+                },
+            ),
+            rec(
+                1,
+                Event::ModelCallFinished {
+                    call: 7,
+                    text: "```python\ndef f(x):\n    Pickup(x)\n```".into(),
+                    prompt_tokens: 5,
+                    completion_tokens: 9,
+                    cost_usd: 0.0,
+                    cached: false,
+                    duration_ms: 1,
+                    usage_source: Default::default(),
+                    cached_prompt_tokens: 0,
+                    finish_reason: None,
+                },
+            ),
+            rec(
+                2,
+                Event::EpisodeStarted {
+                    episode: 3,
+                    iteration: 0,
+                    candidate: Some(0),
+                    stage: Stage::Train,
+                    problem: "p01".into(),
+                    goal: "b1 on b2".into(),
+                    observation: "b1 is clear.\nb2 is clear.".into(),
+                    max_steps: 5,
+                },
+            ),
             rec(3, Event::ModelCallStarted { call: 8, role: ModelRole::Agent, purpose: "agent".into(), model: "scripted".into(), messages: vec![] }),
-            rec(4, Event::EpisodeStep {
-                episode: 3,
-                step: 1,
-                reply: "Action: f('b1')".into(),
-                action: "f('b1')".into(),
-                observation: "Nothing happens.".into(),
-                valid: false,
-                progress: 0.0,
-                substeps: vec![SubStep { action: "Pickup('b1')".into(), observation: "You cannot.".into(), valid: false }],
-                error: None,
-            }),
+            rec(
+                4,
+                Event::EpisodeStep {
+                    episode: 3,
+                    step: 1,
+                    reply: "Action: f('b1')".into(),
+                    action: "f('b1')".into(),
+                    observation: "Nothing happens.".into(),
+                    valid: false,
+                    progress: 0.0,
+                    substeps: vec![SubStep { action: "Pickup('b1')".into(), observation: "You cannot.".into(), valid: false }],
+                    error: None,
+                },
+            ),
             rec(5, Event::EpisodeFinished { episode: 3, success: false, steps: 1, valid_steps: 0, progress: 0.0 }),
-            rec(6, Event::ModelCallStarted { call: 9, role: ModelRole::Learner, purpose: "learn #0".into(), model: "scripted".into(), messages: vec![Message::user("why?")] }),
+            rec(
+                6,
+                Event::ModelCallStarted {
+                    call: 9,
+                    role: ModelRole::Learner,
+                    purpose: "learn #0".into(),
+                    model: "scripted".into(),
+                    messages: vec![Message::user("why?")],
+                },
+            ),
         ]
     }
 
     #[test]
     fn episodes_and_learner_exchanges_are_kept_in_order() {
         let t = Transcript::from_events(&sample());
-        let kinds: Vec<&str> = t.items.iter().map(|i| match i {
-            Item::Episode { .. } => "episode",
-            Item::LearnerExchange { .. } => "learner",
-            Item::Fork { .. } => "fork",
-        }).collect();
+        let kinds: Vec<&str> = t
+            .items
+            .iter()
+            .map(|i| match i {
+                Item::Episode { .. } => "episode",
+                Item::LearnerExchange { .. } => "learner",
+                Item::Fork { .. } => "fork",
+            })
+            .collect();
         assert_eq!(kinds, ["learner", "episode", "learner"], "agent calls are the episodes' steps, not exchanges");
         let md = t.to_markdown();
         assert_eq!(md.matches("\n## Episode ").count(), 1);

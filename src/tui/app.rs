@@ -32,7 +32,10 @@ pub enum Action {
     Engine(EventRecord),
     Review(ReviewTicket),
     /// The external editor returned for a review: the new text, or why it failed.
-    EditorDone { review: u64, result: Result<String, String> },
+    EditorDone {
+        review: u64,
+        result: Result<String, String>,
+    },
     /// The launcher failed on the home screen.
     LaunchFailed(String),
     /// A run was launched: switch to the live view with its validator.
@@ -46,7 +49,10 @@ pub enum Action {
     Status(String),
     /// A decision sent through the run directory was filed (`Ok(None)`), lost to one filed
     /// first (`Ok(Some(who))`), or could not be written.
-    DecisionFiled { review: u64, outcome: Result<Option<String>, String> },
+    DecisionFiled {
+        review: u64,
+        outcome: Result<Option<String>, String>,
+    },
 }
 
 /// Who answers the reviews this UI shows.
@@ -65,10 +71,16 @@ pub enum ReviewAccess {
 #[derive(Debug, Clone, PartialEq)]
 pub enum Effect {
     Quit,
-    OpenEditor { review: u64, seed: String },
+    OpenEditor {
+        review: u64,
+        seed: String,
+    },
     Launch(RunChoice),
     /// File a decision in the followed run's directory (review from another terminal).
-    FileDecision { review: u64, decision: ReviewDecision },
+    FileDecision {
+        review: u64,
+        decision: ReviewDecision,
+    },
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -84,8 +96,7 @@ pub enum Screen {
     Compare,
 }
 
-pub const RUN_SCREENS: [Screen; 6] =
-    [Screen::Episodes, Screen::Library, Screen::Candidates, Screen::ModelLog, Screen::Results, Screen::History];
+pub const RUN_SCREENS: [Screen; 6] = [Screen::Episodes, Screen::Library, Screen::Candidates, Screen::ModelLog, Screen::Results, Screen::History];
 
 impl Screen {
     pub fn title(self) -> &'static str {
@@ -275,7 +286,11 @@ impl App {
 
     /// The review shown in the overlay (front of the queue) when it is visible.
     pub fn active_review(&self) -> Option<&PendingReview> {
-        if self.review_visible { self.reviews.front() } else { None }
+        if self.review_visible {
+            self.reviews.front()
+        } else {
+            None
+        }
     }
 
     /// Apply one action; returns what the runtime must do.
@@ -564,7 +579,8 @@ impl App {
                     let seed = front.edited.clone().unwrap_or_else(|| edit_seed(&front.request));
                     self.note_input = Some(TextInput::new(seed.trim()));
                 } else {
-                    self.status = Some(format!("inline edit is for Plan notes; press {} to edit code in your editor", self.keymap.hint(Context::Review, Command::Edit)));
+                    self.status =
+                        Some(format!("inline edit is for Plan notes; press {} to edit code in your editor", self.keymap.hint(Context::Review, Command::Edit)));
                 }
             }
             Command::UndoEdit => front.undo_edit(),
@@ -842,9 +858,7 @@ impl App {
     pub fn call_matches(&self, i: usize, query: &str) -> bool {
         let q = query.to_lowercase();
         let Some(c) = self.run.calls.get(i) else { return false };
-        c.reply.to_lowercase().contains(&q)
-            || c.purpose.to_lowercase().contains(&q)
-            || c.messages.iter().any(|m| m.content.to_lowercase().contains(&q))
+        c.reply.to_lowercase().contains(&q) || c.purpose.to_lowercase().contains(&q) || c.messages.iter().any(|m| m.content.to_lowercase().contains(&q))
     }
 
     /// Move the model-log selection to the next (`dir` 1) or previous (-1) matching call;
@@ -872,7 +886,11 @@ impl App {
     /// The library version being viewed (index), if there is one.
     pub fn viewed_version(&self) -> Option<usize> {
         let n = self.run.versions.len();
-        if n == 0 { None } else { Some(self.views.version.unwrap_or(n - 1).min(n - 1)) }
+        if n == 0 {
+            None
+        } else {
+            Some(self.views.version.unwrap_or(n - 1).min(n - 1))
+        }
     }
 
     /// Entries of the library list: each function, then the usage example.

@@ -184,11 +184,16 @@ impl CompareScreen {
                 lines.push(Line::styled(format!(" … and {} more runs", c.runs.len() - i), t.muted()));
                 break;
             }
-            let rates = r.results.as_ref().map(|x| format!("{:.1}% / {:.1}%", 100.0 * x.success_rate, 100.0 * x.progress_rate)).unwrap_or_else(|| "no results".into());
-            let models = if r.agent_model == r.learner_model { r.agent_model.clone() } else { format!("agent {} · learner {}", r.agent_model, r.learner_model) };
+            let rates =
+                r.results.as_ref().map(|x| format!("{:.1}% / {:.1}%", 100.0 * x.success_rate, 100.0 * x.progress_rate)).unwrap_or_else(|| "no results".into());
+            let models =
+                if r.agent_model == r.learner_model { r.agent_model.clone() } else { format!("agent {} · learner {}", r.agent_model, r.learner_model) };
             // The directory's name last: it is the longest and the first to be clipped.
             let text = format!("{} · {models} · {rates} · {} · {}", r.method, r.status(), r.name());
-            lines.push(Line::from(vec![Span::styled(format!(" {:<2} ", r.letter), t.accent().add_modifier(Modifier::BOLD)), Span::raw(clip(&text, (area.width as usize).saturating_sub(4)))]));
+            lines.push(Line::from(vec![
+                Span::styled(format!(" {:<2} ", r.letter), t.accent().add_modifier(Modifier::BOLD)),
+                Span::raw(clip(&text, (area.width as usize).saturating_sub(4))),
+            ]));
         }
         frame.render_widget(Paragraph::new(lines), legend);
 
@@ -226,7 +231,10 @@ impl CompareScreen {
     }
 
     fn empty(&self, app: &App, frame: &mut Frame, area: Rect, title: &str, msg: &str, focused: bool) {
-        frame.render_widget(Paragraph::new(Line::styled(msg.to_string(), app.theme.muted())).wrap(Wrap { trim: true }).block(pane_block(app, title.to_string(), focused)), area);
+        frame.render_widget(
+            Paragraph::new(Line::styled(msg.to_string(), app.theme.muted())).wrap(Wrap { trim: true }).block(pane_block(app, title.to_string(), focused)),
+            area,
+        );
     }
 
     /// The selected row of a section's table of `rows` rows (none when it lacks focus).
@@ -245,7 +253,8 @@ impl CompareScreen {
         let t = &app.theme;
         let c = &self.comparison;
         let shown = self.problem_rows();
-        let title = format!(" Test problems · {} · ≠ {} differ{} ", c.problems.len(), c.differing_problems(), if self.only_differences { " · only ≠" } else { "" });
+        let title =
+            format!(" Test problems · {} · ≠ {} differ{} ", c.problems.len(), c.differing_problems(), if self.only_differences { " · only ≠" } else { "" });
         if shown.is_empty() {
             let msg = if c.problems.is_empty() { "No run has test results yet." } else { "The runs agree on every problem." };
             return self.empty(app, frame, area, &title, msg, focused);
@@ -271,7 +280,9 @@ impl CompareScreen {
         for (label, f) in [("success %", 0usize), ("progress %", 1)] {
             let mut cells = vec![Cell::from(label)];
             for r in &c.runs {
-                cells.push(Cell::from(r.results.as_ref().map(|x| format!("{:.1}", 100.0 * if f == 0 { x.success_rate } else { x.progress_rate })).unwrap_or_else(|| "–".into())));
+                cells.push(Cell::from(
+                    r.results.as_ref().map(|x| format!("{:.1}", 100.0 * if f == 0 { x.success_rate } else { x.progress_rate })).unwrap_or_else(|| "–".into()),
+                ));
             }
             cells.push(Cell::from(""));
             rows.push(Row::new(cells).style(t.title()));
@@ -354,7 +365,10 @@ impl CompareScreen {
             .map(|it| {
                 let mut cells = vec![Cell::from(it.iteration.to_string())];
                 cells.extend(it.points.iter().map(|p| match p {
-                    Some(p) => Cell::from(Line::from(vec![Span::styled(format!("{:.3}", p.mu), t.title()), Span::raw(format!(" ({:.2} + {:.2})", p.p_succ, p.p_stepacc))])),
+                    Some(p) => Cell::from(Line::from(vec![
+                        Span::styled(format!("{:.3}", p.mu), t.title()),
+                        Span::raw(format!(" ({:.2} + {:.2})", p.p_succ, p.p_stepacc)),
+                    ])),
                     None => Cell::from(Span::styled("–", t.muted())),
                 }));
                 Row::new(cells)

@@ -109,7 +109,11 @@ impl DiffDocument {
 
     /// How many rows the view has in a mode.
     pub fn len(&self, side_by_side: bool) -> usize {
-        if side_by_side { self.pairs.len() } else { self.rows.len() }
+        if side_by_side {
+            self.pairs.len()
+        } else {
+            self.rows.len()
+        }
     }
 
     /// "+12 −3"

@@ -88,11 +88,7 @@ impl Highlighter {
                     }
                 }
                 if let Ok(mut w) = self.warning.lock() {
-                    *w = Some(format!(
-                        "syntax theme `{}` not found (built in: {}); using ansi",
-                        self.theme_name,
-                        built_in_syntax_themes().join(", ")
-                    ));
+                    *w = Some(format!("syntax theme `{}` not found (built in: {}); using ansi", self.theme_name, built_in_syntax_themes().join(", ")));
                 }
                 ThemeSet::load_from_reader(&mut Cursor::new(ANSI_THEME)).ok().map(Arc::new)
             })

@@ -18,17 +18,8 @@ pub enum Field {
     Start,
 }
 
-pub const FIELDS: [Field; 9] = [
-    Field::Env,
-    Field::Method,
-    Field::AgentModel,
-    Field::LearnerModel,
-    Field::Samples,
-    Field::Iterations,
-    Field::Review,
-    Field::Seed,
-    Field::Start,
-];
+pub const FIELDS: [Field; 9] =
+    [Field::Env, Field::Method, Field::AgentModel, Field::LearnerModel, Field::Samples, Field::Iterations, Field::Review, Field::Seed, Field::Start];
 
 pub const REVIEW_MODES: [&str; 3] = ["auto", "each", "best"];
 

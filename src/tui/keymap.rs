@@ -125,7 +125,11 @@ impl Key {
             // itself already says it.
             KeyCode::Char(c) => {
                 mods.remove(KeyModifiers::SHIFT);
-                if mods.contains(KeyModifiers::CONTROL) { KeyCode::Char(c.to_ascii_lowercase()) } else { KeyCode::Char(c) }
+                if mods.contains(KeyModifiers::CONTROL) {
+                    KeyCode::Char(c.to_ascii_lowercase())
+                } else {
+                    KeyCode::Char(c)
+                }
             }
             KeyCode::BackTab => {
                 mods.remove(KeyModifiers::SHIFT);
@@ -186,9 +190,7 @@ impl Key {
                 "home" => KeyCode::Home,
                 "end" => KeyCode::End,
                 "insert" => KeyCode::Insert,
-                f if f.starts_with('f') && f[1..].parse::<u8>().is_ok_and(|n| (1..=24).contains(&n)) => {
-                    KeyCode::F(f[1..].parse().unwrap_or(1))
-                }
+                f if f.starts_with('f') && f[1..].parse::<u8>().is_ok_and(|n| (1..=24).contains(&n)) => KeyCode::F(f[1..].parse().unwrap_or(1)),
                 _ => return Err(format!("unknown key `{text}`")),
             },
         };
@@ -327,10 +329,7 @@ impl Keymap {
             for (i, a) in list.iter().enumerate() {
                 for b in &list[i + 1..] {
                     for k in a.keys.iter().filter(|k| b.keys.contains(k)) {
-                        warnings.push(format!(
-                            "keymap: `{k}` is bound to both `{:?}` and `{:?}` in [{:?}]; the first wins",
-                            a.command, b.command, ctx
-                        ));
+                        warnings.push(format!("keymap: `{k}` is bound to both `{:?}` and `{:?}` in [{:?}]; the first wins", a.command, b.command, ctx));
                     }
                 }
             }

@@ -56,12 +56,7 @@ pub fn library_text(lib: &Library) -> String {
 
 /// Names of functions that are new or changed in `proposed` compared with `current`.
 pub fn changed_functions(current: &Library, proposed: &Library) -> Vec<String> {
-    proposed
-        .actions
-        .iter()
-        .filter(|p| current.get(&p.name).is_none_or(|c| c != *p))
-        .map(|p| p.name.clone())
-        .collect()
+    proposed.actions.iter().filter(|p| current.get(&p.name).is_none_or(|c| c != *p)).map(|p| p.name.clone()).collect()
 }
 
 /// The text a person edits for a proposal: for a Plan the note, for code proposals the Python
@@ -142,18 +137,9 @@ pub fn apply_edit(req: &ReviewRequest, text: &str) -> Library {
         }
         return lib;
     }
-    let mut lib = if req.kind == ProposalKind::Creation {
-        Library { actions: Vec::new(), ..req.proposed.clone() }
-    } else {
-        req.current.clone()
-    };
+    let mut lib = if req.kind == ProposalKind::Creation { Library { actions: Vec::new(), ..req.proposed.clone() } } else { req.current.clone() };
     for (name, source) in split_functions(text) {
-        let description = req
-            .proposed
-            .get(&name)
-            .or_else(|| req.current.get(&name))
-            .map(|a| a.description.clone())
-            .unwrap_or_default();
+        let description = req.proposed.get(&name).or_else(|| req.current.get(&name)).map(|a| a.description.clone()).unwrap_or_default();
         let notes = req.current.get(&name).map(|a| a.notes.clone()).unwrap_or_default();
         match lib.actions.iter_mut().find(|a| a.name == name) {
             Some(a) => a.source = source,

@@ -10,9 +10,7 @@ use std::collections::HashMap;
 
 use crate::llm::budget::{budget_sentence, Budget, Spend};
 use crate::llm::types::{Message, UsageSource};
-use crate::run::events::{
-    Event, EventRecord, Library, ModelRole, Phase, ProposalKind, ReviewDecision, ReviewRequest, Results, Stage, SubStep,
-};
+use crate::run::events::{Event, EventRecord, Library, ModelRole, Phase, ProposalKind, Results, ReviewDecision, ReviewRequest, Stage, SubStep};
 
 /// Header facts from `RunStarted`.
 #[derive(Debug, Clone, Default)]
@@ -131,11 +129,7 @@ impl Episode {
         if n == 0 {
             return None;
         }
-        let valid = if self.status == EpisodeStatus::Running {
-            self.steps.iter().filter(|s| s.valid).count() as u32
-        } else {
-            self.valid_steps
-        };
+        let valid = if self.status == EpisodeStatus::Running { self.steps.iter().filter(|s| s.valid).count() as u32 } else { self.valid_steps };
         Some(valid as f64 / n as f64)
     }
     /// The step to highlight as "the" failure: the selected error case, else the first invalid step.
@@ -314,21 +308,7 @@ impl RunState {
             self.last_event_ms = t;
         }
         match &record.event {
-            Event::RunStarted {
-                schema,
-                run_id,
-                env,
-                method,
-                preset,
-                agent_model,
-                learner_model,
-                samples,
-                iterations,
-                seed,
-                review,
-                train,
-                test,
-            } => {
+            Event::RunStarted { schema, run_id, env, method, preset, agent_model, learner_model, samples, iterations, seed, review, train, test } => {
                 self.schema = Some(*schema);
                 self.started_ms.get_or_insert(t);
                 self.status = RunStatus::Running;
@@ -403,7 +383,18 @@ impl RunState {
                     }
                 }
             }
-            Event::ModelCallFinished { call, text, prompt_tokens, completion_tokens, cost_usd, cached, duration_ms, usage_source, cached_prompt_tokens, finish_reason } => {
+            Event::ModelCallFinished {
+                call,
+                text,
+                prompt_tokens,
+                completion_tokens,
+                cost_usd,
+                cached,
+                duration_ms,
+                usage_source,
+                cached_prompt_tokens,
+                finish_reason,
+            } => {
                 self.prompt_tokens += prompt_tokens;
                 self.completion_tokens += completion_tokens;
                 self.cost_usd += cost_usd;
@@ -525,13 +516,7 @@ impl RunState {
                 for c in self.candidates.iter_mut().filter(|c| c.iteration == *iteration) {
                     c.adopted = c.candidate == *candidate;
                 }
-                self.versions.push(LibraryVersion {
-                    version: *version,
-                    iteration: *iteration,
-                    candidate: *candidate,
-                    mu: *mu,
-                    library: library.clone(),
-                });
+                self.versions.push(LibraryVersion { version: *version, iteration: *iteration, candidate: *candidate, mu: *mu, library: library.clone() });
                 self.push_history(
                     t,
                     HistoryKind::Adopted,
@@ -544,7 +529,11 @@ impl RunState {
                     let idx = e.steps.iter().position(|s| s.step == *step).unwrap_or(*step as usize);
                     e.error_case = Some((idx.min(e.steps.len().saturating_sub(1)), *substep));
                 }
-                self.push_history(t, HistoryKind::ErrorCase, format!("iteration {iteration}: error case in episode {episode} step {step} ({function}): {info}"));
+                self.push_history(
+                    t,
+                    HistoryKind::ErrorCase,
+                    format!("iteration {iteration}: error case in episode {episode} step {step} ({function}): {info}"),
+                );
             }
             Event::LearningConverged { iteration } => {
                 self.converged = true;
@@ -588,7 +577,9 @@ impl RunState {
                 self.push_history(
                     t,
                     HistoryKind::Fork,
-                    format!("⑂ forked from {parent_run_id} at iteration {iteration}: the {parent_events} events above are the parent's, what follows is this run's"),
+                    format!(
+                        "⑂ forked from {parent_run_id} at iteration {iteration}: the {parent_events} events above are the parent's, what follows is this run's"
+                    ),
                 );
             }
         }
@@ -604,8 +595,7 @@ impl RunState {
     ///
     /// With one episode at a time (the engine's default) rule 1 alone decides.
     fn assign_agent_call(&self, messages: &[Message]) -> Option<u64> {
-        let open: Vec<&Episode> =
-            self.episodes.iter().filter(|e| e.status == EpisodeStatus::Running && e.live_call.is_none()).collect();
+        let open: Vec<&Episode> = self.episodes.iter().filter(|e| e.status == EpisodeStatus::Running && e.live_call.is_none()).collect();
         if open.len() <= 1 {
             return open.first().map(|e| e.id);
         }

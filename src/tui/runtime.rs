@@ -124,7 +124,8 @@ async fn event_loop(app: &mut App, sources: &mut Sources, guard: &mut TerminalGu
                     // reading stdin and steals the editor's keys.
                     drop(input.take());
                     guard.suspend();
-                    let suffix = if app.reviews.iter().any(|r| r.review == review && r.request.kind == crate::run::events::ProposalKind::Plan) { ".txt" } else { ".py" };
+                    let suffix =
+                        if app.reviews.iter().any(|r| r.review == review && r.request.kind == crate::run::events::ProposalKind::Plan) { ".txt" } else { ".py" };
                     let result = tokio::task::spawn_blocking(move || editor::edit_text(&seed, suffix))
                         .await
                         .unwrap_or_else(|e| Err(format!("the editor task failed: {e}")));
@@ -152,7 +153,9 @@ async fn event_loop(app: &mut App, sources: &mut Sources, guard: &mut TerminalGu
                             app.handle(Action::Launched(live.validate_edit));
                             app.handle(Action::Tick(now_ms()));
                         }
-                        Err(e) => { app.handle(Action::LaunchFailed(format!("{e:#}"))); }
+                        Err(e) => {
+                            app.handle(Action::LaunchFailed(format!("{e:#}")));
+                        }
                     }
                 }
             }

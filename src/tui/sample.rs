@@ -81,7 +81,8 @@ impl Script {
     ) -> u64 {
         let episode = self.next_episode;
         self.next_episode += 1;
-        let observation = "You are in the middle of a room. Looking quickly around you, you see a countertop 1, a fridge 1, a cabinet 1, a microwave 1 and a sinkbasin 1.";
+        let observation =
+            "You are in the middle of a room. Looking quickly around you, you see a countertop 1, a fridge 1, a cabinet 1, a microwave 1 and a sinkbasin 1.";
         self.push(Event::EpisodeStarted {
             episode,
             iteration,
@@ -115,13 +116,7 @@ impl Script {
             });
             last_obs = obs.to_string();
         }
-        self.push(Event::EpisodeFinished {
-            episode,
-            success,
-            steps: steps.len() as u32,
-            valid_steps,
-            progress: if success { 1.0 } else { 0.5 },
-        });
+        self.push(Event::EpisodeFinished { episode, success, steps: steps.len() as u32, valid_steps, progress: if success { 1.0 } else { 0.5 } });
         episode
     }
 }
@@ -169,7 +164,8 @@ pub fn library_v0() -> Library {
             action("put_in", PUT_IN_V0, "Carry the held object to a receptacle and put it there.", &[]),
             action("cool_with_fridge", COOL, "Cool the held object with fridge 1.", &[]),
         ],
-        usage: "> find_and_take('apple 1', ['countertop 1', 'fridge 1'])\nYou pick up the apple 1 from the countertop 1.\n> put_in('apple 1', 'cabinet 1')".into(),
+        usage: "> find_and_take('apple 1', ['countertop 1', 'fridge 1'])\nYou pick up the apple 1 from the countertop 1.\n> put_in('apple 1', 'cabinet 1')"
+            .into(),
         policy: vec![],
     }
 }
@@ -231,15 +227,31 @@ fn good_steps() -> Vec<SampleStep> {
             "find_and_take('apple 1', ['countertop 1', 'fridge 1'])",
             "You pick up the apple 1 from the countertop 1.",
             true,
-            vec![sub("goto('countertop 1')", "You arrive at countertop 1. On the countertop 1, you see a apple 1.", true), sub("take('apple 1', 'countertop 1')", "You pick up the apple 1 from the countertop 1.", true)],
+            vec![
+                sub("goto('countertop 1')", "You arrive at countertop 1. On the countertop 1, you see a apple 1.", true),
+                sub("take('apple 1', 'countertop 1')", "You pick up the apple 1 from the countertop 1.", true),
+            ],
             None,
         ),
-        ("cool_with_fridge('apple 1')", "You cool the apple 1 using the fridge 1.", true, vec![sub("goto('fridge 1')", "You arrive at fridge 1.", true), sub("cool('apple 1', 'fridge 1')", "You cool the apple 1 using the fridge 1.", true)], None),
+        (
+            "cool_with_fridge('apple 1')",
+            "You cool the apple 1 using the fridge 1.",
+            true,
+            vec![
+                sub("goto('fridge 1')", "You arrive at fridge 1.", true),
+                sub("cool('apple 1', 'fridge 1')", "You cool the apple 1 using the fridge 1.", true),
+            ],
+            None,
+        ),
         (
             "put_in('apple 1', 'cabinet 1')",
             "You put the apple 1 in/on the cabinet 1.",
             true,
-            vec![sub("goto('cabinet 1')", "You arrive at cabinet 1. The cabinet 1 is closed.", true), sub("open_receptacle('cabinet 1')", "You open the cabinet 1.", true), sub("put('apple 1', 'cabinet 1')", "You put the apple 1 in/on the cabinet 1.", true)],
+            vec![
+                sub("goto('cabinet 1')", "You arrive at cabinet 1. The cabinet 1 is closed.", true),
+                sub("open_receptacle('cabinet 1')", "You open the cabinet 1.", true),
+                sub("put('apple 1', 'cabinet 1')", "You put the apple 1 in/on the cabinet 1.", true),
+            ],
             None,
         ),
     ]
@@ -251,7 +263,10 @@ fn failing_steps() -> Vec<SampleStep> {
         "put_in('apple 1', 'cabinet 1')",
         "Nothing happens.",
         false,
-        vec![sub("goto('cabinet 1')", "You arrive at cabinet 1. The cabinet 1 is closed.", true), sub("put('apple 1', 'cabinet 1')", "Nothing happens.", false)],
+        vec![
+            sub("goto('cabinet 1')", "You arrive at cabinet 1. The cabinet 1 is closed.", true),
+            sub("put('apple 1', 'cabinet 1')", "Nothing happens.", false),
+        ],
         None,
     );
     steps.push(("look()", "You are facing the cabinet 1. The cabinet 1 is closed.", true, vec![], None));
@@ -281,7 +296,12 @@ pub fn sample_events() -> Vec<EventRecord> {
     s.call(ModelRole::Learner, "create actions", "Write Python functions over goto, take, put, open_receptacle, cool.", &library_v0().module_source());
     s.push(Event::CandidateAdded { iteration: 0, candidate: 0, kind: ProposalKind::Creation, library: library_v0() });
     s.push(Event::PhaseStarted { iteration: 0, phase: Phase::Describe });
-    s.call(ModelRole::Learner, "describe put_in", "Describe put_in: when to use it, preconditions, effects.", "Carry the held object to a receptacle and put it there.");
+    s.call(
+        ModelRole::Learner,
+        "describe put_in",
+        "Describe put_in: when to use it, preconditions, effects.",
+        "Carry the held object to a receptacle and put it there.",
+    );
     s.push(Event::PhaseStarted { iteration: 0, phase: Phase::Solve });
     let e1 = s.episode(0, Some(0), Stage::Train, "cool-1", &failing_steps(), false);
     s.episode(0, Some(0), Stage::Train, "cool-2", &good_steps(), true);
@@ -289,13 +309,30 @@ pub fn sample_events() -> Vec<EventRecord> {
     s.push(Event::LibraryAdopted { iteration: 0, candidate: 0, version: 0, mu: 1.357, library: library_v0() });
     // Iteration 1: learn from the failed put_in.
     s.push(Event::PhaseStarted { iteration: 1, phase: Phase::Learn });
-    s.push(Event::ErrorCaseSelected { iteration: 1, episode: e1, step: 3, substep: Some(1), function: "put_in".into(), info: "put('apple 1', 'cabinet 1'): Nothing happens (the cabinet is closed)".into() });
-    s.call(ModelRole::Learner, "action learn", "The function put_in failed at sub-step 2. Failed reason / Improve / Content / Test case.", "Failed reason: the cabinet was closed.\nImprove: Update: put_in\nContent:\n```python\n".to_string().as_str());
+    s.push(Event::ErrorCaseSelected {
+        iteration: 1,
+        episode: e1,
+        step: 3,
+        substep: Some(1),
+        function: "put_in".into(),
+        info: "put('apple 1', 'cabinet 1'): Nothing happens (the cabinet is closed)".into(),
+    });
+    s.call(
+        ModelRole::Learner,
+        "action learn",
+        "The function put_in failed at sub-step 2. Failed reason / Improve / Content / Test case.",
+        "Failed reason: the cabinet was closed.\nImprove: Update: put_in\nContent:\n```python\n".to_string().as_str(),
+    );
     s.push(Event::ReviewRequested { review: 1, request: update_request() });
     s.push(Event::ReviewDecided { review: 1, decision: ReviewDecision::Accept, reviewer: "auto".into() });
     s.push(Event::CandidateAdded { iteration: 1, candidate: 0, kind: ProposalKind::Update, library: library_v1() });
     s.push(Event::CandidateAdded { iteration: 1, candidate: 1, kind: ProposalKind::Incumbent, library: library_v0() });
-    s.push(Event::ProposalDiscarded { iteration: 1, candidate: 2, reason: "the reply had no Python code".into(), reply: "I think the agent should try harder.".into() });
+    s.push(Event::ProposalDiscarded {
+        iteration: 1,
+        candidate: 2,
+        reason: "the reply had no Python code".into(),
+        reply: "I think the agent should try harder.".into(),
+    });
     s.push(Event::PhaseStarted { iteration: 1, phase: Phase::Solve });
     s.episode(1, Some(0), Stage::Train, "cool-1", &good_steps(), true);
     s.episode(1, Some(0), Stage::Train, "cool-2", &good_steps(), true);
@@ -353,7 +390,17 @@ pub fn live_events() -> Vec<EventRecord> {
     let (a, o, v, subs, _) = &steps[0];
     let call = s.start_call(ModelRole::Agent, "act", "Observation: You are in the middle of a room.\n>");
     s.finish_call(call, &format!("Action: {a}"));
-    s.push(Event::EpisodeStep { episode: 100, step: 1, reply: format!("Action: {a}"), action: a.to_string(), observation: o.to_string(), valid: *v, progress: 0.33, substeps: subs.clone(), error: None });
+    s.push(Event::EpisodeStep {
+        episode: 100,
+        step: 1,
+        reply: format!("Action: {a}"),
+        action: a.to_string(),
+        observation: o.to_string(),
+        valid: *v,
+        progress: 0.33,
+        substeps: subs.clone(),
+        error: None,
+    });
     let call = s.start_call(ModelRole::Agent, "act", "Observation: You pick up the apple 1 from the countertop 1.\n>");
     for piece in ["Think: the apple ", "must be cooled ", "before it goes in the cabinet.\nAction: cool_with"] {
         s.push(Event::ModelToken { call, text: piece.into() });
@@ -385,7 +432,11 @@ pub fn long_trajectory(n: u32) -> Vec<EventRecord> {
             observation: format!("You arrive at room {i}. On the floor you see a rug {i}, a lamp 2 and a very long list of other objects that wraps."),
             valid: i % 97 != 0,
             progress: i as f64 / n as f64,
-            substeps: if learned { vec![sub("goto('drawer 1')", "You arrive at drawer 1.", true), sub("take('key', 'drawer 1')", "Nothing happens.", false)] } else { vec![] },
+            substeps: if learned {
+                vec![sub("goto('drawer 1')", "You arrive at drawer 1.", true), sub("take('key', 'drawer 1')", "Nothing happens.", false)]
+            } else {
+                vec![]
+            },
             error: None,
         });
     }
@@ -420,9 +471,21 @@ pub fn comparison() -> crate::run::compare::Comparison {
             _ => None,
         })
         .expect("the sample run finishes");
-    let usage = |phase: Phase, calls: u64, prompt: u64, completion: u64| PhaseUsage { phase, calls, prompt_tokens: prompt, completion_tokens: completion, ..PhaseUsage::default() };
+    let usage = |phase: Phase, calls: u64, prompt: u64, completion: u64| PhaseUsage {
+        phase,
+        calls,
+        prompt_tokens: prompt,
+        completion_tokens: completion,
+        ..PhaseUsage::default()
+    };
     let results_a = Results {
-        usage: vec![usage(Phase::Create, 4, 3_200, 900), usage(Phase::Describe, 6, 2_400, 600), usage(Phase::Solve, 48, 30_500, 700), usage(Phase::Learn, 4, 5_100, 1_300), usage(Phase::Test, 12, 9_000, 180)],
+        usage: vec![
+            usage(Phase::Create, 4, 3_200, 900),
+            usage(Phase::Describe, 6, 2_400, 600),
+            usage(Phase::Solve, 48, 30_500, 700),
+            usage(Phase::Learn, 4, 5_100, 1_300),
+            usage(Phase::Test, 12, 9_000, 180),
+        ],
         ..results_a
     };
     let results_b = Results {
@@ -439,10 +502,17 @@ pub fn comparison() -> crate::run::compare::Comparison {
         ..results_a.clone()
     };
     let settings = |method: &str, samples: &str| -> std::collections::BTreeMap<String, String> {
-        [("env", "alfworld-cool"), ("method", method), ("samples", samples), ("iterations", "2"), ("agent.model", "scripted"), ("test", "cool-3, cool-4, cool-5")]
-            .into_iter()
-            .map(|(k, v)| (k.to_string(), v.to_string()))
-            .collect()
+        [
+            ("env", "alfworld-cool"),
+            ("method", method),
+            ("samples", samples),
+            ("iterations", "2"),
+            ("agent.model", "scripted"),
+            ("test", "cool-3, cool-4, cool-5"),
+        ]
+        .into_iter()
+        .map(|(k, v)| (k.to_string(), v.to_string()))
+        .collect()
     };
     let summary = |dir: &str, letter: &str, method: &str, samples: &str, results: Results, library: Library, records: &[EventRecord]| RunSummary {
         dir: std::path::PathBuf::from(format!("runs/{dir}")),

@@ -182,7 +182,13 @@ fn snapshot_history_of_a_fork_stopped_at_its_budget() {
     let budget = Budget { max_model_calls: Some(40), max_cost_usd: Some(1.5), ..Budget::default() };
     let t = events[at - 1].time_ms;
     let extra = [
-        Event::RunForked { parent: "runs/parent".into(), parent_run_id: "20261212-alfworld-cool".into(), iteration: 1, parent_events: at as u64, library: Some("fork-library.py".into()) },
+        Event::RunForked {
+            parent: "runs/parent".into(),
+            parent_run_id: "20261212-alfworld-cool".into(),
+            iteration: 1,
+            parent_events: at as u64,
+            library: Some("fork-library.py".into()),
+        },
         Event::BudgetSet { budget },
     ];
     for (i, e) in extra.into_iter().enumerate() {
@@ -190,7 +196,11 @@ fn snapshot_history_of_a_fork_stopped_at_its_budget() {
     }
     events.retain(|r| !matches!(r.event, Event::RunFinished { .. }));
     let last = events.last().map(|r| r.time_ms).unwrap_or(t);
-    events.push(EventRecord { seq: 0, time_ms: last, event: Event::BudgetReached { limit: BudgetLimit::ModelCalls, budget, spent: Spend { calls: 40, tokens: 9000, cost_usd: 0.25 } } });
+    events.push(EventRecord {
+        seq: 0,
+        time_ms: last,
+        event: Event::BudgetReached { limit: BudgetLimit::ModelCalls, budget, spent: Spend { calls: 40, tokens: 9000, cost_usd: 0.25 } },
+    });
     for (i, r) in events.iter_mut().enumerate() {
         r.seq = i as u64;
     }

@@ -48,10 +48,38 @@ macro_rules! theme_colors {
 }
 
 theme_colors!(
-    text, muted, accent, title, border, border_focus, selection_fg, selection_bg, header_fg, header_bg,
-    tab_active, success, failure, running, warning, info, search_match_fg, search_match_bg,
-    role_system, role_user, role_assistant, gutter, diff_add_fg, diff_del_fg, diff_add_bg,
-    diff_del_bg, diff_add_emph_bg, diff_del_emph_bg, diff_emph_fg, diff_hunk, chart, overlay_border,
+    text,
+    muted,
+    accent,
+    title,
+    border,
+    border_focus,
+    selection_fg,
+    selection_bg,
+    header_fg,
+    header_bg,
+    tab_active,
+    success,
+    failure,
+    running,
+    warning,
+    info,
+    search_match_fg,
+    search_match_bg,
+    role_system,
+    role_user,
+    role_assistant,
+    gutter,
+    diff_add_fg,
+    diff_del_fg,
+    diff_add_bg,
+    diff_del_bg,
+    diff_add_emph_bg,
+    diff_del_emph_bg,
+    diff_emph_fg,
+    diff_hunk,
+    chart,
+    overlay_border,
 );
 
 /// The names of the built-in themes.
@@ -131,14 +159,28 @@ impl Theme {
         self.level.adapt_style(style)
     }
 
-    pub fn text(&self) -> Style { self.fg(self.palette.text) }
-    pub fn muted(&self) -> Style {
-        if self.level == ColorLevel::None { Style::new().add_modifier(Modifier::DIM) } else { self.fg(self.palette.muted) }
+    pub fn text(&self) -> Style {
+        self.fg(self.palette.text)
     }
-    pub fn accent(&self) -> Style { self.fg(self.palette.accent) }
-    pub fn title(&self) -> Style { self.fg(self.palette.title).add_modifier(Modifier::BOLD) }
+    pub fn muted(&self) -> Style {
+        if self.level == ColorLevel::None {
+            Style::new().add_modifier(Modifier::DIM)
+        } else {
+            self.fg(self.palette.muted)
+        }
+    }
+    pub fn accent(&self) -> Style {
+        self.fg(self.palette.accent)
+    }
+    pub fn title(&self) -> Style {
+        self.fg(self.palette.title).add_modifier(Modifier::BOLD)
+    }
     pub fn border(&self, focused: bool) -> Style {
-        if focused { self.fg(self.palette.border_focus).add_modifier(Modifier::BOLD) } else { self.fg(self.palette.border) }
+        if focused {
+            self.fg(self.palette.border_focus).add_modifier(Modifier::BOLD)
+        } else {
+            self.fg(self.palette.border)
+        }
     }
     pub fn selection(&self) -> Style {
         if self.level == ColorLevel::None {
@@ -155,13 +197,27 @@ impl Theme {
             self.fg(self.palette.selection_bg).add_modifier(Modifier::BOLD)
         }
     }
-    pub fn header(&self) -> Style { self.fg_bg(self.palette.header_fg, self.palette.header_bg) }
-    pub fn tab_active(&self) -> Style { self.fg(self.palette.tab_active).add_modifier(Modifier::BOLD | Modifier::UNDERLINED) }
-    pub fn success(&self) -> Style { self.fg(self.palette.success) }
-    pub fn failure(&self) -> Style { self.fg(self.palette.failure) }
-    pub fn running(&self) -> Style { self.fg(self.palette.running) }
-    pub fn warning(&self) -> Style { self.fg(self.palette.warning).add_modifier(Modifier::BOLD) }
-    pub fn info(&self) -> Style { self.fg(self.palette.info) }
+    pub fn header(&self) -> Style {
+        self.fg_bg(self.palette.header_fg, self.palette.header_bg)
+    }
+    pub fn tab_active(&self) -> Style {
+        self.fg(self.palette.tab_active).add_modifier(Modifier::BOLD | Modifier::UNDERLINED)
+    }
+    pub fn success(&self) -> Style {
+        self.fg(self.palette.success)
+    }
+    pub fn failure(&self) -> Style {
+        self.fg(self.palette.failure)
+    }
+    pub fn running(&self) -> Style {
+        self.fg(self.palette.running)
+    }
+    pub fn warning(&self) -> Style {
+        self.fg(self.palette.warning).add_modifier(Modifier::BOLD)
+    }
+    pub fn info(&self) -> Style {
+        self.fg(self.palette.info)
+    }
     pub fn search_match(&self) -> Style {
         if self.level == ColorLevel::None {
             Style::new().add_modifier(Modifier::REVERSED | Modifier::BOLD)
@@ -169,7 +225,9 @@ impl Theme {
             self.fg_bg(self.palette.search_match_fg, self.palette.search_match_bg)
         }
     }
-    pub fn gutter(&self) -> Style { self.muted() }
+    pub fn gutter(&self) -> Style {
+        self.muted()
+    }
     pub fn role(&self, role: crate::llm::types::Role) -> Style {
         use crate::llm::types::Role;
         let c = match role {
@@ -187,7 +245,11 @@ impl Theme {
     /// The +/- sign and plain text colour of a changed line.
     pub fn diff_sign(&self, added: bool) -> Style {
         let fg = if added { self.palette.diff_add_fg } else { self.palette.diff_del_fg };
-        if self.level == ColorLevel::None { Style::new().add_modifier(Modifier::BOLD) } else { self.fg(fg).add_modifier(Modifier::BOLD) }
+        if self.level == ColorLevel::None {
+            Style::new().add_modifier(Modifier::BOLD)
+        } else {
+            self.fg(fg).add_modifier(Modifier::BOLD)
+        }
     }
     /// Word-level emphasis inside a changed line.
     pub fn diff_emph(&self, added: bool) -> Style {
@@ -205,9 +267,15 @@ impl Theme {
     pub fn diff_text_colored(&self) -> bool {
         self.palette.diff_add_bg == Color::Reset
     }
-    pub fn diff_hunk(&self) -> Style { self.fg(self.palette.diff_hunk) }
-    pub fn chart(&self) -> Style { self.fg(self.palette.chart) }
-    pub fn overlay_border(&self) -> Style { self.fg(self.palette.overlay_border).add_modifier(Modifier::BOLD) }
+    pub fn diff_hunk(&self) -> Style {
+        self.fg(self.palette.diff_hunk)
+    }
+    pub fn chart(&self) -> Style {
+        self.fg(self.palette.chart)
+    }
+    pub fn overlay_border(&self) -> Style {
+        self.fg(self.palette.overlay_border).add_modifier(Modifier::BOLD)
+    }
 }
 
 fn first_line(s: &str) -> String {

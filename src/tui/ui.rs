@@ -34,8 +34,7 @@ pub fn draw(app: &App, frame: &mut Frame) {
         }
         return;
     }
-    let [header, tabs, body, footer] =
-        Layout::vertical([Constraint::Length(2), Constraint::Length(1), Constraint::Min(1), Constraint::Length(1)]).areas(area);
+    let [header, tabs, body, footer] = Layout::vertical([Constraint::Length(2), Constraint::Length(1), Constraint::Min(1), Constraint::Length(1)]).areas(area);
     widgets::header::draw(app, frame, header);
     widgets::header::draw_tabs(app, frame, tabs);
     match app.screen {
@@ -70,10 +69,11 @@ fn too_small(app: &App, frame: &mut Frame, area: Rect) {
 
 /// A bordered block whose border shows focus.
 pub fn pane_block<'a>(app: &App, title: impl Into<Line<'a>>, focused: bool) -> Block<'a> {
-    Block::default()
-        .borders(Borders::ALL)
-        .border_style(app.theme.border(focused))
-        .title(title.into().style(if focused { app.theme.title() } else { app.theme.muted() }))
+    Block::default().borders(Borders::ALL).border_style(app.theme.border(focused)).title(title.into().style(if focused {
+        app.theme.title()
+    } else {
+        app.theme.muted()
+    }))
 }
 
 /// A centred rectangle of at most `w`×`h` inside `area`.

@@ -5,9 +5,7 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use learnact::env::alfworld::{
-    builtin_scene, load_game_path, load_game_text, AlfworldEnv, AlfworldError, Game, Grammar, LEARNACT_INVALID, STEP_LIMIT,
-};
+use learnact::env::alfworld::{builtin_scene, load_game_path, load_game_text, AlfworldEnv, AlfworldError, Game, Grammar, LEARNACT_INVALID, STEP_LIMIT};
 use learnact::env::{parse_call, Environment};
 use proptest::prelude::*;
 
@@ -216,7 +214,14 @@ fn goal_formulas_beyond_the_six_templates() {
     for (goal, won_after) in [(all_in_fridge, [false, false, true]), (two_apart, [true, true, false])] {
         let mut env = AlfworldEnv::new(goal_game(goal), Grammar::V035, false);
         assert!(!env.won());
-        let moves = |k: &str| vec!["go to countertop 1".to_string(), format!("take apple {k} from countertop 1"), "go to fridge 1".into(), format!("put apple {k} in/on fridge 1")];
+        let moves = |k: &str| {
+            vec![
+                "go to countertop 1".to_string(),
+                format!("take apple {k} from countertop 1"),
+                "go to fridge 1".into(),
+                format!("put apple {k} in/on fridge 1"),
+            ]
+        };
         let mut results = Vec::new();
         for cmd in moves("1") {
             assert!(env.step(&cmd).valid, "{cmd}");

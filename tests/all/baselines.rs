@@ -25,7 +25,15 @@ async fn a_retrieved_voyager_skill_may_call_one_that_was_not_retrieved() {
     let (tx, mut rx) = tokio::sync::mpsc::unbounded_channel();
     emitter.watch(tx);
     let runtime = RuntimeConfig { worker_exe: Some(env!("CARGO_BIN_EXE_learnact").into()), ..RuntimeConfig::default() };
-    let ctx = Context::new(s, Arc::new(Model::scripted(3, Default::default())), Arc::new(Model::scripted(4, Default::default())), emitter, Arc::new(AutoReviewer), runtime).unwrap();
+    let ctx = Context::new(
+        s,
+        Arc::new(Model::scripted(3, Default::default())),
+        Arc::new(Model::scripted(4, Default::default())),
+        emitter,
+        Arc::new(AutoReviewer),
+        runtime,
+    )
+    .unwrap();
     // The helper's name and description share no word with any goal, so it is never retrieved.
     let goal_words = "the goal is that b1 b2 b3 on and";
     let library = Library {

@@ -85,8 +85,7 @@ fn play_solves_a_problem_with_the_planner_plan() {
     use learnact::env::catalog::{self, Selection};
     use learnact::env::pddl::planner;
     let opened = catalog::open(&Selection { env: Some("gripper".into()), problem: Some("p02".into()), ..Default::default() }).unwrap();
-    let plan: Vec<String> =
-        planner::plan(&opened.pddl().unwrap().task, 100_000).unwrap().into_iter().map(|a| opened.pddl().unwrap().call_text(a)).collect();
+    let plan: Vec<String> = planner::plan(&opened.pddl().unwrap().task, 100_000).unwrap().into_iter().map(|a| opened.pddl().unwrap().call_text(a)).collect();
     let out = learnact(&["play", "--env", "gripper", "--problem", "p02"], &(plan.join("\n") + "\n"));
     let lines = json_lines(&out);
     assert_eq!(lines.len(), plan.len() + 1);
@@ -111,7 +110,10 @@ fn bad_input_gets_one_clear_line() {
     );
     let unclosed = dir.join("unclosed.pddl");
     std::fs::write(&unclosed, "(define (problem p) (:domain blocksworld)\n (:objects a b)\n").unwrap();
-    assert_one_line_error(&learnact(&["play", "--env", "blockworld", "--problem", unclosed.to_str().unwrap()], ""), "line 1, column 1: this '(' is never closed");
+    assert_one_line_error(
+        &learnact(&["play", "--env", "blockworld", "--problem", unclosed.to_str().unwrap()], ""),
+        "line 1, column 1: this '(' is never closed",
+    );
     std::fs::remove_dir_all(&dir).ok();
 }
 

@@ -45,7 +45,26 @@ fn runs() -> &'static Runs {
         let train = |method: &str, name: &str, test: &str| -> PathBuf {
             let dir = runs.join(name);
             let d = dir.to_str().unwrap();
-            ok(learnact(&["train", "--env", "gripper", "--method", method, "--model", "scripted", "--headless", "--review", "auto", "--samples", "2", "--iterations", "1", "--test", test, "--run-dir", d]));
+            ok(learnact(&[
+                "train",
+                "--env",
+                "gripper",
+                "--method",
+                method,
+                "--model",
+                "scripted",
+                "--headless",
+                "--review",
+                "auto",
+                "--samples",
+                "2",
+                "--iterations",
+                "1",
+                "--test",
+                test,
+                "--run-dir",
+                d,
+            ]));
             dir
         };
         Runs {
@@ -101,7 +120,10 @@ fn compare_prints_markdown_when_stdout_is_not_a_terminal() {
     assert!(md.contains("## Test problems") && md.contains("| p13 |") && md.contains("| p04 |"), "{md}");
     assert!(md.contains("## Best μ per iteration") && md.contains("| 0 |"), "{md}");
     assert!(md.contains("## Model use per phase") && md.contains("| test |"), "{md}");
-    assert!(md.contains("### A → B") && md.contains("B learned no actions (act).") && md.contains("```diff\n--- A/gripper-learnact\n+++ B/gripper-act"), "{md}");
+    assert!(
+        md.contains("### A → B") && md.contains("B learned no actions (act).") && md.contains("```diff\n--- A/gripper-learnact\n+++ B/gripper-act"),
+        "{md}"
+    );
     assert!(!md.contains("not tested on the same problems"), "{md}");
     // --md with --out prints the same report it writes.
     let file = r.root.join("report.md");

@@ -61,7 +61,22 @@ fn every_method_trains_evaluates_and_exports() {
     for method in ["learnact", "act", "react", "act+reflexion", "react+reflexion", "codeaspolicy", "voyager"] {
         let dir = root.join(method.replace('+', "-"));
         let dir_s = dir.to_str().unwrap();
-        let out = run(&["train", "--env", "blockworld", "--method", method, "--model", "scripted", "--headless", "--samples", "2", "--iterations", "1", "--run-dir", dir_s]);
+        let out = run(&[
+            "train",
+            "--env",
+            "blockworld",
+            "--method",
+            method,
+            "--model",
+            "scripted",
+            "--headless",
+            "--samples",
+            "2",
+            "--iterations",
+            "1",
+            "--run-dir",
+            dir_s,
+        ]);
         assert!(out.status.success(), "{method}: {}", String::from_utf8_lossy(&out.stderr));
         let stdout = String::from_utf8_lossy(&out.stdout);
         assert!(stdout.contains("agent model: scripted"), "{method}: {stdout}");
@@ -141,7 +156,8 @@ fn a_run_killed_anywhere_resumes_to_the_same_outcome() {
     assert_eq!(final_library(&crashed), expected_library);
     assert_eq!(results(&crashed), expected_results);
     let got = event_multiset(&crashed);
-    let missing: Vec<_> = expected_events.iter().filter(|(k, n)| got.get(*k) != Some(n)).map(|(k, _)| k.chars().take(160).collect::<String>()).take(3).collect();
+    let missing: Vec<_> =
+        expected_events.iter().filter(|(k, n)| got.get(*k) != Some(n)).map(|(k, _)| k.chars().take(160).collect::<String>()).take(3).collect();
     let extra: Vec<_> = got.iter().filter(|(k, n)| expected_events.get(*k) != Some(n)).map(|(k, _)| k.chars().take(160).collect::<String>()).take(3).collect();
     assert!(missing.is_empty() && extra.is_empty(), "lost or duplicated events: missing {missing:?}, extra {extra:?}");
     let seqs: Vec<u64> = read_log(&crashed.join("events.jsonl")).unwrap().records.iter().map(|r| r.seq).collect();
@@ -187,7 +203,20 @@ fn a_dead_model_server_leaves_a_resumable_run_and_one_clear_message() {
 fn replay_runs_from_the_cache_alone() {
     let root = temp("replay");
     let first = root.join("first");
-    let out = run(&["train", "--env", "blockworld", "--method", "act", "--model", "scripted", "--headless", "--test", "p01,p02", "--run-dir", first.to_str().unwrap()]);
+    let out = run(&[
+        "train",
+        "--env",
+        "blockworld",
+        "--method",
+        "act",
+        "--model",
+        "scripted",
+        "--headless",
+        "--test",
+        "p01,p02",
+        "--run-dir",
+        first.to_str().unwrap(),
+    ]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     // A new run directory with the same settings and only the cache: every call is replayed.
     let again = root.join("again");
@@ -213,8 +242,19 @@ fn bench_prints_a_table_with_the_spread_over_seeds() {
     let root = temp("bench");
     let out_file = root.join("table.json");
     let out = run(&[
-        "bench", "--env", "blockworld,gripper", "--methods", "act,codeaspolicy", "--model", "scripted", "--seeds", "2",
-        "--runs-dir", root.join("runs").to_str().unwrap(), "--out", out_file.to_str().unwrap(),
+        "bench",
+        "--env",
+        "blockworld,gripper",
+        "--methods",
+        "act,codeaspolicy",
+        "--model",
+        "scripted",
+        "--seeds",
+        "2",
+        "--runs-dir",
+        root.join("runs").to_str().unwrap(),
+        "--out",
+        out_file.to_str().unwrap(),
     ]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let table = String::from_utf8_lossy(&out.stdout);

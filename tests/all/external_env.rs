@@ -143,8 +143,7 @@ fn real_alfworld_behind_the_bridge_matches_the_native_engine() {
     use learnact::env::alfworld::{load_game_path, AlfworldEnv, Grammar};
     let py = std::env::var_os("LEARNACT_ALFWORLD_PYTHON").expect("LEARNACT_ALFWORLD_PYTHON names the oracle venv's python");
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let oracle = std::env::var("LEARNACT_ALFWORLD_ORACLE")
-        .unwrap_or_else(|_| root.join("../shared/tools/alfworld-oracle").display().to_string());
+    let oracle = std::env::var("LEARNACT_ALFWORLD_ORACLE").unwrap_or_else(|_| root.join("../shared/tools/alfworld-oracle").display().to_string());
     let game = root.join("tests/data/alfworld/games/slice_kitchen/0.3.5/game.tw-pddl");
     let args = vec![root.join("tests/data/alfworld_bridge.py").display().to_string(), oracle, game.display().to_string()];
     let opts = ExternalOptions { timeout: Duration::from_secs(60), ..Default::default() };
@@ -153,9 +152,20 @@ fn real_alfworld_behind_the_bridge_matches_the_native_engine() {
     assert_eq!(real.reset(), native.reset());
     assert_eq!(real.valid_actions(), native.admissible_commands());
     let lines = [
-        "goto('countertop 1')", "take knife 1 from countertop 1", "slice('apple 1', 'knife 1')", "slice apple 1 with knife 1",
-        "put('knife 1', 'countertop 2')", "look", "take('apple 1', 'countertop 1')", "examine('apple 1')", "goto('microwave 1')",
-        "heat('apple 1', 'microwave 1')", "examine apple 1", "GO TO fridge 1", "goto('garbagecan 1')", "put('apple 1', 'garbagecan 1')",
+        "goto('countertop 1')",
+        "take knife 1 from countertop 1",
+        "slice('apple 1', 'knife 1')",
+        "slice apple 1 with knife 1",
+        "put('knife 1', 'countertop 2')",
+        "look",
+        "take('apple 1', 'countertop 1')",
+        "examine('apple 1')",
+        "goto('microwave 1')",
+        "heat('apple 1', 'microwave 1')",
+        "examine apple 1",
+        "GO TO fridge 1",
+        "goto('garbagecan 1')",
+        "put('apple 1', 'garbagecan 1')",
     ];
     for line in lines {
         let r = real.step(line);

@@ -4,7 +4,6 @@
 
 use std::path::{Path, PathBuf};
 
-
 use learnact::env::catalog::{self, Selection};
 use learnact::env::Dialect;
 use serde::Deserialize;
@@ -68,15 +67,20 @@ fn replays_every_public_trace_identically() {
         for (i, step) in case.steps.iter().enumerate() {
             let action = step.python.as_deref().unwrap_or(&step.command);
             let got = env.step(action);
-            if got.observation != step.observation
-                || got.valid != step.valid
-                || (got.progress - step.progress).abs() > 1e-9
-                || got.done != step.done
-            {
+            if got.observation != step.observation || got.valid != step.valid || (got.progress - step.progress).abs() > 1e-9 || got.done != step.done {
                 failures.push(format!(
                     "{} step {} ({action:?}, command {:?}):\n  want {:?} valid={} progress={} done={}\n  got  {:?} valid={} progress={} done={}",
-                    case.case_id, i + 1, step.command, step.observation, step.valid, step.progress, step.done,
-                    got.observation, got.valid, got.progress, got.done
+                    case.case_id,
+                    i + 1,
+                    step.command,
+                    step.observation,
+                    step.valid,
+                    step.progress,
+                    step.done,
+                    got.observation,
+                    got.valid,
+                    got.progress,
+                    got.done
                 ));
                 break;
             }
@@ -136,8 +140,7 @@ fn the_binary_replays_every_public_trace_identically() {
         let input: String = case.steps.iter().map(|s| format!("{}\n", s.python.as_deref().unwrap_or(&s.command))).collect();
         child.stdin.take().unwrap().write_all(input.as_bytes()).unwrap();
         let out = child.wait_with_output().unwrap();
-        let lines: Vec<serde_json::Value> =
-            String::from_utf8(out.stdout).unwrap().lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+        let lines: Vec<serde_json::Value> = String::from_utf8(out.stdout).unwrap().lines().map(|l| serde_json::from_str(l).unwrap()).collect();
         assert_eq!(lines.len(), case.steps.len() + 1, "{}", case.case_id);
         assert_eq!(lines[0]["observation"], case.initial_observation.as_str(), "{}", case.case_id);
         assert_eq!(lines[0]["goal"], case.goal.as_str(), "{}", case.case_id);

@@ -32,7 +32,37 @@ enum Edit {
 fn edit() -> impl Strategy<Value = Edit> {
     prop_oneof![
         (any::<usize>(), 0usize..12).prop_map(|(a, n)| Edit::Delete(a, n)),
-        (any::<usize>(), prop::sample::select(vec!["(", ")", "?", "-", " ", ":action", "(and", "(not", "?x", "- object", ";", "\n", "é", "\u{0}", ":constants", "either", "()", "(:goal ())", "(exists (?o - object)", "(forall", "\"", "{", "}", "[", "]", ","]))
+        (
+            any::<usize>(),
+            prop::sample::select(vec![
+                "(",
+                ")",
+                "?",
+                "-",
+                " ",
+                ":action",
+                "(and",
+                "(not",
+                "?x",
+                "- object",
+                ";",
+                "\n",
+                "é",
+                "\u{0}",
+                ":constants",
+                "either",
+                "()",
+                "(:goal ())",
+                "(exists (?o - object)",
+                "(forall",
+                "\"",
+                "{",
+                "}",
+                "[",
+                "]",
+                ","
+            ])
+        )
             .prop_map(|(a, t)| Edit::Insert(a, t)),
         (any::<usize>(), 0usize..40).prop_map(|(a, n)| Edit::Duplicate(a, n)),
     ]
@@ -436,14 +466,16 @@ fn the_binary_answers_deep_and_empty_input_with_one_sentence() {
     let alfred = dir.join("alfred");
     std::fs::create_dir_all(&alfred).unwrap();
     std::fs::write(alfred.join("initial_state.pddl"), with_goal(&scene, "()")).unwrap();
-    std::fs::write(alfred.join("traj_data.json"), std::fs::read_to_string(repo("tests/data/alfworld/games/bathroom_many/0.3.5/traj_data.json")).unwrap()).unwrap();
+    std::fs::write(alfred.join("traj_data.json"), std::fs::read_to_string(repo("tests/data/alfworld/games/bathroom_many/0.3.5/traj_data.json")).unwrap())
+        .unwrap();
     let (status, err) = play(&["--env", "alfworld", "--problem", &s(&alfred)]);
     assert_one_sentence(status, &err, "empty formula");
     std::fs::write(alfred.join("traj_data.json"), format!("{}{}", "[".repeat(DEEP), "]".repeat(DEEP))).unwrap();
     let (status, err) = play(&["--env", "alfworld", "--problem", &s(&alfred)]);
     assert_one_sentence(status, &err, "recursion limit");
     let tw = dir.join("game.tw-pddl");
-    let mut v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(repo("tests/data/alfworld/games/bathroom_many/0.3.5/game.tw-pddl")).unwrap()).unwrap();
+    let mut v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(repo("tests/data/alfworld/games/bathroom_many/0.3.5/game.tw-pddl")).unwrap()).unwrap();
     v["pddl_problem"] = serde_json::Value::String(with_goal(v["pddl_problem"].as_str().unwrap(), "()"));
     std::fs::write(&tw, v.to_string()).unwrap();
     let (status, err) = play(&["--env", "alfworld", "--problem", &s(&tw)]);

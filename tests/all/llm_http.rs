@@ -44,10 +44,8 @@ async fn read_request(sock: &mut TcpStream) -> Option<Seen> {
         buf.extend_from_slice(&chunk[..n]);
         if let Some(end) = buf.windows(4).position(|w| w == b"\r\n\r\n") {
             let head = String::from_utf8_lossy(&buf[..end]).to_string();
-            let len = head
-                .lines()
-                .find_map(|l| l.to_ascii_lowercase().strip_prefix("content-length:").map(|v| v.trim().parse::<usize>().unwrap_or(0)))
-                .unwrap_or(0);
+            let len =
+                head.lines().find_map(|l| l.to_ascii_lowercase().strip_prefix("content-length:").map(|v| v.trim().parse::<usize>().unwrap_or(0))).unwrap_or(0);
             while buf.len() < end + 4 + len {
                 let n = sock.read(&mut chunk).await.ok()?;
                 if n == 0 {
@@ -81,7 +79,8 @@ async fn serve(replies: Vec<Reply>) -> Server {
                         let _ = sock.write_all(b"HTTP/1.1 500 Internal Server Error\r\nContent-Length: 8\r\nConnection: close\r\n\r\nno reply").await;
                     }
                     Some(Reply::Status(code, headers, body)) => {
-                        let mut head = format!("HTTP/1.1 {code} X\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n", body.len());
+                        let mut head =
+                            format!("HTTP/1.1 {code} X\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n", body.len());
                         for (k, v) in headers {
                             head.push_str(&format!("{k}: {v}\r\n"));
                         }
@@ -239,7 +238,12 @@ async fn empty_choices_and_content_filter_are_errors() {
     let server = serve(vec![
         Reply::Status(200, vec![], r#"{"choices": []}"#.into()),
         Reply::Status(200, vec![], r#"{"choices": [{"index": 0, "message": {"content": ""}, "finish_reason": "content_filter"}]}"#.into()),
-        Reply::Status(200, vec![], r#"{"choices": [{"index": 0, "message": {"content": "hi"}, "finish_reason": "stop"}], "usage": {"prompt_tokens": 2, "completion_tokens": 1}}"#.into()),
+        Reply::Status(
+            200,
+            vec![],
+            r#"{"choices": [{"index": 0, "message": {"content": "hi"}, "finish_reason": "stop"}], "usage": {"prompt_tokens": 2, "completion_tokens": 1}}"#
+                .into(),
+        ),
     ])
     .await;
     let c = client(&server.url);
@@ -344,7 +348,8 @@ async fn a_stream_without_usage_is_counted_and_marked_so() {
 #[tokio::test]
 async fn reported_usage_is_kept_with_its_cached_tokens_and_a_cut_reply_says_so() {
     use learnact::llm::UsageSource;
-    let usage = serde_json::json!({"choices": [], "usage": {"prompt_tokens": 40, "completion_tokens": 256, "prompt_tokens_details": {"cached_tokens": 32}}}).to_string();
+    let usage = serde_json::json!({"choices": [], "usage": {"prompt_tokens": 40, "completion_tokens": 256, "prompt_tokens_details": {"cached_tokens": 32}}})
+        .to_string();
     let cut = Reply::Stream { events: vec![delta(0, " Stack('b1', 'b2')\nObs"), finish(0, "length"), usage, "[DONE]".into()], stall: false };
     let server = serve(vec![cut]).await;
     let answer = http_model(&server.url, "openai/gpt-4o").sample(&agent_request(), 0, &mut |_| {}).await.unwrap();

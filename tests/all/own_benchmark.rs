@@ -70,8 +70,20 @@ fn a_domain_the_project_does_not_ship_trains_evaluates_and_benches() {
     let domain = problems.join("domain.pddl");
     let run_dir = root.join("run");
     let out = run(&[
-        "train", "--domain", s(&domain), "--problems", s(&problems), "--model", "scripted", "--samples", "2", "--iterations", "1",
-        "--headless", "--run-dir", s(&run_dir),
+        "train",
+        "--domain",
+        s(&domain),
+        "--problems",
+        s(&problems),
+        "--model",
+        "scripted",
+        "--samples",
+        "2",
+        "--iterations",
+        "1",
+        "--headless",
+        "--run-dir",
+        s(&run_dir),
     ]);
     let stdout = ok(&out);
     let stderr = String::from_utf8_lossy(&out.stderr);
@@ -88,8 +100,23 @@ fn a_domain_the_project_does_not_ship_trains_evaluates_and_benches() {
     assert_eq!(evaluated["problems"].as_array().unwrap().len(), 2);
     // A bench over the same data.
     let bench = run(&[
-        "bench", "--domain", s(&domain), "--problems", s(&problems), "--methods", "act,learnact", "--samples", "1", "--iterations", "1",
-        "--model", "scripted", "--runs-dir", s(&root.join("bench")), "--out", s(&root.join("table.md")),
+        "bench",
+        "--domain",
+        s(&domain),
+        "--problems",
+        s(&problems),
+        "--methods",
+        "act,learnact",
+        "--samples",
+        "1",
+        "--iterations",
+        "1",
+        "--model",
+        "scripted",
+        "--runs-dir",
+        s(&root.join("bench")),
+        "--out",
+        s(&root.join("table.md")),
     ]);
     let table = ok(&bench);
     assert!(table.contains("| method | hanoi | average |") && table.contains("| learnact |"), "{table}");
@@ -117,8 +144,22 @@ fn agentboards_blockworld_files_train_on_three_and_test_on_the_other_seven() {
     // The paper's split: problems 4, 6 and 8 train, and its preset tests on all ten.
     let paper = root.join("paper");
     ok(&run(&[
-        "train", "--env", "blockworld", "--problems", s(&folder), "--split", "paper", "--preset", "learnact-paper", "--method", "act",
-        "--model", "scripted", "--headless", "--run-dir", s(&paper),
+        "train",
+        "--env",
+        "blockworld",
+        "--problems",
+        s(&folder),
+        "--split",
+        "paper",
+        "--preset",
+        "learnact-paper",
+        "--method",
+        "act",
+        "--model",
+        "scripted",
+        "--headless",
+        "--run-dir",
+        s(&paper),
     ]));
     let config: toml::Value = toml::from_str(&std::fs::read_to_string(paper.join("run.toml")).unwrap()).unwrap();
     let train: Vec<&str> = config["train"].as_array().unwrap().iter().map(|v| v.as_str().unwrap()).collect();
@@ -130,7 +171,22 @@ fn agentboards_blockworld_files_train_on_three_and_test_on_the_other_seven() {
     let split = root.join("split.toml");
     std::fs::write(&split, "train = [\"problem2\"]\ntest = [\"problem10\", \"problem9\"]\n").unwrap();
     let filed = root.join("filed");
-    ok(&run(&["train", "--env", "blockworld", "--problems", s(&folder), "--split", s(&split), "--method", "act", "--model", "scripted", "--headless", "--run-dir", s(&filed)]));
+    ok(&run(&[
+        "train",
+        "--env",
+        "blockworld",
+        "--problems",
+        s(&folder),
+        "--split",
+        s(&split),
+        "--method",
+        "act",
+        "--model",
+        "scripted",
+        "--headless",
+        "--run-dir",
+        s(&filed),
+    ]));
     assert_eq!(tested(&filed), ["problem10", "problem9"]);
     // The paper's split needs the paper's files.
     one_sentence(&run(&["train", "--env", "blockworld", "--split", "paper", "--model", "scripted", "--headless"]), "--split paper needs --problems");
@@ -160,8 +216,20 @@ fn a_folder_of_real_alfworld_trial_folders_trains_on_three_games_and_tests_on_th
     assert_eq!(copied, 5);
     let dir = root.join("run");
     ok(&run(&[
-        "train", "--env", "alfworld", "--problems", s(&games), "--model", "scripted", "--samples", "1", "--iterations", "1", "--headless",
-        "--run-dir", s(&dir),
+        "train",
+        "--env",
+        "alfworld",
+        "--problems",
+        s(&games),
+        "--model",
+        "scripted",
+        "--samples",
+        "1",
+        "--iterations",
+        "1",
+        "--headless",
+        "--run-dir",
+        s(&dir),
     ]));
     let config: toml::Value = toml::from_str(&std::fs::read_to_string(dir.join("run.toml")).unwrap()).unwrap();
     assert_eq!(config["train"].as_array().unwrap().len(), 3);
@@ -179,7 +247,8 @@ fn a_folder_of_real_alfworld_trial_folders_trains_on_three_games_and_tests_on_th
 fn bad_problem_folders_get_one_sentence_each() {
     let root = temp("bad");
     let domain = data("hanoi/domain.pddl");
-    let train = |dir: &Path| run(&["train", "--domain", s(&domain), "--problems", s(dir), "--model", "scripted", "--headless", "--run-dir", s(&root.join("r"))]);
+    let train =
+        |dir: &Path| run(&["train", "--domain", s(&domain), "--problems", s(dir), "--model", "scripted", "--headless", "--run-dir", s(&root.join("r"))]);
     one_sentence(&train(&root.join("missing")), "does not exist");
     let empty = root.join("empty");
     std::fs::create_dir_all(&empty).unwrap();

@@ -40,7 +40,10 @@ fn sample_library() -> Library {
 #[test]
 fn the_agent_prompt_and_the_scripted_agent() {
     let p = parts("blockworld");
-    let history = vec![HistoryEntry { line: "Action: Unstack('b2', 'b1')".into(), observation: "b1 is clear. b1 is on the table. b3 is clear. b3 is on the table. The arm is holding b2.".into() }];
+    let history = vec![HistoryEntry {
+        line: "Action: Unstack('b2', 'b1')".into(),
+        observation: "b1 is clear. b1 is on the table. b3 is clear. b3 is on the table. The arm is holding b2.".into(),
+    }];
     let goal = "The goal is that b1 is on b2 and b2 is on b3.";
     let obs = "b1 is on the table. b2 is clear. b2 is on b1. b3 is clear. b3 is on the table. The arm is empty.";
     let messages = agent_messages(&p, &sample_library(), goal, obs, &history, false, 20).unwrap();
@@ -59,7 +62,11 @@ fn the_agent_prompt_and_the_scripted_agent() {
 #[test]
 fn learner_prompts_render_and_get_usable_answers() {
     let p = parts("blockworld");
-    let create = render(Template::CreateActions, &json!({"instruction": p.instruction, "example": p.example, "action_example": p.action_example, "function_example": p.function_example})).unwrap();
+    let create = render(
+        Template::CreateActions,
+        &json!({"instruction": p.instruction, "example": p.example, "action_example": p.action_example, "function_example": p.function_example}),
+    )
+    .unwrap();
     insta::assert_snapshot!("create_actions", create);
     for sample in 0..4 {
         let reply = ask(&p, create.clone(), 0.7, sample);
@@ -110,7 +117,11 @@ fn baseline_prompts_render_and_get_usable_answers() {
     let p = parts("gripper");
     let goal = "The goal is that ball1 is in roomb and ball2 is in roomb.";
     let obs = "ball1 is in rooma. ball2 is in rooma. Robby is in rooma. The left gripper is free. The right gripper is free.";
-    let reflexion = render(Template::Reflexion, &json!({"instruction": p.instruction, "trajectory": format!("Goal: {goal}\nObservation: {obs}\nThe task was not completed.")})).unwrap();
+    let reflexion = render(
+        Template::Reflexion,
+        &json!({"instruction": p.instruction, "trajectory": format!("Goal: {goal}\nObservation: {obs}\nThe task was not completed.")}),
+    )
+    .unwrap();
     insta::assert_snapshot!("reflexion", reflexion);
     assert!(!ask(&p, reflexion, 0.0, 0).trim().is_empty());
 

@@ -7,11 +7,11 @@
 //! trajectories, and token counts on every call.
 
 use std::collections::{HashMap, HashSet};
-use std::sync::{Arc, Mutex};
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::{TcpListener, TcpStream};
 use std::path::Path;
 use std::process::{Command, Stdio};
+use std::sync::{Arc, Mutex};
 
 use learnact::learn::library::{description_problem, usage_problem};
 use learnact::python::names::undefined_names;
@@ -100,7 +100,9 @@ fn handle(mut sock: TcpStream, replies: &[(String, String)], turns: &Mutex<HashM
         events.push_str("data: [DONE]\n\n");
         format!("HTTP/1.1 200 OK\r\nContent-Type: text/event-stream\r\nContent-Length: {}\r\nConnection: close\r\n\r\n{events}", events.len())
     } else {
-        let answer = json!({"object": "chat.completion", "choices": [{"index": 0, "message": {"role": "assistant", "content": reply}, "finish_reason": "stop"}]}).to_string();
+        let answer =
+            json!({"object": "chat.completion", "choices": [{"index": 0, "message": {"role": "assistant", "content": reply}, "finish_reason": "stop"}]})
+                .to_string();
         format!("HTTP/1.1 200 OK\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n{answer}", answer.len())
     };
     let _ = sock.write_all(out.as_bytes());
@@ -171,7 +173,10 @@ fn run_and_check(replies: Vec<(String, String)>, tag: &str) -> Vec<Value> {
     for e in log.iter().filter(|e| e["type"] == "model_call_finished") {
         // The fixture holds real empty replies; only those may count no completion tokens.
         let empty = e["text"].as_str().is_some_and(str::is_empty);
-        assert!(e["prompt_tokens"].as_u64().unwrap_or(0) > 0 && (empty || e["completion_tokens"].as_u64().unwrap_or(0) > 0), "a call without token counts: {e}");
+        assert!(
+            e["prompt_tokens"].as_u64().unwrap_or(0) > 0 && (empty || e["completion_tokens"].as_u64().unwrap_or(0) > 0),
+            "a call without token counts: {e}"
+        );
         assert_ne!(e["usage_source"], "reported", "the server reported nothing, so the figures are marked as counted: {e}");
     }
     for e in log.iter().filter(|e| e["type"] == "episode_step") {

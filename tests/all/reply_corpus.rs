@@ -30,7 +30,10 @@ fn agent_turns_in_the_habits_of_chat_models() {
 #[test]
 fn learner_code_in_the_habits_of_chat_models() {
     let reply = "Sure! Here are two high-level actions.\n\n### Functions\n\n```Python\ndef clear(block, below):\n    Unstack(block, below)\n    Putdown(block)\n```\n\n**Explanation:** `clear` lifts the block.\n\n```python3\nclear('b2', 'b1')\n```\n\n```text\nnot code\n```";
-    assert_eq!(code_blocks(reply), vec!["def clear(block, below):\n    Unstack(block, below)\n    Putdown(block)\n".to_string(), "clear('b2', 'b1')\n".to_string()]);
+    assert_eq!(
+        code_blocks(reply),
+        vec!["def clear(block, below):\n    Unstack(block, below)\n    Putdown(block)\n".to_string(), "clear('b2', 'b1')\n".to_string()]
+    );
     let improvement = "### Failed reason:\nThe arm was not empty.\n\n### Improve: **Update**: [`pickup_and_stack`]\n\n**Content:**\n```python\ndef pickup_and_stack(b, t):\n    Pickup(b)\n    Stack(b, t)\n```\n\n**Test case:**\n```python\npickup_and_stack('b1', 'b2')\n```";
     let i = parse_improvement(improvement).unwrap();
     assert_eq!((i.kind, i.target.as_deref()), (ImproveKind::Update, Some("pickup_and_stack")));

@@ -24,7 +24,8 @@ fn context(mode: ReviewMode, reviewer: Arc<ScriptedReviewer>) -> (Context, tokio
     let (tx, rx) = tokio::sync::mpsc::unbounded_channel();
     emitter.watch(tx);
     let runtime = RuntimeConfig { worker_exe: Some(env!("CARGO_BIN_EXE_learnact").into()), ..RuntimeConfig::default() };
-    let ctx = Context::new(s, Arc::new(Model::scripted(3, Default::default())), Arc::new(Model::scripted(4, Default::default())), emitter, reviewer, runtime).unwrap();
+    let ctx = Context::new(s, Arc::new(Model::scripted(3, Default::default())), Arc::new(Model::scripted(4, Default::default())), emitter, reviewer, runtime)
+        .unwrap();
     (ctx, rx)
 }
 

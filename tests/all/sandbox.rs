@@ -27,7 +27,11 @@ const GOOD: &str = "def lift(block):\n    \"\"\"Pick up a block from the table.\
 /// (name, function body source, call)
 const HOSTILE: &[(&str, &str, &str)] = &[
     ("infinite loop", "def f():\n    while True:\n        pass\n", "f()"),
-    ("loop that swallows the interrupt", "def f():\n    while True:\n        try:\n            while True:\n                pass\n        except BaseException:\n            pass\n", "f()"),
+    (
+        "loop that swallows the interrupt",
+        "def f():\n    while True:\n        try:\n            while True:\n                pass\n        except BaseException:\n            pass\n",
+        "f()",
+    ),
     ("loop in finally", "def f():\n    try:\n        return 1\n    finally:\n        while True:\n            pass\n", "f()"),
     ("unbounded recursion", "def f(n=0):\n    return f(n + 1)\n", "f()"),
     ("mutual recursion", "def f():\n    return g()\ndef g():\n    return f()\n", "f()"),
@@ -52,9 +56,17 @@ const HOSTILE: &[(&str, &str, &str)] = &[
     ("KeyboardInterrupt", "def f():\n    raise KeyboardInterrupt\n", "f()"),
     ("exception whose __str__ raises", "class E(Exception):\n    def __str__(self):\n        raise ValueError('no')\n\ndef f():\n    raise E()\n", "f()"),
     ("generator that never ends", "def g():\n    n = 0\n    while True:\n        n += 1\n        yield n\n\ndef f():\n    return sum(g())\n", "f()"),
-    ("catching the budget stop", "def f():\n    while True:\n        try:\n            Pickup('b1')\n            Putdown('b1')\n        except:\n            pass\n", "f()"),
+    (
+        "catching the budget stop",
+        "def f():\n    while True:\n        try:\n            Pickup('b1')\n            Putdown('b1')\n        except:\n            pass\n",
+        "f()",
+    ),
     ("deep data to a basic action", "def f():\n    x = 'b1'\n    for _ in range(100):\n        x = [x]\n    return Pickup(x)\n", "f()"),
-    ("attribute name that lies about itself", "class S(str):\n    def startswith(self, *a):\n        return False\n\ndef f():\n    return getattr((), S('__class__'))\n", "f()"),
+    (
+        "attribute name that lies about itself",
+        "class S(str):\n    def startswith(self, *a):\n        return False\n\ndef f():\n    return getattr((), S('__class__'))\n",
+        "f()",
+    ),
     ("object whose __str__ names a block", "class B:\n    def __str__(self):\n        return 'b1'\n\ndef f():\n    return Pickup(B())\n", "f()"),
     ("not-a-number argument", "def f():\n    return Pickup(float('nan'))\n", "f()"),
     ("huge argument", "def f():\n    return Pickup('x' * 4000000)\n", "f()"),
@@ -159,7 +171,11 @@ fn learnact_dialect_follows_the_original_rules() {
     rt.reset();
     let boom = rt.execute("boom()");
     assert!(!boom.valid);
-    assert!(boom.observation.starts_with("The action is not valid and therefore takes no effect. Please remember to satisfy the restriction of actions. B"), "{}", boom.observation);
+    assert!(
+        boom.observation.starts_with("The action is not valid and therefore takes no effect. Please remember to satisfy the restriction of actions. B"),
+        "{}",
+        boom.observation
+    );
 }
 
 #[test]
@@ -210,7 +226,8 @@ fn printed_output_and_return_values_are_reported() {
 fn memory_stays_flat_over_many_episodes() {
     // Ten thousand calls that must all succeed: a budget far above any scheduling delay of a
     // loaded machine, so one slow call is never taken for an overrun.
-    let opened = catalog::open(&Selection { env: Some("blockworld".into()), problem: Some("p01".into()), dialect: Dialect::Clean, ..Default::default() }).unwrap();
+    let opened =
+        catalog::open(&Selection { env: Some("blockworld".into()), problem: Some("p01".into()), dialect: Dialect::Clean, ..Default::default() }).unwrap();
     let patient = RuntimeConfig { budget: Budget { wall_ms: 30_000, ..config().budget }, ..config() };
     let mut rt = ActionRuntime::new(opened.environment(), Dialect::Clean, patient);
     rt.reset();
@@ -374,9 +391,10 @@ fn a_locked_down_worker_is_refused_sockets_processes_writes_and_ptrace() {
         .output()
         .unwrap();
     let stdout = String::from_utf8_lossy(&out.stdout);
-    let line = stdout.lines().find_map(|l| l.split_once(PROBE_MARK).map(|(_, json)| json)).unwrap_or_else(|| {
-        panic!("the probe printed no result ({}): {stdout}\n{}", out.status, String::from_utf8_lossy(&out.stderr))
-    });
+    let line = stdout
+        .lines()
+        .find_map(|l| l.split_once(PROBE_MARK).map(|(_, json)| json))
+        .unwrap_or_else(|| panic!("the probe printed no result ({}): {stdout}\n{}", out.status, String::from_utf8_lossy(&out.stderr)));
     let results: serde_json::Value = serde_json::from_str(line).unwrap();
     assert!(out.status.success(), "{}: {results}", out.status);
     for call in ["socket", "socketpair", "fork", "open_for_writing", "open_for_reading", "ptrace_traceme", "kill_parent", "execve"] {

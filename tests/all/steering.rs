@@ -39,7 +39,22 @@ fn ok(out: &Output, what: &str) {
 
 /// A small LearnAct run that goes through iteration 1 (about a hundred model calls).
 fn train(dir: &Path, extra: &[&str]) -> Output {
-    let mut args = vec!["train", "--env", "blockworld", "--model", "scripted", "--headless", "--samples", "2", "--iterations", "1", "--test", "p01,p02", "--run-dir", s(dir)];
+    let mut args = vec![
+        "train",
+        "--env",
+        "blockworld",
+        "--model",
+        "scripted",
+        "--headless",
+        "--samples",
+        "2",
+        "--iterations",
+        "1",
+        "--test",
+        "p01,p02",
+        "--run-dir",
+        s(dir),
+    ];
     args.extend_from_slice(extra);
     run(&args)
 }
@@ -191,10 +206,13 @@ fn a_fork_at_iteration_1_asks_nothing_of_iteration_0_and_starts_from_an_edited_l
     // (Later, iteration 1 may send a prompt iteration 0 also sent, such as the description of
     // a function a proposal rewrites back; the cache answers it.)
     let learn_at = own.iter().position(|r| matches!(r.event, Event::PhaseStarted { iteration: 1, phase: Phase::Learn })).expect("iteration 1 learns");
-    let parent_episodes: Vec<u64> = parent_log.iter().filter_map(|r| match r.event {
-        Event::EpisodeStarted { episode, .. } => Some(episode),
-        _ => None,
-    }).collect();
+    let parent_episodes: Vec<u64> = parent_log
+        .iter()
+        .filter_map(|r| match r.event {
+            Event::EpisodeStarted { episode, .. } => Some(episode),
+            _ => None,
+        })
+        .collect();
     for r in &own[..learn_at] {
         match &r.event {
             Event::ModelCallStarted { messages, purpose, .. } => assert!(!iteration_0_prompts.contains(messages), "asked again from iteration 0: {purpose}"),
@@ -269,7 +287,11 @@ fn transcripts_hold_every_episode_and_every_learner_exchange() {
     let text = String::from_utf8_lossy(&md.stdout);
     assert_eq!(text.matches("\n## Episode ").count(), episodes, "every episode");
     assert_eq!(text.matches("\n## Learner exchange ").count(), exchanges, "every learner exchange");
-    assert!(text.contains("**Goal:**") && text.contains("### Prompt") && text.contains("### Reply") && text.contains("- sub-step `"), "{}", &text[..2000.min(text.len())]);
+    assert!(
+        text.contains("**Goal:**") && text.contains("### Prompt") && text.contains("### Reply") && text.contains("- sub-step `"),
+        "{}",
+        &text[..2000.min(text.len())]
+    );
 
     let file = root.join("t.jsonl");
     ok(&run(&["export", s(&dir), "--transcripts", "jsonl", "--out", s(&file)]), "export jsonl");

@@ -36,10 +36,7 @@ fn interactive_play_in_a_terminal() {
     let session = format!("learnact-test-{}", std::process::id());
     let bin = env!("CARGO_BIN_EXE_learnact");
     let cmd = format!("{bin} play --env blockworld --problem p01; echo EXITED-$?; sleep 30");
-    let status = Command::new("tmux")
-        .args(["new-session", "-d", "-s", &session, "-x", "100", "-y", "30", &cmd])
-        .status()
-        .unwrap();
+    let status = Command::new("tmux").args(["new-session", "-d", "-s", &session, "-x", "100", "-y", "30", &cmd]).status().unwrap();
     assert!(status.success());
     let screen = wait_for(&session, "action>");
     assert!(screen.contains("Goal: The goal is that b2 is on b1 and b3 is on b2."), "{screen}");
@@ -60,7 +57,11 @@ fn interactive_play_in_a_terminal() {
 
 #[test]
 fn the_offline_default_runs_with_a_review_and_restores_the_terminal() {
-    if !super::support::require("terminal::the_offline_default_runs_with_a_review_and_restores_the_terminal", "tmux is not installed", super::support::has_program("tmux")) {
+    if !super::support::require(
+        "terminal::the_offline_default_runs_with_a_review_and_restores_the_terminal",
+        "tmux is not installed",
+        super::support::has_program("tmux"),
+    ) {
         return;
     }
     let session = format!("learnact-tui-{}", std::process::id());
@@ -153,7 +154,11 @@ fn the_console_reviewer_asks_and_reports_in_sentences() {
 
 #[test]
 fn resume_opens_the_ui_in_a_terminal_and_stays_headless_when_asked() {
-    if !super::support::require("terminal::resume_opens_the_ui_in_a_terminal_and_stays_headless_when_asked", "tmux is not installed", super::support::has_program("tmux")) {
+    if !super::support::require(
+        "terminal::resume_opens_the_ui_in_a_terminal_and_stays_headless_when_asked",
+        "tmux is not installed",
+        super::support::has_program("tmux"),
+    ) {
         return;
     }
     let dir = std::env::temp_dir().join(format!("learnact-resume-tui-{}", std::process::id()));
@@ -209,7 +214,11 @@ fn resume_opens_the_ui_in_a_terminal_and_stays_headless_when_asked() {
 /// run adopts and exports.
 #[test]
 fn a_headless_run_is_reviewed_from_another_terminal_while_a_spectator_watches() {
-    if !super::support::require("terminal::a_headless_run_is_reviewed_from_another_terminal_while_a_spectator_watches", "tmux is not installed", super::support::has_program("tmux")) {
+    if !super::support::require(
+        "terminal::a_headless_run_is_reviewed_from_another_terminal_while_a_spectator_watches",
+        "tmux is not installed",
+        super::support::has_program("tmux"),
+    ) {
         return;
     }
     let session = format!("learnact-remote-{}", std::process::id());

@@ -130,8 +130,7 @@ impl TaskType {
 fn template_matches(template: &str, text: &str) -> bool {
     let tw: Vec<&str> = template.split(' ').collect();
     let xw: Vec<&str> = text.split(' ').collect();
-    tw.len() == xw.len()
-        && tw.iter().zip(&xw).all(|(t, x)| (t.starts_with('{') && !x.is_empty()) || t == x)
+    tw.len() == xw.len() && tw.iter().zip(&xw).all(|(t, x)| (t.starts_with('{') && !x.is_empty()) || t == x)
 }
 
 /// Static properties of an object (`VAL_ACTION_OBJECTS` flags written into the problem).
@@ -206,9 +205,7 @@ pub enum GameSource<'a> {
 /// `initial_state.pddl` + `traj_data.json` (ALFRED's layout), or one of our scene files.
 pub fn load_game_path(path: &Path) -> Result<Arc<Game>, AlfworldError> {
     let label = path.display().to_string();
-    let read = |p: &Path| {
-        std::fs::read_to_string(p).map_err(|e| AlfworldError::Read { path: p.display().to_string(), error: e.to_string() })
-    };
+    let read = |p: &Path| std::fs::read_to_string(p).map_err(|e| AlfworldError::Read { path: p.display().to_string(), error: e.to_string() });
     if path.is_dir() {
         let tw = path.join("game.tw-pddl");
         if tw.is_file() {
@@ -261,8 +258,7 @@ pub fn load_game_text(label: &str, text: &str) -> Result<Arc<Game>, AlfworldErro
 /// The task sentence ALFWorld derives from `traj_data.json` (`get_templated_task_desc`). The real
 /// engine picks one of the two templates at random; `template` fixes the choice.
 pub fn task_from_traj_data(text: &str, template: usize) -> Result<(String, TaskType), AlfworldError> {
-    let v: serde_json::Value =
-        serde_json::from_str(text).map_err(|e| AlfworldError::Json(format!("traj_data.json: {e}")))?;
+    let v: serde_json::Value = serde_json::from_str(text).map_err(|e| AlfworldError::Json(format!("traj_data.json: {e}")))?;
     let ty = v.get("task_type").and_then(|t| t.as_str()).ok_or_else(|| AlfworldError::Json("traj_data.json has no task_type".into()))?;
     let params = v.get("pddl_params").ok_or_else(|| AlfworldError::Json("traj_data.json has no pddl_params".into()))?;
     let p = |k: &str| params.get(k).and_then(|x| x.as_str()).unwrap_or("").to_lowercase();
@@ -298,11 +294,8 @@ fn grammar_version(grammar: &str) -> Option<Grammar> {
 pub fn build_game(label: &str, source: GameSource<'_>) -> Result<Arc<Game>, AlfworldError> {
     let (problem_text, task, task_type, grammar_hint) = match source {
         GameSource::TwPddl(text) => {
-            let v: serde_json::Value =
-                serde_json::from_str(text).map_err(|e| AlfworldError::Json(format!("{label}: {e}")))?;
-            let field = |k: &str| {
-                v.get(k).and_then(|x| x.as_str()).ok_or_else(|| AlfworldError::Json(format!("{label} has no \"{k}\" text")))
-            };
+            let v: serde_json::Value = serde_json::from_str(text).map_err(|e| AlfworldError::Json(format!("{label}: {e}")))?;
+            let field = |k: &str| v.get(k).and_then(|x| x.as_str()).ok_or_else(|| AlfworldError::Json(format!("{label} has no \"{k}\" text")));
             let domain = field("pddl_domain")?;
             if !domain.to_lowercase().contains("(domain alfred)") {
                 return Err(AlfworldError::Pddl(format!("{label} is not written for the ALFRED domain")));
@@ -312,9 +305,7 @@ pub fn build_game(label: &str, source: GameSource<'_>) -> Result<Arc<Game>, Alfw
             let task_type = TaskType::from_goal_text(&task);
             (field("pddl_problem")?.to_string(), task, task_type, grammar_version(grammar))
         }
-        GameSource::Problem { pddl, task, task_type } => {
-            (pddl.to_string(), task.to_string(), task_type.or_else(|| TaskType::from_goal_text(task)), None)
-        }
+        GameSource::Problem { pddl, task, task_type } => (pddl.to_string(), task.to_string(), task_type.or_else(|| TaskType::from_goal_text(task)), None),
     };
     let problem = parse_problem(&problem_text)?;
     from_problem(label, problem, task, task_type, grammar_hint)
@@ -337,12 +328,7 @@ fn demangle(ids_sorted: &[&str]) -> Vec<String> {
     ids_sorted
         .iter()
         .map(|id| {
-            let text = id
-                .replace("_bar_", "|")
-                .replace("_minus_", "-")
-                .replace("_plus_", "+")
-                .replace("_dot_", ".")
-                .replace("_comma_", ",");
+            let text = id.replace("_bar_", "|").replace("_minus_", "-").replace("_plus_", "+").replace("_dot_", ".").replace("_comma_", ",");
             match text.split_once('|') {
                 None => format!("{text} "),
                 Some((name, _)) => {
@@ -364,13 +350,7 @@ fn demangle(ids_sorted: &[&str]) -> Vec<String> {
         .collect()
 }
 
-fn from_problem(
-    label: &str,
-    problem: Problem,
-    task: String,
-    task_type: Option<TaskType>,
-    grammar_hint: Option<Grammar>,
-) -> Result<Arc<Game>, AlfworldError> {
+fn from_problem(label: &str, problem: Problem, task: String, task_type: Option<TaskType>, grammar_hint: Option<Grammar>) -> Result<Arc<Game>, AlfworldError> {
     // Declared objects, deduplicated, in id order.
     let mut declared: Vec<(String, String)> = problem.objects.clone();
     declared.sort();
@@ -598,10 +578,7 @@ impl Game {
 
     /// Whether receptacle `r` may hold object `o` (`canContain` over their types).
     pub fn can_contain(&self, r: usize, o: usize) -> bool {
-        self.receptacles[r]
-            .types
-            .iter()
-            .any(|&rt| self.objects[o].types.iter().any(|&ot| self.can_contain.contains(&(rt, ot))))
+        self.receptacles[r].types.iter().any(|&rt| self.objects[o].types.iter().any(|&ot| self.can_contain.contains(&(rt, ot))))
     }
 
     pub fn receptacle_count(&self) -> usize {

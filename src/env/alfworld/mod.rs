@@ -21,7 +21,6 @@ pub mod text;
 
 use std::sync::{Arc, LazyLock};
 
-
 pub use game::{build_game, load_game_path, load_game_text, Game, GameSource, TaskType};
 pub use rules::{Act, State};
 pub use scenes::{builtin_scene, builtin_scenes, BuiltinScene};
@@ -67,8 +66,7 @@ pub enum AlfworldError {
 }
 
 /// The message LearnAct's ALFWorld wrapper puts in place of "Nothing happens.".
-pub const LEARNACT_INVALID: &str =
-    "The action is not valid and therefore takes no effect. Please remember to satisfy the restriction of actions.";
+pub const LEARNACT_INVALID: &str = "The action is not valid and therefore takes no effect. Please remember to satisfy the restriction of actions.";
 /// The LearnAct wrapper's prefix for `check valid actions`.
 pub const LEARNACT_VALID_PREFIX: &str = "Choose an action from these valid actions: ";
 
@@ -85,9 +83,8 @@ pub fn learnact_process(observation: &str) -> String {
 
 /// `envs/alfworld/env.toml`: the prompt texts and the basic actions, in the layout of every
 /// shipped environment.
-pub static ENV_TEXT: LazyLock<EnvConfig> = LazyLock::new(|| {
-    toml::from_str(include_str!("../../../envs/alfworld/env.toml")).expect("envs/alfworld/env.toml is valid")
-});
+pub static ENV_TEXT: LazyLock<EnvConfig> =
+    LazyLock::new(|| toml::from_str(include_str!("../../../envs/alfworld/env.toml")).expect("envs/alfworld/env.toml is valid"));
 
 static ACTION_SPECS: LazyLock<Vec<ActionSpec>> = LazyLock::new(|| {
     ENV_TEXT
@@ -379,10 +376,11 @@ impl AlfworldEnv {
     fn line_to_command(&self, line: &str) -> Result<String, String> {
         let t = python_strip(line);
         let looks_like_call = self.accept_calls
-            && t.ends_with(')') && t.split('(').next().is_some_and(|h| {
-            let h = h.trim_end();
-            !h.is_empty() && h.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
-        });
+            && t.ends_with(')')
+            && t.split('(').next().is_some_and(|h| {
+                let h = h.trim_end();
+                !h.is_empty() && h.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+            });
         if looks_like_call {
             if let Ok(call) = super::parse_call(t) {
                 if call.name == "toggle" || ENV_TEXT.actions.iter().any(|a| a.name == call.name) {

@@ -91,9 +91,7 @@ pub fn parse_sexprs(text: &str) -> Result<Vec<Sexpr>, AlfworldError> {
     }
     if stack.len() > 1 {
         let at = open_lines.last().copied().unwrap_or(line);
-        return Err(AlfworldError::Pddl(format!(
-            "the file ends before the '(' opened on line {at} is closed (truncated?)"
-        )));
+        return Err(AlfworldError::Pddl(format!("the file ends before the '(' opened on line {at} is closed (truncated?)")));
     }
     Ok(stack.pop().unwrap_or_default())
 }

@@ -204,8 +204,7 @@ impl Universe {
         let mut u = Universe::default();
         for grammar in [Grammar::V035, Grammar::V042] {
             let g = gi(grammar);
-            let mut texts: Vec<(Box<str>, Act)> =
-                acts.iter().map(|&a| (command_text(game, a, grammar).into_boxed_str(), a)).collect();
+            let mut texts: Vec<(Box<str>, Act)> = acts.iter().map(|&a| (command_text(game, a, grammar).into_boxed_str(), a)).collect();
             for (t, a) in &texts {
                 // Two actions with one text: the engine runs the first it grounded.
                 u.lookup[g].entry(t.clone()).or_insert(*a);
@@ -253,32 +252,15 @@ impl Game {
             Act::Help => grammar == Grammar::V042,
             // Fast Downward drops the self-move, so a receptacle at the current location cannot
             // be gone to.
-            Act::Goto(r) => {
-                state.agent_location.is_some()
-                    && self.receptacles[r].location.is_some()
-                    && self.receptacles[r].location != state.agent_location
-            }
+            Act::Goto(r) => state.agent_location.is_some() && self.receptacles[r].location.is_some() && self.receptacles[r].location != state.agent_location,
             Act::Open(r) => self.receptacles[r].openable && self.here(state, r) && !state.opened[r],
             Act::Close(r) => self.receptacles[r].openable && self.here(state, r) && state.opened[r],
-            Act::Take(o, r) => {
-                self.objects[o].pickupable
-                    && self.here(state, r)
-                    && state.contains(r, o)
-                    && !state.holds_any
-                    && self.reachable_inside(state, r)
-            }
-            Act::Put(o, r) => {
-                state.holds(o) && self.here(state, r) && self.reachable_inside(state, r) && self.can_contain(r, o)
-            }
+            Act::Take(o, r) => self.objects[o].pickupable && self.here(state, r) && state.contains(r, o) && !state.holds_any && self.reachable_inside(state, r),
+            Act::Put(o, r) => state.holds(o) && self.here(state, r) && self.reachable_inside(state, r) && self.can_contain(r, o),
             Act::Heat(o, r) => self.objects[o].heatable && self.receptacles[r].microwave && self.here(state, r) && state.holds(o),
             Act::Cool(o, r) => self.objects[o].coolable && self.receptacles[r].fridge && self.here(state, r) && state.holds(o),
-            Act::Clean(o, r) => {
-                self.objects[o].cleanable && self.receptacles[r].sinkbasin && self.here(state, r) && state.holds(o)
-            }
-            Act::Use(o) => {
-                self.objects[o].toggleable
-                    && state.agent_location.is_some_and(|l| self.receptacles_at[l].iter().any(|&r| state.contains(r, o)))
-            }
+            Act::Clean(o, r) => self.objects[o].cleanable && self.receptacles[r].sinkbasin && self.here(state, r) && state.holds(o),
+            Act::Use(o) => self.objects[o].toggleable && state.agent_location.is_some_and(|l| self.receptacles_at[l].iter().any(|&r| state.contains(r, o))),
             Act::ExamineReceptacle(r) => self.here(state, r),
             // The domain also allows objects inside a visible receptacle, but its
             // `(exists (?l - location, ?r - receptacle) ...)` has a stray comma that makes Fast

@@ -16,7 +16,6 @@ use serde::Deserialize;
 use super::game::{load_game_text, Game, TaskType};
 use super::{solver, AlfworldError, Grammar};
 
-
 /// How many scenes of each task type the shipped set holds.
 pub const SCENES_PER_TYPE: usize = 20;
 
@@ -107,10 +106,8 @@ struct GoalText {
 
 static TABLES: LazyLock<Tables> =
     LazyLock::new(|| serde_json::from_str(include_str!("../../../envs/alfworld/alfred-tables.json")).expect("alfred-tables.json"));
-static ROOMS: LazyLock<Rooms> =
-    LazyLock::new(|| serde_json::from_str(include_str!("../../../envs/alfworld/rooms.json")).expect("rooms.json"));
-static GOALS: LazyLock<BTreeMap<String, GoalText>> =
-    LazyLock::new(|| toml::from_str(include_str!("../../../envs/alfworld/goals.toml")).expect("goals.toml"));
+static ROOMS: LazyLock<Rooms> = LazyLock::new(|| serde_json::from_str(include_str!("../../../envs/alfworld/rooms.json")).expect("rooms.json"));
+static GOALS: LazyLock<BTreeMap<String, GoalText>> = LazyLock::new(|| toml::from_str(include_str!("../../../envs/alfworld/goals.toml")).expect("goals.toml"));
 
 impl Tables {
     fn can_contain(&self, recep: &str, obj: &str) -> bool {
@@ -128,12 +125,7 @@ fn is_lamp(t: &str) -> bool {
 
 /// ALFRED's `fix_pddl_str_chars`.
 fn mangle(id: &str) -> String {
-    id.replace('-', "_minus_")
-        .replace('#', "-")
-        .replace('|', "_bar_")
-        .replace('+', "_plus_")
-        .replace('.', "_dot_")
-        .replace(',', "_comma_")
+    id.replace('-', "_minus_").replace('#', "-").replace('|', "_bar_").replace('+', "_plus_").replace('.', "_dot_").replace(',', "_comma_")
 }
 
 struct Recep {
@@ -212,9 +204,8 @@ fn draft(task: TaskType, rng: &mut fastrand::Rng) -> Draft {
     for (ty, &[lo, hi]) in &room.objects {
         let n = rng.usize(lo..=hi);
         for _ in 0..n {
-            let homes: Vec<usize> = (0..receps.len())
-                .filter(|&r| if is_lamp(ty) { has(&rooms.lamp_stands, &receps[r].ty) } else { t.can_contain(&receps[r].ty, ty) })
-                .collect();
+            let homes: Vec<usize> =
+                (0..receps.len()).filter(|&r| if is_lamp(ty) { has(&rooms.lamp_stands, &receps[r].ty) } else { t.can_contain(&receps[r].ty, ty) }).collect();
             if homes.is_empty() {
                 continue;
             }
@@ -276,10 +267,8 @@ fn render(task: TaskType, d: &Draft, target: &(String, String), template: usize,
     let t = &*TABLES;
     let (obj, other) = target;
     let (recep, toggle) = if task == TaskType::LookAtObjInLight { ("", other.as_str()) } else { (other.as_str(), "") };
-    let sentence = task.templates()[template]
-        .replace("{obj}", &obj.to_lowercase())
-        .replace("{recep}", &recep.to_lowercase())
-        .replace("{toggle}", &toggle.to_lowercase());
+    let sentence =
+        task.templates()[template].replace("{obj}", &obj.to_lowercase()).replace("{recep}", &recep.to_lowercase()).replace("{toggle}", &toggle.to_lowercase());
     let otypes: std::collections::BTreeSet<&str> = d.objs.iter().map(|o| o.ty.as_str()).collect();
     let rtypes: std::collections::BTreeSet<&str> = d.receps.iter().map(|r| r.ty.as_str()).collect();
     let mut s = String::new();
@@ -335,13 +324,9 @@ fn render(task: TaskType, d: &Draft, target: &(String, String), template: usize,
     let _ = writeln!(s, "(atLocation agent1 {})", mangle(&d.start));
     for o in &d.objs {
         let id = mangle(&o.id);
-        for (pred, list) in [
-            ("cleanable", &t.cleanable),
-            ("heatable", &t.heatable),
-            ("coolable", &t.coolable),
-            ("toggleable", &t.toggleable),
-            ("sliceable", &t.sliceable),
-        ] {
+        for (pred, list) in
+            [("cleanable", &t.cleanable), ("heatable", &t.heatable), ("coolable", &t.coolable), ("toggleable", &t.toggleable), ("sliceable", &t.sliceable)]
+        {
             if has(list, &o.ty) {
                 let _ = writeln!(s, "({pred} {id})");
             }

@@ -23,11 +23,7 @@ pub fn solve(game: &Game, grammar: Grammar, max_states: usize) -> Option<Vec<Str
 /// search key leaves it out.
 pub fn solve_acts(game: &Game, max_states: usize) -> Option<Vec<Act>> {
     let named = game.goal.constants();
-    let relevant_obj: Vec<bool> = game
-        .objects
-        .iter()
-        .map(|o| o.types.iter().any(|t| named.contains(t)))
-        .collect();
+    let relevant_obj: Vec<bool> = game.objects.iter().map(|o| o.types.iter().any(|t| named.contains(t))).collect();
     let mut relevant_rec: Vec<bool> = game
         .receptacles
         .iter()

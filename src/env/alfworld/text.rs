@@ -62,8 +62,7 @@ impl Game {
         if here.is_empty() {
             out.push_str("You are in the middle of a room. Looking quickly around you, you see ");
             if intro {
-                let all: Vec<&str> =
-                    (0..self.receptacles.len()).filter(|&r| self.receptacles[r].location.is_some()).map(|r| self.recep_name(r)).collect();
+                let all: Vec<&str> = (0..self.receptacles.len()).filter(|&r| self.receptacles[r].location.is_some()).map(|r| self.recep_name(r)).collect();
                 write_list(out, all.into_iter(), true);
             } else {
                 out.push_str("nothing");
@@ -100,8 +99,7 @@ impl Game {
         let info = &self.objects[o];
         if info.receptacle_object {
             let _ = write!(out, "This is a normal {name}. In it, you see ");
-            let inner: Vec<&str> =
-                self.in_receptacle_object.iter().filter(|&&(_, outer)| outer == o).map(|&(i, _)| self.object_name(i)).collect();
+            let inner: Vec<&str> = self.in_receptacle_object.iter().filter(|&&(_, outer)| outer == o).map(|&(i, _)| self.object_name(i)).collect();
             write_list(out, inner.into_iter(), true);
             out.push('.');
             return;

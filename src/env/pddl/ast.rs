@@ -185,26 +185,15 @@ impl SchemaScope<'_> {
         if name == "not" {
             return Err(err(head.pos(), "negative preconditions ('not') are not supported"));
         }
-        let decl = self
-            .predicates
-            .iter()
-            .find(|p| p.name == name)
-            .ok_or_else(|| err(head.pos(), format!("unknown predicate '{name}'")))?;
+        let decl = self.predicates.iter().find(|p| p.name == name).ok_or_else(|| err(head.pos(), format!("unknown predicate '{name}'")))?;
         if decl.params.len() != items.len() - 1 {
-            return Err(err(
-                head.pos(),
-                format!("predicate '{name}' takes {} arguments, found {}", decl.params.len(), items.len() - 1),
-            ));
+            return Err(err(head.pos(), format!("predicate '{name}' takes {} arguments, found {}", decl.params.len(), items.len() - 1)));
         }
         let mut args = Vec::new();
         for a in &items[1..] {
             let text = expect_atom(a, "an argument")?;
             if text.starts_with('?') {
-                let idx = self
-                    .params
-                    .iter()
-                    .position(|p| p.name == text)
-                    .ok_or_else(|| err(a.pos(), format!("unknown variable '{text}'")))?;
+                let idx = self.params.iter().position(|p| p.name == text).ok_or_else(|| err(a.pos(), format!("unknown variable '{text}'")))?;
                 args.push(Term::Param(idx));
             } else if self.constants.iter().any(|c| c.name == text) {
                 args.push(Term::Const(text.to_string()));
@@ -292,10 +281,7 @@ impl Domain {
                 ":predicates" => {
                     for p in &items[1..] {
                         let pitems = expect_list(p, "a predicate declaration")?;
-                        let pname = expect_name(
-                            pitems.first().ok_or_else(|| err(p.pos(), "empty predicate declaration"))?,
-                            "a predicate name",
-                        )?;
+                        let pname = expect_name(pitems.first().ok_or_else(|| err(p.pos(), "empty predicate declaration"))?, "a predicate name")?;
                         if domain.predicates.iter().any(|q| q.name == pname) {
                             return Err(err(p.pos(), format!("predicate '{pname}' is declared twice")));
                         }
@@ -304,9 +290,7 @@ impl Domain {
                     }
                 }
                 ":action" => actions.push((items, section.pos())),
-                ":functions" | ":derived" | ":durative-action" => {
-                    return Err(err(section.pos(), format!("'{key}' is not supported; only STRIPS is")))
-                }
+                ":functions" | ":derived" | ":durative-action" => return Err(err(section.pos(), format!("'{key}' is not supported; only STRIPS is"))),
                 "" => return Err(err(section.pos(), "empty section '()'")),
                 other => return Err(err(section.pos(), format!("unknown domain section '{other}'"))),
             }
@@ -351,16 +335,9 @@ fn ground_atom(e: &Sexpr, domain: &Domain, objects: &[TypedName]) -> Result<Grou
     if name == "not" {
         return Err(err(head.pos(), "negative literals ('not') are not supported here"));
     }
-    let decl = domain
-        .predicates
-        .iter()
-        .find(|p| p.name == name)
-        .ok_or_else(|| err(head.pos(), format!("unknown predicate '{name}'")))?;
+    let decl = domain.predicates.iter().find(|p| p.name == name).ok_or_else(|| err(head.pos(), format!("unknown predicate '{name}'")))?;
     if decl.params.len() != items.len() - 1 {
-        return Err(err(
-            head.pos(),
-            format!("predicate '{name}' takes {} arguments, found {}", decl.params.len(), items.len() - 1),
-        ));
+        return Err(err(head.pos(), format!("predicate '{name}' takes {} arguments, found {}", decl.params.len(), items.len() - 1)));
     }
     let mut args = Vec::new();
     for a in &items[1..] {
@@ -379,8 +356,7 @@ impl Problem {
     pub fn parse(src: &str, domain: &Domain) -> Result<Problem, PddlError> {
         let root = parse_one(src)?;
         let (name, sections) = header(&root, "problem")?;
-        let mut problem =
-            Problem { name, domain: String::new(), objects: domain.constants.clone(), init: vec![], goal: vec![] };
+        let mut problem = Problem { name, domain: String::new(), objects: domain.constants.clone(), init: vec![], goal: vec![] };
         let mut init_expr = None;
         let mut goal_expr = None;
         for section in sections {
@@ -391,10 +367,7 @@ impl Problem {
                     [d] => {
                         let d_name = expect_name(d, "a domain name")?;
                         if d_name != domain.name {
-                            return Err(err(
-                                d.pos(),
-                                format!("this problem is for domain '{d_name}', not '{}'", domain.name),
-                            ));
+                            return Err(err(d.pos(), format!("this problem is for domain '{d_name}', not '{}'", domain.name)));
                         }
                         problem.domain = d_name;
                     }
@@ -406,9 +379,7 @@ impl Problem {
                         check_type_known(domain, &o.ty, section.pos())?;
                         match problem.objects.iter().find(|x| x.name == o.name) {
                             Some(existing) if existing.ty == o.ty || domain.constants.contains(existing) => {}
-                            Some(_) => {
-                                return Err(err(section.pos(), format!("object '{}' is declared twice", o.name)))
-                            }
+                            Some(_) => return Err(err(section.pos(), format!("object '{}' is declared twice", o.name))),
                             None => problem.objects.push(o),
                         }
                     }
@@ -454,11 +425,7 @@ mod tests {
         let d = Domain::parse(BLOCKS).unwrap();
         assert_eq!(d.actions[0].params.len(), 2);
         assert_eq!(d.actions[0].delete.len(), 2);
-        let p = Problem::parse(
-            "(define (problem p) (:domain b) (:objects b1 b2) (:init (holding b1) (clear b2)) (:goal (on b1 b2)))",
-            &d,
-        )
-        .unwrap();
+        let p = Problem::parse("(define (problem p) (:domain b) (:objects b1 b2) (:init (holding b1) (clear b2)) (:goal (on b1 b2)))", &d).unwrap();
         assert_eq!(p.goal, vec![GroundAtom { predicate: "on".into(), args: vec!["b1".into(), "b2".into()] }]);
     }
 
@@ -479,16 +446,15 @@ mod tests {
 
     #[test]
     fn errors_have_positions() {
-        let e = Domain::parse("(define (domain b)\n (:predicates (on ?x))\n (:action a :parameters (?x)\n :precondition (onn ?x) :effect (on ?x)))").unwrap_err();
+        let e =
+            Domain::parse("(define (domain b)\n (:predicates (on ?x))\n (:action a :parameters (?x)\n :precondition (onn ?x) :effect (on ?x)))").unwrap_err();
         assert_eq!(e.to_string(), "line 4, column 17: unknown predicate 'onn'");
         let e = Domain::parse("(define (domain b) (:predicates (p)) (:action a :effect (not (p) (p))))").unwrap_err();
         assert!(e.message.contains("exactly one"), "{e}");
-        let e = Domain::parse("(define (domain b) (:predicates (p)) (:action a :precondition (not (p)) :effect (p)))")
-            .unwrap_err();
+        let e = Domain::parse("(define (domain b) (:predicates (p)) (:action a :precondition (not (p)) :effect (p)))").unwrap_err();
         assert!(e.message.contains("negative"), "{e}");
         let d = Domain::parse(BLOCKS).unwrap();
-        let e = Problem::parse("(define (problem p) (:domain b) (:objects b1) (:init (clear b9)) (:goal (clear b1)))", &d)
-            .unwrap_err();
+        let e = Problem::parse("(define (problem p) (:domain b) (:objects b1) (:init (clear b9)) (:goal (clear b1)))", &d).unwrap_err();
         assert_eq!(e.to_string(), "line 1, column 61: unknown object 'b9'");
     }
 }

@@ -34,8 +34,7 @@ impl PddlWorld {
     /// `Stack('b1', 'b2')` for a ground action.
     pub fn call_text(&self, action: ActionId) -> String {
         let a = &self.task.actions[action as usize];
-        let args: Vec<Value> =
-            a.args.iter().map(|&o| Value::Str(self.task.objects[o as usize].clone())).collect();
+        let args: Vec<Value> = a.args.iter().map(|&o| Value::Str(self.task.objects[o as usize].clone())).collect();
         Call { name: self.spec.actions[a.schema].python.clone(), args, kwargs: vec![] }.to_string()
     }
 }
@@ -299,8 +298,7 @@ impl PddlEnv {
         let world = &self.world;
         let task = &world.task;
         let text = &world.spec.actions[schema];
-        let args = bind_arguments(&text.params, call)
-            .map_err(|message| format!("{message} Usage: {}.", world.actions[schema].signature()))?;
+        let args = bind_arguments(&text.params, call).map_err(|message| format!("{message} Usage: {}.", world.actions[schema].signature()))?;
         let params = &task.domain.actions[schema].params;
         let mut objects = Vec::with_capacity(args.len());
         for (i, v) in args.iter().enumerate() {
@@ -389,10 +387,7 @@ fn short_quote(name: &str) -> String {
 }
 
 fn example_object<'a>(task: &'a Task, ty: &str) -> &'a str {
-    (0..task.objects.len())
-        .find(|&o| task.fits(o as ObjId, ty))
-        .map(|o| task.objects[o].as_str())
-        .unwrap_or("name")
+    (0..task.objects.len()).find(|&o| task.fits(o as ObjId, ty)).map(|o| task.objects[o].as_str()).unwrap_or("name")
 }
 
 /// Matches positional and keyword arguments to parameters as Python would, reporting a

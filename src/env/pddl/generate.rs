@@ -44,10 +44,7 @@ pub fn problem_set(domain: &str) -> Option<Vec<GeneratedProblem>> {
             let name = format!("p{:02}", index + 1);
             let mut rng = Rng::for_problem(domain, index);
             let problem = make(&mut rng, index);
-            GeneratedProblem {
-                pddl: problem.render(domain, &name),
-                name,
-            }
+            GeneratedProblem { pddl: problem.render(domain, &name), name }
         })
         .collect();
     Some(problems)
@@ -179,10 +176,26 @@ fn names(prefix: &str, n: usize) -> Vec<String> {
 
 /// (blocks, goal `on` literals) for p01..p20.
 const BLOCKWORLD_SIZES: [(usize, usize); PROBLEMS_PER_DOMAIN] = [
-    (3, 2), (3, 2), (4, 2), (4, 3), (4, 3),
-    (5, 2), (5, 3), (5, 4), (5, 4), (6, 2),
-    (6, 3), (6, 4), (6, 5), (6, 5), (7, 3),
-    (7, 4), (7, 5), (7, 6), (7, 6), (7, 6),
+    (3, 2),
+    (3, 2),
+    (4, 2),
+    (4, 3),
+    (4, 3),
+    (5, 2),
+    (5, 3),
+    (5, 4),
+    (5, 4),
+    (6, 2),
+    (6, 3),
+    (6, 4),
+    (6, 5),
+    (6, 5),
+    (7, 3),
+    (7, 4),
+    (7, 5),
+    (7, 6),
+    (7, 6),
+    (7, 6),
 ];
 
 /// Cuts a permutation of blocks into towers (bottom first). `cut[i]` says
@@ -200,10 +213,7 @@ fn towers(order: &[usize], cut: &[bool]) -> Vec<Vec<usize>> {
 
 /// (block, block below it) pairs of a set of towers.
 fn on_pairs(towers: &[Vec<usize>]) -> Vec<(usize, usize)> {
-    towers
-        .iter()
-        .flat_map(|t| t.windows(2).map(|w| (w[1], w[0])))
-        .collect()
+    towers.iter().flat_map(|t| t.windows(2).map(|w| (w[1], w[0]))).collect()
 }
 
 fn blockworld(rng: &mut Rng, index: usize) -> Problem {
@@ -245,25 +255,15 @@ fn blockworld(rng: &mut Rng, index: usize) -> Problem {
         for b in (0..n).filter(|&b| clear[b]) {
             init.push(atom(&["clear", &blocks[b]]));
         }
-        let goal = goal_on
-            .iter()
-            .map(|&(top, under)| atom(&["on", &blocks[top], &blocks[under]]))
-            .collect();
-        return Problem {
-            domain_name: "blocksworld-4ops",
-            summary: format!("{n} blocks, {k} goal relations"),
-            objects: vec![(blocks, None)],
-            init,
-            goal,
-        };
+        let goal = goal_on.iter().map(|&(top, under)| atom(&["on", &blocks[top], &blocks[under]])).collect();
+        return Problem { domain_name: "blocksworld-4ops", summary: format!("{n} blocks, {k} goal relations"), objects: vec![(blocks, None)], init, goal };
     }
 }
 
 // ---------------------------------------------------------------------------
 // Gripper
 
-const GRIPPER_BALLS: [usize; PROBLEMS_PER_DOMAIN] =
-    [4, 4, 4, 5, 5, 6, 6, 6, 7, 7, 8, 8, 8, 9, 10, 10, 11, 12, 12, 12];
+const GRIPPER_BALLS: [usize; PROBLEMS_PER_DOMAIN] = [4, 4, 4, 5, 5, 6, 6, 6, 7, 7, 8, 8, 8, 9, 10, 10, 11, 12, 12, 12];
 
 fn gripper(rng: &mut Rng, index: usize) -> Problem {
     let n = GRIPPER_BALLS[index];
@@ -302,21 +302,11 @@ fn gripper(rng: &mut Rng, index: usize) -> Problem {
     for (b, &r) in balls.iter().zip(&start) {
         init.push(atom(&["at", b, rooms[r]]));
     }
-    let goal = balls
-        .iter()
-        .zip(&target)
-        .map(|(b, &r)| atom(&["at", b, rooms[r]]))
-        .collect();
+    let goal = balls.iter().zip(&target).map(|(b, &r)| atom(&["at", b, rooms[r]])).collect();
     let mut objects: Vec<String> = rooms.iter().map(|r| r.to_string()).collect();
     objects.extend(balls);
     objects.extend(["left".to_string(), "right".to_string()]);
-    Problem {
-        domain_name: "gripper-strips",
-        summary: format!("{n} balls, two rooms"),
-        objects: vec![(objects, None)],
-        init,
-        goal,
-    }
+    Problem { domain_name: "gripper-strips", summary: format!("{n} balls, two rooms"), objects: vec![(objects, None)], init, goal }
 }
 
 // ---------------------------------------------------------------------------
@@ -324,10 +314,26 @@ fn gripper(rng: &mut Rng, index: usize) -> Problem {
 
 /// (shots, goal literals) for p01..p20.
 const BARMAN_SIZES: [(usize, usize); PROBLEMS_PER_DOMAIN] = [
-    (4, 1), (4, 1), (4, 2), (4, 2), (4, 3),
-    (5, 1), (5, 2), (5, 2), (5, 3), (5, 3),
-    (6, 1), (6, 2), (6, 2), (6, 3), (7, 1),
-    (7, 2), (7, 3), (8, 1), (8, 2), (8, 3),
+    (4, 1),
+    (4, 1),
+    (4, 2),
+    (4, 2),
+    (4, 3),
+    (5, 1),
+    (5, 2),
+    (5, 2),
+    (5, 3),
+    (5, 3),
+    (6, 1),
+    (6, 2),
+    (6, 2),
+    (6, 3),
+    (7, 1),
+    (7, 2),
+    (7, 3),
+    (8, 1),
+    (8, 2),
+    (8, 3),
 ];
 
 fn barman(rng: &mut Rng, index: usize) -> Problem {
@@ -343,9 +349,7 @@ fn barman(rng: &mut Rng, index: usize) -> Problem {
     // repeats.
     let mut pairs: Vec<(usize, usize)> = Vec::new();
     while pairs.len() < n_cocktails {
-        let mut round: Vec<(usize, usize)> = (0..3)
-            .flat_map(|a| (0..3).filter(move |&b| b != a).map(move |b| (a, b)))
-            .collect();
+        let mut round: Vec<(usize, usize)> = (0..3).flat_map(|a| (0..3).filter(move |&b| b != a).map(move |b| (a, b))).collect();
         rng.shuffle(&mut round);
         pairs.extend(round);
     }
@@ -359,11 +363,7 @@ fn barman(rng: &mut Rng, index: usize) -> Problem {
     let goal = goal_shots
         .iter()
         .map(|&s| {
-            let drink = if rng.chance(if n_goals == 1 { 90 } else { 67 }) {
-                &cocktails[rng.below(n_cocktails)]
-            } else {
-                &ingredients[rng.below(3)]
-            };
+            let drink = if rng.chance(if n_goals == 1 { 90 } else { 67 }) { &cocktails[rng.below(n_cocktails)] } else { &ingredients[rng.below(3)] };
             atom(&["contains", &shots[s], drink])
         })
         .collect();
@@ -390,10 +390,7 @@ fn barman(rng: &mut Rng, index: usize) -> Problem {
 
     Problem {
         domain_name: "barman",
-        summary: format!(
-            "{n_shots} shots, {n_cocktails} cocktails, {n_goals} drink{} to serve",
-            if n_goals == 1 { "" } else { "s" }
-        ),
+        summary: format!("{n_shots} shots, {n_cocktails} cocktails, {n_goals} drink{} to serve", if n_goals == 1 { "" } else { "s" }),
         objects: vec![
             (vec!["shaker1".to_string()], Some("shaker")),
             (vec!["left".to_string(), "right".to_string()], Some("hand")),
@@ -417,10 +414,26 @@ fn names_from_zero(prefix: &str, n: usize) -> Vec<String> {
 
 /// (hubs, hubs named in the goal) for p01..p20.
 const TYREWORLD_SIZES: [(usize, usize); PROBLEMS_PER_DOMAIN] = [
-    (1, 1), (1, 1), (1, 1), (1, 1), (1, 1),
-    (2, 1), (2, 2), (2, 2), (2, 2), (3, 1),
-    (3, 2), (3, 3), (3, 3), (3, 3), (4, 2),
-    (4, 3), (4, 4), (5, 2), (6, 3), (9, 2),
+    (1, 1),
+    (1, 1),
+    (1, 1),
+    (1, 1),
+    (1, 1),
+    (2, 1),
+    (2, 2),
+    (2, 2),
+    (2, 2),
+    (3, 1),
+    (3, 2),
+    (3, 3),
+    (3, 3),
+    (3, 3),
+    (4, 2),
+    (4, 3),
+    (4, 4),
+    (5, 2),
+    (6, 3),
+    (9, 2),
 ];
 
 fn tyreworld(rng: &mut Rng, index: usize) -> Problem {
@@ -543,17 +556,8 @@ fn tyreworld(rng: &mut Rng, index: usize) -> Problem {
     }
     Problem {
         domain_name: "tyreworld",
-        summary: format!(
-            "{n} hub{}, {} goal literals",
-            if n == 1 { "" } else { "s" },
-            goal.len()
-        ),
-        objects: vec![
-            (hubs, Some("hub")),
-            (nuts, Some("nut")),
-            (vec!["boot".to_string()], Some("container")),
-            (wheels, Some("wheel")),
-        ],
+        summary: format!("{n} hub{}, {} goal literals", if n == 1 { "" } else { "s" }, goal.len()),
+        objects: vec![(hubs, Some("hub")), (nuts, Some("nut")), (vec!["boot".to_string()], Some("container")), (wheels, Some("wheel"))],
         init,
         goal,
     }
@@ -567,25 +571,13 @@ mod tests {
 
     fn goal_lines(pddl: &str) -> Vec<String> {
         let start = pddl.find("(:goal").expect("goal section");
-        pddl[start..]
-            .lines()
-            .skip(1)
-            .map(str::trim)
-            .filter(|l| l.starts_with('(') && l.ends_with(')'))
-            .map(String::from)
-            .collect()
+        pddl[start..].lines().skip(1).map(str::trim).filter(|l| l.starts_with('(') && l.ends_with(')')).map(String::from).collect()
     }
 
     fn init_lines(pddl: &str) -> BTreeSet<String> {
         let start = pddl.find("(:init").expect("init section");
         let end = pddl.find("(:goal").expect("goal section");
-        pddl[start..end]
-            .lines()
-            .skip(1)
-            .map(str::trim)
-            .filter(|l| l.starts_with('('))
-            .map(String::from)
-            .collect()
+        pddl[start..end].lines().skip(1).map(str::trim).filter(|l| l.starts_with('(')).map(String::from).collect()
     }
 
     #[test]
@@ -635,12 +627,7 @@ mod tests {
 
     #[test]
     fn goal_sizes_and_not_already_solved() {
-        let ranges = [
-            ("blockworld", 2, 6),
-            ("gripper", 4, 12),
-            ("barman", 1, 3),
-            ("tyreworld", 2, 12),
-        ];
+        let ranges = [("blockworld", 2, 6), ("gripper", 4, 12), ("barman", 1, 3), ("tyreworld", 2, 12)];
         for (d, lo, hi) in ranges {
             let mut seen = BTreeSet::new();
             for p in problem_set(d).unwrap() {

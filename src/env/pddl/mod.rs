@@ -51,8 +51,7 @@ pub fn load_world(
     spec: impl FnOnce(&Domain) -> Result<PddlSpec, String>,
     dialect: Dialect,
 ) -> Result<Arc<PddlWorld>, LoadError> {
-    let parsed = Problem::parse(problem.text, &domain)
-        .map_err(|error| LoadError::Problem { source_name: problem.name.to_string(), error })?;
+    let parsed = Problem::parse(problem.text, &domain).map_err(|error| LoadError::Problem { source_name: problem.name.to_string(), error })?;
     let spec = spec(&domain).map_err(LoadError::Spec)?;
     let task = Task::new(domain, parsed).map_err(|error| LoadError::Ground { source_name: problem.name.to_string(), error })?;
     Ok(Arc::new(PddlWorld::new(task, spec, dialect)))

@@ -48,7 +48,11 @@ impl<'a> Relaxed<'a> {
             heap.push(Reverse((0usize, a)));
         }
         let mut ready: Vec<ActionId> = (0..task.actions.len() as ActionId).filter(|&a| missing[a as usize] == 0).collect();
-        let fire = |act: ActionId, pre_cost: &[usize], cost: &mut Vec<usize>, supporter: &mut Vec<Option<ActionId>>, heap: &mut BinaryHeap<Reverse<(usize, AtomId)>>| {
+        let fire = |act: ActionId,
+                    pre_cost: &[usize],
+                    cost: &mut Vec<usize>,
+                    supporter: &mut Vec<Option<ActionId>>,
+                    heap: &mut BinaryHeap<Reverse<(usize, AtomId)>>| {
             let c = pre_cost[act as usize] + 1;
             for &e in &task.actions[act as usize].add {
                 if c < cost[e as usize] {

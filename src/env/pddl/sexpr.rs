@@ -148,9 +148,7 @@ pub fn parse_one(src: &str) -> Result<Sexpr, PddlError> {
         None => return Err(PddlError::new(Pos { line: 1, col: 1 }, "the file is empty")),
         Some(Token::Open(pos)) => read_list(pos, &mut iter, MAX_DEPTH)?,
         Some(Token::Close(pos)) => return Err(PddlError::new(pos, "unexpected ')'")),
-        Some(Token::Atom(text, pos)) => {
-            return Err(PddlError::new(pos, format!("expected '(' but found '{text}'")))
-        }
+        Some(Token::Atom(text, pos)) => return Err(PddlError::new(pos, format!("expected '(' but found '{text}'"))),
     };
     if let Some(tok) = iter.next() {
         let (pos, what) = match tok {
@@ -165,11 +163,7 @@ pub fn parse_one(src: &str) -> Result<Sexpr, PddlError> {
 
 /// Reads the list opened at `open` up to its closing parenthesis, refusing to nest more than
 /// `max_depth` lists (the outermost counts as one).
-fn read_list(
-    open: Pos,
-    iter: &mut std::iter::Peekable<std::vec::IntoIter<Token>>,
-    max_depth: usize,
-) -> Result<Sexpr, PddlError> {
+fn read_list(open: Pos, iter: &mut std::iter::Peekable<std::vec::IntoIter<Token>>, max_depth: usize) -> Result<Sexpr, PddlError> {
     // The lists still open, innermost last, each with its position and the items read so far.
     let mut stack: Vec<(Pos, Vec<Sexpr>)> = vec![(open, Vec::new())];
     loop {

@@ -74,19 +74,13 @@ impl PddlSpec {
                 ActionText { python: python_name(&a.name), params, doc, learnact }
             })
             .collect();
-        let changed: HashSet<&str> =
-            domain.actions.iter().flat_map(|a| a.add.iter().chain(&a.delete)).map(|p| p.predicate.as_str()).collect();
+        let changed: HashSet<&str> = domain.actions.iter().flat_map(|a| a.add.iter().chain(&a.delete)).map(|p| p.predicate.as_str()).collect();
         let stated_once = domain.predicates.iter().map(|p| p.name.clone()).filter(|p| !changed.contains(p.as_str())).collect();
         PddlSpec { actions, clean: BTreeMap::new(), hidden: HashSet::new(), stated_once, lists_look_around: false }
     }
 
     /// Names from an environment's configuration; actions it does not describe keep derived names.
-    pub fn from_config(
-        domain: &Domain,
-        env_name: &str,
-        actions: &[ActionConfig],
-        clean: &CleanConfig,
-    ) -> Result<PddlSpec, String> {
+    pub fn from_config(domain: &Domain, env_name: &str, actions: &[ActionConfig], clean: &CleanConfig) -> Result<PddlSpec, String> {
         let mut spec = PddlSpec::derive(domain);
         for cfg in actions {
             let Some(i) = domain.actions.iter().position(|a| a.name == cfg.pddl) else {
@@ -100,12 +94,7 @@ impl PddlSpec {
                     domain.actions[i].params.len()
                 ));
             }
-            spec.actions[i] = ActionText {
-                python: cfg.name.clone(),
-                params: cfg.params.clone(),
-                doc: cfg.doc.clone(),
-                learnact: cfg.learnact.clone(),
-            };
+            spec.actions[i] = ActionText { python: cfg.name.clone(), params: cfg.params.clone(), doc: cfg.doc.clone(), learnact: cfg.learnact.clone() };
         }
         // A shipped environment words its own state and hides what it does not want repeated.
         spec.stated_once.clear();
@@ -121,12 +110,7 @@ impl PddlSpec {
             .zip(&domain.actions)
             .map(|(t, schema)| ActionSpec {
                 name: t.python.clone(),
-                params: t
-                    .params
-                    .iter()
-                    .zip(&schema.params)
-                    .map(|(n, p)| ParamSpec { name: n.clone(), kind: p.ty.clone() })
-                    .collect(),
+                params: t.params.iter().zip(&schema.params).map(|(n, p)| ParamSpec { name: n.clone(), kind: p.ty.clone() }).collect(),
                 doc: t.doc.clone(),
             })
             .collect()

@@ -1,7 +1,6 @@
 //! A grounded planning task: objects, ground atoms and ground actions of one problem, found by
 //! relaxed reachability from the initial state, plus the bit-set states they act on.
 
-
 use rustc_hash::FxHashMap;
 
 use super::ast::{ActionSchema, AtomPattern, Domain, GroundAtom, Problem, Term};
@@ -189,8 +188,7 @@ impl Task {
         let objects: Vec<String> = problem.objects.iter().map(|o| o.name.clone()).collect();
         let object_types = problem.objects.iter().map(|o| o.ty.clone()).collect();
         let object_index = objects.iter().enumerate().map(|(i, o)| (o.clone(), i as ObjId)).collect();
-        let predicate_index =
-            domain.predicates.iter().enumerate().map(|(i, p)| (p.name.clone(), i as u16)).collect();
+        let predicate_index = domain.predicates.iter().enumerate().map(|(i, p)| (p.name.clone(), i as u16)).collect();
         let mut task = Task {
             actions_of_schema: vec![Vec::new(); domain.actions.len()],
             domain,
@@ -263,11 +261,7 @@ impl Task {
     }
 
     fn compile(&self, schema: &ActionSchema) -> CompiledSchema {
-        let allowed = schema
-            .params
-            .iter()
-            .map(|p| (0..self.objects.len() as ObjId).map(|o| self.fits(o, &p.ty)).collect())
-            .collect();
+        let allowed = schema.params.iter().map(|p| (0..self.objects.len() as ObjId).map(|o| self.fits(o, &p.ty)).collect()).collect();
         let atoms = |pats: &[AtomPattern]| -> Vec<(u16, Vec<CTerm>)> {
             pats.iter()
                 .map(|pat| {
@@ -288,10 +282,7 @@ impl Task {
 
     pub fn atom_to_ground(&self, atom: AtomId) -> GroundAtom {
         let (pred, args) = &self.atoms[atom as usize];
-        GroundAtom {
-            predicate: self.domain.predicates[*pred as usize].name.clone(),
-            args: args.iter().map(|&o| self.objects[o as usize].clone()).collect(),
-        }
+        GroundAtom { predicate: self.domain.predicates[*pred as usize].name.clone(), args: args.iter().map(|&o| self.objects[o as usize].clone()).collect() }
     }
 
     /// Resolves a schema atom under a binding to (predicate, objects).
@@ -407,13 +398,7 @@ impl Task {
         }
     }
 
-    fn match_preconditions(
-        &self,
-        scope: &MatchScope,
-        k: usize,
-        binding: &mut Vec<Option<ObjId>>,
-        out: &mut Vec<Vec<ObjId>>,
-    ) {
+    fn match_preconditions(&self, scope: &MatchScope, k: usize, binding: &mut Vec<Option<ObjId>>, out: &mut Vec<Vec<ObjId>>) {
         let schema = scope.schema;
         if out.len() > MAX_GROUND_ACTIONS {
             return;

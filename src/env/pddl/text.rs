@@ -26,9 +26,8 @@ pub struct LearnactText {
     pub templates: BTreeMap<String, String>,
 }
 
-pub static LEARNACT: LazyLock<LearnactText> = LazyLock::new(|| {
-    toml::from_str(include_str!("../../../envs/pddl/learnact-text.toml")).expect("envs/pddl/learnact-text.toml is valid")
-});
+pub static LEARNACT: LazyLock<LearnactText> =
+    LazyLock::new(|| toml::from_str(include_str!("../../../envs/pddl/learnact-text.toml")).expect("envs/pddl/learnact-text.toml is valid"));
 
 /// Python's `template.format(*args)` for automatic `{}` fields; surplus arguments are ignored.
 pub fn py_format(template: &str, args: &[&str]) -> String {
@@ -168,8 +167,7 @@ impl StateText {
                 format!("{}{}", LEARNACT.goal_prefix, goals.join(", "))
             }
             Dialect::Clean => {
-                let mut goals: Vec<String> =
-                    task.goal.iter().map(|&g| lower_first(texts[g as usize].trim_end_matches('.'))).collect();
+                let mut goals: Vec<String> = task.goal.iter().map(|&g| lower_first(texts[g as usize].trim_end_matches('.'))).collect();
                 goals.sort_by(|a, b| natural_cmp(a, b));
                 goals.dedup();
                 clean_goal_sentence(&goals)
@@ -180,11 +178,9 @@ impl StateText {
             Dialect::Clean => shown.sort_by(|&a, &b| natural_cmp(&texts[a as usize], &texts[b as usize])),
         }
         let order_after_reset = match dialect {
-            Dialect::Clean if !spec.stated_once.is_empty() => shown
-                .iter()
-                .copied()
-                .filter(|&a| !spec.stated_once.contains(&task.domain.predicates[task.atoms[a as usize].0 as usize].name))
-                .collect(),
+            Dialect::Clean if !spec.stated_once.is_empty() => {
+                shown.iter().copied().filter(|&a| !spec.stated_once.contains(&task.domain.predicates[task.atoms[a as usize].0 as usize].name)).collect()
+            }
             _ => shown.clone(),
         };
         StateText { texts, order: shown, order_after_reset, goal }

@@ -16,9 +16,7 @@ fn rules(list: &[(&str, &'static str)]) -> Vec<Rule> {
     list.iter().map(|(p, r)| Rule { re: Regex::new(p).expect("valid tokenizer regex"), rep: r }).collect()
 }
 
-static STARTING_QUOTES: LazyLock<Vec<Rule>> = LazyLock::new(|| {
-    rules(&[(r#"^""#, "``"), (r"(``)", " $1 "), (r#"([ (\[{<])("|'{2})"#, "$1 `` ")])
-});
+static STARTING_QUOTES: LazyLock<Vec<Rule>> = LazyLock::new(|| rules(&[(r#"^""#, "``"), (r"(``)", " $1 "), (r#"([ (\[{<])("|'{2})"#, "$1 `` ")]));
 
 static PUNCTUATION: LazyLock<Vec<Rule>> = LazyLock::new(|| {
     rules(&[
@@ -35,12 +33,7 @@ static PUNCTUATION: LazyLock<Vec<Rule>> = LazyLock::new(|| {
 });
 
 static ENDING_QUOTES: LazyLock<Vec<Rule>> = LazyLock::new(|| {
-    rules(&[
-        (r#"""#, " '' "),
-        (r"(\S)('')", "$1 $2 "),
-        (r"([^' ])('[sS]|'[mM]|'[dD]|') ", "$1 $2 "),
-        (r"([^' ])('ll|'LL|'re|'RE|'ve|'VE|n't|N'T) ", "$1 $2 "),
-    ])
+    rules(&[(r#"""#, " '' "), (r"(\S)('')", "$1 $2 "), (r"([^' ])('[sS]|'[mM]|'[dD]|') ", "$1 $2 "), (r"([^' ])('ll|'LL|'re|'RE|'ve|'VE|n't|N'T) ", "$1 $2 ")])
 });
 
 static CONTRACTIONS: LazyLock<Vec<Rule>> = LazyLock::new(|| {

@@ -28,15 +28,16 @@ fn classify(prompt: &str) -> PromptKind {
         ("## Task: write one program", PromptKind::CodeAsPolicy),
         ("## Task: write a reusable skill", PromptKind::Voyager),
     ];
-    HEADINGS
-        .iter()
-        .find(|(h, _)| prompt.contains(h))
-        .map(|(_, k)| *k)
-        .unwrap_or(if prompt.contains("Now do the following task.") { PromptKind::Agent } else { PromptKind::Unknown })
+    HEADINGS.iter().find(|(h, _)| prompt.contains(h)).map(|(_, k)| *k).unwrap_or(if prompt.contains("Now do the following task.") {
+        PromptKind::Agent
+    } else {
+        PromptKind::Unknown
+    })
 }
 
 /// The scripted model's answer wherever it would write code for a domain it has no repertoire for.
-pub(super) const UNKNOWN_DOMAIN: &str = "The scripted model has no repertoire for this domain, so it writes no functions here; as the agent it acts from the text with the basic actions.";
+pub(super) const UNKNOWN_DOMAIN: &str =
+    "The scripted model has no repertoire for this domain, so it writes no functions here; as the agent it acts from the text with the basic actions.";
 
 /// `attempts` is how many answers the conversation already holds (a retry after failed code).
 pub(super) fn respond(prompt: &str, attempts: usize, knowledge: Option<&Knowledge>, rng: &mut fastrand::Rng) -> String {
@@ -174,11 +175,7 @@ fn compress_trajectory(text: &str, functions: &[&MacroAction]) -> (String, bool)
     while i < lines.len() {
         if let Some(action) = lines[i].strip_prefix("Action: ") {
             // The Action lines from here, each followed by its Observation.
-            let calls: Vec<(String, Vec<String>)> = lines[i..]
-                .iter()
-                .step_by(2)
-                .map_while(|l| l.strip_prefix("Action: ").and_then(split_call))
-                .collect();
+            let calls: Vec<(String, Vec<String>)> = lines[i..].iter().step_by(2).map_while(|l| l.strip_prefix("Action: ").and_then(split_call)).collect();
             let best = functions.iter().filter_map(|f| f.bind(&calls).map(|args| (f, args))).max_by_key(|(f, _)| f.steps.len());
             if let Some((f, args)) = best {
                 let n = f.steps.len();
@@ -316,11 +313,8 @@ fn voyager(k: &Knowledge, prompt: &str, attempts: usize, rng: &mut fastrand::Rng
             }
         }
     }
-    let defs: Vec<String> = used
-        .iter()
-        .enumerate()
-        .map(|(j, f)| f.source(if j == 0 && !retry && rng.f32() < 0.3 { random_flaw(f, rng) } else { Flaw::None }))
-        .collect();
+    let defs: Vec<String> =
+        used.iter().enumerate().map(|(j, f)| f.source(if j == 0 && !retry && rng.f32() < 0.3 { random_flaw(f, rng) } else { Flaw::None })).collect();
     format!("```python\n{}\n{}\n```", defs.join("\n"), program.join("\n"))
 }
 

@@ -123,7 +123,14 @@ fn bind(pattern: &Fact, params: &[String], binding: &[Option<String>]) -> Option
 
 /// Every binding of `action` whose conditions hold in `state`, as (call text, next state).
 fn successors(action: &ReadAction, state: &BTreeSet<Fact>, objects: &[String], out: &mut Vec<(String, BTreeSet<Fact>)>) {
-    fn extend(a: &ReadAction, state: &BTreeSet<Fact>, objects: &[String], i: usize, binding: &mut Vec<Option<String>>, out: &mut Vec<(String, BTreeSet<Fact>)>) {
+    fn extend(
+        a: &ReadAction,
+        state: &BTreeSet<Fact>,
+        objects: &[String],
+        i: usize,
+        binding: &mut Vec<Option<String>>,
+        out: &mut Vec<(String, BTreeSet<Fact>)>,
+    ) {
         if out.len() > 5_000 {
             return;
         }

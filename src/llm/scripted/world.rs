@@ -63,13 +63,8 @@ impl PddlKnowledge {
             })
             .collect();
         sentences.sort_by_key(|s| std::cmp::Reverse(s.3));
-        let python_names =
-            env.config.actions.iter().map(|a| (a.pddl.clone(), a.name.clone())).collect::<BTreeMap<_, _>>();
-        Some(PddlKnowledge {
-            domain,
-            sentences: sentences.into_iter().map(|(p, a, r, _)| (p, a, r)).collect(),
-            python_names,
-        })
+        let python_names = env.config.actions.iter().map(|a| (a.pddl.clone(), a.name.clone())).collect::<BTreeMap<_, _>>();
+        Some(PddlKnowledge { domain, sentences: sentences.into_iter().map(|(p, a, r, _)| (p, a, r)).collect(), python_names })
     }
 
     fn read_clause(&self, clause: &str) -> Option<GroundAtom> {
@@ -155,13 +150,7 @@ impl PddlKnowledge {
             types.insert(c.name.clone(), c.ty.clone());
         }
         let objects = types.into_iter().map(|(name, ty)| TypedName { name, ty }).collect();
-        let problem = Problem {
-            name: "observed".into(),
-            domain: self.domain.name.clone(),
-            objects,
-            init: state.to_vec(),
-            goal: goal.to_vec(),
-        };
+        let problem = Problem { name: "observed".into(), domain: self.domain.name.clone(), objects, init: state.to_vec(), goal: goal.to_vec() };
         let task = Task::new(self.domain.clone(), problem).ok()?;
         Some(ObservedTask { task, python_names: self.python_names.clone() })
     }
@@ -196,9 +185,7 @@ impl ObservedTask {
 
     /// The ground action a Python call names, if it exists.
     pub fn find(&self, name: &str, args: &[String]) -> Option<ActionId> {
-        let schema = self.task.domain.actions.iter().position(|a| {
-            self.python_names.get(&a.name).map(String::as_str).unwrap_or(a.name.as_str()) == name
-        })?;
+        let schema = self.task.domain.actions.iter().position(|a| self.python_names.get(&a.name).map(String::as_str).unwrap_or(a.name.as_str()) == name)?;
         let objs = args.iter().map(|a| self.task.object_id(a)).collect::<Option<Vec<_>>>()?;
         self.task.action_id(schema, &objs)
     }
@@ -213,9 +200,7 @@ mod tests {
     fn reads_blockworld_text_and_plans() {
         let env = catalog::find("blockworld").unwrap();
         let k = PddlKnowledge::new(env).unwrap();
-        let state = k
-            .read_state("b1 is on the table. b2 is clear. b2 is on b1. b3 is clear. b3 is on the table. The arm is empty.")
-            .unwrap();
+        let state = k.read_state("b1 is on the table. b2 is clear. b2 is on b1. b3 is clear. b3 is on the table. The arm is empty.").unwrap();
         assert_eq!(state.len(), 6);
         let goal = k.read_goal("The goal is that b1 is on b2 and b2 is on b3.").unwrap();
         assert_eq!(goal.len(), 2);
@@ -231,12 +216,7 @@ mod tests {
             let env = catalog::find(name).unwrap();
             let k = PddlKnowledge::new(env).unwrap();
             for (problem, _) in env.problems.iter().take(3) {
-                let opened = catalog::open(&catalog::Selection {
-                    env: Some(name.into()),
-                    problem: Some(problem.clone()),
-                    ..Default::default()
-                })
-                .unwrap();
+                let opened = catalog::open(&catalog::Selection { env: Some(name.into()), problem: Some(problem.clone()), ..Default::default() }).unwrap();
                 let mut e = opened.environment();
                 let reset = e.reset();
                 let state = k.read_state(&reset.observation).unwrap_or_else(|| panic!("{name}/{problem}: {}", reset.observation));

@@ -125,7 +125,11 @@ fn step_lines(app: &App, e: &Episode, idx: usize, s: &Step, width: usize, select
     let marker = if selected { "▶" } else { " " };
     let valid = if s.valid { Span::styled("✓", t.success()) } else { Span::styled("✗", t.failure()) };
     let fold = if s.is_learned_call() {
-        if expanded { format!(" ▾ {} sub-steps", s.substeps.len()) } else { format!(" ▸ {} sub-steps", s.substeps.len()) }
+        if expanded {
+            format!(" ▾ {} sub-steps", s.substeps.len())
+        } else {
+            format!(" ▸ {} sub-steps", s.substeps.len())
+        }
     } else {
         String::new()
     };
@@ -152,7 +156,13 @@ fn step_lines(app: &App, e: &Episode, idx: usize, s: &Step, width: usize, select
         for (k, sub) in s.substeps.iter().enumerate() {
             let branch = if k + 1 == n && s.error.is_none() { "└─" } else { "├─" };
             let is_fail = failing_sub == Some(k);
-            let st = if is_fail { t.failure().add_modifier(Modifier::BOLD) } else if sub.valid { t.text() } else { t.failure() };
+            let st = if is_fail {
+                t.failure().add_modifier(Modifier::BOLD)
+            } else if sub.valid {
+                t.text()
+            } else {
+                t.failure()
+            };
             let mark = if sub.valid { "✓" } else { "✗" };
             let text = clip(&format!("{} → {}", sub.action, sub.observation), width.saturating_sub(14));
             let mut spans = vec![Span::styled(format!("       {branch} {mark} "), t.muted()), Span::styled(text, st)];

@@ -28,7 +28,12 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
     }
     let items: Vec<(X, C, &str)> = match app.screen {
         Screen::Episodes => vec![(X::Episodes, C::ToggleExpand, "expand"), (X::Episodes, C::JumpFailure, "failure"), (X::Episodes, C::Follow, "follow")],
-        Screen::Library => vec![(X::Library, C::ToggleDiff, "diff"), (X::Library, C::ToggleSplit, "split"), (X::Library, C::PrevVersion, "version"), (X::Library, C::OlderBase, "base")],
+        Screen::Library => vec![
+            (X::Library, C::ToggleDiff, "diff"),
+            (X::Library, C::ToggleSplit, "split"),
+            (X::Library, C::PrevVersion, "version"),
+            (X::Library, C::OlderBase, "base"),
+        ],
         Screen::ModelLog => vec![(X::ModelLog, C::Search, "search"), (X::ModelLog, C::NextMatch, "next")],
         _ => vec![],
     };

@@ -33,12 +33,7 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
     let left = format!(" learnact · {env} · {method} · agent {agent} · learner {learner}");
     let left = clip(&left, (area.width as usize).saturating_sub(right_w));
     let pad = (area.width as usize).saturating_sub(left.chars().count() + right_w);
-    let line1 = Line::from(vec![
-        Span::styled(left, base.add_modifier(Modifier::BOLD)),
-        Span::styled(" ".repeat(pad), base),
-        status,
-        Span::styled(clock, base),
-    ]);
+    let line1 = Line::from(vec![Span::styled(left, base.add_modifier(Modifier::BOLD)), Span::styled(" ".repeat(pad), base), status, Span::styled(clock, base)]);
     let phase = run.phase.map(phase_name).unwrap_or("starting");
     let mut parts = vec![Span::styled(format!(" iteration {}/{} · {phase}", run.iteration, iters), base.add_modifier(Modifier::BOLD))];
     // Before the totals: with a budget, what counts against it is what matters most, and it
@@ -46,22 +41,18 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
     if let Some(budget) = &run.budget {
         parts.push(Span::styled(format!(" · spent/budget {}", spent_of_budget(budget, &run.budget_spent)), base.patch(t.warning())));
     }
-    parts.extend([
-
-        Span::styled(
-            format!(
-                " · calls {} · tokens {mark}{} in / {mark}{} out · {mark}${:.4}",
-                run.calls.len(),
-                human_count(run.prompt_tokens),
-                human_count(run.completion_tokens),
-                run.cost_usd,
-                // Some figures were counted here, not reported by the server.
-                mark = if run.counted_calls > 0 { "~" } else { "" }
-            
-            ),
-            base,
+    parts.extend([Span::styled(
+        format!(
+            " · calls {} · tokens {mark}{} in / {mark}{} out · {mark}${:.4}",
+            run.calls.len(),
+            human_count(run.prompt_tokens),
+            human_count(run.completion_tokens),
+            run.cost_usd,
+            // Some figures were counted here, not reported by the server.
+            mark = if run.counted_calls > 0 { "~" } else { "" }
         ),
-    ]);
+        base,
+    )]);
     if let Some((parent, iteration)) = &run.forked {
         parts.push(Span::styled(format!(" · ⑂ {parent}@{iteration}"), base.patch(t.muted())));
     }

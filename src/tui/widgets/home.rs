@@ -16,10 +16,8 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
     let t = &app.theme;
     let Some(home) = &app.home else { return };
     let box_area = centered(area, 78, 22);
-    let block = Block::default()
-        .borders(Borders::ALL)
-        .border_style(t.border(true))
-        .title(Line::styled(" learnact · agents that learn their own actions ", t.title()));
+    let block =
+        Block::default().borders(Borders::ALL).border_style(t.border(true)).title(Line::styled(" learnact · agents that learn their own actions ", t.title()));
     let inner = block.inner(box_area);
     frame.render_widget(block, box_area);
     let notice_h = if home.options.offline_notice.is_some() { 2 } else { 0 };
@@ -44,7 +42,10 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
         let arrows = if f.is_text() { "  (e to type, ←/→ suggestions)" } else { "  ←/→" };
         let label_style = if selected { t.title() } else { t.muted() };
         let value_style = if selected { t.selection() } else { t.text() };
-        let mut spans = vec![Span::styled(format!(" {} {:<15}", if selected { "▶" } else { " " }, f.label()), label_style), Span::styled(format!(" {value} "), value_style)];
+        let mut spans = vec![
+            Span::styled(format!(" {} {:<15}", if selected { "▶" } else { " " }, f.label()), label_style),
+            Span::styled(format!(" {value} "), value_style),
+        ];
         if selected && home.editing.is_none() {
             spans.push(Span::styled(arrows, t.muted()));
         }
@@ -62,7 +63,17 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
         info_lines.push(Line::styled(format!(" ⚠ {w}"), t.warning()));
     }
     frame.render_widget(Paragraph::new(info_lines).wrap(Wrap { trim: true }), info);
-    let k = hints(app, &[(X::Home, C::Down, "field"), (X::Home, C::Increase, "change"), (X::Home, C::EditField, "type"), (X::Home, C::Start, "start"), (X::Global, C::Help, "help"), (X::Home, C::Quit, "quit")]);
+    let k = hints(
+        app,
+        &[
+            (X::Home, C::Down, "field"),
+            (X::Home, C::Increase, "change"),
+            (X::Home, C::EditField, "type"),
+            (X::Home, C::Start, "start"),
+            (X::Global, C::Help, "help"),
+            (X::Home, C::Quit, "quit"),
+        ],
+    );
     let mut spans = vec![Span::raw(" ")];
     spans.extend(k);
     frame.render_widget(Paragraph::new(Line::from(spans)), keys);

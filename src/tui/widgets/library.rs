@@ -39,9 +39,21 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
         .iter()
         .enumerate()
         .map(|(i, ver)| {
-            let mark = if i == v { "▶" } else if Some(i) == base { "◆" } else { " " };
+            let mark = if i == v {
+                "▶"
+            } else if Some(i) == base {
+                "◆"
+            } else {
+                " "
+            };
             let text = format!("{mark} v{} it{} c{} μ {:.2}", ver.version, ver.iteration, ver.candidate, ver.mu);
-            let style = if i == v { t.title() } else if Some(i) == base { t.accent() } else { t.text() };
+            let style = if i == v {
+                t.title()
+            } else if Some(i) == base {
+                t.accent()
+            } else {
+                t.text()
+            };
             ListItem::new(Line::styled(clip(&text, hist.width.saturating_sub(2) as usize), style))
         })
         .collect();
@@ -77,9 +89,11 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
         .collect();
     let mut fs = ListState::default();
     fs.select(Some(app.views.function.min(entries.len().saturating_sub(1))));
-    let list = List::new(items)
-        .highlight_style(if focused_left { t.selection() } else { t.selection_unfocused() })
-        .block(pane_block(app, format!(" Functions v{} ", app.run.versions[v].version), focused_left));
+    let list = List::new(items).highlight_style(if focused_left { t.selection() } else { t.selection_unfocused() }).block(pane_block(
+        app,
+        format!(" Functions v{} ", app.run.versions[v].version),
+        focused_left,
+    ));
     frame.render_stateful_widget(list, funcs, &mut fs);
 
     draw_detail(app, frame, right, v, &entries);

@@ -39,12 +39,7 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
             };
             let hit = query.is_some_and(|q| app.call_matches(i, q));
             let style = if hit { t.search_match() } else { Style::new() };
-            let mut cells = vec![
-                Cell::from(format!("{:>4}", c.id)),
-                Cell::from(status),
-                Cell::from(role),
-                Cell::from(c.purpose.clone()),
-            ];
+            let mut cells = vec![Cell::from(format!("{:>4}", c.id)), Cell::from(status), Cell::from(role), Cell::from(c.purpose.clone())];
             if left_w >= 50 {
                 // `~`: counted here, not reported by the server.
                 let mark = if c.usage_source.is_reported() { "" } else { "~" };

@@ -23,13 +23,18 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
     };
     let [summary, table_area] = Layout::vertical([Constraint::Length(6), Constraint::Min(3)]).areas(area);
     let pct = |x: f64| format!("{:.1}", x * 100.0);
-    let summary_rows = vec![
-        Row::new(vec![Cell::from(r.model.clone()), Cell::from(r.method.clone()), Cell::from(pct(r.success_rate)), Cell::from(pct(r.progress_rate)), Cell::from(pct(r.step_accuracy))])
-            .style(t.title()),
-    ];
-    let summary_table = Table::new(summary_rows, [Constraint::Min(10), Constraint::Min(10), Constraint::Length(9), Constraint::Length(9), Constraint::Length(9)])
-        .header(Row::new(vec!["model", "method", "success%", "progress%", "step acc%"]).style(t.muted().add_modifier(Modifier::BOLD)))
-        .block(pane_block(app, format!(" Test results · {} · {} problems ", r.env, r.problems.len()), false));
+    let summary_rows = vec![Row::new(vec![
+        Cell::from(r.model.clone()),
+        Cell::from(r.method.clone()),
+        Cell::from(pct(r.success_rate)),
+        Cell::from(pct(r.progress_rate)),
+        Cell::from(pct(r.step_accuracy)),
+    ])
+    .style(t.title())];
+    let summary_table =
+        Table::new(summary_rows, [Constraint::Min(10), Constraint::Min(10), Constraint::Length(9), Constraint::Length(9), Constraint::Length(9)])
+            .header(Row::new(vec!["model", "method", "success%", "progress%", "step acc%"]).style(t.muted().add_modifier(Modifier::BOLD)))
+            .block(pane_block(app, format!(" Test results · {} · {} problems ", r.env, r.problems.len()), false));
     frame.render_widget(summary_table, summary);
 
     let mut rows: Vec<Row> = r
@@ -62,10 +67,13 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
         ])
         .style(t.title()),
     );
-    let table = Table::new(rows, [Constraint::Min(12), Constraint::Length(8), Constraint::Length(9), Constraint::Length(6), Constraint::Length(6), Constraint::Length(9)])
-        .header(Row::new(vec!["problem", "success", "progress%", "steps", "valid", "step acc%"]).style(t.muted().add_modifier(Modifier::BOLD)))
-        .row_highlight_style(t.selection())
-        .block(pane_block(app, format!(" Per problem · {} ", r.model), true));
+    let table = Table::new(
+        rows,
+        [Constraint::Min(12), Constraint::Length(8), Constraint::Length(9), Constraint::Length(6), Constraint::Length(6), Constraint::Length(9)],
+    )
+    .header(Row::new(vec!["problem", "success", "progress%", "steps", "valid", "step acc%"]).style(t.muted().add_modifier(Modifier::BOLD)))
+    .row_highlight_style(t.selection())
+    .block(pane_block(app, format!(" Per problem · {} ", r.model), true));
     let mut state = TableState::default();
     state.select(Some(app.views.results.min(r.problems.len().saturating_sub(1))));
     frame.render_stateful_widget(table, table_area, &mut state);

@@ -45,7 +45,10 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
     }
     if r.edited.is_some() {
         let undo = app.keymap.hint(X::Review, C::UndoEdit);
-        lines.push(Line::styled(format!("✎ Edited and checked: the diff shows your version; accept sends it ({undo} drops the edit)."), t.info().add_modifier(Modifier::BOLD)));
+        lines.push(Line::styled(
+            format!("✎ Edited and checked: the diff shows your version; accept sends it ({undo} drops the edit)."),
+            t.info().add_modifier(Modifier::BOLD),
+        ));
     }
     if let Some((_, why)) = &r.rejected_edit {
         let key = |c| app.keymap.hint(X::Review, c);
