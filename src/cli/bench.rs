@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 use crate::env::Dialect;
 use crate::learn::review::{AutoReviewer, ReviewMode};
 use crate::learn::settings::{Method, Preset};
+use crate::run::plot::mean_sd;
 use crate::run::store::{new_run_id, write_atomic, RunDir};
 
 use super::models::{self, ModelArgs};
@@ -113,15 +114,6 @@ pub struct Cell {
     pub progress: Vec<f64>,
     /// Runs of this cell that stopped at their budget (their figures are not in the lists).
     pub budget_stopped: u64,
-}
-
-fn mean_sd(v: &[f64]) -> (f64, f64) {
-    if v.is_empty() {
-        return (0.0, 0.0);
-    }
-    let m = v.iter().sum::<f64>() / v.len() as f64;
-    let var = if v.len() > 1 { v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (v.len() - 1) as f64 } else { 0.0 };
-    (m, var.sqrt())
 }
 
 fn fmt(v: &[f64]) -> String {

@@ -140,7 +140,7 @@ fn defines(text: &str) -> Option<Defines> {
     }
 }
 
-fn sort_and_check(problems: &mut Vec<ProblemFile>) -> Result<(), SetError> {
+fn sort_and_check(problems: &mut [ProblemFile]) -> Result<(), SetError> {
     problems.sort_by(|a, b| natural_cmp(&a.name, &b.name).then_with(|| a.name.cmp(&b.name)).then_with(|| a.path.cmp(&b.path)));
     for pair in problems.windows(2) {
         if pair[0].name == pair[1].name {

@@ -179,6 +179,8 @@ pub(super) struct ReviseContext<'a> {
 }
 
 /// Asks once more after an unusable answer, with the reason. Returns the second answer.
+// The arguments are the exchange so far and the words of the feedback, each used once.
+#[allow(clippy::too_many_arguments)]
 async fn ask_again(
     ctx: &Context,
     mut messages: Vec<Message>,

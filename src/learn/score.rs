@@ -113,7 +113,7 @@ pub fn select_basic_error_case(episodes: &[EpisodeRecord]) -> Option<ErrorCase> 
         .enumerate()
         .filter(|(_, s)| acting(s))
         .find(|(_, s)| !s.valid)
-        .or_else(|| episode.steps.iter().enumerate().filter(|(_, s)| acting(s)).last())?;
+        .or_else(|| episode.steps.iter().enumerate().rev().find(|(_, s)| acting(s)))?;
     let info = if step.valid {
         format!("the episode ran out of steps after {} without reaching the goal", episode.acting_steps().count())
     } else {

@@ -29,6 +29,11 @@ pub struct BenchCell {
     pub progress: Vec<f64>,
 }
 
+/// A line of the learning curve: its class, its legend, and the value it draws.
+type Series = (&'static str, &'static str, fn(&IterationPoint) -> f64);
+/// A panel of the bench picture: its metric, its axis label, and the values of a cell.
+type Metric = (&'static str, &'static str, fn(&BenchCell) -> &[f64]);
+
 /// Mean and sample standard deviation (0 for one value), as the bench table shows them.
 pub fn mean_sd(v: &[f64]) -> (f64, f64) {
     if v.is_empty() {
@@ -149,7 +154,7 @@ pub fn learning_curve_svg(title: &str, curve: &[IterationPoint]) -> String {
         svg.text(x(p.iteration), frame.top + frame.height + 18.0, "middle", "tick", &p.iteration.to_string());
     }
     svg.text(frame.left + frame.width / 2.0, frame.top + frame.height + 38.0, "middle", "axis-label", "iteration");
-    let series: [(&str, &str, fn(&IterationPoint) -> f64); 3] = [
+    let series: [Series; 3] = [
         ("best-mu", "best μ (p_succ + p_stepacc)", |p| p.mu),
         ("train-success", "training success (p_succ)", |p| p.p_succ),
         ("step-accuracy", "step accuracy (p_stepacc)", |p| p.p_stepacc),
@@ -193,8 +198,7 @@ pub fn bench_svg(title: &str, cells: &[BenchCell]) -> String {
     let panel_h = 220.0;
     let height = 70.0 + 2.0 * (panel_h + 50.0) + 30.0;
     let mut svg = Svg::new(height, title);
-    let metrics: [(&str, &str, fn(&BenchCell) -> &[f64]); 2] =
-        [("success", "success rate %", |c| &c.success), ("progress", "progress rate %", |c| &c.progress)];
+    let metrics: [Metric; 2] = [("success", "success rate %", |c| &c.success), ("progress", "progress rate %", |c| &c.progress)];
     for (k, (metric, label, values)) in metrics.iter().enumerate() {
         let frame = Frame { left: 70.0, top: 50.0 + k as f64 * (panel_h + 50.0), width: WIDTH - 100.0, height: panel_h, y_max: 1.0 };
         let _ = writeln!(svg.out, r#"<g class="panel" data-metric="{metric}">"#);

@@ -162,7 +162,7 @@ fn a_finished_run_links_its_learning_curve_and_plot_redraws_it() {
     let series: Vec<&str> = with_class(&elements, "series").into_iter().map(|a| a["data-series"].as_str()).collect();
     assert_eq!(series, vec!["best-mu", "train-success", "step-accuracy"]);
     let points = with_class(&elements, "point");
-    assert!(!points.is_empty() && points.len() % 3 == 0, "{points:?}");
+    assert!(!points.is_empty() && points.len().is_multiple_of(3), "{points:?}");
     for p in &points {
         let v: f64 = p["data-value"].parse().unwrap();
         assert!((0.0..=2.0).contains(&v), "{p:?}");

@@ -125,21 +125,32 @@ fn a_run_without_a_terminal_waits_and_takes_a_decision_filed_elsewhere() {
     let _ = std::fs::remove_dir_all(&root);
 }
 
+/// Starts a run, kills it (SIGKILL) once a review waits; returns that review.
+fn killed_while_waiting(run: &Path) -> u64 {
+    let mut child = start(&[], run);
+    wait_until("a waiting review", || !waiting(run).is_empty());
+    let first = waiting(run)[0];
+    child.kill().unwrap();
+    child.wait().unwrap();
+    first
+}
+
+/// `learnact resume --headless` with no terminal.
+fn resume(run: &Path) -> Child {
+    bin().args(["resume", "--headless"]).arg(run).stdin(Stdio::null()).stdout(Stdio::null()).stderr(Stdio::piped()).spawn().unwrap()
+}
+
 #[test]
 fn a_run_killed_while_a_review_waits_asks_it_again_on_resume() {
     let root = temp("killed");
     let run = root.join("run");
-    let mut child = start(&[], &run);
-    wait_until("a waiting review", || !waiting(&run).is_empty());
-    let first = waiting(&run)[0];
-    child.kill().unwrap();
-    child.wait().unwrap();
+    let first = killed_while_waiting(&run);
     let listed = runs_json(&root);
     assert_eq!(listed[0]["live"], false, "{listed}");
     assert!(listed[0]["status"].as_str().unwrap().starts_with("stopped while waiting for 1 review"), "{listed}");
 
     // Resumed: the same review waits again, in a live process.
-    let resumed = bin().args(["resume", "--headless"]).arg(&run).stdin(Stdio::null()).stdout(Stdio::null()).stderr(Stdio::piped()).spawn().unwrap();
+    let resumed = resume(&run);
     wait_until("the resumed engine", || runs_json(&root)[0]["live"] == true);
     wait_until("the resumed run to be waiting", || records(&run).iter().any(|r| matches!(r.event, Event::RunResumed { .. })));
     assert_eq!(waiting(&run).first(), Some(&first), "the same review waits");
@@ -154,13 +165,9 @@ fn a_run_killed_while_a_review_waits_asks_it_again_on_resume() {
 fn a_decision_filed_while_the_engine_was_dead_is_taken_on_resume() {
     let root = temp("dead-decision");
     let run = root.join("run");
-    let mut child = start(&[], &run);
-    wait_until("a waiting review", || !waiting(&run).is_empty());
-    let first = waiting(&run)[0];
-    child.kill().unwrap();
-    child.wait().unwrap();
+    let first = killed_while_waiting(&run);
     assert_eq!(file_decision(&run, first, &ReviewDecision::Reject, "night-shift").unwrap(), Filing::Filed);
-    let resumed = bin().args(["resume", "--headless"]).arg(&run).stdin(Stdio::null()).stdout(Stdio::null()).stderr(Stdio::piped()).spawn().unwrap();
+    let resumed = resume(&run);
     let (ok, err) = answer_until_done(resumed, &run, &ReviewDecision::Accept, "day-shift");
     assert!(ok, "{err}");
     let by = records(&run).into_iter().find_map(|r| match r.event {
