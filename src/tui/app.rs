@@ -647,6 +647,14 @@ impl App {
                 self.review_visible = true;
             }
             Event::ReviewDecided { review, decision, reviewer } => {
+                // This run's own UI answered, but a decision from another terminal had been
+                // filed first: that one counts, and the history must say so.
+                if self.review_access == ReviewAccess::Live && reviewer != "tui" && self.run.decided_here.remove(review) {
+                    let time = self.now_ms.max(self.run.last_event_ms);
+                    let text = format!("review #{review}: {reviewer} had decided first ({}); your decision was not used", decision_text(decision));
+                    self.run.push_history(time, HistoryKind::Decision, text.clone());
+                    self.status = Some(text);
+                }
                 self.sent_reviews.retain(|r| r.review != *review);
                 if let Some(pos) = self.reviews.iter().position(|r| r.review == *review) {
                     self.reviews.remove(pos);

@@ -464,7 +464,7 @@ fn engine_decision_echo_does_not_duplicate_history() {
     app.handle(Action::Engine(crate::run::events::EventRecord {
         seq: 999,
         time_ms: app.run.last_event_ms + 1,
-        event: crate::run::events::Event::ReviewDecided { review: 7, decision: ReviewDecision::Accept, reviewer: "you".into() },
+        event: crate::run::events::Event::ReviewDecided { review: 7, decision: ReviewDecision::Accept, reviewer: "tui".into() },
     }));
     assert_eq!(app.run.history.len(), n);
 }
@@ -686,4 +686,17 @@ fn compare_never_panics_at_small_sizes() {
         app.handle(code(KeyCode::Tab));
     }
     assert!(screen_text(&app, 20, 5).contains("small"));
+}
+
+#[test]
+fn a_live_decision_that_lost_to_another_terminal_is_corrected_in_the_history() {
+    use crate::run::events::Event;
+    let mut app = app_with(sample::live_events());
+    app.live = true;
+    let (t, _rx) = ticket(12, sample::update_request());
+    app.handle(Action::Review(t));
+    app.handle(key('a'));
+    app.handle(Action::Engine(record(950, Event::ReviewDecided { review: 12, decision: ReviewDecision::Reject, reviewer: "ann@box (attach)".into() })));
+    let history: Vec<&str> = app.run.history.iter().map(|h| h.text.as_str()).collect();
+    assert!(history.iter().any(|h| h.contains("ann@box (attach) had decided first") && h.contains("not used")), "{history:?}");
 }
