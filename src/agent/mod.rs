@@ -7,7 +7,7 @@ pub mod prompts;
 
 use serde::Serialize;
 
-use crate::env::catalog::EnvConfig;
+use crate::env::catalog::{EnvConfig, ReactThought};
 use crate::llm::tokens::TokenCounter;
 use crate::llm::Message;
 use crate::run::events::{LearnedAction, Library};
@@ -23,6 +23,10 @@ pub struct EnvParts {
     pub instruction: String,
     /// The in-context trajectory with basic actions only.
     pub example: String,
+    /// The same trajectory with thought lines, for the ReAct agent.
+    pub react_example: String,
+    /// A failed attempt and the plan written from it, for the Reflexion learner (may be empty).
+    pub reflexion_example: String,
     /// One basic-action call, for "for example" lines.
     pub action_example: String,
     /// The environment's own example of learned functions (may be empty).
@@ -42,6 +46,8 @@ impl EnvParts {
             name: config.name.clone(),
             system: config.system.trim().to_string(),
             instruction: config.instruction.trim().to_string(),
+            react_example: with_thoughts(&example, &config.react_thoughts),
+            reflexion_example: config.reflexion_example.trim().to_string(),
             example,
             action_example,
             function_example: config.function_example.trim().to_string(),
@@ -113,6 +119,13 @@ impl EnvParts {
             example.push_str(&format!("\nAction: {call}\nObservation: {}", r.observation));
         }
         let action_example = steps.first().map(|&a| world.call_text(a)).or_else(|| world.actions.first().map(|a| format!("{}()", a.name))).unwrap_or_default();
+        let react_example = match steps.first() {
+            Some(&a) => with_thoughts(
+                &example,
+                &[ReactThought { before: 1, text: format!("Of the actions whose conditions hold now, {} brings me closer to the goal.", world.call_text(a)) }],
+            ),
+            None => example.clone(),
+        };
         let mut stated_once: Vec<String> = world.spec.stated_once.iter().cloned().collect();
         stated_once.sort();
         let instruction =
@@ -122,10 +135,30 @@ impl EnvParts {
             system: "You are an expert planner who solves problems step by step.".into(),
             instruction,
             example,
+            react_example,
+            reflexion_example: String::new(),
             action_example,
             function_example: String::new(),
         })
     }
+}
+
+/// `example` with each thought placed before its action, answered with "OK." as an episode
+/// answers a thought. Thoughts past the last action are left out.
+pub fn with_thoughts(example: &str, thoughts: &[ReactThought]) -> String {
+    let mut out = Vec::new();
+    let mut actions = 0;
+    for line in example.lines() {
+        if line.starts_with("Action: ") {
+            actions += 1;
+            for t in thoughts.iter().filter(|t| t.before == actions) {
+                out.push(format!("Think: {}", t.text.trim()));
+                out.push("Observation: OK.".to_string());
+            }
+        }
+        out.push(line.to_string());
+    }
+    out.join("\n")
 }
 
 /// `name(a, b)` from a function's source, for the action list of the agent prompt.
@@ -223,7 +256,7 @@ pub fn agent_messages_within(
                 has_notes,
                 policy: &library.policy,
                 usage: library.usage.trim(),
-                example: &parts.example,
+                example: if react { &parts.react_example } else { &parts.example },
                 react,
                 goal,
                 observation,
@@ -253,8 +286,22 @@ mod tests {
             instruction: "Stack blocks.".into(),
             function_example: String::new(),
             example: "Action: Stack('a', 'b')".into(),
+            react_example: "Think: a goes on b.\nObservation: OK.\nAction: Stack('a', 'b')".into(),
+            reflexion_example: String::new(),
             action_example: "Stack('a', 'b')".into(),
         }
+    }
+
+    #[test]
+    fn thoughts_go_before_their_actions_and_past_the_last_one_nowhere() {
+        let example = "Goal: g\nObservation: o\nAction: a()\nObservation: x\nAction: b()\nObservation: y";
+        let thought = |before, text: &str| ReactThought { before, text: text.into() };
+        let with = with_thoughts(example, &[thought(2, "then b"), thought(1, "first a"), thought(3, "never")]);
+        assert_eq!(
+            with,
+            "Goal: g\nObservation: o\nThink: first a\nObservation: OK.\nAction: a()\nObservation: x\nThink: then b\nObservation: OK.\nAction: b()\nObservation: y"
+        );
+        assert_eq!(with_thoughts(example, &[]), example);
     }
 
     #[test]

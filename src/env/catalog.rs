@@ -44,6 +44,22 @@ pub struct EnvConfig {
     /// An in-context example of learned functions for ActionCreation (empty: none is shown).
     #[serde(default)]
     pub function_example: String,
+    /// The thoughts of the ReAct agent's example: the same trajectory with a thought before
+    /// some of its actions.
+    #[serde(default)]
+    pub react_thoughts: Vec<ReactThought>,
+    /// A worked example for the Reflexion learner: a failed attempt on `example_problem`,
+    /// recorded from the environment, and the plan written from it.
+    #[serde(default)]
+    pub reflexion_example: String,
+}
+
+/// A thought in the ReAct example, shown before the `before`-th action (counted from 1).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReactThought {
+    pub before: usize,
+    pub text: String,
 }
 
 /// A shipped environment with its domain and problems.

@@ -23,6 +23,7 @@ use super::proposal::code_blocks;
 #[derive(Serialize)]
 struct ReflexionContext<'a> {
     instruction: &'a str,
+    example: &'a str,
     trajectory: &'a str,
 }
 
@@ -76,7 +77,11 @@ pub async fn reflexion_policy(ctx: &Context, react: bool) -> Result<Library, Eng
             trajectory.push_str(&format!("{}\nObservation: {}\n", s.line, s.observation));
         }
         trajectory.push_str("The task was not completed.");
-        let prompt = render(Template::Reflexion, &ReflexionContext { instruction: &ctx.parts.instruction, trajectory: &trajectory }).map_err(setup)?;
+        let prompt = render(
+            Template::Reflexion,
+            &ReflexionContext { instruction: &ctx.parts.instruction, example: &ctx.parts.reflexion_example, trajectory: &trajectory },
+        )
+        .map_err(setup)?;
         let reply = ctx
             .ask(
                 ModelRole::Learner,

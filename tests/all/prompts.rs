@@ -119,7 +119,7 @@ fn baseline_prompts_render_and_get_usable_answers() {
     let obs = "ball1 is in rooma. ball2 is in rooma. Robby is in rooma. The left gripper is free. The right gripper is free.";
     let reflexion = render(
         Template::Reflexion,
-        &json!({"instruction": p.instruction, "trajectory": format!("Goal: {goal}\nObservation: {obs}\nThe task was not completed.")}),
+        &json!({"instruction": p.instruction, "example": p.reflexion_example, "trajectory": format!("Goal: {goal}\nObservation: {obs}\nThe task was not completed.")}),
     )
     .unwrap();
     insta::assert_snapshot!("reflexion", reflexion);

@@ -2,9 +2,11 @@
 //! every problem is solvable (the planner's plan replays validly to the goal in both dialects),
 //! the default split is sound and each in-context example replays exactly.
 
+use learnact::agent::{agent_messages, EnvParts};
 use learnact::env::catalog::{self, Selection};
 use learnact::env::pddl::{generate, planner, PddlEnv};
 use learnact::env::{Dialect, Environment};
+use learnact::run::events::Library;
 
 #[test]
 fn checked_in_problems_match_the_generator() {
@@ -102,5 +104,67 @@ fn in_context_examples_replay_exactly() {
             steps += 1;
         }
         assert!(steps >= 2 && e.success(), "{}: the example should reach the goal", env.config.name);
+    }
+}
+
+/// The ReAct example of every shipped environment is its Act example with thoughts: every
+/// thought lands before an action and is answered "OK.", and taking the thoughts out gives the
+/// Act example back, so the replay check above covers its actions too.
+#[test]
+fn react_examples_are_the_act_examples_with_thoughts() {
+    for env in catalog::builtin().iter() {
+        let name = &env.config.name;
+        let parts = EnvParts::from_config(&env.config);
+        assert!(!env.config.react_thoughts.is_empty(), "{name} has no ReAct thoughts");
+        let lines: Vec<&str> = parts.react_example.lines().collect();
+        let mut rest = Vec::new();
+        let mut thoughts = 0;
+        let mut i = 0;
+        while i < lines.len() {
+            if lines[i].starts_with("Think: ") {
+                assert_eq!(lines.get(i + 1), Some(&"Observation: OK."), "{name}: a thought is answered OK.");
+                assert!(lines.get(i + 2).is_some_and(|l| l.starts_with("Action: ") || l.starts_with("Think: ")), "{name}: a thought comes before an action");
+                thoughts += 1;
+                i += 2;
+            } else {
+                rest.push(lines[i]);
+                i += 1;
+            }
+        }
+        assert_eq!(thoughts, env.config.react_thoughts.len(), "{name}: every thought is placed (none past the last action)");
+        assert_eq!(rest.join("\n"), parts.example, "{name}");
+        let user = |react| agent_messages(&parts, &Library::default(), "a goal", "a state", &[], react, 10).unwrap()[1].content.clone();
+        assert!(user(true).contains(env.config.react_thoughts[0].text.trim()), "{name}: the ReAct prompt shows the thoughts");
+        assert!(!user(false).contains("Think: "), "{name}: the Act prompt has no thoughts");
+    }
+}
+
+/// The Reflexion learner's worked example is a real failed attempt: replaying its actions on
+/// the example problem gives exactly its observations and does not reach the goal, and a plan
+/// follows it.
+#[test]
+fn reflexion_examples_replay_and_fail() {
+    for env in catalog::builtin().iter() {
+        let name = &env.config.name;
+        let example = env.config.reflexion_example.trim();
+        let (attempt, plan) = example.split_once("\nThe task was not completed.\nPlan: ").unwrap_or_else(|| panic!("{name}: an attempt, then the plan"));
+        assert!(plan.split_whitespace().count() >= 10, "{name}: a plan of some sentences");
+        let problem = env.config.example_problem.clone();
+        let opened = catalog::open(&Selection { env: Some(name.clone()), problem: Some(problem), ..Default::default() }).unwrap();
+        let mut e = opened.environment();
+        let start = e.reset();
+        let mut lines = attempt.lines();
+        assert_eq!(lines.next(), Some(format!("Goal: {}", start.goal).as_str()), "{name}");
+        // The household game states the task after the room; the trajectories show it as the goal.
+        let room = start.observation.split("\n\nYour task is to:").next().unwrap_or_default();
+        assert_eq!(lines.next(), Some(format!("Observation: {room}").as_str()), "{name}");
+        let mut steps = 0;
+        while let Some(action) = lines.next() {
+            let action = action.strip_prefix("Action: ").unwrap_or_else(|| panic!("{name}: expected an Action line, got {action}"));
+            let r = e.step(action);
+            assert_eq!(lines.next(), Some(format!("Observation: {}", r.observation).as_str()), "{name} after {action}");
+            steps += 1;
+        }
+        assert!(steps >= 3 && !e.success(), "{name}: the attempt takes some steps and fails");
     }
 }
