@@ -65,7 +65,7 @@ static ENV: LazyLock<Environment<'static>> = LazyLock::new(|| {
     env.set_keep_trailing_newline(false);
     for t in Template::ALL {
         let file = PROMPTS.get_file(t.file_name()).unwrap_or_else(|| panic!("prompts/{} is missing from the build", t.file_name()));
-        let text = file.contents_utf8().expect("prompt templates are UTF-8");
+        let text = file.contents_utf8().unwrap_or_else(|| panic!("prompts/{} is not UTF-8", t.file_name()));
         env.add_template(t.file_name(), text).unwrap_or_else(|e| panic!("prompts/{} does not parse: {e}", t.file_name()));
     }
     env

@@ -290,10 +290,10 @@ impl Parser<'_> {
             Some('(') => {
                 self.pos += 1;
                 let (items, trailing_comma) = self.sequence(')', depth)?;
-                if items.len() == 1 && !trailing_comma {
-                    Ok(items.into_iter().next().unwrap())
-                } else {
-                    Ok(Value::Tuple(items))
+                match <[Value; 1]>::try_from(items) {
+                    Ok([one]) if !trailing_comma => Ok(one),
+                    Ok(one) => Ok(Value::Tuple(one.into())),
+                    Err(items) => Ok(Value::Tuple(items)),
                 }
             }
             Some('{') => {
@@ -394,7 +394,7 @@ impl Parser<'_> {
     }
 
     fn string(&mut self) -> Result<Value, CallError> {
-        let quote = self.peek().unwrap();
+        let Some(quote) = self.peek() else { return Err(self.error("expected a string".to_string())) };
         let start = self.pos;
         self.pos += 1;
         let mut out = String::new();

@@ -130,8 +130,10 @@ impl ExternalEnv {
             .spawn()
             .map_err(|e| ExternalError::Spawn { program: program.to_string(), error: e.to_string() })?;
         let stdin = child.stdin.take();
-        let stdout = child.stdout.take().expect("piped stdout");
-        let stderr = child.stderr.take().expect("piped stderr");
+        let (Some(stdout), Some(stderr)) = (child.stdout.take(), child.stderr.take()) else {
+            let _ = child.kill();
+            return Err(ExternalError::Spawn { program: program.to_string(), error: "its output pipes were not set up".into() });
+        };
         let (tx, rx) = mpsc::channel();
         std::thread::spawn(move || {
             let mut reader = BufReader::new(stdout);

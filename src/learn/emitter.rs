@@ -3,8 +3,8 @@
 //! cache answering every finished call; events the earlier process already logged are
 //! recognised by content and not written twice, and review decisions already taken are reused.
 
+use parking_lot::Mutex;
 use std::collections::HashMap;
-use std::sync::Mutex;
 
 use serde_json::Value as Json;
 use tokio::sync::mpsc::UnboundedSender;
@@ -17,7 +17,8 @@ const VOLATILE: [&str; 3] = ["duration_ms", "cached", "cost_usd"];
 
 /// The identity of an event for resume: its JSON without volatile fields.
 pub fn canonical(event: &Event) -> String {
-    let mut v = serde_json::to_value(event).expect("events serialize");
+    // Events are plain data and always encode; the fallback only keeps this total.
+    let mut v = serde_json::to_value(event).unwrap_or_else(|e| Json::String(e.to_string()));
     if let Json::Object(map) = &mut v {
         for k in VOLATILE {
             map.remove(k);
@@ -80,7 +81,7 @@ impl Emitter {
         for r in &self.history {
             let _ = tx.send(r.clone());
         }
-        self.state.lock().expect("emitter").watchers.push(tx);
+        self.state.lock().watchers.push(tx);
     }
 
     /// A decision the earlier process already recorded for this review, and who took it.
@@ -90,7 +91,7 @@ impl Emitter {
 
     /// Records and broadcasts an event. Durable events are synced to disk before this returns.
     pub fn emit(&self, event: Event) -> Result<(), StoreError> {
-        let mut s = self.state.lock().expect("emitter");
+        let mut s = self.state.lock();
         let record = if !event.is_durable() {
             EventRecord { seq: s.next_live_seq, time_ms: now_ms(), event }
         } else {

@@ -88,6 +88,7 @@ pub fn parse_improvement(reply: &str) -> Result<Improvement, String> {
         (None, Some(_)) => ImproveKind::Plan,
         (None, None) => return Err(format!("'Improve:' names neither Update nor Plan: '{improve_line}'")),
     };
+    #[allow(clippy::unwrap_used, reason = "a constant pattern, compiled by the unit tests")]
     static NAME: LazyLock<Regex> = LazyLock::new(|| Regex::new(r"[A-Za-z_][A-Za-z0-9_]*").unwrap());
     let after_kind = {
         let k = if kind == ImproveKind::Update { "update" } else { "plan" };

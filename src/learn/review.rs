@@ -4,8 +4,8 @@
 //! the reviewer in the process, a decision may come through the run directory
 //! (`run::review_files`), from a rule, or from a timeout (`gate`).
 
+use parking_lot::Mutex;
 use std::collections::VecDeque;
-use std::sync::Mutex;
 
 use serde::{Deserialize, Serialize};
 use tokio::sync::{mpsc, oneshot};
@@ -98,8 +98,8 @@ impl Reviewer for ScriptedReviewer {
         "scripted"
     }
     fn ask(&self, _review: u64, request: &ReviewRequest) -> oneshot::Receiver<ReviewDecision> {
-        self.asked.lock().expect("asked").push(request.clone());
-        let decision = self.decisions.lock().expect("decisions").pop_front().unwrap_or(ReviewDecision::Accept);
+        self.asked.lock().push(request.clone());
+        let decision = self.decisions.lock().pop_front().unwrap_or(ReviewDecision::Accept);
         let (tx, rx) = oneshot::channel();
         let _ = tx.send(decision);
         rx

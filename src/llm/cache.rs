@@ -26,7 +26,8 @@ pub struct CallKey<'a> {
 impl CallKey<'_> {
     /// A stable hex digest of the key's canonical JSON.
     pub fn digest(&self) -> String {
-        let json = serde_json::to_vec(self).expect("keys serialize");
+        // A key is strings and numbers, which always encode; the fallback only keeps this total.
+        let json = serde_json::to_vec(self).unwrap_or_else(|e| format!("{e}").into_bytes());
         let hash = Sha256::digest(&json);
         hash.iter().take(16).map(|b| format!("{b:02x}")).collect()
     }
@@ -97,7 +98,7 @@ impl ModelCache {
     pub fn put(&mut self, key: &CallKey, completion: Completion, usage: Usage) -> std::io::Result<&Recorded> {
         let digest = key.digest();
         let record = Recorded { key: digest.clone(), model: key.model.to_string(), completion, usage };
-        let mut line = serde_json::to_string(&record).expect("records serialize");
+        let mut line = serde_json::to_string(&record)?;
         line.push('\n');
         self.file.write_all(line.as_bytes())?;
         self.file.sync_data()?;

@@ -2,7 +2,7 @@
 //! with the run's record/replay cache in front, the request and token limits, and usage and cost
 //! accounting per call. `replay` mode answers from the cache alone and fails clearly on a miss.
 
-use std::sync::{Arc, Mutex, OnceLock};
+use std::sync::{Arc, Mutex, OnceLock, PoisonError};
 use std::time::Duration;
 
 use super::cache::{CallKey, ModelCache};
@@ -85,7 +85,7 @@ impl Model {
     /// asking costs nothing).
     pub fn has_answer(&self, request: &ChatRequest, sample: u32) -> bool {
         let key = CallKey { model: &self.label, messages: &request.messages, sampling: &request.sampling, sample };
-        self.cache.as_ref().is_some_and(|c| c.lock().expect("cache lock").get(&key).is_some())
+        self.cache.as_ref().is_some_and(|c| c.lock().unwrap_or_else(PoisonError::into_inner).get(&key).is_some())
     }
 
     /// Answers sample `sample` of `request` (request.n is ignored). Streamed text is passed to
@@ -93,7 +93,7 @@ impl Model {
     pub async fn sample(&self, request: &ChatRequest, sample: u32, on_delta: &mut (dyn FnMut(&str) + Send)) -> Result<SampleAnswer, LlmError> {
         let key = CallKey { model: &self.label, messages: &request.messages, sampling: &request.sampling, sample };
         if let Some(cache) = &self.cache {
-            if let Some(hit) = cache.lock().expect("cache lock").get(&key) {
+            if let Some(hit) = cache.lock().unwrap_or_else(PoisonError::into_inner).get(&key) {
                 on_delta(&hit.completion.text);
                 return Ok(SampleAnswer { completion: hit.completion.clone(), usage: hit.usage, cached: true, cost_usd: 0.0 });
             }
@@ -146,7 +146,7 @@ impl Model {
         if let Some(cache) = &self.cache {
             cache
                 .lock()
-                .expect("cache lock")
+                .unwrap_or_else(PoisonError::into_inner)
                 .put(&key, completion.clone(), usage)
                 .map_err(|e| LlmError::Config(format!("cannot write the model cache: {e}")))?;
         }

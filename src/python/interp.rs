@@ -7,7 +7,9 @@ use std::cell::RefCell;
 use std::collections::HashMap;
 use std::rc::Rc;
 use std::sync::atomic::{AtomicU64, Ordering};
-use std::sync::{Arc, Condvar, Mutex};
+use std::sync::Arc;
+
+use parking_lot::{Condvar, Mutex};
 use std::time::{Duration, Instant};
 
 use rustpython_vm::builtins::{PyBaseExceptionRef, PyDictRef, PyFloat, PyInt, PyStr, PyType};
@@ -112,18 +114,21 @@ struct WatchState {
 const TIMEOUT_MARK: &str = "__learnact_timeout__";
 
 impl Watchdog {
-    fn start(tx: UserSignalSender, reason: Arc<Mutex<String>>) -> Watchdog {
+    fn start(tx: UserSignalSender, reason: Arc<Mutex<String>>) -> Result<Watchdog, String> {
         let shared = Arc::new((Mutex::new(WatchState::default()), Condvar::new()));
         let generation = Arc::new(AtomicU64::new(0));
         let (s, g) = (shared.clone(), generation.clone());
-        std::thread::Builder::new().name("learnact-watchdog".into()).spawn(move || watchdog_loop(s, g, tx, reason)).expect("watchdog thread starts");
-        Watchdog { shared, generation }
+        std::thread::Builder::new()
+            .name("learnact-watchdog".into())
+            .spawn(move || watchdog_loop(s, g, tx, reason))
+            .map_err(|e| format!("cannot start the watchdog thread: {e}"))?;
+        Ok(Watchdog { shared, generation })
     }
 
     fn arm(&self, wall: Duration) -> u64 {
         let id = self.generation.fetch_add(1, Ordering::SeqCst) + 1;
         let (lock, cv) = &*self.shared;
-        let mut st = lock.lock().unwrap();
+        let mut st = lock.lock();
         st.deadline = Some((id, Instant::now() + wall));
         st.force = None;
         cv.notify_all();
@@ -136,13 +141,13 @@ impl Watchdog {
 
     fn force(&self, id: u64) {
         let (lock, cv) = &*self.shared;
-        lock.lock().unwrap().force = Some(id);
+        lock.lock().force = Some(id);
         cv.notify_all();
     }
 
     fn shutdown(&self) {
         let (lock, cv) = &*self.shared;
-        lock.lock().unwrap().shutdown = true;
+        lock.lock().shutdown = true;
         cv.notify_all();
     }
 
@@ -150,7 +155,7 @@ impl Watchdog {
         // Bumping the generation makes any interrupt still queued for this call a no-op.
         self.generation.fetch_add(1, Ordering::SeqCst);
         let (lock, cv) = &*self.shared;
-        let mut st = lock.lock().unwrap();
+        let mut st = lock.lock();
         st.deadline = None;
         st.force = None;
         cv.notify_all();
@@ -159,7 +164,7 @@ impl Watchdog {
 
 fn watchdog_loop(shared: Arc<(Mutex<WatchState>, Condvar)>, generation: Arc<AtomicU64>, tx: UserSignalSender, reason: Arc<Mutex<String>>) {
     let (lock, cv) = &*shared;
-    let mut st = lock.lock().unwrap();
+    let mut st = lock.lock();
     loop {
         if st.shutdown {
             return;
@@ -167,7 +172,7 @@ fn watchdog_loop(shared: Arc<(Mutex<WatchState>, Condvar)>, generation: Arc<Atom
         let fire_for = match (st.force, st.deadline) {
             (Some(id), _) => Some(id),
             (None, Some((id, at))) if Instant::now() >= at => {
-                *reason.lock().unwrap() = TIMEOUT_MARK.to_string();
+                *reason.lock() = TIMEOUT_MARK.to_string();
                 Some(id)
             }
             _ => None,
@@ -182,15 +187,15 @@ fn watchdog_loop(shared: Arc<(Mutex<WatchState>, Condvar)>, generation: Arc<Atom
                         Ok(())
                     }
                 }));
-                st = cv.wait_timeout(st, Duration::from_millis(1)).unwrap().0;
+                cv.wait_for(&mut st, Duration::from_millis(1));
             }
-            Some(_) => st = cv.wait(st).unwrap(),
-            None => {
-                st = match st.deadline {
-                    Some((_, at)) => cv.wait_timeout(st, at.saturating_duration_since(Instant::now())).unwrap().0,
-                    None => cv.wait(st).unwrap(),
-                };
-            }
+            Some(_) => cv.wait(&mut st),
+            None => match st.deadline {
+                Some((_, at)) => {
+                    cv.wait_for(&mut st, at.saturating_duration_since(Instant::now()));
+                }
+                None => cv.wait(&mut st),
+            },
         }
     }
 }
@@ -247,8 +252,8 @@ fn to_value(vm: &VirtualMachine, obj: &PyObjectRef, depth: usize) -> PyResult<Va
     if vm.is_none(obj) {
         return Ok(Value::None);
     }
-    if obj.class().is(vm.ctx.types.str_type) {
-        let s = obj.downcast_ref::<PyStr>().expect("an exact str").to_string_lossy().into_owned();
+    if let Some(s) = obj.downcast_ref_if_exact::<PyStr>(vm) {
+        let s = s.to_string_lossy().into_owned();
         if s.len() > MAX_ARG_STRING {
             return Err(vm.new_value_error(format!("a string argument of a basic action may be at most {MAX_ARG_STRING} characters")));
         }
@@ -307,7 +312,7 @@ impl Sandbox {
         let interp = Interpreter::with_init(settings, move |vm| vm.set_user_signal_channel(rx));
         let state = Rc::new(RefCell::new(CallState { strict, ..CallState::default() }));
         let stop_reason = Arc::new(Mutex::new(String::new()));
-        let watchdog = Watchdog::start(tx, stop_reason.clone());
+        let watchdog = Watchdog::start(tx, stop_reason.clone())?;
         let st = state.clone();
         let watchdog_for_setup = watchdog.clone();
         let setup = interp.enter(|vm| -> PyResult<_> {
@@ -470,7 +475,10 @@ impl Sandbox {
                 return CallReport { error: Some(e), ..CallReport::default() };
             }
         }
-        let scope = self.episode.clone().expect("episode started");
+        let Some(scope) = self.episode.clone() else {
+            let error = PyError { kind: "SandboxError".into(), message: "the episode did not start".into(), traceback: String::new() };
+            return CallReport { error: Some(error), ..CallReport::default() };
+        };
         let code = match self.call_cache.get(line) {
             Some(c) => c.clone(),
             None => {
@@ -506,7 +514,7 @@ impl Sandbox {
             s.output_limit = budget.output_bytes;
             s.abort = None;
         }
-        self.stop_reason.lock().unwrap().clear();
+        self.stop_reason.lock().clear();
         self.watchdog.arm(Duration::from_millis(budget.wall_ms.min(MAX_WALL_MS)));
         let result = self.interp.enter(|vm| {
             vm.recursion_limit.set(budget.recursion.clamp(10, MAX_RECURSION));
@@ -518,7 +526,7 @@ impl Sandbox {
         let mut s = self.state.borrow_mut();
         s.host = None;
         let abort = s.abort.take();
-        let timed_out = *self.stop_reason.lock().unwrap() == TIMEOUT_MARK;
+        let timed_out = *self.stop_reason.lock() == TIMEOUT_MARK;
         let mut report = CallReport { output: std::mem::take(&mut s.output), output_truncated: s.output_truncated, ..CallReport::default() };
         match result {
             Ok(returned) => report.returned = returned,

@@ -117,8 +117,7 @@ impl ActionRuntime {
             }
         }
         self.episode_ready = false;
-        self.module = Some(module);
-        Ok(self.module.as_ref().unwrap())
+        Ok(self.module.insert(module))
     }
 
     pub fn reset(&mut self) -> Reset {
@@ -170,12 +169,10 @@ impl ActionRuntime {
                 Some(handle) => handle.join().unwrap_or_else(|_| Err(WorkerError::Spawn("the starting thread panicked".into()))),
                 None => Worker::spawn(&self.worker_config()),
             };
-            let w = started.map_err(|e| e.to_string())?;
-            self.worker = Some(w);
+            let w = self.worker.insert(started.map_err(|e| e.to_string())?);
             self.episode_ready = false;
             if let Some(m) = &self.module {
-                let runnable = m.runnable.clone();
-                match self.worker.as_mut().unwrap().load(&runnable) {
+                match w.load(&m.runnable) {
                     Ok(Ok(())) => {}
                     Ok(Err(e)) => {
                         self.drop_worker();
@@ -188,9 +185,10 @@ impl ActionRuntime {
                 }
             }
         }
+        let lost = || "the worker is gone".to_string();
         if !self.episode_ready {
             let budget = self.config.budget.clone();
-            match self.worker.as_mut().unwrap().episode(&budget) {
+            match self.worker.as_mut().ok_or_else(lost)?.episode(&budget) {
                 Ok(Ok(())) => self.episode_ready = true,
                 Ok(Err(e)) => return Err(format!("the learned module failed to run: {}: {}", e.kind, e.message)),
                 Err(e) => {
@@ -199,7 +197,7 @@ impl ActionRuntime {
                 }
             }
         }
-        Ok(self.worker.as_mut().unwrap())
+        self.worker.as_mut().ok_or_else(lost)
     }
 
     /// Runs one action line.
@@ -244,7 +242,7 @@ impl ActionRuntime {
             Err(e) => Err(e),
             Ok(_) => {
                 let env = &mut self.env;
-                let worker = self.worker.as_mut().unwrap();
+                let worker = self.worker.as_mut();
                 let limit = budget.substeps;
                 let steps = &mut substeps;
                 let mut host = |name: &str, args: Vec<Value>| -> HostReply {
@@ -256,9 +254,10 @@ impl ActionRuntime {
                     steps.push(SubStep { action: call.to_string(), observation: r.observation.clone(), valid: r.valid });
                     HostReply::Done { observation: r.observation, valid: r.valid }
                 };
-                match worker.call(line, &budget, &mut host) {
-                    Ok(report) => Ok(report),
-                    Err(e) => {
+                match worker.map(|w| w.call(line, &budget, &mut host)) {
+                    None => Err("the worker is gone".to_string()),
+                    Some(Ok(report)) => Ok(report),
+                    Some(Err(e)) => {
                         if matches!(e, WorkerError::Spawn(_)) {
                             self.drop_worker();
                         } else {

@@ -13,6 +13,9 @@
 //! Built only on Linux for the architectures `seccompiler` supports (x86_64, aarch64,
 //! riscv64); elsewhere [`install`] does nothing and the worker has its resource limits only.
 
+// The allowlist asks the kernel for its own pid with a plain libc call.
+#![allow(unsafe_code)]
+
 /// Installs the filter on every thread of the calling process (threads already started keep
 /// running under it, and any started later inherit it). Irreversible.
 #[cfg(all(target_os = "linux", any(target_arch = "x86_64", target_arch = "aarch64", target_arch = "riscv64")))]

@@ -4,6 +4,10 @@
 //! learned code, and the parent kills it when a call overruns. Messages are JSON lines on the worker's stdin and stdout; every basic
 //! action the learned code calls is a round trip to the parent, which owns the environment.
 
+// The one place with unsafe code: the worker's own system calls (poll, setrlimit, getppid,
+// _exit) and taking over its stdin descriptor, each a plain libc call on values it owns.
+#![allow(unsafe_code)]
+
 use std::cell::RefCell;
 use std::io::{Read, Write};
 use std::os::fd::AsRawFd;
@@ -164,9 +168,10 @@ impl Worker {
             .env("RUST_BACKTRACE", "0")
             .spawn()
             .map_err(|e| WorkerError::Spawn(format!("{}: {e}", config.exe.display())))?;
-        let stdin = child.stdin.take().expect("piped stdin");
-        let stdout = child.stdout.take().expect("piped stdout");
-        let mut stderr_pipe = child.stderr.take().expect("piped stderr");
+        let (Some(stdin), Some(stdout), Some(mut stderr_pipe)) = (child.stdin.take(), child.stdout.take(), child.stderr.take()) else {
+            let _ = child.kill();
+            return Err(WorkerError::Spawn("the worker's pipes were not set up".into()));
+        };
         let lines = LineReader { out: stdout, buf: Vec::new() };
         let stderr = Arc::new(Mutex::new(String::new()));
         let tail = stderr.clone();
@@ -196,7 +201,7 @@ impl Worker {
     }
 
     fn send(&mut self, msg: &ToWorker) -> Result<(), WorkerError> {
-        let mut line = serde_json::to_string(msg).expect("messages serialize");
+        let mut line = serde_json::to_string(msg).map_err(|e| WorkerError::Crashed(format!("a message could not be encoded: {e}")))?;
         line.push('\n');
         self.stdin.write_all(line.as_bytes()).and_then(|_| self.stdin.flush()).map_err(|_| self.death())
     }
@@ -321,7 +326,8 @@ impl Io {
     }
 
     fn write(&mut self, msg: &FromWorker) {
-        let mut line = serde_json::to_string(msg).expect("messages serialize");
+        // Every message is plain data; one that cannot be encoded ends the worker like a closed pipe.
+        let Ok(mut line) = serde_json::to_string(msg) else { std::process::exit(0) };
         line.push('\n');
         let mut out = self.output.lock();
         if out.write_all(line.as_bytes()).and_then(|_| out.flush()).is_err() {

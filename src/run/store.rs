@@ -113,7 +113,7 @@ impl EventLog {
     /// events) and syncs it to disk.
     pub fn append_at(&mut self, event: Event, time_ms: u64) -> Result<EventRecord, StoreError> {
         let record = EventRecord { seq: self.next_seq, time_ms, event };
-        let mut line = serde_json::to_string(&record).expect("events serialize");
+        let mut line = serde_json::to_string(&record).map_err(|e| io_err(&self.path)(e.into()))?;
         line.push('\n');
         self.file.write_all(line.as_bytes()).map_err(io_err(&self.path))?;
         self.file.sync_data().map_err(io_err(&self.path))?;
@@ -173,14 +173,14 @@ impl RunDir {
         let dir = self.path.join("actions");
         fs::create_dir_all(&dir).map_err(io_err(&dir))?;
         write_atomic(&dir.join(format!("v{version}.py")), python_module(library).as_bytes())?;
-        let json = serde_json::to_string_pretty(library).expect("libraries serialize");
+        let json = serde_json::to_string_pretty(library).map_err(|e| io_err(&dir)(e.into()))?;
         write_atomic(&dir.join(format!("v{version}.json")), json.as_bytes())
     }
 
     /// `results.json` and `results.md`; for a run that scored learning iterations also its
     /// learning curve, `learning-curve.svg`, which `results.md` links.
     pub fn write_results(&self, results: &Results) -> Result<(), StoreError> {
-        let json = serde_json::to_string_pretty(results).expect("results serialize");
+        let json = serde_json::to_string_pretty(results).map_err(|e| io_err(&self.path)(e.into()))?;
         write_atomic(&self.path.join("results.json"), json.as_bytes())?;
         let mut md = results_markdown(results);
         if let Some(svg) = self.learning_curve_svg(results) {

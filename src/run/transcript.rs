@@ -168,7 +168,7 @@ impl Transcript {
         let head = serde_json::json!({"kind": "run", "run_id": self.run_id, "env": self.env, "method": self.method});
         let mut out = format!("{head}\n");
         for item in &self.items {
-            out.push_str(&serde_json::to_string(item).expect("transcripts serialize"));
+            out.push_str(&serde_json::to_string(item).unwrap_or_else(|e| serde_json::json!({"kind": "error", "error": e.to_string()}).to_string()));
             out.push('\n');
         }
         out

@@ -48,7 +48,7 @@ async fn each_mode_asks_about_every_proposal_and_checks_edits() {
     ]));
     let (ctx, mut rx) = context(ReviewMode::Each, reviewer.clone());
     let library = learn(&ctx).await.unwrap();
-    let asked = reviewer.asked.lock().unwrap().clone();
+    let asked = reviewer.asked.lock().clone();
     assert!(asked.len() >= 3, "asked {} times", asked.len());
     assert_eq!(asked[0].kind, ProposalKind::Creation);
     assert_eq!(asked[1].kind, ProposalKind::Creation);
@@ -77,7 +77,7 @@ async fn best_mode_asks_only_about_winners() {
     let reviewer = Arc::new(ScriptedReviewer::new([ReviewDecision::Reject]));
     let (ctx, mut rx) = context(ReviewMode::Best, reviewer.clone());
     learn(&ctx).await.unwrap();
-    let asked = reviewer.asked.lock().unwrap().clone();
+    let asked = reviewer.asked.lock().clone();
     let events = drain(&mut rx);
     let scored: Vec<(u32, u32, f64)> = events
         .iter()
@@ -104,7 +104,7 @@ async fn an_accepted_edit_is_adopted_with_its_comments_and_not_asked_again() {
     let reviewer = Arc::new(ScriptedReviewer::new([ReviewDecision::Edit { text: commented.into() }]));
     let (ctx, mut rx) = context(ReviewMode::Each, reviewer.clone());
     let library = learn(&ctx).await.unwrap();
-    let asked = reviewer.asked.lock().unwrap().clone();
+    let asked = reviewer.asked.lock().clone();
     let first = (asked[0].iteration, asked[0].candidate, asked[0].kind);
     assert_eq!(asked.iter().filter(|r| (r.iteration, r.candidate, r.kind) == first).count(), 1, "the edited proposal was not put to the reviewer again");
     let events = drain(&mut rx);

@@ -201,12 +201,12 @@ const BLOCKWORLD_SIZES: [(usize, usize); PROBLEMS_PER_DOMAIN] = [
 /// Cuts a permutation of blocks into towers (bottom first). `cut[i]` says
 /// whether a new tower starts after position `i`.
 fn towers(order: &[usize], cut: &[bool]) -> Vec<Vec<usize>> {
-    let mut result = vec![vec![order[0]]];
-    for (i, &b) in order.iter().enumerate().skip(1) {
-        if cut[i - 1] {
-            result.push(Vec::new());
+    let mut result: Vec<Vec<usize>> = Vec::new();
+    for (i, &b) in order.iter().enumerate() {
+        match result.last_mut() {
+            Some(tower) if !cut[i - 1] => tower.push(b),
+            _ => result.push(vec![b]),
         }
-        result.last_mut().expect("non-empty").push(b);
     }
     result
 }

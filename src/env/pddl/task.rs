@@ -470,7 +470,7 @@ impl Task {
             return;
         }
         if i == binding.len() {
-            out.push(binding.iter().map(|b| b.unwrap()).collect());
+            out.extend(binding.iter().copied().collect::<Option<Vec<ObjId>>>());
             return;
         }
         if binding[i].is_some() {

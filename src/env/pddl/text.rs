@@ -26,6 +26,7 @@ pub struct LearnactText {
     pub templates: BTreeMap<String, String>,
 }
 
+#[allow(clippy::expect_used, reason = "an embedded file, read by the unit tests")]
 pub static LEARNACT: LazyLock<LearnactText> =
     LazyLock::new(|| toml::from_str(include_str!("../../../envs/pddl/learnact-text.toml")).expect("envs/pddl/learnact-text.toml is valid"));
 
@@ -64,6 +65,12 @@ pub fn capitalize(s: &str) -> String {
 
 /// Orders strings ignoring case, with embedded numbers compared by value (`ball2` before
 /// `ball10`).
+/// A run of ASCII digits without its leading zeros, as bytes.
+fn trim_zeros(digits: &[u8]) -> &[u8] {
+    let zeros = digits.iter().take_while(|&&c| c == b'0').count();
+    &digits[zeros..]
+}
+
 pub fn natural_cmp(a: &str, b: &str) -> Ordering {
     let (la, lb) = (a.to_ascii_lowercase(), b.to_ascii_lowercase());
     let (mut x, mut y) = (la.as_bytes(), lb.as_bytes());
@@ -75,8 +82,9 @@ pub fn natural_cmp(a: &str, b: &str) -> Ordering {
             (Some(c), Some(d)) if c.is_ascii_digit() && d.is_ascii_digit() => {
                 let xn = x.iter().take_while(|c| c.is_ascii_digit()).count();
                 let yn = y.iter().take_while(|c| c.is_ascii_digit()).count();
-                let xs = std::str::from_utf8(&x[..xn]).unwrap().trim_start_matches('0');
-                let ys = std::str::from_utf8(&y[..yn]).unwrap().trim_start_matches('0');
+                // ASCII digits, so the bytes compare as the text would.
+                let xs = trim_zeros(&x[..xn]);
+                let ys = trim_zeros(&y[..yn]);
                 let ord = xs.len().cmp(&ys.len()).then_with(|| xs.cmp(ys));
                 if ord != Ordering::Equal {
                     return ord;

@@ -12,6 +12,7 @@ struct Rule {
     rep: &'static str,
 }
 
+#[allow(clippy::expect_used, reason = "constant patterns, compiled by the unit tests")]
 fn rules(list: &[(&str, &'static str)]) -> Vec<Rule> {
     list.iter().map(|(p, r)| Rule { re: Regex::new(p).expect("valid tokenizer regex"), rep: r }).collect()
 }
@@ -51,6 +52,7 @@ static CONTRACTIONS: LazyLock<Vec<Rule>> = LazyLock::new(|| {
     ])
 });
 
+#[allow(clippy::unwrap_used, reason = "a constant pattern, compiled by the unit tests")]
 static SENTENCE_END: LazyLock<Regex> = LazyLock::new(|| Regex::new(r"[.?!]['\x22)\]]*\s+").unwrap());
 
 fn apply(rules: &[Rule], mut text: String) -> String {

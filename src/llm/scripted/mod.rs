@@ -93,7 +93,9 @@ impl ScriptedModel {
     /// Sample `sample` of `request` alone (`request.n` is ignored).
     pub fn sample(&self, request: &ChatRequest, sample: u32) -> (Completion, Usage) {
         let digest = Sha256::digest(serde_json::to_vec(&request.messages).unwrap_or_default());
-        let base = u64::from_le_bytes(digest[..8].try_into().expect("8 bytes"));
+        let mut first = [0u8; 8];
+        first.copy_from_slice(&digest[..8]);
+        let base = u64::from_le_bytes(first);
         let seed = base ^ self.seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ request.sampling.seed.unwrap_or(0);
         let sample_seed = if request.sampling.temperature > 0.0 { seed.wrapping_add(u64::from(sample) * 0x2545_F491) } else { seed };
         let mut rng = fastrand::Rng::with_seed(sample_seed);

@@ -38,7 +38,10 @@ fn template_regex(template: &str) -> (usize, Regex) {
     }
     pattern.push_str(&regex::escape(rest));
     pattern.push_str(r"\.?$");
-    (arity, Regex::new(&pattern).expect("sentence templates make valid patterns"))
+    // Every piece but the groups is escaped, so the pattern is valid whatever the template says.
+    #[allow(clippy::expect_used, reason = "escaped text and fixed groups always compile")]
+    let re = Regex::new(&pattern).expect("sentence templates make valid patterns");
+    (arity, re)
 }
 
 impl PddlKnowledge {
