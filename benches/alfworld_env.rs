@@ -67,7 +67,7 @@ fn bench_game(c: &mut Criterion, label: &str, name: &str) {
     c.bench_function(&format!("{label}/load"), |b| {
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/alfworld/games").join(name).join("0.3.5/game.tw-pddl");
         let text = std::fs::read_to_string(path).unwrap();
-        b.iter(|| black_box(learnact::env::alfworld::load_game_text("bench", &text).unwrap().objects.len()))
+        b.iter(|| black_box(learnact::env::alfworld::load_game_text("bench", &text).unwrap().entities.objects.len()))
     });
 }
 

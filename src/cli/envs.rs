@@ -57,7 +57,7 @@ pub fn run(json: bool) -> anyhow::Result<()> {
                 if let catalog::World::Household { game, grammar, .. } = &opened.world {
                     details.push(ProblemInfo {
                         name: name.clone(),
-                        objects: game.objects.len() + game.receptacles.len(),
+                        objects: game.entities.objects.len() + game.entities.receptacles.len(),
                         goal_conditions: 1,
                         plan_length: alfworld::solver::solve(game, *grammar, 200_000).map(|p| p.len()),
                     });

@@ -8,46 +8,12 @@ use std::sync::Arc;
 
 use rustc_hash::{FxHashMap, FxHashSet};
 
+use super::entities::{Entities, Entity, Kind, ObjInfo, RecepInfo};
+use super::error::AlfworldError;
 use super::goal::Goal;
+use super::grammar::Grammar;
 use super::pddl::{parse_problem, Problem};
-use super::rules::{State, Universe};
-use super::{AlfworldError, Grammar};
-
-/// What kind of thing a PDDL object is (its declared type in the ALFRED domain).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Kind {
-    Agent,
-    Location,
-    Receptacle,
-    Object,
-    RType,
-    OType,
-    Other,
-}
-
-impl Kind {
-    pub fn from_pddl_type(ty: &str) -> Kind {
-        match ty {
-            "agent" => Kind::Agent,
-            "location" => Kind::Location,
-            "receptacle" => Kind::Receptacle,
-            "object" => Kind::Object,
-            "rtype" => Kind::RType,
-            "otype" => Kind::OType,
-            _ => Kind::Other,
-        }
-    }
-}
-
-/// One declared PDDL object. `index` is its position among the entities of its kind, which are
-/// kept in id order (the order the engine lists them in).
-#[derive(Debug, Clone)]
-pub struct Entity {
-    pub id: String,
-    pub name: String,
-    pub kind: Kind,
-    pub index: usize,
-}
+use super::rules::{self, Act, State, Universe};
 
 /// The six ALFWorld task types (`alfred_tw_env.py` TASK_TYPES).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -133,34 +99,6 @@ fn template_matches(template: &str, text: &str) -> bool {
     tw.len() == xw.len() && tw.iter().zip(&xw).all(|(t, x)| (t.starts_with('{') && !x.is_empty()) || t == x)
 }
 
-/// Static properties of an object (`VAL_ACTION_OBJECTS` flags written into the problem).
-#[derive(Debug, Clone, Default)]
-pub struct ObjInfo {
-    pub entity: usize,
-    pub types: Vec<usize>,
-    pub pickupable: bool,
-    pub cleanable: bool,
-    pub heatable: bool,
-    pub coolable: bool,
-    pub toggleable: bool,
-    pub sliceable: bool,
-    pub moveable: bool,
-    pub receptacle_object: bool,
-    /// Knife or butter knife: what `slice` needs in hand.
-    pub sharp: bool,
-}
-
-#[derive(Debug, Clone, Default)]
-pub struct RecepInfo {
-    pub entity: usize,
-    pub types: Vec<usize>,
-    pub location: Option<usize>,
-    pub openable: bool,
-    pub microwave: bool,
-    pub fridge: bool,
-    pub sinkbasin: bool,
-}
-
 /// Everything about one game that does not change while it is played. Shared by every episode
 /// (an `Arc`), so a reset only copies the small dynamic state.
 #[derive(Debug)]
@@ -172,22 +110,8 @@ pub struct Game {
     pub task_type: Option<TaskType>,
     /// The grammar the game file carries, when it says (tw-pddl files do).
     pub grammar_hint: Option<Grammar>,
-    pub entities: Vec<Entity>,
-    /// Entity indices of each kind, in id order.
-    pub receptacles: Vec<RecepInfo>,
-    pub objects: Vec<ObjInfo>,
-    pub locations: Vec<usize>,
-    pub agent: Option<usize>,
-    /// Receptacle indices at each location, in id order.
-    pub receptacles_at: Vec<Vec<usize>>,
-    /// (receptacle type entity, object type entity) pairs of `canContain`.
-    pub can_contain: FxHashSet<(usize, usize)>,
-    /// `inReceptacleObject inner outer` (object indices); no action changes it.
-    pub in_receptacle_object: Vec<(usize, usize)>,
-    /// Initial facts of predicates the rules do not model, kept for goals that mention them.
-    pub other_facts: FxHashSet<Vec<usize>>,
-    pub other_fact_preds: FxHashMap<String, usize>,
-    pub by_id: FxHashMap<String, usize>,
+    /// The entities and the facts no action changes.
+    pub entities: Entities,
     pub initial: State,
     pub goal: Goal,
     pub(crate) universe: Universe,
@@ -489,7 +413,7 @@ fn from_problem(label: &str, problem: Problem, task: String, task_type: Option<T
                 }
             }
             "isclean" | "ishot" | "iscool" | "ison" | "istoggled" | "issliced" => {
-                let flag = super::rules::flag_of(pred).expect("state flag");
+                let flag = rules::flag_of(pred).expect("state flag");
                 state.flags[idx(0)] |= flag;
             }
             _ => other(&mut other_facts),
@@ -517,12 +441,8 @@ fn from_problem(label: &str, problem: Problem, task: String, task_type: Option<T
     let goal_sexpr = problem.goal.as_ref().ok_or_else(|| AlfworldError::Pddl(format!("{label} has no (:goal ...)")))?;
     let goal = Goal::compile(goal_sexpr, &by_id, &other_fact_preds)?;
 
-    let mut game = Game {
-        label: label.to_string(),
-        task,
-        task_type,
-        grammar_hint,
-        entities,
+    let entities = Entities {
+        all: entities,
         receptacles,
         objects,
         locations,
@@ -533,11 +453,9 @@ fn from_problem(label: &str, problem: Problem, task: String, task_type: Option<T
         other_facts,
         other_fact_preds,
         by_id,
-        initial: state,
-        goal,
-        universe: Universe::default(),
     };
-    game.universe = Universe::build(&game);
+    let universe = Universe::build(&entities, &state);
+    let game = Game { label: label.to_string(), task, task_type, grammar_hint, entities, initial: state, goal, universe };
     Ok(Arc::new(game))
 }
 
@@ -564,31 +482,24 @@ fn expected_kinds(pred: &str) -> Option<&'static [Kind]> {
 }
 
 impl Game {
-    pub fn recep_name(&self, r: usize) -> &str {
-        &self.entities[self.receptacles[r].entity].name
+    /// The admissible commands' ranks in sorted order (deduplicated), into `out`.
+    pub fn admissible_ranks(&self, state: &State, grammar: Grammar, out: &mut Vec<u32>) {
+        out.clear();
+        let u = &self.universe;
+        // Every applicable action is in the universe by construction; skipping a missing one only keeps a
+        // slip there from becoming a panic.
+        self.entities.for_each_applicable(state, grammar, |a| out.extend(u.rank(grammar, a)));
+        out.sort_unstable();
+        out.dedup();
     }
 
-    pub fn object_name(&self, o: usize) -> &str {
-        &self.entities[self.objects[o].entity].name
+    pub fn command_for_rank(&self, grammar: Grammar, rank: u32) -> &str {
+        self.universe.text(grammar, rank)
     }
 
-    pub fn location_name(&self, l: usize) -> &str {
-        &self.entities[self.locations[l]].name
-    }
-
-    /// Whether receptacle `r` may hold object `o` (`canContain` over their types).
-    pub fn can_contain(&self, r: usize, o: usize) -> bool {
-        self.receptacles[r].types.iter().any(|&rt| self.objects[o].types.iter().any(|&ot| self.can_contain.contains(&(rt, ot))))
-    }
-
-    pub fn receptacle_count(&self) -> usize {
-        self.receptacles.iter().filter(|r| r.location.is_some()).count()
-    }
-
-    /// Objects that occur in the scene (declared bare class names such as `Apple - object` are
-    /// not counted).
-    pub fn object_count(&self) -> usize {
-        self.objects.iter().filter(|o| !o.types.is_empty()).count()
+    /// The action a command names, if the game has one by that text.
+    pub fn lookup_command(&self, grammar: Grammar, text: &str) -> Option<Act> {
+        self.universe.lookup(grammar, text)
     }
 }
 

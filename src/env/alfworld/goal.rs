@@ -6,10 +6,10 @@
 
 use rustc_hash::FxHashMap;
 
-use super::game::{Game, Kind};
+use super::entities::{Entities, Kind};
+use super::error::AlfworldError;
 use super::pddl::{typed_names, Sexpr};
 use super::rules::{State, FLAG_CLEAN, FLAG_COOL, FLAG_HOT, FLAG_ON, FLAG_SLICED, FLAG_TOGGLED};
-use super::AlfworldError;
 
 /// A predicate of the ALFRED domain, or one the rules do not model (kept as static init facts).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -35,7 +35,7 @@ pub enum Pred {
     Moveable,
     Toggleable,
     Sliceable,
-    /// Index into `Game::other_fact_preds`.
+    /// Index into `Entities::other_fact_preds`.
     Other(usize),
     /// A predicate with no initial fact and no action that adds it: never true.
     Never,
@@ -239,8 +239,8 @@ impl Goal {
     }
 
     /// Whether the goal holds in `state`.
-    pub fn holds(&self, game: &Game, state: &State) -> bool {
-        let mut ev = Eval { game, state, kinds: &self.slot_kinds, b: vec![None; self.slot_kinds.len()] };
+    pub fn holds(&self, entities: &Entities, state: &State) -> bool {
+        let mut ev = Eval { entities, state, kinds: &self.slot_kinds, b: vec![None; self.slot_kinds.len()] };
         ev.holds(&self.root)
     }
 }
@@ -265,7 +265,7 @@ impl Tup {
 }
 
 struct Eval<'a> {
-    game: &'a Game,
+    entities: &'a Entities,
     state: &'a State,
     kinds: &'a [Option<Kind>],
     b: Vec<Option<usize>>,
@@ -328,7 +328,7 @@ impl Eval<'_> {
     }
 
     fn domain(&self, kind: Option<Kind>) -> Vec<usize> {
-        self.game.entities.iter().enumerate().filter(|(_, e)| kind.is_none_or(|k| e.kind == k)).map(|(i, _)| i).collect()
+        self.entities.all.iter().enumerate().filter(|(_, e)| kind.is_none_or(|k| e.kind == k)).map(|(i, _)| i).collect()
     }
 
     /// Satisfies a conjunction of pending formulas by backtracking over variable bindings.
@@ -388,7 +388,7 @@ impl Eval<'_> {
                         Term::Var(s) => match self.b[s] {
                             Some(x) => ok &= x == v,
                             None => {
-                                if self.kinds[s].is_some_and(|k| self.game.entities[v].kind != k) {
+                                if self.kinds[s].is_some_and(|k| self.entities.all[v].kind != k) {
                                     ok = false;
                                 } else {
                                     self.b[s] = Some(v);
@@ -438,7 +438,7 @@ impl Eval<'_> {
 
     /// Every fact of predicate `p` that holds now, as entity tuples.
     fn tuples(&self, p: Pred) -> Vec<Tup> {
-        let g = self.game;
+        let g = self.entities;
         let s = self.state;
         let re = |r: usize| g.receptacles[r].entity;
         let oe = |o: usize| g.objects[o].entity;
@@ -551,9 +551,9 @@ impl Eval<'_> {
 
     /// Whether one ground fact holds.
     fn fact(&self, p: Pred, args: &[usize]) -> bool {
-        let g = self.game;
+        let g = self.entities;
         let s = self.state;
-        let ent = |i: usize| args.get(i).map(|&e| &g.entities[e]);
+        let ent = |i: usize| args.get(i).map(|&e| &g.all[e]);
         let of = |i: usize, k: Kind| ent(i).filter(|e| e.kind == k).map(|e| e.index);
         let obj = |i| of(i, Kind::Object);
         let rec = |i| of(i, Kind::Receptacle);

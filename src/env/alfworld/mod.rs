@@ -2,17 +2,26 @@
 //! commands and success test as ALFWorld's TextWorld engine (alfworld 0.3.5 and 0.4.2 grammars),
 //! plus the LearnAct harness dialect on top of 0.3.5.
 //!
+//! * [`entities`] holds what a game is made of (kinds, receptacles, objects, static facts);
+//! * [`rules`] holds the state and the ALFRED domain's preconditions and effects, over the entities;
 //! * [`game`] loads games (real ALFWorld files or our scenes) and names entities like ALFWorld;
-//! * [`rules`] holds the state and the ALFRED domain's preconditions and effects;
 //! * [`text`] writes the engine's sentences; [`goal`] evaluates the PDDL goal;
 //! * [`scenes`] generates our own seeded scenes, shipped in `envs/alfworld/scenes`;
-//! * [`solver`] is the oracle that proves a scene solvable.
+//! * [`solver`] is the oracle that proves a scene solvable;
+//! * [`grammar`] and [`error`] are the leaves every other file uses; [`pddl`] reads the problem
+//!   files with the crate's one s-expression reader.
+//!
+//! The files import one another one way (entities ← rules ← goal ← game ← text, solver ←
+//! scenes ← this file); `tests/all/layers.rs` checks that no circle comes back.
 //!
 //! The environment's `step` accepts raw ALFWorld commands (`take apple 1 from countertop 1`) and
 //! the basic actions as Python calls (`take('apple 1', 'countertop 1')`).
 
+pub mod entities;
+pub mod error;
 pub mod game;
 pub mod goal;
+pub mod grammar;
 pub mod pddl;
 pub mod rules;
 pub mod scenes;
@@ -21,7 +30,10 @@ pub mod text;
 
 use std::sync::{Arc, LazyLock};
 
+pub use entities::{Entities, Kind};
+pub use error::AlfworldError;
 pub use game::{build_game, load_game_path, load_game_text, Game, GameSource, TaskType};
+pub use grammar::Grammar;
 pub use rules::{Act, State};
 pub use scenes::{builtin_scene, builtin_scenes, BuiltinScene};
 
@@ -30,40 +42,6 @@ use super::{ActionSpec, Call, Environment, ParamSpec, Reset, StepResult, Value};
 
 /// ALFWorld's per-episode step limit (`max_nb_steps_per_episode` in its configs).
 pub const STEP_LIMIT: usize = 50;
-
-/// Which ALFWorld version's command grammar the game speaks.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub enum Grammar {
-    /// alfworld ≤ 0.3.x: `put X in/on Y`, "You arrive at loc N.", no `help`. What LearnAct,
-    /// ReAct and Reflexion ran.
-    #[default]
-    V035,
-    /// alfworld ≥ 0.4.0: `move X to Y`, "You arrive at X.", `help`.
-    V042,
-}
-
-/// Why a game could not be loaded. Each renders as one sentence.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-pub enum AlfworldError {
-    #[error("cannot read {path}: {error}")]
-    Read { path: String, error: String },
-    #[error("{0} is not an ALFWorld game: expected game.tw-pddl, or initial_state.pddl with traj_data.json")]
-    NotAGame(String),
-    #[error("malformed game file: {0}")]
-    Json(String),
-    #[error("malformed PDDL problem: {0}")]
-    Pddl(String),
-    #[error("the initial fact ({fact}) names '{name}', which the problem does not declare")]
-    UnknownObject { name: String, fact: String },
-    #[error("the initial fact ({0}) does not fit the ALFRED domain")]
-    BadFact(String),
-    #[error("unsupported task type '{0}'; supported: pick_and_place_simple, look_at_obj_in_light, pick_clean_then_place_in_recep, pick_heat_then_place_in_recep, pick_cool_then_place_in_recep, pick_two_obj_and_place")]
-    UnsupportedTask(String),
-    #[error("{0} does not say what the task is (no 'Your task is to:' sentence or '; task:' line)")]
-    NoTask(String),
-    #[error("unknown ALFWorld scene '{0}': give a shipped scene name such as heat-07, its number, or a path to a game")]
-    UnknownScene(String),
-}
 
 /// The message LearnAct's ALFWorld wrapper puts in place of "Nothing happens.".
 pub const LEARNACT_INVALID: &str = "The action is not valid and therefore takes no effect. Please remember to satisfy the restriction of actions.";
@@ -258,14 +236,14 @@ impl AlfworldEnv {
         let command = python_strip(command);
         self.steps += 1;
         self.observation.clear();
-        let act = self.game.lookup_command(self.grammar, command).filter(|&a| self.game.applicable(&self.state, a, self.grammar));
+        let act = self.game.lookup_command(self.grammar, command).filter(|&a| self.game.entities.applicable(&self.state, a, self.grammar));
         match act {
             Some(a) => {
                 let changes = !matches!(a, Act::Look | Act::Inventory | Act::Help | Act::ExamineObject(_) | Act::ExamineReceptacle(_));
-                self.game.apply(&mut self.state, a);
+                self.game.entities.apply(&mut self.state, a);
                 self.game.write_feedback(&mut self.observation, &self.state, a, self.grammar);
                 if changes {
-                    self.won = self.game.goal.holds(&self.game, &self.state);
+                    self.won = self.game.goal.holds(&self.game.entities, &self.state);
                     self.ever_won |= self.won;
                 }
                 true
@@ -413,7 +391,7 @@ impl AlfworldEnv {
 impl Environment for AlfworldEnv {
     fn reset(&mut self) -> Reset {
         self.state.clone_from(&self.game.initial);
-        self.won = self.game.goal.holds(&self.game, &self.state);
+        self.won = self.game.goal.holds(&self.game.entities, &self.state);
         self.ever_won = self.won;
         self.steps = 0;
         let intro = self.game.intro_without_header(&self.state);
@@ -458,7 +436,7 @@ impl Environment for AlfworldEnv {
         let mut out = String::new();
         g.write_look(&mut out, &self.state, false);
         if let Some(l) = self.state.agent_location {
-            for &r in &g.receptacles_at[l] {
+            for &r in &g.entities.receptacles_at[l] {
                 out.push(' ');
                 g.write_examine_receptacle(&mut out, &self.state, r);
             }

@@ -3,97 +3,22 @@
 //! formula. Names are lower-cased on reading, as Fast Downward does, because the real engine's
 //! entity names, numbering and list order all derive from the lower-cased ids.
 //!
-//! This is a second s-expression reader beside `env::pddl::sexpr`: it keeps every top-level
-//! expression, drops positions, and splits atoms exactly where ALFWorld's files need. Like that
-//! one it reads with an explicit stack and refuses lists nested deeper than [`MAX_DEPTH`], since
-//! the goal compiler and `Drop` recurse over the tree.
+//! The s-expressions come from the crate's one reader, `env::pddl::sexpr` (every top-level
+//! expression kept, since ALFRED files may put the goal after `(define ...)`), which refuses
+//! lists nested deeper than [`MAX_DEPTH`]: the goal compiler and `Drop` recurse over the tree.
 
-use super::AlfworldError;
+use super::error::AlfworldError;
+use crate::env::pddl::sexpr::{self, PddlError};
+pub use crate::env::pddl::sexpr::{Sexpr, MAX_DEPTH};
 
-/// One s-expression: an atom or a parenthesised list.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Sexpr {
-    Atom(String),
-    List(Vec<Sexpr>),
-}
-
-impl Sexpr {
-    pub fn atom(&self) -> Option<&str> {
-        match self {
-            Sexpr::Atom(a) => Some(a),
-            Sexpr::List(_) => None,
-        }
-    }
-
-    pub fn list(&self) -> Option<&[Sexpr]> {
-        match self {
-            Sexpr::List(l) => Some(l),
-            Sexpr::Atom(_) => None,
-        }
-    }
-
-    /// The keyword heading a list, such as `:init` in `(:init ...)`.
-    fn head(&self) -> Option<&str> {
-        self.list().and_then(|l| l.first()).and_then(Sexpr::atom)
-    }
-}
-
-/// How deep lists may nest (ALFRED goals nest about six deep); the same bound as the PDDL reader.
-pub const MAX_DEPTH: usize = crate::env::pddl::sexpr::MAX_DEPTH;
-
-/// Parses every top-level s-expression of `text` (lower-cased, `;` comments dropped).
+/// Every top-level expression of `text` (lower-cased, `;` comments dropped).
 pub fn parse_sexprs(text: &str) -> Result<Vec<Sexpr>, AlfworldError> {
-    let mut stack: Vec<Vec<Sexpr>> = vec![Vec::new()];
-    let mut chars = text.char_indices().peekable();
-    let mut line = 1usize;
-    let mut open_lines: Vec<usize> = Vec::new();
-    while let Some((start, c)) = chars.next() {
-        match c {
-            '\n' => line += 1,
-            ';' => {
-                while let Some(&(_, c)) = chars.peek() {
-                    if c == '\n' {
-                        break;
-                    }
-                    chars.next();
-                }
-            }
-            '(' => {
-                // `stack` holds the top level too, so it is one longer than the open lists.
-                if stack.len() > MAX_DEPTH {
-                    return Err(AlfworldError::Pddl(format!("lists are nested deeper than {MAX_DEPTH} levels on line {line}")));
-                }
-                stack.push(Vec::new());
-                open_lines.push(line);
-            }
-            ')' => {
-                if stack.len() == 1 {
-                    return Err(AlfworldError::Pddl(format!("unbalanced ')' on line {line}")));
-                }
-                let done = stack.pop().unwrap_or_default();
-                open_lines.pop();
-                stack.last_mut().expect("outer list").push(Sexpr::List(done));
-            }
-            c if c.is_whitespace() => {}
-            _ => {
-                let mut end = start + c.len_utf8();
-                while let Some(&(i, c)) = chars.peek() {
-                    if c.is_whitespace() || c == '(' || c == ')' || c == ';' {
-                        break;
-                    }
-                    end = i + c.len_utf8();
-                    chars.next();
-                }
-                let word = text[start..end].to_lowercase();
-                stack.last_mut().expect("current list").push(Sexpr::Atom(word));
-            }
-        }
-    }
-    if stack.len() > 1 {
-        let at = open_lines.last().copied().unwrap_or(line);
-        return Err(AlfworldError::Pddl(format!("the file ends before the '(' opened on line {at} is closed (truncated?)")));
-    }
-    Ok(stack.pop().unwrap_or_default())
+    sexpr::parse_all(text).map_err(|e: PddlError| AlfworldError::Pddl(e.to_string()))
+}
+
+/// The keyword heading a list, such as `:init` in `(:init ...)`.
+fn head(e: &Sexpr) -> Option<&str> {
+    e.list().and_then(|l| l.first()).and_then(Sexpr::atom)
 }
 
 /// The parts of a PDDL problem the game needs.
@@ -114,7 +39,7 @@ pub fn parse_problem(text: &str) -> Result<Problem, AlfworldError> {
     let mut saw_define = false;
     let mut sections: Vec<&Sexpr> = Vec::new();
     for e in &top {
-        match e.head() {
+        match head(e) {
             Some("define") => {
                 saw_define = true;
                 sections.extend(e.list().unwrap_or(&[]).iter().skip(1));
@@ -129,7 +54,7 @@ pub fn parse_problem(text: &str) -> Result<Problem, AlfworldError> {
     let mut saw_init = false;
     for s in sections {
         let items = s.list().unwrap_or(&[]);
-        match s.head() {
+        match head(s) {
             Some(":objects") => problem.objects.extend(typed_names(&items[1..])),
             Some(":init") => {
                 saw_init = true;
@@ -198,7 +123,8 @@ mod tests {
     fn deep_nesting_is_one_sentence() {
         let deep = format!("(define (problem p) (:init) (:goal {}{}))", "(".repeat(100_000), ")".repeat(100_000));
         let e = parse_problem(&deep).unwrap_err().to_string();
-        assert_eq!(e, format!("malformed PDDL problem: lists are nested deeper than {MAX_DEPTH} levels on line 1"));
+        assert!(e.starts_with("malformed PDDL problem: line 1, column "), "{e}");
+        assert!(e.ends_with(&format!("lists are nested deeper than {MAX_DEPTH} levels")), "{e}");
         let at_limit = format!("{}{}", "(".repeat(MAX_DEPTH), ")".repeat(MAX_DEPTH));
         assert_eq!(parse_sexprs(&at_limit).unwrap().len(), 1);
     }

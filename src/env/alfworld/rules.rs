@@ -9,8 +9,8 @@
 
 use rustc_hash::FxHashMap;
 
-use super::game::Game;
-use super::Grammar;
+use super::entities::Entities;
+use super::grammar::Grammar;
 
 pub const FLAG_HOT: u8 = 1;
 pub const FLAG_COOL: u8 = 2;
@@ -125,9 +125,9 @@ fn gi(g: Grammar) -> usize {
 }
 
 /// The command text of an action (`alfred.twl2` templates).
-pub fn command_text(game: &Game, act: Act, grammar: Grammar) -> String {
-    let r = |r: usize| game.recep_name(r);
-    let o = |o: usize| game.object_name(o);
+pub fn command_text(entities: &Entities, act: Act, grammar: Grammar) -> String {
+    let r = |r: usize| entities.recep_name(r);
+    let o = |o: usize| entities.object_name(o);
     match act {
         Act::Look => "look".into(),
         Act::Inventory => "inventory".into(),
@@ -152,11 +152,11 @@ pub fn command_text(game: &Game, act: Act, grammar: Grammar) -> String {
 
 impl Universe {
     /// Every action whose static preconditions can hold in this game.
-    pub fn build(game: &Game) -> Universe {
+    pub fn build(entities: &Entities, initial: &State) -> Universe {
         let mut acts = vec![Act::Look, Act::Inventory, Act::Help];
-        let held0 = &game.initial.held;
-        let can_hold = |o: usize| game.objects[o].pickupable || held0.contains(&o);
-        for (r, info) in game.receptacles.iter().enumerate() {
+        let held0 = &initial.held;
+        let can_hold = |o: usize| entities.objects[o].pickupable || held0.contains(&o);
+        for (r, info) in entities.receptacles.iter().enumerate() {
             if info.location.is_none() {
                 continue;
             }
@@ -166,12 +166,12 @@ impl Universe {
                 acts.push(Act::Open(r));
                 acts.push(Act::Close(r));
             }
-            for (o, oi) in game.objects.iter().enumerate() {
+            for (o, oi) in entities.objects.iter().enumerate() {
                 if oi.pickupable {
                     acts.push(Act::Take(o, r));
                 }
                 if can_hold(o) {
-                    if game.can_contain(r, o) {
+                    if entities.can_contain(r, o) {
                         acts.push(Act::Put(o, r));
                     }
                     if oi.heatable && info.microwave {
@@ -186,7 +186,7 @@ impl Universe {
                 }
             }
         }
-        for (o, oi) in game.objects.iter().enumerate() {
+        for (o, oi) in entities.objects.iter().enumerate() {
             if oi.toggleable {
                 acts.push(Act::Use(o));
             }
@@ -194,7 +194,7 @@ impl Universe {
                 acts.push(Act::ExamineObject(o));
             }
             if oi.sliceable {
-                for (k, ki) in game.objects.iter().enumerate() {
+                for (k, ki) in entities.objects.iter().enumerate() {
                     if ki.sharp && can_hold(k) {
                         acts.push(Act::Slice(o, k));
                     }
@@ -204,7 +204,7 @@ impl Universe {
         let mut u = Universe::default();
         for grammar in [Grammar::V035, Grammar::V042] {
             let g = gi(grammar);
-            let mut texts: Vec<(Box<str>, Act)> = acts.iter().map(|&a| (command_text(game, a, grammar).into_boxed_str(), a)).collect();
+            let mut texts: Vec<(Box<str>, Act)> = acts.iter().map(|&a| (command_text(entities, a, grammar).into_boxed_str(), a)).collect();
             for (t, a) in &texts {
                 // Two actions with one text: the engine runs the first it grounded.
                 u.lookup[g].entry(t.clone()).or_insert(*a);
@@ -235,7 +235,7 @@ impl Universe {
     }
 }
 
-impl Game {
+impl Entities {
     fn here(&self, state: &State, r: usize) -> bool {
         state.agent_location.is_some() && self.receptacles[r].location == state.agent_location
     }
@@ -368,25 +368,5 @@ impl Game {
                 }
             }
         }
-    }
-
-    /// The admissible commands' ranks in sorted order (deduplicated), into `out`.
-    pub fn admissible_ranks(&self, state: &State, grammar: Grammar, out: &mut Vec<u32>) {
-        out.clear();
-        let u = &self.universe;
-        // Every applicable action is in the universe by construction; skipping a missing one only keeps a
-        // slip there from becoming a panic.
-        self.for_each_applicable(state, grammar, |a| out.extend(u.rank(grammar, a)));
-        out.sort_unstable();
-        out.dedup();
-    }
-
-    pub fn command_for_rank(&self, grammar: Grammar, rank: u32) -> &str {
-        self.universe.text(grammar, rank)
-    }
-
-    /// The action a command names, if the game has one by that text.
-    pub fn lookup_command(&self, grammar: Grammar, text: &str) -> Option<Act> {
-        self.universe.lookup(grammar, text)
     }
 }

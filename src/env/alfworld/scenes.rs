@@ -13,8 +13,10 @@ use std::sync::{Arc, LazyLock};
 
 use serde::Deserialize;
 
+use super::error::AlfworldError;
 use super::game::{load_game_text, Game, TaskType};
-use super::{solver, AlfworldError, Grammar};
+use super::grammar::Grammar;
+use super::solver;
 
 /// How many scenes of each task type the shipped set holds.
 pub const SCENES_PER_TYPE: usize = 20;
@@ -375,7 +377,7 @@ pub fn generate_scene(task: TaskType, index: usize) -> String {
         let template = rng.usize(0..2);
         let text = render(task, &d, target, template, seed);
         let Ok(game) = load_game_text("generated", &text) else { continue };
-        if game.goal.holds(&game, &game.initial) {
+        if game.goal.holds(&game.entities, &game.initial) {
             continue;
         }
         if solver::solve(&game, Grammar::V035, 300_000).is_some() {

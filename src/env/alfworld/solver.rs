@@ -8,14 +8,14 @@ use std::collections::VecDeque;
 use rustc_hash::FxHashMap;
 
 use super::game::Game;
+use super::grammar::Grammar;
 use super::rules::{command_text, Act, State};
-use super::Grammar;
 
 /// Finds a shortest plan (in the pruned action set) as commands of `grammar`, exploring at most
 /// `max_states` states.
 pub fn solve(game: &Game, grammar: Grammar, max_states: usize) -> Option<Vec<String>> {
     let plan = solve_acts(game, max_states)?;
-    Some(plan.into_iter().map(|a| command_text(game, a, grammar)).collect())
+    Some(plan.into_iter().map(|a| command_text(&game.entities, a, grammar)).collect())
 }
 
 /// The search itself. Arriving at a receptacle also opens every closed openable receptacle
@@ -23,14 +23,15 @@ pub fn solve(game: &Game, grammar: Grammar, max_states: usize) -> Option<Vec<Str
 /// search key leaves it out.
 pub fn solve_acts(game: &Game, max_states: usize) -> Option<Vec<Act>> {
     let named = game.goal.constants();
-    let relevant_obj: Vec<bool> = game.objects.iter().map(|o| o.types.iter().any(|t| named.contains(t))).collect();
+    let relevant_obj: Vec<bool> = game.entities.objects.iter().map(|o| o.types.iter().any(|t| named.contains(t))).collect();
     let mut relevant_rec: Vec<bool> = game
+        .entities
         .receptacles
         .iter()
         .map(|r| r.location.is_some() && (r.microwave || r.fridge || r.sinkbasin || r.types.iter().any(|t| named.contains(t))))
         .collect();
     for (r, os) in game.initial.contents.iter().enumerate() {
-        if os.iter().any(|&o| relevant_obj[o]) && game.receptacles[r].location.is_some() {
+        if os.iter().any(|&o| relevant_obj[o]) && game.entities.receptacles[r].location.is_some() {
             relevant_rec[r] = true;
         }
     }
@@ -42,7 +43,7 @@ pub fn solve_acts(game: &Game, max_states: usize) -> Option<Vec<Act>> {
         k
     };
     let start = game.initial.clone();
-    if game.goal.holds(game, &start) {
+    if game.goal.holds(&game.entities, &start) {
         return Some(Vec::new());
     }
     // parent index and the actions that led here
@@ -54,7 +55,7 @@ pub fn solve_acts(game: &Game, max_states: usize) -> Option<Vec<Act>> {
     while let Some(i) = queue.pop_front() {
         let state = states[i].clone();
         let mut moves: Vec<Vec<Act>> = Vec::new();
-        game.for_each_applicable(&state, Grammar::V035, |a| {
+        game.entities.for_each_applicable(&state, Grammar::V035, |a| {
             let ok = match a {
                 Act::Goto(r) => relevant_rec[r],
                 Act::Take(o, _) | Act::Heat(o, _) | Act::Cool(o, _) | Act::Clean(o, _) | Act::Use(o) => relevant_obj[o],
@@ -67,9 +68,9 @@ pub fn solve_acts(game: &Game, max_states: usize) -> Option<Vec<Act>> {
         });
         for m in &mut moves {
             if let Act::Goto(r) = m[0] {
-                if let Some(l) = game.receptacles[r].location {
-                    for &x in &game.receptacles_at[l] {
-                        if game.receptacles[x].openable && !state.opened[x] {
+                if let Some(l) = game.entities.receptacles[r].location {
+                    for &x in &game.entities.receptacles_at[l] {
+                        if game.entities.receptacles[x].openable && !state.opened[x] {
                             m.push(Act::Open(x));
                         }
                     }
@@ -79,7 +80,7 @@ pub fn solve_acts(game: &Game, max_states: usize) -> Option<Vec<Act>> {
         for m in moves {
             let mut next = state.clone();
             for &a in &m {
-                game.apply(&mut next, a);
+                game.entities.apply(&mut next, a);
             }
             let k = key(&next);
             if seen.contains_key(&k) {
@@ -87,7 +88,7 @@ pub fn solve_acts(game: &Game, max_states: usize) -> Option<Vec<Act>> {
             }
             let id = states.len();
             seen.insert(k, id);
-            let won = game.goal.holds(game, &next);
+            let won = game.goal.holds(&game.entities, &next);
             states.push(next);
             nodes.push((i, m));
             if won {

@@ -5,8 +5,8 @@
 use std::fmt::Write;
 
 use super::game::Game;
+use super::grammar::Grammar;
 use super::rules::{Act, State, FLAG_CLEAN, FLAG_COOL, FLAG_HOT, FLAG_SLICED, FLAG_TOGGLED};
-use super::Grammar;
 
 /// The header `reset()` puts before the room description; harnesses strip it.
 pub const WELCOME: &str = "-= Welcome to TextWorld, ALFRED! =-";
@@ -37,8 +37,8 @@ pub fn write_list<'a>(out: &mut String, items: impl ExactSizeIterator<Item = &'a
 impl Game {
     /// `examineReceptacle.feedback`.
     pub fn write_examine_receptacle(&self, out: &mut String, state: &State, r: usize) {
-        let name = self.recep_name(r);
-        let openable = self.receptacles[r].openable;
+        let name = self.entities.recep_name(r);
+        let openable = self.entities.receptacles[r].openable;
         if openable && !state.opened[r] {
             let _ = write!(out, "The {name} is closed.");
             return;
@@ -48,7 +48,7 @@ impl Game {
         } else {
             let _ = write!(out, "On the {name}, you see ");
         }
-        write_list(out, state.contents[r].iter().map(|&o| self.object_name(o)), true);
+        write_list(out, state.contents[r].iter().map(|&o| self.entities.object_name(o)), true);
         out.push('.');
     }
 
@@ -56,13 +56,16 @@ impl Game {
     /// location without receptacles lists every receptacle; the `look` action lists none.
     pub fn write_look(&self, out: &mut String, state: &State, intro: bool) {
         let here: &[usize] = match state.agent_location {
-            Some(l) => &self.receptacles_at[l],
+            Some(l) => &self.entities.receptacles_at[l],
             None => &[],
         };
         if here.is_empty() {
             out.push_str("You are in the middle of a room. Looking quickly around you, you see ");
             if intro {
-                let all: Vec<&str> = (0..self.receptacles.len()).filter(|&r| self.receptacles[r].location.is_some()).map(|r| self.recep_name(r)).collect();
+                let all: Vec<&str> = (0..self.entities.receptacles.len())
+                    .filter(|&r| self.entities.receptacles[r].location.is_some())
+                    .map(|r| self.entities.recep_name(r))
+                    .collect();
                 write_list(out, all.into_iter(), true);
             } else {
                 out.push_str("nothing");
@@ -71,7 +74,7 @@ impl Game {
             return;
         }
         out.push_str("You are facing the ");
-        write_list(out, here.iter().map(|&r| self.recep_name(r)), false);
+        write_list(out, here.iter().map(|&r| self.entities.recep_name(r)), false);
         out.push_str(". Next to it, you see ");
         // Objects at this location with a `not_inreceptacle` fact for a receptacle here: one
         // entry per (object, receptacle) pair, objects first, both in id order.
@@ -84,7 +87,7 @@ impl Game {
                 }
                 for &r in here {
                     if state.not_in.contains(&(o, r)) {
-                        floor.push(self.object_name(o));
+                        floor.push(self.entities.object_name(o));
                     }
                 }
             }
@@ -95,11 +98,12 @@ impl Game {
 
     /// `examineObject.feedback`: the first rule whose condition holds.
     pub fn write_examine_object(&self, out: &mut String, state: &State, o: usize) {
-        let name = self.object_name(o);
-        let info = &self.objects[o];
+        let name = self.entities.object_name(o);
+        let info = &self.entities.objects[o];
         if info.receptacle_object {
             let _ = write!(out, "This is a normal {name}. In it, you see ");
-            let inner: Vec<&str> = self.in_receptacle_object.iter().filter(|&&(_, outer)| outer == o).map(|&(i, _)| self.object_name(i)).collect();
+            let inner: Vec<&str> =
+                self.entities.in_receptacle_object.iter().filter(|&&(_, outer)| outer == o).map(|&(i, _)| self.entities.object_name(i)).collect();
             write_list(out, inner.into_iter(), true);
             out.push('.');
             return;
@@ -143,7 +147,7 @@ impl Game {
     pub fn write_inventory(&self, out: &mut String, state: &State) {
         if state.holds_any {
             out.push_str("You are carrying: ");
-            write_list(out, state.held.iter().map(|&o| self.object_name(o)), true);
+            write_list(out, state.held.iter().map(|&o| self.entities.object_name(o)), true);
             out.push('.');
         } else {
             out.push_str("You are not carrying anything.");
@@ -152,8 +156,8 @@ impl Game {
 
     /// The feedback of an action, derived from the state after its effects, as the engine does.
     pub fn write_feedback(&self, out: &mut String, state: &State, act: Act, grammar: Grammar) {
-        let r = |r: usize| self.recep_name(r);
-        let o = |o: usize| self.object_name(o);
+        let r = |r: usize| self.entities.recep_name(r);
+        let o = |o: usize| self.entities.object_name(o);
         match act {
             Act::Look => self.write_look(out, state, false),
             Act::Inventory => self.write_inventory(out, state),
@@ -161,8 +165,8 @@ impl Game {
             Act::Goto(x) => {
                 match grammar {
                     Grammar::V035 => {
-                        let l = self.receptacles[x].location.expect("a receptacle with a location");
-                        let _ = write!(out, "You arrive at {}. ", self.location_name(l));
+                        let l = self.entities.receptacles[x].location.expect("a receptacle with a location");
+                        let _ = write!(out, "You arrive at {}. ", self.entities.location_name(l));
                     }
                     Grammar::V042 => {
                         let _ = write!(out, "You arrive at {}. ", r(x));

@@ -1,5 +1,6 @@
 //! Tokeniser and s-expression reader for PDDL text, keeping line and column of every token so
-//! that malformed input can be reported precisely.
+//! that malformed input can be reported precisely. It is the crate's one reader: STRIPS domains
+//! and problems, problem sets and ALFWorld's game files all go through it.
 //!
 //! Lists are read with an explicit stack and may nest at most [`MAX_DEPTH`] deep: every later
 //! pass over the tree (the formula builders, and `Drop` itself) recurses, so a file of a hundred
@@ -146,7 +147,7 @@ pub fn parse_one(src: &str) -> Result<Sexpr, PddlError> {
     let mut iter = tokens.into_iter().peekable();
     let expr = match iter.next() {
         None => return Err(PddlError::new(Pos { line: 1, col: 1 }, "the file is empty")),
-        Some(Token::Open(pos)) => read_list(pos, &mut iter, MAX_DEPTH)?,
+        Some(Token::Open(pos)) => read_list(pos, &mut iter, MAX_DEPTH, "this '(' is never closed")?,
         Some(Token::Close(pos)) => return Err(PddlError::new(pos, "unexpected ')'")),
         Some(Token::Atom(text, pos)) => return Err(PddlError::new(pos, format!("expected '(' but found '{text}'"))),
     };
@@ -161,16 +162,32 @@ pub fn parse_one(src: &str) -> Result<Sexpr, PddlError> {
     Ok(expr)
 }
 
+/// Reads every top-level expression of `src`, lists and atoms alike. ALFWorld's problem files
+/// need this: their goal sometimes follows the closing parenthesis of `(define ...)`. Such files
+/// are often cut off in transfer, so an unclosed list says so.
+pub fn parse_all(src: &str) -> Result<Vec<Sexpr>, PddlError> {
+    let mut iter = tokenize(src)?.into_iter().peekable();
+    let mut out = Vec::new();
+    while let Some(tok) = iter.next() {
+        match tok {
+            Token::Open(pos) => out.push(read_list(pos, &mut iter, MAX_DEPTH, "the text ends before this '(' is closed (truncated?)")?),
+            Token::Close(pos) => return Err(PddlError::new(pos, "unexpected ')' with no '(' open")),
+            Token::Atom(text, pos) => out.push(Sexpr::Atom { text, pos }),
+        }
+    }
+    Ok(out)
+}
+
 /// Reads the list opened at `open` up to its closing parenthesis, refusing to nest more than
-/// `max_depth` lists (the outermost counts as one).
-fn read_list(open: Pos, iter: &mut std::iter::Peekable<std::vec::IntoIter<Token>>, max_depth: usize) -> Result<Sexpr, PddlError> {
+/// `max_depth` lists (the outermost counts as one); `unclosed` is the error at the end of input.
+fn read_list(open: Pos, iter: &mut std::iter::Peekable<std::vec::IntoIter<Token>>, max_depth: usize, unclosed: &str) -> Result<Sexpr, PddlError> {
     // The lists still open, innermost last, each with its position and the items read so far.
     let mut stack: Vec<(Pos, Vec<Sexpr>)> = vec![(open, Vec::new())];
     loop {
         match iter.next() {
             None => {
                 let (innermost, _) = stack.last().expect("an open list");
-                return Err(PddlError::new(*innermost, "this '(' is never closed"));
+                return Err(PddlError::new(*innermost, unclosed));
             }
             Some(Token::Close(end)) => {
                 let (pos, items) = stack.pop().expect("an open list");
@@ -220,6 +237,17 @@ mod tests {
         // The limit itself is accepted, and the tree it gives drops without trouble.
         let at_limit = format!("{}{}", "(".repeat(MAX_DEPTH), ")".repeat(MAX_DEPTH));
         assert!(parse_one(&at_limit).is_ok());
+    }
+
+    #[test]
+    fn parse_all_keeps_every_top_level_expression() {
+        let all = parse_all("(define (problem p)) (:goal (x)) stray").unwrap();
+        assert_eq!(all.len(), 3);
+        assert_eq!(all[2].atom(), Some("stray"));
+        assert!(parse_all("(a (b)").unwrap_err().message.contains("truncated"));
+        assert_eq!(parse_all("(a))").unwrap_err().pos, Pos { line: 1, col: 4 });
+        let deep = format!("{}{}", "(".repeat(100_000), ")".repeat(100_000));
+        assert!(parse_all(&deep).unwrap_err().message.contains("nested deeper"));
     }
 
     #[test]
