@@ -2,7 +2,7 @@
 //! environments they learn in, the engine that learns, and the terminal UI that lets a person
 //! watch and steer it.
 //!
-//! Eight layers, each a module; a layer uses only layers below it:
+//! Eight layers, each a module, and a leaf of shared data; a layer uses only layers below it:
 //!
 //! | layer | what it is |
 //! |---|---|
@@ -14,8 +14,10 @@
 //! | [`python`] | the sandboxed runtime of learned actions (rustpython in a worker process) |
 //! | [`run`] | the event schema, the run directory and its log, review decisions filed from elsewhere |
 //! | [`env`] | environments: PDDL, the household game, external JSON-lines processes |
+//! | [`shared`] | the plain data every layer reads (messages, the learned action library, budgets); depends on nothing |
 //!
-//! `cli → tui → learn → agent → (llm, python, run) → env`: the engine never knows the UI; it
+//! `cli → tui → learn → agent → (llm, python, run) → env → shared`, with no arrow upward or
+//! sideways (`tests/all/layers.rs` checks every file): the engine never knows the UI; it
 //! emits events and asks a [`learn::review::Reviewer`]. `docs/architecture.md` draws the
 //! layers and the event flow, and lists the files to touch to add an environment, a method, a
 //! provider or a screen.
@@ -27,4 +29,5 @@ pub mod learn;
 pub mod llm;
 pub mod python;
 pub mod run;
+pub mod shared;
 pub mod tui;

@@ -10,7 +10,7 @@ use serde::Serialize;
 use crate::env::catalog::EnvConfig;
 use crate::llm::tokens::TokenCounter;
 use crate::llm::Message;
-use crate::run::events::{LearnedAction, Library};
+use crate::shared::{LearnedAction, Library};
 
 pub use parse::{parse_reply, AgentTurn};
 pub use prompts::{render, RenderError, Template};

@@ -456,7 +456,8 @@ mod tests {
         };
         let m = python_module(&lib);
         assert!(m.contains("def f(a):\n    \"\"\"Use f to do g.\n\n    Note: Only when a is clear.\n    \"\"\"\n    g(a)\n"), "{m}");
-        assert!(crate::python::source::analyze(&m, &[]).is_ok());
+        // That the module passes the sandbox's source check is tested in tests/all/sandbox.rs:
+        // `run` sits beside `python` and does not use it.
     }
 
     #[test]

@@ -7,7 +7,7 @@ use std::collections::HashMap;
 
 use serde::Serialize;
 
-use crate::llm::types::Message;
+use crate::shared::Message;
 
 use super::events::{Event, EventRecord, ModelRole, Stage, SubStep};
 

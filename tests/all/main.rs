@@ -12,6 +12,7 @@ mod engine_runs;
 mod external_env;
 mod fidelity_pddl;
 mod fuzz_parsers;
+mod layers;
 mod llm_fakellm;
 mod llm_http;
 mod own_benchmark;

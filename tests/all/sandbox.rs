@@ -404,3 +404,19 @@ fn a_locked_down_worker_is_refused_sockets_processes_writes_and_ptrace() {
     assert!(!dir.join("written").exists(), "the probe created a file");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn an_exported_library_module_passes_the_source_check() {
+    use learnact::shared::{LearnedAction, Library};
+    let lib = Library {
+        actions: vec![LearnedAction {
+            name: "f".into(),
+            source: "def f(a):\n    g(a)\n".into(),
+            description: "Use f to do g.".into(),
+            notes: vec!["Only when a is clear.".into()],
+        }],
+        ..Library::default()
+    };
+    let m = learnact::run::store::python_module(&lib);
+    assert!(learnact::python::source::analyze(&m, &[]).is_ok(), "{m}");
+}

@@ -4,6 +4,10 @@
 //! observations and plans with the public domain, and writes learned functions from the
 //! environment's repertoire — some of them flawed, so that learning has something to fix. Its
 //! numbers are labelled `scripted` wherever results are shown.
+//!
+//! This stand-in is the one part of `llm` that knows environments: it reads the shipped
+//! catalogue and plans with the PDDL planner of `env`, which no real provider needs. The arrow
+//! `llm → env` points down the layers, so it may; nothing else in `llm` does.
 
 mod answers;
 mod generic;

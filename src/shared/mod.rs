@@ -1,0 +1,12 @@
+//! The plain data every layer reads: chat messages, the learned action library, budgets. It
+//! depends on nothing else in the crate, so that `agent` need not import the run log to show a
+//! library, nor the run log the model layer to record a message; the old paths
+//! (`llm::types`, `llm::budget`, `run::events`) re-export these types.
+
+pub mod budget;
+pub mod library;
+pub mod message;
+
+pub use budget::{Budget, BudgetLimit, Spend};
+pub use library::{LearnedAction, Library};
+pub use message::{Message, Role, UsageSource};
