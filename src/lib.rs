@@ -8,7 +8,7 @@
 //! |---|---|
 //! | [`cli`] | the command line: parses flags, loads configuration, calls the layers below |
 //! | [`tui`] | the terminal UI: screens, widgets, review overlay; fed by events and tickets |
-//! | [`learn`] | the engine: ActionCreation, SolveProblem, scoring, SelectErrorCase, ActionLearn, baselines, the review gate |
+//! | [`learn`] | the engine: ActionCreation, SolveProblem, scoring, SelectErrorCase, ActionLearn, baselines, the review gate; [`learn::session`] starts a run from a plain request |
 //! | [`agent`] | the acting agent's prompts and the parsing of its replies |
 //! | [`llm`] | model providers (OpenAI-compatible HTTP, the offline scripted model), limits, the record/replay cache |
 //! | [`python`] | the sandboxed runtime of learned actions (rustpython in a worker process) |

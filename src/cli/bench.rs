@@ -9,13 +9,14 @@ use anyhow::{bail, Context as _, Result};
 use serde::{Deserialize, Serialize};
 
 use crate::env::Dialect;
-use crate::learn::review::{AutoReviewer, ReviewMode};
+use crate::learn::review::AutoReviewer;
+use crate::learn::session::{self, execute, problems_from, Launch, RunRequest};
 use crate::learn::settings::{Method, Preset};
 use crate::run::plot::mean_sd;
 use crate::run::store::{new_run_id, write_atomic, RunDir};
 
 use super::models::{self, ModelArgs};
-use super::run_cmd::{budget_reached, execute, problems_from, settings_from, BudgetArgs, DataArgs, Launch, TrainArgs};
+use super::run_cmd::{budget_reached, BudgetArgs, DataArgs};
 
 #[derive(Debug, Clone, clap::Args)]
 pub struct BenchArgs {
@@ -259,7 +260,7 @@ pub fn run(args: &BenchArgs) -> Result<()> {
     }
     // With --domain the one column is the domain, named as the PDDL names it.
     let envs: Vec<String> = match &args.data.domain {
-        Some(_) => vec![problems_from("", &args.data)?.env],
+        Some(_) => vec![problems_from("", &args.data.source())?.env],
         None => args.env.clone(),
     };
     if args.data.problems.is_some() && envs.len() != 1 {
@@ -268,7 +269,7 @@ pub fn run(args: &BenchArgs) -> Result<()> {
     let file = models::load_config(&args.models)?;
     let root = args.runs_dir.clone().unwrap_or_else(|| PathBuf::from("runs").join(new_run_id("bench", "all")));
     std::fs::create_dir_all(&root).with_context(|| format!("cannot create {}", root.display()))?;
-    let rt = tokio::runtime::Builder::new_multi_thread().enable_all().build()?;
+    let rt = session::runtime()?;
     let mut outcomes: Vec<RunOutcome> = Vec::new();
     let mut position = 0u64;
     for env in &envs {
@@ -280,30 +281,18 @@ pub fn run(args: &BenchArgs) -> Result<()> {
                     continue;
                 }
                 let path = root.join(format!("{}-{}-s{seed}", env.replace('/', "-"), method.name().replace('+', "-")));
-                let train = TrainArgs {
-                    env: env.clone(),
-                    method,
-                    models: args.models.clone(),
-                    review: ReviewMode::Auto,
+                let (agent, learner) = models::choices(&args.models, &file)?;
+                let request = RunRequest {
                     samples: args.samples,
                     iterations: args.iterations,
                     seed,
-                    run_dir: Some(path.clone()),
                     preset: args.preset,
                     dialect: args.dialect,
-                    train: None,
-                    test: None,
-                    max_steps: None,
-                    review_timeout: None,
-                    on_timeout: None,
-                    headless: true,
-                    json: false,
-                    scripted_latency_ms: 0,
-                    data: args.data.clone(),
-                    budget: args.budget.clone(),
-                    ui: Default::default(),
+                    source: args.data.source(),
+                    budget: args.budget.budget(),
+                    ..RunRequest::new(env.clone(), method, agent, learner)
                 };
-                let settings = settings_from(&train, &file, &path)?;
+                let settings = session::settings(&request, &file, &path)?;
                 // A shard that is run again (a retried pod) picks up its finished runs.
                 let dir = if path.join("events.jsonl").exists() { RunDir::open(&path)? } else { RunDir::create(&path)? };
                 let launch = Launch { settings, dir, file: file.clone(), reviewer: Arc::new(AutoReviewer), replay: false, watchers: vec![] };

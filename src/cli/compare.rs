@@ -45,7 +45,7 @@ pub fn compare(args: &CompareArgs) -> Result<()> {
     if args.out.is_some() {
         return Ok(());
     }
-    let rt = tokio::runtime::Builder::new_multi_thread().enable_all().build()?;
+    let rt = crate::learn::session::runtime()?;
     rt.block_on(crate::tui::show_comparison(comparison, args.ui.options()))?;
     rt.shutdown_background();
     Ok(())

@@ -111,7 +111,7 @@ pub fn folder(env: Option<&str>, data: &super::run_cmd::DataArgs, json: bool) ->
     if env.is_none() && data.domain.is_none() {
         anyhow::bail!("give --env NAME or --domain FILE with --problems DIR");
     }
-    let problems = super::run_cmd::problems_from(env.unwrap_or(""), data)?;
+    let problems = crate::learn::session::problems_from(env.unwrap_or(""), &data.source())?;
     let set = problems.set.as_ref().ok_or_else(|| anyhow::anyhow!("--domain FILE needs --problems DIR"))?;
     let test: Vec<&str> = problems.all.iter().map(String::as_str).filter(|n| !problems.default_train.iter().any(|t| t == n)).collect();
     let mut out = std::io::stdout().lock();

@@ -21,7 +21,7 @@ use crate::run::events::Event;
 use crate::run::store::{new_run_id, read_log, EventLog, RunDir};
 
 use super::models::{self, ModelArgs};
-use super::run_cmd::{run_headless, runtime, wants_tui, BudgetArgs};
+use super::run_cmd::{run_headless, wants_tui, BudgetArgs};
 
 /// The file a fork's own starting library is kept in, inside the fork's directory.
 const FORK_LIBRARY: &str = "fork-library.py";
@@ -118,7 +118,7 @@ fn check_library(settings: &RunSettings, path: &std::path::Path) -> Result<Strin
     let code = std::fs::read_to_string(path).with_context(|| format!("cannot read the library {}", path.display()))?;
     let scripted = || Arc::new(Model::scripted(0, Duration::ZERO));
     let ctx = Context::new(settings.clone(), scripted(), scripted(), Arc::new(Emitter::detached()), Arc::new(AutoReviewer), RuntimeConfig::default())?;
-    let checked = runtime()?.block_on(fork::check_code(&ctx, &code));
+    let checked = crate::learn::session::runtime()?.block_on(fork::check_code(&ctx, &code));
     checked.map_err(|e| anyhow!("the library {} does not pass the check: {e}", path.display()))?;
     Ok(code)
 }

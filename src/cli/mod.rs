@@ -2,6 +2,7 @@
 //! Every failure reaches the user as one sentence on stderr and a non-zero exit status.
 
 mod bench;
+mod choices;
 mod compare;
 mod console_review;
 mod envs;
@@ -16,8 +17,6 @@ mod ui;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-
-use crate::env::Dialect;
 
 #[derive(Debug, Parser)]
 #[command(name = "learnact", version, about = "LLM agents that learn their own actions (LearnAct)")]
@@ -90,52 +89,6 @@ enum Command {
     /// Internal: the sandbox process that runs learned Python code.
     #[command(name = "__sandbox-worker", hide = true)]
     SandboxWorker,
-}
-
-/// Options that pick an environment and a problem, shared by the commands that run episodes.
-#[derive(Debug, Clone, clap::Args)]
-pub struct EnvArgs {
-    /// Built-in environment name (see `learnact envs`).
-    #[arg(long)]
-    pub env: Option<String>,
-    /// Problem: a name such as p04, a 1-based number, or a path to a PDDL problem file.
-    #[arg(long)]
-    pub problem: Option<String>,
-    /// A PDDL domain file to use instead of the environment's own.
-    #[arg(long)]
-    pub domain: Option<String>,
-    /// Text dialect: clean (default) or learnact (byte-identical to the original experiments);
-    /// for --env alfworld also alfworld-0.3.5 (the default there) or alfworld-0.4.2, and
-    /// learnact = the LearnAct harness on top of 0.3.5.
-    #[arg(long, value_enum, default_value_t = DialectChoice::Clean)]
-    pub dialect: DialectChoice,
-}
-
-/// The `--dialect` values.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum DialectChoice {
-    Clean,
-    Learnact,
-    #[value(name = "alfworld-0.3.5")]
-    Alfworld035,
-    #[value(name = "alfworld-0.4.2")]
-    Alfworld042,
-}
-
-impl EnvArgs {
-    pub fn selection(&self) -> crate::env::catalog::Selection {
-        crate::env::catalog::Selection {
-            env: self.env.clone(),
-            domain: self.domain.clone(),
-            problem: self.problem.clone(),
-            dialect: if self.dialect == DialectChoice::Learnact { Dialect::Learnact } else { Dialect::Clean },
-            grammar: match self.dialect {
-                DialectChoice::Alfworld035 => Some(crate::env::alfworld::Grammar::V035),
-                DialectChoice::Alfworld042 => Some(crate::env::alfworld::Grammar::V042),
-                DialectChoice::Clean | DialectChoice::Learnact => None,
-            },
-        }
-    }
 }
 
 /// Parses the process arguments and runs the command.

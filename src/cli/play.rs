@@ -7,9 +7,45 @@ use serde::Serialize;
 
 use anyhow::Context;
 
-use super::EnvArgs;
-use crate::env::catalog;
+use crate::env::{catalog, Dialect};
 use crate::python::runtime::{ActionRuntime, RuntimeConfig, SubStep};
+
+use super::choices::DialectChoice;
+
+/// Options that pick an environment and a problem.
+#[derive(Debug, Clone, clap::Args)]
+pub struct EnvArgs {
+    /// Built-in environment name (see `learnact envs`).
+    #[arg(long)]
+    pub env: Option<String>,
+    /// Problem: a name such as p04, a 1-based number, or a path to a PDDL problem file.
+    #[arg(long)]
+    pub problem: Option<String>,
+    /// A PDDL domain file to use instead of the environment's own.
+    #[arg(long)]
+    pub domain: Option<String>,
+    /// Text dialect: clean (default) or learnact (byte-identical to the original experiments);
+    /// for --env alfworld also alfworld-0.3.5 (the default there) or alfworld-0.4.2, and
+    /// learnact = the LearnAct harness on top of 0.3.5.
+    #[arg(long, value_enum, default_value_t = DialectChoice::Clean)]
+    pub dialect: DialectChoice,
+}
+
+impl EnvArgs {
+    pub fn selection(&self) -> crate::env::catalog::Selection {
+        crate::env::catalog::Selection {
+            env: self.env.clone(),
+            domain: self.domain.clone(),
+            problem: self.problem.clone(),
+            dialect: if self.dialect == DialectChoice::Learnact { Dialect::Learnact } else { Dialect::Clean },
+            grammar: match self.dialect {
+                DialectChoice::Alfworld035 => Some(crate::env::alfworld::Grammar::V035),
+                DialectChoice::Alfworld042 => Some(crate::env::alfworld::Grammar::V042),
+                DialectChoice::Clean | DialectChoice::Learnact => None,
+            },
+        }
+    }
+}
 
 #[derive(Debug, clap::Args)]
 pub struct PlayArgs {

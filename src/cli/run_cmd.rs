@@ -1,31 +1,27 @@
-//! `learnact train`, `resume` and `eval`: set a run up (or reopen it), wire its models, cache,
-//! log and reviewer, run the engine, and report progress headless (or hand it to the TUI).
+//! `learnact train`, `resume` and `eval`: turn the flags into a run request (or reopen a run),
+//! pick its reviewer, start it through `learn::session`, and report progress headless (or hand
+//! it to the TUI).
 
 use std::io::IsTerminal;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 
-use anyhow::{bail, Context as _, Result};
-use tokio::sync::mpsc::{unbounded_channel, UnboundedReceiver, UnboundedSender};
+use anyhow::{bail, Result};
+use tokio::sync::mpsc::{unbounded_channel, UnboundedReceiver};
 
-use crate::env::alfworld::TaskType;
-use crate::env::problem_set::{self, ProblemSet, SplitFile};
-use crate::env::{catalog, Dialect};
-use crate::learn::context::earlier_spend;
+use crate::env::Dialect;
 use crate::learn::emitter::Emitter;
-use crate::learn::fork::ForkStart;
 use crate::learn::review::{AutoReviewer, DetachedReviewer, ReviewMode, Reviewer};
-use crate::learn::review_rules::{parse_duration, OnTimeout, ReviewConfig};
-use crate::learn::settings::ForkOrigin;
+use crate::learn::review_rules::OnTimeout;
+use crate::learn::session::{self, build_model, execute, parse_review_timeout, Launch, ProblemSource, RunRequest};
 use crate::learn::settings::{Method, Preset, RunSettings};
 use crate::learn::{self, Context, EngineError};
-use crate::llm::budget::{Budget, Ledger};
+use crate::llm::budget::Budget;
 use crate::llm::cache::ModelCache;
 use crate::llm::config::FileConfig;
 use crate::python::runtime::RuntimeConfig;
 use crate::run::events::{Event, EventRecord, Library, Results};
-use crate::run::liveness;
-use crate::run::store::{new_run_id, results_markdown, EventLog, RunDir};
+use crate::run::store::{new_run_id, results_markdown, RunDir};
 
 use super::models::{self, ModelArgs};
 
@@ -91,6 +87,30 @@ pub struct TrainArgs {
     pub ui: super::ui::UiArgs,
 }
 
+impl TrainArgs {
+    /// The run these flags ask for, with the models chosen from flags and configuration.
+    pub fn request(&self, file: &FileConfig) -> Result<RunRequest> {
+        let (agent, learner) = models::choices(&self.models, file)?;
+        Ok(RunRequest {
+            review: self.review,
+            samples: self.samples,
+            iterations: self.iterations,
+            seed: self.seed,
+            preset: self.preset,
+            dialect: self.dialect,
+            source: self.data.source(),
+            train: self.train.clone(),
+            test: self.test.clone(),
+            max_steps: self.max_steps,
+            review_timeout_secs: self.review_timeout,
+            on_timeout: self.on_timeout,
+            scripted_latency_ms: self.scripted_latency_ms,
+            budget: self.budget.budget(),
+            ..RunRequest::new(self.env.clone(), self.method, agent, learner)
+        })
+    }
+}
+
 /// Where a run's problems come from when they are not a shipped environment's own.
 #[derive(Debug, Clone, Default, clap::Args)]
 pub struct DataArgs {
@@ -108,92 +128,10 @@ pub struct DataArgs {
     pub split: Option<String>,
 }
 
-/// The problems a run may use: all names in order, the default training split, and the set
-/// read from a folder (if any).
-pub struct Problems {
-    pub env: String,
-    pub all: Vec<String>,
-    pub default_train: Vec<String>,
-    pub set: Option<ProblemSet>,
-}
-
-/// Without --train, the first three problems of a folder train (as the paper's M = 3).
-const DEFAULT_TRAIN: usize = 3;
-
-fn unknown_env(name: &str) -> anyhow::Error {
-    let names: Vec<&str> = catalog::builtin().iter().map(|e| e.config.name.as_str()).collect();
-    anyhow::anyhow!("unknown environment '{name}'; known environments: {}", names.join(", "))
-}
-
-/// Reads the problems an `--env`/`--domain`/`--problems` choice names.
-pub fn problems_from(env: &str, data: &DataArgs) -> Result<Problems> {
-    let from_set = |env: String, set: ProblemSet| {
-        let all = set.names();
-        let default_train = all.iter().take(DEFAULT_TRAIN).cloned().collect();
-        Problems { env, all, default_train, set: Some(set) }
-    };
-    match (&data.problems, &data.domain) {
-        (None, Some(_)) => bail!("--domain FILE needs --problems DIR, the folder of its problem files"),
-        (Some(dir), Some(domain)) => {
-            let (set, d) = problem_set::scan_pddl(dir, Some(domain), None)?;
-            Ok(from_set(d.name, set))
-        }
-        (Some(dir), None) => {
-            let b = catalog::find(env).ok_or_else(|| unknown_env(env))?;
-            let set = if b.is_household() {
-                let only = env.strip_prefix("alfworld-").and_then(TaskType::from_id);
-                problem_set::scan_household(dir, only)?
-            } else {
-                problem_set::scan_pddl(dir, None, Some(b))?.0
-            };
-            Ok(from_set(env.to_string(), set))
-        }
-        (None, None) => {
-            let b = catalog::find(env).ok_or_else(|| unknown_env(env))?;
-            Ok(Problems { env: env.to_string(), all: b.problems.iter().map(|(n, _)| n.clone()).collect(), default_train: b.config.train.clone(), set: None })
-        }
+impl DataArgs {
+    pub fn source(&self) -> ProblemSource {
+        ProblemSource { problems: self.problems.clone(), domain: self.domain.clone(), split: self.split.clone() }
     }
-}
-
-/// The training and test problems from --split, --train and --test; `None` for a test list
-/// means the preset's default (the rest, or all problems).
-fn split_from(problems: &Problems, data: &DataArgs, train: Option<&Vec<String>>, test: Option<&Vec<String>>) -> Result<(Vec<String>, Option<Vec<String>>)> {
-    let (train, test) = match data.split.as_deref() {
-        Some(_) if train.is_some() || test.is_some() => bail!("give --split or --train/--test, not both"),
-        Some("paper") => {
-            let Some(set) = &problems.set else {
-                bail!(
-                    "--split paper needs --problems DIR with the paper's problem files (AgentBoard's folder for {}, or ALFWorld's valid_unseen games)",
-                    problems.env
-                );
-            };
-            (problem_set::paper_training(&problems.env, set).map_err(anyhow::Error::msg)?, None)
-        }
-        Some(file) => {
-            let split = SplitFile::read(Path::new(file)).map_err(anyhow::Error::msg)?;
-            (split.train, split.test)
-        }
-        None => (train.cloned().unwrap_or_else(|| problems.default_train.clone()), test.cloned()),
-    };
-    let label = match &problems.set {
-        Some(set) => format!("the folder {}", set.dir.display()),
-        None => format!("environment '{}'", problems.env),
-    };
-    // A shipped environment's problems may also be named by their 1-based number.
-    let resolve = |list: Vec<String>| -> Vec<String> {
-        if problems.set.is_some() {
-            return list;
-        }
-        let b = catalog::find(&problems.env);
-        list.into_iter().map(|p| b.and_then(|b| b.problem(&p)).map(|(n, _)| n.clone()).unwrap_or(p)).collect()
-    };
-    let train = resolve(train);
-    problem_set::check_names("the training problems", &train, &problems.all, &label).map_err(anyhow::Error::msg)?;
-    let test = test.map(resolve);
-    if let Some(t) = &test {
-        problem_set::check_names("the test problems", t, &problems.all, &label).map_err(anyhow::Error::msg)?;
-    }
-    Ok((train, test))
 }
 
 /// Limits of a run's model use, shared by `train`, `resume`, `fork` and `bench`. What counts:
@@ -222,127 +160,6 @@ fn positive_usd(s: &str) -> Result<f64, String> {
         Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
         _ => Err(format!("'{s}' is not an amount of US dollars above 0")),
     }
-}
-
-/// Settings for a new run from the flags.
-pub fn settings_from(args: &TrainArgs, file: &FileConfig, dir: &Path) -> Result<RunSettings> {
-    let problems = problems_from(&args.env, &args.data)?;
-    let (train, test) = split_from(&problems, &args.data, args.train.as_ref(), args.test.as_ref())?;
-    let run_id = dir.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_else(|| new_run_id(&problems.env, args.method.name()));
-    let mut s = RunSettings::new(run_id, &problems.env, args.method, args.preset, train, &problems.all);
-    if let Some(test) = test {
-        s.test = test;
-    }
-    if s.test.is_empty() {
-        bail!(
-            "no problem is left to test on: {} problems, {} of them training; give --test (or --split FILE), or add problems",
-            problems.all.len(),
-            s.train.len()
-        );
-    }
-    s.problem_set = problems.set;
-    let (agent, learner) = models::choices(&args.models, file)?;
-    s.agent = agent;
-    s.learner = learner;
-    s.review = args.review;
-    s.seed = args.seed;
-    s.samples = args.samples.unwrap_or(s.samples);
-    if s.samples == 0 {
-        bail!("--samples must be at least 1");
-    }
-    s.iterations = args.iterations.unwrap_or(s.iterations);
-    if let Some(d) = args.dialect {
-        s.dialect = d;
-    }
-    if let Some(m) = args.max_steps {
-        s.test_max_steps = m.max(1);
-        if args.preset == Preset::Improved {
-            s.learn_max_steps = s.test_max_steps;
-        }
-    }
-    s.scripted_latency_ms = args.scripted_latency_ms;
-    let policy = ReviewConfig::from_value(file.review.as_ref()).map_err(anyhow::Error::msg)?;
-    s.review_rules = policy.rules;
-    s.review_timeout_secs = match (args.review_timeout, &policy.timeout) {
-        (Some(secs), _) => Some(secs),
-        (None, Some(text)) => Some(parse_review_timeout(text).map_err(anyhow::Error::msg)?),
-        (None, None) => None,
-    };
-    s.on_timeout = args.on_timeout.or(policy.on_timeout).unwrap_or_default();
-    s.budget = args.budget.budget().over(&file.budget);
-    Ok(s)
-}
-
-/// A review timeout in whole seconds (at least one).
-fn parse_review_timeout(text: &str) -> Result<u64, String> {
-    parse_duration(text).map(|d| d.as_secs().max(1))
-}
-
-/// Everything a run needs besides its settings.
-pub struct Launch {
-    pub settings: RunSettings,
-    pub dir: RunDir,
-    pub file: FileConfig,
-    pub reviewer: Arc<dyn Reviewer>,
-    pub replay: bool,
-    pub watchers: Vec<UnboundedSender<EventRecord>>,
-}
-
-/// Opens the run's cache and log, then runs the engine to the end.
-pub async fn execute(launch: Launch) -> Result<Results> {
-    let Launch { settings, dir, file, reviewer, replay, watchers } = launch;
-    // Held to the end: `learnact runs` reads it as "live", and a second engine is refused.
-    let _lock = liveness::hold(&dir.path)?;
-    // A resumed run, finished or not, must be on the files it started with.
-    if let Some(set) = &settings.problem_set {
-        set.verify()?;
-    }
-    dir.write_config(&settings)?;
-    let cache = Arc::new(Mutex::new(ModelCache::open(&dir.cache_path()).with_context(|| format!("cannot open the model cache in {}", dir.path.display()))?));
-    let agent = models::build(&settings.agent, &file, settings.seed, settings.scripted_latency_ms, cache.clone(), replay)?;
-    let learner = models::build(&settings.learner, &file, settings.seed.wrapping_add(1), settings.scripted_latency_ms, cache, replay)?;
-    let (log, contents) = EventLog::open(&dir.events_path())?;
-    let earlier = contents.records;
-    let finished = earlier.iter().rev().find_map(|r| match &r.event {
-        Event::RunFinished { results } => Some(results.clone()),
-        _ => None,
-    });
-    // A fork's first process finds only its parent's events and the fork point: not a resume.
-    let fresh_fork = matches!(earlier.last().map(|r| &r.event), Some(Event::RunForked { .. }));
-    let resumed_from = (!earlier.is_empty() && !fresh_fork).then(|| log.next_seq());
-    let spent = earlier_spend(&earlier);
-    let fork = match &settings.fork {
-        Some(origin) => Some(fork_start(&dir, origin, &earlier, &settings.train)?),
-        None => None,
-    };
-    let emitter = Arc::new(Emitter::with_log(log, earlier));
-    for w in watchers {
-        emitter.watch(w);
-    }
-    if let Some(results) = finished {
-        return Ok(results);
-    }
-    let mut ctx = Context::new(settings, Arc::new(agent), Arc::new(learner), emitter.clone(), reviewer, RuntimeConfig::default())?;
-    ctx.run_dir = Some(dir);
-    ctx.ledger = Ledger::new(ctx.settings.budget, spent);
-    ctx.fork = fork;
-    if let Some(from_seq) = resumed_from {
-        ctx.emit(Event::RunResumed { from_seq })?;
-    }
-    Ok(learn::run(&ctx).await?)
-}
-
-/// The state a fork starts from, rebuilt from the parent's events at the head of its log.
-fn fork_start(dir: &RunDir, origin: &ForkOrigin, earlier: &[EventRecord], train: &[String]) -> Result<ForkStart> {
-    let parents = earlier.iter().rposition(|r| matches!(r.event, Event::RunForked { .. })).unwrap_or(earlier.len());
-    let code = match &origin.library {
-        Some(file) => {
-            let path = dir.path.join(file);
-            Some(std::fs::read_to_string(&path).with_context(|| format!("cannot read the fork's library {}", path.display()))?)
-        }
-        None => None,
-    };
-    Ok(learn::fork::start(&earlier[..parents], origin.iteration, train, code)?)
 }
 
 /// A run that stopped at its budget: not a failure, but not finished either, so the command
@@ -440,10 +257,6 @@ pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool) 
     }
 }
 
-pub(super) fn runtime() -> Result<tokio::runtime::Runtime> {
-    Ok(tokio::runtime::Builder::new_multi_thread().enable_all().build()?)
-}
-
 /// Who answers reviews in a headless run: the person at this terminal if there is one; in
 /// every case also anyone attached with `learnact show --follow DIR --review`.
 fn reviewer_for(mode: ReviewMode, dir: &RunDir, json: bool) -> Arc<dyn Reviewer> {
@@ -472,7 +285,7 @@ fn report(results: &Results, dir: &RunDir, json: bool) {
 pub(super) fn run_headless(settings: RunSettings, dir: RunDir, file: FileConfig, replay: bool, json: bool) -> Result<()> {
     let reviewer = reviewer_for(settings.review, &dir, json);
     let (tx, rx) = unbounded_channel();
-    let rt = runtime()?;
+    let rt = session::runtime()?;
     let results = rt.block_on(async {
         let printer = tokio::spawn(print_progress(rx, json));
         let out = execute(Launch { settings, dir: dir.clone(), file, reviewer, replay, watchers: vec![tx] }).await;
@@ -503,7 +316,7 @@ pub fn train(args: &TrainArgs) -> Result<()> {
     if path.join("events.jsonl").exists() {
         bail!("{} already holds a run; use `learnact resume {}` or another --run-dir", path.display(), path.display());
     }
-    let settings = settings_from(args, &file, &path)?;
+    let settings = session::settings(&args.request(&file)?, &file, &path)?;
     let dir = RunDir::create(&path)?;
     if wants_tui(args.headless, args.json) {
         return super::ui::train_in_tui(settings, dir, file, args.ui.options());
@@ -582,11 +395,11 @@ pub fn eval(args: &EvalArgs) -> Result<()> {
     }
     let library = final_library(&dir)?;
     let file = FileConfig::load(None, &|k| std::env::var(k).ok())?;
-    let rt = runtime()?;
+    let rt = session::runtime()?;
     let results = rt.block_on(async {
         let cache = Arc::new(Mutex::new(ModelCache::open(&dir.cache_path())?));
-        let agent = models::build(&settings.agent, &file, settings.seed, settings.scripted_latency_ms, cache.clone(), false)?;
-        let learner = models::build(&settings.learner, &file, settings.seed.wrapping_add(1), settings.scripted_latency_ms, cache, false)?;
+        let agent = build_model(&settings.agent, &file, settings.seed, settings.scripted_latency_ms, cache.clone(), false)?;
+        let learner = build_model(&settings.learner, &file, settings.seed.wrapping_add(1), settings.scripted_latency_ms, cache, false)?;
         let ctx = Context::new(settings, Arc::new(agent), Arc::new(learner), Arc::new(Emitter::detached()), Arc::new(AutoReviewer), RuntimeConfig::default())?;
         Ok::<_, anyhow::Error>(learn::test(&ctx, &library).await?)
     })?;

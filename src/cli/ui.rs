@@ -10,7 +10,8 @@ use tokio::sync::mpsc::unbounded_channel;
 
 use crate::env::catalog;
 use crate::learn::review::{AutoReviewer, ChannelReviewer, ReviewMode, Reviewer};
-use crate::learn::settings::{Method, Preset, RunSettings};
+use crate::learn::session::{self, execute, Launch, RunRequest};
+use crate::learn::settings::{Method, RunSettings};
 use crate::llm::config::FileConfig;
 use crate::python::source::analyze;
 use crate::run::events::{ProposalKind, ReviewRequest};
@@ -19,7 +20,6 @@ use crate::run::store::{new_run_id, RunDir};
 use crate::tui::{self, ColorChoice, HomeOptions, Launcher, LiveRun, RunChoice, UiOptions};
 
 use super::models::{self, ModelArgs};
-use super::run_cmd::{execute, settings_from, Launch, TrainArgs};
 
 /// Terminal options shared by the commands that open the UI.
 #[derive(Debug, Clone, Default, clap::Args)]
@@ -70,14 +70,10 @@ fn start(settings: RunSettings, dir: RunDir, file: FileConfig, replay: bool) -> 
     LiveRun { events: events_rx, reviews: tickets, validate_edit: Box::new(validate_edit) }
 }
 
-fn tokio_runtime() -> Result<tokio::runtime::Runtime> {
-    Ok(tokio::runtime::Builder::new_multi_thread().enable_all().build()?)
-}
-
 /// `learnact train` in a terminal: the live view of the run.
 pub fn train_in_tui(settings: RunSettings, dir: RunDir, file: FileConfig, ui: UiOptions) -> Result<()> {
     let path = dir.path.clone();
-    let rt = tokio_runtime()?;
+    let rt = session::runtime()?;
     rt.block_on(async { tui::run_live(start(settings, dir, file, false), ui).await })?;
     rt.shutdown_background();
     eprintln!("Run directory: {} (continue an unfinished run with `learnact resume {}`)", path.display(), path.display());
@@ -87,7 +83,7 @@ pub fn train_in_tui(settings: RunSettings, dir: RunDir, file: FileConfig, ui: Ui
 /// `learnact resume` in a terminal: the same live view, the engine continuing the run.
 pub fn resume_in_tui(settings: RunSettings, dir: RunDir, file: FileConfig, replay: bool, ui: UiOptions) -> Result<()> {
     let path = dir.path.clone();
-    let rt = tokio_runtime()?;
+    let rt = session::runtime()?;
     rt.block_on(async { tui::run_live(start(settings, dir, file, replay), ui).await })?;
     rt.shutdown_background();
     eprintln!("Run directory: {} (continue an unfinished run with `learnact resume {}`)", path.display(), path.display());
@@ -111,30 +107,15 @@ impl Launcher for EngineLauncher {
         models.model = Some(choice.agent_model.clone());
         models.learner_model = Some(choice.learner_model.clone());
         let path = PathBuf::from("runs").join(new_run_id(&choice.env, method.name()));
-        let args = TrainArgs {
-            env: choice.env.clone(),
-            method,
-            models,
+        let (agent, learner) = models::choices(&models, &self.file)?;
+        let request = RunRequest {
             review,
             samples: Some(choice.samples),
             iterations: Some(choice.iterations),
             seed: choice.seed,
-            run_dir: Some(path.clone()),
-            preset: Preset::Improved,
-            dialect: None,
-            train: None,
-            test: None,
-            max_steps: None,
-            review_timeout: None,
-            on_timeout: None,
-            headless: false,
-            json: false,
-            scripted_latency_ms: 0,
-            data: Default::default(),
-            budget: Default::default(),
-            ui: UiArgs::default(),
+            ..RunRequest::new(choice.env.clone(), method, agent, learner)
         };
-        let settings = settings_from(&args, &self.file, &path)?;
+        let settings = session::settings(&request, &self.file, &path)?;
         let dir = RunDir::create(&path)?;
         Ok(start(settings, dir, self.file.clone(), false))
     }
@@ -163,7 +144,7 @@ pub fn home(ui: &UiArgs) -> Result<()> {
         offline_notice: offline
             .then(|| "No API key found: using the offline `scripted` model, a deterministic stand-in (its results are not an LLM's).".to_string()),
     };
-    let rt = tokio_runtime()?;
+    let rt = session::runtime()?;
     rt.block_on(tui::run_home(home, Box::new(EngineLauncher { file, models: models_args }), ui.options()))?;
     rt.shutdown_background();
     Ok(())
@@ -198,7 +179,7 @@ pub fn show(args: &ShowArgs) -> Result<()> {
         }
     }
     let follow = args.follow || args.review;
-    let rt = tokio_runtime()?;
+    let rt = session::runtime()?;
     rt.block_on(tui::show_run(&run.path, follow, review_as, Box::new(validate_edit), args.ui.options()))?;
     rt.shutdown_background();
     Ok(())

@@ -16,7 +16,7 @@ pub use call::{parse_call, Call, CallError, Value};
 /// How an environment words its text. `Clean` is our default: correct English, full state after
 /// every step, explicit reasons for invalid actions. `Learnact` reproduces, byte for byte, the
 /// environment text of the original LearnAct experiments.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, serde::Deserialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Dialect {
     #[default]

@@ -1,6 +1,6 @@
 //! The engine: LearnAct (ActionCreation, SolveProblem, scoring, SelectErrorCase, ActionLearn)
 //! and the baselines, run headless. It emits events and asks a reviewer; it never knows who
-//! watches (the TUI, headless progress, a test).
+//! watches (the TUI, headless progress, a test). [`session`] is where a run starts.
 
 pub mod baselines;
 pub mod context;
@@ -14,6 +14,7 @@ pub mod proposal;
 pub mod review;
 pub mod review_rules;
 pub mod score;
+pub mod session;
 pub mod settings;
 
 use futures_util::future::join_all;

@@ -13,7 +13,7 @@ use tokio::sync::{mpsc, oneshot};
 use crate::run::events::{ReviewDecision, ReviewRequest};
 
 /// When the engine asks.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum ReviewMode {
     /// Accept everything without asking.

@@ -84,7 +84,7 @@ pub fn first_match<'r>(rules: &'r [ReviewRule], request: &ReviewRequest) -> Opti
 }
 
 /// What happens when a review times out.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum OnTimeout {
     Accept,

@@ -12,16 +12,14 @@ use super::review::ReviewMode;
 use super::review_rules::{OnTimeout, ReviewRule};
 
 /// The learning method or baseline.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Method {
     Learnact,
     Act,
     React,
-    #[value(name = "act+reflexion")]
     #[serde(rename = "act+reflexion")]
     ActReflexion,
-    #[value(name = "react+reflexion")]
     #[serde(rename = "react+reflexion")]
     ReactReflexion,
     Codeaspolicy,
@@ -61,7 +59,7 @@ impl std::fmt::Display for Method {
 }
 
 /// Named sets of the algorithm's choices.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Preset {
     /// Our defaults, which fix the original code's quirks.

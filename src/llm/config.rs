@@ -161,6 +161,21 @@ pub struct ResolvedModel {
     pub sampling: Sampling,
 }
 
+impl ResolvedModel {
+    /// The name results and logs show: `provider/model`, `scripted`, or the bare name of a
+    /// custom server's model.
+    pub fn label(&self) -> String {
+        match self.id.provider {
+            Provider::Scripted => "scripted".into(),
+            Provider::OpenAi => format!("openai/{}", self.id.model),
+            Provider::Azure => format!("azure/{}", self.id.model),
+            Provider::Ollama => format!("ollama/{}", self.id.model),
+            Provider::Vllm => format!("vllm/{}", self.id.model),
+            Provider::Custom => self.id.model.clone(),
+        }
+    }
+}
+
 /// Settings from the environment variables the OpenAI and Azure tools use.
 fn env_settings(provider: Provider, env: &dyn Fn(&str) -> Option<String>) -> ProviderSettings {
     let get = |k: &str| env(k).filter(|v| !v.is_empty());

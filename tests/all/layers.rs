@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 const LAYERS: &[&[&str]] = &[&["cli"], &["tui"], &["learn"], &["agent"], &["llm", "python", "run"], &["env"], &["shared"]];
 
 /// Folders whose files must not import each other in a circle.
-const ACYCLIC_FOLDERS: &[&[&str]] = &[&["env", "alfworld"]];
+const ACYCLIC_FOLDERS: &[&[&str]] = &[&["cli"], &["env", "alfworld"]];
 
 fn rank(top: &str) -> Option<usize> {
     LAYERS.iter().position(|row| row.contains(&top))
