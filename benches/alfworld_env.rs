@@ -3,6 +3,9 @@
 //! 2 objects) and a large one (35 receptacles, 40 objects, the size of real ALFWorld kitchens).
 //! `docs/alfworld-performance.md` sets the numbers beside the real engine's.
 
+// Measurement and test code may stop at the first surprise.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
 use std::path::Path;
 use std::sync::Arc;
 

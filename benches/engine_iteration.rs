@@ -4,6 +4,9 @@
 //! calls that must happen one after another, times the latency, plus the same iteration's
 //! wall time with no latency. Target: wall time at most 1.2 × the critical path.
 
+// Measurement and test code may stop at the first surprise.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
 use std::collections::HashMap;
 use std::sync::Arc;
 use std::time::{Duration, Instant};

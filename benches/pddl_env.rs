@@ -3,6 +3,9 @@
 //! and the cost of loading (parse + ground) a problem. The original Python environment's
 //! figures for the same AgentBoard problems are in the README.
 
+// Measurement and test code may stop at the first surprise.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
 use std::path::Path;
 use std::sync::Arc;
 

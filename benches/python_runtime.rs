@@ -2,6 +2,9 @@
 //! (worker round trips included), pure-Python speed of the same code against CPython in the same
 //! run, worker restart after a kill, and interpreter start.
 
+// Measurement and test code may stop at the first surprise.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
 use std::io::{BufRead, BufReader, Write};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};

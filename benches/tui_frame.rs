@@ -2,6 +2,9 @@
 //! Library screen with a 500-line diff (unified and side by side), at 160×48. The budget is
 //! 4 ms a frame. The first frame (which computes the diff and highlights it) is measured too.
 
+// Measurement and test code may stop at the first surprise.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
 use std::sync::Arc;
 use std::time::Instant;
 

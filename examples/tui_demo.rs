@@ -2,6 +2,9 @@
 //! small delays, streams tokens, and sends one review ticket whose decision is printed after
 //! the UI exits. `cargo run --example tui_demo` (add `--color 16` etc. as the first argument).
 
+// A demo: it may stop at the first surprise.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
 use learnact::learn::review::ReviewTicket;
 use learnact::run::events::Event;
 use learnact::tui::{run_live, sample, ColorChoice, LiveRun, UiOptions};

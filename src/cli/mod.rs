@@ -139,7 +139,7 @@ fn generate_problems(out: &str) -> anyhow::Result<()> {
     for domain in generate::DOMAINS {
         let dir = std::path::Path::new(out).join(domain).join("problems");
         std::fs::create_dir_all(&dir)?;
-        let problems = generate::problem_set(domain).expect("a generator for every listed domain");
+        let problems = generate::problem_set(domain).ok_or_else(|| anyhow::anyhow!("no problem generator for {domain}"))?;
         for p in &problems {
             std::fs::write(dir.join(format!("{}.pddl", p.name)), &p.pddl)?;
         }

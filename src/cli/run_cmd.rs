@@ -185,7 +185,9 @@ pub fn budget_reached(e: &anyhow::Error) -> bool {
 pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool) {
     let bar = (!json && std::io::stderr().is_terminal()).then(|| {
         let b = indicatif::ProgressBar::new_spinner();
-        b.set_style(indicatif::ProgressStyle::with_template("{spinner} {elapsed_precise} {msg}").expect("a valid template"));
+        if let Ok(style) = indicatif::ProgressStyle::with_template("{spinner} {elapsed_precise} {msg}") {
+            b.set_style(style);
+        }
         b.enable_steady_tick(std::time::Duration::from_millis(120));
         b
     });

@@ -3,7 +3,9 @@
 //! where model calls become events.
 
 use std::collections::HashMap;
-use std::sync::{Arc, Mutex};
+use std::sync::Arc;
+
+use parking_lot::Mutex;
 use std::time::Instant;
 
 use crate::agent::{EnvParts, PromptBudget};
@@ -138,28 +140,29 @@ impl Context {
 
     pub fn emit(&self, event: Event) -> Result<(), EngineError> {
         if let Event::PhaseStarted { phase, .. } = &event {
-            *self.phase.lock().expect("phase") = *phase;
+            *self.phase.lock() = *phase;
         }
         Ok(self.emitter.emit(event)?)
     }
 
     /// Model calls and tokens per phase so far, in phase order.
     pub fn usage(&self) -> Vec<PhaseUsage> {
-        let mut u = self.usage.lock().expect("usage").clone();
+        let mut u = self.usage.lock().clone();
         u.sort_by_key(|p| p.phase);
         u
     }
 
     fn count(&self, call: Usage, cost: f64, truncated: bool) {
-        let phase = *self.phase.lock().expect("phase");
-        let mut usage = self.usage.lock().expect("usage");
-        let entry = match usage.iter_mut().position(|p| p.phase == phase) {
-            Some(i) => &mut usage[i],
+        let phase = *self.phase.lock();
+        let mut usage = self.usage.lock();
+        let i = match usage.iter().position(|p| p.phase == phase) {
+            Some(i) => i,
             None => {
                 usage.push(PhaseUsage { phase, ..PhaseUsage::default() });
-                usage.last_mut().expect("just pushed")
+                usage.len() - 1
             }
         };
+        let entry = &mut usage[i];
         entry.calls += 1;
         entry.prompt_tokens += call.prompt_tokens;
         entry.completion_tokens += call.completion_tokens;
@@ -173,7 +176,7 @@ impl Context {
     /// A fresh environment on `problem` (the parsed problem is shared between episodes).
     pub fn environment(&self, problem: &str) -> Result<Box<dyn Environment>, EngineError> {
         let opened = {
-            let mut cache = self.opened.lock().expect("opened");
+            let mut cache = self.opened.lock();
             match cache.get(problem) {
                 Some(o) => o.clone(),
                 None => {

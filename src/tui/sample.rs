@@ -470,7 +470,7 @@ pub fn comparison() -> crate::run::compare::Comparison {
             Event::RunFinished { results } => Some(results.clone()),
             _ => None,
         })
-        .expect("the sample run finishes");
+        .unwrap_or_default();
     let usage = |phase: Phase, calls: u64, prompt: u64, completion: u64| PhaseUsage {
         phase,
         calls,

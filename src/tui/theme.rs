@@ -131,7 +131,11 @@ impl Theme {
             warnings.push(format!("theme: unknown base theme `{base}`; using dark"));
             DARK
         });
-        let base_file: ThemeFile = toml::from_str(source).expect("built-in themes parse");
+        // The built-in themes are tested to parse; were one not to, the palette stays empty.
+        let base_file: ThemeFile = toml::from_str(source).unwrap_or_else(|e| {
+            warnings.push(format!("theme: the built-in theme `{base}` does not parse ({e})"));
+            ThemeFile::default()
+        });
         let mut palette = Palette::empty();
         palette.apply(&base_file, warnings);
         let mut syntax = base_file.syntax.clone().unwrap_or_else(|| "base16-ocean.dark".into());

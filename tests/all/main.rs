@@ -1,6 +1,9 @@
 //! The integration tests, as one test binary: the embedded Python interpreter is linked once
 //! instead of once per file. Each module is one area; `support` holds what several share.
 
+// Measurement and test code may stop at the first surprise.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
 mod alfworld_env;
 mod alfworld_fidelity;
 mod alfworld_play_contract;

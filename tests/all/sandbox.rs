@@ -1,6 +1,9 @@
 //! The sandbox against hostile learned code: every attack ends as an error observation within
 //! its budget, the host process is unaffected, and the episode's next action still works.
 
+// The seccomp probe makes the raw system calls the filter must refuse.
+#![allow(unsafe_code)]
+
 use learnact::env::catalog::{self, Selection};
 use learnact::env::Dialect;
 use learnact::python::interp::Budget;

@@ -3,6 +3,9 @@
 //! `CI=true` with a sentence naming it; elsewhere it returns early and is listed by name as
 //! SKIPPED at the end of the run, so a skip never looks like a pass.
 
+// The skip report is registered with atexit.
+#![allow(unsafe_code)]
+
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 

@@ -413,8 +413,9 @@ fn from_problem(label: &str, problem: Problem, task: String, task_type: Option<T
                 }
             }
             "isclean" | "ishot" | "iscool" | "ison" | "istoggled" | "issliced" => {
-                let flag = rules::flag_of(pred).expect("state flag");
-                state.flags[idx(0)] |= flag;
+                if let Some(flag) = rules::flag_of(pred) {
+                    state.flags[idx(0)] |= flag;
+                }
             }
             _ => other(&mut other_facts),
         }

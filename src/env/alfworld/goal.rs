@@ -302,8 +302,10 @@ impl Eval<'_> {
             },
             Formula::Atom(p, args) => {
                 if self.bound(n) {
-                    let vals: Vec<usize> = args.iter().map(|&t| self.value(t).expect("bound")).collect();
-                    self.fact(*p, &vals)
+                    match args.iter().map(|&t| self.value(t)).collect::<Option<Vec<usize>>>() {
+                        Some(vals) => self.fact(*p, &vals),
+                        None => self.solve(vec![n]),
+                    }
                 } else {
                     self.solve(vec![n])
                 }
@@ -414,7 +416,7 @@ impl Eval<'_> {
             return false;
         }
         // Only non-atoms left with unbound variables: enumerate the first one's domain.
-        let slot = pending[0].free.iter().copied().find(|&s| self.b[s].is_none()).expect("an unbound variable");
+        let Some(slot) = pending[0].free.iter().copied().find(|&s| self.b[s].is_none()) else { return false };
         for e in self.domain(self.kinds[slot]) {
             self.b[slot] = Some(e);
             if self.solve(pending.clone()) {

@@ -61,6 +61,7 @@ pub fn learnact_process(observation: &str) -> String {
 
 /// `envs/alfworld/env.toml`: the prompt texts and the basic actions, in the layout of every
 /// shipped environment.
+#[allow(clippy::expect_used, reason = "an embedded file, read by the catalog tests")]
 pub static ENV_TEXT: LazyLock<EnvConfig> =
     LazyLock::new(|| toml::from_str(include_str!("../../../envs/alfworld/env.toml")).expect("envs/alfworld/env.toml is valid"));
 

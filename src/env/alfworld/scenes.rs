@@ -106,9 +106,12 @@ struct GoalText {
     pddl: String,
 }
 
+#[allow(clippy::expect_used, reason = "embedded files, read by the scene tests")]
 static TABLES: LazyLock<Tables> =
     LazyLock::new(|| serde_json::from_str(include_str!("../../../envs/alfworld/alfred-tables.json")).expect("alfred-tables.json"));
+#[allow(clippy::expect_used, reason = "embedded files, read by the scene tests")]
 static ROOMS: LazyLock<Rooms> = LazyLock::new(|| serde_json::from_str(include_str!("../../../envs/alfworld/rooms.json")).expect("rooms.json"));
+#[allow(clippy::expect_used, reason = "embedded files, read by the scene tests")]
 static GOALS: LazyLock<BTreeMap<String, GoalText>> = LazyLock::new(|| toml::from_str(include_str!("../../../envs/alfworld/goals.toml")).expect("goals.toml"));
 
 impl Tables {
@@ -191,11 +194,13 @@ fn draft(task: TaskType, rng: &mut fastrand::Rng) -> Draft {
         let n = rng.usize(lo..=hi);
         for k in 0..n {
             let shares = k > 0 && has(&room.share, ty) && rng.f64() < 0.35;
-            let loc = if shares {
-                receps.last().map(|r| r.loc).expect("previous instance")
-            } else {
-                locs.push(fresh(rng, &loc_id));
-                locs.len() - 1
+            // A shared location is the previous instance's (k > 0, so there is one).
+            let loc = match receps.last().filter(|_| shares) {
+                Some(previous) => previous.loc,
+                None => {
+                    locs.push(fresh(rng, &loc_id));
+                    locs.len() - 1
+                }
             };
             let openable = has(&t.openable, ty) && !((ty == "Cabinet" || ty == "Drawer") && rng.f64() < rooms.plain_surface_share);
             let id = fresh(rng, &|r| thor_id(ty, r));

@@ -78,7 +78,8 @@ impl Game {
         out.push_str(". Next to it, you see ");
         // Objects at this location with a `not_inreceptacle` fact for a receptacle here: one
         // entry per (object, receptacle) pair, objects first, both in id order.
-        let l = state.agent_location.expect("at a receptacle");
+        // Receptacles are here, so the agent is at a location.
+        let Some(l) = state.agent_location else { return };
         let mut floor: Vec<&str> = Vec::new();
         if !state.not_in.is_empty() {
             for (o, locs) in state.object_locations.iter().enumerate() {
@@ -138,7 +139,7 @@ impl Game {
         } else {
             "There's nothing special about {}."
         };
-        let (a, b) = text.split_once("{}").expect("placeholder");
+        let (a, b) = text.split_once("{}").unwrap_or((text, ""));
         out.push_str(a);
         out.push_str(name);
         out.push_str(b);
@@ -165,8 +166,10 @@ impl Game {
             Act::Goto(x) => {
                 match grammar {
                     Grammar::V035 => {
-                        let l = self.entities.receptacles[x].location.expect("a receptacle with a location");
-                        let _ = write!(out, "You arrive at {}. ", self.entities.location_name(l));
+                        // Every receptacle one can go to has a location.
+                        if let Some(l) = self.entities.receptacles[x].location {
+                            let _ = write!(out, "You arrive at {}. ", self.entities.location_name(l));
+                        }
                     }
                     Grammar::V042 => {
                         let _ = write!(out, "You arrive at {}. ", r(x));

@@ -181,29 +181,30 @@ pub fn parse_all(src: &str) -> Result<Vec<Sexpr>, PddlError> {
 /// Reads the list opened at `open` up to its closing parenthesis, refusing to nest more than
 /// `max_depth` lists (the outermost counts as one); `unclosed` is the error at the end of input.
 fn read_list(open: Pos, iter: &mut std::iter::Peekable<std::vec::IntoIter<Token>>, max_depth: usize, unclosed: &str) -> Result<Sexpr, PddlError> {
-    // The lists still open, innermost last, each with its position and the items read so far.
-    let mut stack: Vec<(Pos, Vec<Sexpr>)> = vec![(open, Vec::new())];
+    // The innermost open list (its position and the items read so far) and the lists around
+    // it, outermost first.
+    let mut current: (Pos, Vec<Sexpr>) = (open, Vec::new());
+    let mut outer: Vec<(Pos, Vec<Sexpr>)> = Vec::new();
     loop {
         match iter.next() {
-            None => {
-                let (innermost, _) = stack.last().expect("an open list");
-                return Err(PddlError::new(*innermost, unclosed));
-            }
+            None => return Err(PddlError::new(current.0, unclosed)),
             Some(Token::Close(end)) => {
-                let (pos, items) = stack.pop().expect("an open list");
-                let list = Sexpr::List { items, pos, end };
-                match stack.last_mut() {
-                    Some((_, parent)) => parent.push(list),
+                let list = Sexpr::List { items: std::mem::take(&mut current.1), pos: current.0, end };
+                match outer.pop() {
+                    Some(parent) => {
+                        current = parent;
+                        current.1.push(list);
+                    }
                     None => return Ok(list),
                 }
             }
             Some(Token::Open(pos)) => {
-                if stack.len() >= max_depth {
+                if outer.len() + 1 >= max_depth {
                     return Err(PddlError::new(pos, format!("lists are nested deeper than {max_depth} levels")));
                 }
-                stack.push((pos, Vec::new()));
+                outer.push(std::mem::replace(&mut current, (pos, Vec::new())));
             }
-            Some(Token::Atom(text, pos)) => stack.last_mut().expect("an open list").1.push(Sexpr::Atom { text, pos }),
+            Some(Token::Atom(text, pos)) => current.1.push(Sexpr::Atom { text, pos }),
         }
     }
 }
