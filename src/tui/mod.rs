@@ -41,6 +41,7 @@ pub mod runtime;
 #[doc(hidden)]
 pub mod sample;
 pub mod terminal;
+pub mod text;
 pub mod text_input;
 pub mod theme;
 pub mod ui;
