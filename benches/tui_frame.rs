@@ -29,8 +29,8 @@ fn trajectory_app() -> App {
         app.handle(Action::Engine(r));
     }
     app.pane = Pane::Right;
-    app.views.step = Some(5_000);
-    app.views.expand_all = true;
+    app.screens.episodes.step = Some(5_000);
+    app.screens.episodes.expand_all = true;
     app
 }
 
@@ -45,8 +45,10 @@ fn diff_app() -> App {
         }));
     }
     app.screen = Screen::Library;
-    app.views.show_diff = true;
-    app.views.lib_scroll = 200;
+    app.screens.library.show_diff = true;
+    app.screens.library.scroll = 200;
+    // Fields set directly, not through `handle`: compute the diff as `handle` would.
+    app.prepare();
     app
 }
 
@@ -70,7 +72,8 @@ fn bench(c: &mut Criterion) {
         })
     });
     let mut split = diff_app();
-    split.views.split = true;
+    split.screens.library.split = true;
+    split.prepare();
     terminal.draw(|f| learnact::tui::ui::draw(&split, f)).unwrap();
     c.bench_function("frame: library, 500-line diff side by side, 160x48", |b| {
         b.iter(|| {

@@ -234,7 +234,7 @@ impl DiffPainter<'_> {
         let mut spans = vec![Span::styled(format!("{:>g$} ", n.map(|n| (n + 1).to_string()).unwrap_or_default()), self.theme.gutter())];
         let content_w = width.saturating_sub(g + 1);
         let content = self.content(*kind, *old, *new, text, emph, content_w);
-        let used: usize = content.iter().map(|s| s.content.chars().count()).sum();
+        let used: usize = content.iter().map(|s| super::text::width(&s.content)).sum();
         spans.extend(content);
         let bg = match kind {
             RowKind::Equal => Style::new(),
@@ -296,10 +296,9 @@ impl DiffPainter<'_> {
                 let at = offset + a;
                 let emphasized = emph.iter().any(|r| r.start <= at && at < r.end);
                 let st = if emphasized { style.patch(emph_style) } else { style };
-                let n = seg.chars().count();
+                let n = super::text::width(seg);
                 if n > budget {
-                    let clipped: String = seg.chars().take(budget).collect();
-                    spans.push(Span::styled(clipped, st));
+                    spans.push(Span::styled(super::text::take(seg, budget).to_string(), st));
                     break 'outer;
                 }
                 budget -= n;

@@ -11,14 +11,14 @@ pub fn action_text(action: &LearnedAction) -> String {
     if !action.description.trim().is_empty() {
         out.push_str("\n# Description:\n");
         // Wrapped so a diff of a changed description stays readable at 80 columns.
-        for line in super::widgets::episodes::wrap(action.description.trim(), 64) {
+        for line in super::text::wrap(action.description.trim(), 64) {
             out.push_str(&format!("#   {line}\n"));
         }
     }
     if !action.notes.is_empty() {
         out.push_str("\n# Notes:\n");
         for note in &action.notes {
-            for (k, line) in super::widgets::episodes::wrap(note.trim(), 62).into_iter().enumerate() {
+            for (k, line) in super::text::wrap(note.trim(), 62).into_iter().enumerate() {
                 out.push_str(&format!("#   {} {line}\n", if k == 0 { "-" } else { " " }));
             }
         }

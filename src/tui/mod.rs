@@ -20,19 +20,22 @@
 //! notices) and unanswered review tickets are dropped with them.
 //!
 //! # Modules
-//! `app` (state + update), `run_state` (events folded into data), `runtime` (event loop),
-//! `terminal` (take over / restore), `ui` + `widgets/` (drawing), `keymap`, `theme`, `color`,
-//! `config`, `highlight` (syntect), `diff` (similar), `library_text`, `editor`, `loader`,
-//! `home`, `text_input`, `compare` (the Compare screen); `sample` builds a realistic run for tests and benchmarks.
+//! `app` (shared state, routing) and `action` (what flows in and out of it); `screens/`, one
+//! component per screen and overlay (episodes, library, candidates, model log, results,
+//! history, home, compare, review, help): each owns its view state, keys, footer commands and
+//! drawing; `ui` (the frame layout) and `widgets/` (header and footer, shared by the run
+//! screens); `text` (display-width clipping and wrapping); `run_state` (events folded into
+//! data), `runtime` (event loop), `terminal` (take over / restore), `keymap`, `theme`,
+//! `color`, `config`, `highlight` (syntect), `diff` (similar), `library_text`, `editor`,
+//! `loader`, `text_input`; `sample` builds a realistic run for tests and benchmarks.
 
+pub mod action;
 pub mod app;
 pub mod color;
-pub mod compare;
 pub mod config;
 pub mod diff;
 pub mod editor;
 pub mod highlight;
-pub mod home;
 pub mod keymap;
 pub mod library_text;
 pub mod loader;
@@ -40,6 +43,7 @@ pub mod run_state;
 pub mod runtime;
 #[doc(hidden)]
 pub mod sample;
+pub mod screens;
 pub mod terminal;
 pub mod text;
 pub mod text_input;
@@ -148,7 +152,7 @@ pub async fn show_run(run_dir: &Path, follow: bool, review_as: Option<String>, v
     let records = reader.poll(!follow)?;
     let mut app = new_app(&ui, if review_as.is_some() { validate } else { no_edits() });
     app.read_only = review_as.is_none();
-    app.review_access = if review_as.is_some() { app::ReviewAccess::Decide } else { app::ReviewAccess::Watch };
+    app.review.access = if review_as.is_some() { app::ReviewAccess::Decide } else { app::ReviewAccess::Watch };
     for r in records {
         app.handle(app::Action::Engine(r));
     }
@@ -160,6 +164,6 @@ pub async fn show_run(run_dir: &Path, follow: bool, review_as: Option<String>, v
 /// `learnact compare RUN…` in a terminal: the Compare screen (read-only; the runs were read
 /// before the terminal was taken over, so a bad run directory is a plain one-line error).
 pub async fn show_comparison(comparison: crate::run::compare::Comparison, ui: UiOptions) -> anyhow::Result<()> {
-    let app = new_app(&ui, no_edits()).with_compare(compare::CompareScreen::new(comparison));
+    let app = new_app(&ui, no_edits()).with_compare(screens::compare::CompareScreen::new(comparison));
     runtime::run(app, runtime::Sources::default(), ui.mouse).await
 }

@@ -124,8 +124,11 @@ async fn event_loop(app: &mut App, sources: &mut Sources, guard: &mut TerminalGu
                     // reading stdin and steals the editor's keys.
                     drop(input.take());
                     guard.suspend();
-                    let suffix =
-                        if app.reviews.iter().any(|r| r.review == review && r.request.kind == crate::run::events::ProposalKind::Plan) { ".txt" } else { ".py" };
+                    let suffix = if app.review.queue.iter().any(|r| r.review == review && r.request.kind == crate::run::events::ProposalKind::Plan) {
+                        ".txt"
+                    } else {
+                        ".py"
+                    };
                     let result = tokio::task::spawn_blocking(move || editor::edit_text(&seed, suffix))
                         .await
                         .unwrap_or_else(|e| Err(format!("the editor task failed: {e}")));
@@ -133,6 +136,7 @@ async fn event_loop(app: &mut App, sources: &mut Sources, guard: &mut TerminalGu
                     input = Some(EventStream::new());
                     app.handle(Action::EditorDone { review, result });
                 }
+                Effect::Reply { review, decision } => app.send_reply(review, decision),
                 Effect::FileDecision { review, decision } => {
                     let outcome = match sources.inbox.as_ref() {
                         None => Err("this viewer cannot decide (attach with --review)".to_string()),

@@ -36,6 +36,23 @@ fn validator() -> Validator {
     })
 }
 
+/// `handle` plus what the runtime does with a decision: answer the ticket.
+trait Drive {
+    fn act(&mut self, action: Action) -> Vec<Effect>;
+}
+
+impl Drive for App {
+    fn act(&mut self, action: Action) -> Vec<Effect> {
+        let effects = self.handle(action);
+        for e in &effects {
+            if let Effect::Reply { review, decision } = e {
+                self.send_reply(*review, decision.clone());
+            }
+        }
+        effects
+    }
+}
+
 fn new_app() -> App {
     let level = ColorLevel::TrueColor;
     let theme = Theme::built_in("dark", level);
@@ -91,7 +108,7 @@ fn ticket(review: u64, request: ReviewRequest) -> (ReviewTicket, oneshot::Receiv
 #[test]
 fn snapshot_episodes_finished_with_error_case() {
     let mut app = finished_app();
-    app.views.episode = 0; // the failed cool-1 episode of iteration 0
+    app.screens.episodes.episode = 0; // the failed cool-1 episode of iteration 0
     app.handle(key('e')); // jump to the failing step
     app.handle(code(KeyCode::Enter)); // expand its sub-steps
     snap("episodes_error_case", &app);
@@ -151,7 +168,7 @@ fn snapshot_model_log_search() {
         app.handle(key(c));
     }
     app.handle(code(KeyCode::Enter));
-    assert!(app.views.search.as_deref() == Some("cabinet"));
+    assert!(app.screens.model_log.search.as_deref() == Some("cabinet"));
     snap("model_log_search", &app);
 }
 
@@ -296,11 +313,35 @@ fn accept_sends_accept_and_records_history() {
     let (t, mut rx) = ticket(7, sample::update_request());
     app.handle(Action::Review(t));
     assert!(app.active_review().is_some());
-    app.handle(key('a'));
+    app.act(key('a'));
     assert_eq!(rx.try_recv().unwrap(), ReviewDecision::Accept);
-    assert!(app.reviews.is_empty());
+    assert!(app.review.queue.is_empty());
     let last = app.run.history.last().unwrap();
     assert!(last.text.contains("accepted") && last.text.contains("(you)"), "{}", last.text);
+}
+
+#[test]
+fn a_decision_leaves_handle_as_an_effect() {
+    let mut app = app_with(sample::live_events());
+    let (t, mut rx) = ticket(7, sample::update_request());
+    app.handle(Action::Review(t));
+    let effects = app.handle(key('a'));
+    assert_eq!(effects, vec![Effect::Reply { review: 7, decision: ReviewDecision::Accept }]);
+    assert!(rx.try_recv().is_err(), "handle sends nothing itself");
+    assert!(app.run.history.last().unwrap().text.contains("(you)"), "the history says so at once");
+    app.send_reply(7, ReviewDecision::Accept);
+    assert_eq!(rx.try_recv().unwrap(), ReviewDecision::Accept);
+}
+
+#[test]
+fn a_reply_to_a_run_that_stopped_is_noted_in_the_history() {
+    let mut app = app_with(sample::live_events());
+    let (t, rx) = ticket(7, sample::update_request());
+    app.handle(Action::Review(t));
+    drop(rx);
+    app.act(key('r'));
+    let last = &app.run.history.last().unwrap().text;
+    assert!(last.ends_with("(you) — the run had already stopped"), "{last}");
 }
 
 #[test]
@@ -308,7 +349,7 @@ fn reject_sends_reject() {
     let mut app = app_with(sample::live_events());
     let (t, mut rx) = ticket(7, sample::update_request());
     app.handle(Action::Review(t));
-    app.handle(key('r'));
+    app.act(key('r'));
     assert_eq!(rx.try_recv().unwrap(), ReviewDecision::Reject);
 }
 
@@ -323,13 +364,13 @@ fn valid_edit_is_rediffed_and_sent_as_edit() {
     assert!(seed.contains("def put_in") && !seed.contains("def find_and_take"), "{seed}");
     let edited = "def put_in(obj, receptacle):\n    goto(receptacle)\n    open_receptacle(receptacle)\n    return put(obj, receptacle)\n";
     app.handle(Action::EditorDone { review: 7, result: Ok(edited.into()) });
-    let r = app.reviews.front().unwrap();
+    let r = app.review.queue.front().unwrap();
     assert_eq!(r.edited.as_deref(), Some(edited));
     assert!(r.diff.rows.iter().any(|row| matches!(row, super::diff::DiffRow::Line { text, .. } if text.contains("    open_receptacle(receptacle)"))));
     assert!(rx.try_recv().is_err(), "nothing is sent before accepting");
     let text = screen_text(&app, 80, 24);
     assert!(text.contains("Edited and checked"), "{text}");
-    app.handle(key('a'));
+    app.act(key('a'));
     assert_eq!(rx.try_recv().unwrap(), ReviewDecision::Edit { text: edited.into() });
     assert!(app.run.history.last().unwrap().text.contains("edited"));
 }
@@ -342,7 +383,7 @@ fn invalid_edit_keeps_the_overlay_with_the_reason() {
     app.handle(key('e'));
     let bad = "def put_in(obj, receptacle):\n    return (put(obj\n";
     app.handle(Action::EditorDone { review: 7, result: Ok(bad.into()) });
-    let r = app.reviews.front().unwrap();
+    let r = app.review.queue.front().unwrap();
     assert!(r.edited.is_none());
     assert_eq!(r.rejected_edit.as_ref().map(|(_, why)| why.as_str()), Some("line 2: unclosed parenthesis."));
     assert!(rx.try_recv().is_err());
@@ -353,7 +394,7 @@ fn invalid_edit_keeps_the_overlay_with_the_reason() {
     let effects = app.handle(key('e'));
     assert!(matches!(effects.first(), Some(Effect::OpenEditor { seed, .. }) if seed.contains("return (put(obj")));
     // The original proposal can still be accepted.
-    app.handle(key('a'));
+    app.act(key('a'));
     assert_eq!(rx.try_recv().unwrap(), ReviewDecision::Accept);
 }
 
@@ -388,7 +429,7 @@ fn editor_failure_changes_nothing() {
     let (t, mut rx) = ticket(7, sample::update_request());
     app.handle(Action::Review(t));
     app.handle(Action::EditorDone { review: 7, result: Err("`vi` exited with 1".into()) });
-    assert!(app.reviews.front().unwrap().edited.is_none());
+    assert!(app.review.queue.front().unwrap().edited.is_none());
     assert!(app.status.as_deref().unwrap_or("").contains("exited"));
     assert!(rx.try_recv().is_err());
 }
@@ -399,15 +440,15 @@ fn plan_note_inline_edit() {
     let (t, mut rx) = ticket(8, sample::plan_request());
     app.handle(Action::Review(t));
     app.handle(key('i'));
-    assert!(app.note_input.is_some());
+    assert!(app.review.note_input.is_some());
     app.handle(Action::Key(KeyEvent::new(KeyCode::Char('u'), KeyModifiers::CONTROL)));
     for c in "Try countertops first.".chars() {
         app.handle(key(c));
     }
     app.handle(code(KeyCode::Enter));
-    assert!(app.note_input.is_none());
-    assert_eq!(app.reviews.front().unwrap().edited.as_deref(), Some("Try countertops first."));
-    app.handle(key('a'));
+    assert!(app.review.note_input.is_none());
+    assert_eq!(app.review.queue.front().unwrap().edited.as_deref(), Some("Try countertops first."));
+    app.act(key('a'));
     assert_eq!(rx.try_recv().unwrap(), ReviewDecision::Edit { text: "Try countertops first.".into() });
 }
 
@@ -418,14 +459,14 @@ fn queue_answers_each_ticket_on_its_own_channel() {
     let (t2, mut r2) = ticket(2, sample::plan_request());
     app.handle(Action::Review(t1));
     app.handle(Action::Review(t2));
-    assert_eq!(app.reviews.len(), 2);
+    assert_eq!(app.review.queue.len(), 2);
     app.handle(code(KeyCode::Tab)); // look at the second first
-    assert_eq!(app.reviews.front().unwrap().review, 2);
-    app.handle(key('r'));
+    assert_eq!(app.review.queue.front().unwrap().review, 2);
+    app.act(key('r'));
     assert_eq!(r2.try_recv().unwrap(), ReviewDecision::Reject);
-    app.handle(key('y'));
+    app.act(key('y'));
     assert_eq!(r1.try_recv().unwrap(), ReviewDecision::Accept);
-    assert!(app.reviews.is_empty());
+    assert!(app.review.queue.is_empty());
 }
 
 #[test]
@@ -486,7 +527,7 @@ fn home_enter_launches_with_the_chosen_settings() {
     for _ in 0..7 {
         app.handle(key('j'));
     }
-    assert_eq!(app.home.as_ref().unwrap().current(), super::home::Field::Start);
+    assert_eq!(app.screens.home.as_ref().unwrap().current(), super::screens::home::Field::Start);
     let effects = app.handle(code(KeyCode::Enter));
     let Some(Effect::Launch(choice)) = effects.first() else { panic!("{effects:?}") };
     assert_eq!(choice.env, "blocksworld");
@@ -507,7 +548,7 @@ fn home_model_is_typed() {
         app.handle(key(c));
     }
     app.handle(code(KeyCode::Enter));
-    assert_eq!(app.home.as_ref().unwrap().choice.agent_model, "ollama/qwen2.5-coder");
+    assert_eq!(app.screens.home.as_ref().unwrap().choice.agent_model, "ollama/qwen2.5-coder");
 }
 
 #[test]
@@ -525,7 +566,7 @@ fn redraw_only_when_something_changed() {
 fn trajectory_of_ten_thousand_steps_draws_the_selection() {
     let mut app = app_with(super::sample::long_trajectory(10_000));
     app.pane = Pane::Right;
-    app.views.step = Some(5_000);
+    app.screens.episodes.step = Some(5_000);
     let text = screen_text(&app, 80, 24);
     assert!(text.contains("5001"), "{text}");
     app.handle(key('G'));
@@ -553,20 +594,20 @@ fn a_reviewing_viewer_sends_decisions_through_the_run_directory() {
     use super::app::ReviewAccess;
     use crate::run::events::Event;
     let mut app = app_with(sample::live_events());
-    app.review_access = ReviewAccess::Decide;
+    app.review.access = ReviewAccess::Decide;
     app.handle(Action::Engine(record(900, Event::ReviewRequested { review: 41, request: sample::update_request() })));
-    assert_eq!(app.reviews.len(), 1, "the followed run's waiting review is shown");
+    assert_eq!(app.review.queue.len(), 1, "the followed run's waiting review is shown");
     // The same request seen again (a resumed run) is not queued twice.
     app.handle(Action::Engine(record(901, Event::ReviewRequested { review: 41, request: sample::update_request() })));
-    assert_eq!(app.reviews.len(), 1);
+    assert_eq!(app.review.queue.len(), 1);
     let effects = app.handle(key('a'));
     assert_eq!(effects, vec![Effect::FileDecision { review: 41, decision: ReviewDecision::Accept }]);
-    assert!(app.reviews.is_empty());
+    assert!(app.review.queue.is_empty());
     // Someone else had decided first: the viewer is told, and the review is not shown again.
     app.handle(Action::DecisionFiled { review: 41, outcome: Ok(Some("bob@box (attach)".into())) });
     assert!(app.status.as_deref().unwrap_or("").contains("already been decided by bob"), "{:?}", app.status);
     app.handle(Action::Engine(record(902, Event::ReviewDecided { review: 41, decision: ReviewDecision::Reject, reviewer: "bob@box (attach)".into() })));
-    assert!(app.reviews.is_empty());
+    assert!(app.review.queue.is_empty());
     let history: Vec<&str> = app.run.history.iter().map(|h| h.text.as_str()).collect();
     assert!(history.iter().any(|h| h.contains("bob@box")), "{history:?}");
 }
@@ -576,7 +617,7 @@ fn a_refused_remote_edit_comes_back_with_the_text_that_was_sent() {
     use super::app::ReviewAccess;
     use crate::run::events::Event;
     let mut app = app_with(sample::live_events());
-    app.review_access = ReviewAccess::Decide;
+    app.review.access = ReviewAccess::Decide;
     app.handle(Action::Engine(record(900, Event::ReviewRequested { review: 5, request: sample::update_request() })));
     let edit = "def mine():\n    pass\n".to_string();
     app.handle(Action::EditorDone { review: 5, result: Ok(edit.clone()) });
@@ -587,7 +628,7 @@ fn a_refused_remote_edit_comes_back_with_the_text_that_was_sent() {
     let mut again = sample::update_request();
     again.edit_error = Some("NameError: name 'Fly' is not defined".into());
     app.handle(Action::Engine(record(902, Event::ReviewRequested { review: 6, request: again })));
-    let front = app.reviews.front().expect("the refused edit is asked about again");
+    let front = app.review.queue.front().expect("the refused edit is asked about again");
     assert_eq!(front.rejected_edit.as_ref().map(|(t, _)| t.as_str()), Some(edit.as_str()));
     let text = screen_text(&app, 80, 24);
     assert!(text.contains("Edit refused"), "{text}");
@@ -599,23 +640,23 @@ fn a_spectator_sees_waiting_reviews_but_cannot_decide() {
     use crate::run::events::Event;
     let mut app = app_with(sample::live_events());
     app.read_only = true;
-    app.review_access = ReviewAccess::Watch;
+    app.review.access = ReviewAccess::Watch;
     app.handle(Action::Engine(record(900, Event::ReviewRequested { review: 3, request: sample::update_request() })));
-    assert_eq!(app.reviews.len(), 1);
+    assert_eq!(app.review.queue.len(), 1);
     for c in ['a', 'r', 'e'] {
         assert!(app.handle(key(c)).is_empty(), "{c} did something");
     }
-    assert_eq!(app.reviews.len(), 1);
+    assert_eq!(app.review.queue.len(), 1);
     assert!(app.status.as_deref().unwrap_or("").contains("read-only"));
     app.handle(Action::Engine(record(901, Event::ReviewDecided { review: 3, decision: ReviewDecision::Accept, reviewer: "ann".into() })));
-    assert!(app.reviews.is_empty());
+    assert!(app.review.queue.is_empty());
     assert!(app.status.as_deref().unwrap_or("").contains("decided by ann"));
 }
 
 // ---------------------------------------------------------------- compare
 
 fn compare_app() -> App {
-    new_app().with_compare(super::compare::CompareScreen::new(sample::comparison()))
+    new_app().with_compare(super::screens::compare::CompareScreen::new(sample::comparison()))
 }
 
 #[test]
@@ -646,7 +687,7 @@ fn snapshot_compare_sections() {
     assert!(screen_text(&app, 80, 24).contains("total"));
     snap("compare_usage", &app);
     app.handle(code(KeyCode::Tab));
-    assert_eq!(app.compare.as_ref().map(|c| c.section), Some(super::compare::Section::Problems));
+    assert_eq!(app.screens.compare.as_ref().map(|c| c.section), Some(super::screens::compare::Section::Problems));
 }
 
 #[test]
@@ -667,7 +708,7 @@ fn compare_cycles_the_library_pair_with_three_runs() {
     third.letter = "C".into();
     third.library = sample::library_v0();
     c = crate::run::compare::Comparison::of(vec![c.runs[0].clone(), c.runs[1].clone(), third]);
-    let mut app = new_app().with_compare(super::compare::CompareScreen::new(c));
+    let mut app = new_app().with_compare(super::screens::compare::CompareScreen::new(c));
     app.handle(code(KeyCode::Tab));
     assert!(screen_text(&app, 80, 24).contains("A → B"));
     app.handle(key(']'));

@@ -1,6 +1,7 @@
-//! Draws the whole UI from `&App`: header, screen tabs, the active screen, the footer with key
-//! hints, and overlays (review, help) on top. Below the minimum size a clear "terminal too
-//! small" screen replaces the layout.
+//! Lays out the whole frame from `&App`: header, screen tabs, the active screen's component,
+//! the footer with key hints, and the overlays (review, help) on top, plus the small drawing
+//! helpers the components share. Below the minimum size a clear "terminal too small" screen
+//! replaces the layout.
 
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
@@ -20,39 +21,20 @@ pub fn draw(app: &App, frame: &mut Frame) {
         too_small(app, frame, area);
         return;
     }
-    if let (Screen::Compare, Some(compare)) = (app.screen, &app.compare) {
-        compare.draw(app, frame, area);
-        if app.help_visible {
-            widgets::help::draw(app, frame, area);
-        }
-        return;
-    }
-    if app.screen == Screen::Home {
-        widgets::home::draw(app, frame, area);
-        if app.help_visible {
-            widgets::help::draw(app, frame, area);
-        }
+    let Some(screen) = app.active_screen() else { return };
+    // Home and Compare draw their own frame; the run screens share the header and footer.
+    if matches!(app.screen, Screen::Home | Screen::Compare) {
+        screen.draw(app, frame, area);
+        app.help.draw(app, frame, area);
         return;
     }
     let [header, tabs, body, footer] = Layout::vertical([Constraint::Length(2), Constraint::Length(1), Constraint::Min(1), Constraint::Length(1)]).areas(area);
     widgets::header::draw(app, frame, header);
     widgets::header::draw_tabs(app, frame, tabs);
-    match app.screen {
-        Screen::Episodes => widgets::episodes::draw(app, frame, body),
-        Screen::Library => widgets::library::draw(app, frame, body),
-        Screen::Candidates => widgets::candidates::draw(app, frame, body),
-        Screen::ModelLog => widgets::model_log::draw(app, frame, body),
-        Screen::Results => widgets::results::draw(app, frame, body),
-        Screen::History => widgets::history::draw(app, frame, body),
-        Screen::Home | Screen::Compare => {}
-    }
+    screen.draw(app, frame, body);
     widgets::footer::draw(app, frame, footer);
-    if app.active_review().is_some() {
-        widgets::review::draw(app, frame, body.union(footer));
-    }
-    if app.help_visible {
-        widgets::help::draw(app, frame, area);
-    }
+    app.review.draw(app, frame, body.union(footer));
+    app.help.draw(app, frame, area);
 }
 
 fn too_small(app: &App, frame: &mut Frame, area: Rect) {
@@ -83,19 +65,6 @@ pub fn centered(area: Rect, w: u16, h: u16) -> Rect {
     Rect { x: area.x + (area.width - w) / 2, y: area.y + (area.height - h) / 2, width: w, height: h }
 }
 
-/// Cut a string to `width` characters with an ellipsis.
-pub fn clip(s: &str, width: usize) -> String {
-    if s.chars().count() <= width {
-        return s.to_string();
-    }
-    if width == 0 {
-        return String::new();
-    }
-    let mut out: String = s.chars().take(width.saturating_sub(1)).collect();
-    out.push('…');
-    out
-}
-
 /// "12.3k"
 pub fn human_count(n: u64) -> String {
     match n {
@@ -110,7 +79,7 @@ pub fn hms(secs: u64) -> String {
 }
 
 /// Key hint spans: "key desc · key desc".
-pub fn hints(app: &App, items: &[(super::keymap::Context, super::keymap::Command, &str)]) -> Vec<Span<'static>> {
+pub fn hints(app: &App, items: &[super::screens::CommandInfo]) -> Vec<Span<'static>> {
     let mut spans = Vec::new();
     for (i, (ctx, cmd, label)) in items.iter().enumerate() {
         if i > 0 {

@@ -6,13 +6,14 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 use ratatui::Frame;
 
-use crate::tui::app::{App, Screen};
+use crate::tui::app::App;
 use crate::tui::keymap::{Command as C, Context as X};
+use crate::tui::screens::CommandInfo;
 use crate::tui::ui::hints;
 
 pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
     let t = &app.theme;
-    if let Some(input) = &app.views.search_input {
+    if let Some(input) = &app.screens.model_log.search_input {
         let line = Line::from(vec![Span::styled("/", t.accent()), Span::raw(input.text.clone()), Span::styled("▏", t.accent())]);
         frame.render_widget(Paragraph::new(line), area);
         return;
@@ -26,19 +27,8 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
         frame.render_widget(Paragraph::new(Line::styled(format!(" ⚠ {w}{more}"), t.warning())), area);
         return;
     }
-    let items: Vec<(X, C, &str)> = match app.screen {
-        Screen::Episodes => vec![(X::Episodes, C::ToggleExpand, "expand"), (X::Episodes, C::JumpFailure, "failure"), (X::Episodes, C::Follow, "follow")],
-        Screen::Library => vec![
-            (X::Library, C::ToggleDiff, "diff"),
-            (X::Library, C::ToggleSplit, "split"),
-            (X::Library, C::PrevVersion, "version"),
-            (X::Library, C::OlderBase, "base"),
-        ],
-        Screen::ModelLog => vec![(X::ModelLog, C::Search, "search"), (X::ModelLog, C::NextMatch, "next")],
-        _ => vec![],
-    };
-    let mut all = vec![(X::Global, C::NextScreen, "screen"), (X::Navigate, C::FocusRight, "pane")];
-    all.extend(items);
+    let mut all: Vec<CommandInfo> = vec![(X::Global, C::NextScreen, "screen"), (X::Navigate, C::FocusRight, "pane")];
+    all.extend(app.active_screen().map(|s| s.commands()).unwrap_or_default());
     all.push((X::Global, C::Help, "help"));
     all.push((X::Global, C::Quit, "quit"));
     let mut spans = vec![Span::raw(" ")];

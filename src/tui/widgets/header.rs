@@ -9,7 +9,8 @@ use ratatui::Frame;
 use crate::llm::budget::{Budget, Spend};
 use crate::tui::app::{App, ReviewAccess, RUN_SCREENS};
 use crate::tui::run_state::{phase_name, RunStatus};
-use crate::tui::ui::{clip, hms, human_count};
+use crate::tui::text::{clip, width};
+use crate::tui::ui::{hms, human_count};
 
 pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
     let t = &app.theme;
@@ -21,7 +22,7 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
     };
     let status = match &run.status {
         RunStatus::Waiting => Span::styled("◌ waiting", base.patch(t.muted())),
-        RunStatus::Running if app.read_only || app.review_access == ReviewAccess::Decide => Span::styled("● following", base.patch(t.running())),
+        RunStatus::Running if app.read_only || app.review.access == ReviewAccess::Decide => Span::styled("● following", base.patch(t.running())),
         RunStatus::Running if app.live => Span::styled("● running", base.patch(t.running())),
         RunStatus::Running => Span::styled("■ stopped", base.patch(t.muted())),
         RunStatus::Finished => Span::styled("✔ finished", base.patch(t.success())),
@@ -29,10 +30,10 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
         RunStatus::OverBudget(_) => Span::styled("■ budget reached", base.patch(t.warning())),
     };
     let clock = format!(" {} ", hms(app.elapsed_secs()));
-    let right_w = status.content.chars().count() + clock.len() + 1;
+    let right_w = width(&status.content) + width(&clock) + 1;
     let left = format!(" learnact · {env} · {method} · agent {agent} · learner {learner}");
     let left = clip(&left, (area.width as usize).saturating_sub(right_w));
-    let pad = (area.width as usize).saturating_sub(left.chars().count() + right_w);
+    let pad = (area.width as usize).saturating_sub(width(&left) + right_w);
     let line1 = Line::from(vec![Span::styled(left, base.add_modifier(Modifier::BOLD)), Span::styled(" ".repeat(pad), base), status, Span::styled(clock, base)]);
     let phase = run.phase.map(phase_name).unwrap_or("starting");
     let mut parts = vec![Span::styled(format!(" iteration {}/{} · {phase}", run.iteration, iters), base.add_modifier(Modifier::BOLD))];
@@ -56,9 +57,9 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
     if let Some((parent, iteration)) = &run.forked {
         parts.push(Span::styled(format!(" · ⑂ {parent}@{iteration}"), base.patch(t.muted())));
     }
-    if !app.reviews.is_empty() {
+    if !app.review.queue.is_empty() {
         parts.push(Span::styled(" · ", base));
-        parts.push(Span::styled(format!("⚑ {} review(s) waiting (v)", app.reviews.len()), base.patch(t.warning())));
+        parts.push(Span::styled(format!("⚑ {} review(s) waiting (v)", app.review.queue.len()), base.patch(t.warning())));
     }
     if app.read_only {
         parts.push(Span::styled(" · read-only", base.patch(t.muted())));

@@ -1,12 +1,5 @@
-//! One module per part of the screen; each draws from `&App` into a `Rect` and owns no state.
-pub mod candidates;
-pub mod episodes;
+//! The frame around the run screens: the header (run identity, progress, spend) with the
+//! screen tabs, and the footer (a message, or the active screen's key hints). They draw from
+//! `&App` and own no state; the screens themselves are components in `screens/`.
 pub mod footer;
 pub mod header;
-pub mod help;
-pub mod history;
-pub mod home;
-pub mod library;
-pub mod model_log;
-pub mod results;
-pub mod review;

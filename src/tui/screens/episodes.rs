@@ -6,23 +6,106 @@
 //! The trajectory can hold 10,000 steps: only the steps on screen are laid out, starting from a
 //! remembered first visible step, so a frame costs the same however long the episode is.
 
+use std::cell::Cell as StdCell;
+use std::collections::HashSet;
+
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Modifier;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Cell, Paragraph, Row, Table, TableState};
 use ratatui::Frame;
 
+use super::{is_nav, step, CommandInfo, Component, Cx, Kept, Pane};
 use crate::run::events::Stage;
-use crate::tui::app::{App, Pane};
+use crate::tui::app::App;
+use crate::tui::keymap::{Command, Context};
 use crate::tui::run_state::{Episode, EpisodeStatus, Step};
-use crate::tui::ui::{clip, pane_block};
+use crate::tui::text::{self, clip, wrap};
+use crate::tui::ui::pane_block;
 
-pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
-    let left_w = if area.width >= 120 { 44 } else { 30 };
-    let [left, right] = Layout::horizontal([Constraint::Length(left_w), Constraint::Min(20)]).areas(area);
-    app.last_panes.set((left, right));
-    draw_list(app, frame, left);
-    draw_trajectory(app, frame, right);
+#[derive(Default)]
+pub struct EpisodesScreen {
+    pub episode: usize,
+    /// Selected step of the trajectory; `None` follows the newest step.
+    pub step: Option<usize>,
+    pub expanded: HashSet<(u64, usize)>,
+    pub expand_all: bool,
+    /// First visible step (kept by the renderer so the selection stays in view).
+    pub traj_top: StdCell<usize>,
+    table: Kept<TableState>,
+}
+
+impl Component for EpisodesScreen {
+    fn context(&self) -> Context {
+        Context::Episodes
+    }
+
+    fn handle(&mut self, cmd: Command, cx: &mut Cx) -> bool {
+        let selected = cx.run.episodes.get(self.episode);
+        match (cmd, *cx.pane) {
+            (c, Pane::Left) if is_nav(c) => {
+                let before = self.episode;
+                self.episode = step(self.episode, cx.run.episodes.len(), c);
+                if before != self.episode {
+                    self.step = None;
+                    self.traj_top.set(0);
+                }
+            }
+            (c, Pane::Right) if is_nav(c) => {
+                let n = selected.map(|e| e.steps.len()).unwrap_or(0);
+                let next = step(self.step.unwrap_or(n.saturating_sub(1)), n, c);
+                // Moving to the newest step re-attaches to the live tail.
+                self.step = if c == Command::Bottom { None } else { Some(next) };
+            }
+            (Command::ToggleExpand, _) => {
+                if let Some(e) = selected.filter(|e| !e.steps.is_empty()) {
+                    let key = (e.id, self.step.unwrap_or(e.steps.len() - 1));
+                    if !self.expanded.remove(&key) {
+                        self.expanded.insert(key);
+                    }
+                    *cx.pane = Pane::Right;
+                }
+            }
+            (Command::ExpandAll, _) => {
+                self.expand_all = !self.expand_all;
+                self.expanded.clear();
+            }
+            (Command::Follow, _) => {
+                // Select the newest running episode and follow its tail.
+                if let Some(i) = cx.run.episodes.iter().rposition(|e| e.status == EpisodeStatus::Running) {
+                    self.episode = i;
+                } else if !cx.run.episodes.is_empty() {
+                    self.episode = cx.run.episodes.len() - 1;
+                }
+                self.step = None;
+            }
+            (Command::JumpFailure, _) => match selected.and_then(|e| e.failing_step()) {
+                Some(f) => {
+                    self.step = Some(f);
+                    *cx.pane = Pane::Right;
+                }
+                None => *cx.status = Some("this episode has no failing step".into()),
+            },
+            _ => return false,
+        }
+        true
+    }
+
+    fn commands(&self) -> Vec<CommandInfo> {
+        vec![
+            (Context::Episodes, Command::ToggleExpand, "expand"),
+            (Context::Episodes, Command::JumpFailure, "failure"),
+            (Context::Episodes, Command::Follow, "follow"),
+        ]
+    }
+
+    fn draw(&self, app: &App, frame: &mut Frame, area: Rect) {
+        let left_w = if area.width >= 120 { 44 } else { 30 };
+        let [left, right] = Layout::horizontal([Constraint::Length(left_w), Constraint::Min(20)]).areas(area);
+        app.last_panes.set((left, right));
+        draw_list(self, app, frame, left);
+        draw_trajectory(self, app, frame, right);
+    }
 }
 
 fn status_cell(app: &App, e: &Episode) -> Span<'static> {
@@ -34,7 +117,7 @@ fn status_cell(app: &App, e: &Episode) -> Span<'static> {
     }
 }
 
-fn draw_list(app: &App, frame: &mut Frame, area: Rect) {
+fn draw_list(s: &EpisodesScreen, app: &App, frame: &mut Frame, area: Rect) {
     let t = &app.theme;
     let focused = app.pane == Pane::Left;
     let wide = area.width >= 40;
@@ -68,57 +151,15 @@ fn draw_list(app: &App, frame: &mut Frame, area: Rect) {
         .row_highlight_style(if focused { t.selection() } else { t.selection_unfocused() })
         .column_spacing(1)
         .block(pane_block(app, format!(" Episodes ({}) ", app.run.episodes.len()), focused));
-    let mut state = TableState::default();
-    if !app.run.episodes.is_empty() {
-        state.select(Some(app.views.episode.min(app.run.episodes.len() - 1)));
-    }
-    frame.render_stateful_widget(table, area, &mut state);
-}
-
-/// Wrap plain text into lines of at most `width` characters, breaking at spaces when possible.
-pub fn wrap(text: &str, width: usize) -> Vec<String> {
-    let width = width.max(8);
-    let mut out = Vec::new();
-    for raw in text.lines() {
-        let mut line = String::new();
-        let mut len = 0;
-        for word in raw.split(' ') {
-            let wl = word.chars().count();
-            if len > 0 && len + 1 + wl > width {
-                out.push(std::mem::take(&mut line));
-                len = 0;
-            }
-            if wl > width {
-                // A very long token: hard-break it.
-                let chars: Vec<char> = word.chars().collect();
-                for chunk in chars.chunks(width) {
-                    if len > 0 {
-                        out.push(std::mem::take(&mut line));
-                    }
-                    line = chunk.iter().collect();
-                    len = chunk.len();
-                }
-                continue;
-            }
-            if len > 0 {
-                line.push(' ');
-                len += 1;
-            }
-            line.push_str(word);
-            len += wl;
-        }
-        out.push(line);
-    }
-    if out.is_empty() {
-        out.push(String::new());
-    }
-    out
+    let mut state = s.table.at(area);
+    state.select((!app.run.episodes.is_empty()).then(|| s.episode.min(app.run.episodes.len() - 1)));
+    frame.render_stateful_widget(table, area, &mut *state);
 }
 
 /// The lines of one step at a given width.
-fn step_lines(app: &App, e: &Episode, idx: usize, s: &Step, width: usize, selected: bool) -> Vec<Line<'static>> {
+fn step_lines(scr: &EpisodesScreen, app: &App, e: &Episode, idx: usize, s: &Step, width: usize, selected: bool) -> Vec<Line<'static>> {
     let t = &app.theme;
-    let expanded = app.views.expand_all != app.views.expanded.contains(&(e.id, idx));
+    let expanded = scr.expand_all != scr.expanded.contains(&(e.id, idx));
     let is_error_case = e.error_case.map(|(i, _)| i) == Some(idx);
     let failing = e.failing_step() == Some(idx);
     let mut lines = Vec::new();
@@ -134,7 +175,7 @@ fn step_lines(app: &App, e: &Episode, idx: usize, s: &Step, width: usize, select
         String::new()
     };
     let action_style = if failing { t.failure().add_modifier(Modifier::BOLD) } else { t.accent().add_modifier(Modifier::BOLD) };
-    let head_w = width.saturating_sub(8 + fold.chars().count());
+    let head_w = width.saturating_sub(8 + text::width(&fold));
     let mut head = vec![
         Span::styled(format!("{marker}{:>4} ", s.step), if selected { t.selection() } else { t.muted() }),
         valid,
@@ -207,10 +248,10 @@ fn live_lines(app: &App, e: &Episode, width: usize) -> Vec<Line<'static>> {
     lines
 }
 
-fn draw_trajectory(app: &App, frame: &mut Frame, area: Rect) {
+fn draw_trajectory(s: &EpisodesScreen, app: &App, frame: &mut Frame, area: Rect) {
     let t = &app.theme;
     let focused = app.pane == Pane::Right;
-    let Some(e) = app.run.episodes.get(app.views.episode) else {
+    let Some(e) = app.run.episodes.get(s.episode) else {
         let block = pane_block(app, " Trajectory ", focused);
         frame.render_widget(Paragraph::new(Line::styled("No episode yet: the run is creating actions.", t.muted())).block(block), area);
         return;
@@ -224,7 +265,7 @@ fn draw_trajectory(app: &App, frame: &mut Frame, area: Rect) {
             EpisodeStatus::Failed => "failed",
         },
         e.steps.len(),
-        if app.views.step.is_none() && e.status == EpisodeStatus::Running { " · following" } else { "" }
+        if s.step.is_none() && e.status == EpisodeStatus::Running { " · following" } else { "" }
     );
     let block = pane_block(app, title, focused);
     let inner = block.inner(area);
@@ -241,18 +282,18 @@ fn draw_trajectory(app: &App, frame: &mut Frame, area: Rect) {
         if i == 0 {
             intro_lines(app, e, width)
         } else if i <= n {
-            step_lines(app, e, i - 1, &e.steps[i - 1], width, i == selected_item && app.views.step.is_some())
+            step_lines(s, app, e, i - 1, &e.steps[i - 1], width, i == selected_item && s.step.is_some())
         } else {
             live.clone()
         }
     };
     let last_item = if live.is_empty() { n } else { n + 1 };
-    let selected = match app.views.step {
+    let selected = match s.step {
         Some(s) => (s + 1).min(n),
         None => last_item,
     };
     // Keep the selected item visible: walk back from it until the pane is full.
-    let mut top = app.views.traj_top.get().min(selected);
+    let mut top = s.traj_top.get().min(selected);
     let mut used = 0usize;
     let mut first_fit = selected;
     let mut i = selected as i64;
@@ -271,7 +312,7 @@ fn draw_trajectory(app: &App, frame: &mut Frame, area: Rect) {
     if top < first_fit {
         top = first_fit;
     }
-    app.views.traj_top.set(top);
+    s.traj_top.set(top);
     let mut lines = Vec::with_capacity(height);
     let mut i = top;
     while lines.len() < height && i <= last_item {

@@ -1,25 +1,113 @@
 //! The Model log screen: every model call of the run (role, purpose, tokens, status) and the
 //! selected call's full prompt and reply; `/` searches all of them and highlights the matches.
 
+use crossterm::event::KeyEvent;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::{Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Cell, Paragraph, Row, Table, TableState};
 use ratatui::Frame;
 
+use super::{is_nav, scroll, step, CommandInfo, Component, Cx, Kept, Pane};
 use crate::llm::types::{Role, UsageSource};
 use crate::run::events::ModelRole;
-use crate::tui::app::{App, Pane};
-use crate::tui::run_state::CallStatus;
+use crate::tui::app::App;
+use crate::tui::keymap::{Command, Context};
+use crate::tui::run_state::{CallStatus, RunState};
+use crate::tui::text::wrap;
+use crate::tui::text_input::{InputOutcome, TextInput};
 use crate::tui::ui::{human_count, pane_block};
-use crate::tui::widgets::episodes::wrap;
 
-pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
+#[derive(Default)]
+pub struct ModelLogScreen {
+    pub call: usize,
+    pub scroll: usize,
+    pub search: Option<String>,
+    /// The search field while it is being typed in (shown in the footer).
+    pub search_input: Option<TextInput>,
+    table: Kept<TableState>,
+}
+
+impl ModelLogScreen {
+    /// Whether a model call matches the search (case-insensitive, prompt or reply).
+    pub fn call_matches(&self, run: &RunState, i: usize, query: &str) -> bool {
+        let q = query.to_lowercase();
+        let Some(c) = run.calls.get(i) else { return false };
+        c.reply.to_lowercase().contains(&q) || c.purpose.to_lowercase().contains(&q) || c.messages.iter().any(|m| m.content.to_lowercase().contains(&q))
+    }
+
+    /// Move the selection to the next (`dir` 1) or previous (-1) matching call; `inclusive`
+    /// accepts the current one.
+    fn jump_to_match(&mut self, cx: &mut Cx, dir: i64, inclusive: bool) {
+        let Some(q) = self.search.clone() else { return };
+        let n = cx.run.calls.len();
+        if n == 0 {
+            return;
+        }
+        let start = self.call as i64;
+        for k in 0..n as i64 {
+            let off = if inclusive { k } else { k + 1 };
+            let i = (start + dir * off).rem_euclid(n as i64) as usize;
+            if self.call_matches(cx.run, i, &q) {
+                self.call = i;
+                self.scroll = 0;
+                return;
+            }
+        }
+        *cx.status = Some(format!("no model call contains “{q}”"));
+    }
+}
+
+impl Component for ModelLogScreen {
+    fn context(&self) -> Context {
+        Context::ModelLog
+    }
+
+    fn capture_key(&mut self, key: &KeyEvent, cx: &mut Cx) -> bool {
+        let Some(input) = &mut self.search_input else { return false };
+        match input.handle(key, cx.keymap) {
+            InputOutcome::Confirmed => {
+                let q = self.search_input.take().map(|i| i.text).unwrap_or_default();
+                self.search = if q.trim().is_empty() { None } else { Some(q) };
+                self.jump_to_match(cx, 1, true);
+            }
+            InputOutcome::Cancelled => self.search_input = None,
+            _ => {}
+        }
+        true
+    }
+
+    fn handle(&mut self, cmd: Command, cx: &mut Cx) -> bool {
+        match (cmd, *cx.pane) {
+            (Command::Search, _) => self.search_input = Some(TextInput::new(self.search.as_deref().unwrap_or(""))),
+            (Command::NextMatch, _) => self.jump_to_match(cx, 1, false),
+            (Command::PrevMatch, _) => self.jump_to_match(cx, -1, false),
+            (Command::ClearSearch, _) => self.search = None,
+            (c, Pane::Left) if is_nav(c) => {
+                self.call = step(self.call, cx.run.calls.len(), c);
+                self.scroll = 0;
+            }
+            (c, Pane::Right) if is_nav(c) => self.scroll = scroll(self.scroll, c),
+            _ => return false,
+        }
+        true
+    }
+
+    fn commands(&self) -> Vec<CommandInfo> {
+        vec![(Context::ModelLog, Command::Search, "search"), (Context::ModelLog, Command::NextMatch, "next")]
+    }
+
+    fn draw(&self, app: &App, frame: &mut Frame, area: Rect) {
+        draw_screen(self, app, frame, area);
+    }
+}
+
+fn draw_screen(s: &ModelLogScreen, app: &App, frame: &mut Frame, area: Rect) {
     let t = &app.theme;
     let left_w = if area.width >= 120 { 50 } else { 34 };
     let [left, right] = Layout::horizontal([Constraint::Length(left_w), Constraint::Min(20)]).areas(area);
     app.last_panes.set((left, right));
-    let query = app.views.search.as_deref();
+    let query = s.search.as_deref();
     let rows: Vec<Row> = app
         .run
         .calls
@@ -37,7 +125,7 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
                 CallStatus::Done => Span::styled("✓", t.success()),
                 CallStatus::Failed => Span::styled("✗", t.failure()),
             };
-            let hit = query.is_some_and(|q| app.call_matches(i, q));
+            let hit = query.is_some_and(|q| s.call_matches(&app.run, i, q));
             let style = if hit { t.search_match() } else { Style::new() };
             let mut cells = vec![Cell::from(format!("{:>4}", c.id)), Cell::from(status), Cell::from(role), Cell::from(c.purpose.clone())];
             if left_w >= 50 {
@@ -63,12 +151,10 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
         .header(Row::new(header).style(t.muted().add_modifier(Modifier::BOLD)))
         .row_highlight_style(if focused { t.selection() } else { t.selection_unfocused() })
         .block(pane_block(app, title, focused));
-    let mut state = TableState::default();
-    if !app.run.calls.is_empty() {
-        state.select(Some(app.views.call.min(app.run.calls.len() - 1)));
-    }
-    frame.render_stateful_widget(table, left, &mut state);
-    draw_detail(app, frame, right);
+    let mut state = s.table.at(left);
+    state.select((!app.run.calls.is_empty()).then(|| s.call.min(app.run.calls.len() - 1)));
+    frame.render_stateful_widget(table, left, &mut *state);
+    draw_detail(s, app, frame, right);
 }
 
 /// Split `text` into spans with every case-insensitive occurrence of `query` highlighted.
@@ -96,10 +182,10 @@ fn highlight_matches(text: &str, query: Option<&str>, base: Style, hit: Style) -
     spans
 }
 
-fn draw_detail(app: &App, frame: &mut Frame, area: Rect) {
+fn draw_detail(s: &ModelLogScreen, app: &App, frame: &mut Frame, area: Rect) {
     let t = &app.theme;
     let focused = app.pane == Pane::Right;
-    let Some(c) = app.run.calls.get(app.views.call.min(app.run.calls.len().saturating_sub(1))) else {
+    let Some(c) = app.run.calls.get(s.call.min(app.run.calls.len().saturating_sub(1))) else {
         frame.render_widget(Paragraph::new(Line::styled("No model call yet.", t.muted())).block(pane_block(app, " Call ", focused)), area);
         return;
     };
@@ -129,7 +215,7 @@ fn draw_detail(app: &App, frame: &mut Frame, area: Rect) {
     let inner = block.inner(area);
     frame.render_widget(block, area);
     let width = inner.width as usize;
-    let query = app.views.search.as_deref();
+    let query = s.search.as_deref();
     let mut lines: Vec<Line> = Vec::new();
     let mut section = |label: String, style: Style, body: &str| {
         lines.push(Line::styled(label, style));
@@ -160,7 +246,7 @@ fn draw_detail(app: &App, frame: &mut Frame, area: Rect) {
     };
     section(reply_label.to_string(), t.role(Role::Assistant), &body);
     let h = inner.height as usize;
-    let scroll = app.views.log_scroll.min(lines.len().saturating_sub(h));
+    let scroll = s.scroll.min(lines.len().saturating_sub(h));
     let visible: Vec<Line> = lines.into_iter().skip(scroll).take(h).collect();
     frame.render_widget(Paragraph::new(visible), inner);
 }

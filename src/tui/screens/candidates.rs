@@ -8,11 +8,37 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Axis, Cell, Chart, Dataset, GraphType, Paragraph, Row, Table, TableState};
 use ratatui::Frame;
 
+use super::{is_nav, step, Component, Cx, Kept};
 use crate::tui::app::App;
+use crate::tui::keymap::{Command, Context};
 use crate::tui::run_state::kind_name;
 use crate::tui::ui::pane_block;
 
-pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
+#[derive(Default)]
+pub struct CandidatesScreen {
+    pub candidate: usize,
+    state: Kept<TableState>,
+}
+
+impl Component for CandidatesScreen {
+    fn context(&self) -> Context {
+        Context::Navigate
+    }
+
+    fn handle(&mut self, cmd: Command, cx: &mut Cx) -> bool {
+        if !is_nav(cmd) {
+            return false;
+        }
+        self.candidate = step(self.candidate, cx.run.candidates.len(), cmd);
+        true
+    }
+
+    fn draw(&self, app: &App, frame: &mut Frame, area: Rect) {
+        draw_screen(self, app, frame, area);
+    }
+}
+
+fn draw_screen(s: &CandidatesScreen, app: &App, frame: &mut Frame, area: Rect) {
     let t = &app.theme;
     let wide = area.width >= 110;
     let (table_area, chart_area) = if wide {
@@ -59,11 +85,9 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
         .header(Row::new(vec!["", "it", "cand", "kind", "fns", "p_succ", "p_stepacc", "μ"]).style(t.muted().add_modifier(Modifier::BOLD)))
         .row_highlight_style(t.selection())
         .block(pane_block(app, " Candidates (★ adopted) ", true));
-    let mut state = TableState::default();
-    if !app.run.candidates.is_empty() {
-        state.select(Some(app.views.candidate.min(app.run.candidates.len() - 1)));
-    }
-    frame.render_stateful_widget(table, table_area, &mut state);
+    let mut state = s.state.at(table_area);
+    state.select((!app.run.candidates.is_empty()).then(|| s.candidate.min(app.run.candidates.len() - 1)));
+    frame.render_stateful_widget(table, table_area, &mut *state);
 
     let best = app.run.best_mu_per_iteration();
     let block = pane_block(app, " Best μ per iteration ", false);

@@ -8,10 +8,37 @@ use ratatui::widgets::{Block, Borders, Clear, Paragraph};
 use ratatui::Frame;
 
 use crate::tui::app::App;
-use crate::tui::keymap::{Command, Context};
+use crate::tui::keymap::{Command, Context, Key, Keymap};
 use crate::tui::ui::centered;
 
-pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
+#[derive(Default)]
+pub struct HelpOverlay {
+    pub visible: bool,
+    pub scroll: usize,
+}
+
+impl HelpOverlay {
+    /// A key while the overlay is open: it scrolls or closes it, nothing else.
+    pub fn handle(&mut self, key: Key, keymap: &Keymap) {
+        match keymap.lookup(Context::Navigate, key) {
+            Some(Command::Down) => self.scroll += 1,
+            Some(Command::Up) => self.scroll = self.scroll.saturating_sub(1),
+            Some(Command::PageDown) => self.scroll += 10,
+            Some(Command::PageUp) => self.scroll = self.scroll.saturating_sub(10),
+            Some(Command::Quit) | Some(Command::Help) => self.visible = false,
+            _ if keymap.lookup(Context::Input, key) == Some(Command::Cancel) => self.visible = false,
+            _ => {}
+        }
+    }
+
+    pub fn draw(&self, app: &App, frame: &mut Frame, area: Rect) {
+        if self.visible {
+            draw_overlay(self, app, frame, area);
+        }
+    }
+}
+
+fn draw_overlay(o: &HelpOverlay, app: &App, frame: &mut Frame, area: Rect) {
     let t = &app.theme;
     let box_area = centered(area, 76, area.height.saturating_sub(2));
     frame.render_widget(Clear, box_area);
@@ -35,6 +62,6 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
         lines.push(Line::raw(""));
     }
     let h = inner.height as usize;
-    let scroll = app.help_scroll.min(lines.len().saturating_sub(h));
+    let scroll = o.scroll.min(lines.len().saturating_sub(h));
     frame.render_widget(Paragraph::new(lines.into_iter().skip(scroll).take(h).collect::<Vec<_>>()), inner);
 }

@@ -8,7 +8,6 @@
 //! those that differ), Iterations (best μ per iteration) and Usage (model calls, tokens and
 //! cost per phase). At 140 columns and more, Problems and Library share the screen.
 
-use std::cell::RefCell;
 use std::sync::Arc;
 
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -17,13 +16,17 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Cell, Paragraph, Row, Table, TableState, Wrap};
 use ratatui::Frame;
 
-use super::app::App;
-use super::diff::{DiffColors, DiffDocument, DiffPainter};
-use super::keymap::{Command, Context};
-use super::library_text::library_text;
-use super::ui::{clip, hints, pane_block};
+use super::{CommandInfo, Component, Cx, Kept};
 use crate::run::compare::{add_usage, phase_label, usage_cell, Comparison};
 use crate::run::events::PhaseUsage;
+use crate::tui::app::App;
+use crate::tui::diff::{DiffColors, DiffDocument, DiffPainter};
+use crate::tui::highlight::Highlighter;
+use crate::tui::keymap::{Command, Context};
+use crate::tui::library_text::library_text;
+use crate::tui::run_state::RunState;
+use crate::tui::text::{clip, width};
+use crate::tui::ui::{hints, pane_block};
 
 /// The parts of the comparison, in tab order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -68,16 +71,28 @@ pub struct CompareScreen {
     pub only_differences: bool,
     /// A's library against each other run's, by run index (index 0 is A against itself).
     diffs: Vec<Arc<DiffDocument>>,
-    colors: RefCell<Vec<Option<Arc<DiffColors>>>>,
+    /// Syntax colours of each diff, computed in `prepare` when the diff is first shown.
+    colors: Vec<Option<Arc<DiffColors>>>,
+    tables: [Kept<TableState>; 5],
 }
 
 impl CompareScreen {
     pub fn new(comparison: Comparison) -> CompareScreen {
         let base = comparison.runs.first().map(|r| library_text(&r.library)).unwrap_or_default();
         let diffs: Vec<Arc<DiffDocument>> = comparison.runs.iter().map(|r| Arc::new(DiffDocument::new(&base, &library_text(&r.library), 3))).collect();
-        let colors = RefCell::new(vec![None; diffs.len()]);
+        let colors = vec![None; diffs.len()];
         let pair = if comparison.runs.len() > 1 { 1 } else { 0 };
-        CompareScreen { comparison, section: Section::Problems, selected: [0; 5], pair, split: false, only_differences: false, diffs, colors }
+        CompareScreen {
+            comparison,
+            section: Section::Problems,
+            selected: [0; 5],
+            pair,
+            split: false,
+            only_differences: false,
+            diffs,
+            colors,
+            tables: Default::default(),
+        }
     }
 
     /// The problem rows shown (all, or only those that differ).
@@ -96,7 +111,7 @@ impl CompareScreen {
     }
 
     /// Applies a command; false when the screen has no use for it.
-    pub fn handle(&mut self, cmd: Command) -> bool {
+    fn apply(&mut self, cmd: Command) -> bool {
         let i = self.section.index();
         let n = self.rows_in(self.section);
         let last = n.saturating_sub(1);
@@ -132,7 +147,7 @@ impl CompareScreen {
     }
 
     /// The footer's key hints for this screen.
-    pub fn commands(&self) -> Vec<(Context, Command, &'static str)> {
+    fn hints(&self) -> Vec<CommandInfo> {
         let mut items = vec![(Context::Global, Command::NextScreen, "section"), (Context::Compare, Command::OnlyDifferences, "only ≠")];
         items.push((Context::Compare, Command::ToggleSplit, "split"));
         if self.comparison.runs.len() > 2 {
@@ -143,18 +158,7 @@ impl CompareScreen {
         items
     }
 
-    fn diff_colors(&self, i: usize, app: &App) -> Arc<DiffColors> {
-        if let Some(Some(c)) = self.colors.borrow().get(i) {
-            return c.clone();
-        }
-        let c = Arc::new(DiffColors::new(&self.diffs[i], &app.highlighter));
-        if let Some(slot) = self.colors.borrow_mut().get_mut(i) {
-            *slot = Some(c.clone());
-        }
-        c
-    }
-
-    pub fn draw(&self, app: &App, frame: &mut Frame, area: Rect) {
+    fn draw_screen(&self, app: &App, frame: &mut Frame, area: Rect) {
         let t = &app.theme;
         let c = &self.comparison;
         let legend_rows = c.runs.len().min(4) as u16;
@@ -172,8 +176,8 @@ impl CompareScreen {
 
         let env = c.runs.first().map(|r| r.env.as_str()).unwrap_or("");
         let right = format!("≠ {} of {} problems differ ", c.differing_problems(), c.problems.len());
-        let left = clip(&format!(" learnact · compare · {} runs · {env}", c.runs.len()), (area.width as usize).saturating_sub(right.chars().count() + 1));
-        let pad = (area.width as usize).saturating_sub(left.chars().count() + right.chars().count());
+        let left = clip(&format!(" learnact · compare · {} runs · {env}", c.runs.len()), (area.width as usize).saturating_sub(width(&right) + 1));
+        let pad = (area.width as usize).saturating_sub(width(&left) + width(&right));
         let base = t.header();
         let line = Line::from(vec![Span::styled(left, base.add_modifier(Modifier::BOLD)), Span::styled(" ".repeat(pad), base), Span::styled(right, base)]);
         frame.render_widget(Paragraph::new(line).style(base), header);
@@ -226,7 +230,7 @@ impl CompareScreen {
         }
 
         let mut spans = vec![Span::raw(" ")];
-        spans.extend(hints(app, &self.commands()));
+        spans.extend(hints(app, &self.hints()));
         frame.render_widget(Paragraph::new(Line::from(spans)), footer);
     }
 
@@ -287,13 +291,13 @@ impl CompareScreen {
             cells.push(Cell::from(""));
             rows.push(Row::new(cells).style(t.title()));
         }
-        let name_w = shown.iter().map(|p| p.problem.chars().count()).max().unwrap_or(0).clamp(10, 28) as u16;
+        let name_w = shown.iter().map(|p| width(&p.problem)).max().unwrap_or(0).clamp(10, 28) as u16;
         let mut widths = vec![Constraint::Length(name_w)];
         widths.extend(c.runs.iter().map(|_| Constraint::Length(13)));
         // The ≠ column takes the rest, so the runs' columns stay next to the names.
         widths.push(Constraint::Fill(1));
         let table = Table::new(rows, widths).header(self.letters_header(app, "problem", &[""])).block(pane_block(app, title, focused));
-        render_table(app, frame, area, table, self.selection(Section::Problems, n, focused));
+        render_table(app, frame, area, table, self.selection(Section::Problems, n, focused), &self.tables[0]);
     }
 
     fn draw_library(&self, app: &App, frame: &mut Frame, area: Rect, focused: bool) {
@@ -321,8 +325,8 @@ impl CompareScreen {
         }
         let [note_area, diff_area] = Layout::vertical([Constraint::Length(notes.len() as u16), Constraint::Min(0)]).areas(inner);
         frame.render_widget(Paragraph::new(notes), note_area);
-        let colors = self.diff_colors(self.pair, app);
-        let painter = DiffPainter { doc, colors: Some(&colors), theme: t };
+        let colors = self.colors.get(self.pair).and_then(|c| c.as_deref());
+        let painter = DiffPainter { doc, colors, theme: t };
         let h = diff_area.height as usize;
         let total = doc.len(self.split);
         let top = self.selected[Section::Library.index()].min(total.saturating_sub(h));
@@ -349,7 +353,7 @@ impl CompareScreen {
         let mut widths = vec![Constraint::Length(22)];
         widths.extend(c.runs.iter().map(|_| Constraint::Fill(1)));
         let table = Table::new(rows, widths).header(self.letters_header(app, "setting", &[])).block(pane_block(app, title, true));
-        render_table(app, frame, area, table, self.selection(Section::Settings, c.settings.len(), true));
+        render_table(app, frame, area, table, self.selection(Section::Settings, c.settings.len(), true), &self.tables[2]);
     }
 
     fn draw_iterations(&self, app: &App, frame: &mut Frame, area: Rect) {
@@ -377,7 +381,7 @@ impl CompareScreen {
         let mut widths = vec![Constraint::Length(10)];
         widths.extend(c.runs.iter().map(|_| Constraint::Length(20)));
         let table = Table::new(rows, widths).header(self.letters_header(app, "iteration", &[])).block(pane_block(app, title, true));
-        render_table(app, frame, area, table, self.selection(Section::Iterations, c.iterations.len(), true));
+        render_table(app, frame, area, table, self.selection(Section::Iterations, c.iterations.len(), true), &self.tables[3]);
     }
 
     fn draw_usage(&self, app: &App, frame: &mut Frame, area: Rect) {
@@ -409,14 +413,38 @@ impl CompareScreen {
         widths.extend(c.runs.iter().map(|_| Constraint::Fill(1)));
         let n = rows.len();
         let table = Table::new(rows, widths).header(self.letters_header(app, "phase", &[])).block(pane_block(app, title, true));
-        render_table(app, frame, area, table, self.selection(Section::Usage, n, true));
+        render_table(app, frame, area, table, self.selection(Section::Usage, n, true), &self.tables[4]);
     }
 }
 
 /// A table with its selected row highlighted and kept in view (ratatui scrolls to it).
-fn render_table(app: &App, frame: &mut Frame, area: Rect, table: Table, selected: Option<usize>) {
-    let mut state = TableState::default();
+fn render_table(app: &App, frame: &mut Frame, area: Rect, table: Table, selected: Option<usize>, kept: &Kept<TableState>) {
+    let mut state = kept.at(area);
     state.select(selected);
     let style = if selected.is_some() { app.theme.selection() } else { Style::new() };
-    frame.render_stateful_widget(table.row_highlight_style(style), area, &mut state);
+    frame.render_stateful_widget(table.row_highlight_style(style), area, &mut *state);
+}
+
+impl Component for CompareScreen {
+    fn context(&self) -> Context {
+        Context::Compare
+    }
+
+    fn handle(&mut self, cmd: Command, _cx: &mut Cx) -> bool {
+        self.apply(cmd)
+    }
+
+    fn commands(&self) -> Vec<CommandInfo> {
+        self.hints()
+    }
+
+    fn prepare(&mut self, _run: &RunState, highlighter: &Highlighter) {
+        if let (Some(slot @ None), Some(doc)) = (self.colors.get_mut(self.pair), self.diffs.get(self.pair)) {
+            *slot = Some(Arc::new(DiffColors::new(doc, highlighter)));
+        }
+    }
+
+    fn draw(&self, app: &App, frame: &mut Frame, area: Rect) {
+        self.draw_screen(app, frame, area);
+    }
 }

@@ -7,10 +7,36 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Cell, Paragraph, Row, Table, TableState};
 use ratatui::Frame;
 
+use super::{is_nav, step, Component, Cx, Kept};
 use crate::tui::app::App;
+use crate::tui::keymap::{Command, Context};
 use crate::tui::ui::pane_block;
 
-pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
+#[derive(Default)]
+pub struct ResultsScreen {
+    pub selected: usize,
+    state: Kept<TableState>,
+}
+
+impl Component for ResultsScreen {
+    fn context(&self) -> Context {
+        Context::Navigate
+    }
+
+    fn handle(&mut self, cmd: Command, cx: &mut Cx) -> bool {
+        if !is_nav(cmd) {
+            return false;
+        }
+        self.selected = step(self.selected, cx.run.results.as_ref().map(|r| r.problems.len()).unwrap_or(0), cmd);
+        true
+    }
+
+    fn draw(&self, app: &App, frame: &mut Frame, area: Rect) {
+        draw_screen(self, app, frame, area);
+    }
+}
+
+fn draw_screen(s: &ResultsScreen, app: &App, frame: &mut Frame, area: Rect) {
     let t = &app.theme;
     let Some(r) = &app.run.results else {
         let msg = match &app.run.status {
@@ -74,7 +100,7 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
     .header(Row::new(vec!["problem", "success", "progress%", "steps", "valid", "step acc%"]).style(t.muted().add_modifier(Modifier::BOLD)))
     .row_highlight_style(t.selection())
     .block(pane_block(app, format!(" Per problem · {} ", r.model), true));
-    let mut state = TableState::default();
-    state.select(Some(app.views.results.min(r.problems.len().saturating_sub(1))));
-    frame.render_stateful_widget(table, table_area, &mut state);
+    let mut state = s.state.at(table_area);
+    state.select(Some(s.selected.min(r.problems.len().saturating_sub(1))));
+    frame.render_stateful_widget(table, table_area, &mut *state);
 }

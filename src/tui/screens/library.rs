@@ -1,0 +1,333 @@
+//! The Library screen: the version history and the functions of the selected version on the
+//! left; on the right the selected function as highlighted Python (with its description,
+//! notes and usage example as comments) or its diff against an earlier version, unified or
+//! side by side. The diff and the highlighting are computed in `prepare`, keyed by what they
+//! were computed from, so scrolling and redrawing reuse them.
+
+use std::sync::Arc;
+
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::style::Modifier;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{List, ListItem, ListState, Paragraph};
+use ratatui::Frame;
+
+use super::{is_nav, scroll, step, CommandInfo, Component, Cx, Kept, Pane};
+use crate::tui::app::App;
+use crate::tui::diff::{DiffColors, DiffDocument, DiffPainter};
+use crate::tui::highlight::{Highlighter, StyledLine};
+use crate::tui::keymap::{Command, Context};
+use crate::tui::library_text::{action_text, usage_text};
+use crate::tui::run_state::RunState;
+use crate::tui::text::clip;
+use crate::tui::ui::pane_block;
+
+pub const USAGE_ENTRY: &str = "(usage example)";
+
+/// What a library diff was computed from: (viewed version, base version + 1 or 0, entry).
+type DiffKey = (usize, usize, usize);
+type CachedDiff = (DiffKey, Arc<DiffDocument>, Arc<DiffColors>);
+/// Highlighted source and what it is of: (viewed version, entry).
+type CachedSource = ((usize, usize), Arc<Vec<StyledLine>>);
+
+pub struct LibraryScreen {
+    /// Selected library version (index into `RunState::versions`); `None` = newest.
+    pub version: Option<usize>,
+    pub function: usize,
+    pub show_diff: bool,
+    pub split: bool,
+    /// How many versions back the diff base is (1 = previous version).
+    pub base_back: usize,
+    pub scroll: usize,
+    diff: Option<CachedDiff>,
+    source: Option<CachedSource>,
+    versions_list: Kept<ListState>,
+    functions_list: Kept<ListState>,
+}
+
+impl Default for LibraryScreen {
+    fn default() -> Self {
+        LibraryScreen {
+            version: None,
+            function: 0,
+            show_diff: false,
+            split: false,
+            base_back: 1,
+            scroll: 0,
+            diff: None,
+            source: None,
+            versions_list: Kept::default(),
+            functions_list: Kept::default(),
+        }
+    }
+}
+
+impl LibraryScreen {
+    /// The library version being viewed (index), if there is one.
+    pub fn viewed_version(&self, run: &RunState) -> Option<usize> {
+        let n = run.versions.len();
+        if n == 0 {
+            None
+        } else {
+            Some(self.version.unwrap_or(n - 1).min(n - 1))
+        }
+    }
+
+    /// The version the diff compares against.
+    pub fn base_version(&self, run: &RunState) -> Option<usize> {
+        let v = self.viewed_version(run)?;
+        v.checked_sub(self.base_back.max(1))
+    }
+
+    /// Entries of the library list: each function, then the usage example.
+    pub fn entries(&self, run: &RunState) -> Vec<String> {
+        let Some(v) = self.viewed_version(run) else { return Vec::new() };
+        let lib = &run.versions[v].library;
+        let mut names: Vec<String> = lib.actions.iter().map(|a| a.name.clone()).collect();
+        // Functions removed since the base version still get an entry so their deletion shows.
+        if let Some(b) = self.base_version(run) {
+            for a in &run.versions[b].library.actions {
+                if !names.contains(&a.name) {
+                    names.push(a.name.clone());
+                }
+            }
+        }
+        names.push(USAGE_ENTRY.into());
+        names
+    }
+
+    fn diff_key(&self, run: &RunState) -> DiffKey {
+        (self.viewed_version(run).unwrap_or(0), self.base_version(run).map(|b| b + 1).unwrap_or(0), self.function)
+    }
+
+    /// The text of entry `name` in version `i`.
+    fn text_of(run: &RunState, i: usize, name: &str) -> String {
+        let lib = &run.versions[i].library;
+        if name == USAGE_ENTRY {
+            usage_text(lib)
+        } else {
+            lib.get(name).map(action_text).unwrap_or_default()
+        }
+    }
+}
+
+impl Component for LibraryScreen {
+    fn context(&self) -> Context {
+        Context::Library
+    }
+
+    fn handle(&mut self, cmd: Command, cx: &mut Cx) -> bool {
+        let nversions = cx.run.versions.len();
+        match (cmd, *cx.pane) {
+            (c, Pane::Left) if is_nav(c) => {
+                self.function = step(self.function, self.entries(cx.run).len(), c);
+                self.scroll = 0;
+            }
+            (c @ (Command::ScrollUp | Command::ScrollDown), Pane::Right) => self.scroll = scroll(self.scroll, c),
+            (c, Pane::Right) if is_nav(c) => self.scroll = scroll(self.scroll, c),
+            (Command::ToggleDiff, _) => {
+                self.show_diff = !self.show_diff;
+                self.scroll = 0;
+            }
+            (Command::ToggleSplit, _) => {
+                self.split = !self.split;
+                self.show_diff = true;
+            }
+            (Command::PrevVersion | Command::NextVersion, _) if nversions > 0 => {
+                let cur = self.version.unwrap_or(nversions - 1);
+                let next = if cmd == Command::PrevVersion { cur.saturating_sub(1) } else { (cur + 1).min(nversions - 1) };
+                self.version = if next == nversions - 1 { None } else { Some(next) };
+                self.base_back = self.base_back.min(next.max(1));
+                self.scroll = 0;
+            }
+            (Command::OlderBase, _) => {
+                let cur = self.version.unwrap_or(nversions.saturating_sub(1));
+                self.base_back = (self.base_back + 1).min(cur.max(1));
+                self.show_diff = true;
+            }
+            (Command::NewerBase, _) => {
+                self.base_back = self.base_back.saturating_sub(1).max(1);
+                self.show_diff = true;
+            }
+            _ => return false,
+        }
+        true
+    }
+
+    fn commands(&self) -> Vec<CommandInfo> {
+        vec![
+            (Context::Library, Command::ToggleDiff, "diff"),
+            (Context::Library, Command::ToggleSplit, "split"),
+            (Context::Library, Command::PrevVersion, "version"),
+            (Context::Library, Command::OlderBase, "base"),
+        ]
+    }
+
+    fn prepare(&mut self, run: &RunState, highlighter: &Highlighter) {
+        let Some(v) = self.viewed_version(run) else { return };
+        let entries = self.entries(run);
+        let Some(name) = entries.get(self.function.min(entries.len().saturating_sub(1))) else { return };
+        if self.show_diff {
+            let key = self.diff_key(run);
+            if self.diff.as_ref().is_some_and(|(k, _, _)| *k == key) {
+                return;
+            }
+            let old = self.base_version(run).map(|b| Self::text_of(run, b, name)).unwrap_or_default();
+            let doc = Arc::new(DiffDocument::new(&old, &Self::text_of(run, v, name), 3));
+            let colors = Arc::new(DiffColors::new(&doc, highlighter));
+            self.diff = Some((key, doc, colors));
+        } else {
+            let key = (v, self.function);
+            if self.source.as_ref().is_some_and(|(k, _)| *k == key) {
+                return;
+            }
+            let lib = &run.versions[v].library;
+            let text = if name == USAGE_ENTRY {
+                usage_text(lib)
+            } else {
+                match lib.get(name) {
+                    Some(a) => action_text(a),
+                    None => format!("# `{name}` was removed in this version.\n"),
+                }
+            };
+            self.source = Some((key, highlighter.highlight(&text)));
+        }
+    }
+
+    fn draw(&self, app: &App, frame: &mut Frame, area: Rect) {
+        draw_screen(self, app, frame, area);
+    }
+}
+
+/// Below this width a side-by-side diff is unreadable; unified is used instead.
+const SPLIT_MIN_WIDTH: u16 = 100;
+
+fn draw_screen(s: &LibraryScreen, app: &App, frame: &mut Frame, area: Rect) {
+    let t = &app.theme;
+    let left_w = if area.width >= 120 { 36 } else { 26 };
+    let [left, right] = Layout::horizontal([Constraint::Length(left_w), Constraint::Min(20)]).areas(area);
+    app.last_panes.set((left, right));
+    let Some(v) = s.viewed_version(&app.run) else {
+        let msg = "No library adopted yet. Functions appear here when the first candidate is adopted.";
+        frame.render_widget(Paragraph::new(Line::styled(msg, t.muted())).block(pane_block(app, " Library ", true)), area);
+        return;
+    };
+    let nv = app.run.versions.len();
+    let hist_h = (nv as u16 + 2).min(left.height / 2).max(3);
+    let [hist, funcs] = Layout::vertical([Constraint::Length(hist_h), Constraint::Min(3)]).areas(left);
+
+    // Version history, newest last; the viewed one and the diff base are marked.
+    let base = s.base_version(&app.run);
+    let items: Vec<ListItem> = app
+        .run
+        .versions
+        .iter()
+        .enumerate()
+        .map(|(i, ver)| {
+            let mark = if i == v {
+                "▶"
+            } else if Some(i) == base {
+                "◆"
+            } else {
+                " "
+            };
+            let text = format!("{mark} v{} it{} c{} μ {:.2}", ver.version, ver.iteration, ver.candidate, ver.mu);
+            let style = if i == v {
+                t.title()
+            } else if Some(i) == base {
+                t.accent()
+            } else {
+                t.text()
+            };
+            ListItem::new(Line::styled(clip(&text, hist.width.saturating_sub(2) as usize), style))
+        })
+        .collect();
+    let mut hs = s.versions_list.at(hist);
+    hs.select(Some(v));
+    frame.render_stateful_widget(List::new(items).block(pane_block(app, " Versions ", false)), hist, &mut *hs);
+
+    let lib = &app.run.versions[v].library;
+    let entries = s.entries(&app.run);
+    let focused_left = app.pane == Pane::Left;
+    let items: Vec<ListItem> = entries
+        .iter()
+        .map(|name| {
+            let changed = base.map(|b| {
+                let old = app.run.versions[b].library.get(name);
+                let new = lib.get(name);
+                match (old, new) {
+                    (None, Some(_)) => "+",
+                    (Some(_), None) => "−",
+                    (Some(o), Some(n)) if o != n => "~",
+                    _ => " ",
+                }
+            });
+            let mark = if name == USAGE_ENTRY { " " } else { changed.unwrap_or(" ") };
+            let style = match mark {
+                "+" => t.success(),
+                "−" => t.failure(),
+                "~" => t.warning(),
+                _ => t.text(),
+            };
+            ListItem::new(Line::from(vec![Span::styled(format!("{mark} "), style), Span::raw(name.clone())]))
+        })
+        .collect();
+    let mut fs = s.functions_list.at(funcs);
+    fs.select(Some(s.function.min(entries.len().saturating_sub(1))));
+    let list = List::new(items).highlight_style(if focused_left { t.selection() } else { t.selection_unfocused() }).block(pane_block(
+        app,
+        format!(" Functions v{} ", app.run.versions[v].version),
+        focused_left,
+    ));
+    frame.render_stateful_widget(list, funcs, &mut *fs);
+
+    draw_detail(s, app, frame, right, v, &entries);
+}
+
+fn draw_detail(s: &LibraryScreen, app: &App, frame: &mut Frame, area: Rect, v: usize, entries: &[String]) {
+    let t = &app.theme;
+    let focused = app.pane == Pane::Right;
+    let Some(name) = entries.get(s.function.min(entries.len().saturating_sub(1))) else { return };
+    if s.show_diff {
+        let base = s.base_version(&app.run);
+        let base_label = base.map(|b| format!("v{}", app.run.versions[b].version)).unwrap_or_else(|| "nothing".into());
+        let Some((doc, colors)) = s.diff.as_ref().filter(|(k, _, _)| *k == s.diff_key(&app.run)).map(|(_, d, c)| (d.clone(), c.clone())) else { return };
+        let split = s.split && area.width >= SPLIT_MIN_WIDTH;
+        let mode = if split { "side by side" } else { "unified" };
+        let title = format!(" {name}: {base_label} → v{} · {} · {mode} ", app.run.versions[v].version, doc.stat());
+        let block = pane_block(app, title, focused);
+        let inner = block.inner(area);
+        frame.render_widget(block, area);
+        if doc.is_empty() {
+            frame.render_widget(Paragraph::new(Line::styled(format!("No change since {base_label}."), t.muted())), inner);
+            return;
+        }
+        let total = doc.len(split);
+        let h = inner.height as usize;
+        let scroll = s.scroll.min(total.saturating_sub(h));
+        let painter = DiffPainter { doc: &doc, colors: Some(&colors), theme: t };
+        let lines = if split { painter.side_by_side(scroll..scroll + h, inner.width) } else { painter.unified(scroll..scroll + h, inner.width) };
+        frame.render_widget(Paragraph::new(lines), inner);
+        return;
+    }
+    let Some(highlighted) = s.source.as_ref().filter(|(k, _)| *k == (v, s.function)).map(|(_, h)| h.clone()) else { return };
+    let block = pane_block(app, format!(" {name} · v{} ", app.run.versions[v].version), focused);
+    let inner = block.inner(area);
+    frame.render_widget(block, area);
+    let h = inner.height as usize;
+    let total = highlighted.len();
+    let scroll = s.scroll.min(total.saturating_sub(h));
+    let gw = total.max(1).to_string().len();
+    let lines: Vec<Line> = highlighted
+        .iter()
+        .enumerate()
+        .skip(scroll)
+        .take(h)
+        .map(|(i, spans)| {
+            let mut out = vec![Span::styled(format!("{:>gw$} ", i + 1), t.gutter())];
+            out.extend(spans.iter().map(|(s, text)| Span::styled(text.clone(), *s)));
+            Line::from(out)
+        })
+        .collect();
+    frame.render_widget(Paragraph::new(lines).style(t.text().remove_modifier(Modifier::BOLD)), inner);
+}

@@ -1,0 +1,444 @@
+//! The review overlay: the queue of proposals waiting for the person, drawn over the screen
+//! with the failed case each answers, the learner's reason, its kind, its diff against the
+//! current action space (re-diffed after an edit) and its test case, plus the keys to accept,
+//! reject or edit it.
+//!
+//! A decision leaves `App::handle` as an effect: `Effect::Reply` for a review this process's
+//! engine asked about (the runtime then calls [`ReviewOverlay::send`], which answers the
+//! ticket), `Effect::FileDecision` for one decided through a followed run's directory. The
+//! history line is written at once; only the send happens later.
+
+use std::collections::VecDeque;
+use std::sync::Arc;
+
+use crossterm::event::KeyEvent;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::style::Modifier;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Borders, Clear, Paragraph};
+use ratatui::Frame;
+use tokio::sync::oneshot;
+
+use super::Cx;
+use crate::learn::review::ReviewTicket;
+use crate::run::events::{Event, EventRecord, Library, ProposalKind, ReviewDecision, ReviewRequest};
+use crate::tui::app::{App, Effect, Validator};
+use crate::tui::diff::{DiffColors, DiffDocument, DiffPainter};
+use crate::tui::highlight::Highlighter;
+use crate::tui::keymap::{Command, Command as C, Context, Context as X};
+use crate::tui::library_text::{apply_edit, edit_seed, library_text};
+use crate::tui::run_state::{decision_text, review_summary, HistoryKind, RunState};
+use crate::tui::text::wrap;
+use crate::tui::text_input::{InputOutcome, TextInput};
+use crate::tui::ui::hints;
+
+/// Who answers the reviews this UI shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ReviewAccess {
+    /// An engine in this process asks through tickets.
+    #[default]
+    Live,
+    /// A followed run's waiting reviews are shown; this viewer cannot decide.
+    Watch,
+    /// A followed run's waiting reviews are shown and decided through the run directory.
+    Decide,
+}
+
+/// A proposal waiting for the person, with the edit state of the overlay.
+pub struct PendingReview {
+    pub review: u64,
+    pub request: ReviewRequest,
+    reply: Option<oneshot::Sender<ReviewDecision>>,
+    /// A validated edit; accepting sends it as `Edit { text }`.
+    pub edited: Option<String>,
+    /// The text of an edit that failed validation (seeds the next edit) and why it failed.
+    pub rejected_edit: Option<(String, String)>,
+    /// Current action space versus the proposal (or the edited proposal).
+    pub diff: DiffDocument,
+    /// The diff's syntax colours, computed in `prepare` (not while drawing).
+    colors: Option<Arc<DiffColors>>,
+}
+
+impl PendingReview {
+    fn new(review: u64, request: ReviewRequest, reply: Option<oneshot::Sender<ReviewDecision>>) -> PendingReview {
+        let diff = DiffDocument::new(&library_text(&request.current), &library_text(&request.proposed), 3);
+        let rejected_edit = request.edit_error.clone().map(|e| (String::new(), e));
+        PendingReview { review, request, reply, edited: None, rejected_edit, diff, colors: None }
+    }
+
+    fn set_edit(&mut self, text: String) {
+        let lib: Library = apply_edit(&self.request, &text);
+        self.diff = DiffDocument::new(&library_text(&self.request.current), &library_text(&lib), 3);
+        self.colors = None;
+        self.edited = Some(text);
+        self.rejected_edit = None;
+    }
+
+    fn undo_edit(&mut self) {
+        self.edited = None;
+        self.diff = DiffDocument::new(&library_text(&self.request.current), &library_text(&self.request.proposed), 3);
+        self.colors = None;
+    }
+}
+
+pub struct ReviewOverlay {
+    pub queue: VecDeque<PendingReview>,
+    pub visible: bool,
+    pub scroll: usize,
+    pub split: bool,
+    /// The inline editor of a Plan note.
+    pub note_input: Option<TextInput>,
+    pub access: ReviewAccess,
+    pub validate: Validator,
+    /// Live decisions returned as `Effect::Reply`, until the runtime sends them: the ticket's
+    /// channel and the history line to amend if the run had stopped.
+    replies: Vec<(u64, oneshot::Sender<ReviewDecision>, usize)>,
+    /// Reviews decided here and sent through the run directory, until the run takes them.
+    sent: Vec<PendingReview>,
+    /// The text of the last edit sent from here, to start from if the run refuses it.
+    last_sent_edit: Option<String>,
+}
+
+impl ReviewOverlay {
+    pub fn new(validate: Validator) -> ReviewOverlay {
+        ReviewOverlay {
+            queue: VecDeque::new(),
+            visible: true,
+            scroll: 0,
+            split: false,
+            note_input: None,
+            access: ReviewAccess::Live,
+            validate,
+            replies: Vec::new(),
+            sent: Vec::new(),
+            last_sent_edit: None,
+        }
+    }
+
+    /// The review shown (front of the queue) when the overlay is visible.
+    pub fn active(&self) -> Option<&PendingReview> {
+        if self.visible {
+            self.queue.front()
+        } else {
+            None
+        }
+    }
+
+    fn enqueue(&mut self, r: PendingReview) {
+        if self.queue.is_empty() {
+            self.scroll = 0;
+        }
+        self.queue.push_back(r);
+        self.visible = true;
+    }
+
+    /// A ticket from this process's engine.
+    pub fn push_ticket(&mut self, ticket: ReviewTicket) {
+        let ReviewTicket { review, request, reply } = ticket;
+        self.enqueue(PendingReview::new(review, request, Some(reply)));
+    }
+
+    /// The engine's channel closed: tickets that can no longer be answered are dropped with it.
+    pub fn engine_closed(&mut self) {
+        self.queue.retain(|r| r.reply.as_ref().is_some_and(|s| !s.is_closed()));
+    }
+
+    /// Answer a ticket (`Effect::Reply`); a run that had stopped is noted in its history line.
+    pub fn send(&mut self, review: u64, decision: ReviewDecision, run: &mut RunState) {
+        let Some(pos) = self.replies.iter().position(|(r, _, _)| *r == review) else { return };
+        let (_, tx, line) = self.replies.remove(pos);
+        if tx.send(decision).is_err() {
+            if let Some(h) = run.history.get_mut(line) {
+                h.text.push_str(" — the run had already stopped");
+            }
+        }
+    }
+
+    /// Syntax colours for the review on show.
+    pub fn prepare(&mut self, highlighter: &Highlighter) {
+        if let Some(r) = self.queue.front_mut().filter(|r| r.colors.is_none() && !r.diff.is_empty()) {
+            r.colors = Some(Arc::new(DiffColors::new(&r.diff, highlighter)));
+        }
+    }
+
+    /// Keys for the inline note editor, which takes every key while open.
+    pub fn capture_key(&mut self, key: &KeyEvent, cx: &mut Cx) -> bool {
+        let Some(input) = &mut self.note_input else { return false };
+        match input.handle(key, cx.keymap) {
+            InputOutcome::Confirmed => {
+                let text = self.note_input.take().map(|i| i.text).unwrap_or_default();
+                if let Some(review) = self.queue.front().map(|r| r.review) {
+                    self.editor_done(review, Ok(text), cx);
+                }
+            }
+            InputOutcome::Cancelled => self.note_input = None,
+            _ => {}
+        }
+        true
+    }
+
+    pub fn handle(&mut self, cmd: Command, cx: &mut Cx) {
+        let Some(front) = self.queue.front_mut() else { return };
+        let deciding = matches!(cmd, Command::Accept | Command::Reject | Command::Edit | Command::EditNote);
+        if deciding && front.reply.is_none() && self.access != ReviewAccess::Decide {
+            *cx.status = Some("read-only: attach with `learnact show --follow DIR --review` to decide".into());
+            return;
+        }
+        match cmd {
+            Command::Accept => {
+                let decision = match &front.edited {
+                    Some(text) => ReviewDecision::Edit { text: text.clone() },
+                    None => ReviewDecision::Accept,
+                };
+                self.decide(decision, cx);
+            }
+            Command::Reject => self.decide(ReviewDecision::Reject, cx),
+            Command::Edit => {
+                let seed = front
+                    .edited
+                    .clone()
+                    .or_else(|| front.rejected_edit.as_ref().map(|(t, _)| t.clone()).filter(|t| !t.is_empty()))
+                    .unwrap_or_else(|| edit_seed(&front.request));
+                cx.effects.push(Effect::OpenEditor { review: front.review, seed });
+            }
+            Command::EditNote => {
+                if front.request.kind == ProposalKind::Plan {
+                    let seed = front.edited.clone().unwrap_or_else(|| edit_seed(&front.request));
+                    self.note_input = Some(TextInput::new(seed.trim()));
+                } else {
+                    *cx.status =
+                        Some(format!("inline edit is for Plan notes; press {} to edit code in your editor", cx.keymap.hint(Context::Review, Command::Edit)));
+                }
+            }
+            Command::UndoEdit => front.undo_edit(),
+            Command::NextReview => {
+                if let Some(r) = self.queue.pop_front() {
+                    self.queue.push_back(r);
+                }
+                self.scroll = 0;
+            }
+            Command::ToggleSplit => self.split = !self.split,
+            Command::Hide => self.visible = false,
+            Command::ScrollDown => self.scroll += 1,
+            Command::ScrollUp => self.scroll = self.scroll.saturating_sub(1),
+            Command::PageDown => self.scroll += 10,
+            Command::PageUp => self.scroll = self.scroll.saturating_sub(10),
+            _ => {}
+        }
+    }
+
+    /// Decide the front review: record it in the history and return the decision as an effect.
+    fn decide(&mut self, decision: ReviewDecision, cx: &mut Cx) {
+        let Some(mut r) = self.queue.pop_front() else { return };
+        let summary = review_summary(&r.request);
+        let stat = r.diff.stat();
+        cx.run.decided_here.insert(r.review);
+        let time = cx.now_ms.max(cx.run.last_event_ms);
+        self.scroll = 0;
+        cx.run.push_history(time, HistoryKind::Decision, format!("{} {summary} ({stat}) (you)", decision_text(&decision)));
+        match r.reply.take() {
+            Some(tx) => {
+                self.replies.push((r.review, tx, cx.run.history.len() - 1));
+                *cx.status = Some(format!("{} review #{}", decision_text(&decision), r.review));
+                cx.effects.push(Effect::Reply { review: r.review, decision });
+            }
+            None => {
+                // From another terminal: the run takes it from its directory; until it does,
+                // the review is kept in case the decision cannot be filed.
+                if let ReviewDecision::Edit { text } = &decision {
+                    self.last_sent_edit = Some(text.clone());
+                }
+                *cx.status = Some(format!("{} review #{}: sent to the run", decision_text(&decision), r.review));
+                cx.effects.push(Effect::FileDecision { review: r.review, decision });
+                self.sent.push(r);
+            }
+        }
+    }
+
+    /// Keeps the queue of a followed run's reviews in step with its log, and drops any review
+    /// (live or followed) once the log says someone decided it.
+    pub fn track(&mut self, record: &EventRecord, cx: &mut Cx) {
+        match &record.event {
+            Event::ReviewRequested { review, request } if self.access != ReviewAccess::Live => {
+                let known = self.queue.iter().chain(&self.sent).any(|r| r.review == *review);
+                let decided = cx.run.reviews.iter().any(|r| r.review == *review && r.decision.is_some());
+                if known || decided {
+                    return;
+                }
+                let mut pending = PendingReview::new(*review, request.clone(), None);
+                if let (Some(why), Some(text)) = (&request.edit_error, self.last_sent_edit.take()) {
+                    pending.rejected_edit = Some((text, why.clone()));
+                }
+                self.enqueue(pending);
+            }
+            Event::ReviewDecided { review, decision, reviewer } => {
+                // This run's own UI answered, but a decision from another terminal had been
+                // filed first: that one counts, and the history must say so.
+                if self.access == ReviewAccess::Live && reviewer != "tui" && cx.run.decided_here.remove(review) {
+                    let time = cx.now_ms.max(cx.run.last_event_ms);
+                    let text = format!("review #{review}: {reviewer} had decided first ({}); your decision was not used", decision_text(decision));
+                    cx.run.push_history(time, HistoryKind::Decision, text.clone());
+                    *cx.status = Some(text);
+                }
+                self.sent.retain(|r| r.review != *review);
+                if let Some(pos) = self.queue.iter().position(|r| r.review == *review) {
+                    self.queue.remove(pos);
+                    if pos == 0 {
+                        self.scroll = 0;
+                    }
+                    *cx.status = Some(format!("review #{review} was decided by {reviewer}: {}", decision_text(decision)));
+                }
+            }
+            _ => {}
+        }
+    }
+
+    /// What became of a decision filed in the run directory.
+    pub fn decision_filed(&mut self, review: u64, outcome: Result<Option<String>, String>, cx: &mut Cx) {
+        match outcome {
+            Ok(None) => {}
+            Ok(Some(first)) => {
+                // Theirs counts; the log's decision event will say so in the history.
+                cx.run.decided_here.remove(&review);
+                self.sent.retain(|r| r.review != review);
+                *cx.status = Some(format!("review #{review} had already been decided by {first}; your decision was not used"));
+            }
+            Err(e) => {
+                cx.run.decided_here.remove(&review);
+                if let Some(pos) = self.sent.iter().position(|r| r.review == review) {
+                    let r = self.sent.remove(pos);
+                    self.queue.push_front(r);
+                    self.visible = true;
+                }
+                *cx.status = Some(format!("the decision could not be sent: {e}"));
+            }
+        }
+    }
+
+    /// The external editor (or the note field) returned: check the text and re-diff.
+    pub fn editor_done(&mut self, review: u64, result: Result<String, String>, cx: &mut Cx) {
+        let Some(r) = self.queue.iter_mut().find(|r| r.review == review) else { return };
+        match result {
+            Err(e) => *cx.status = Some(format!("editor: {e}")),
+            Ok(text) => {
+                let trimmed = text.trim_end().to_string() + if r.request.kind == ProposalKind::Plan { "" } else { "\n" };
+                if trimmed.trim().is_empty() {
+                    *cx.status = Some("the edit was empty; the proposal is unchanged".into());
+                    return;
+                }
+                match (self.validate)(&r.request, &trimmed) {
+                    Ok(()) => {
+                        r.set_edit(trimmed);
+                        let (accept, undo) = (cx.keymap.hint(Context::Review, Command::Accept), cx.keymap.hint(Context::Review, Command::UndoEdit));
+                        *cx.status = Some(format!("edit checked: press {accept} to accept it, {undo} to go back to the proposal"));
+                    }
+                    Err(reason) => r.rejected_edit = Some((trimmed, reason)),
+                }
+                self.scroll = 0;
+            }
+        }
+    }
+
+    pub fn draw(&self, app: &App, frame: &mut Frame, area: Rect) {
+        draw_overlay(self, app, frame, area);
+    }
+}
+
+fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
+    let t = &app.theme;
+    let Some(r) = o.active() else { return };
+    frame.render_widget(Clear, area);
+    let title = format!(" Review {} of {} · {} ", 1, o.queue.len(), review_summary(&r.request));
+    let block = Block::default().borders(Borders::ALL).border_style(t.overlay_border()).title(Line::styled(title, t.overlay_border()));
+    let inner = block.inner(area);
+    frame.render_widget(block, area);
+    let input_h = if o.note_input.is_some() { 1 } else { 0 };
+    let [body, input_area, keys] = Layout::vertical([Constraint::Min(3), Constraint::Length(input_h), Constraint::Length(1)]).areas(inner);
+    let width = body.width as usize;
+
+    let mut lines: Vec<Line> = Vec::new();
+    let kind = match r.request.kind {
+        ProposalKind::Update => "Update: rewrites or adds functions",
+        ProposalKind::Plan => "Plan: adds a note to a function's description",
+        ProposalKind::Creation => "Creation: a new set of functions",
+        ProposalKind::Incumbent => "Incumbent",
+        ProposalKind::Forked => "Forked: the library given to `learnact fork`",
+    };
+    lines.push(Line::from(vec![Span::styled("Kind    ", t.muted()), Span::styled(kind.to_string(), t.title())]));
+    if let Some(reason) = &r.request.reason {
+        for (k, l) in wrap(reason, width.saturating_sub(8)).into_iter().enumerate() {
+            let label = if k == 0 { "Reason  " } else { "        " };
+            lines.push(Line::from(vec![Span::styled(label, t.muted()), Span::styled(l, t.text())]));
+        }
+    }
+    if r.edited.is_some() {
+        let undo = app.keymap.hint(X::Review, C::UndoEdit);
+        lines.push(Line::styled(
+            format!("✎ Edited and checked: the diff shows your version; accept sends it ({undo} drops the edit)."),
+            t.info().add_modifier(Modifier::BOLD),
+        ));
+    }
+    if let Some((_, why)) = &r.rejected_edit {
+        let key = |c| app.keymap.hint(X::Review, c);
+        let (edit, accept, reject) = (key(C::Edit), key(C::Accept), key(C::Reject));
+        for l in wrap(&format!("✘ Edit refused: {why} Press {edit} to edit again, {accept} to accept the original, {reject} to reject."), width) {
+            lines.push(Line::styled(l, t.failure().add_modifier(Modifier::BOLD)));
+        }
+    }
+    lines.push(Line::raw(""));
+    let what = if r.request.kind == ProposalKind::Plan { "note" } else { "code" };
+    lines.push(Line::styled(format!("── Proposal vs current action space ({}, {what})", r.diff.stat()), t.accent().add_modifier(Modifier::BOLD)));
+    if r.diff.is_empty() {
+        lines.push(Line::styled("  (no change)", t.muted()));
+    } else {
+        let painter = DiffPainter { doc: &r.diff, colors: r.colors.as_deref(), theme: t };
+        let split = o.split && width >= 100;
+        let n = r.diff.len(split);
+        lines.extend(if split { painter.side_by_side(0..n, body.width) } else { painter.unified(0..n, body.width) });
+    }
+    let mut section = |label: &str, text: &Option<String>| {
+        if let Some(text) = text.as_ref().filter(|s| !s.trim().is_empty()) {
+            lines.push(Line::raw(""));
+            lines.push(Line::styled(format!("── {label}"), t.accent().add_modifier(Modifier::BOLD)));
+            for l in wrap(text, width.saturating_sub(2)) {
+                lines.push(Line::from(vec![Span::raw("  "), Span::styled(l, t.text())]));
+            }
+        }
+    };
+    section("Failed case", &r.request.failed_case);
+    section("Test case", &r.request.test_case);
+    let h = body.height as usize;
+    let scroll = o.scroll.min(lines.len().saturating_sub(h));
+    let more = lines.len() > scroll + h;
+    let visible: Vec<Line> = lines.into_iter().skip(scroll).take(h).collect();
+    frame.render_widget(Paragraph::new(visible), body);
+    if more && body.height > 0 {
+        let mark = Rect { x: body.right().saturating_sub(8), y: body.bottom() - 1, width: 8.min(body.width), height: 1 };
+        frame.render_widget(Paragraph::new(Line::styled(" ↓ more ", t.muted().add_modifier(Modifier::REVERSED))), mark);
+    }
+    if let Some(note) = &o.note_input {
+        let line = Line::from(vec![Span::styled("note> ", t.accent()), Span::raw(note.text.clone()), Span::styled("▏", t.accent())]);
+        frame.render_widget(Paragraph::new(line), input_area);
+    }
+    // The overlay covers the footer, so its messages (a refused or late decision, a decision
+    // taken elsewhere) are shown here instead of the keys until the next key.
+    if let Some(msg) = &app.status {
+        frame.render_widget(Paragraph::new(Line::styled(msg.clone(), t.info())), keys);
+        return;
+    }
+    let watching = o.access == ReviewAccess::Watch;
+    let mut items = if watching { vec![] } else { vec![(X::Review, C::Accept, "accept"), (X::Review, C::Reject, "reject"), (X::Review, C::Edit, "edit")] };
+    if r.request.kind == ProposalKind::Plan && !watching {
+        items.push((X::Review, C::EditNote, "note"));
+    }
+    if o.queue.len() > 1 {
+        items.push((X::Review, C::NextReview, "next"));
+    }
+    items.push((X::Review, C::ScrollDown, "scroll"));
+    items.push((X::Review, C::Hide, "hide"));
+    let mut line = hints(app, &items);
+    if watching {
+        line.insert(0, Span::styled("read-only: decided from a terminal attached with --review · ", t.muted()));
+    }
+    frame.render_widget(Paragraph::new(Line::from(line)), keys);
+}
