@@ -126,6 +126,53 @@ fn snapshot_episodes_live_streaming() {
     snap("episodes_live", &app);
 }
 
+/// Wide characters (CJK, emoji) in a goal, an observation and a streaming reply: text is
+/// wrapped by display width, so all of it shows inside its pane, and no cell is overdrawn.
+#[test]
+fn snapshot_wide_text() {
+    use crate::run::events::{Event, EventRecord};
+    let mut events = sample::live_events();
+    for r in events.iter_mut() {
+        match &mut r.event {
+            Event::EpisodeStarted { episode: 100, goal, .. } => *goal = "把冷却过的苹果放进橱柜 🍎 (put a cool apple in the cabinet)".into(),
+            Event::EpisodeStep { episode: 100, observation, .. } => {
+                *observation = "你从台面1上拿起了苹果1。冷蔵庫1は閉まっています。🧊 The fridge 1 is closed, end of observation.".into()
+            }
+            _ => {}
+        }
+    }
+    let call = events.iter().rev().find_map(|r| if let Event::ModelCallStarted { call, .. } = r.event { Some(call) } else { None }).unwrap();
+    let time_ms = events.last().unwrap().time_ms;
+    events
+        .push(EventRecord { seq: 0, time_ms, event: Event::ModelToken { call, text: "(fridge 1) 👍 然后把它放进橱柜里，任务完成。".into() } });
+    let mut app = app_with(events);
+    app.live = true;
+    app.handle(key('f'));
+    for (w, h) in SIZES {
+        let text = screen_text(&app, w, h);
+        assert_rows_fit(&text, w);
+        assert!(text.contains("observation.") && text.contains("任务完成"), "{text}");
+    }
+    snap("wide_text_episodes", &app);
+    app.handle(key('4'));
+    app.handle(key('G'));
+    app.handle(key('l'));
+    for (w, h) in SIZES {
+        assert_rows_fit(&screen_text(&app, w, h), w);
+    }
+    snap("wide_text_model_log", &app);
+}
+
+/// Every row of a `TestBackend` dump is exactly `w` columns between its quotes, and the cells
+/// hidden behind a wide character are blank (nothing was drawn over half of one).
+fn assert_rows_fit(text: &str, w: u16) {
+    for row in text.lines() {
+        let (cells, hidden) = row.split_once(" Hidden by multi-width symbols: ").unwrap_or((row, "[]"));
+        assert_eq!(super::text::width(cells), w as usize + 2, "{row}");
+        assert!(hidden.replace("\" \")", "").chars().all(|c| "[](), 0123456789".contains(c)), "{row}");
+    }
+}
+
 #[test]
 fn snapshot_library_source() {
     let mut app = finished_app();
