@@ -51,7 +51,7 @@ pub enum Effect {
         seed: String,
     },
     Launch(RunChoice),
-    /// Answer the engine's ticket for a review (call [`App::send_reply`]).
+    /// Answer the engine's ticket for a review (perform it with [`App::send_reply`](crate::tui::app::App::send_reply)).
     Reply {
         review: u64,
         decision: ReviewDecision,

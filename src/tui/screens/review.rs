@@ -4,9 +4,10 @@
 //! reject or edit it.
 //!
 //! A decision leaves `App::handle` as an effect: `Effect::Reply` for a review this process's
-//! engine asked about (the runtime then calls [`ReviewOverlay::send`], which answers the
-//! ticket), `Effect::FileDecision` for one decided through a followed run's directory. The
-//! history line is written at once; only the send happens later.
+//! engine asked about (the runtime performs it with `App::send_reply`, which answers the
+//! ticket through [`ReviewOverlay::send`]), `Effect::FileDecision` for one decided through a
+//! followed run's directory. The history line is written at once; only the send happens
+//! later, so tests can assert on the decision without a channel.
 
 use std::collections::VecDeque;
 use std::sync::Arc;
