@@ -12,6 +12,7 @@ use super::{is_nav, scroll, step, CommandInfo, Component, Cx, Kept, Pane};
 use crate::llm::types::{Role, UsageSource};
 use crate::run::events::ModelRole;
 use crate::tui::app::App;
+use crate::tui::highlight::Highlighter;
 use crate::tui::keymap::{Command, Context};
 use crate::tui::run_state::{CallStatus, RunState};
 use crate::tui::text::wrap;
@@ -25,7 +26,18 @@ pub struct ModelLogScreen {
     pub search: Option<String>,
     /// The search field while it is being typed in (shown in the footer).
     pub search_input: Option<TextInput>,
+    /// Which calls match the search, computed in `prepare`: lowercasing every prompt of the
+    /// run on each frame would cost more than the frame.
+    hits: Hits,
     table: Kept<TableState>,
+}
+
+/// The search's matches: the query, and per call whether it matches and the status it had
+/// when checked (a streaming call is checked again as its reply grows, and once it ends).
+#[derive(Default)]
+struct Hits {
+    query: Option<String>,
+    calls: Vec<(bool, CallStatus)>,
 }
 
 impl ModelLogScreen {
@@ -97,6 +109,21 @@ impl Component for ModelLogScreen {
         vec![(Context::ModelLog, Command::Search, "search"), (Context::ModelLog, Command::NextMatch, "next")]
     }
 
+    fn prepare(&mut self, run: &RunState, _highlighter: &Highlighter) {
+        if self.hits.query != self.search {
+            self.hits = Hits { query: self.search.clone(), calls: Vec::new() };
+        }
+        let Some(q) = self.search.as_deref() else { return };
+        self.hits.calls.truncate(run.calls.len());
+        for (i, c) in run.calls.iter().enumerate() {
+            match self.hits.calls.get(i) {
+                Some((_, status)) if *status == c.status && c.status != CallStatus::Streaming => {}
+                Some(_) => self.hits.calls[i] = (self.call_matches(run, i, q), c.status),
+                None => self.hits.calls.push((self.call_matches(run, i, q), c.status)),
+            }
+        }
+    }
+
     fn draw(&self, app: &App, frame: &mut Frame, area: Rect) {
         draw_screen(self, app, frame, area);
     }
@@ -125,7 +152,7 @@ fn draw_screen(s: &ModelLogScreen, app: &App, frame: &mut Frame, area: Rect) {
                 CallStatus::Done => Span::styled("✓", t.success()),
                 CallStatus::Failed => Span::styled("✗", t.failure()),
             };
-            let hit = query.is_some_and(|q| s.call_matches(&app.run, i, q));
+            let hit = query.is_some() && s.hits.calls.get(i).is_some_and(|(hit, _)| *hit);
             let style = if hit { t.search_match() } else { Style::new() };
             let mut cells = vec![Cell::from(format!("{:>4}", c.id)), Cell::from(status), Cell::from(role), Cell::from(c.purpose.clone())];
             if left_w >= 50 {
@@ -249,4 +276,36 @@ fn draw_detail(s: &ModelLogScreen, app: &App, frame: &mut Frame, area: Rect) {
     let scroll = s.scroll.min(lines.len().saturating_sub(h));
     let visible: Vec<Line> = lines.into_iter().skip(scroll).take(h).collect();
     frame.render_widget(Paragraph::new(visible), inner);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::run::events::{Event, EventRecord};
+    use crate::tui::color::ColorLevel;
+    use crate::tui::sample;
+
+    #[test]
+    fn search_hits_follow_the_query_and_a_streaming_reply() {
+        let mut run = RunState::default();
+        for r in sample::live_events() {
+            run.apply(&r);
+        }
+        let hl = Highlighter::new("ansi", ColorLevel::None, None);
+        let mut screen = ModelLogScreen { search: Some("cabinet".into()), ..Default::default() };
+        screen.prepare(&run, &hl);
+        let expected: Vec<bool> = (0..run.calls.len()).map(|i| screen.call_matches(&run, i, "cabinet")).collect();
+        assert_eq!(screen.hits.calls.iter().map(|(hit, _)| *hit).collect::<Vec<_>>(), expected);
+        assert!(expected.contains(&true) && expected.contains(&false), "{expected:?}");
+
+        screen.search = Some("zebra".into());
+        screen.prepare(&run, &hl);
+        assert!(screen.hits.calls.iter().all(|(hit, _)| !hit));
+        let last = run.calls.last().unwrap();
+        assert_eq!(last.status, CallStatus::Streaming);
+        let event = Event::ModelToken { call: last.id, text: " a zebra".into() };
+        run.apply(&EventRecord { seq: 0, time_ms: run.last_event_ms, event });
+        screen.prepare(&run, &hl);
+        assert_eq!(screen.hits.calls.last().map(|(hit, _)| *hit), Some(true));
+    }
 }
