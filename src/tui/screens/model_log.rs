@@ -1,0 +1,311 @@
+//! The Model log screen: every model call of the run (role, purpose, tokens, status) and the
+//! selected call's full prompt and reply; `/` searches all of them and highlights the matches.
+
+use crossterm::event::KeyEvent;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::style::{Modifier, Style};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Cell, Paragraph, Row, Table, TableState};
+use ratatui::Frame;
+
+use super::{is_nav, scroll, step, CommandInfo, Component, Cx, Kept, Pane};
+use crate::llm::types::{Role, UsageSource};
+use crate::run::events::ModelRole;
+use crate::tui::app::App;
+use crate::tui::highlight::Highlighter;
+use crate::tui::keymap::{Command, Context};
+use crate::tui::run_state::{CallStatus, RunState};
+use crate::tui::text::wrap;
+use crate::tui::text_input::{InputOutcome, TextInput};
+use crate::tui::ui::{human_count, pane_block};
+
+#[derive(Default)]
+pub struct ModelLogScreen {
+    pub call: usize,
+    pub scroll: usize,
+    pub search: Option<String>,
+    /// The search field while it is being typed in (shown in the footer).
+    pub search_input: Option<TextInput>,
+    /// Which calls match the search, computed in `prepare`: lowercasing every prompt of the
+    /// run on each frame would cost more than the frame.
+    hits: Hits,
+    table: Kept<TableState>,
+}
+
+/// The search's matches: the query, and per call whether it matches and the status it had
+/// when checked (a streaming call is checked again as its reply grows, and once it ends).
+#[derive(Default)]
+struct Hits {
+    query: Option<String>,
+    calls: Vec<(bool, CallStatus)>,
+}
+
+impl ModelLogScreen {
+    /// Whether a model call matches the search (case-insensitive, prompt or reply).
+    pub fn call_matches(&self, run: &RunState, i: usize, query: &str) -> bool {
+        let q = query.to_lowercase();
+        let Some(c) = run.calls.get(i) else { return false };
+        c.reply.to_lowercase().contains(&q) || c.purpose.to_lowercase().contains(&q) || c.messages.iter().any(|m| m.content.to_lowercase().contains(&q))
+    }
+
+    /// Move the selection to the next (`dir` 1) or previous (-1) matching call; `inclusive`
+    /// accepts the current one.
+    fn jump_to_match(&mut self, cx: &mut Cx, dir: i64, inclusive: bool) {
+        let Some(q) = self.search.clone() else { return };
+        let n = cx.run.calls.len();
+        if n == 0 {
+            return;
+        }
+        let start = self.call as i64;
+        for k in 0..n as i64 {
+            let off = if inclusive { k } else { k + 1 };
+            let i = (start + dir * off).rem_euclid(n as i64) as usize;
+            if self.call_matches(cx.run, i, &q) {
+                self.call = i;
+                self.scroll = 0;
+                return;
+            }
+        }
+        *cx.status = Some(format!("no model call contains “{q}”"));
+    }
+}
+
+impl Component for ModelLogScreen {
+    fn context(&self) -> Context {
+        Context::ModelLog
+    }
+
+    fn capture_key(&mut self, key: &KeyEvent, cx: &mut Cx) -> bool {
+        let Some(input) = &mut self.search_input else { return false };
+        match input.handle(key, cx.keymap) {
+            InputOutcome::Confirmed => {
+                let q = self.search_input.take().map(|i| i.text).unwrap_or_default();
+                self.search = if q.trim().is_empty() { None } else { Some(q) };
+                self.jump_to_match(cx, 1, true);
+            }
+            InputOutcome::Cancelled => self.search_input = None,
+            _ => {}
+        }
+        true
+    }
+
+    fn handle(&mut self, cmd: Command, cx: &mut Cx) -> bool {
+        match (cmd, *cx.pane) {
+            (Command::Search, _) => self.search_input = Some(TextInput::new(self.search.as_deref().unwrap_or(""))),
+            (Command::NextMatch, _) => self.jump_to_match(cx, 1, false),
+            (Command::PrevMatch, _) => self.jump_to_match(cx, -1, false),
+            (Command::ClearSearch, _) => self.search = None,
+            (c, Pane::Left) if is_nav(c) => {
+                self.call = step(self.call, cx.run.calls.len(), c);
+                self.scroll = 0;
+            }
+            (c, Pane::Right) if is_nav(c) => self.scroll = scroll(self.scroll, c),
+            _ => return false,
+        }
+        true
+    }
+
+    fn commands(&self) -> Vec<CommandInfo> {
+        vec![(Context::ModelLog, Command::Search, "search"), (Context::ModelLog, Command::NextMatch, "next")]
+    }
+
+    fn prepare(&mut self, run: &RunState, _highlighter: &Highlighter) {
+        if self.hits.query != self.search {
+            self.hits = Hits { query: self.search.clone(), calls: Vec::new() };
+        }
+        let Some(q) = self.search.as_deref() else { return };
+        self.hits.calls.truncate(run.calls.len());
+        for (i, c) in run.calls.iter().enumerate() {
+            match self.hits.calls.get(i) {
+                Some((_, status)) if *status == c.status && c.status != CallStatus::Streaming => {}
+                Some(_) => self.hits.calls[i] = (self.call_matches(run, i, q), c.status),
+                None => self.hits.calls.push((self.call_matches(run, i, q), c.status)),
+            }
+        }
+    }
+
+    fn draw(&self, app: &App, frame: &mut Frame, area: Rect) {
+        draw_screen(self, app, frame, area);
+    }
+}
+
+fn draw_screen(s: &ModelLogScreen, app: &App, frame: &mut Frame, area: Rect) {
+    let t = &app.theme;
+    let left_w = if area.width >= 120 { 50 } else { 34 };
+    let [left, right] = Layout::horizontal([Constraint::Length(left_w), Constraint::Min(20)]).areas(area);
+    app.last_panes.set((left, right));
+    let query = s.search.as_deref();
+    let rows: Vec<Row> = app
+        .run
+        .calls
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            let role = match c.role {
+                ModelRole::Agent => "agent",
+                ModelRole::Learner => "learn",
+            };
+            let status = match c.status {
+                CallStatus::Streaming => Span::styled("…", t.running()),
+                CallStatus::Done if c.cached => Span::styled("⟲", t.muted()),
+                CallStatus::Done if c.finish_reason.as_deref() == Some("length") => Span::styled("✂", t.warning()),
+                CallStatus::Done => Span::styled("✓", t.success()),
+                CallStatus::Failed => Span::styled("✗", t.failure()),
+            };
+            let hit = query.is_some() && s.hits.calls.get(i).is_some_and(|(hit, _)| *hit);
+            let style = if hit { t.search_match() } else { Style::new() };
+            let mut cells = vec![Cell::from(format!("{:>4}", c.id)), Cell::from(status), Cell::from(role), Cell::from(c.purpose.clone())];
+            if left_w >= 50 {
+                // `~`: counted here, not reported by the server.
+                let mark = if c.usage_source.is_reported() { "" } else { "~" };
+                cells.push(Cell::from(format!("{:>6}", format!("{mark}{}", human_count(c.prompt_tokens + c.completion_tokens)))));
+            }
+            Row::new(cells).style(style)
+        })
+        .collect();
+    let focused = app.pane == Pane::Left;
+    let mut widths = vec![Constraint::Length(4), Constraint::Length(1), Constraint::Length(5), Constraint::Min(8)];
+    let mut header = vec!["call", "", "role", "purpose"];
+    if left_w >= 50 {
+        widths.push(Constraint::Length(6));
+        header.push("tokens");
+    }
+    let title = match query {
+        Some(q) => format!(" Model calls ({}) · /{q} ", app.run.calls.len()),
+        None => format!(" Model calls ({}) ", app.run.calls.len()),
+    };
+    let table = Table::new(rows, widths)
+        .header(Row::new(header).style(t.muted().add_modifier(Modifier::BOLD)))
+        .row_highlight_style(if focused { t.selection() } else { t.selection_unfocused() })
+        .block(pane_block(app, title, focused));
+    let mut state = s.table.at(left);
+    state.select((!app.run.calls.is_empty()).then(|| s.call.min(app.run.calls.len() - 1)));
+    frame.render_stateful_widget(table, left, &mut *state);
+    draw_detail(s, app, frame, right);
+}
+
+/// Split `text` into spans with every case-insensitive occurrence of `query` highlighted.
+fn highlight_matches(text: &str, query: Option<&str>, base: Style, hit: Style) -> Vec<Span<'static>> {
+    let Some(q) = query.filter(|q| !q.is_empty()) else { return vec![Span::styled(text.to_string(), base)] };
+    let lower = text.to_lowercase();
+    let ql = q.to_lowercase();
+    // Lowercasing can change byte lengths outside ASCII; then skip highlighting for the line.
+    if lower.len() != text.len() {
+        return vec![Span::styled(text.to_string(), base)];
+    }
+    let mut spans = Vec::new();
+    let mut at = 0;
+    while let Some(pos) = lower[at..].find(&ql) {
+        let s = at + pos;
+        if s > at {
+            spans.push(Span::styled(text[at..s].to_string(), base));
+        }
+        spans.push(Span::styled(text[s..s + ql.len()].to_string(), hit));
+        at = s + ql.len();
+    }
+    if at < text.len() {
+        spans.push(Span::styled(text[at..].to_string(), base));
+    }
+    spans
+}
+
+fn draw_detail(s: &ModelLogScreen, app: &App, frame: &mut Frame, area: Rect) {
+    let t = &app.theme;
+    let focused = app.pane == Pane::Right;
+    let Some(c) = app.run.calls.get(s.call.min(app.run.calls.len().saturating_sub(1))) else {
+        frame.render_widget(Paragraph::new(Line::styled("No model call yet.", t.muted())).block(pane_block(app, " Call ", focused)), area);
+        return;
+    };
+    let mut notes = String::new();
+    match c.usage_source {
+        UsageSource::Reported => {}
+        UsageSource::Counted => notes.push_str(" (counted)"),
+        UsageSource::Estimated => notes.push_str(" (estimated)"),
+    }
+    if c.cached_prompt_tokens > 0 {
+        notes.push_str(&format!(" · {} prompt tokens cached", c.cached_prompt_tokens));
+    }
+    if c.finish_reason.as_deref() == Some("length") {
+        notes.push_str(" · cut at the token limit");
+    }
+    let title = format!(
+        " #{} {} · {} · {} in / {} out{notes} · {} ms{} ",
+        c.id,
+        c.purpose,
+        c.model,
+        c.prompt_tokens,
+        c.completion_tokens,
+        c.duration_ms,
+        if c.cached { " · cached" } else { "" }
+    );
+    let block = pane_block(app, title, focused);
+    let inner = block.inner(area);
+    frame.render_widget(block, area);
+    let width = inner.width as usize;
+    let query = s.search.as_deref();
+    let mut lines: Vec<Line> = Vec::new();
+    let mut section = |label: String, style: Style, body: &str| {
+        lines.push(Line::styled(label, style));
+        for l in wrap(body, width.saturating_sub(2)) {
+            let mut spans = vec![Span::raw("  ")];
+            spans.extend(highlight_matches(&l, query, t.text(), t.search_match()));
+            lines.push(Line::from(spans));
+        }
+        lines.push(Line::raw(""));
+    };
+    for m in &c.messages {
+        let label = match m.role {
+            Role::System => "── system",
+            Role::User => "── user",
+            Role::Assistant => "── assistant",
+        };
+        section(label.to_string(), t.role(m.role), &m.content);
+    }
+    let reply_label = match c.status {
+        CallStatus::Streaming => "── reply (streaming)",
+        CallStatus::Done if c.finish_reason.as_deref() == Some("length") => "── reply (cut at the token limit)",
+        CallStatus::Done => "── reply",
+        CallStatus::Failed => "── failed",
+    };
+    let body = match (&c.status, &c.error) {
+        (CallStatus::Failed, Some(e)) => e.clone(),
+        _ => c.reply.clone(),
+    };
+    section(reply_label.to_string(), t.role(Role::Assistant), &body);
+    let h = inner.height as usize;
+    let scroll = s.scroll.min(lines.len().saturating_sub(h));
+    let visible: Vec<Line> = lines.into_iter().skip(scroll).take(h).collect();
+    frame.render_widget(Paragraph::new(visible), inner);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::run::events::{Event, EventRecord};
+    use crate::tui::color::ColorLevel;
+    use crate::tui::sample;
+
+    #[test]
+    fn search_hits_follow_the_query_and_a_streaming_reply() {
+        let mut run = RunState::default();
+        for r in sample::live_events() {
+            run.apply(&r);
+        }
+        let hl = Highlighter::new("ansi", ColorLevel::None, None);
+        let mut screen = ModelLogScreen { search: Some("cabinet".into()), ..Default::default() };
+        screen.prepare(&run, &hl);
+        let expected: Vec<bool> = (0..run.calls.len()).map(|i| screen.call_matches(&run, i, "cabinet")).collect();
+        assert_eq!(screen.hits.calls.iter().map(|(hit, _)| *hit).collect::<Vec<_>>(), expected);
+        assert!(expected.contains(&true) && expected.contains(&false), "{expected:?}");
+
+        screen.search = Some("zebra".into());
+        screen.prepare(&run, &hl);
+        assert!(screen.hits.calls.iter().all(|(hit, _)| !hit));
+        let last = run.calls.last().unwrap();
+        assert_eq!(last.status, CallStatus::Streaming);
+        let event = Event::ModelToken { call: last.id, text: " a zebra".into() };
+        run.apply(&EventRecord { seq: 0, time_ms: run.last_event_ms, event });
+        screen.prepare(&run, &hl);
+        assert_eq!(screen.hits.calls.last().map(|(hit, _)| *hit), Some(true));
+    }
+}
