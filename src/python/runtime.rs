@@ -143,12 +143,7 @@ impl ActionRuntime {
     }
 
     fn worker_config(&self) -> WorkerConfig {
-        let exe = self
-            .config
-            .worker_exe
-            .clone()
-            .or_else(|| std::env::var_os("LEARNACT_WORKER_EXE").map(PathBuf::from))
-            .unwrap_or_else(|| std::env::current_exe().unwrap_or_else(|_| PathBuf::from("learnact")));
+        let exe = self.config.worker_exe.clone().or_else(|| std::env::var_os("LEARNACT_WORKER_EXE").map(PathBuf::from)).unwrap_or_else(own_executable);
         WorkerConfig {
             exe,
             memory_mb: self.config.memory_mb,
@@ -355,4 +350,15 @@ fn python_error_text(kind: &str, message: &str, traceback: &str) -> String {
     } else {
         format!("{kind}: {message}{line}")
     }
+}
+
+/// The program this process runs, for starting workers. On Linux `/proc/self/exe` names the
+/// running image even after its file was replaced or deleted (a rebuild or an upgrade while a
+/// run goes on), where `current_exe` would name a new program or a path that is gone.
+fn own_executable() -> PathBuf {
+    let running = PathBuf::from("/proc/self/exe");
+    if cfg!(target_os = "linux") && running.exists() {
+        return running;
+    }
+    std::env::current_exe().unwrap_or_else(|_| PathBuf::from("learnact"))
 }

@@ -267,3 +267,46 @@ fn bench_prints_a_table_with_the_spread_over_seeds() {
     let bad = run(&["bench", "--env", "blockworld", "--methods", "telepathy", "--model", "scripted"]);
     assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("unknown method 'telepathy'"));
 }
+
+/// A run goes on when its program file is replaced or deleted under it (a rebuild or an upgrade
+/// during a long run): the sandbox workers it starts later come from the running image, not
+/// from the path, which by then names another program or nothing.
+#[test]
+fn a_run_whose_program_file_is_deleted_still_starts_its_sandboxes() {
+    let dir = temp("deleted-exe");
+    let exe = dir.join("learnact-copy");
+    // A hard link in the target directory (same file system as the binary): no copy to make.
+    let linked = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("learnact-deleted-exe-{}", std::process::id()));
+    let _ = std::fs::remove_file(&linked);
+    let program = if std::fs::hard_link(env!("CARGO_BIN_EXE_learnact"), &linked).is_ok() {
+        linked
+    } else {
+        std::fs::copy(env!("CARGO_BIN_EXE_learnact"), &exe).unwrap();
+        exe
+    };
+    let run_dir = dir.join("run");
+    let child = Command::new(&program)
+        .args(["train", "--env", "blockworld", "--samples", "1", "--iterations", "1", "--headless", "--run-dir", run_dir.to_str().unwrap()])
+        .env_remove("OPENAI_API_KEY")
+        .env("XDG_CONFIG_HOME", "/nonexistent-learnact-test")
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // The process runs its image from here on; the file can go.
+    std::fs::remove_file(&program).unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let log = std::fs::read_to_string(run_dir.join("events.jsonl")).unwrap();
+    assert!(log.contains("\"type\":\"run_finished\""));
+    assert!(!log.contains("could not be started"), "a sandbox worker failed to start after the file was deleted");
+    let learned_calls = read_log(&run_dir.join("events.jsonl"))
+        .unwrap()
+        .records
+        .iter()
+        .filter(|r| matches!(&r.event, Event::EpisodeStep { substeps, error: None, .. } if !substeps.is_empty()))
+        .count();
+    assert!(learned_calls > 0, "learned actions ran in sandboxes started after the file was gone");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

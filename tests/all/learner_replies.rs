@@ -9,8 +9,8 @@ use std::process::Command;
 use std::sync::{Arc, Mutex};
 
 use learnact::run::events::{Event, EventRecord, Library, ProposalKind};
-use tokio::io::{AsyncReadExt, AsyncWriteExt};
-use tokio::net::{TcpListener, TcpStream};
+use tokio::io::AsyncWriteExt;
+use tokio::net::TcpListener;
 
 /// The created library: `carry_two_balls` forgets to walk to the other room, so its drops fail
 /// and ActionLearn gets an error case inside it.
@@ -71,30 +71,6 @@ fn answer(body: &serde_json::Value) -> String {
     }
 }
 
-async fn read_body(sock: &mut TcpStream) -> Option<String> {
-    let mut buf = Vec::new();
-    let mut chunk = [0u8; 8192];
-    loop {
-        let n = sock.read(&mut chunk).await.ok()?;
-        if n == 0 {
-            return None;
-        }
-        buf.extend_from_slice(&chunk[..n]);
-        if let Some(end) = buf.windows(4).position(|w| w == b"\r\n\r\n") {
-            let head = String::from_utf8_lossy(&buf[..end]).to_ascii_lowercase();
-            let len = head.lines().find_map(|l| l.strip_prefix("content-length:").map(|v| v.trim().parse::<usize>().unwrap_or(0))).unwrap_or(0);
-            while buf.len() < end + 4 + len {
-                let n = sock.read(&mut chunk).await.ok()?;
-                if n == 0 {
-                    break;
-                }
-                buf.extend_from_slice(&chunk[..n]);
-            }
-            return Some(String::from_utf8_lossy(&buf[end + 4..]).to_string());
-        }
-    }
-}
-
 /// Serves chat completions as event streams; returns the base URL and the prompts seen.
 async fn serve() -> (String, Arc<Mutex<Vec<String>>>) {
     let listener = TcpListener::bind("127.0.0.1:0").await.unwrap();
@@ -106,7 +82,7 @@ async fn serve() -> (String, Arc<Mutex<Vec<String>>>) {
             let Ok((mut sock, _)) = listener.accept().await else { return };
             let seen = seen2.clone();
             tokio::spawn(async move {
-                let Some(body) = read_body(&mut sock).await else { return };
+                let Some((_, body)) = super::support::read_http_request(&mut sock).await else { return };
                 let request: serde_json::Value = serde_json::from_str(&body).unwrap_or_default();
                 seen.lock().unwrap().push(body);
                 let text = answer(&request);

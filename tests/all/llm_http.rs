@@ -9,7 +9,7 @@ use std::time::Duration;
 
 use learnact::llm::openai::{ClientConfig, OpenAiClient};
 use learnact::llm::{ChatRequest, LlmError, Message, Sampling, StreamEvent};
-use tokio::io::{AsyncReadExt, AsyncWriteExt};
+use tokio::io::AsyncWriteExt;
 use tokio::net::{TcpListener, TcpStream};
 
 #[derive(Clone)]
@@ -34,29 +34,8 @@ struct Server {
 }
 
 async fn read_request(sock: &mut TcpStream) -> Option<Seen> {
-    let mut buf = Vec::new();
-    let mut chunk = [0u8; 4096];
-    loop {
-        let n = sock.read(&mut chunk).await.ok()?;
-        if n == 0 {
-            return None;
-        }
-        buf.extend_from_slice(&chunk[..n]);
-        if let Some(end) = buf.windows(4).position(|w| w == b"\r\n\r\n") {
-            let head = String::from_utf8_lossy(&buf[..end]).to_string();
-            let len =
-                head.lines().find_map(|l| l.to_ascii_lowercase().strip_prefix("content-length:").map(|v| v.trim().parse::<usize>().unwrap_or(0))).unwrap_or(0);
-            while buf.len() < end + 4 + len {
-                let n = sock.read(&mut chunk).await.ok()?;
-                if n == 0 {
-                    break;
-                }
-                buf.extend_from_slice(&chunk[..n]);
-            }
-            let body = String::from_utf8_lossy(&buf[end + 4..]).to_string();
-            return Some(Seen { head, body });
-        }
-    }
+    let (head, body) = super::support::read_http_request(sock).await?;
+    Some(Seen { head, body })
 }
 
 async fn serve(replies: Vec<Reply>) -> Server {

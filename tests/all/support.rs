@@ -1,5 +1,5 @@
-//! What several test modules share: where the vendored data is, and prerequisites outside the
-//! crate (tmux, python3, the `fakellm` venv). A test whose prerequisite is missing fails under
+//! What several test modules share: where the vendored data is, how our in-process HTTP servers
+//! read a request, and prerequisites outside the crate (tmux, python3, the `fakellm` venv). A test whose prerequisite is missing fails under
 //! `CI=true` with a sentence naming it; elsewhere it returns early and is listed by name as
 //! SKIPPED at the end of the run, so a skip never looks like a pass.
 
@@ -10,6 +10,34 @@ use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
 static SKIPPED: Mutex<Vec<String>> = Mutex::new(Vec::new());
+
+/// One HTTP request read from `sock`: its head and its body (as long as Content-Length says).
+/// `None` when the client went away first.
+pub async fn read_http_request(sock: &mut tokio::net::TcpStream) -> Option<(String, String)> {
+    use tokio::io::AsyncReadExt;
+    let mut buf = Vec::new();
+    let mut chunk = [0u8; 8192];
+    loop {
+        let n = sock.read(&mut chunk).await.ok()?;
+        if n == 0 {
+            return None;
+        }
+        buf.extend_from_slice(&chunk[..n]);
+        if let Some(end) = buf.windows(4).position(|w| w == b"\r\n\r\n") {
+            let head = String::from_utf8_lossy(&buf[..end]).to_string();
+            let len =
+                head.lines().find_map(|l| l.to_ascii_lowercase().strip_prefix("content-length:").map(|v| v.trim().parse::<usize>().unwrap_or(0))).unwrap_or(0);
+            while buf.len() < end + 4 + len {
+                let n = sock.read(&mut chunk).await.ok()?;
+                if n == 0 {
+                    break;
+                }
+                buf.extend_from_slice(&chunk[..n]);
+            }
+            return Some((head, String::from_utf8_lossy(&buf[end + 4..]).to_string()));
+        }
+    }
+}
 
 /// `tests/data/<rel>`.
 pub fn data(rel: &str) -> PathBuf {
