@@ -9,6 +9,7 @@ use std::sync::Arc;
 
 use tokio::sync::{mpsc, oneshot, Mutex};
 
+use super::status_line::StatusLine;
 use crate::learn::review::Reviewer;
 use crate::run::events::{ProposalKind, ReviewDecision, ReviewRequest};
 
@@ -42,11 +43,14 @@ impl StdinLines {
 
 pub struct ConsoleReviewer {
     stdin: Arc<StdinLines>,
+    status: StatusLine,
 }
 
 impl ConsoleReviewer {
-    pub fn new() -> ConsoleReviewer {
-        ConsoleReviewer { stdin: Arc::new(StdinLines::start()) }
+    /// Asks at this terminal; `status` is the run's status line, kept off the screen while a
+    /// question waits.
+    pub fn new(status: StatusLine) -> ConsoleReviewer {
+        ConsoleReviewer { stdin: Arc::new(StdinLines::start()), status }
     }
 }
 
@@ -89,7 +93,9 @@ fn edit_seed(request: &ReviewRequest) -> (String, &'static str) {
 
 /// Asks until a decision is typed, the review is decided elsewhere (`reply` closed), or stdin
 /// ends (then the review is left to other terminals).
-async fn ask_console(stdin: Arc<StdinLines>, review: u64, request: ReviewRequest, mut reply: oneshot::Sender<ReviewDecision>) {
+async fn ask_console(stdin: Arc<StdinLines>, status: StatusLine, review: u64, request: ReviewRequest, mut reply: oneshot::Sender<ReviewDecision>) {
+    // Until this question is answered the spinner would draw over it.
+    let _held = status.hold();
     say(&describe(review, &request));
     loop {
         say("[a]ccept, [r]eject, [e]dit? ");
@@ -140,7 +146,7 @@ impl Reviewer for ConsoleReviewer {
     }
     fn ask(&self, review: u64, request: &ReviewRequest) -> oneshot::Receiver<ReviewDecision> {
         let (tx, rx) = oneshot::channel();
-        tokio::spawn(ask_console(self.stdin.clone(), review, request.clone(), tx));
+        tokio::spawn(ask_console(self.stdin.clone(), self.status.clone(), review, request.clone(), tx));
         rx
     }
 }

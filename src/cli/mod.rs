@@ -11,6 +11,7 @@ mod models;
 mod play;
 mod run_cmd;
 mod runs;
+mod status_line;
 mod transcripts;
 mod ui;
 

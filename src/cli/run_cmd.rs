@@ -24,6 +24,7 @@ use crate::run::events::{Event, EventRecord, Library, Results};
 use crate::run::store::{new_run_id, results_markdown, RunDir};
 
 use super::models::{self, ModelArgs};
+use super::status_line::StatusLine;
 
 #[derive(Debug, Clone, clap::Args)]
 pub struct TrainArgs {
@@ -182,18 +183,10 @@ pub fn budget_reached(e: &anyhow::Error) -> bool {
 
 /// Prints events as progress lines on stderr (under a live status line when stderr is a
 /// terminal), or as JSON lines on stdout.
-pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool) {
-    let bar = (!json && std::io::stderr().is_terminal()).then(|| {
-        let b = indicatif::ProgressBar::new_spinner();
-        if let Ok(style) = indicatif::ProgressStyle::with_template("{spinner} {elapsed_precise} {msg}") {
-            b.set_style(style);
-        }
-        b.enable_steady_tick(std::time::Duration::from_millis(120));
-        b
-    });
+pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool, status: StatusLine) {
     let (mut phase, mut calls, mut episodes, mut tokens) = (String::new(), 0u64, 0u64, 0u64);
     while let Some(r) = rx.recv().await {
-        if let Some(b) = &bar {
+        if status.is_shown() {
             match &r.event {
                 Event::PhaseStarted { iteration, phase: p } => phase = format!("iteration {iteration} · {p:?}").to_lowercase(),
                 Event::ModelCallFinished { prompt_tokens, completion_tokens, .. } => {
@@ -203,7 +196,7 @@ pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool) 
                 Event::EpisodeFinished { .. } => episodes += 1,
                 _ => {}
             }
-            b.set_message(format!("{phase} · {episodes} episodes · {calls} model calls · {tokens} tokens"));
+            status.set_message(format!("{phase} · {episodes} episodes · {calls} model calls · {tokens} tokens"));
             if matches!(r.event, Event::EpisodeFinished { .. } | Event::ModelCallFinished { .. } | Event::ModelToken { .. }) {
                 continue;
             }
@@ -249,26 +242,21 @@ pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool) 
             Event::RunForked { parent_run_id, iteration, .. } => format!("forked from {parent_run_id} at iteration {iteration}"),
             _ => continue,
         };
-        match &bar {
-            Some(b) => b.println(line),
-            None => eprintln!("{line}"),
-        }
+        status.println(&line);
     }
-    if let Some(b) = bar {
-        b.finish_and_clear();
-    }
+    status.finish();
 }
 
 /// Who answers reviews in a headless run: the person at this terminal if there is one; in
 /// every case also anyone attached with `learnact show --follow DIR --review`.
-fn reviewer_for(mode: ReviewMode, dir: &RunDir, json: bool) -> Arc<dyn Reviewer> {
+fn reviewer_for(mode: ReviewMode, dir: &RunDir, json: bool, status: &StatusLine) -> Arc<dyn Reviewer> {
     if mode == ReviewMode::Auto {
         return Arc::new(AutoReviewer);
     }
     let attach = format!("learnact show --follow {} --review", dir.path.display());
     if std::io::stdin().is_terminal() && !json {
         eprintln!("Reviews are asked here; they can also be answered from another terminal with `{attach}`.");
-        Arc::new(super::console_review::ConsoleReviewer::new())
+        Arc::new(super::console_review::ConsoleReviewer::new(status.clone()))
     } else {
         eprintln!("No terminal to ask on: reviews wait in the run directory; answer them with `{attach}`.");
         Arc::new(DetachedReviewer)
@@ -285,11 +273,12 @@ fn report(results: &Results, dir: &RunDir, json: bool) {
 
 /// Runs to the end without the UI, printing progress and then the results table.
 pub(super) fn run_headless(settings: RunSettings, dir: RunDir, file: FileConfig, replay: bool, json: bool) -> Result<()> {
-    let reviewer = reviewer_for(settings.review, &dir, json);
+    let status = StatusLine::on_stderr(!json);
+    let reviewer = reviewer_for(settings.review, &dir, json, &status);
     let (tx, rx) = unbounded_channel();
     let rt = session::runtime()?;
     let results = rt.block_on(async {
-        let printer = tokio::spawn(print_progress(rx, json));
+        let printer = tokio::spawn(print_progress(rx, json, status));
         let out = execute(Launch { settings, dir: dir.clone(), file, reviewer, replay, watchers: vec![tx] }).await;
         let _ = printer.await;
         out

@@ -136,6 +136,13 @@ fn the_console_reviewer_asks_and_reports_in_sentences() {
             break screen;
         }
         if screen.matches(prompt).count() > answered {
+            if answered == 0 {
+                // The status line's spinner redraws every 120 ms; the question must outlast
+                // several redraws, not only be caught between two.
+                std::thread::sleep(Duration::from_millis(600));
+                let later = history(&session);
+                assert!(later.matches(prompt).count() > answered, "the question left the screen while it waited:\n{later}");
+            }
             tmux(&["send-keys", "-t", &session, "a", "Enter"]);
             answered += 1;
         }
