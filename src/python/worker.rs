@@ -270,9 +270,11 @@ impl Worker {
         let started = Instant::now();
         // Time spent in the host (the environment) does not count against the code.
         let mut host_time = Duration::ZERO;
+        let wall = Duration::from_millis(budget.wall_ms.min(MAX_WALL_MS));
         loop {
-            let deadline = started + Duration::from_millis(budget.wall_ms.min(MAX_WALL_MS)) + GRACE + host_time;
-            match self.recv(deadline, budget.wall_ms)? {
+            let deadline = started + wall + GRACE + host_time;
+            let message = self.recv(deadline, budget.wall_ms).map_err(|e| crash_while_stopped(e, started.elapsed(), wall + host_time, budget.wall_ms))?;
+            match message {
                 FromWorker::Basic { name, args } => {
                     let t = Instant::now();
                     let reply = host(&name, args);
@@ -292,6 +294,17 @@ impl Worker {
 
     pub fn pid(&self) -> u32 {
         self.child.id()
+    }
+}
+
+/// A worker that died after its call ran out of time died while being stopped: the interpreter
+/// can fall over when the interrupt lands on an awkward instruction (rustpython has panicked in
+/// its frame code then). The call overran its budget, and that is what it reports, so the
+/// outcome does not depend on where the interrupt happened to land.
+fn crash_while_stopped(error: WorkerError, elapsed: Duration, budget: Duration, budget_ms: u64) -> WorkerError {
+    match error {
+        WorkerError::Crashed(_) if elapsed >= budget => WorkerError::Timeout(budget_ms),
+        other => other,
     }
 }
 
@@ -447,5 +460,19 @@ fn serve() -> i32 {
             }
             ToWorker::Init { .. } | ToWorker::Reply { .. } => return 64,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_crash_after_the_budget_ran_out_is_the_overrun_and_one_before_it_is_a_crash() {
+        let budget = Duration::from_millis(500);
+        let crash = || WorkerError::Crashed("panicked at frame.rs: stack underflow".into());
+        assert!(matches!(crash_while_stopped(crash(), Duration::from_millis(700), budget, 500), WorkerError::Timeout(500)));
+        assert!(matches!(crash_while_stopped(crash(), Duration::from_millis(100), budget, 500), WorkerError::Crashed(_)));
+        assert!(matches!(crash_while_stopped(WorkerError::OutOfMemory(64), Duration::from_millis(700), budget, 500), WorkerError::OutOfMemory(64)));
     }
 }
