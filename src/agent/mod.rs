@@ -8,6 +8,7 @@ pub mod prompts;
 use serde::Serialize;
 
 use crate::env::catalog::{EnvConfig, ReactThought};
+use crate::env::Dialect;
 use crate::llm::tokens::TokenCounter;
 use crate::llm::Message;
 use crate::shared::{LearnedAction, Library};
@@ -31,6 +32,37 @@ pub struct EnvParts {
     pub action_example: String,
     /// The environment's own example of learned functions (may be empty).
     pub function_example: String,
+    /// What the environment answers to a thought.
+    pub thought_answer: &'static str,
+}
+
+/// The answer to a ReAct thought: "OK." here, and the original's "Ok." in its dialect.
+pub fn thought_answer(dialect: Dialect) -> &'static str {
+    match dialect {
+        Dialect::Clean => "OK.",
+        Dialect::Learnact => "Ok.",
+    }
+}
+
+impl EnvParts {
+    /// These parts with thoughts answered as `dialect` answers them.
+    pub fn in_dialect(mut self, dialect: Dialect) -> EnvParts {
+        let answer = thought_answer(dialect);
+        let (old, new) = (format!("Observation: {}", self.thought_answer), format!("Observation: {answer}"));
+        let mut after_thought = false;
+        let lines: Vec<String> = self
+            .react_example
+            .lines()
+            .map(|line| {
+                let answered = if after_thought && line == old { new.clone() } else { line.to_string() };
+                after_thought = line.starts_with("Think: ");
+                answered
+            })
+            .collect();
+        self.react_example = lines.join("\n");
+        self.thought_answer = answer;
+        self
+    }
 }
 
 impl EnvParts {
@@ -51,6 +83,7 @@ impl EnvParts {
             example,
             action_example,
             function_example: config.function_example.trim().to_string(),
+            thought_answer: thought_answer(Dialect::Clean),
         }
     }
 }
@@ -139,6 +172,7 @@ impl EnvParts {
             reflexion_example: String::new(),
             action_example,
             function_example: String::new(),
+            thought_answer: thought_answer(Dialect::Clean),
         })
     }
 }
@@ -193,6 +227,7 @@ struct AgentContext<'a> {
     usage: &'a str,
     example: &'a str,
     react: bool,
+    thought_answer: &'a str,
     goal: &'a str,
     observation: &'a str,
     history: &'a [HistoryEntry],
@@ -258,6 +293,7 @@ pub fn agent_messages_within(
                 usage: library.usage.trim(),
                 example: if react { &parts.react_example } else { &parts.example },
                 react,
+                thought_answer: parts.thought_answer,
                 goal,
                 observation,
                 history: shown,
@@ -288,8 +324,20 @@ mod tests {
             example: "Action: Stack('a', 'b')".into(),
             react_example: "Think: a goes on b.\nObservation: OK.\nAction: Stack('a', 'b')".into(),
             reflexion_example: String::new(),
+            thought_answer: "OK.",
             action_example: "Stack('a', 'b')".into(),
         }
+    }
+
+    #[test]
+    fn the_learnact_dialect_answers_thoughts_as_the_original_did() {
+        let mut p = parts();
+        p.react_example = "Goal: g\nObservation: OK.\nThink: a goes on b.\nObservation: OK.\nAction: Stack('a', 'b')".into();
+        let original = p.in_dialect(Dialect::Learnact);
+        assert_eq!(original.react_example, "Goal: g\nObservation: OK.\nThink: a goes on b.\nObservation: Ok.\nAction: Stack('a', 'b')");
+        let user = agent_messages(&original, &Library::default(), "g", "o", &[], true, 10).unwrap()[1].content.clone();
+        assert!(user.contains("answers \"Ok.\""), "{user}");
+        assert_eq!(original.in_dialect(Dialect::Clean).react_example.matches("Observation: OK.").count(), 2);
     }
 
     #[test]

@@ -119,7 +119,8 @@ impl Context {
                 }
             }
             None => EnvParts::from_config(&builtin(&settings.env)?.config),
-        };
+        }
+        .in_dialect(settings.dialect);
         let ledger = Ledger::new(settings.budget, Spend::default());
         Ok(Context {
             settings,

@@ -118,7 +118,7 @@ pub async fn run_episode(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRec
                 reply: reply.clone(),
                 line: format!("Think: {thought}"),
                 action: None,
-                observation: "OK.".into(),
+                observation: crate::agent::thought_answer(ctx.settings.dialect).into(),
                 valid: true,
                 function: None,
                 substeps: vec![],
