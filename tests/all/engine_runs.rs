@@ -5,28 +5,17 @@
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 use learnact::learn::emitter::canonical;
 use learnact::run::events::{Event, Library};
 use learnact::run::store::{read_log, RunDir};
 
-fn bin() -> Command {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_learnact"));
-    c.env_remove("OPENAI_API_KEY").env("XDG_CONFIG_HOME", "/nonexistent-learnact-test");
-    c
-}
-
-fn run(args: &[&str]) -> Output {
-    bin().args(args).stdin(Stdio::null()).output().expect("binary runs")
-}
+use super::support::{learnact_command as bin, run_learnact as run};
 
 fn temp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("learnact-engine-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    super::support::fresh_dir("engine", name)
 }
 
 fn results(dir: &Path) -> serde_json::Value {

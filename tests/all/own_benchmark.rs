@@ -4,19 +4,11 @@
 //! sharded benches merged into the unsharded table, and one sentence for each kind of bad data.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::process::{Command, Output};
 
 use super::support::{data, require};
 
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_learnact"))
-        .args(args)
-        .env_remove("OPENAI_API_KEY")
-        .env("XDG_CONFIG_HOME", "/nonexistent-learnact-test")
-        .stdin(Stdio::null())
-        .output()
-        .expect("binary runs")
-}
+use super::support::run_learnact as run;
 
 fn ok(out: &Output) -> String {
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
@@ -24,10 +16,7 @@ fn ok(out: &Output) -> String {
 }
 
 fn temp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("learnact-own-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    super::support::fresh_dir("own", name)
 }
 
 fn copy_dir(from: &Path, to: &Path) {

@@ -5,28 +5,17 @@
 //! for each kind of bad input to them. All offline, with the scripted model.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::process::Output;
 
 use learnact::llm::Message;
 use learnact::run::events::{Event, EventRecord, ModelRole, Phase, ProposalKind};
 use learnact::run::store::read_log;
 use learnact::tui::run_state::{HistoryKind, RunState};
 
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_learnact"))
-        .args(args)
-        .env_remove("OPENAI_API_KEY")
-        .env("XDG_CONFIG_HOME", "/nonexistent-learnact-test")
-        .stdin(Stdio::null())
-        .output()
-        .expect("binary runs")
-}
+use super::support::run_learnact as run;
 
 fn temp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("learnact-steering-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    super::support::fresh_dir("steering", name)
 }
 
 fn s(p: &Path) -> &str {

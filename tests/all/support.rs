@@ -39,6 +39,26 @@ pub async fn read_http_request(sock: &mut tokio::net::TcpStream) -> Option<(Stri
     }
 }
 
+/// The learnact binary with no API key and no user configuration, so that it runs offline.
+pub fn learnact_command() -> std::process::Command {
+    let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_learnact"));
+    c.env_remove("OPENAI_API_KEY").env("XDG_CONFIG_HOME", "/nonexistent-learnact-test");
+    c
+}
+
+/// Runs the offline binary with `args` and no input.
+pub fn run_learnact(args: &[&str]) -> std::process::Output {
+    learnact_command().args(args).stdin(std::process::Stdio::null()).output().expect("binary runs")
+}
+
+/// A fresh, empty temporary folder for one test (`area` and `name` keep parallel tests apart).
+pub fn fresh_dir(area: &str, name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("learnact-{area}-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).expect("a temporary folder");
+    d
+}
+
 /// `tests/data/<rel>`.
 pub fn data(rel: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data").join(rel)
