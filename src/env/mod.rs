@@ -8,6 +8,7 @@ pub mod catalog;
 pub mod external;
 pub mod pddl;
 pub mod problem_set;
+pub mod python_names;
 
 use serde::Serialize;
 

@@ -21,6 +21,7 @@ use serde::{Deserialize, Serialize};
 
 use super::source::attribute_allowed;
 
+use crate::env::python_names;
 use crate::env::Value;
 
 /// Limits of one learned-action call.
@@ -305,6 +306,14 @@ impl Sandbox {
     /// Starts an interpreter with the given basic actions. Must run on a thread whose stack is
     /// at least [`VM_STACK_BYTES`].
     pub fn new(basic: &[BasicSignature], strict: bool) -> Result<Sandbox, String> {
+        // The wrappers below are Python source: a name that is not an identifier would make
+        // every call fail with a SyntaxError that names nothing. Environments map their names
+        // with `env::python_names`; this says which one slipped through.
+        for b in basic {
+            if let Some(bad) = std::iter::once(&b.name).chain(&b.params).find(|n| !python_names::is_identifier(n)) {
+                return Err(format!("the basic action {}({}) cannot be defined in Python: '{bad}' is not a Python name", b.name, b.params.join(", ")));
+            }
+        }
         let (tx, rx) = user_signal_channel();
         let mut settings = Settings::default();
         settings.hash_seed = Some(0);

@@ -21,6 +21,7 @@ mod llm_fakellm;
 mod llm_http;
 mod own_benchmark;
 mod prompts;
+mod python_names;
 mod real_replies;
 mod remote_review;
 mod reply_corpus;

@@ -6,6 +6,7 @@ use std::sync::Arc;
 
 use rustc_hash::FxHashMap;
 
+use super::live_text::{LiveLayout, LiveText};
 use super::spec::PddlSpec;
 use super::task::{ActionId, ObjId, State, Task};
 use super::text::{clean_literal, learnact_literal, lower_first, py_format, StateText, LEARNACT};
@@ -21,6 +22,10 @@ pub struct PddlWorld {
     pub text: StateText,
     pub actions: Vec<ActionSpec>,
     pub initial_observation: String,
+    /// Where each fact's sentence goes in an observation after a step, and that observation
+    /// for the initial state: a step edits it rather than writing it again.
+    pub layout: LiveLayout,
+    pub initial_live: LiveText,
 }
 
 impl PddlWorld {
@@ -28,7 +33,9 @@ impl PddlWorld {
         let text = StateText::new(&task, &spec, dialect);
         let actions = spec.action_specs(&task.domain);
         let initial_observation = text.render(&task.init);
-        PddlWorld { task, spec, dialect, text, actions, initial_observation }
+        let layout = LiveLayout::new(&text, task.atoms.len());
+        let initial_live = LiveText::new(&layout, &text, &task.init);
+        PddlWorld { task, spec, dialect, text, actions, initial_observation, layout, initial_live }
     }
 
     /// `Stack('b1', 'b2')` for a ground action.
@@ -44,6 +51,8 @@ impl PddlWorld {
 pub struct PddlEnv {
     world: Arc<PddlWorld>,
     state: State,
+    /// The observation a valid step shows for `state`, kept up to date as facts change.
+    live: LiveText,
     observation: String,
     progress: f64,
     done: bool,
@@ -79,9 +88,11 @@ impl PddlEnv {
     pub fn new(world: Arc<PddlWorld>) -> PddlEnv {
         let state = world.task.init.clone();
         let observation = world.initial_observation.clone();
+        let live = world.initial_live.clone();
         let mut env = PddlEnv {
             world,
             state,
+            live,
             observation,
             progress: 0.0,
             done: false,
@@ -123,10 +134,14 @@ impl PddlEnv {
         self.steps += 1;
         let valid = match outcome {
             Outcome::Changed(next) => {
+                let changed = self.state.changed_atoms(&next);
                 self.state = next;
+                self.live.update(&self.world.layout, &self.world.text, &changed, &self.state);
                 self.progress = self.progress.max(self.goal_share());
                 self.done = self.world.task.is_goal(&self.state);
-                let mut obs = self.world.text.render_after_step(&self.state, self.observation.len() + 32);
+                let text = self.live.as_str();
+                let mut obs = String::with_capacity(text.len() + 32);
+                obs.push_str(text);
                 if self.done {
                     match self.world.dialect {
                         Dialect::Learnact => obs.push_str(&LEARNACT.goal_suffix),
@@ -426,6 +441,7 @@ fn plural(n: usize) -> &'static str {
 impl Environment for PddlEnv {
     fn reset(&mut self) -> Reset {
         self.state = self.world.task.init.clone();
+        self.live = self.world.initial_live.clone();
         self.observation = self.world.initial_observation.clone();
         self.done = false;
         self.steps = 0;
@@ -504,11 +520,26 @@ impl Environment for PddlEnv {
     }
 
     fn valid_actions(&self) -> Vec<String> {
-        (0..self.world.task.domain.actions.len())
-            .flat_map(|s| self.applicable_without_repeats(s).collect::<Vec<_>>())
-            .filter(|&id| self.try_apply(Some(id)).is_some())
-            .map(|id| self.world.call_text(id))
-            .collect()
+        let task = &self.world.task;
+        let mut out = Vec::new();
+        for schema in 0..task.domain.actions.len() {
+            // Every grounding, repeated objects included: `buy('truck1', 'goods1', 'market1',
+            // 'level0', 'level1', 'level0', 'level1')` is as valid as any other.
+            let mut ids: Vec<ActionId> = task.actions_of_schema[schema].iter().copied().filter(|&id| self.try_apply(Some(id)).is_some()).collect();
+            ids.sort_by(|&a, &b| task.actions[a as usize].args.cmp(&task.actions[b as usize].args));
+            out.extend(ids.into_iter().map(|id| self.world.call_text(id)));
+        }
+        if self.world.dialect == Dialect::Learnact {
+            // The original's parser takes some applicable calls for others (it picks the first
+            // action word with a grounding free of repeats); list only what a step accepts.
+            let mut scratch = PddlEnv::new(self.world.clone());
+            out.retain(|call| {
+                scratch.state = self.state.clone();
+                scratch.live = self.live.clone();
+                scratch.step(call).valid
+            });
+        }
+        out
     }
 
     fn observation(&self) -> &str {
@@ -529,5 +560,85 @@ impl Environment for PddlEnv {
 
     fn progress(&self) -> f64 {
         self.progress
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use proptest::prelude::*;
+
+    use super::*;
+    use crate::env::pddl::{load_world, parse_domain, Source};
+
+    /// Actions whose arguments may repeat an object, one whose repeated grounding changes
+    /// nothing, and one without parameters.
+    const DOMAIN: &str = "(define (domain repeats) (:requirements :strips :typing) (:types a b)
+      (:predicates (p ?x - a) (q ?x ?y - a) (r ?x - a ?y - b) (s))
+      (:action swap :parameters (?x ?y - a) :precondition (and (q ?x ?y)) :effect (and (not (q ?x ?y)) (q ?y ?x)))
+      (:action mark :parameters (?x - a ?y - b) :precondition (and (p ?x) (r ?x ?y)) :effect (and (not (p ?x)) (s)))
+      (:action link :parameters (?x ?y ?z - a) :precondition (and (p ?x) (p ?y)) :effect (and (q ?x ?z)))
+      (:action rest :parameters () :precondition (and (s)) :effect (and (not (s)))))";
+
+    const A: [&str; 3] = ["a1", "a2", "a3"];
+    const B: [&str; 2] = ["b1", "b2"];
+
+    /// Every atom of the domain over the objects above, as PDDL.
+    fn all_atoms() -> Vec<String> {
+        let mut out: Vec<String> = A.iter().map(|x| format!("(p {x})")).collect();
+        out.extend(A.iter().flat_map(|x| A.iter().map(move |y| format!("(q {x} {y})"))));
+        out.extend(A.iter().flat_map(|x| B.iter().map(move |y| format!("(r {x} {y})"))));
+        out.push("(s)".into());
+        out
+    }
+
+    fn world(init: &[String], dialect: Dialect) -> Arc<PddlWorld> {
+        let problem = format!("(define (problem r) (:domain repeats) (:objects a1 a2 a3 - a b1 b2 - b) (:init {}) (:goal (and (s))))", init.join(" "));
+        let domain = parse_domain(&Source { name: "repeats", text: DOMAIN }).unwrap();
+        load_world(domain, &Source { name: "r", text: &problem }, |d| Ok(PddlSpec::derive(d)), dialect).unwrap()
+    }
+
+    /// Every call a person could type, each tried from the initial state.
+    fn brute_force(world: &Arc<PddlWorld>) -> Vec<String> {
+        let quoted = |xs: &[&str]| xs.iter().map(|x| format!("'{x}'")).collect::<Vec<_>>().join(", ");
+        let mut calls = Vec::new();
+        for x in A {
+            for y in A {
+                calls.push(format!("swap({})", quoted(&[x, y])));
+                for z in A {
+                    calls.push(format!("link({})", quoted(&[x, y, z])));
+                }
+            }
+            for y in B {
+                calls.push(format!("mark({})", quoted(&[x, y])));
+            }
+        }
+        calls.push("rest()".into());
+        let mut env = PddlEnv::new(world.clone());
+        calls.retain(|call| {
+            env.reset();
+            env.step(call).valid
+        });
+        calls.sort();
+        calls
+    }
+
+    #[test]
+    fn valid_actions_include_calls_that_repeat_an_object() {
+        let world = world(&["(p a1)".into()], Dialect::Clean);
+        let env = PddlEnv::new(world);
+        assert_eq!(env.valid_actions(), ["link('a1', 'a1', 'a1')", "link('a1', 'a1', 'a2')", "link('a1', 'a1', 'a3')"]);
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(64))]
+
+        #[test]
+        fn valid_actions_are_exactly_the_calls_a_step_accepts(chosen in proptest::collection::vec(any::<bool>(), 19), learnact in any::<bool>()) {
+            let init: Vec<String> = all_atoms().into_iter().zip(chosen).filter(|(_, keep)| *keep).map(|(a, _)| a).collect();
+            let world = world(&init, if learnact { Dialect::Learnact } else { Dialect::Clean });
+            let mut listed = PddlEnv::new(world.clone()).valid_actions();
+            listed.sort();
+            prop_assert_eq!(listed, brute_force(&world));
+        }
     }
 }

@@ -4,6 +4,7 @@
 pub mod ast;
 pub mod env;
 pub mod generate;
+pub mod live_text;
 pub mod planner;
 pub mod sexpr;
 pub mod spec;

@@ -1,13 +1,15 @@
 //! How a PDDL domain is presented to agents: the Python name, parameter names, documentation and
 //! original wrapper text of each action, and the clean-dialect sentence of each predicate. Shipped
 //! domains read this from `envs/<name>/env.toml`; any other domain gets names derived from its
-//! PDDL.
+//! PDDL by [`crate::env::python_names`], the one mapping that the sandbox, the prompts, the
+//! agent's calls and the exports all see.
 
 use std::collections::{BTreeMap, HashSet};
 
 use serde::Deserialize;
 
 use super::ast::Domain;
+use crate::env::python_names;
 use crate::env::{ActionSpec, ParamSpec};
 
 /// An action entry of `env.toml`.
@@ -53,25 +55,24 @@ pub struct PddlSpec {
     pub lists_look_around: bool,
 }
 
-fn python_name(pddl: &str) -> String {
-    pddl.replace('-', "_")
-}
-
 impl PddlSpec {
     /// Names derived from the PDDL alone.
     pub fn derive(domain: &Domain) -> PddlSpec {
+        let names: Vec<&str> = domain.actions.iter().map(|a| a.name.as_str()).collect();
         let actions = domain
             .actions
             .iter()
-            .map(|a| {
-                let params: Vec<String> = a.params.iter().map(|p| p.name.trim_start_matches('?').to_string()).collect();
+            .zip(python_names::action_names(&names))
+            .map(|(a, python)| {
+                let pddl_params: Vec<&str> = a.params.iter().map(|p| p.name.as_str()).collect();
+                let params = python_names::parameter_names(&pddl_params);
                 let doc = if a.precondition.is_empty() {
                     format!("The PDDL action '{}'.", a.name)
                 } else {
                     format!("The PDDL action '{}' ({} preconditions).", a.name, a.precondition.len())
                 };
                 let learnact = std::iter::once(a.name.as_str()).chain(params.iter().map(|_| "{}")).collect::<Vec<_>>().join(" ");
-                ActionText { python: python_name(&a.name), params, doc, learnact }
+                ActionText { python, params, doc, learnact }
             })
             .collect();
         let changed: HashSet<&str> = domain.actions.iter().flat_map(|a| a.add.iter().chain(&a.delete)).map(|p| p.predicate.as_str()).collect();
@@ -82,6 +83,7 @@ impl PddlSpec {
     /// Names from an environment's configuration; actions it does not describe keep derived names.
     pub fn from_config(domain: &Domain, env_name: &str, actions: &[ActionConfig], clean: &CleanConfig) -> Result<PddlSpec, String> {
         let mut spec = PddlSpec::derive(domain);
+        let mut described = vec![false; domain.actions.len()];
         for cfg in actions {
             let Some(i) = domain.actions.iter().position(|a| a.name == cfg.pddl) else {
                 return Err(format!("the domain has no action '{}' described in env '{env_name}'", cfg.pddl));
@@ -94,7 +96,19 @@ impl PddlSpec {
                     domain.actions[i].params.len()
                 ));
             }
+            if let Some(bad) = std::iter::once(&cfg.name).chain(&cfg.params).find(|n| !python_names::is_identifier(n)) {
+                return Err(format!("env '{env_name}' names action '{}' with '{bad}', which is not a Python name", cfg.pddl));
+            }
             spec.actions[i] = ActionText { python: cfg.name.clone(), params: cfg.params.clone(), doc: cfg.doc.clone(), learnact: cfg.learnact.clone() };
+            described[i] = true;
+        }
+        // Actions the file does not describe keep derived names, but none that it gives.
+        let given: HashSet<String> = spec.actions.iter().zip(&described).filter(|(_, d)| **d).map(|(a, _)| a.python.clone()).collect();
+        let open: Vec<usize> = (0..domain.actions.len()).filter(|&i| !described[i]).collect();
+        let open_names: Vec<&str> = open.iter().map(|&i| domain.actions[i].name.as_str()).collect();
+        let derived = python_names::unique_identifiers(&open_names, |n| python_names::reserved_for_actions(n) || given.contains(n));
+        for (i, name) in open.into_iter().zip(derived) {
+            spec.actions[i].python = name;
         }
         // A shipped environment words its own state and hides what it does not want repeated.
         spec.stated_once.clear();

@@ -61,6 +61,20 @@ impl State {
         self.bits.iter().map(|w| w.count_ones() as usize).sum()
     }
 
+    /// The atoms that hold in exactly one of the two states, in id order: what a step changed.
+    pub fn changed_atoms(&self, other: &State) -> Vec<AtomId> {
+        let words = self.bits.len().max(other.bits.len());
+        let mut out = Vec::new();
+        for wi in 0..words {
+            let mut word = self.bits.get(wi).copied().unwrap_or(0) ^ other.bits.get(wi).copied().unwrap_or(0);
+            while word != 0 {
+                out.push((wi * 64) as AtomId + word.trailing_zeros());
+                word &= word - 1;
+            }
+        }
+        out
+    }
+
     pub fn is_empty(&self) -> bool {
         self.bits.iter().all(|&w| w == 0)
     }

@@ -194,6 +194,11 @@ impl StateText {
         StateText { texts, order: shown, order_after_reset, goal }
     }
 
+    /// The atoms an observation after a step may state, in display order.
+    pub fn after_step_order(&self) -> &[AtomId] {
+        &self.order_after_reset
+    }
+
     /// The text of every atom that holds after a step: static facts stated at the reset are
     /// not repeated.
     pub fn render_after_step(&self, state: &State, capacity: usize) -> String {

@@ -10,7 +10,8 @@ use regex::Regex;
 use crate::env::catalog::BuiltinEnv;
 use crate::env::pddl::ast::{GroundAtom, Problem, TypedName};
 use crate::env::pddl::task::{ActionId, State};
-use crate::env::pddl::{planner, Domain, Task};
+use crate::env::pddl::{planner, Domain, PddlSpec, Task};
+use crate::env::python_names;
 
 /// What the scripted model knows about one shipped PDDL environment.
 pub struct PddlKnowledge {
@@ -66,7 +67,9 @@ impl PddlKnowledge {
             })
             .collect();
         sentences.sort_by_key(|s| std::cmp::Reverse(s.3));
-        let python_names = env.config.actions.iter().map(|a| (a.pddl.clone(), a.name.clone())).collect::<BTreeMap<_, _>>();
+        // The names the environment itself gives its actions (the one mapping of `env::python_names`).
+        let spec = PddlSpec::from_config(&domain, &env.config.name, &env.config.actions, &env.config.clean).ok()?;
+        let python_names = domain.actions.iter().zip(&spec.actions).map(|(a, t)| (a.name.clone(), t.python.clone())).collect::<BTreeMap<_, _>>();
         Some(PddlKnowledge { domain, sentences: sentences.into_iter().map(|(p, a, r, _)| (p, a, r)).collect(), python_names })
     }
 
@@ -181,7 +184,7 @@ impl ObservedTask {
     pub fn call_text(&self, action: ActionId) -> String {
         let ga = &self.task.actions[action as usize];
         let schema = &self.task.domain.actions[ga.schema].name;
-        let name = self.python_names.get(schema).cloned().unwrap_or_else(|| schema.replace('-', "_"));
+        let name = self.python_names.get(schema).cloned().unwrap_or_else(|| python_names::identifier(schema));
         let args: Vec<String> = ga.args.iter().map(|&o| format!("'{}'", self.task.objects[o as usize])).collect();
         format!("{name}({})", args.join(", "))
     }
