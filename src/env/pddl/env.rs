@@ -139,9 +139,10 @@ impl PddlEnv {
                 self.live.update(&self.world.layout, &self.world.text, &changed, &self.state);
                 self.progress = self.progress.max(self.goal_share());
                 self.done = self.world.task.is_goal(&self.state);
-                let text = self.live.as_str();
-                let mut obs = String::with_capacity(text.len() + 32);
-                obs.push_str(text);
+                // The previous observation's buffer is reused: on a large state it is tens of KB.
+                let obs = &mut self.observation;
+                obs.clear();
+                obs.push_str(self.live.as_str());
                 if self.done {
                     match self.world.dialect {
                         Dialect::Learnact => obs.push_str(&LEARNACT.goal_suffix),
@@ -153,7 +154,6 @@ impl PddlEnv {
                         }
                     }
                 }
-                self.observation = obs;
                 true
             }
             Outcome::Invalid(message) => {
