@@ -4,7 +4,7 @@
 use anyhow::Result;
 
 use crate::learn::settings::{ModelChoice, AGENT_MAX_TOKENS, AGENT_STOP, LEARNER_MAX_TOKENS};
-use crate::llm::config::{resolve, FileConfig, ModelSettings};
+use crate::llm::config::{resolve, FileConfig, ModelSettings, RequestOrder};
 
 /// Flags that choose models, shared by `train`, `bench` and the home screen.
 #[derive(Debug, Clone, Default, clap::Args)]
@@ -29,6 +29,11 @@ pub struct ModelArgs {
     /// 1 for servers that serve one request at a time, such as llama-cpp-python's.
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
     pub max_concurrent: Option<u64>,
+    /// Once an endpoint serves one request at a time: `cache-aware` (default) sends each
+    /// episode's steps back to back so the server's prompt cache is reused; `arrival` takes
+    /// requests as they come (overrides `[limits] order`).
+    #[arg(long, value_name = "ORDER", value_parser = ["cache-aware", "arrival"])]
+    pub request_order: Option<String>,
     /// Most tokens of one agent reply (default 256: a turn is one line).
     #[arg(long, value_name = "N")]
     pub agent_max_tokens: Option<u32>,
@@ -76,6 +81,11 @@ pub fn load_config(args: &ModelArgs) -> Result<FileConfig> {
     let mut file = FileConfig::load(args.config.as_deref(), &env_var)?;
     if let Some(n) = args.max_concurrent {
         file.limits.max_concurrent = n as usize;
+    }
+    match args.request_order.as_deref() {
+        Some("arrival") => file.limits.order = RequestOrder::Arrival,
+        Some(_) => file.limits.order = RequestOrder::CacheAware,
+        None => {}
     }
     Ok(file)
 }

@@ -5,6 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::agent::{agent_messages_within, parse_reply, HistoryEntry};
+use crate::llm::turns::in_lane;
 use crate::python::runtime::{ActionKind, ActionRuntime};
 use crate::run::events::{Event, Library, ModelRole, Stage, SubStep};
 
@@ -77,8 +78,13 @@ impl EpisodeRecord {
 /// How a turn without an action appears in the history and the log.
 pub const NO_ACTION: &str = "(no action)";
 
-/// Runs one episode.
+/// Runs one episode. Its model requests form one lane, so a server that serves one request at
+/// a time answers its steps back to back (see `llm::turns`).
 pub async fn run_episode(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRecord, EngineError> {
+    in_lane(spec.id(), solve(ctx, spec)).await
+}
+
+async fn solve(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRecord, EngineError> {
     let id = spec.id();
     let env = ctx.environment(&spec.problem)?;
     let mut runtime = ActionRuntime::new(env, ctx.settings.dialect, ctx.runtime.clone());

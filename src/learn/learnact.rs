@@ -6,11 +6,12 @@ use futures_util::future::join_all;
 use serde::Serialize;
 
 use crate::agent::{render, PromptBudget, Template};
+use crate::llm::turns::in_lane;
 use crate::llm::Message;
 use crate::python::source::FunctionInfo;
 use crate::run::events::{Event, Library, ModelRole, Phase, ProposalKind, ReviewRequest, Stage};
 
-use super::context::{setup, Context, EngineError};
+use super::context::{setup, stable_id, Context, EngineError};
 use super::episode::{run_episode, EpisodeRecord, EpisodeSpec};
 use super::gate::review;
 use super::library::{describe, merge, validate, ReviseContext};
@@ -325,7 +326,7 @@ async fn create_pool(ctx: &Context) -> Result<(Vec<Library>, Vec<ProposalKind>),
     let k = ctx.settings.samples.max(1);
     let ask_each = ctx.settings.review == ReviewMode::Each;
     ctx.emit(Event::PhaseStarted { iteration: 0, phase: Phase::Create })?;
-    let created = join_all((0..k).map(|i| create_candidate(ctx, i))).await;
+    let created = join_all((0..k).map(|i| in_lane(stable_id(&format!("lane/create/{i}")), create_candidate(ctx, i)))).await;
     let mut pool: Vec<Library> = Vec::new();
     let mut kinds: Vec<ProposalKind> = Vec::new();
     for (i, c) in created.into_iter().enumerate() {
@@ -440,7 +441,7 @@ pub async fn learn(ctx: &Context) -> Result<Library, EngineError> {
             info: case.info.clone(),
         })?;
         ctx.emit(Event::PhaseStarted { iteration: iteration + 1, phase: Phase::Learn })?;
-        let proposals = join_all((0..k).map(|i| propose(ctx, iteration + 1, i, &library, episode, &case))).await;
+        let proposals = join_all((0..k).map(|i| in_lane(stable_id(&format!("lane/propose/{iteration}/{i}")), propose(ctx, iteration + 1, i, &library, episode, &case)))).await;
         pool = vec![library.clone()];
         kinds = vec![ProposalKind::Incumbent];
         ctx.emit(Event::CandidateAdded { iteration: iteration + 1, candidate: 0, kind: ProposalKind::Incumbent, library: library.clone() })?;

@@ -100,11 +100,35 @@ pub struct Limits {
     pub max_concurrent: usize,
     pub requests_per_minute: Option<u32>,
     pub tokens_per_minute: Option<u64>,
+    /// The order of requests once the endpoint serves one at a time.
+    #[serde(default)]
+    pub order: RequestOrder,
 }
 
 impl Default for Limits {
     fn default() -> Self {
-        Limits { max_concurrent: 8, requests_per_minute: None, tokens_per_minute: None }
+        Limits { max_concurrent: 8, requests_per_minute: None, tokens_per_minute: None, order: RequestOrder::default() }
+    }
+}
+
+/// In what order an endpoint that serves one request at a time gets its requests.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Deserialize, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum RequestOrder {
+    /// Each episode's (and each learner sample's) requests back to back, so every request
+    /// extends the prompt of the one before and the server's prompt cache is reused.
+    #[default]
+    CacheAware,
+    /// In the order they arrive: side-by-side episodes take turns, one request each.
+    Arrival,
+}
+
+impl RequestOrder {
+    pub fn name(self) -> &'static str {
+        match self {
+            RequestOrder::CacheAware => "cache-aware",
+            RequestOrder::Arrival => "arrival",
+        }
     }
 }
 

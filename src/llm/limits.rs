@@ -11,15 +11,20 @@ use sha2::{Digest, Sha256};
 use tokio::sync::{Semaphore, SemaphorePermit};
 use tokio::time::Instant;
 
-use super::config::Limits;
+use super::config::{Limits, RequestOrder};
+use super::turns::{Turn, Turns};
 
 /// Requests and tokens per minute over a sliding window, and a concurrency cap.
 pub struct Gate {
     slots: Semaphore,
-    /// Set once the endpoint is seen cutting one stream off for another: from then on its
-    /// requests go one at a time, under `solo`.
+    /// Set when the endpoint takes one request at a time (`max_concurrent = 1`) or is seen
+    /// cutting one stream off for another: from then on its requests take turns.
     serial: std::sync::atomic::AtomicBool,
-    solo: tokio::sync::Mutex<()>,
+    turns: Turns,
+    order: RequestOrder,
+    /// The messages of the last request answered, for what a server with one prompt cache
+    /// can reuse of the next.
+    last_prompt: Mutex<Vec<crate::llm::Message>>,
     rpm: Option<u32>,
     tpm: Option<u64>,
     window: Mutex<VecDeque<(Instant, u64)>>,
@@ -29,8 +34,10 @@ impl Gate {
     pub fn new(limits: Limits) -> Gate {
         Gate {
             slots: Semaphore::new(limits.max_concurrent.max(1)),
-            serial: std::sync::atomic::AtomicBool::new(false),
-            solo: tokio::sync::Mutex::new(()),
+            serial: std::sync::atomic::AtomicBool::new(limits.max_concurrent <= 1),
+            turns: Turns::default(),
+            order: limits.order,
+            last_prompt: Mutex::new(Vec::new()),
             rpm: limits.requests_per_minute,
             tpm: limits.tokens_per_minute,
             window: Mutex::new(VecDeque::new()),
@@ -46,13 +53,26 @@ impl Gate {
         self.serial.load(std::sync::atomic::Ordering::SeqCst)
     }
 
-    /// Held for the whole of a request once the gate is serial; `None` otherwise.
-    pub async fn solo(&self) -> Option<tokio::sync::MutexGuard<'_, ()>> {
-        if self.is_serial() {
-            Some(self.solo.lock().await)
-        } else {
-            None
+    /// The endpoint's one turn, held for the whole of a request once the gate is serial (in
+    /// the run's [`RequestOrder`]); `None` otherwise. Taken before [`Gate::enter`], so that a
+    /// request waiting for its turn holds no slot.
+    pub async fn turn(&self) -> Option<Turn<'_>> {
+        if !self.is_serial() {
+            return None;
         }
+        Some(match self.order {
+            RequestOrder::CacheAware => self.turns.take().await,
+            RequestOrder::Arrival => self.turns.take_in_arrival_order().await,
+        })
+    }
+
+    pub fn order(&self) -> RequestOrder {
+        self.order
+    }
+
+    /// Keeps `messages` as the last request answered and gives back the one before.
+    pub fn swap_last_prompt(&self, messages: &[crate::llm::Message]) -> Vec<crate::llm::Message> {
+        std::mem::replace(&mut *self.last_prompt.lock().unwrap_or_else(|p| p.into_inner()), messages.to_vec())
     }
 
     /// Waits for a free slot and for room in the last minute's budget for a request of about
@@ -104,7 +124,7 @@ impl Gate {
 struct Account {
     base_url: String,
     key_digest: [u8; 32],
-    limits: (usize, Option<u32>, Option<u64>),
+    limits: (usize, Option<u32>, Option<u64>, RequestOrder),
 }
 
 /// The gate shared by every model of this process that uses `base_url` with `key` under
@@ -114,7 +134,7 @@ pub fn shared_gate(base_url: &str, key: Option<&str>, limits: Limits) -> Arc<Gat
     let account = Account {
         base_url: base_url.trim_end_matches('/').to_string(),
         key_digest: Sha256::digest(key.unwrap_or("").as_bytes()).into(),
-        limits: (limits.max_concurrent, limits.requests_per_minute, limits.tokens_per_minute),
+        limits: (limits.max_concurrent, limits.requests_per_minute, limits.tokens_per_minute, limits.order),
     };
     let mut gates = GATES.get_or_init(Default::default).lock().unwrap_or_else(|p| p.into_inner());
     gates.entry(account).or_insert_with(|| Arc::new(Gate::new(limits))).clone()
@@ -159,12 +179,20 @@ mod serial_tests {
     #[tokio::test]
     async fn a_serial_gate_lets_one_request_through_at_a_time() {
         let gate = Gate::new(Limits::default());
-        assert!(gate.solo().await.is_none(), "requests run side by side until told otherwise");
+        assert!(gate.turn().await.is_none(), "requests run side by side until told otherwise");
         gate.make_serial();
-        let first = gate.solo().await;
+        let first = gate.turn().await;
         assert!(first.is_some());
-        assert!(gate.solo.try_lock().is_err(), "a second request waits while the first holds the gate");
+        let second = gate.turn();
+        tokio::pin!(second);
+        assert!(futures_util::poll!(second.as_mut()).is_pending(), "a second request waits while the first holds the gate");
         drop(first);
-        assert!(gate.solo().await.is_some());
+        assert!(second.await.is_some());
+    }
+
+    #[test]
+    fn one_slot_endpoints_take_turns_from_the_start() {
+        assert!(Gate::new(Limits { max_concurrent: 1, ..Limits::default() }).is_serial());
+        assert!(!Gate::new(Limits { max_concurrent: 2, ..Limits::default() }).is_serial());
     }
 }

@@ -12,6 +12,7 @@ pub mod provider;
 pub mod scripted;
 pub mod secret;
 pub mod tokens;
+pub mod turns;
 pub mod types;
 
 pub use types::{ChatRequest, ChatResponse, Completion, LlmError, Message, Role, Sampling, StreamEvent, Usage, UsageSource};

@@ -118,6 +118,8 @@ struct StreamState {
     texts: Vec<String>,
     finish: Vec<Option<String>>,
     usage: Usage,
+    /// llama.cpp's server tells in `timings.cache_n` how much of the prompt its cache held.
+    cache_n: Option<u64>,
     saw_choice: bool,
     done: bool,
 }
@@ -144,6 +146,9 @@ impl StreamState {
         if let Some(u) = chunk.get("usage").filter(|u| !u.is_null()) {
             self.usage = usage_of(u);
         }
+        if let Some(n) = chunk.pointer("/timings/cache_n").and_then(Json::as_u64) {
+            self.cache_n = Some(n);
+        }
         for choice in chunk.get("choices").and_then(Json::as_array).into_iter().flatten() {
             self.saw_choice = true;
             let i = choice.get("index").and_then(Json::as_u64).unwrap_or(0).min(1024) as usize;
@@ -161,7 +166,10 @@ impl StreamState {
         Ok(())
     }
 
-    fn finish(self) -> Result<(Vec<Completion>, Usage), LlmError> {
+    fn finish(mut self) -> Result<(Vec<Completion>, Usage), LlmError> {
+        if let (0, Some(n)) = (self.usage.cached_prompt_tokens, self.cache_n) {
+            self.usage.cached_prompt_tokens = n;
+        }
         if !self.saw_choice {
             return Err(LlmError::BadResponse("the answer has no choices".into()));
         }
@@ -317,7 +325,11 @@ impl OpenAiClient {
                 (text, c.get("finish_reason").and_then(Json::as_str).map(str::to_string))
             })
             .collect();
-        Ok(completions(items, j.get("usage").map(usage_of).unwrap_or_default())?)
+        let mut usage = j.get("usage").map(usage_of).unwrap_or_default();
+        if let (0, Some(n)) = (usage.cached_prompt_tokens, j.pointer("/timings/cache_n").and_then(Json::as_u64)) {
+            usage.cached_prompt_tokens = n;
+        }
+        Ok(completions(items, usage)?)
     }
 
     fn backoff(&self, attempt: u32, retry_after: Option<Duration>) -> Duration {

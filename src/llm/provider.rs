@@ -11,7 +11,7 @@ use super::limits::Gate;
 use super::openai::OpenAiClient;
 use super::scripted::{estimate_tokens, ScriptedModel};
 use super::tokens::TokenCounter;
-use super::types::{ChatRequest, Completion, LlmError, Message, StreamEvent, Usage};
+use super::types::{ChatRequest, Completion, LlmError, Message, StreamEvent, Usage, UsageSource};
 
 /// What answers the requests.
 pub enum Backend {
@@ -105,7 +105,7 @@ impl Model {
             )));
         }
         let estimate: u64 = request.messages.iter().map(|m| estimate_tokens(&m.content)).sum::<u64>() + u64::from(request.sampling.max_tokens.unwrap_or(256));
-        let _permit = self.gate.enter(estimate).await.ok_or_else(|| LlmError::Config("the model is shut down".into()))?;
+        let shut_down = || LlmError::Config("the model is shut down".into());
         let (completion, usage) = match &self.backend {
             Backend::Http(client) => {
                 let mut one = request.clone();
@@ -120,19 +120,32 @@ impl Model {
                     }
                 };
                 let response = loop {
-                    let alone = self.gate.solo().await;
+                    // The turn before the slot: a request waiting for its turn holds no slot.
+                    let turn = self.gate.turn().await;
+                    let _permit = self.gate.enter(estimate).await.ok_or_else(shut_down)?;
                     match client.chat(&one, true, &mut forward).await {
                         // The server serves one request at a time and gave the model to another
                         // one: from now on this endpoint gets one request at a time.
-                        Err(LlmError::BadResponse(m)) if m == super::openai::INTERRUPTED && alone.is_none() => self.gate.make_serial(),
+                        Err(LlmError::BadResponse(m)) if m == super::openai::INTERRUPTED && turn.is_none() => self.gate.make_serial(),
                         other => break other?,
                     }
                 };
                 let completion = response.completions.into_iter().next().ok_or_else(|| LlmError::BadResponse("no choices in the answer".into()))?;
-                let usage = fill_usage(response.usage, &request.messages, &completion.text, self.counter());
+                let mut usage = fill_usage(response.usage, &request.messages, &completion.text, self.counter());
+                if self.gate.is_serial() {
+                    let before = self.gate.swap_last_prompt(&request.messages);
+                    if usage.cached_prompt_tokens == 0 && usage.source != UsageSource::Reported {
+                        // A server that serves one request at a time keeps one prompt cache
+                        // and reuses what this prompt shares with the one before; it does not
+                        // say so (llama-cpp-python), so it is counted like the prompt itself.
+                        usage.cached_prompt_tokens = self.counter().count_shared_prefix(&before, &request.messages).min(usage.prompt_tokens);
+                    }
+                }
                 (completion, usage)
             }
             Backend::Scripted { model, latency } => {
+                let _turn = self.gate.turn().await;
+                let _permit = self.gate.enter(estimate).await.ok_or_else(shut_down)?;
                 let (completion, usage) = model.sample(request, sample);
                 if !latency.is_zero() {
                     tokio::time::sleep(*latency).await;

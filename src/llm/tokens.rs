@@ -66,6 +66,26 @@ impl TokenCounter {
     pub fn count_messages(&self, messages: &[Message]) -> u64 {
         messages.iter().map(|m| PER_MESSAGE + self.count(&m.content)).sum::<u64>() + REPLY_PRIMING
     }
+
+    /// The tokens at the start of `now` that a server with one prompt cache can take from the
+    /// request before, `before`: the messages both share whole, then the shared start of the
+    /// first one that differs.
+    pub fn count_shared_prefix(&self, before: &[Message], now: &[Message]) -> u64 {
+        let mut tokens = 0;
+        for (a, b) in before.iter().zip(now) {
+            if a == b {
+                tokens += PER_MESSAGE + self.count(&b.content);
+                continue;
+            }
+            if a.role == b.role {
+                let shared = a.content.char_indices().zip(b.content.chars()).find(|((_, x), y)| x != y).map_or(a.content.len().min(b.content.len()), |((i, _), _)| i);
+                // The last shared token may be split differently once the texts part.
+                tokens += (PER_MESSAGE + self.count(&b.content[..shared])).saturating_sub(1);
+            }
+            break;
+        }
+        tokens
+    }
 }
 
 /// The context window (prompt and reply together, in tokens) of well-known models, by the name
@@ -95,6 +115,21 @@ pub fn known_context_window(label: &str) -> Option<u64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_shared_prefix_is_whole_messages_then_the_shared_start_of_the_next() {
+        let c = TokenCounter::estimate();
+        let history = "Action: Pickup('b1')\nObservation: You pick up b1.\n";
+        let before = vec![Message::system("You are an agent."), Message::user(format!("{history}Action:"))];
+        let longer = vec![Message::system("You are an agent."), Message::user(format!("{history}Action: Stack('b1', 'b2')\nObservation: ok\nAction:"))];
+        let other = vec![Message::system("You are an agent."), Message::user("Goal: b3 on b4.\nAction:".to_string())];
+        let all = c.count_messages(&longer);
+        let shared = c.count_shared_prefix(&before, &longer);
+        assert!(shared > c.count_messages(&before[..1]) && shared < all, "{shared} of {all}");
+        assert!(c.count_shared_prefix(&before, &other) < shared, "another episode's prompt shares only the system message");
+        assert_eq!(c.count_shared_prefix(&[], &longer), 0);
+        assert_eq!(c.count_shared_prefix(&longer, &longer), all - REPLY_PRIMING);
+    }
 
     #[test]
     fn openai_names_are_counted_with_their_tokenizer_and_others_estimated() {

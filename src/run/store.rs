@@ -305,7 +305,9 @@ pub fn results_markdown(r: &Results) -> String {
         }
         let cached = sum(|u| u.cached_prompt_tokens);
         if cached > 0 {
-            out.push_str(&format!("\n{cached} prompt tokens were answered from the servers' prompt caches.\n"));
+            let prompt = sum(|u| u.prompt_tokens).max(cached);
+            let share = 100.0 * cached as f64 / prompt.max(1) as f64;
+            out.push_str(&format!("\ncache share: {cached} of {prompt} prompt tokens ({share:.0}%) were taken from the servers' prompt caches.\n"));
         }
         let cut = sum(|u| u.truncated_calls);
         if cut > 0 {
@@ -504,7 +506,7 @@ mod tests {
         let md = results_markdown(&r);
         assert!(md.contains("| create | 2 | 100 | 20 | 0.0100 |") && md.contains("| solve | 3 | ~300 | ~9 | ~0.0000 |"), "{md}");
         assert!(md.contains("no token figures for 3 of 5 calls; they were counted here, with the model's tokenizer."), "{md}");
-        assert!(md.contains("64 prompt tokens were answered") && md.contains("1 replies were cut"), "{md}");
+        assert!(md.contains("cache share: 64 of 400 prompt tokens (16%)") && md.contains("1 replies were cut"), "{md}");
         // results.json written before these fields existed still loads.
         let old: PhaseUsage = serde_json::from_str(r#"{"phase":"solve","calls":1,"prompt_tokens":5,"completion_tokens":1,"cost_usd":0.0}"#).unwrap();
         assert_eq!((old.counted_calls, old.cached_prompt_tokens), (0, 0));

@@ -1,0 +1,136 @@
+//! The order of requests on a server that serves one request at a time. The test server here
+//! acts like llama.cpp's: one request at a time and one prompt cache, so each request re-reads
+//! whatever its prompt does not share with the request before. Three test episodes run side by
+//! side; in arrival order they take turns and every step re-reads another episode's history,
+//! while the default cache-aware order sends each episode's steps back to back.
+
+use std::sync::{Arc, Mutex};
+
+use tokio::io::AsyncWriteExt;
+use tokio::net::TcpListener;
+
+use learnact::run::events::{Event, EventRecord};
+
+const REPLY: &str = "Pickup('b1')";
+
+/// What the server saw: each request's prompt, and how many of its characters the cache held.
+#[derive(Default)]
+struct Seen {
+    prompts: Vec<String>,
+    reread_chars: usize,
+    total_chars: usize,
+}
+
+fn prompt_text(body: &serde_json::Value) -> String {
+    let messages = body["messages"].as_array().into_iter().flatten();
+    messages.map(|m| format!("{}\n{}", m["role"].as_str().unwrap_or(""), m["content"].as_str().unwrap_or(""))).collect::<Vec<_>>().join("\n")
+}
+
+/// One slot, one cache: the characters a prompt shares with the one before are not re-read.
+async fn serve_one_slot() -> (String, Arc<Mutex<Seen>>) {
+    let listener = TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let url = format!("http://{}/v1", listener.local_addr().unwrap());
+    let seen = Arc::new(Mutex::new(Seen::default()));
+    let state = seen.clone();
+    tokio::spawn(async move {
+        // Requests are served one after another, on this one task.
+        loop {
+            let Ok((mut sock, _)) = listener.accept().await else { return };
+            let Some((_, body)) = super::support::read_http_request(&mut sock).await else { continue };
+            let request: serde_json::Value = serde_json::from_str(&body).unwrap_or_default();
+            let prompt = prompt_text(&request);
+            {
+                let mut s = state.lock().unwrap();
+                // The cache holds the last prompt and the reply written after it.
+                let before = s.prompts.last().map(|p| format!("{p} {REPLY}")).unwrap_or_default();
+                let shared = before.chars().zip(prompt.chars()).take_while(|(a, b)| a == b).count();
+                s.reread_chars += prompt.chars().count() - shared;
+                s.total_chars += prompt.chars().count();
+                s.prompts.push(prompt);
+            }
+            let text = REPLY;
+            let _ = sock.write_all(b"HTTP/1.1 200 OK\r\nContent-Type: text/event-stream\r\nConnection: close\r\n\r\n").await;
+            let delta = serde_json::json!({"choices": [{"index": 0, "delta": {"content": text}, "finish_reason": null}]});
+            let stop = serde_json::json!({"choices": [{"index": 0, "delta": {}, "finish_reason": "stop"}]});
+            for e in [delta.to_string(), stop.to_string(), "[DONE]".to_string()] {
+                let _ = sock.write_all(format!("data: {e}\n\n").as_bytes()).await;
+            }
+            let _ = sock.shutdown().await;
+        }
+    });
+    (url, seen)
+}
+
+/// Runs the test stage of `act` on three blockworld problems against a fresh one-slot server;
+/// returns what the server saw and the run's events.
+async fn act_run(order: &str) -> (Seen, Vec<Event>) {
+    let (url, seen) = serve_one_slot().await;
+    let dir = super::support::fresh_dir("request-order", order);
+    let run = dir.join("run");
+    let args: Vec<String> = [
+        "train",
+        "--method",
+        "act",
+        "--env",
+        "blockworld",
+        "--model",
+        "one-slot",
+        "--base-url",
+        &url,
+        "--max-concurrent",
+        "1",
+        "--request-order",
+        order,
+        "--test",
+        "p01,p02,p03",
+        "--max-steps",
+        "8",
+        "--headless",
+        "--run-dir",
+        run.to_str().unwrap(),
+    ]
+    .map(String::from)
+    .to_vec();
+    let out = tokio::task::spawn_blocking(move || super::support::learnact_command().args(args).stdin(std::process::Stdio::null()).output().unwrap())
+        .await
+        .unwrap();
+    assert!(out.status.success(), "train failed: {}\n{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    let events = std::fs::read_to_string(run.join("events.jsonl"))
+        .unwrap()
+        .lines()
+        .filter_map(|l| serde_json::from_str::<EventRecord>(l).ok())
+        .map(|r| r.event)
+        .collect();
+    let seen = std::mem::take(&mut *seen.lock().unwrap());
+    (seen, events)
+}
+
+/// How often consecutive requests came from different episodes (told apart by their goals).
+fn episode_switches(prompts: &[String]) -> usize {
+    // The task's goal is the last "Goal:" line; the in-context example's comes before it.
+    let goal = |p: &String| p.lines().filter(|l| l.starts_with("Goal:")).last().unwrap_or("").to_string();
+    prompts.windows(2).filter(|w| goal(&w[0]) != goal(&w[1])).count()
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_one_slot_server_gets_each_episodes_steps_back_to_back_and_rereads_far_less() {
+    let (arrival, _) = act_run("arrival").await;
+    let (aware, events) = act_run("cache-aware").await;
+    assert_eq!(arrival.prompts.len(), 24, "three episodes of eight steps");
+    assert_eq!(aware.prompts.len(), 24, "the same calls in either order");
+    eprintln!("re-read characters: arrival {} of {}, cache-aware {} of {}", arrival.reread_chars, arrival.total_chars, aware.reread_chars, aware.total_chars);
+    // The goals are told apart, or the switches below count nothing.
+    assert!(episode_switches(&arrival.prompts) >= 12, "side by side, the episodes take turns: {} switches", episode_switches(&arrival.prompts));
+    assert!(episode_switches(&aware.prompts) <= 4, "cache-aware: {} switches between episodes", episode_switches(&aware.prompts));
+    assert!(
+        aware.reread_chars * 2 <= arrival.reread_chars,
+        "cache-aware re-read {} characters of {}, arrival order {} of {}",
+        aware.reread_chars,
+        aware.total_chars,
+        arrival.reread_chars,
+        arrival.total_chars
+    );
+    // The run counts what the server's cache could take, and says so in its results.
+    let cached: u64 = events.iter().filter_map(|e| if let Event::ModelCallFinished { cached_prompt_tokens, .. } = e { Some(*cached_prompt_tokens) } else { None }).sum();
+    assert!(cached > 0, "the calls record the prompt tokens a one-cache server reuses");
+}
