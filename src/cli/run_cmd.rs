@@ -213,9 +213,10 @@ pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool, 
             }
             Event::RunResumed { .. } => "resuming: finished model calls come from the cache".into(),
             Event::PhaseStarted { iteration, phase } => format!("iteration {iteration}: {phase:?}").to_lowercase(),
-            Event::EpisodeFinished { success, steps, valid_steps, .. } => {
+            Event::EpisodeFinished { success, steps, valid_steps, failure: None, .. } => {
                 format!("  episode {} in {steps} steps ({valid_steps} valid)", if *success { "solved" } else { "failed" })
             }
+            Event::EpisodeFinished { steps, failure: Some(why), .. } => format!("  episode failed after {steps} steps: {why}"),
             Event::CandidateScored { iteration, candidate, p_succ, p_stepacc, mu } => {
                 format!("  candidate {iteration}.{candidate}: p_succ {p_succ:.2}  p_stepacc {p_stepacc:.2}  μ {mu:.3}")
             }
@@ -237,6 +238,7 @@ pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool, 
             Event::LearningConverged { iteration } => format!("  no error case left after iteration {iteration}"),
             Event::Notice { message } => format!("  note: {message}"),
             Event::ModelCallFailed { error, .. } => format!("  model call failed: {error}"),
+            Event::ModelCallRetried { attempt, reason, delay_ms, .. } => format!("  model call asked again in {:.1} s (attempt {attempt} failed: {reason})", *delay_ms as f64 / 1000.0),
             Event::RunFailed { error } => format!("run stopped: {error}"),
             Event::BudgetSet { budget } => format!("budget: {}", budget.summary()),
             Event::RunForked { parent_run_id, iteration, .. } => format!("forked from {parent_run_id} at iteration {iteration}"),

@@ -19,6 +19,7 @@ use super::context::{setup, Context, EngineError};
 use super::episode::{run_episode, EpisodeSpec};
 use super::library::{describe, merge};
 use super::proposal::code_blocks;
+use super::settings::PROGRAM_MAX_TOKENS;
 
 #[derive(Serialize)]
 struct ReflexionContext<'a> {
@@ -82,7 +83,7 @@ pub async fn reflexion_policy(ctx: &Context, react: bool) -> Result<Library, Eng
             &ReflexionContext { instruction: &ctx.parts.instruction, example: &ctx.parts.reflexion_example, trajectory: &trajectory },
         )
         .map_err(setup)?;
-        let reply = ctx
+        let asked = ctx
             .ask(
                 ModelRole::Learner,
                 "reflexion plan",
@@ -91,12 +92,21 @@ pub async fn reflexion_policy(ctx: &Context, react: bool) -> Result<Library, Eng
                 None,
                 0,
             )
-            .await?;
+            .await;
+        let reply = match asked {
+            Ok(reply) => reply,
+            Err(e) => {
+                let why = e.call_failure().ok_or(e)?;
+                ctx.emit(Event::Notice { message: format!("round {round} wrote no plan ({why}); the policy stays as it was") })?;
+                continue;
+            }
+        };
         let plan = reply.trim().trim_start_matches("Plan:").trim().to_string();
         if !plan.is_empty() {
             library.policy.push(plan);
         }
-        ctx.emit(Event::LibraryAdopted { iteration: round + 1, candidate: 0, version: round + 1, mu: 0.0, library: library.clone() })?;
+        // The policy is adopted before any episode ran with it: it has no score yet.
+        ctx.emit(Event::LibraryAdopted { iteration: round + 1, candidate: 0, version: round + 1, mu: None, library: library.clone() })?;
     }
     Ok(library)
 }
@@ -190,16 +200,30 @@ pub async fn code_as_policy(ctx: &Context, problem: &str) -> Result<ProblemResul
         &ProgramContext { instruction: &ctx.parts.instruction, example: &ctx.parts.example, goal: &reset.goal, observation: &reset.observation },
     )
     .map_err(setup)?;
-    let reply = ctx
-        .ask(
+    // A whole program, not one line of a turn: no stop at the next observation, and room for
+    // code (the agent's own cap is for one action).
+    let mut sampling = ctx.sampling(ModelRole::Agent, None);
+    sampling.stop.clear();
+    sampling.max_tokens = Some(sampling.max_tokens.unwrap_or(0).max(PROGRAM_MAX_TOKENS));
+    let asked = ctx
+        .ask_with(
             ModelRole::Agent,
             &format!("program for {problem}"),
             &format!("{id}/program"),
             vec![Message::system(ctx.parts.system.clone()), Message::user(prompt)],
-            None,
+            sampling,
             0,
         )
-        .await?;
+        .await;
+    let reply = match asked {
+        Ok(reply) => reply.text,
+        Err(e) => {
+            // The program could not be had: this problem fails, the others go on.
+            let failure = Some(e.call_failure().ok_or(e)?);
+            ctx.emit(Event::EpisodeFinished { episode: id, success: false, steps: 0, valid_steps: 0, progress: 0.0, failure })?;
+            return Ok(ProblemResult { problem: problem.to_string(), success: false, progress: 0.0, steps: 0, valid_steps: 0 });
+        }
+    };
     let code = code_blocks(&reply).join("\n");
     let (defs, body) = split_program(&code);
     let run = run_program(ctx, problem, as_program(&defs, &body), spec.max_steps).await?;
@@ -216,7 +240,7 @@ pub async fn code_as_policy(ctx: &Context, problem: &str) -> Result<ProblemResul
         substeps: run.substeps,
         error: run.error,
     })?;
-    ctx.emit(Event::EpisodeFinished { episode: id, success: run.success, steps, valid_steps, progress: run.progress })?;
+    ctx.emit(Event::EpisodeFinished { episode: id, success: run.success, steps, valid_steps, progress: run.progress, failure: None })?;
     Ok(ProblemResult { problem: problem.to_string(), success: run.success, progress: run.progress, steps, valid_steps })
 }
 
@@ -244,7 +268,7 @@ pub async fn voyager_skills(ctx: &Context) -> Result<Library, EngineError> {
                 },
             )
             .map_err(setup)?;
-            let reply = ctx
+            let asked = ctx
                 .ask(
                     ModelRole::Learner,
                     &format!("skill for {problem}"),
@@ -253,7 +277,15 @@ pub async fn voyager_skills(ctx: &Context) -> Result<Library, EngineError> {
                     None,
                     0,
                 )
-                .await?;
+                .await;
+            let reply = match asked {
+                Ok(reply) => reply,
+                Err(e) => {
+                    let why = e.call_failure().ok_or(e)?;
+                    ctx.emit(Event::Notice { message: format!("no skill for {problem} in round {round}: {why}") })?;
+                    continue;
+                }
+            };
             let code = code_blocks(&reply).join("\n");
             let (defs, body) = split_program(&code);
             let module = as_program(&format!("{skills}\n{defs}"), &body);
@@ -263,7 +295,8 @@ pub async fn voyager_skills(ctx: &Context) -> Result<Library, EngineError> {
                     let (merged, _) = merge(&library, &m.functions);
                     library = describe(ctx, merged).await?;
                     version += 1;
-                    ctx.emit(Event::LibraryAdopted { iteration: 0, candidate: 0, version, mu: 1.0, library: library.clone() })?;
+                    // Verified by one program's success on its problem, not scored as a library.
+                    ctx.emit(Event::LibraryAdopted { iteration: 0, candidate: 0, version, mu: None, library: library.clone() })?;
                 }
                 break;
             }

@@ -13,7 +13,7 @@ use crate::env::catalog::{self, Opened, Selection};
 use crate::env::Environment;
 use crate::llm::budget::{budget_sentence, Budget, BudgetLimit, Ledger, Spend};
 use crate::llm::provider::Model;
-use crate::llm::{ChatRequest, LlmError, Message, Sampling, Usage, UsageSource};
+use crate::llm::{ChatRequest, LlmError, Message, Sampling, StreamEvent, Usage, UsageSource};
 use crate::python::runtime::RuntimeConfig;
 use crate::run::events::{Event, EventRecord, ModelRole, Phase, PhaseUsage};
 use crate::run::store::{RunDir, StoreError};
@@ -21,7 +21,7 @@ use crate::run::store::{RunDir, StoreError};
 use super::emitter::Emitter;
 use super::fork::ForkStart;
 use super::review::Reviewer;
-use super::settings::{ModelChoice, RunSettings};
+use super::settings::RunSettings;
 
 /// Why a run stopped. Each renders as one sentence; every one leaves a resumable run.
 #[derive(Debug, thiserror::Error)]
@@ -39,6 +39,33 @@ pub enum EngineError {
     /// Not a failure: the run stopped where its budget says, and resumes with a larger one.
     #[error("{}", budget_sentence(*.limit, .budget, .spent))]
     BudgetReached { limit: BudgetLimit, budget: Budget, spent: Spend },
+}
+
+impl EngineError {
+    /// The model's failure that belongs to this one call (see [`LlmError::is_call_failure`]):
+    /// the caller gives up the call's episode or sample and the run goes on. `None` for
+    /// anything that stops the run.
+    pub fn call_failure(&self) -> Option<String> {
+        match self {
+            EngineError::Model { purpose, error } if error.is_call_failure() => Some(format!("the model call ({purpose}) failed: {error}")),
+            _ => None,
+        }
+    }
+}
+
+/// A model's answer with how it ended.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Reply {
+    pub text: String,
+    pub finish_reason: Option<String>,
+    pub completion_tokens: u64,
+}
+
+impl Reply {
+    /// Whether the server stopped the reply at its token limit.
+    pub fn was_cut(&self) -> bool {
+        self.finish_reason.as_deref() == Some("length")
+    }
 }
 
 /// A setup error from anything printable (a template that does not render, a bad problem).
@@ -204,7 +231,12 @@ impl Context {
         Some(PromptBudget { tokens: window.saturating_sub(reply + margin), counter: model.counter() })
     }
 
-    fn sampling(choice: &ModelChoice, temperature: Option<f32>) -> Sampling {
+    /// The sampling parameters of `role` as configured, at `temperature` if one is given.
+    pub fn sampling(&self, role: ModelRole, temperature: Option<f32>) -> Sampling {
+        let choice = match role {
+            ModelRole::Agent => &self.settings.agent,
+            ModelRole::Learner => &self.settings.learner,
+        };
         Sampling {
             temperature: temperature.unwrap_or(choice.temperature),
             top_p: choice.top_p,
@@ -225,15 +257,43 @@ impl Context {
         temperature: Option<f32>,
         sample: u32,
     ) -> Result<String, EngineError> {
-        let (model, choice) = match role {
-            ModelRole::Agent => (&self.agent, &self.settings.agent),
-            ModelRole::Learner => (&self.learner, &self.settings.learner),
+        Ok(self.ask_with(role, purpose, scope, messages, self.sampling(role, temperature), sample).await?.text)
+    }
+
+    /// [`Context::ask`] with the reply's end (a reply cut at the token limit says so).
+    pub async fn ask_reply(
+        &self,
+        role: ModelRole,
+        purpose: &str,
+        scope: &str,
+        messages: Vec<Message>,
+        temperature: Option<f32>,
+        sample: u32,
+    ) -> Result<Reply, EngineError> {
+        self.ask_with(role, purpose, scope, messages, self.sampling(role, temperature), sample).await
+    }
+
+    /// Asks with sampling parameters of the caller's own (a reply of another shape than the
+    /// role's usual one). `scope` is the call's place in the run, part of its cache key: the
+    /// same prompt at another place is asked again.
+    pub async fn ask_with(
+        &self,
+        role: ModelRole,
+        purpose: &str,
+        scope: &str,
+        messages: Vec<Message>,
+        sampling: Sampling,
+        sample: u32,
+    ) -> Result<Reply, EngineError> {
+        let model = match role {
+            ModelRole::Agent => &self.agent,
+            ModelRole::Learner => &self.learner,
         };
         let call = stable_id(scope);
-        let request = ChatRequest { messages, sampling: Self::sampling(choice, temperature), n: 1 };
+        let request = ChatRequest { messages, sampling, n: 1 };
         // Only a call the cache cannot answer is booked against the budget; it is booked before
         // it starts, so calls under way together never pass the call limit.
-        let booked = !model.has_answer(&request, sample);
+        let booked = !model.has_answer(&request, scope, sample);
         if booked {
             if let Err(limit) = self.ledger.book() {
                 return Err(EngineError::BudgetReached { limit, budget: *self.ledger.budget(), spent: self.ledger.spent() });
@@ -242,10 +302,15 @@ impl Context {
         self.emit(Event::ModelCallStarted { call, role, purpose: purpose.to_string(), model: model.label.clone(), messages: request.messages.clone() })?;
         let started = Instant::now();
         let emitter = self.emitter.clone();
-        let mut on_delta = move |text: &str| {
-            let _ = emitter.emit(Event::ModelToken { call, text: text.to_string() });
+        let mut on_event = move |event: StreamEvent| {
+            let _ = match event {
+                StreamEvent::Delta { text, .. } => emitter.emit(Event::ModelToken { call, text: text.to_string() }),
+                StreamEvent::Retry { attempt, reason, delay } => {
+                    emitter.emit(Event::ModelCallRetried { call, attempt, reason: reason.to_string(), delay_ms: delay.as_millis() as u64 })
+                }
+            };
         };
-        match model.sample(&request, sample, &mut on_delta).await {
+        match model.sample(&request, scope, sample, &mut on_event).await {
             Ok(answer) => {
                 match (booked, answer.cached) {
                     (true, false) => self.ledger.settle(answer.usage.prompt_tokens + answer.usage.completion_tokens, answer.cost_usd),
@@ -266,7 +331,7 @@ impl Context {
                     cached_prompt_tokens: answer.usage.cached_prompt_tokens,
                     finish_reason: answer.completion.finish_reason.clone(),
                 })?;
-                Ok(answer.completion.text)
+                Ok(Reply { text: answer.completion.text, finish_reason: answer.completion.finish_reason, completion_tokens: answer.usage.completion_tokens })
             }
             Err(error) => {
                 if booked {

@@ -106,11 +106,23 @@ pub async fn run_episode(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRec
     let mut success = false;
     let mut progress = 0.0;
     let mut runtime = Some(runtime);
+    let mut failure = None;
     for step in 0..spec.max_steps {
         let budget = ctx.prompt_budget(ModelRole::Agent);
         let messages = agent_messages_within(&ctx.parts, &spec.library, &reset.goal, &reset.observation, &history, spec.react, ctx.settings.memory, budget)
             .map_err(|e| EngineError::Setup(e.to_string()))?;
-        let reply = ctx.ask(ModelRole::Agent, &format!("agent {} step {}", spec.problem, step + 1), &format!("{id}/step/{step}"), messages, None, 0).await?;
+        let asked = ctx.ask(ModelRole::Agent, &format!("agent {} step {}", spec.problem, step + 1), &format!("{id}/step/{step}"), messages, None, 0).await;
+        // A call that failed for good ends this episode as failed, not the run.
+        let reply = match asked {
+            Ok(reply) => reply,
+            Err(e) => match e.call_failure() {
+                Some(why) => {
+                    failure = Some(why);
+                    break;
+                }
+                None => return Err(e),
+            },
+        };
         let turn = parse_reply(&reply);
         let mut records = Vec::new();
         if let Some(thought) = &turn.thought {
@@ -188,6 +200,6 @@ pub async fn run_episode(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRec
     let record = EpisodeRecord { id, problem: spec.problem.clone(), goal: reset.goal, initial: reset.observation, steps, success, progress };
     let acting: Vec<&StepRecord> = record.acting_steps().collect();
     let valid_steps = acting.iter().filter(|s| s.valid && !s.failed_inside()).count() as u32;
-    ctx.emit(Event::EpisodeFinished { episode: id, success, steps: acting.len() as u32, valid_steps, progress })?;
+    ctx.emit(Event::EpisodeFinished { episode: id, success, steps: acting.len() as u32, valid_steps, progress, failure })?;
     Ok(record)
 }

@@ -229,12 +229,12 @@ mod tests {
                 substeps: vec![],
                 error: None,
             });
-            events.push(Event::EpisodeFinished { episode: id, success: false, steps: 2, valid_steps: 0, progress: 0.0 });
+            events.push(Event::EpisodeFinished { episode: id, success: false, steps: 2, valid_steps: 0, progress: 0.0, failure: None });
         }
         events.extend([
             Event::CandidateScored { iteration: 0, candidate: 0, p_succ: 0.0, p_stepacc: 0.0, mu: 0.0 },
             Event::CandidateScored { iteration: 0, candidate: 1, p_succ: 0.0, p_stepacc: 0.5, mu: 0.5 },
-            Event::LibraryAdopted { iteration: 0, candidate: 1, version: 1, mu: 0.5, library: library("b") },
+            Event::LibraryAdopted { iteration: 0, candidate: 1, version: 1, mu: Some(0.5), library: library("b") },
             Event::ErrorCaseSelected { iteration: 0, episode: 12, step: 1, substep: Some(0), function: "b".into(), info: "no".into() },
             Event::PhaseStarted { iteration: 1, phase: Phase::Learn },
             Event::CandidateAdded { iteration: 1, candidate: 0, kind: ProposalKind::Incumbent, library: library("b") },

@@ -10,10 +10,10 @@ use crate::llm::Message;
 use crate::python::source::FunctionInfo;
 use crate::run::events::{Event, Library, ModelRole, Phase, ProposalKind, ReviewRequest, Stage};
 
-use super::context::{setup, Context, EngineError};
+use super::context::{setup, Context, EngineError, Reply};
 use super::episode::{run_episode, EpisodeRecord, EpisodeSpec};
 use super::gate::review;
-use super::library::{describe, merge, validate, ReviseContext};
+use super::library::{describe, merge, validate_on, ReviseContext};
 use super::proposal::{code_blocks, parse_improvement, ImproveKind};
 use super::review::ReviewMode;
 use super::score::{best, score, select_basic_error_case, select_error_case, ErrorCase, Score};
@@ -43,7 +43,25 @@ struct LearnContext<'a> {
     substeps: &'a str,
 }
 
+/// What the learner is told of a reply the server stopped at the token limit: the code in it is
+/// unfinished, not wrong.
+fn cut_reply_error(reply: &Reply) -> String {
+    format!("your answer was cut after {} tokens, the limit of one reply; write less: only the code asked for, without explanations", reply.completion_tokens)
+}
+
+/// The conversation of a learner's retries within its context budget: the first prompt and the
+/// latest exchange stay, the oldest failed tries go first.
+fn fit_conversation(messages: &mut Vec<Message>, budget: Option<PromptBudget>) {
+    let Some(budget) = budget else { return };
+    // messages: [system, prompt, (reply, feedback)*]
+    while messages.len() > 4 && !budget.fits(messages) {
+        messages.drain(2..4);
+    }
+}
+
 /// Asks for code until it passes the checks (or the tries run out), feeding each failure back.
+/// The test case runs on `problem` (the error case's own), else on the first training problem.
+#[allow(clippy::too_many_arguments, reason = "the parts of one learner request, each used once")]
 async fn code_until_valid(
     ctx: &Context,
     base: &Library,
@@ -51,30 +69,56 @@ async fn code_until_valid(
     purpose: &str,
     scope: &str,
     sample: u32,
+    problem: Option<&str>,
     extract: impl Fn(&str) -> Result<String, String>,
 ) -> Result<Result<Vec<FunctionInfo>, String>, EngineError> {
     let mut last_error = String::new();
     for attempt in 0..ctx.settings.code_tries.max(1) {
-        let reply =
-            ctx.ask(ModelRole::Learner, purpose, &format!("{scope}/try/{attempt}"), messages.clone(), Some(ctx.settings.sample_temperature), sample).await?;
+        fit_conversation(&mut messages, ctx.prompt_budget(ModelRole::Learner));
+        let reply = ctx
+            .ask_reply(ModelRole::Learner, purpose, &format!("{scope}/try/{attempt}"), messages.clone(), Some(ctx.settings.sample_temperature), sample)
+            .await?;
         // A reply without code is fed back like any other failure: small models often answer
         // in prose first and write the code when told.
-        let error = match extract(&reply) {
-            Ok(code) => match validate(ctx, base, &code).await {
-                Ok(functions) => return Ok(Ok(functions)),
+        let error = if reply.was_cut() {
+            cut_reply_error(&reply)
+        } else {
+            match extract(&reply.text) {
+                Ok(code) => match validate_on(ctx, base, &code, problem).await {
+                    Ok(functions) => return Ok(Ok(functions)),
+                    Err(e) => e,
+                },
                 Err(e) => e,
-            },
-            Err(e) => e,
+            }
         };
         last_error = error.clone();
-        messages.push(Message::assistant(reply));
+        messages.push(Message::assistant(reply.text));
         messages.push(Message::user(render(Template::FixCode, &FixContext { error: &error }).map_err(setup)?));
     }
     Ok(Err(format!("the code still failed after {} tries: {last_error}", ctx.settings.code_tries.max(1))))
 }
 
+/// A sample whose model call failed for good (refused, filtered, cut or late every time) is
+/// discarded with the reason; the other samples go on.
+fn discard_failed_call<T>(ctx: &Context, iteration: u32, candidate: u32, outcome: Result<Option<T>, EngineError>) -> Result<Option<T>, EngineError> {
+    match outcome {
+        Err(e) => match e.call_failure() {
+            Some(reason) => {
+                ctx.emit(Event::ProposalDiscarded { iteration, candidate, reason, reply: String::new() })?;
+                Ok(None)
+            }
+            None => Err(e),
+        },
+        ok => ok,
+    }
+}
+
 /// ActionCreation for sample `k`.
 async fn create_candidate(ctx: &Context, k: u32) -> Result<Option<Library>, EngineError> {
+    discard_failed_call(ctx, 0, k, create_from_sample(ctx, k).await)
+}
+
+async fn create_from_sample(ctx: &Context, k: u32) -> Result<Option<Library>, EngineError> {
     let prompt = render(
         Template::CreateActions,
         &CreateContext {
@@ -94,7 +138,7 @@ async fn create_candidate(ctx: &Context, k: u32) -> Result<Option<Library>, Engi
             Ok(code)
         }
     };
-    match code_until_valid(ctx, &Library::default(), messages, &format!("create actions #{k}"), &format!("create/{k}"), k, extract).await? {
+    match code_until_valid(ctx, &Library::default(), messages, &format!("create actions #{k}"), &format!("create/{k}"), k, None, extract).await? {
         Ok(functions) => Ok(Some(describe(ctx, merge(&Library::default(), &functions).0).await?)),
         Err(reason) => {
             ctx.emit(Event::ProposalDiscarded { iteration: 0, candidate: k, reason, reply: String::new() })?;
@@ -156,6 +200,17 @@ async fn propose(
     episode: &EpisodeRecord,
     case: &ErrorCase,
 ) -> Result<Option<(ReviewRequest, Library)>, EngineError> {
+    discard_failed_call(ctx, iteration, k, propose_from_sample(ctx, iteration, k, incumbent, episode, case).await)
+}
+
+async fn propose_from_sample(
+    ctx: &Context,
+    iteration: u32,
+    k: u32,
+    incumbent: &Library,
+    episode: &EpisodeRecord,
+    case: &ErrorCase,
+) -> Result<Option<(ReviewRequest, Library)>, EngineError> {
     let module = incumbent.module_source();
     let trajectory = trajectory_text(episode, case.step, 0);
     let substeps = substeps_text(episode, case);
@@ -178,15 +233,20 @@ async fn propose(
     };
     let messages = fit_trajectory(episode, case.step, ctx.prompt_budget(ModelRole::Learner), prompt)?;
     let scope = format!("learn/{iteration}/{k}");
-    let first =
-        ctx.ask(ModelRole::Learner, &format!("learn #{k}"), &format!("{scope}/try/0"), messages.clone(), Some(ctx.settings.sample_temperature), k).await?;
+    let reply =
+        ctx.ask_reply(ModelRole::Learner, &format!("learn #{k}"), &format!("{scope}/try/0"), messages.clone(), Some(ctx.settings.sample_temperature), k).await?;
     // An answer that cannot be read is asked for again with the reason, up to the code tries,
     // as a failed code check is; the conversation that follows is the one that was read.
-    let mut first = first;
+    let mut cut = reply.was_cut().then(|| cut_reply_error(&reply));
+    let mut first = reply.text;
     let mut messages = messages;
     let mut tries = 1;
     let improvement = loop {
-        match parse_improvement(&first) {
+        let read = match cut.take() {
+            Some(reason) => Err(reason),
+            None => parse_improvement(&first),
+        };
+        match read {
             Ok(i) => break i,
             Err(reason) if tries < ctx.settings.code_tries.max(1) => {
                 let revise =
@@ -194,8 +254,9 @@ async fn propose(
                         .map_err(setup)?;
                 messages.push(Message::assistant(first));
                 messages.push(Message::user(revise));
-                first = ctx
-                    .ask(
+                fit_conversation(&mut messages, ctx.prompt_budget(ModelRole::Learner));
+                let reply = ctx
+                    .ask_reply(
                         ModelRole::Learner,
                         &format!("learn #{k} again"),
                         &format!("{scope}/read/{tries}"),
@@ -204,6 +265,8 @@ async fn propose(
                         k,
                     )
                     .await?;
+                cut = reply.was_cut().then(|| cut_reply_error(&reply));
+                first = reply.text;
                 tries += 1;
             }
             Err(reason) => {
@@ -255,7 +318,7 @@ async fn propose(
         ImproveKind::Update => {
             // The first answer is checked as is; failures are fed back for more tries.
             let code = format!("{}\n{}", improvement.content, improvement.test_case.clone().unwrap_or_default());
-            let checked = match validate(ctx, incumbent, &code).await {
+            let checked = match validate_on(ctx, incumbent, &code, Some(&episode.problem)).await {
                 Ok(functions) => Ok(functions),
                 Err(error) => {
                     let mut retry = messages;
@@ -265,7 +328,8 @@ async fn propose(
                         let i = parse_improvement(reply)?;
                         Ok(format!("{}\n{}", i.content, i.test_case.unwrap_or_default()))
                     };
-                    let mut ctx_tries = code_until_valid(ctx, incumbent, retry, &format!("learn #{k} fix"), &format!("{scope}/fix"), k, extract).await?;
+                    let mut ctx_tries =
+                        code_until_valid(ctx, incumbent, retry, &format!("learn #{k} fix"), &format!("{scope}/fix"), k, Some(&episode.problem), extract).await?;
                     if let Err(e) = &mut ctx_tries {
                         *e = format!("{e} (first error: {error})");
                     }
@@ -519,7 +583,7 @@ async fn choose(
         if let Some(dir) = &ctx.run_dir {
             dir.write_library(*version, &library)?;
         }
-        ctx.emit(Event::LibraryAdopted { iteration, candidate: first_number + c as u32, version: *version, mu: s.mu, library: library.clone() })?;
+        ctx.emit(Event::LibraryAdopted { iteration, candidate: first_number + c as u32, version: *version, mu: Some(s.mu), library: library.clone() })?;
     }
     Ok((episodes.clone(), library))
 }

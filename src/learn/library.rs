@@ -35,6 +35,12 @@ const FORMAT_EXAMPLE_FUNCTIONS: &[&str] = &["fill_kettle", "boil_water"];
 /// test case) run, as one block inside the sandbox, on a reset training problem without a
 /// Python error, as the original ran them.
 pub async fn validate(ctx: &Context, base: &Library, code: &str) -> Result<Vec<FunctionInfo>, String> {
+    validate_on(ctx, base, code, None).await
+}
+
+/// [`validate`] with the test case run on `problem` (reset), the error case's own when the code
+/// answers one; else on the first training problem.
+pub async fn validate_on(ctx: &Context, base: &Library, code: &str, problem: Option<&str>) -> Result<Vec<FunctionInfo>, String> {
     let module = analyze(code, &ctx.runtime.allowed_imports).map_err(|e| e.to_string())?;
     if module.functions.is_empty() {
         return Err("the code defines no function".into());
@@ -45,7 +51,7 @@ pub async fn validate(ctx: &Context, base: &Library, code: &str) -> Result<Vec<F
     }
     let functions = module.functions.clone();
     let merged = merge(base, &functions).0.module_source();
-    let Some(problem) = ctx.settings.train.first() else { return Ok(functions) };
+    let Some(problem) = problem.or(ctx.settings.train.first().map(String::as_str)) else { return Ok(functions) };
     let env = ctx.environment(problem).map_err(|e| e.to_string())?;
     let mut known: HashSet<String> = env.basic_actions().iter().map(|a| a.name.clone()).collect();
     known.extend(base.actions.iter().map(|a| a.name.clone()));

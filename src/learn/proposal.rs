@@ -105,7 +105,7 @@ pub fn parse_improvement(reply: &str) -> Result<Improvement, String> {
         }
         None => text[improve_end..].to_string(),
     };
-    let test_case = test_at.map(|(_, s)| code_blocks(&text[s..]).join("\n")).filter(|t| !t.trim().is_empty());
+    let test_case = test_at.and_then(|(_, s)| test_case_code(&text[s..]));
     let content = match kind {
         ImproveKind::Update => {
             let code = code_blocks(&content).join("\n");
@@ -123,6 +123,20 @@ pub fn parse_improvement(reply: &str) -> Result<Improvement, String> {
         }
     };
     Ok(Improvement { reason, kind, target, content, test_case })
+}
+
+/// The test case after its label: its fenced blocks, or, when the learner wrote it without a
+/// fence, the lines up to the first blank one if they are Python (with inline backticks taken
+/// off).
+fn test_case_code(after_label: &str) -> Option<String> {
+    let fenced = code_blocks(after_label).join("\n");
+    if !fenced.trim().is_empty() {
+        return Some(fenced);
+    }
+    let lines: Vec<&str> = after_label.trim_start_matches([' ', '\t']).lines().skip_while(|l| l.trim().is_empty()).take_while(|l| !l.trim().is_empty()).collect();
+    let code = lines.iter().map(|l| l.trim_end().trim_matches('`')).collect::<Vec<_>>().join("\n");
+    let code = code.trim();
+    (!code.is_empty() && crate::python::source::analyze(code, &[]).is_ok()).then(|| format!("{code}\n"))
 }
 
 /// Cleans a description reply: one line, no `Instruction:` label, no leading "Sure".
@@ -170,6 +184,15 @@ mod tests {
         let p = parse_improvement(plan).unwrap();
         assert_eq!((p.kind, p.target.as_deref()), (ImproveKind::Plan, Some("move_block")));
         assert_eq!(p.content, "Check that the target is clear.\nThen call it.");
+    }
+
+    #[test]
+    fn a_test_case_without_a_fence_is_still_read() {
+        let reply = |test: &str| format!("Failed reason: x\nImprove: Update: [f]\nContent:\n```python\ndef f(b):\n    Pickup(b)\n```\nTest case:{test}");
+        assert_eq!(parse_improvement(&reply(" f('b1')")).unwrap().test_case.as_deref(), Some("f('b1')\n"));
+        assert_eq!(parse_improvement(&reply("\nf('b1')\nf('b2')\n\nThis checks both blocks.")).unwrap().test_case.as_deref(), Some("f('b1')\nf('b2')\n"));
+        assert_eq!(parse_improvement(&reply(" `f('b1')`")).unwrap().test_case.as_deref(), Some("f('b1')\n"));
+        assert_eq!(parse_improvement(&reply(" none is needed here.")).unwrap().test_case, None, "prose is no test case");
     }
 
     #[test]

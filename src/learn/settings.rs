@@ -134,6 +134,8 @@ pub const AGENT_STOP: [&str; 2] = ["\nObservation", "\nObs:"];
 pub const AGENT_MAX_TOKENS: u32 = 256;
 /// The learner writes whole functions; this bounds a reply that never ends.
 pub const LEARNER_MAX_TOKENS: u32 = 2048;
+/// CodeAsPolicy's agent writes one whole program a problem, as long as the learner's code.
+pub const PROGRAM_MAX_TOKENS: u32 = LEARNER_MAX_TOKENS;
 
 impl ModelChoice {
     /// The offline model without role limits (tests and fixtures; runs get the role defaults

@@ -17,9 +17,11 @@ use super::config::Limits;
 pub struct Gate {
     slots: Semaphore,
     /// Set once the endpoint is seen cutting one stream off for another: from then on its
-    /// requests go one at a time, under `solo`.
+    /// requests go one at a time.
     serial: std::sync::atomic::AtomicBool,
-    solo: tokio::sync::Mutex<()>,
+    /// Requests side by side share it; once serial, each takes it alone, and so also waits for
+    /// the requests that were under way when the endpoint turned serial.
+    turns: tokio::sync::RwLock<()>,
     rpm: Option<u32>,
     tpm: Option<u64>,
     window: Mutex<VecDeque<(Instant, u64)>>,
@@ -30,7 +32,7 @@ impl Gate {
         Gate {
             slots: Semaphore::new(limits.max_concurrent.max(1)),
             serial: std::sync::atomic::AtomicBool::new(false),
-            solo: tokio::sync::Mutex::new(()),
+            turns: tokio::sync::RwLock::new(()),
             rpm: limits.requests_per_minute,
             tpm: limits.tokens_per_minute,
             window: Mutex::new(VecDeque::new()),
@@ -46,12 +48,13 @@ impl Gate {
         self.serial.load(std::sync::atomic::Ordering::SeqCst)
     }
 
-    /// Held for the whole of a request once the gate is serial; `None` otherwise.
-    pub async fn solo(&self) -> Option<tokio::sync::MutexGuard<'_, ()>> {
+    /// Held for the whole of one attempt at a request: alone once the gate is serial (after
+    /// every attempt under way has ended), side by side with others before.
+    pub async fn turn(&self) -> Turn<'_> {
         if self.is_serial() {
-            Some(self.solo.lock().await)
+            Turn::Alone(self.turns.write().await)
         } else {
-            None
+            Turn::Shared(self.turns.read().await)
         }
     }
 
@@ -96,6 +99,18 @@ impl Gate {
     /// Requests booked in the last minute.
     pub fn booked(&self) -> usize {
         self.window.lock().unwrap_or_else(|p| p.into_inner()).len()
+    }
+}
+
+/// One attempt's turn at an endpoint (see [`Gate::turn`]).
+pub enum Turn<'a> {
+    Shared(tokio::sync::RwLockReadGuard<'a, ()>),
+    Alone(tokio::sync::RwLockWriteGuard<'a, ()>),
+}
+
+impl Turn<'_> {
+    pub fn is_alone(&self) -> bool {
+        matches!(self, Turn::Alone(_))
     }
 }
 
@@ -159,12 +174,17 @@ mod serial_tests {
     #[tokio::test]
     async fn a_serial_gate_lets_one_request_through_at_a_time() {
         let gate = Gate::new(Limits::default());
-        assert!(gate.solo().await.is_none(), "requests run side by side until told otherwise");
+        let before = gate.turn().await;
+        assert!(!before.is_alone() && !gate.turn().await.is_alone(), "requests run side by side until told otherwise");
         gate.make_serial();
-        let first = gate.solo().await;
-        assert!(first.is_some());
-        assert!(gate.solo.try_lock().is_err(), "a second request waits while the first holds the gate");
+        // A request under way from before the switch still holds its shared turn: the first
+        // serial one waits for it.
+        assert!(gate.turns.try_write().is_err());
+        drop(before);
+        let first = gate.turn().await;
+        assert!(first.is_alone());
+        assert!(gate.turns.try_read().is_err() && gate.turns.try_write().is_err(), "a second request waits while the first holds the gate");
         drop(first);
-        assert!(gate.solo().await.is_some());
+        assert!(gate.turn().await.is_alone());
     }
 }

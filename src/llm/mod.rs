@@ -9,6 +9,7 @@ pub mod limits;
 pub mod model_id;
 pub mod openai;
 pub mod provider;
+pub mod retry;
 pub mod scripted;
 pub mod secret;
 pub mod tokens;

@@ -11,6 +11,7 @@ use futures_util::StreamExt;
 use serde_json::{json, Value as Json};
 use tokio::sync::Semaphore;
 
+use super::retry::{retrying, AttemptError, EventSink, RetryPolicy};
 use super::secret::ApiKey;
 use super::types::{ChatRequest, ChatResponse, Completion, LlmError, StreamEvent, Usage};
 
@@ -70,18 +71,6 @@ pub struct OpenAiClient {
     slots: Arc<Semaphore>,
 }
 
-/// One failed attempt, with the server's requested delay if it gave one.
-struct AttemptError {
-    error: LlmError,
-    retry_after: Option<Duration>,
-}
-
-impl From<LlmError> for AttemptError {
-    fn from(error: LlmError) -> Self {
-        AttemptError { error, retry_after: None }
-    }
-}
-
 fn classify(e: reqwest::Error) -> LlmError {
     if e.is_timeout() {
         LlmError::Timeout("the request timed out".into())
@@ -108,7 +97,8 @@ fn parse_retry_after(headers: &reqwest::header::HeaderMap) -> Option<Duration> {
 }
 
 /// How a stream that a one-request-at-a-time server cut off for another request is reported.
-/// It is not retried here: the caller retries it with its endpoint's requests one at a time.
+/// It is retried like a stream that ended early; `provider` also puts the endpoint's requests
+/// one at a time from then on.
 pub const INTERRUPTED: &str =
     "the server closed the stream with no text and no finish reason, as a server that serves one request at a time does when another request arrives";
 
@@ -189,6 +179,14 @@ fn usage_of(u: &Json) -> Usage {
     }
 }
 
+/// OpenAI's reasoning models (the o1, o3 and o4 families, and gpt-5 but for its chat model),
+/// by the name after the provider.
+pub fn is_reasoning_model(model: &str) -> bool {
+    let name = model.rsplit('/').next().unwrap_or(model).to_ascii_lowercase();
+    let family = |prefix: &str| name == prefix || name.strip_prefix(prefix).is_some_and(|rest| rest.starts_with('-'));
+    ["o1", "o3", "o4-mini", "o4"].iter().any(|p| family(p)) || (family("gpt-5") || name.starts_with("gpt-5.")) && !name.contains("-chat")
+}
+
 fn completions(items: Vec<(String, Option<String>)>, usage: Usage) -> Result<(Vec<Completion>, Usage), LlmError> {
     if items.iter().any(|(_, f)| f.as_deref() == Some("content_filter")) {
         return Err(LlmError::ContentFilter);
@@ -223,21 +221,29 @@ impl OpenAiClient {
         let mut body = json!({
             "model": self.config.model,
             "messages": req.messages,
-            "temperature": s.temperature,
-            "top_p": s.top_p,
             "stream": stream,
         });
         if n > 1 {
             body["n"] = json!(n);
         }
-        if let Some(m) = s.max_tokens {
-            body["max_tokens"] = json!(m);
-        }
-        if !s.stop.is_empty() {
-            body["stop"] = json!(s.stop);
-        }
-        if let Some(seed) = s.seed {
-            body["seed"] = json!(seed);
+        if is_reasoning_model(&self.config.model) {
+            // These models count their hidden reasoning against the limit under its own name and
+            // refuse requests that set temperature, top_p, stop or seed.
+            if let Some(m) = s.max_tokens {
+                body["max_completion_tokens"] = json!(m);
+            }
+        } else {
+            body["temperature"] = json!(s.temperature);
+            body["top_p"] = json!(s.top_p);
+            if let Some(m) = s.max_tokens {
+                body["max_tokens"] = json!(m);
+            }
+            if !s.stop.is_empty() {
+                body["stop"] = json!(s.stop);
+            }
+            if let Some(seed) = s.seed {
+                body["seed"] = json!(seed);
+            }
         }
         if stream {
             body["stream_options"] = json!({"include_usage": true});
@@ -320,39 +326,36 @@ impl OpenAiClient {
         Ok(completions(items, j.get("usage").map(usage_of).unwrap_or_default())?)
     }
 
-    fn backoff(&self, attempt: u32, retry_after: Option<Duration>) -> Duration {
-        if let Some(d) = retry_after {
-            return d;
-        }
-        let exp = self.config.backoff_base.saturating_mul(1u32 << attempt.min(16));
-        let capped = exp.min(self.config.backoff_max);
-        // Full jitter: a random point in the second half of the window.
-        capped.mul_f64(0.5 + fastrand::f64() / 2.0)
+    /// How this client's requests are retried.
+    pub fn retry_policy(&self) -> RetryPolicy {
+        RetryPolicy { max_retries: self.config.max_retries, backoff_base: self.config.backoff_base, backoff_max: self.config.backoff_max }
     }
 
-    /// One request with `n` samples (streamed when `stream`), retried as configured.
-    async fn with_retries(&self, req: &ChatRequest, n: u32, stream: bool, on_event: &mut (dyn FnMut(StreamEvent) + Send)) -> Result<ChatResponse, LlmError> {
+    /// One attempt at a request with `n` samples (streamed when `stream`), not retried, within
+    /// the total timeout. The caller retries it (see `retry`).
+    pub async fn attempt(
+        &self,
+        req: &ChatRequest,
+        n: u32,
+        stream: bool,
+        on_event: &mut (dyn FnMut(StreamEvent) + Send),
+    ) -> Result<(Vec<Completion>, Usage), AttemptError> {
         let _slot = self.slots.acquire().await.map_err(|_| LlmError::Config("the client is shut down".into()))?;
         let body = self.body(req, n, stream);
-        let mut attempt = 0;
-        loop {
-            attempt += 1;
-            let result = if stream { self.stream_once(&body, on_event).await } else { self.plain_once(&body).await };
-            match result {
-                Ok((completions, usage)) => return Ok(ChatResponse { completions, usage, attempts: attempt }),
-                Err(AttemptError { error, retry_after }) => {
-                    if !error.is_retryable() {
-                        return Err(error);
-                    }
-                    if attempt > self.config.max_retries {
-                        return Err(LlmError::GaveUp { attempts: attempt, last: error.to_string() });
-                    }
-                    let reason = error.to_string();
-                    on_event(StreamEvent::Retry { attempt, reason: &reason });
-                    tokio::time::sleep(self.backoff(attempt - 1, retry_after)).await;
-                }
-            }
-        }
+        let total = self.config.total_timeout;
+        let once = async { if stream { self.stream_once(&body, on_event).await } else { self.plain_once(&body).await } };
+        tokio::time::timeout(total, once).await.map_err(|_| LlmError::Timeout(format!("the request took longer than {} s", total.as_secs_f64())))?
+    }
+
+    /// One request with `n` samples, retried as configured.
+    async fn with_retries(&self, req: &ChatRequest, n: u32, stream: bool, on_event: &mut (dyn FnMut(StreamEvent) + Send)) -> Result<ChatResponse, LlmError> {
+        let sink = EventSink::new(on_event);
+        let ((completions, usage), attempts) = retrying(&self.retry_policy(), &sink, || async {
+            let mut on_event = sink.lock().await;
+            self.attempt(req, n, stream, &mut **on_event).await
+        })
+        .await?;
+        Ok(ChatResponse { completions, usage, attempts })
     }
 
     /// Runs a request to completion within the total timeout. `req.n` samples come from one
@@ -379,5 +382,33 @@ impl OpenAiClient {
             Ok(all)
         };
         tokio::time::timeout(total, run).await.map_err(|_| LlmError::Timeout(format!("the request took longer than {} s", total.as_secs_f64())))?
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::llm::{Message, Sampling};
+
+    fn body_for(model: &str) -> Json {
+        let client = OpenAiClient::new(ClientConfig::new("http://127.0.0.1:9/v1", model)).unwrap();
+        let sampling = Sampling { temperature: 0.7, top_p: 0.9, max_tokens: Some(300), stop: vec!["\nObservation".into()], seed: Some(3) };
+        client.body(&ChatRequest { messages: vec![Message::user("hi")], sampling, n: 1 }, 1, true)
+    }
+
+    #[test]
+    fn reasoning_models_get_max_completion_tokens_and_no_sampling_parameters() {
+        for model in ["o1", "o3-mini", "o4-mini-2025-04-16", "gpt-5", "gpt-5-mini", "openai/o3"] {
+            let body = body_for(model);
+            assert_eq!(body["max_completion_tokens"], 300, "{model}: {body}");
+            for refused in ["max_tokens", "temperature", "top_p", "stop", "seed"] {
+                assert!(body.get(refused).is_none(), "{model} is sent no {refused}: {body}");
+            }
+        }
+        for model in ["gpt-4o", "gpt-5-chat-latest", "o1x", "qwen", "omni-o3"] {
+            let body = body_for(model);
+            assert_eq!((body["max_tokens"].as_u64(), body["stop"][0].as_str(), body["seed"].as_u64()), (Some(300), Some("\nObservation"), Some(3)), "{model}");
+            assert!(body.get("max_completion_tokens").is_none() && (body["temperature"].as_f64().unwrap() - 0.7).abs() < 1e-6, "{model}: {body}");
+        }
     }
 }

@@ -8,7 +8,8 @@ use std::time::Duration;
 use super::cache::{CallKey, ModelCache};
 use super::config::{Limits, Price};
 use super::limits::Gate;
-use super::openai::OpenAiClient;
+use super::openai::{OpenAiClient, INTERRUPTED};
+use super::retry::{retrying, AttemptError, EventSink};
 use super::scripted::{estimate_tokens, ScriptedModel};
 use super::tokens::TokenCounter;
 use super::types::{ChatRequest, Completion, LlmError, Message, StreamEvent, Usage};
@@ -81,20 +82,27 @@ impl Model {
         self.price.map(|p| p.cost(usage)).unwrap_or(0.0)
     }
 
-    /// Whether the run's cache already holds the answer to sample `sample` of `request` (so
-    /// asking costs nothing).
-    pub fn has_answer(&self, request: &ChatRequest, sample: u32) -> bool {
-        let key = CallKey { model: &self.label, messages: &request.messages, sampling: &request.sampling, sample };
+    /// Whether the run's cache already holds the answer to sample `sample` of `request` at
+    /// `place` (so asking costs nothing).
+    pub fn has_answer(&self, request: &ChatRequest, place: &str, sample: u32) -> bool {
+        let key = CallKey { model: &self.label, messages: &request.messages, sampling: &request.sampling, sample, place };
         self.cache.as_ref().is_some_and(|c| c.lock().unwrap_or_else(PoisonError::into_inner).get(&key).is_some())
     }
 
-    /// Answers sample `sample` of `request` (request.n is ignored). Streamed text is passed to
-    /// `on_delta` as it arrives; an answer from the cache is passed whole.
-    pub async fn sample(&self, request: &ChatRequest, sample: u32, on_delta: &mut (dyn FnMut(&str) + Send)) -> Result<SampleAnswer, LlmError> {
-        let key = CallKey { model: &self.label, messages: &request.messages, sampling: &request.sampling, sample };
+    /// Answers sample `sample` of `request` (request.n is ignored) at `place`, where the call
+    /// stands in the run: the cache answers a call at the same place only. Streamed text and
+    /// retries are passed to `on_event` as they happen; an answer from the cache is passed whole.
+    pub async fn sample(
+        &self,
+        request: &ChatRequest,
+        place: &str,
+        sample: u32,
+        on_event: &mut (dyn FnMut(StreamEvent) + Send),
+    ) -> Result<SampleAnswer, LlmError> {
+        let key = CallKey { model: &self.label, messages: &request.messages, sampling: &request.sampling, sample, place };
         if let Some(cache) = &self.cache {
             if let Some(hit) = cache.lock().unwrap_or_else(PoisonError::into_inner).get(&key) {
-                on_delta(&hit.completion.text);
+                on_event(StreamEvent::Delta { index: 0, text: &hit.completion.text });
                 return Ok(SampleAnswer { completion: hit.completion.clone(), usage: hit.usage, cached: true, cost_usd: 0.0 });
             }
         }
@@ -114,22 +122,26 @@ impl Model {
                     // A distinct seed per sample, so servers that honour seeds give K different samples.
                     one.sampling.seed = one.sampling.seed.map(|s| s.wrapping_add(u64::from(sample)));
                 }
-                let mut forward = |e: StreamEvent| {
-                    if let StreamEvent::Delta { text, .. } = e {
-                        on_delta(text);
-                    }
-                };
-                let response = loop {
-                    let alone = self.gate.solo().await;
-                    match client.chat(&one, true, &mut forward).await {
+                let sink = EventSink::new(on_event);
+                let gate = &self.gate;
+                // Each attempt takes its turn at the endpoint: alone once the endpoint is serial,
+                // also an attempt that was waiting to retry when it turned so.
+                let ((completions, reported), _attempts) = retrying(&client.retry_policy(), &sink, || async {
+                    let turn = gate.turn().await;
+                    let mut on_event = sink.lock().await;
+                    let outcome = client.attempt(&one, 1, true, &mut **on_event).await;
+                    if let Err(AttemptError { error: LlmError::BadResponse(m), .. }) = &outcome {
                         // The server serves one request at a time and gave the model to another
                         // one: from now on this endpoint gets one request at a time.
-                        Err(LlmError::BadResponse(m)) if m == super::openai::INTERRUPTED && alone.is_none() => self.gate.make_serial(),
-                        other => break other?,
+                        if m == INTERRUPTED && !turn.is_alone() {
+                            gate.make_serial();
+                        }
                     }
-                };
-                let completion = response.completions.into_iter().next().ok_or_else(|| LlmError::BadResponse("no choices in the answer".into()))?;
-                let usage = fill_usage(response.usage, &request.messages, &completion.text, self.counter());
+                    outcome
+                })
+                .await?;
+                let completion = completions.into_iter().next().ok_or_else(|| LlmError::BadResponse("no choices in the answer".into()))?;
+                let usage = fill_usage(reported, &request.messages, &completion.text, self.counter());
                 (completion, usage)
             }
             Backend::Scripted { model, latency } => {
@@ -138,7 +150,7 @@ impl Model {
                     tokio::time::sleep(*latency).await;
                 }
                 for chunk in completion.text.split_inclusive(' ') {
-                    on_delta(chunk);
+                    on_event(StreamEvent::Delta { index: 0, text: chunk });
                 }
                 (completion, usage)
             }
@@ -185,14 +197,15 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let cache = Arc::new(Mutex::new(ModelCache::open(&dir.join("cache.jsonl")).unwrap()));
         let model = Model::scripted(1, Duration::ZERO).with_cache(cache.clone(), false);
-        let first = model.sample(&request(0.0), 0, &mut |_| {}).await.unwrap();
+        let first = model.sample(&request(0.0), "a", 0, &mut |_| {}).await.unwrap();
         assert!(!first.cached);
-        let again = model.sample(&request(0.0), 0, &mut |_| {}).await.unwrap();
+        let again = model.sample(&request(0.0), "a", 0, &mut |_| {}).await.unwrap();
         assert!(again.cached);
         assert_eq!(again.completion, first.completion);
+        assert!(!model.sample(&request(0.0), "b", 0, &mut |_| {}).await.unwrap().cached, "the same prompt elsewhere in the run is asked again");
         let replay = Model::scripted(1, Duration::ZERO).with_cache(cache, true);
-        assert!(replay.sample(&request(0.0), 0, &mut |_| {}).await.unwrap().cached);
-        let miss = replay.sample(&request(0.0), 7, &mut |_| {}).await.unwrap_err();
+        assert!(replay.sample(&request(0.0), "a", 0, &mut |_| {}).await.unwrap().cached);
+        let miss = replay.sample(&request(0.0), "a", 7, &mut |_| {}).await.unwrap_err();
         assert!(miss.to_string().contains("replay mode"), "{miss}");
         std::fs::remove_dir_all(&dir).ok();
     }

@@ -74,8 +74,8 @@ pub struct ChatResponse {
 pub enum StreamEvent<'a> {
     /// New text for sample `index`.
     Delta { index: usize, text: &'a str },
-    /// The attempt failed and will be retried; text received so far is void.
-    Retry { attempt: u32, reason: &'a str },
+    /// Attempt `attempt` failed and will be retried after `delay`; text received so far is void.
+    Retry { attempt: u32, reason: &'a str, delay: std::time::Duration },
 }
 
 /// Why a request failed. Each renders as one sentence.
@@ -94,19 +94,34 @@ pub enum LlmError {
     #[error("the model's answer was withheld by the provider's content filter")]
     ContentFilter,
     #[error("the request was given up after {attempts} attempts; last error: {last}")]
-    GaveUp { attempts: u32, last: String },
+    GaveUp { attempts: u32, last: Box<LlmError> },
     #[error("{0}")]
     Config(String),
 }
 
 impl LlmError {
-    /// Whether trying again may help.
+    /// Whether trying again may help: a rate limit, a server error, a timeout, a connection
+    /// that failed or was reset, a stream cut off early or given to another request.
     pub fn is_retryable(&self) -> bool {
         match self {
             LlmError::Http { status, .. } => *status == 429 || *status >= 500,
             LlmError::Timeout(_) | LlmError::Connection(_) => true,
-            LlmError::BadResponse(m) => m.starts_with("the stream ended"),
+            LlmError::BadResponse(m) => m.starts_with("the stream ended") || m == super::openai::INTERRUPTED,
             _ => false,
+        }
+    }
+
+    /// Whether the failure belongs to this one call (its prompt was refused, its reply filtered,
+    /// cut off or late every time), so the engine can give the call up and go on. Otherwise
+    /// the server or the setup is at fault (unreachable or failing after the retries, a refused
+    /// key, an unknown model, a replay miss) and every later call would fail the same way: the
+    /// run stops there and `resume` goes on from it.
+    pub fn is_call_failure(&self) -> bool {
+        match self {
+            LlmError::Http { status, .. } => (400..500).contains(status) && !matches!(status, 401 | 403 | 404 | 429),
+            LlmError::ContentFilter | LlmError::BadResponse(_) | LlmError::Timeout(_) => true,
+            LlmError::GaveUp { last, .. } => matches!(**last, LlmError::BadResponse(_) | LlmError::Timeout(_)),
+            LlmError::Auth(_) | LlmError::Connection(_) | LlmError::Config(_) => false,
         }
     }
 }

@@ -10,8 +10,9 @@ pub use crate::shared::{LearnedAction, Library};
 
 /// The version written into `run_started`. Bump it when an event changes shape; keep the reader
 /// able to load older logs. 2: `budget_set`, `budget_reached`, `run_forked` and the `forked`
-/// proposal kind.
-pub const EVENT_SCHEMA: u32 = 2;
+/// proposal kind. 3: `model_call_retried`; `episode_finished` may say why a model call cut the
+/// episode short (`failure`); `library_adopted` has no `mu` when the library was not scored.
+pub const EVENT_SCHEMA: u32 = 3;
 
 /// One line of `events.jsonl`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -278,6 +279,15 @@ pub enum Event {
         call: u64,
         error: String,
     },
+    /// Attempt `attempt` of the call failed for a reason that may pass (a stream cut off, a
+    /// reset connection, a server error, a rate limit); it is asked again after `delay_ms`, and
+    /// the text streamed so far is void.
+    ModelCallRetried {
+        call: u64,
+        attempt: u32,
+        reason: String,
+        delay_ms: u64,
+    },
     /// A candidate library entered the pool of iteration `iteration`.
     CandidateAdded {
         iteration: u32,
@@ -341,6 +351,10 @@ pub enum Event {
         steps: u32,
         valid_steps: u32,
         progress: f64,
+        /// Set when a model call failed for good and ended the episode before its step limit:
+        /// why. The episode counts as failed; the run went on.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        failure: Option<String>,
     },
     CandidateScored {
         iteration: u32,
@@ -354,7 +368,11 @@ pub enum Event {
         iteration: u32,
         candidate: u32,
         version: u32,
-        mu: f64,
+        /// The adopted candidate's score, when it was scored before it was adopted (not for a
+        /// Reflexion policy, which is adopted before its episodes run, nor for Voyager's skills,
+        /// verified by one program's success).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        mu: Option<f64>,
         library: Library,
     },
     ErrorCaseSelected {
@@ -425,6 +443,18 @@ mod tests {
         assert_eq!(line, r#"{"seq":3,"time_ms":1700000000000,"type":"phase_started","iteration":1,"phase":"solve"}"#);
         let back: EventRecord = serde_json::from_str(&line).unwrap();
         assert_eq!(back, record);
+    }
+
+    #[test]
+    fn an_episode_from_an_older_log_has_no_failure_and_a_retry_round_trips() {
+        let old = r#"{"seq":4,"time_ms":1,"type":"episode_finished","episode":7,"success":false,"steps":3,"valid_steps":1,"progress":0.5}"#;
+        let back: EventRecord = serde_json::from_str(old).unwrap();
+        assert!(matches!(&back.event, Event::EpisodeFinished { failure: None, steps: 3, .. }), "{back:?}");
+        assert_eq!(serde_json::to_string(&back).unwrap(), old, "an episode without a failure is written as before");
+        let retried = EventRecord { seq: 5, time_ms: 2, event: Event::ModelCallRetried { call: 1, attempt: 2, reason: "reset".into(), delay_ms: 900 } };
+        let line = serde_json::to_string(&retried).unwrap();
+        assert_eq!(line, r#"{"seq":5,"time_ms":2,"type":"model_call_retried","call":1,"attempt":2,"reason":"reset","delay_ms":900}"#);
+        assert_eq!(serde_json::from_str::<EventRecord>(&line).unwrap(), retried);
     }
 
     #[test]

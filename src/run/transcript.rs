@@ -123,7 +123,7 @@ impl Transcript {
                         });
                     }
                 }
-                Event::EpisodeFinished { episode, success, steps, valid_steps, progress } => {
+                Event::EpisodeFinished { episode, success, steps, valid_steps, progress, .. } => {
                     if let Some(Item::Episode { outcome, .. }) = episodes.get(episode).and_then(|&i| t.items.get_mut(i)) {
                         *outcome = Some(Outcome { success: *success, steps: *steps, valid_steps: *valid_steps, progress: *progress });
                     }
@@ -339,7 +339,7 @@ mod tests {
                     error: None,
                 },
             ),
-            rec(5, Event::EpisodeFinished { episode: 3, success: false, steps: 1, valid_steps: 0, progress: 0.0 }),
+            rec(5, Event::EpisodeFinished { episode: 3, success: false, steps: 1, valid_steps: 0, progress: 0.0, failure: None }),
             rec(
                 6,
                 Event::ModelCallStarted {

@@ -162,7 +162,8 @@ pub struct LibraryVersion {
     pub version: u32,
     pub iteration: u32,
     pub candidate: u32,
-    pub mu: f64,
+    /// None for a library adopted without a score (Reflexion, Voyager).
+    pub mu: Option<f64>,
     pub library: Library,
 }
 
@@ -429,6 +430,13 @@ impl RunState {
                 }
                 self.push_history(t, HistoryKind::Problem, format!("model call #{call} failed: {error}"));
             }
+            // The text streamed by the failed attempt is void; the next attempt streams anew.
+            Event::ModelCallRetried { call, attempt, reason, .. } => {
+                if let Some(&i) = self.call_index.get(call) {
+                    self.calls[i].reply.clear();
+                }
+                self.push_history(t, HistoryKind::Notice, format!("model call #{call} asked again (attempt {attempt} failed: {reason})"));
+            }
             Event::CandidateAdded { iteration, candidate, kind, library } => {
                 self.candidates.push(Candidate {
                     iteration: *iteration,
@@ -497,7 +505,7 @@ impl RunState {
                     e.live_call = None;
                 }
             }
-            Event::EpisodeFinished { episode, success, steps: _, valid_steps, progress } => {
+            Event::EpisodeFinished { episode, success, valid_steps, progress, .. } => {
                 if let Some(&i) = self.episode_index.get(episode) {
                     let e = &mut self.episodes[i];
                     e.status = if *success { EpisodeStatus::Solved } else { EpisodeStatus::Failed };
@@ -520,7 +528,10 @@ impl RunState {
                 self.push_history(
                     t,
                     HistoryKind::Adopted,
-                    format!("iteration {iteration}: candidate {candidate} adopted as library v{version} (μ {mu:.3}, {} functions)", library.actions.len()),
+                    match mu {
+                        Some(mu) => format!("iteration {iteration}: candidate {candidate} adopted as library v{version} (μ {mu:.3}, {} functions)", library.actions.len()),
+                        None => format!("iteration {iteration}: candidate {candidate} adopted as library v{version} ({} functions)", library.actions.len()),
+                    },
                 );
             }
             Event::ErrorCaseSelected { iteration, episode, step, substep, function, info } => {

@@ -116,7 +116,7 @@ impl Script {
             });
             last_obs = obs.to_string();
         }
-        self.push(Event::EpisodeFinished { episode, success, steps: steps.len() as u32, valid_steps, progress: if success { 1.0 } else { 0.5 } });
+        self.push(Event::EpisodeFinished { episode, success, steps: steps.len() as u32, valid_steps, progress: if success { 1.0 } else { 0.5 }, failure: None });
         episode
     }
 }
@@ -306,7 +306,7 @@ pub fn sample_events() -> Vec<EventRecord> {
     let e1 = s.episode(0, Some(0), Stage::Train, "cool-1", &failing_steps(), false);
     s.episode(0, Some(0), Stage::Train, "cool-2", &good_steps(), true);
     s.push(Event::CandidateScored { iteration: 0, candidate: 0, p_succ: 0.5, p_stepacc: 0.857, mu: 1.357 });
-    s.push(Event::LibraryAdopted { iteration: 0, candidate: 0, version: 0, mu: 1.357, library: library_v0() });
+    s.push(Event::LibraryAdopted { iteration: 0, candidate: 0, version: 0, mu: Some(1.357), library: library_v0() });
     // Iteration 1: learn from the failed put_in.
     s.push(Event::PhaseStarted { iteration: 1, phase: Phase::Learn });
     s.push(Event::ErrorCaseSelected {
@@ -339,14 +339,14 @@ pub fn sample_events() -> Vec<EventRecord> {
     s.episode(1, Some(1), Stage::Train, "cool-1", &failing_steps(), false);
     s.push(Event::CandidateScored { iteration: 1, candidate: 0, p_succ: 1.0, p_stepacc: 1.0, mu: 2.0 });
     s.push(Event::CandidateScored { iteration: 1, candidate: 1, p_succ: 0.5, p_stepacc: 0.857, mu: 1.357 });
-    s.push(Event::LibraryAdopted { iteration: 1, candidate: 0, version: 1, mu: 2.0, library: library_v1() });
+    s.push(Event::LibraryAdopted { iteration: 1, candidate: 0, version: 1, mu: Some(2.0), library: library_v1() });
     // Iteration 2: a Plan note.
     s.push(Event::PhaseStarted { iteration: 2, phase: Phase::Learn });
     s.push(Event::ReviewRequested { review: 2, request: plan_request() });
     s.push(Event::ReviewDecided { review: 2, decision: ReviewDecision::Accept, reviewer: "auto".into() });
     s.push(Event::CandidateAdded { iteration: 2, candidate: 1, kind: ProposalKind::Plan, library: library_v2() });
     s.push(Event::CandidateScored { iteration: 2, candidate: 1, p_succ: 1.0, p_stepacc: 1.0, mu: 2.0 });
-    s.push(Event::LibraryAdopted { iteration: 2, candidate: 1, version: 2, mu: 2.0, library: library_v2() });
+    s.push(Event::LibraryAdopted { iteration: 2, candidate: 1, version: 2, mu: Some(2.0), library: library_v2() });
     // Test stage.
     s.push(Event::PhaseStarted { iteration: 2, phase: Phase::Test });
     s.episode(2, None, Stage::Test, "cool-3", &good_steps(), true);

@@ -309,7 +309,7 @@ async fn a_stream_without_usage_is_counted_and_marked_so() {
     use learnact::llm::UsageSource;
     let server = serve(vec![stream_without_usage(" Stack('b1', 'b2')", "stop"), stream_without_usage(" Stack('b1', 'b2')", "stop")]).await;
     let gpt = http_model(&server.url, "openai/gpt-4o");
-    let answer = gpt.sample(&agent_request(), 0, &mut |_| {}).await.unwrap();
+    let answer = gpt.sample(&agent_request(), "test/step/0", 0, &mut |_| {}).await.unwrap();
     assert_eq!(answer.completion.text, " Stack('b1', 'b2')");
     assert_eq!(answer.usage.source, UsageSource::Counted);
     assert!(answer.usage.prompt_tokens > 10 && answer.usage.completion_tokens > 3, "{:?}", answer.usage);
@@ -319,7 +319,7 @@ async fn a_stream_without_usage_is_counted_and_marked_so() {
     assert_eq!((body["max_tokens"].as_u64(), body["stop"][0].as_str()), (Some(256), Some("\nObservation")));
 
     let local = http_model(&server.url, "local-llama");
-    let answer = local.sample(&agent_request(), 0, &mut |_| {}).await.unwrap();
+    let answer = local.sample(&agent_request(), "test/step/0", 0, &mut |_| {}).await.unwrap();
     assert_eq!(answer.usage.source, UsageSource::Estimated, "no tokenizer is known for this name");
     assert!(answer.usage.prompt_tokens > 0 && answer.usage.completion_tokens > 0);
 }
@@ -331,21 +331,147 @@ async fn reported_usage_is_kept_with_its_cached_tokens_and_a_cut_reply_says_so()
         .to_string();
     let cut = Reply::Stream { events: vec![delta(0, " Stack('b1', 'b2')\nObs"), finish(0, "length"), usage, "[DONE]".into()], stall: false };
     let server = serve(vec![cut]).await;
-    let answer = http_model(&server.url, "openai/gpt-4o").sample(&agent_request(), 0, &mut |_| {}).await.unwrap();
+    let answer = http_model(&server.url, "openai/gpt-4o").sample(&agent_request(), "test/step/0", 0, &mut |_| {}).await.unwrap();
     assert_eq!(answer.usage.source, UsageSource::Reported);
     assert_eq!((answer.usage.prompt_tokens, answer.usage.completion_tokens, answer.usage.cached_prompt_tokens), (40, 256, 32));
     assert_eq!(answer.completion.finish_reason.as_deref(), Some("length"));
 }
 
+fn role_only() -> String {
+    serde_json::json!({"choices": [{"index": 0, "delta": {"role": "assistant"}, "finish_reason": null}]}).to_string()
+}
+
 /// llama-cpp-python's server ends a stream it gives up for another request with a role chunk
-/// and [DONE]: that is no answer, reported at once (the caller then goes one request at a time),
-/// not an empty reply and not a retry that would collide again.
+/// and [DONE]: that is no answer, not an empty reply; it is asked again, and every time it
+/// happens again the request ends in one clear error that names it.
 #[tokio::test]
-async fn a_stream_cut_off_for_another_request_is_reported_not_taken_for_an_empty_reply() {
-    let role_only = serde_json::json!({"choices": [{"index": 0, "delta": {"role": "assistant"}, "finish_reason": null}]}).to_string();
-    let server = serve(vec![Reply::Stream { events: vec![role_only, "[DONE]".into()], stall: false }, good_stream("late")]).await;
+async fn a_stream_cut_off_for_another_request_is_asked_again_not_taken_for_an_empty_reply() {
+    let cut = Reply::Stream { events: vec![role_only(), "[DONE]".into()], stall: false };
+    let server = serve(vec![cut.clone(), good_stream("late")]).await;
     let (r, events) = run(&client(&server.url), &request(1), true).await;
-    let e = r.unwrap_err();
-    assert_eq!(e, LlmError::BadResponse(learnact::llm::openai::INTERRUPTED.into()));
-    assert!(events.iter().all(|e| !e.starts_with("retry")), "{events:?}");
+    let r = r.unwrap();
+    assert_eq!((r.completions[0].text.as_str(), r.attempts), ("late", 2));
+    assert_eq!(events.first().map(String::as_str), Some("retry1"), "{events:?}");
+
+    let server = serve(vec![cut.clone(), cut.clone(), cut]).await;
+    let e = run(&client(&server.url), &request(1), true).await.0.unwrap_err();
+    assert_eq!(e, LlmError::GaveUp { attempts: 3, last: Box::new(LlmError::BadResponse(learnact::llm::openai::INTERRUPTED.into())) });
+    assert!(e.is_call_failure(), "a reply cut every time fails that call, not the run");
+}
+
+/// A server that serves one request at a time, as llama-cpp-python's does: a request that
+/// arrives while another streams takes the model, and the one under way is cut off (a role
+/// chunk and [DONE]). Requests whose last user message holds `busy` get a 503 with
+/// `Retry-After: 1` the first time. Answers stream slowly, so overlapping requests overlap.
+struct OneSlotServer {
+    url: String,
+    /// The most requests the server held at once after the first cut.
+    overlap_after_cut: Arc<Mutex<usize>>,
+    requests: Arc<Mutex<usize>>,
+}
+
+async fn one_slot_server() -> OneSlotServer {
+    use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+    let listener = TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let url = format!("http://{}/v1", listener.local_addr().unwrap());
+    let overlap = Arc::new(Mutex::new(0usize));
+    let requests = Arc::new(Mutex::new(0usize));
+    let in_flight = Arc::new(AtomicUsize::new(0));
+    let generation = Arc::new(AtomicUsize::new(0));
+    let cut_seen = Arc::new(AtomicBool::new(false));
+    let busy_once = Arc::new(AtomicBool::new(false));
+    let (overlap2, requests2) = (overlap.clone(), requests.clone());
+    tokio::spawn(async move {
+        loop {
+            let Ok((mut sock, _)) = listener.accept().await else { return };
+            let (overlap, requests, in_flight, generation, cut_seen, busy_once) =
+                (overlap2.clone(), requests2.clone(), in_flight.clone(), generation.clone(), cut_seen.clone(), busy_once.clone());
+            tokio::spawn(async move {
+                let Some(Seen { body, .. }) = read_request(&mut sock).await else { return };
+                *requests.lock().unwrap() += 1;
+                if body.contains("busy") && !busy_once.swap(true, Ordering::SeqCst) {
+                    let _ = sock
+                        .write_all(b"HTTP/1.1 503 Busy\r\nRetry-After: 1\r\nContent-Length: 4\r\nConnection: close\r\n\r\nbusy")
+                        .await;
+                    return;
+                }
+                let now = in_flight.fetch_add(1, Ordering::SeqCst) + 1;
+                if cut_seen.load(Ordering::SeqCst) {
+                    let mut o = overlap.lock().unwrap();
+                    *o = (*o).max(now);
+                }
+                // This request takes the model: whichever streams now loses it.
+                let mine = generation.fetch_add(1, Ordering::SeqCst) + 1;
+                let _ = sock.write_all(b"HTTP/1.1 200 OK\r\nContent-Type: text/event-stream\r\nConnection: close\r\n\r\n").await;
+                let _ = sock.write_all(format!("data: {}\n\n", role_only()).as_bytes()).await;
+                let mut cut = false;
+                for word in ["Action:", " Pickup('b1')"] {
+                    tokio::time::sleep(Duration::from_millis(700)).await;
+                    if generation.load(Ordering::SeqCst) != mine {
+                        cut = true;
+                        break;
+                    }
+                    let _ = sock.write_all(format!("data: {}\n\n", delta(0, word)).as_bytes()).await;
+                }
+                // Counted out before the last chunks: the client ends its request only after them.
+                in_flight.fetch_sub(1, Ordering::SeqCst);
+                if cut {
+                    cut_seen.store(true, Ordering::SeqCst);
+                } else {
+                    let _ = sock.write_all(format!("data: {}\n\n", finish(0, "stop")).as_bytes()).await;
+                }
+                let _ = sock.write_all(b"data: [DONE]\n\n").await;
+                let _ = sock.shutdown().await;
+            });
+        }
+    });
+    OneSlotServer { url, overlap_after_cut: overlap, requests }
+}
+
+fn one_slot_model(url: &str, gate: Arc<learnact::llm::limits::Gate>) -> learnact::llm::provider::Model {
+    use learnact::llm::provider::{Backend, Model};
+    let mut cfg = ClientConfig::new(url, "local");
+    cfg.total_timeout = Duration::from_secs(30);
+    cfg.backoff_base = Duration::from_millis(20);
+    cfg.backoff_max = Duration::from_millis(100);
+    Model::new("local/one-slot", Backend::Http(OpenAiClient::new(cfg).unwrap()), gate, None)
+}
+
+fn asking(text: &str) -> ChatRequest {
+    ChatRequest { messages: vec![Message::user(text)], sampling: Sampling::default(), n: 1 }
+}
+
+/// Two requests side by side on a one-slot server: the second cuts the first off, the model
+/// puts the endpoint's requests one at a time and asks again, and both get their answer. A
+/// third request that was waiting to retry a 503 when the switch came takes its turn too: after
+/// the first cut the server never holds two requests at once.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_one_slot_server_is_asked_one_request_at_a_time_once_it_cuts_a_stream_off() {
+    use learnact::llm::config::Limits;
+    use learnact::llm::limits::Gate;
+    let server = one_slot_server().await;
+    let gate = Arc::new(Gate::new(Limits::default()));
+    let model = Arc::new(one_slot_model(&server.url, gate.clone()));
+    let ask = |text: &'static str, wait_ms: u64| {
+        let model = model.clone();
+        tokio::spawn(async move {
+            tokio::time::sleep(Duration::from_millis(wait_ms)).await;
+            let mut retries = 0;
+            let mut on = |e: StreamEvent| retries += u32::from(matches!(e, StreamEvent::Retry { .. }));
+            let answer = model.sample(&asking(text), text, 0, &mut on).await;
+            (answer.map(|a| a.completion.text), retries)
+        })
+    };
+    // The busy request fails at once and waits a second to retry; meanwhile the second cuts the
+    // first off.
+    let busy = ask("busy", 0);
+    let first = ask("first", 50);
+    let second = ask("second", 400);
+    for (name, task) in [("busy", busy), ("first", first), ("second", second)] {
+        let (answer, _retries) = task.await.unwrap();
+        assert_eq!(answer.as_deref(), Ok("Action: Pickup('b1')"), "{name}");
+    }
+    assert!(gate.is_serial(), "the cut made the endpoint serial");
+    assert_eq!(*server.overlap_after_cut.lock().unwrap(), 1, "after the cut the server never held two requests at once");
+    assert!(*server.requests.lock().unwrap() >= 4, "the busy request and the cut one were asked again");
 }

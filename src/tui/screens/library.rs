@@ -231,7 +231,8 @@ fn draw_screen(s: &LibraryScreen, app: &App, frame: &mut Frame, area: Rect) {
             } else {
                 " "
             };
-            let text = format!("{mark} v{} it{} c{} μ {:.2}", ver.version, ver.iteration, ver.candidate, ver.mu);
+            let mu = ver.mu.map_or_else(|| "–".to_string(), |m| format!("{m:.2}"));
+            let text = format!("{mark} v{} it{} c{} μ {mu}", ver.version, ver.iteration, ver.candidate);
             let style = if i == v {
                 t.title()
             } else if Some(i) == base {
