@@ -12,7 +12,7 @@ use tokio::sync::{Semaphore, SemaphorePermit};
 use tokio::time::Instant;
 
 use super::config::{Limits, RequestOrder};
-use super::turns::{Turn, Turns};
+use super::turns::{self, Turns};
 
 /// Requests and tokens per minute over a sliding window, and a concurrency cap.
 pub struct Gate {
@@ -20,8 +20,12 @@ pub struct Gate {
     /// Set when the endpoint takes one request at a time (`max_concurrent = 1`) or is seen
     /// cutting one stream off for another: from then on its requests take turns.
     serial: std::sync::atomic::AtomicBool,
-    turns: Turns,
+    /// Whose turn it is once serial, in the run's [`RequestOrder`].
+    lanes: Turns,
     order: RequestOrder,
+    /// Attempts side by side share it; once serial, each takes it alone, and so also waits for
+    /// the attempts that were under way when the endpoint turned serial.
+    drain: tokio::sync::RwLock<()>,
     /// The messages of the last request answered, for what a server with one prompt cache
     /// can reuse of the next.
     last_prompt: Mutex<Vec<crate::llm::Message>>,
@@ -35,8 +39,9 @@ impl Gate {
         Gate {
             slots: Semaphore::new(limits.max_concurrent.max(1)),
             serial: std::sync::atomic::AtomicBool::new(limits.max_concurrent <= 1),
-            turns: Turns::default(),
+            lanes: Turns::default(),
             order: limits.order,
+            drain: tokio::sync::RwLock::new(()),
             last_prompt: Mutex::new(Vec::new()),
             rpm: limits.requests_per_minute,
             tpm: limits.tokens_per_minute,
@@ -53,17 +58,19 @@ impl Gate {
         self.serial.load(std::sync::atomic::Ordering::SeqCst)
     }
 
-    /// The endpoint's one turn, held for the whole of a request once the gate is serial (in
-    /// the run's [`RequestOrder`]); `None` otherwise. Taken before [`Gate::enter`], so that a
-    /// request waiting for its turn holds no slot.
-    pub async fn turn(&self) -> Option<Turn<'_>> {
+    /// Held for the whole of one attempt at a request: side by side with others until the
+    /// endpoint turns serial; then alone, in the run's [`RequestOrder`], after every attempt
+    /// under way has ended. Taken before [`Gate::enter`], so that a request waiting for its
+    /// turn holds no slot.
+    pub async fn turn(&self) -> Turn<'_> {
         if !self.is_serial() {
-            return None;
+            return Turn::Shared(self.drain.read().await);
         }
-        Some(match self.order {
-            RequestOrder::CacheAware => self.turns.take().await,
-            RequestOrder::Arrival => self.turns.take_in_arrival_order().await,
-        })
+        let lane = match self.order {
+            RequestOrder::CacheAware => self.lanes.take().await,
+            RequestOrder::Arrival => self.lanes.take_in_arrival_order().await,
+        };
+        Turn::Alone(lane, self.drain.write().await)
     }
 
     pub fn order(&self) -> RequestOrder {
@@ -116,6 +123,18 @@ impl Gate {
     /// Requests booked in the last minute.
     pub fn booked(&self) -> usize {
         self.window.lock().unwrap_or_else(|p| p.into_inner()).len()
+    }
+}
+
+/// One attempt's turn at an endpoint (see [`Gate::turn`]).
+pub enum Turn<'a> {
+    Shared(tokio::sync::RwLockReadGuard<'a, ()>),
+    Alone(turns::Turn<'a>, tokio::sync::RwLockWriteGuard<'a, ()>),
+}
+
+impl Turn<'_> {
+    pub fn is_alone(&self) -> bool {
+        matches!(self, Turn::Alone(..))
     }
 }
 
@@ -179,15 +198,22 @@ mod serial_tests {
     #[tokio::test]
     async fn a_serial_gate_lets_one_request_through_at_a_time() {
         let gate = Gate::new(Limits::default());
-        assert!(gate.turn().await.is_none(), "requests run side by side until told otherwise");
+        let before = gate.turn().await;
+        assert!(!before.is_alone() && !gate.turn().await.is_alone(), "requests run side by side until told otherwise");
         gate.make_serial();
-        let first = gate.turn().await;
-        assert!(first.is_some());
+        // A request under way from before the switch still holds its shared turn: the first
+        // serial one waits for it.
+        let first = gate.turn();
+        tokio::pin!(first);
+        assert!(futures_util::poll!(first.as_mut()).is_pending(), "the first serial request waits for the one under way");
+        drop(before);
+        let first = first.await;
+        assert!(first.is_alone());
         let second = gate.turn();
         tokio::pin!(second);
         assert!(futures_util::poll!(second.as_mut()).is_pending(), "a second request waits while the first holds the gate");
         drop(first);
-        assert!(second.await.is_some());
+        assert!(second.await.is_alone());
     }
 
     #[test]
