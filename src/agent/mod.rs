@@ -14,7 +14,7 @@ use crate::llm::Message;
 use crate::shared::{LearnedAction, Library};
 
 pub use parse::{parse_reply, AgentTurn};
-pub use prompts::{render, RenderError, Template};
+pub use prompts::{keep_basic_actions, render, RenderError, Template};
 
 /// The per-environment parts every prompt uses.
 #[derive(Debug, Clone, Serialize)]
@@ -32,6 +32,8 @@ pub struct EnvParts {
     pub action_example: String,
     /// The environment's own example of learned functions (may be empty).
     pub function_example: String,
+    /// The names of the basic actions, for the learner's "you may call" lines.
+    pub basic_actions: Vec<String>,
     /// What the environment answers to a thought.
     pub thought_answer: &'static str,
 }
@@ -83,6 +85,7 @@ impl EnvParts {
             example,
             action_example,
             function_example: config.function_example.trim().to_string(),
+            basic_actions: config.actions.iter().map(|a| a.name.clone()).collect(),
             thought_answer: thought_answer(Dialect::Clean),
         }
     }
@@ -172,6 +175,7 @@ impl EnvParts {
             reflexion_example: String::new(),
             action_example,
             function_example: String::new(),
+            basic_actions: world.actions.iter().map(|a| a.name.clone()).collect(),
             thought_answer: thought_answer(Dialect::Clean),
         })
     }
@@ -321,6 +325,7 @@ mod tests {
             system: "You act.".into(),
             instruction: "Stack blocks.".into(),
             function_example: String::new(),
+            basic_actions: vec!["Stack".into()],
             example: "Action: Stack('a', 'b')".into(),
             react_example: "Think: a goes on b.\nObservation: OK.\nAction: Stack('a', 'b')".into(),
             reflexion_example: String::new(),

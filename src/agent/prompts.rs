@@ -24,10 +24,11 @@ pub enum Template {
     VoyagerSkill,
     Revise,
     DomainInstruction,
+    KeepBasicActions,
 }
 
 impl Template {
-    pub const ALL: [Template; 11] = [
+    pub const ALL: [Template; 12] = [
         Template::Agent,
         Template::CreateActions,
         Template::DescribeAction,
@@ -39,6 +40,7 @@ impl Template {
         Template::VoyagerSkill,
         Template::Revise,
         Template::DomainInstruction,
+        Template::KeepBasicActions,
     ];
 
     pub fn file_name(self) -> &'static str {
@@ -54,6 +56,7 @@ impl Template {
             Template::VoyagerSkill => "voyager_skill.j2",
             Template::Revise => "revise.j2",
             Template::DomainInstruction => "domain_instruction.j2",
+            Template::KeepBasicActions => "keep_basic_actions.j2",
         }
     }
 }
@@ -77,6 +80,18 @@ static ENV: LazyLock<Environment<'static>> = LazyLock::new(|| {
 pub struct RenderError {
     pub template: &'static str,
     pub message: String,
+}
+
+/// The rule that basic actions are never redefined, in the words of
+/// `prompts/keep_basic_actions.j2`: about `name` when one is given (a refusal, or the basic
+/// action of an error case), else in general; `notes` when a Plan note is a way out.
+pub fn keep_basic_actions(name: &str, notes: bool) -> Result<String, RenderError> {
+    #[derive(Serialize)]
+    struct Keep<'a> {
+        name: &'a str,
+        notes: bool,
+    }
+    render(Template::KeepBasicActions, &Keep { name, notes })
 }
 
 /// Renders a template with the given context.

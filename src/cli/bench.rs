@@ -9,9 +9,10 @@ use anyhow::{bail, Context as _, Result};
 use serde::{Deserialize, Serialize};
 
 use crate::env::Dialect;
+use crate::learn::given::{self, LoadedLibrary};
 use crate::learn::review::AutoReviewer;
 use crate::learn::session::{self, execute, problems_from, Launch, RunRequest};
-use crate::learn::settings::{Method, Preset};
+use crate::learn::settings::{Ablation, Method, Preset};
 use crate::run::plot::mean_sd;
 use crate::run::store::{new_run_id, write_atomic, RunDir};
 
@@ -23,9 +24,16 @@ pub struct BenchArgs {
     /// Environments, comma-separated (not needed with --domain or --merge).
     #[arg(long, value_delimiter = ',', required_unless_present_any = ["domain", "merge"])]
     pub env: Vec<String>,
-    /// Methods, comma-separated (default: all).
+    /// Methods, comma-separated (default: all). The paper's ablations of LearnAct are methods
+    /// too: learnact-no-descriptions, learnact-no-usage, learnact-sampling-only,
+    /// learnact-no-updates, learnact-no-notes, learnact-no-sampling.
     #[arg(long, value_delimiter = ',')]
     pub methods: Option<Vec<String>>,
+    /// A library to test with the bench's agent, as one more row: a run directory (its learned
+    /// library) or a library file or folder (`learnact export`, maybe edited); repeatable. A
+    /// run's library is tested on its own environment only.
+    #[arg(long, value_name = "SOURCE")]
+    pub library: Vec<PathBuf>,
     #[command(flatten)]
     pub models: ModelArgs,
     /// Seeds per cell.
@@ -127,7 +135,7 @@ fn fmt(v: &[f64]) -> String {
 }
 
 /// The Markdown table: one row per method, success and progress per environment, and averages.
-pub fn table(cells: &[Cell], envs: &[String], methods: &[Method]) -> String {
+pub fn table(cells: &[Cell], envs: &[String], methods: &[String]) -> String {
     let model = cells.first().map(|c| c.model.as_str()).unwrap_or("");
     let mut out = format!("Success rate % / progress rate % on the test problems (agent model: {model})\n\n| method |");
     for e in envs {
@@ -139,11 +147,11 @@ pub fn table(cells: &[Cell], envs: &[String], methods: &[Method]) -> String {
     }
     out.push('\n');
     for m in methods {
-        out.push_str(&format!("| {} |", m.name()));
+        out.push_str(&format!("| {m} |"));
         let mut avg_s = Vec::new();
         let mut avg_p = Vec::new();
         for e in envs {
-            match cells.iter().find(|c| &c.env == e && c.method == m.name()) {
+            match cells.iter().find(|c| &c.env == e && &c.method == m) {
                 Some(c) if c.success.is_empty() && c.budget_stopped > 0 => out.push_str(" budget † |"),
                 Some(c) => {
                     let mark = if c.budget_stopped > 0 { " †" } else { "" };
@@ -166,17 +174,17 @@ pub fn table(cells: &[Cell], envs: &[String], methods: &[Method]) -> String {
 }
 
 /// The table as CSV: one row per method and environment, means and spreads in percent.
-pub fn csv(cells: &[Cell], envs: &[String], methods: &[Method]) -> String {
+pub fn csv(cells: &[Cell], envs: &[String], methods: &[String]) -> String {
     let mut out = String::from("method,env,model,runs,success_mean,success_sd,progress_mean,progress_sd\n");
     let quote = |s: &str| if s.contains([',', '"', '\n']) { format!("\"{}\"", s.replace('"', "\"\"")) } else { s.to_string() };
     for m in methods {
         for e in envs {
-            if let Some(c) = cells.iter().find(|c| &c.env == e && c.method == m.name()) {
+            if let Some(c) = cells.iter().find(|c| &c.env == e && &c.method == m) {
                 let (sm, ss) = mean_sd(&c.success);
                 let (pm, ps) = mean_sd(&c.progress);
                 out.push_str(&format!(
                     "{},{},{},{},{:.1},{:.1},{:.1},{:.1}\n",
-                    quote(m.name()),
+                    quote(m),
                     quote(e),
                     quote(&c.model),
                     c.success.len(),
@@ -192,11 +200,11 @@ pub fn csv(cells: &[Cell], envs: &[String], methods: &[Method]) -> String {
 }
 
 /// The cells of a table from run outcomes, seeds in order.
-fn cells_from(runs: &[RunOutcome], envs: &[String], methods: &[Method]) -> Vec<Cell> {
+fn cells_from(runs: &[RunOutcome], envs: &[String], methods: &[String]) -> Vec<Cell> {
     let mut cells = Vec::new();
     for e in envs {
         for m in methods {
-            let mut mine: Vec<&RunOutcome> = runs.iter().filter(|r| &r.env == e && r.method == m.name()).collect();
+            let mut mine: Vec<&RunOutcome> = runs.iter().filter(|r| &r.env == e && &r.method == m).collect();
             if mine.is_empty() {
                 continue;
             }
@@ -204,7 +212,7 @@ fn cells_from(runs: &[RunOutcome], envs: &[String], methods: &[Method]) -> Vec<C
             let finished: Vec<&&RunOutcome> = mine.iter().filter(|r| !r.budget_stopped).collect();
             cells.push(Cell {
                 env: e.clone(),
-                method: m.name().into(),
+                method: m.clone(),
                 model: finished.first().map(|r| r.model.clone()).unwrap_or_default(),
                 success: finished.iter().map(|r| r.success).collect(),
                 progress: finished.iter().map(|r| r.progress).collect(),
@@ -215,16 +223,41 @@ fn cells_from(runs: &[RunOutcome], envs: &[String], methods: &[Method]) -> Vec<C
     cells
 }
 
-fn parse_methods(names: &[String]) -> Result<Vec<Method>> {
-    names
-        .iter()
-        .map(|n| Method::parse(n).ok_or_else(|| anyhow::anyhow!("unknown method '{n}'; methods: {}", Method::ALL.map(|m| m.name()).join(", "))))
-        .collect()
+/// One row of a bench: a method, one of LearnAct's ablations, or a given library.
+struct Row {
+    name: String,
+    method: Method,
+    ablation: Option<Ablation>,
+    library: Option<LoadedLibrary>,
+}
+
+fn parse_row(name: &str) -> Result<Row> {
+    let name = name.trim();
+    if let Some(method) = Method::parse(name) {
+        return Ok(Row { name: name.into(), method, ablation: None, library: None });
+    }
+    if let Some(ablation) = name.strip_prefix("learnact-").and_then(Ablation::parse) {
+        return Ok(Row { name: name.into(), method: Method::Learnact, ablation: Some(ablation), library: None });
+    }
+    let ablations: Vec<String> = Ablation::ALL.iter().map(|a| format!("learnact-{a}")).collect();
+    bail!("unknown method '{name}'; methods: {}; LearnAct's ablations: {}", Method::ALL.map(|m| m.name()).join(", "), ablations.join(", "))
+}
+
+/// The row of a given library: named after the run it comes from or its file, and tested
+/// with the method that learned it (Voyager's retrieval, for one).
+fn library_row(path: &Path) -> Result<Row> {
+    let loaded = given::load(path).map_err(anyhow::Error::msg)?;
+    let label = match &loaded.run {
+        Some(run) => run.run_id.clone(),
+        None => path.file_stem().map(|s| s.to_string_lossy().to_string()).unwrap_or_else(|| path.display().to_string()),
+    };
+    let method = loaded.run.as_ref().map(|r| r.method).unwrap_or(Method::Learnact);
+    Ok(Row { name: format!("library {label}"), method, ablation: None, library: Some(loaded) })
 }
 
 /// Prints the table and writes it to `out` (Markdown with CSV beside it, or JSON) and into the
 /// runs folder.
-fn publish(cells: &[Cell], envs: &[String], methods: &[Method], out: Option<&Path>, folder: Option<&Path>) -> Result<()> {
+fn publish(cells: &[Cell], envs: &[String], methods: &[String], out: Option<&Path>, folder: Option<&Path>) -> Result<()> {
     let text = table(cells, envs, methods);
     println!("{text}");
     let csv = csv(cells, envs, methods);
@@ -251,10 +284,16 @@ pub fn run(args: &BenchArgs) -> Result<()> {
     if let Some(paths) = &args.merge {
         return merge(&paths[0], &paths[1..]);
     }
-    let methods: Vec<Method> = match &args.methods {
-        None => Method::ALL.to_vec(),
-        Some(names) => parse_methods(names)?,
+    let mut rows: Vec<Row> = match &args.methods {
+        // Only libraries: no method rows unless asked for.
+        None if !args.library.is_empty() => Vec::new(),
+        None => Method::ALL.iter().map(|m| parse_row(m.name())).collect::<Result<_>>()?,
+        Some(names) => names.iter().map(|n| parse_row(n)).collect::<Result<_>>()?,
     };
+    for path in &args.library {
+        rows.push(library_row(path)?);
+    }
+    let methods: Vec<String> = rows.iter().map(|r| r.name.clone()).collect();
     if args.seeds == 0 {
         bail!("--seeds must be at least 1");
     }
@@ -273,14 +312,20 @@ pub fn run(args: &BenchArgs) -> Result<()> {
     let mut outcomes: Vec<RunOutcome> = Vec::new();
     let mut position = 0u64;
     for env in &envs {
-        for &method in &methods {
+        for row in &rows {
+            // A run's library belongs to its environment.
+            if row.library.as_ref().and_then(|l| l.run.as_ref()).is_some_and(|r| &r.env != env) {
+                continue;
+            }
+            let method = row.method;
             for seed in 0..args.seeds {
                 let mine = args.shard.is_none_or(|s| position % s.count == s.index);
                 position += 1;
                 if !mine {
                     continue;
                 }
-                let path = root.join(format!("{}-{}-s{seed}", env.replace('/', "-"), method.name().replace('+', "-")));
+                let slug: String = row.name.chars().map(|c| if c.is_alphanumeric() || c == '-' { c } else { '-' }).collect();
+                let path = root.join(format!("{}-{slug}-s{seed}", env.replace('/', "-")));
                 let (agent, learner) = models::choices(&args.models, &file)?;
                 let request = RunRequest {
                     samples: args.samples,
@@ -290,19 +335,23 @@ pub fn run(args: &BenchArgs) -> Result<()> {
                     dialect: args.dialect,
                     source: args.data.source(),
                     budget: args.budget.budget(),
+                    ablation: row.ablation,
                     ..RunRequest::new(env.clone(), method, agent, learner)
                 };
-                let settings = session::settings(&request, &file, &path)?;
+                let mut settings = session::settings(&request, &file, &path)?;
                 // A shard that is run again (a retried pod) picks up its finished runs.
                 let dir = if path.join("events.jsonl").exists() { RunDir::open(&path)? } else { RunDir::create(&path)? };
+                if let Some(loaded) = &row.library {
+                    settings.given_library = Some(given::store(&dir, loaded).map_err(anyhow::Error::msg)?);
+                }
                 let launch = Launch { settings, dir, file: file.clone(), reviewer: Arc::new(AutoReviewer), replay: false, watchers: vec![] };
                 let results = match rt.block_on(execute(launch)) {
                     Ok(r) => r,
                     Err(e) if budget_reached(&e) => {
-                        eprintln!("{env} {} seed {seed}: stopped: {e}", method.name());
+                        eprintln!("{env} {} seed {seed}: stopped: {e}", row.name);
                         outcomes.push(RunOutcome {
                             env: env.clone(),
-                            method: method.name().into(),
+                            method: row.name.clone(),
                             seed,
                             model: String::new(),
                             success: 0.0,
@@ -313,10 +362,10 @@ pub fn run(args: &BenchArgs) -> Result<()> {
                     }
                     Err(e) => return Err(e.context(format!("the run in {} stopped", path.display()))),
                 };
-                eprintln!("{env} {} seed {seed}: success {:.1}%, progress {:.1}%", method.name(), 100.0 * results.success_rate, 100.0 * results.progress_rate);
+                eprintln!("{env} {} seed {seed}: success {:.1}%, progress {:.1}%", row.name, 100.0 * results.success_rate, 100.0 * results.progress_rate);
                 outcomes.push(RunOutcome {
                     env: env.clone(),
-                    method: method.name().into(),
+                    method: row.name.clone(),
                     seed,
                     model: results.model.clone(),
                     success: results.success_rate,
@@ -326,13 +375,7 @@ pub fn run(args: &BenchArgs) -> Result<()> {
             }
         }
     }
-    let record = BenchRecord {
-        envs: envs.clone(),
-        methods: methods.iter().map(|m| m.name().to_string()).collect(),
-        seeds: args.seeds,
-        shard: args.shard,
-        runs: outcomes,
-    };
+    let record = BenchRecord { envs: envs.clone(), methods: methods.clone(), seeds: args.seeds, shard: args.shard, runs: outcomes };
     write_atomic(&root.join(RECORD), &serde_json::to_vec_pretty(&record)?)?;
     if let Some(s) = args.shard {
         eprintln!(
@@ -363,7 +406,7 @@ pub fn merge(out: &Path, dirs: &[PathBuf]) -> Result<()> {
         records.push((dir.clone(), record));
     }
     let Some((_, first)) = records.first() else { bail!("--merge needs OUT and at least one DIR") };
-    let methods = parse_methods(&first.methods)?;
+    let methods = first.methods.clone();
     // Shards of one bench share its environments; each bench must be complete.
     let mut envs: Vec<String> = Vec::new();
     let mut runs: Vec<RunOutcome> = Vec::new();
@@ -465,7 +508,7 @@ mod tests {
             progress: vec![1.0, 1.0],
             budget_stopped: 0,
         }];
-        let t = table(&cells, &["gripper".into()], &[Method::Act, Method::Learnact]);
+        let t = table(&cells, &["gripper".into()], &["act".into(), "learnact".into()]);
         assert!(t.contains("| act | 75.0 ± 35.4 / 100.0 ± 0.0 | 75.0 / 100.0 |"), "{t}");
         assert!(t.contains("| learnact | – |"), "{t}");
         assert!(t.contains("agent model: scripted"));
@@ -478,7 +521,7 @@ mod tests {
             Cell { env: "gripper".into(), method: "act".into(), model: "scripted".into(), success: vec![1.0], progress: vec![1.0], budget_stopped: 1 },
             Cell { env: "gripper".into(), method: "learnact".into(), model: "scripted".into(), success: vec![], progress: vec![], budget_stopped: 2 },
         ];
-        let t = table(&cells, &["gripper".into()], &[Method::Act, Method::Learnact]);
+        let t = table(&cells, &["gripper".into()], &["act".into(), "learnact".into()]);
         assert!(t.contains("| act | 100.0 / 100.0 † |"), "{t}");
         assert!(t.contains("| learnact | budget † |"), "{t}");
         assert!(t.contains("† 3 run(s) stopped at their budget"), "{t}");

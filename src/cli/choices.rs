@@ -9,7 +9,7 @@ use clap::ValueEnum;
 use crate::env::Dialect;
 use crate::learn::review::ReviewMode;
 use crate::learn::review_rules::OnTimeout;
-use crate::learn::settings::{Method, Preset};
+use crate::learn::settings::{Ablation, Method, Preset};
 
 fn value(name: &'static str, help: Option<&'static str>) -> Option<PossibleValue> {
     let v = PossibleValue::new(name);
@@ -39,6 +39,16 @@ impl ValueEnum for Preset {
             Preset::Improved => value("improved", Some("Our defaults, which fix the original code's quirks")),
             Preset::LearnactPaper => value("learnact-paper", Some("The original code's choices, for reproducing the paper")),
         }
+    }
+}
+
+impl ValueEnum for Ablation {
+    fn value_variants<'a>() -> &'a [Self] {
+        &Ablation::ALL
+    }
+
+    fn to_possible_value(&self) -> Option<PossibleValue> {
+        value(self.name(), Some(self.summary()))
     }
 }
 

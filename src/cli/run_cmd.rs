@@ -11,10 +11,11 @@ use tokio::sync::mpsc::{unbounded_channel, UnboundedReceiver};
 
 use crate::env::Dialect;
 use crate::learn::emitter::Emitter;
+use crate::learn::given::{self, LoadedLibrary};
 use crate::learn::review::{AutoReviewer, DetachedReviewer, ReviewMode, Reviewer};
 use crate::learn::review_rules::OnTimeout;
 use crate::learn::session::{self, build_model, execute, parse_review_timeout, Launch, ProblemSource, RunRequest};
-use crate::learn::settings::{Method, Preset, RunSettings};
+use crate::learn::settings::{Ablation, Method, Preset, RunSettings};
 use crate::learn::{self, Context, EngineError};
 use crate::llm::budget::Budget;
 use crate::llm::cache::ModelCache;
@@ -44,6 +45,9 @@ pub struct TrainArgs {
     /// Learning iterations (default 2).
     #[arg(long)]
     pub iterations: Option<u32>,
+    /// Leave out one part of LearnAct, as the paper's ablations do (method learnact only).
+    #[arg(long, value_enum)]
+    pub ablation: Option<Ablation>,
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
     /// The run directory (default: runs/<time>-<env>-<method>).
@@ -107,6 +111,7 @@ impl TrainArgs {
             on_timeout: self.on_timeout,
             scripted_latency_ms: self.scripted_latency_ms,
             budget: self.budget.budget(),
+            ablation: self.ablation,
             ..RunRequest::new(self.env.clone(), self.method, agent, learner)
         })
     }
@@ -234,6 +239,10 @@ pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool, 
             }
             Event::ReviewTimedOut { review, waited_secs, outcome } => format!("  review #{review}: nobody answered in {waited_secs} s; {outcome}"),
             Event::ReviewDecided { decision, reviewer, .. } => format!("  review: {reviewer} {}.", decision.sentence()),
+            Event::LibraryGiven { source, library } => {
+                let names: Vec<&str> = library.actions.iter().map(|a| a.name.as_str()).collect();
+                format!("  library given from {source}: {}", names.join(", "))
+            }
             Event::LearningConverged { iteration } => format!("  no error case left after iteration {iteration}"),
             Event::Notice { message } => format!("  note: {message}"),
             Event::ModelCallFailed { error, .. } => format!("  model call failed: {error}"),
@@ -367,25 +376,52 @@ pub fn final_library(dir: &RunDir) -> Result<Library> {
 
 #[derive(Debug, Clone, clap::Args)]
 pub struct EvalArgs {
-    /// The run directory.
+    /// A run directory; or, with --env, a library: a file that `learnact export` wrote (maybe
+    /// edited: actions.py, actions.json) or a folder holding one.
     pub dir: PathBuf,
-    /// Test problems, comma-separated (default: the run's test split).
+    /// Test problems, comma-separated (default: the run's test split, or the environment's).
     #[arg(long, value_delimiter = ',')]
     pub problems: Option<Vec<String>>,
+    /// The library to test instead of the run's own: another run directory, or a library file
+    /// or folder (a person's edited export, for one).
+    #[arg(long, value_name = "SOURCE")]
+    pub library: Option<PathBuf>,
+    /// The environment to test on, when DIR is a library rather than a run.
+    #[arg(long)]
+    pub env: Option<String>,
+    /// Step limit of the test episodes (default: the run's, else 30).
+    #[arg(long)]
+    pub max_steps: Option<u32>,
+    /// Where the new run goes (default: runs/<time>-<env>-eval).
+    #[arg(long)]
+    pub run_dir: Option<PathBuf>,
+    /// The agent (and learner) models; with --model or --library, eval is a run of its own.
+    #[command(flatten)]
+    pub models: ModelArgs,
     #[arg(long)]
     pub json: bool,
 }
 
 /// Runs the test stage again with the run's learned library (model calls come from the cache
-/// where they were made before) and prints the table.
+/// where they were made before) and prints the table. With another agent model (`--model`),
+/// another library (`--library`), or a library for an environment (`DIR` a library file with
+/// `--env`), it is a run of its own instead: a run directory that tests the library with the
+/// agent, whose results name both.
 pub fn eval(args: &EvalArgs) -> Result<()> {
+    let is_run = args.dir.join("events.jsonl").exists();
+    if !is_run || args.models.model.is_some() || args.models.learner_model.is_some() || args.library.is_some() || args.env.is_some() {
+        return eval_as_run(args, is_run);
+    }
     let dir = RunDir::open(&args.dir)?;
     let mut settings: RunSettings = dir.read_config()?;
     if let Some(p) = &args.problems {
         settings.test = p.clone();
     }
+    if let Some(m) = args.max_steps {
+        settings.test_max_steps = m.max(1);
+    }
     let library = final_library(&dir)?;
-    let file = FileConfig::load(None, &|k| std::env::var(k).ok())?;
+    let file = FileConfig::load(args.models.config.as_deref(), &|k| std::env::var(k).ok())?;
     let rt = session::runtime()?;
     let results = rt.block_on(async {
         let cache = Arc::new(Mutex::new(ModelCache::open(&dir.cache_path())?));
@@ -400,4 +436,56 @@ pub fn eval(args: &EvalArgs) -> Result<()> {
         println!("{}", results_markdown(&results));
     }
     Ok(())
+}
+
+/// `eval` as a run of its own: the library (the run's, `--library`, or `DIR` itself) tested
+/// with the chosen agent on the run's (or the environment's) test problems.
+fn eval_as_run(args: &EvalArgs, is_run: bool) -> Result<()> {
+    let file = models::load_config(&args.models)?;
+    let (agent, learner) = models::choices(&args.models, &file)?;
+    let source_run: Option<RunSettings> = if is_run { Some(RunDir::open(&args.dir)?.read_config()?) } else { None };
+    let loaded: LoadedLibrary = given::load(args.library.as_deref().unwrap_or(&args.dir)).map_err(anyhow::Error::msg)?;
+    // The conditions of the run the library is tested for: DIR's, else the library's own run's.
+    let base = source_run.or_else(|| loaded.run.clone());
+    let env = match (&args.env, &base) {
+        (Some(e), Some(b)) if e != &b.env => bail!("the run in {} is on {}, not {e}", args.dir.display(), b.env),
+        (Some(e), _) => e.clone(),
+        (None, Some(b)) => b.env.clone(),
+        (None, None) => bail!("{} is not a run directory: say which environment to test its library on with --env", args.dir.display()),
+    };
+    let path = args.run_dir.clone().unwrap_or_else(|| PathBuf::from("runs").join(new_run_id(&env, "eval")));
+    if path.join("events.jsonl").exists() {
+        bail!("{} already holds a run; use `learnact resume {}` or another --run-dir", path.display(), path.display());
+    }
+    let run_id = path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_else(|| new_run_id(&env, "eval"));
+    let mut settings = match base {
+        Some(mut s) => {
+            // The run's problems and harness; a role keeps the run's model unless a flag names one.
+            s.run_id = run_id;
+            if args.models.model.is_some() {
+                s.agent = agent;
+            }
+            if args.models.model.is_some() || args.models.learner_model.is_some() {
+                s.learner = learner;
+            }
+            s.fork = None;
+            s.review = ReviewMode::Auto;
+            s.review_rules.clear();
+            s.budget = Budget::default();
+            s
+        }
+        None => {
+            let request = RunRequest { test: args.problems.clone(), ..RunRequest::new(env.clone(), Method::Learnact, agent, learner) };
+            session::settings(&request, &file, &path)?
+        }
+    };
+    if let Some(p) = &args.problems {
+        settings.test = p.clone();
+    }
+    if let Some(m) = args.max_steps {
+        settings.test_max_steps = m.max(1);
+    }
+    let dir = RunDir::create(&path)?;
+    settings.given_library = Some(given::store(&dir, &loaded).map_err(anyhow::Error::msg)?);
+    run_headless(settings, dir, file, false, args.json)
 }

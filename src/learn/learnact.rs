@@ -5,7 +5,7 @@
 use futures_util::future::join_all;
 use serde::Serialize;
 
-use crate::agent::{render, PromptBudget, Template};
+use crate::agent::{keep_basic_actions, render, PromptBudget, Template};
 use crate::llm::Message;
 use crate::python::source::FunctionInfo;
 use crate::run::events::{Event, Library, ModelRole, Phase, ProposalKind, ReviewRequest, Stage};
@@ -17,6 +17,7 @@ use super::library::{describe, merge, validate, ReviseContext};
 use super::proposal::{code_blocks, parse_improvement, ImproveKind};
 use super::review::ReviewMode;
 use super::score::{best, score, select_basic_error_case, select_error_case, ErrorCase, Score};
+use super::settings::Ablation;
 
 #[derive(Serialize)]
 struct CreateContext<'a> {
@@ -24,6 +25,10 @@ struct CreateContext<'a> {
     example: &'a str,
     action_example: &'a str,
     function_example: &'a str,
+    /// Show the environment's own example functions rather than another task's.
+    own_example: bool,
+    basic_actions: &'a [String],
+    keep_basic: String,
 }
 
 #[derive(Serialize)]
@@ -35,6 +40,13 @@ struct FixContext<'a> {
 struct LearnContext<'a> {
     instruction: &'a str,
     action_example: &'a str,
+    basic_actions: &'a [String],
+    keep_basic: &'a str,
+    /// The improvements this run may propose: `both`, `update` or `plan`.
+    kinds: &'a str,
+    /// The basic action of an error case without a learned call, if there is one.
+    basic_action: &'a str,
+    keep_failed_basic: &'a str,
     goal: &'a str,
     module: &'a str,
     trajectory: &'a str,
@@ -82,6 +94,9 @@ async fn create_candidate(ctx: &Context, k: u32) -> Result<Option<Library>, Engi
             example: &ctx.parts.example,
             action_example: &ctx.parts.action_example,
             function_example: &ctx.parts.function_example,
+            own_example: ctx.settings.creation_example_from_env,
+            basic_actions: &ctx.parts.basic_actions,
+            keep_basic: keep_basic_actions("", false).map_err(setup)?,
         },
     )
     .map_err(setup)?;
@@ -147,6 +162,28 @@ fn substeps_text(episode: &EpisodeRecord, case: &ErrorCase) -> String {
     }
 }
 
+/// The basic action an error case without a learned call failed in (empty when there is none).
+fn failed_basic_action<'a>(ctx: &Context, episode: &'a EpisodeRecord, case: &ErrorCase) -> &'a str {
+    if !case.function.is_empty() {
+        return "";
+    }
+    let name = episode.steps.get(case.step).and_then(|s| s.action.as_deref()).and_then(|a| a.split('(').next()).map(str::trim).unwrap_or("");
+    if ctx.parts.basic_actions.iter().any(|b| b == name) {
+        name
+    } else {
+        ""
+    }
+}
+
+/// Why an improvement of this kind is not taken in this run (an ablation leaves it out).
+fn kind_refused(kinds: &str, kind: ImproveKind) -> Option<String> {
+    match (kinds, kind) {
+        ("plan", ImproveKind::Update) => Some("this run learns notes only: answer with a Plan (a note on a function), not an Update".into()),
+        ("update", ImproveKind::Plan) => Some("this run learns by rewriting functions only: answer with an Update, not a Plan".into()),
+        _ => None,
+    }
+}
+
 /// One ActionLearn proposal (sample `k`) for the error case.
 async fn propose(
     ctx: &Context,
@@ -159,12 +196,22 @@ async fn propose(
     let module = incumbent.module_source();
     let trajectory = trajectory_text(episode, case.step, 0);
     let substeps = substeps_text(episode, case);
+    let kinds = Ablation::improvement_kinds(ctx.settings.ablation);
+    let notes = kinds != "update";
+    let keep_basic = keep_basic_actions("", notes).map_err(setup)?;
+    let basic_action = failed_basic_action(ctx, episode, case);
+    let keep_failed_basic = keep_basic_actions(basic_action, notes).map_err(setup)?;
     let prompt = |trajectory: &str| -> Result<Vec<Message>, EngineError> {
         let user = render(
             Template::LearnAction,
             &LearnContext {
                 instruction: &ctx.parts.instruction,
                 action_example: &ctx.parts.action_example,
+                basic_actions: &ctx.parts.basic_actions,
+                keep_basic: &keep_basic,
+                kinds,
+                basic_action,
+                keep_failed_basic: &keep_failed_basic,
                 goal: &episode.goal,
                 module: &module,
                 trajectory,
@@ -186,7 +233,11 @@ async fn propose(
     let mut messages = messages;
     let mut tries = 1;
     let improvement = loop {
-        match parse_improvement(&first) {
+        let read = parse_improvement(&first).and_then(|i| match kind_refused(kinds, i.kind) {
+            Some(reason) => Err(reason),
+            None => Ok(i),
+        });
+        match read {
             Ok(i) => break i,
             Err(reason) if tries < ctx.settings.code_tries.max(1) => {
                 let revise =

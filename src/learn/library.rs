@@ -19,39 +19,46 @@ use crate::run::events::{Event, LearnedAction, Library, ModelRole};
 
 use super::context::{stable_id, Context, EngineError};
 use super::proposal::clean_description;
+use super::settings::Ablation;
 
 /// The name a reviewer's or learner's test-case block runs under in the checker's sandbox.
 const TEST_CASE_FUNCTION: &str = "_learnact_test_case";
 
-/// Functions named in the format example of `prompts/learn_action.j2`: a reply that hands them
-/// back copied the example instead of writing code for the task.
-const FORMAT_EXAMPLE_FUNCTIONS: &[&str] = &["fill_kettle", "boil_water"];
-
 /// Checks `code` as an addition to `base`. Returns the functions it defines.
 ///
-/// The checks, in order: it parses and defines functions; no function takes the name of one in
-/// the prompt's examples; every name a function reads exists (a static check over the whole
-/// body, with the line of the first unknown name); and the statements after the functions (the
-/// test case) run, as one block inside the sandbox, on a reset training problem without a
-/// Python error, as the original ran them.
+/// The checks, in order: it parses and defines functions; no function takes the name of a basic
+/// action (basic actions stay as they are; the refusal says how to write a fix instead); every
+/// name a function reads exists (a static check over the whole body, with the line of the first
+/// unknown name and the names that do exist); and the statements after the functions (the test
+/// case) run, as one block inside the sandbox, on a reset training problem without a Python
+/// error, as the original ran them.
+///
+/// A function copied from a prompt's example is not refused for its name: the creation prompt
+/// shows another task's example by default, whose copy fails the name check, and under the
+/// paper's preset the environment's own example, whose copy is a real helper for the task.
 pub async fn validate(ctx: &Context, base: &Library, code: &str) -> Result<Vec<FunctionInfo>, String> {
     let module = analyze(code, &ctx.runtime.allowed_imports).map_err(|e| e.to_string())?;
     if module.functions.is_empty() {
         return Err("the code defines no function".into());
     }
-    let copied = example_names(&ctx.parts.function_example);
-    if let Some(f) = module.functions.iter().find(|f| copied.contains(&f.name) || FORMAT_EXAMPLE_FUNCTIONS.contains(&f.name.as_str())) {
-        return Err(format!("{}() is the name of a function in the prompt's example; write functions for this task under names of your own", f.name));
-    }
     let functions = module.functions.clone();
     let merged = merge(base, &functions).0.module_source();
     let Some(problem) = ctx.settings.train.first() else { return Ok(functions) };
     let env = ctx.environment(problem).map_err(|e| e.to_string())?;
-    let mut known: HashSet<String> = env.basic_actions().iter().map(|a| a.name.clone()).collect();
+    let basics: Vec<String> = env.basic_actions().iter().map(|a| a.name.clone()).collect();
+    if let Some(f) = functions.iter().find(|f| basics.contains(&f.name)) {
+        return Err(crate::agent::keep_basic_actions(&f.name, false).map_err(|e| e.to_string())?);
+    }
+    let mut known: HashSet<String> = basics.iter().cloned().collect();
     known.extend(base.actions.iter().map(|a| a.name.clone()));
     known.extend(functions.iter().map(|f| f.name.clone()));
     if let Some(undefined) = undefined_names(code, &known).into_iter().next() {
-        return Err(undefined.to_string());
+        let learned: Vec<&str> = base.actions.iter().map(|a| a.name.as_str()).filter(|n| !functions.iter().any(|f| f.name == *n)).collect();
+        let learned = if learned.is_empty() { String::new() } else { format!(", the high-level actions {}", learned.join(", ")) };
+        return Err(format!(
+            "{undefined}. Code may call only the basic actions {}{learned}, the functions it defines and Python builtins; no function reads the state",
+            basics.join(", ")
+        ));
     }
     let test_case = test_case_block(&module.dropped.iter().map(|d| d.text.as_str()).collect::<Vec<_>>());
     let config = ctx.runtime.clone();
@@ -72,11 +79,6 @@ pub async fn validate(ctx: &Context, base: &Library, code: &str) -> Result<Vec<F
     })
     .await
     .map_err(|e| format!("the checker crashed: {e}"))?
-}
-
-/// The names of the functions in an example (empty when it has none or does not parse).
-fn example_names(example: &str) -> Vec<String> {
-    analyze(example, &[]).map(|m| m.functions.into_iter().map(|f| f.name).collect()).unwrap_or_default()
 }
 
 /// The statements after the functions, as one function the sandbox can run (its source and the
@@ -215,8 +217,27 @@ fn description_from_code(action: &crate::run::events::LearnedAction, basics: &Ha
 /// Fills in missing descriptions and writes the library's usage example. Each answer is
 /// checked; an unusable one is asked for once more with the reason, and if the second is no
 /// better the description is built from the code and the usage example is left out (each said
-/// in a notice).
-pub async fn describe(ctx: &Context, mut library: Library) -> Result<Library, EngineError> {
+/// in a notice). The ablations without descriptions or without a usage example skip that part.
+pub async fn describe(ctx: &Context, library: Library) -> Result<Library, EngineError> {
+    let library = if ctx.settings.ablation == Some(Ablation::NoDescriptions) { library } else { describe_functions(ctx, library).await? };
+    if ctx.settings.ablation == Some(Ablation::NoUsage) {
+        return Ok(library);
+    }
+    write_usage(ctx, library).await
+}
+
+/// Fills in the descriptions a library lacks and, when it has none, writes its usage example:
+/// for a library a person gave, whose own descriptions and example are kept.
+pub async fn complete(ctx: &Context, library: Library) -> Result<Library, EngineError> {
+    let library = describe_functions(ctx, library).await?;
+    if library.usage.trim().is_empty() {
+        write_usage(ctx, library).await
+    } else {
+        Ok(library)
+    }
+}
+
+async fn describe_functions(ctx: &Context, mut library: Library) -> Result<Library, EngineError> {
     let basics: HashSet<String> = match ctx.settings.train.first() {
         Some(p) => ctx.environment(p)?.basic_actions().iter().map(|a| a.name.clone()).collect(),
         None => HashSet::new(),
@@ -245,6 +266,10 @@ pub async fn describe(ctx: &Context, mut library: Library) -> Result<Library, En
         let (i, description) = result?;
         library.actions[i].description = description;
     }
+    Ok(library)
+}
+
+async fn write_usage(ctx: &Context, mut library: Library) -> Result<Library, EngineError> {
     if !library.actions.is_empty() {
         let module = library.module_source();
         let prompt = render(Template::UsageExample, &UsageContext { instruction: &ctx.parts.instruction, example: &ctx.parts.example, module: &module })
@@ -297,11 +322,5 @@ mod tests {
         assert_eq!(block, "for b in ['b1', 'b2']:\n    lift(b)\nput('b1')");
         assert_eq!(wrapper, "def _learnact_test_case():\n    for b in ['b1', 'b2']:\n        lift(b)\n    put('b1')\n");
         assert!(test_case_block(&["  "]).is_none());
-    }
-
-    #[test]
-    fn example_function_names_are_read_from_the_example() {
-        assert_eq!(example_names("def clear_off(b, x):\n    pass\n\nclear_off('a', 'b')\n"), vec!["clear_off".to_string()]);
-        assert!(example_names("").is_empty());
     }
 }

@@ -8,6 +8,7 @@ pub mod emitter;
 pub mod episode;
 pub mod fork;
 pub mod gate;
+pub mod given;
 pub mod learnact;
 pub mod library;
 pub mod proposal;
@@ -46,8 +47,11 @@ pub fn run_started(ctx: &Context) -> Event {
     }
 }
 
-/// The learning stage of the configured method.
+/// The learning stage of the configured method, or the library the run was given.
 pub async fn train(ctx: &Context) -> Result<Library, EngineError> {
+    if let Some(given) = &ctx.settings.given_library {
+        return given::adopt(ctx, given).await;
+    }
     match ctx.settings.method {
         Method::Learnact => learnact::learn(ctx).await,
         Method::Act | Method::React | Method::Codeaspolicy => Ok(Library::default()),
@@ -109,6 +113,7 @@ fn summarize(ctx: &Context, problems: Vec<ProblemResult>) -> Results {
         success_rate: problems.iter().filter(|p| p.success).count() as f64 / n,
         progress_rate: problems.iter().map(|p| p.progress).sum::<f64>() / n,
         step_accuracy: if steps == 0 { 0.0 } else { f64::from(valid) / f64::from(steps) },
+        library: ctx.settings.given_library.as_ref().map(|g| g.source.clone()),
         problems,
         usage: ctx.usage(),
     }

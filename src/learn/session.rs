@@ -32,7 +32,7 @@ use super::emitter::Emitter;
 use super::fork::ForkStart;
 use super::review::{ReviewMode, Reviewer};
 use super::review_rules::{parse_duration, OnTimeout, ReviewConfig};
-use super::settings::{ForkOrigin, Method, ModelChoice, Preset, RunSettings};
+use super::settings::{Ablation, ForkOrigin, Method, ModelChoice, Preset, RunSettings};
 use super::Context;
 
 /// A new run as its caller asks for it. `None` leaves a value to the preset (or, for the
@@ -64,6 +64,8 @@ pub struct RunRequest {
     pub scripted_latency_ms: u64,
     /// Beneath it, the configuration file's budget.
     pub budget: Budget,
+    /// The part of LearnAct to leave out (the paper's ablations; LearnAct only).
+    pub ablation: Option<Ablation>,
 }
 
 impl RunRequest {
@@ -88,6 +90,7 @@ impl RunRequest {
             on_timeout: None,
             scripted_latency_ms: 0,
             budget: Budget::default(),
+            ablation: None,
         }
     }
 }
@@ -228,6 +231,17 @@ pub fn settings(request: &RunRequest, file: &FileConfig, dir: &Path) -> Result<R
         bail!("--samples must be at least 1");
     }
     s.iterations = request.iterations.unwrap_or(s.iterations);
+    if let Some(a) = request.ablation {
+        if request.method != Method::Learnact {
+            bail!("the ablation {a} is a variant of LearnAct, not of {}", request.method);
+        }
+        match a {
+            Ablation::SamplingOnly => s.iterations = 0,
+            Ablation::NoSampling => s.samples = 1,
+            _ => {}
+        }
+        s.ablation = Some(a);
+    }
     if let Some(d) = request.dialect {
         s.dialect = d;
     }

@@ -8,6 +8,7 @@ use crate::env::problem_set::ProblemSet;
 use crate::env::Dialect;
 use crate::llm::budget::Budget;
 
+use super::given::GivenLibrary;
 use super::review::ReviewMode;
 use super::review_rules::{OnTimeout, ReviewRule};
 
@@ -75,6 +76,73 @@ impl std::fmt::Display for Preset {
             Preset::Improved => "improved",
             Preset::LearnactPaper => "learnact-paper",
         })
+    }
+}
+
+/// The paper's ablations of LearnAct (its two ablation tables: the form of actions, and the
+/// learning method), each one part of the method left out.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Ablation {
+    /// The agent sees the learned functions' signatures without descriptions (none are written).
+    NoDescriptions,
+    /// No usage example of the learned functions is written or shown to the agent.
+    NoUsage,
+    /// ActionCreation's K samples and the choice of the best, with no ActionLearn.
+    SamplingOnly,
+    /// ActionLearn writes notes only; functions are never rewritten.
+    NoUpdates,
+    /// ActionLearn rewrites functions only; no notes are written.
+    NoNotes,
+    /// One sample (K = 1) in ActionCreation and in every ActionLearn step.
+    NoSampling,
+}
+
+impl Ablation {
+    pub const ALL: [Ablation; 6] =
+        [Ablation::NoDescriptions, Ablation::NoUsage, Ablation::SamplingOnly, Ablation::NoUpdates, Ablation::NoNotes, Ablation::NoSampling];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Ablation::NoDescriptions => "no-descriptions",
+            Ablation::NoUsage => "no-usage",
+            Ablation::SamplingOnly => "sampling-only",
+            Ablation::NoUpdates => "no-updates",
+            Ablation::NoNotes => "no-notes",
+            Ablation::NoSampling => "no-sampling",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<Ablation> {
+        Ablation::ALL.into_iter().find(|a| a.name() == s.trim())
+    }
+
+    /// What is left out, as the paper's tables name it.
+    pub fn summary(self) -> &'static str {
+        match self {
+            Ablation::NoDescriptions => "without descriptions of the learned functions",
+            Ablation::NoUsage => "without a usage example",
+            Ablation::SamplingOnly => "sampling only: the best of K created libraries, no learning iterations",
+            Ablation::NoUpdates => "without updating functions: learning writes notes only",
+            Ablation::NoNotes => "without notes: learning rewrites functions only",
+            Ablation::NoSampling => "without sampling: K = 1",
+        }
+    }
+
+    /// Which improvements ActionLearn may propose: `both`, `update` or `plan` (the learning
+    /// prompt's `kinds`).
+    pub fn improvement_kinds(ablation: Option<Ablation>) -> &'static str {
+        match ablation {
+            Some(Ablation::NoUpdates) => "plan",
+            Some(Ablation::NoNotes) => "update",
+            _ => "both",
+        }
+    }
+}
+
+impl std::fmt::Display for Ablation {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
     }
 }
 
@@ -180,6 +248,18 @@ pub struct RunSettings {
     /// episode (the original learns only from failed learned calls).
     #[serde(default = "yes")]
     pub learn_from_basic_failures: bool,
+    /// ActionCreation shows the environment's own example functions, as the original code did
+    /// (its `tool_example`); otherwise an example from another task, so that a copy of it
+    /// fails the name check instead of passing for the learner's own work.
+    #[serde(default)]
+    pub creation_example_from_env: bool,
+    /// A library given to the run instead of learned (`eval SOURCE --model M`, `bench
+    /// --library`): the run only tests it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub given_library: Option<GivenLibrary>,
+    /// The part of LearnAct this run leaves out, if any (the paper's ablations).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ablation: Option<Ablation>,
     /// Simulated latency of the scripted model per call, in milliseconds.
     #[serde(default)]
     pub scripted_latency_ms: u64,
@@ -264,6 +344,9 @@ impl RunSettings {
             },
             note_to_named_function: !paper,
             learn_from_basic_failures: !paper,
+            creation_example_from_env: paper,
+            ablation: None,
+            given_library: None,
             scripted_latency_ms: 0,
             review_timeout_secs: None,
             on_timeout: OnTimeout::default(),

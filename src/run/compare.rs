@@ -69,7 +69,7 @@ impl RunSummary {
         let mut failed = false;
         for r in &records {
             match &r.event {
-                Event::LibraryAdopted { library: l, .. } => library = l.clone(),
+                Event::LibraryAdopted { library: l, .. } | Event::LibraryGiven { library: l, .. } => library = l.clone(),
                 Event::RunFinished { results: res } => results = Some(res.clone()),
                 Event::RunFailed { .. } => failed = true,
                 Event::RunResumed { .. } => failed = false,
@@ -508,6 +508,7 @@ mod tests {
                 success_rate: 0.5,
                 progress_rate: 0.7,
                 step_accuracy: 0.8,
+                library: None,
                 usage: vec![PhaseUsage { phase: Phase::Test, calls: 10, prompt_tokens: 1000, completion_tokens: 50, ..PhaseUsage::default() }],
                 problems,
             }),

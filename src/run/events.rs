@@ -208,6 +208,9 @@ pub struct Results {
     pub success_rate: f64,
     pub progress_rate: f64,
     pub step_accuracy: f64,
+    /// The library the run was given rather than learned (`run ID` or a file), if any.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub library: Option<String>,
     /// Model calls and tokens per phase, over the whole run.
     #[serde(default)]
     pub usage: Vec<PhaseUsage>,
@@ -355,6 +358,12 @@ pub enum Event {
         candidate: u32,
         version: u32,
         mu: f64,
+        library: Library,
+    },
+    /// The library a run was given to test instead of learning one (`eval SOURCE --model`).
+    LibraryGiven {
+        /// Where it came from: `run ID` or a file's path.
+        source: String,
         library: Library,
     },
     ErrorCaseSelected {

@@ -206,7 +206,7 @@ impl RunDir {
             .iter()
             .rev()
             .find_map(|r| match &r.event {
-                Event::LibraryAdopted { library, .. } => Some(library.clone()),
+                Event::LibraryAdopted { library, .. } | Event::LibraryGiven { library, .. } => Some(library.clone()),
                 _ => None,
             })
             .unwrap_or_default())
@@ -269,7 +269,10 @@ fn with_docstring(source: &str, doc: &str) -> String {
 
 /// A results table in Markdown, like the paper's.
 pub fn results_markdown(r: &Results) -> String {
-    let mut out = format!("# Results: {} on {} (agent model: {})\n\n", r.method, r.env, r.model);
+    let mut out = match &r.library {
+        Some(library) => format!("# Results: {} on {} (agent model: {}; library given: {library})\n\n", r.method, r.env, r.model),
+        None => format!("# Results: {} on {} (agent model: {})\n\n", r.method, r.env, r.model),
+    };
     out.push_str("| problem | success | progress | steps | valid steps |\n|---|---|---|---|---|\n");
     for p in &r.problems {
         out.push_str(&format!("| {} | {} | {:.2} | {} | {} |\n", p.problem, if p.success { "yes" } else { "no" }, p.progress, p.steps, p.valid_steps));
@@ -471,6 +474,7 @@ mod tests {
             success_rate: 1.0,
             progress_rate: 1.0,
             step_accuracy: 1.0,
+            library: None,
             usage: vec![],
         };
         dir.write_results(&r).unwrap();

@@ -523,6 +523,11 @@ impl RunState {
                     format!("iteration {iteration}: candidate {candidate} adopted as library v{version} (μ {mu:.3}, {} functions)", library.actions.len()),
                 );
             }
+            Event::LibraryGiven { source, library } => {
+                // Given, not chosen by a score: the version has no μ.
+                self.versions.push(LibraryVersion { version: 1, iteration: 0, candidate: 0, mu: f64::NAN, library: library.clone() });
+                self.push_history(t, HistoryKind::Adopted, format!("library given from {source} ({} functions); the run tests it", library.actions.len()));
+            }
             Event::ErrorCaseSelected { iteration, episode, step, substep, function, info } => {
                 if let Some(&i) = self.episode_index.get(episode) {
                     let e = &mut self.episodes[i];

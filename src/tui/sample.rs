@@ -364,6 +364,7 @@ pub fn sample_events() -> Vec<EventRecord> {
             success_rate: 2.0 / 3.0,
             progress_rate: 2.5 / 3.0,
             step_accuracy: 10.0 / 12.0,
+            library: None,
             usage: vec![],
         },
     });

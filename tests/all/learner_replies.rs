@@ -71,8 +71,9 @@ fn answer(body: &serde_json::Value) -> String {
     }
 }
 
-/// Serves chat completions as event streams; returns the base URL and the prompts seen.
-async fn serve() -> (String, Arc<Mutex<Vec<String>>>) {
+/// Serves chat completions as event streams, each answered by `answer`; returns the base URL
+/// and the request bodies seen.
+pub(crate) async fn serve(answer: fn(&serde_json::Value) -> String) -> (String, Arc<Mutex<Vec<String>>>) {
     let listener = TcpListener::bind("127.0.0.1:0").await.unwrap();
     let url = format!("http://{}/v1", listener.local_addr().unwrap());
     let seen = Arc::new(Mutex::new(Vec::new()));
@@ -99,7 +100,7 @@ async fn serve() -> (String, Arc<Mutex<Vec<String>>>) {
     (url, seen)
 }
 
-fn events(dir: &std::path::Path) -> Vec<Event> {
+pub(crate) fn events(dir: &std::path::Path) -> Vec<Event> {
     std::fs::read_to_string(dir.join("events.jsonl")).unwrap().lines().filter_map(|l| serde_json::from_str::<EventRecord>(l).ok()).map(|r| r.event).collect()
 }
 
@@ -109,7 +110,7 @@ fn function<'a>(library: &'a Library, name: &str) -> &'a learnact::run::events::
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn hand_written_learner_replies_become_an_update_a_note_on_the_named_function_and_a_discard() {
-    let (url, seen) = serve().await;
+    let (url, seen) = serve(answer).await;
     let root = std::env::temp_dir().join(format!("learnact-learner-replies-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&root);
     std::fs::create_dir_all(&root).unwrap();

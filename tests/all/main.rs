@@ -4,6 +4,7 @@
 // Measurement and test code may stop at the first surprise.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
+mod ablations;
 mod alfworld_env;
 mod alfworld_fidelity;
 mod alfworld_play_contract;
@@ -16,7 +17,9 @@ mod external_env;
 mod fidelity_pddl;
 mod fuzz_parsers;
 mod layers;
+mod learner_checks;
 mod learner_replies;
+mod library_eval;
 mod llm_fakellm;
 mod llm_http;
 mod own_benchmark;

@@ -222,8 +222,11 @@ fn learn(k: &Knowledge, prompt: &str, rng: &mut fastrand::Rng) -> String {
             "Failed reason: {reason}\nImprove: Plan: [{function}]\nContent: Check the state before calling {function}; when its first step is not possible, use the basic actions instead.\n"
         );
     };
+    // A run that takes only one kind of improvement says so in the answer format it asks for.
+    let notes_only = prompt.contains("Improve: Plan: [<");
+    let updates_only = prompt.contains("Improve: Update: [<");
     let roll = rng.f32();
-    if roll < 0.25 {
+    if notes_only || (roll < 0.25 && !updates_only) {
         return format!(
             "Failed reason: {reason}\nImprove: Plan: [{function}]\nContent: Call {function} only to {}; make sure every object it works on is free to use first.\n",
             f.purpose

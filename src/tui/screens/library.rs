@@ -231,7 +231,11 @@ fn draw_screen(s: &LibraryScreen, app: &App, frame: &mut Frame, area: Rect) {
             } else {
                 " "
             };
-            let text = format!("{mark} v{} it{} c{} μ {:.2}", ver.version, ver.iteration, ver.candidate, ver.mu);
+            let text = if ver.mu.is_nan() {
+                format!("{mark} v{} given", ver.version)
+            } else {
+                format!("{mark} v{} it{} c{} μ {:.2}", ver.version, ver.iteration, ver.candidate, ver.mu)
+            };
             let style = if i == v {
                 t.title()
             } else if Some(i) == base {

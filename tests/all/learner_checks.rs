@@ -1,0 +1,216 @@
+//! The learner is told what it may call before it writes, and the code check refuses only what
+//! is wrong: a copy of the environment's own example helper is accepted, a copy of another
+//! task's example fails on the names that task has and this one lacks, a state query such as
+//! `Clear(b)` is refused with the names that do exist, and a function named like a basic action
+//! is refused with the sentence the prompts use ("basic actions stay as they are"). The real
+//! binary then meets the same replies from a learner behind our own streaming test server.
+
+use std::process::Command;
+use std::sync::Arc;
+
+use learnact::agent::keep_basic_actions;
+use learnact::env::catalog;
+use learnact::learn::emitter::Emitter;
+use learnact::learn::library::validate;
+use learnact::learn::review::AutoReviewer;
+use learnact::learn::settings::{Method, Preset, RunSettings};
+use learnact::learn::Context;
+use learnact::llm::provider::Model;
+use learnact::llm::Role;
+use learnact::python::runtime::RuntimeConfig;
+use learnact::run::events::{Event, EventRecord, Library};
+
+use super::learner_replies::{events, serve};
+
+fn context(env: &str, preset: Preset) -> (Context, tokio::sync::mpsc::UnboundedReceiver<EventRecord>) {
+    let b = catalog::find(env).unwrap();
+    let all: Vec<String> = b.problems.iter().map(|(n, _)| n.clone()).collect();
+    let mut s = RunSettings::new("checks".into(), env, Method::Learnact, preset, b.config.train.clone(), &all);
+    s.samples = 1;
+    s.iterations = 0;
+    let emitter = Arc::new(Emitter::detached());
+    let (tx, rx) = tokio::sync::mpsc::unbounded_channel();
+    emitter.watch(tx);
+    let runtime = RuntimeConfig { worker_exe: Some(env!("CARGO_BIN_EXE_learnact").into()), ..RuntimeConfig::default() };
+    let ctx = Context::new(
+        s,
+        Arc::new(Model::scripted(3, Default::default())),
+        Arc::new(Model::scripted(4, Default::default())),
+        emitter,
+        Arc::new(AutoReviewer),
+        runtime,
+    )
+    .unwrap();
+    (ctx, rx)
+}
+
+/// The kitchen example of `prompts/create_actions.j2`, as a learner that copies it writes it.
+fn kettle_copy() -> String {
+    let prompt = learnact::agent::render(
+        learnact::agent::Template::CreateActions,
+        &serde_json::json!({"instruction": "", "example": "", "action_example": "", "function_example": "", "own_example": false, "basic_actions": ["a"], "keep_basic": ""}),
+    )
+    .unwrap();
+    let code = learnact::learn::proposal::code_blocks(&prompt);
+    code.into_iter().find(|b| b.contains("def fill_kettle")).expect("the prompt shows the kitchen example")
+}
+
+const CLEAR_OFF: &str = "def clear_off(block, below):\n    Unstack(block, below)\n    Putdown(block)\n\n# how it is used\nclear_off('b3', 'b2')\n";
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_copied_helper_that_fits_the_task_is_accepted_and_a_copy_of_another_tasks_example_is_not() {
+    let (ctx, _rx) = context("blockworld", Preset::Improved);
+    let functions = validate(&ctx, &Library::default(), CLEAR_OFF).await.expect("blockworld's own example helper is a working function");
+    assert_eq!(functions[0].name, "clear_off");
+    for env in ["blockworld", "gripper", "barman", "tyreworld", "alfworld"] {
+        let (ctx, _rx) = context(env, Preset::Improved);
+        let err = validate(&ctx, &Library::default(), &kettle_copy()).await.expect_err("the kitchen example cannot pass for a library");
+        assert!(err.starts_with("NameError") && err.contains("Code may call only the basic actions"), "{env}: {err}");
+    }
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn state_queries_and_redefined_basic_actions_are_refused_with_what_to_do_instead() {
+    let (ctx, _rx) = context("blockworld", Preset::Improved);
+    let query = "def take_off(block, below):\n    if Clear(block):\n        Unstack(block, below)\n        Putdown(block)\n";
+    let err = validate(&ctx, &Library::default(), query).await.unwrap_err();
+    assert!(err.contains("uses 'Clear'"), "{err}");
+    assert!(err.contains("Code may call only the basic actions Pickup, Putdown, Stack, Unstack") && err.contains("no function reads the state"), "{err}");
+    let base = Library {
+        actions: vec![learnact::run::events::LearnedAction {
+            name: "clear_off".into(),
+            source: CLEAR_OFF.lines().take(3).collect::<Vec<_>>().join("\n") + "\n",
+            description: "d".into(),
+            notes: vec![],
+        }],
+        ..Library::default()
+    };
+    let err = validate(&ctx, &base, query).await.unwrap_err();
+    assert!(err.contains("the high-level actions clear_off"), "the library's functions are named too: {err}");
+
+    // What Qwen wrote for an error case in Stack: a new Stack that calls helpers from nowhere.
+    let redefined = "def Stack(block1, block2):\n    if is_clear(block2):\n        take(block1)\n";
+    let err = validate(&ctx, &Library::default(), redefined).await.unwrap_err();
+    assert_eq!(err, keep_basic_actions("Stack", false).unwrap());
+    assert!(err.starts_with("Stack() is a basic action, and basic actions stay as they are") && err.contains("a new function with a name of its own"), "{err}");
+}
+
+/// The first user message of each learner call the engine started.
+fn learner_prompts(rx: &mut tokio::sync::mpsc::UnboundedReceiver<EventRecord>) -> Vec<String> {
+    let mut out = Vec::new();
+    while let Ok(r) = rx.try_recv() {
+        if let Event::ModelCallStarted { role: learnact::run::events::ModelRole::Learner, messages, .. } = r.event {
+            out.extend(messages.into_iter().find(|m| m.role == Role::User).map(|m| m.content));
+        }
+    }
+    out
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn creation_shows_another_tasks_example_by_default_and_the_environments_own_under_the_paper_preset() {
+    for (preset, own) in [(Preset::Improved, false), (Preset::LearnactPaper, true)] {
+        let (ctx, mut rx) = context("blockworld", preset);
+        learnact::learn::learnact::learn(&ctx).await.unwrap();
+        let prompts = learner_prompts(&mut rx);
+        let create = prompts.iter().find(|p| p.contains("## Task: write high-level actions")).expect("a creation prompt");
+        assert!(create.contains("Your functions may call only the basic actions (Pickup, Putdown, Stack, Unstack)"), "{create}");
+        assert!(create.contains("there is nothing like is_clear(x), Clear(x) or holding() to call"), "{create}");
+        assert!(create.contains(&keep_basic_actions("", false).unwrap()), "{create}");
+        assert_eq!(create.contains("def clear_off(block, below)"), own, "{preset}: {create}");
+        assert_eq!(create.contains("def fill_kettle(kettle, sink)"), !own, "{preset}: {create}");
+    }
+}
+
+/// The first user message of a request (the task; later ones are feedback) and its seed (the
+/// configured seed 1 becomes 1, 2, 3 for samples 0, 1, 2).
+fn task_and_seed(body: &serde_json::Value) -> (String, u64) {
+    let messages = body["messages"].as_array().cloned().unwrap_or_default();
+    let task = messages.iter().find(|m| m["role"] == "user").and_then(|m| m["content"].as_str()).unwrap_or("").to_string();
+    (task, body["seed"].as_u64().unwrap_or(0))
+}
+
+const STATE_QUERY: &str = "def take_off(block, below):\n    if Clear(block):\n        Unstack(block, below)\n        Putdown(block)\n";
+
+/// Creation samples as a small model writes them: the environment's own helper, a helper that
+/// asks the state a question, and the prompt's kitchen example.
+fn creation_answer(body: &serde_json::Value) -> String {
+    let (task, seed) = task_and_seed(body);
+    if task.contains("## Task: write high-level actions") {
+        match seed {
+            1 => format!("```python\n{CLEAR_OFF}```"),
+            2 => format!("```python\n{STATE_QUERY}```"),
+            _ => format!("```python\n{}```", kettle_copy()),
+        }
+    } else if task.contains("## Task: describe a high-level action") {
+        "Use clear_off(block, below) to put a clear block that stands on below onto the table.".into()
+    } else {
+        "Goal: x\nObservation: y\nAction: clear_off('b1', 'b2')".into()
+    }
+}
+
+/// No creation sample survives, and the learner answers an error case in a basic action with a
+/// new definition of Stack, as Qwen2.5-Coder-1.5B did.
+fn redefining_answer(body: &serde_json::Value) -> String {
+    let (task, _) = task_and_seed(body);
+    if task.contains("## Task: improve the high-level actions") {
+        "Failed reason: Stack did not check the block below.\nImprove: Update: [Stack]\nContent:\n```python\ndef Stack(block1, block2):\n    if is_clear(block2):\n        take(block1)\n```\nTest case:\n```python\nStack('b1', 'b2')\n```".into()
+    } else {
+        format!("```python\n{}```", kettle_copy())
+    }
+}
+
+fn train(url: &str, dir: &std::path::Path, extra: &[&str]) -> std::process::Output {
+    let config = dir.with_extension("toml");
+    std::fs::write(&config, format!("[learner]\nbase_url = \"{url}\"\nseed = 1\n")).unwrap();
+    let mut args: Vec<String> = ["train", "--env", "blockworld", "--model", "scripted", "--learner-model", "hand-written", "--headless", "--test", "p01"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    args.extend(["--config".into(), config.display().to_string(), "--run-dir".into(), dir.display().to_string()]);
+    args.extend(extra.iter().map(|s| s.to_string()));
+    Command::new(env!("CARGO_BIN_EXE_learnact")).args(args).env_remove("OPENAI_API_KEY").env("NO_COLOR", "1").output().unwrap()
+}
+
+async fn train_against(answer: fn(&serde_json::Value) -> String, name: &str, extra: &'static [&'static str]) -> (Vec<Event>, Vec<String>) {
+    let (url, seen) = serve(answer).await;
+    let dir = super::support::fresh_dir("learner-checks", name).join("run");
+    let d = dir.clone();
+    let out = tokio::task::spawn_blocking(move || train(&url, &d, extra)).await.unwrap();
+    assert!(out.status.success(), "{}\n{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    let bodies = seen.lock().unwrap().clone();
+    (events(&dir), bodies)
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_binary_keeps_a_copied_helper_and_says_why_it_refused_the_others() {
+    let (events, _) = train_against(creation_answer, "creation", &["--samples", "3", "--iterations", "0"]).await;
+    let created: Vec<&Library> = events.iter().filter_map(|e| if let Event::CandidateAdded { library, .. } = e { Some(library) } else { None }).collect();
+    assert_eq!(created.len(), 1, "{created:?}");
+    assert_eq!(created[0].actions.iter().map(|a| a.name.as_str()).collect::<Vec<_>>(), ["clear_off"]);
+    let reasons: Vec<(u32, &str)> = events
+        .iter()
+        .filter_map(|e| if let Event::ProposalDiscarded { candidate, reason, .. } = e { Some((*candidate, reason.as_str())) } else { None })
+        .collect();
+    let reason = |k: u32| reasons.iter().find(|(c, _)| *c == k).map(|(_, r)| *r).unwrap_or_else(|| panic!("sample {k} was discarded: {reasons:?}"));
+    assert!(reason(1).contains("uses 'Clear'") && reason(1).contains("no function reads the state"), "{}", reason(1));
+    assert!(reason(2).contains("fill_kettle() uses 'goto'") || reason(2).contains("uses 'fill'"), "{}", reason(2));
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_new_definition_of_a_basic_action_is_refused_with_the_sentence_the_prompt_says() {
+    // Two steps are too few for any training problem: the episodes fail in basic actions.
+    let (events, bodies) = train_against(redefining_answer, "redefine", &["--samples", "1", "--iterations", "1", "--max-steps", "2", "--train", "p04"]).await;
+    let learn = bodies.iter().find(|b| b.contains("## Task: improve the high-level actions")).expect("the learner was asked to improve the library");
+    let body: serde_json::Value = serde_json::from_str(learn).unwrap();
+    let (prompt, _) = task_and_seed(&body);
+    assert!(prompt.contains("Code may call only the basic actions (Pickup, Putdown, Stack, Unstack)"), "{prompt}");
+    assert!(prompt.contains(&keep_basic_actions("", true).unwrap()), "{prompt}");
+    let failed_basic = events.iter().find_map(|e| if let Event::ErrorCaseSelected { function, .. } = e { Some(function.clone()) } else { None });
+    assert_eq!(failed_basic.as_deref(), Some(""), "the error case is a basic action");
+    assert!(prompt.contains("() is a basic action, and basic actions stay as they are"), "the failed basic action is named: {prompt}");
+    // The reply's new Stack is refused with that sentence, fed back, and finally discarded.
+    let sentence = keep_basic_actions("Stack", false).unwrap();
+    assert!(bodies.iter().any(|b| b.contains(&sentence)), "the learner is told: {sentence}");
+    let discarded = events.iter().find_map(|e| if let Event::ProposalDiscarded { iteration: 1, reason, .. } = e { Some(reason.clone()) } else { None });
+    assert!(discarded.is_some_and(|r| r.contains(&sentence)), "the proposal is discarded with the sentence");
+}

@@ -1,0 +1,176 @@
+//! A library used with another agent: a run's learned library, and a person's edit of its
+//! export, tested by `eval DIR --model M` and `bench --library DIR` with an agent behind our own
+//! streaming test server. The results name the library and the agent, the agent's prompts show
+//! the library (the edited descriptions, for the edit), and an edit that fails the code check
+//! is refused with the reason.
+
+use std::path::Path;
+
+use learnact::run::events::{Event, Results};
+
+use super::learner_replies::{events, serve};
+use super::support::{fresh_dir, run_learnact};
+
+/// The other agent: always the same first move, so every episode is short to serve.
+fn agent_answer(_body: &serde_json::Value) -> String {
+    "Action: Pickup('b1')".into()
+}
+
+fn ok(out: &std::process::Output) -> String {
+    let text = format!("{}\n{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    assert!(out.status.success(), "{text}");
+    text
+}
+
+/// A learnact run of the offline model on blockworld, tested on two problems.
+fn trained(root: &Path) -> std::path::PathBuf {
+    let dir = root.join("learned");
+    let d = dir.to_str().unwrap();
+    ok(&run_learnact(&[
+        "train",
+        "--env",
+        "blockworld",
+        "--model",
+        "scripted",
+        "--samples",
+        "2",
+        "--iterations",
+        "1",
+        "--test",
+        "p01,p02",
+        "--headless",
+        "--run-dir",
+        d,
+    ]));
+    dir
+}
+
+fn results(dir: &Path) -> Results {
+    serde_json::from_str(&std::fs::read_to_string(dir.join("results.json")).unwrap()).unwrap()
+}
+
+/// The agent prompts the server saw, as their user messages.
+fn agent_prompts(bodies: &[String]) -> Vec<String> {
+    bodies
+        .iter()
+        .filter_map(|b| serde_json::from_str::<serde_json::Value>(b).ok())
+        .filter_map(|v| v["messages"].as_array().and_then(|m| m.iter().find(|m| m["role"] == "user")).and_then(|m| m["content"].as_str()).map(String::from))
+        .filter(|p| p.contains("Now do the following task."))
+        .collect()
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn eval_tests_a_runs_library_and_a_persons_edit_of_it_with_another_agent() {
+    let (url, seen) = serve(agent_answer).await;
+    let root = fresh_dir("library-eval", "eval");
+    let learned = trained(&root);
+    let run_id = learned.file_name().unwrap().to_str().unwrap().to_string();
+    let adopted = learnact::run::store::RunDir::open(&learned).unwrap().final_library().unwrap();
+    assert!(!adopted.actions.is_empty(), "the offline model learned functions");
+
+    // The run's own library with another agent.
+    let eval_dir = root.join("eval-run");
+    let (l, e, u) = (learned.clone(), eval_dir.clone(), url.clone());
+    let out = tokio::task::spawn_blocking(move || {
+        run_learnact(&["eval", l.to_str().unwrap(), "--model", "other-agent", "--base-url", &u, "--run-dir", e.to_str().unwrap()])
+    })
+    .await
+    .unwrap();
+    let text = ok(&out);
+    let r = results(&eval_dir);
+    assert_eq!(r.library.as_deref(), Some(format!("run {run_id}").as_str()));
+    assert!(r.model.contains("other-agent"), "{}", r.model);
+    assert_eq!(r.problems.iter().map(|p| p.problem.as_str()).collect::<Vec<_>>(), ["p01", "p02"], "the run's test problems");
+    assert!(text.contains(&format!("agent model: {}; library given: run {run_id}", r.model)), "{text}");
+    let given = events(&eval_dir).into_iter().find_map(|e| if let Event::LibraryGiven { library, .. } = e { Some(library) } else { None });
+    assert_eq!(given.as_ref(), Some(&adopted), "the run tests the library as it was adopted");
+    let prompts = agent_prompts(&seen.lock().unwrap());
+    assert!(!prompts.is_empty() && prompts.iter().all(|p| adopted.actions.iter().all(|a| p.contains(&a.description))), "the other agent is shown the library");
+
+    // A person edits the exported module: a new description for the first function.
+    let py = root.join("edited.py");
+    ok(&run_learnact(&["export", learned.to_str().unwrap(), "--out", py.to_str().unwrap()]));
+    let first = &adopted.actions[0];
+    let module = std::fs::read_to_string(&py).unwrap().replace(first.description.trim(), "EDITED: call this when the arm is empty.");
+    std::fs::write(&py, module).unwrap();
+    seen.lock().unwrap().clear();
+    let edit_dir = root.join("edit-run");
+    let (l, p, e, u) = (learned.clone(), py.clone(), edit_dir.clone(), url.clone());
+    let out = tokio::task::spawn_blocking(move || {
+        run_learnact(&[
+            "eval",
+            l.to_str().unwrap(),
+            "--library",
+            p.to_str().unwrap(),
+            "--model",
+            "other-agent",
+            "--base-url",
+            &u,
+            "--run-dir",
+            e.to_str().unwrap(),
+        ])
+    })
+    .await
+    .unwrap();
+    ok(&out);
+    assert_eq!(results(&edit_dir).library.as_deref(), Some(py.to_str().unwrap()));
+    let prompts = agent_prompts(&seen.lock().unwrap());
+    assert!(
+        !prompts.is_empty() && prompts.iter().all(|p| p.contains("EDITED: call this when the arm is empty.")),
+        "the edited description is what the agent reads"
+    );
+
+    // An edit the check refuses: the run stops at once with one sentence that says why.
+    std::fs::write(&py, format!("{}\n\ndef peek(b):\n    if Clear(b):\n        Pickup(b)\n        Putdown(b)\n", std::fs::read_to_string(&py).unwrap()))
+        .unwrap();
+    let bad_dir = root.join("bad-run");
+    let out =
+        run_learnact(&["eval", learned.to_str().unwrap(), "--library", py.to_str().unwrap(), "--model", "scripted", "--run-dir", bad_dir.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && err.contains("does not pass the check") && err.contains("uses 'Clear'"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+
+    // A library file without a run needs an environment.
+    let out = run_learnact(&["eval", py.to_str().unwrap(), "--model", "scripted"]);
+    assert!(!out.status.success() && String::from_utf8_lossy(&out.stderr).contains("--env"), "{}", String::from_utf8_lossy(&out.stderr));
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn bench_tests_a_given_library_as_one_more_row_beside_the_methods() {
+    let (url, _seen) = serve(agent_answer).await;
+    let root = fresh_dir("library-eval", "bench");
+    let learned = trained(&root);
+    let run_id = learned.file_name().unwrap().to_str().unwrap().to_string();
+    let split = root.join("split.toml");
+    std::fs::write(&split, "train = [\"p04\"]\ntest = [\"p01\", \"p02\"]\n").unwrap();
+    let runs = root.join("bench");
+    let (l, s, r, u) = (learned.clone(), split.clone(), runs.clone(), url.clone());
+    let out = tokio::task::spawn_blocking(move || {
+        run_learnact(&[
+            "bench",
+            "--env",
+            "blockworld",
+            "--methods",
+            "act",
+            "--library",
+            l.to_str().unwrap(),
+            "--model",
+            "other-agent",
+            "--base-url",
+            &u,
+            "--split",
+            s.to_str().unwrap(),
+            "--runs-dir",
+            r.to_str().unwrap(),
+        ])
+    })
+    .await
+    .unwrap();
+    let text = ok(&out);
+    assert!(text.contains("| act |") && text.contains(&format!("| library {run_id} |")), "{text}");
+    assert!(text.contains("agent model: other-agent"), "{text}");
+    let row =
+        std::fs::read_dir(&runs).unwrap().filter_map(|e| e.ok()).map(|e| e.path()).find(|p| p.join("given-library.json").exists()).expect("the library's run");
+    let r = results(&row);
+    assert_eq!((r.library.as_deref(), r.problems.len()), (Some(format!("run {run_id}").as_str()), 2), "tested on the bench's problems");
+}
