@@ -164,6 +164,8 @@ pub struct LibraryVersion {
     pub candidate: u32,
     /// None for a library adopted without a score (Reflexion, Voyager).
     pub mu: Option<f64>,
+    /// A library the run was given to use, not one it learned.
+    pub given: bool,
     pub library: Library,
 }
 
@@ -524,7 +526,7 @@ impl RunState {
                 for c in self.candidates.iter_mut().filter(|c| c.iteration == *iteration) {
                     c.adopted = c.candidate == *candidate;
                 }
-                self.versions.push(LibraryVersion { version: *version, iteration: *iteration, candidate: *candidate, mu: *mu, library: library.clone() });
+                self.versions.push(LibraryVersion { version: *version, iteration: *iteration, candidate: *candidate, mu: *mu, given: false, library: library.clone() });
                 self.push_history(
                     t,
                     HistoryKind::Adopted,
@@ -533,6 +535,11 @@ impl RunState {
                         None => format!("iteration {iteration}: candidate {candidate} adopted as library v{version} ({} functions)", library.actions.len()),
                     },
                 );
+            }
+            Event::LibraryGiven { source, library } => {
+                // Given, not chosen by a score: the version has no μ.
+                self.versions.push(LibraryVersion { version: 1, iteration: 0, candidate: 0, mu: None, given: true, library: library.clone() });
+                self.push_history(t, HistoryKind::Adopted, format!("library given from {source} ({} functions); the run tests it", library.actions.len()));
             }
             Event::ErrorCaseSelected { iteration, episode, step, substep, function, info } => {
                 if let Some(&i) = self.episode_index.get(episode) {
