@@ -5,6 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::agent::{agent_messages_within, parse_reply, HistoryEntry};
+use crate::llm::turns::in_lane;
 use crate::python::runtime::{ActionKind, ActionRuntime};
 use crate::run::events::{Event, Library, ModelRole, Stage, SubStep};
 
@@ -77,8 +78,13 @@ impl EpisodeRecord {
 /// How a turn without an action appears in the history and the log.
 pub const NO_ACTION: &str = "(no action)";
 
-/// Runs one episode.
+/// Runs one episode. Its model requests form one lane, so a server that serves one request at
+/// a time answers its steps back to back (see `llm::turns`).
 pub async fn run_episode(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRecord, EngineError> {
+    in_lane(spec.id(), solve(ctx, spec)).await
+}
+
+async fn solve(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRecord, EngineError> {
     let id = spec.id();
     let env = ctx.environment(&spec.problem)?;
     let mut runtime = ActionRuntime::new(env, ctx.settings.dialect, ctx.runtime.clone());
@@ -106,11 +112,23 @@ pub async fn run_episode(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRec
     let mut success = false;
     let mut progress = 0.0;
     let mut runtime = Some(runtime);
+    let mut failure = None;
     for step in 0..spec.max_steps {
         let budget = ctx.prompt_budget(ModelRole::Agent);
         let messages = agent_messages_within(&ctx.parts, &spec.library, &reset.goal, &reset.observation, &history, spec.react, ctx.settings.memory, budget)
             .map_err(|e| EngineError::Setup(e.to_string()))?;
-        let reply = ctx.ask(ModelRole::Agent, &format!("agent {} step {}", spec.problem, step + 1), &format!("{id}/step/{step}"), messages, None, 0).await?;
+        let asked = ctx.ask(ModelRole::Agent, &format!("agent {} step {}", spec.problem, step + 1), &format!("{id}/step/{step}"), messages, None, 0).await;
+        // A call that failed for good ends this episode as failed, not the run.
+        let reply = match asked {
+            Ok(reply) => reply,
+            Err(e) => match e.call_failure() {
+                Some(why) => {
+                    failure = Some(why);
+                    break;
+                }
+                None => return Err(e),
+            },
+        };
         let turn = parse_reply(&reply);
         let mut records = Vec::new();
         if let Some(thought) = &turn.thought {
@@ -188,6 +206,6 @@ pub async fn run_episode(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRec
     let record = EpisodeRecord { id, problem: spec.problem.clone(), goal: reset.goal, initial: reset.observation, steps, success, progress };
     let acting: Vec<&StepRecord> = record.acting_steps().collect();
     let valid_steps = acting.iter().filter(|s| s.valid && !s.failed_inside()).count() as u32;
-    ctx.emit(Event::EpisodeFinished { episode: id, success, steps: acting.len() as u32, valid_steps, progress })?;
+    ctx.emit(Event::EpisodeFinished { episode: id, success, steps: acting.len() as u32, valid_steps, progress, failure })?;
     Ok(record)
 }

@@ -9,9 +9,11 @@ pub mod limits;
 pub mod model_id;
 pub mod openai;
 pub mod provider;
+pub mod retry;
 pub mod scripted;
 pub mod secret;
 pub mod tokens;
+pub mod turns;
 pub mod types;
 
 pub use types::{ChatRequest, ChatResponse, Completion, LlmError, Message, Role, Sampling, StreamEvent, Usage, UsageSource};

@@ -8,10 +8,11 @@ use std::time::Duration;
 use super::cache::{CallKey, ModelCache};
 use super::config::{Limits, Price};
 use super::limits::Gate;
-use super::openai::OpenAiClient;
+use super::openai::{OpenAiClient, INTERRUPTED};
+use super::retry::{retrying, AttemptError, EventSink};
 use super::scripted::{estimate_tokens, ScriptedModel};
 use super::tokens::TokenCounter;
-use super::types::{ChatRequest, Completion, LlmError, Message, StreamEvent, Usage};
+use super::types::{ChatRequest, Completion, LlmError, Message, StreamEvent, Usage, UsageSource};
 
 /// What answers the requests.
 pub enum Backend {
@@ -81,20 +82,27 @@ impl Model {
         self.price.map(|p| p.cost(usage)).unwrap_or(0.0)
     }
 
-    /// Whether the run's cache already holds the answer to sample `sample` of `request` (so
-    /// asking costs nothing).
-    pub fn has_answer(&self, request: &ChatRequest, sample: u32) -> bool {
-        let key = CallKey { model: &self.label, messages: &request.messages, sampling: &request.sampling, sample };
+    /// Whether the run's cache already holds the answer to sample `sample` of `request` at
+    /// `place` (so asking costs nothing).
+    pub fn has_answer(&self, request: &ChatRequest, place: &str, sample: u32) -> bool {
+        let key = CallKey { model: &self.label, messages: &request.messages, sampling: &request.sampling, sample, place };
         self.cache.as_ref().is_some_and(|c| c.lock().unwrap_or_else(PoisonError::into_inner).get(&key).is_some())
     }
 
-    /// Answers sample `sample` of `request` (request.n is ignored). Streamed text is passed to
-    /// `on_delta` as it arrives; an answer from the cache is passed whole.
-    pub async fn sample(&self, request: &ChatRequest, sample: u32, on_delta: &mut (dyn FnMut(&str) + Send)) -> Result<SampleAnswer, LlmError> {
-        let key = CallKey { model: &self.label, messages: &request.messages, sampling: &request.sampling, sample };
+    /// Answers sample `sample` of `request` (request.n is ignored) at `place`, where the call
+    /// stands in the run: the cache answers a call at the same place only. Streamed text and
+    /// retries are passed to `on_event` as they happen; an answer from the cache is passed whole.
+    pub async fn sample(
+        &self,
+        request: &ChatRequest,
+        place: &str,
+        sample: u32,
+        on_event: &mut (dyn FnMut(StreamEvent) + Send),
+    ) -> Result<SampleAnswer, LlmError> {
+        let key = CallKey { model: &self.label, messages: &request.messages, sampling: &request.sampling, sample, place };
         if let Some(cache) = &self.cache {
             if let Some(hit) = cache.lock().unwrap_or_else(PoisonError::into_inner).get(&key) {
-                on_delta(&hit.completion.text);
+                on_event(StreamEvent::Delta { index: 0, text: &hit.completion.text });
                 return Ok(SampleAnswer { completion: hit.completion.clone(), usage: hit.usage, cached: true, cost_usd: 0.0 });
             }
         }
@@ -105,7 +113,7 @@ impl Model {
             )));
         }
         let estimate: u64 = request.messages.iter().map(|m| estimate_tokens(&m.content)).sum::<u64>() + u64::from(request.sampling.max_tokens.unwrap_or(256));
-        let _permit = self.gate.enter(estimate).await.ok_or_else(|| LlmError::Config("the model is shut down".into()))?;
+        let shut_down = || LlmError::Config("the model is shut down".into());
         let (completion, usage) = match &self.backend {
             Backend::Http(client) => {
                 let mut one = request.clone();
@@ -114,31 +122,48 @@ impl Model {
                     // A distinct seed per sample, so servers that honour seeds give K different samples.
                     one.sampling.seed = one.sampling.seed.map(|s| s.wrapping_add(u64::from(sample)));
                 }
-                let mut forward = |e: StreamEvent| {
-                    if let StreamEvent::Delta { text, .. } = e {
-                        on_delta(text);
-                    }
-                };
-                let response = loop {
-                    let alone = self.gate.solo().await;
-                    match client.chat(&one, true, &mut forward).await {
+                let sink = EventSink::new(on_event);
+                let gate = &self.gate;
+                // Each attempt takes its turn at the endpoint: alone once the endpoint is serial,
+                // also an attempt that was waiting to retry when it turned so.
+                let ((completions, reported), _attempts) = retrying(&client.retry_policy(), &sink, || async {
+                    // The turn before the slot: a request waiting for its turn holds no slot.
+                    let turn = gate.turn().await;
+                    let _permit = gate.enter(estimate).await.ok_or_else(shut_down)?;
+                    let mut on_event = sink.lock().await;
+                    let outcome = client.attempt(&one, 1, true, &mut **on_event).await;
+                    if let Err(AttemptError { error: LlmError::BadResponse(m), .. }) = &outcome {
                         // The server serves one request at a time and gave the model to another
                         // one: from now on this endpoint gets one request at a time.
-                        Err(LlmError::BadResponse(m)) if m == super::openai::INTERRUPTED && alone.is_none() => self.gate.make_serial(),
-                        other => break other?,
+                        if m == INTERRUPTED && !turn.is_alone() {
+                            gate.make_serial();
+                        }
                     }
-                };
-                let completion = response.completions.into_iter().next().ok_or_else(|| LlmError::BadResponse("no choices in the answer".into()))?;
-                let usage = fill_usage(response.usage, &request.messages, &completion.text, self.counter());
+                    outcome
+                })
+                .await?;
+                let completion = completions.into_iter().next().ok_or_else(|| LlmError::BadResponse("no choices in the answer".into()))?;
+                let mut usage = fill_usage(reported, &request.messages, &completion.text, self.counter());
+                if self.gate.is_serial() {
+                    let before = self.gate.swap_last_prompt(&request.messages);
+                    if usage.cached_prompt_tokens == 0 && usage.source != UsageSource::Reported {
+                        // A server that serves one request at a time keeps one prompt cache
+                        // and reuses what this prompt shares with the one before; it does not
+                        // say so (llama-cpp-python), so it is counted like the prompt itself.
+                        usage.cached_prompt_tokens = self.counter().count_shared_prefix(&before, &request.messages).min(usage.prompt_tokens);
+                    }
+                }
                 (completion, usage)
             }
             Backend::Scripted { model, latency } => {
+                let _turn = self.gate.turn().await;
+                let _permit = self.gate.enter(estimate).await.ok_or_else(shut_down)?;
                 let (completion, usage) = model.sample(request, sample);
                 if !latency.is_zero() {
                     tokio::time::sleep(*latency).await;
                 }
                 for chunk in completion.text.split_inclusive(' ') {
-                    on_delta(chunk);
+                    on_event(StreamEvent::Delta { index: 0, text: chunk });
                 }
                 (completion, usage)
             }
@@ -185,14 +210,15 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let cache = Arc::new(Mutex::new(ModelCache::open(&dir.join("cache.jsonl")).unwrap()));
         let model = Model::scripted(1, Duration::ZERO).with_cache(cache.clone(), false);
-        let first = model.sample(&request(0.0), 0, &mut |_| {}).await.unwrap();
+        let first = model.sample(&request(0.0), "a", 0, &mut |_| {}).await.unwrap();
         assert!(!first.cached);
-        let again = model.sample(&request(0.0), 0, &mut |_| {}).await.unwrap();
+        let again = model.sample(&request(0.0), "a", 0, &mut |_| {}).await.unwrap();
         assert!(again.cached);
         assert_eq!(again.completion, first.completion);
+        assert!(!model.sample(&request(0.0), "b", 0, &mut |_| {}).await.unwrap().cached, "the same prompt elsewhere in the run is asked again");
         let replay = Model::scripted(1, Duration::ZERO).with_cache(cache, true);
-        assert!(replay.sample(&request(0.0), 0, &mut |_| {}).await.unwrap().cached);
-        let miss = replay.sample(&request(0.0), 7, &mut |_| {}).await.unwrap_err();
+        assert!(replay.sample(&request(0.0), "a", 0, &mut |_| {}).await.unwrap().cached);
+        let miss = replay.sample(&request(0.0), "a", 7, &mut |_| {}).await.unwrap_err();
         assert!(miss.to_string().contains("replay mode"), "{miss}");
         std::fs::remove_dir_all(&dir).ok();
     }
