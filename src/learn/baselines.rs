@@ -191,13 +191,12 @@ pub async fn code_as_policy(ctx: &Context, problem: &str) -> Result<ProblemResul
     )
     .map_err(setup)?;
     let reply = ctx
-        .ask(
+        .ask_in_episode(
+            id,
             ModelRole::Agent,
             &format!("program for {problem}"),
             &format!("{id}/program"),
             vec![Message::system(ctx.parts.system.clone()), Message::user(prompt)],
-            None,
-            0,
         )
         .await?;
     let code = code_blocks(&reply).join("\n");

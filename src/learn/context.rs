@@ -225,6 +225,26 @@ impl Context {
         temperature: Option<f32>,
         sample: u32,
     ) -> Result<String, EngineError> {
+        self.ask_for(None, role, purpose, scope, messages, temperature, sample).await
+    }
+
+    /// `ask` for the next step of `episode`: the call's events name the episode, so a watcher
+    /// knows where its streamed text goes while episodes run side by side.
+    pub async fn ask_in_episode(&self, episode: u64, role: ModelRole, purpose: &str, scope: &str, messages: Vec<Message>) -> Result<String, EngineError> {
+        self.ask_for(Some(episode), role, purpose, scope, messages, None, 0).await
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    async fn ask_for(
+        &self,
+        episode: Option<u64>,
+        role: ModelRole,
+        purpose: &str,
+        scope: &str,
+        messages: Vec<Message>,
+        temperature: Option<f32>,
+        sample: u32,
+    ) -> Result<String, EngineError> {
         let (model, choice) = match role {
             ModelRole::Agent => (&self.agent, &self.settings.agent),
             ModelRole::Learner => (&self.learner, &self.settings.learner),
@@ -239,7 +259,15 @@ impl Context {
                 return Err(EngineError::BudgetReached { limit, budget: *self.ledger.budget(), spent: self.ledger.spent() });
             }
         }
-        self.emit(Event::ModelCallStarted { call, role, purpose: purpose.to_string(), model: model.label.clone(), messages: request.messages.clone() })?;
+        self.emit(Event::ModelCallStarted {
+            call,
+            role,
+            purpose: purpose.to_string(),
+            model: model.label.clone(),
+            messages: request.messages.clone(),
+            episode,
+            sample: Some(sample),
+        })?;
         let started = Instant::now();
         let emitter = self.emitter.clone();
         let mut on_delta = move |text: &str| {

@@ -15,6 +15,12 @@ use crate::run::store::{now_ms, EventLog, StoreError};
 /// Fields that differ between an original call and its replay from the cache.
 const VOLATILE: [&str; 3] = ["duration_ms", "cached", "cost_usd"];
 
+/// Fields a newer event schema added, by event type: a log written before them is resumed by
+/// this build without its events being taken for new ones. (`schema` itself is the log's
+/// version, not part of what happened; a model call's `episode` and `sample` follow from its
+/// id.)
+const ADDED_FIELDS: [(&str, &str); 3] = [("run_started", "schema"), ("model_call_started", "episode"), ("model_call_started", "sample")];
+
 /// The identity of an event for resume: its JSON without volatile fields.
 pub fn canonical(event: &Event) -> String {
     // Events are plain data and always encode; the fallback only keeps this total.
@@ -22,6 +28,10 @@ pub fn canonical(event: &Event) -> String {
     if let Json::Object(map) = &mut v {
         for k in VOLATILE {
             map.remove(k);
+        }
+        let kind = map.get("type").and_then(|t| t.as_str()).unwrap_or("").to_string();
+        for (_, k) in ADDED_FIELDS.iter().filter(|(t, _)| *t == kind) {
+            map.remove(*k);
         }
     }
     v.to_string()

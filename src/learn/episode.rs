@@ -110,7 +110,8 @@ pub async fn run_episode(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRec
         let budget = ctx.prompt_budget(ModelRole::Agent);
         let messages = agent_messages_within(&ctx.parts, &spec.library, &reset.goal, &reset.observation, &history, spec.react, ctx.settings.memory, budget)
             .map_err(|e| EngineError::Setup(e.to_string()))?;
-        let reply = ctx.ask(ModelRole::Agent, &format!("agent {} step {}", spec.problem, step + 1), &format!("{id}/step/{step}"), messages, None, 0).await?;
+        let reply =
+            ctx.ask_in_episode(id, ModelRole::Agent, &format!("agent {} step {}", spec.problem, step + 1), &format!("{id}/step/{step}"), messages).await?;
         let turn = parse_reply(&reply);
         let mut records = Vec::new();
         if let Some(thought) = &turn.thought {

@@ -10,8 +10,9 @@ pub use crate::shared::{LearnedAction, Library};
 
 /// The version written into `run_started`. Bump it when an event changes shape; keep the reader
 /// able to load older logs. 2: `budget_set`, `budget_reached`, `run_forked` and the `forked`
-/// proposal kind.
-pub const EVENT_SCHEMA: u32 = 2;
+/// proposal kind. 3: `model_call_started` names its `episode` and `sample` (absent in older
+/// logs, where readers fall back to guessing).
+pub const EVENT_SCHEMA: u32 = 3;
 
 /// One line of `events.jsonl`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -246,6 +247,12 @@ pub enum Event {
         purpose: String,
         model: String,
         messages: Vec<Message>,
+        /// The episode whose next step the call produces (agent calls inside an episode).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        episode: Option<u64>,
+        /// Which of the step's samples the call is (the learner's K proposals count 0..K).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        sample: Option<u32>,
     },
     /// A piece of a streamed reply. Live only: never written to the log (the finished call
     /// carries the whole text).

@@ -128,7 +128,7 @@ impl Transcript {
                         *outcome = Some(Outcome { success: *success, steps: *steps, valid_steps: *valid_steps, progress: *progress });
                     }
                 }
-                Event::ModelCallStarted { call, role: ModelRole::Learner, purpose, model, messages } => {
+                Event::ModelCallStarted { call, role: ModelRole::Learner, purpose, model, messages, .. } => {
                     calls.insert(*call, t.items.len());
                     t.items.push(Item::LearnerExchange {
                         call: *call,
@@ -294,6 +294,8 @@ mod tests {
                     purpose: "create actions #0".into(),
                     model: "scripted".into(),
                     messages: vec![Message::system("sys"), Message::user("Write ```code```")],
+                    episode: None,
+                    sample: Some(0),
                 },
             ),
             rec(
@@ -324,7 +326,18 @@ mod tests {
                     max_steps: 5,
                 },
             ),
-            rec(3, Event::ModelCallStarted { call: 8, role: ModelRole::Agent, purpose: "agent".into(), model: "scripted".into(), messages: vec![] }),
+            rec(
+                3,
+                Event::ModelCallStarted {
+                    call: 8,
+                    role: ModelRole::Agent,
+                    purpose: "agent".into(),
+                    model: "scripted".into(),
+                    messages: vec![],
+                    episode: None,
+                    sample: None,
+                },
+            ),
             rec(
                 4,
                 Event::EpisodeStep {
@@ -348,6 +361,8 @@ mod tests {
                     purpose: "learn #0".into(),
                     model: "scripted".into(),
                     messages: vec![Message::user("why?")],
+                    episode: None,
+                    sample: Some(0),
                 },
             ),
         ]

@@ -3,8 +3,9 @@
 //! deterministic, so `show` (replaying a log), `--follow` (tailing one) and a live run build
 //! exactly the same state, and tests can assert on it without a terminal.
 //!
-//! Streaming replies are tied to episodes by a documented rule (see `assign_agent_call`),
-//! because `ModelCallStarted` does not name its episode.
+//! Streaming replies go to the episode `ModelCallStarted` names. Logs written before calls
+//! named their episode (event schema 2 and older) are tied by a documented rule instead (see
+//! `guess_agent_call`).
 
 use std::collections::HashMap;
 
@@ -68,8 +69,10 @@ pub struct ModelCall {
     pub cached_prompt_tokens: u64,
     /// `length` when the reply was cut at the token limit.
     pub finish_reason: Option<String>,
-    /// The episode whose next step this agent call produces (see `assign_agent_call`).
+    /// The episode whose next step this agent call produces.
     pub episode: Option<u64>,
+    /// Which of its step's samples the call is (absent in older logs).
+    pub sample: Option<u32>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -347,7 +350,7 @@ impl RunState {
                 self.phase = Some(*phase);
                 self.push_history(t, HistoryKind::Phase, format!("iteration {iteration}: {}", phase_name(*phase)));
             }
-            Event::ModelCallStarted { call, role, purpose, model, messages } => {
+            Event::ModelCallStarted { call, role, purpose, model, messages, episode, sample } => {
                 let mut entry = ModelCall {
                     id: *call,
                     role: *role,
@@ -365,10 +368,13 @@ impl RunState {
                     usage_source: UsageSource::Reported,
                     cached_prompt_tokens: 0,
                     finish_reason: None,
-                    episode: None,
+                    episode: *episode,
+                    sample: *sample,
                 };
                 if *role == ModelRole::Agent {
-                    entry.episode = self.assign_agent_call(messages);
+                    if entry.episode.is_none() {
+                        entry.episode = self.guess_agent_call(messages);
+                    }
                     if let Some(ep) = entry.episode.and_then(|id| self.episode_index.get(&id).copied()) {
                         self.episodes[ep].live_call = Some(*call);
                     }
@@ -585,7 +591,8 @@ impl RunState {
         }
     }
 
-    /// Which episode an agent call belongs to. `ModelCallStarted` does not say, so the rule is:
+    /// Which episode an agent call of an older log belongs to, whose `ModelCallStarted` does
+    /// not say. The rule:
     /// 1. candidates are the running episodes with no agent call in flight (an episode asks
     ///    for one step at a time);
     /// 2. if several, prefer those whose latest observation (the initial one before any step)
@@ -594,7 +601,7 @@ impl RunState {
     ///    episode and then call the agent for it).
     ///
     /// With one episode at a time (the engine's default) rule 1 alone decides.
-    fn assign_agent_call(&self, messages: &[Message]) -> Option<u64> {
+    fn guess_agent_call(&self, messages: &[Message]) -> Option<u64> {
         let open: Vec<&Episode> = self.episodes.iter().filter(|e| e.status == EpisodeStatus::Running && e.live_call.is_none()).collect();
         if open.len() <= 1 {
             return open.first().map(|e| e.id);

@@ -37,6 +37,15 @@ impl Script {
     }
 
     pub fn start_call(&mut self, role: ModelRole, purpose: &str, prompt: &str) -> u64 {
+        self.start_call_in(None, role, purpose, prompt)
+    }
+
+    /// A call that names the episode it produces a step of, as the engine writes them.
+    pub fn start_agent_call(&mut self, episode: u64, prompt: &str) -> u64 {
+        self.start_call_in(Some(episode), ModelRole::Agent, "act", prompt)
+    }
+
+    fn start_call_in(&mut self, episode: Option<u64>, role: ModelRole, purpose: &str, prompt: &str) -> u64 {
         let call = self.next_call;
         self.next_call += 1;
         let system = match role {
@@ -49,6 +58,8 @@ impl Script {
             purpose: purpose.into(),
             model: "scripted".into(),
             messages: vec![Message::system(system), Message::user(prompt)],
+            episode,
+            sample: Some(0),
         });
         call
     }
@@ -97,7 +108,7 @@ impl Script {
         let mut last_obs = observation.to_string();
         for (i, (action, obs, valid, subs, err)) in steps.iter().enumerate() {
             let reply = format!("Think: next I should {action}.\nAction: {action}");
-            let call = self.start_call(ModelRole::Agent, "act", &format!("Observation: {last_obs}\n>"));
+            let call = self.start_agent_call(episode, &format!("Observation: {last_obs}\n>"));
             self.push(Event::ModelToken { call, text: "Action: ".into() });
             self.finish_call(call, &reply);
             if *valid {
@@ -388,7 +399,7 @@ pub fn live_events() -> Vec<EventRecord> {
     });
     let steps = good_steps();
     let (a, o, v, subs, _) = &steps[0];
-    let call = s.start_call(ModelRole::Agent, "act", "Observation: You are in the middle of a room.\n>");
+    let call = s.start_agent_call(100, "Observation: You are in the middle of a room.\n>");
     s.finish_call(call, &format!("Action: {a}"));
     s.push(Event::EpisodeStep {
         episode: 100,
@@ -401,7 +412,7 @@ pub fn live_events() -> Vec<EventRecord> {
         substeps: subs.clone(),
         error: None,
     });
-    let call = s.start_call(ModelRole::Agent, "act", "Observation: You pick up the apple 1 from the countertop 1.\n>");
+    let call = s.start_agent_call(100, "Observation: You pick up the apple 1 from the countertop 1.\n>");
     for piece in ["Think: the apple ", "must be cooled ", "before it goes in the cabinet.\nAction: cool_with"] {
         s.push(Event::ModelToken { call, text: piece.into() });
     }
