@@ -67,6 +67,32 @@ pub fn wrap(text: &str, max: usize) -> Vec<String> {
     out
 }
 
+/// Wrap text as [`wrap`] does, but keep each line's leading spaces, and indent its
+/// continuation lines as deep (code keeps its shape). An indent deeper than half a line is cut
+/// to half.
+pub fn wrap_indented(text: &str, max: usize) -> Vec<String> {
+    let max = max.max(8);
+    let mut out = Vec::new();
+    for line in text.lines() {
+        let line = line.replace('\t', "    ");
+        let body = line.trim_start_matches(' ');
+        let depth = (line.len() - body.len()).min(max / 2);
+        let indent = " ".repeat(depth);
+        let options = textwrap::Options::new(max)
+            .word_separator(textwrap::WordSeparator::AsciiSpace)
+            .word_splitter(textwrap::WordSplitter::NoHyphenation)
+            .wrap_algorithm(textwrap::WrapAlgorithm::FirstFit)
+            .break_words(true)
+            .initial_indent(&indent)
+            .subsequent_indent(&indent);
+        out.extend(textwrap::wrap(body, &options).into_iter().map(|l| l.into_owned()));
+    }
+    if out.is_empty() {
+        out.push(String::new());
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -105,5 +131,15 @@ mod tests {
         assert_eq!(wrap("x abcdefghijkl y", 8), vec!["x", "abcdefgh", "ijkl y"]);
         assert_eq!(wrap("  indented\n\nnext-line", 20), vec!["indented", "", "next-line"]);
         assert_eq!(wrap("", 10), vec![String::new()]);
+    }
+
+    #[test]
+    fn wrap_indented_keeps_the_shape_of_code() {
+        let code = "def f(x):\n    if x:\n        return take(x, 'a long argument')\n";
+        assert_eq!(wrap_indented(code, 30), vec!["def f(x):", "    if x:", "        return take(x, 'a long", "        argument')"]);
+        assert_eq!(wrap_indented("a\n\n\tb", 20), vec!["a", "", "    b"]);
+        for line in wrap_indented(code, 12) {
+            assert!(width(&line) <= 12, "{line:?}");
+        }
     }
 }

@@ -1,5 +1,6 @@
 //! The help overlay, generated from the keymap: every context's bindings with their
-//! descriptions, so it is always what the keys really do.
+//! descriptions, so it is always what the keys really do. What is on screen comes first (the
+//! review overlay's keys, then the screen's own), and a cue says when more lies below.
 
 use ratatui::layout::Rect;
 use ratatui::style::Modifier;
@@ -49,7 +50,11 @@ fn draw_overlay(o: &HelpOverlay, app: &App, frame: &mut Frame, area: Rect) {
     let inner = block.inner(box_area);
     frame.render_widget(block, box_area);
     let mut lines = Vec::new();
-    for ctx in Context::ALL {
+    let here = app.active_screen().map(|s| s.context());
+    let review = app.active_review().map(|_| Context::Review);
+    let first: Vec<Context> = [review, here].into_iter().flatten().collect();
+    let order = first.iter().copied().chain(Context::ALL.into_iter().filter(|c| !first.contains(c)));
+    for ctx in order {
         let bindings = app.keymap.bindings(ctx);
         if bindings.is_empty() {
             continue;
@@ -63,5 +68,12 @@ fn draw_overlay(o: &HelpOverlay, app: &App, frame: &mut Frame, area: Rect) {
     }
     let h = inner.height as usize;
     let scroll = o.scroll.min(lines.len().saturating_sub(h));
+    let more = lines.len() > scroll + h;
     frame.render_widget(Paragraph::new(lines.into_iter().skip(scroll).take(h).collect::<Vec<_>>()), inner);
+    if more && inner.height > 0 {
+        let cue = format!(" ↓ more ({}) ", app.keymap.hint(Context::Navigate, Command::Down));
+        let w = crate::tui::text::width(&cue) as u16;
+        let mark = Rect { x: inner.right().saturating_sub(w), y: inner.bottom() - 1, width: w.min(inner.width), height: 1 };
+        frame.render_widget(Paragraph::new(Line::styled(cue, t.muted().add_modifier(Modifier::REVERSED))), mark);
+    }
 }

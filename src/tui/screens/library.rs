@@ -43,6 +43,8 @@ pub struct LibraryScreen {
     source: Option<CachedSource>,
     versions_list: Kept<ListState>,
     functions_list: Kept<ListState>,
+    /// The detail pane's width at the last draw: side by side needs `SPLIT_MIN_WIDTH`.
+    detail_width: std::cell::Cell<u16>,
 }
 
 impl Default for LibraryScreen {
@@ -58,6 +60,7 @@ impl Default for LibraryScreen {
             source: None,
             versions_list: Kept::default(),
             functions_list: Kept::default(),
+            detail_width: std::cell::Cell::new(u16::MAX),
         }
     }
 }
@@ -128,6 +131,11 @@ impl Component for LibraryScreen {
             (Command::ToggleDiff, _) => {
                 self.show_diff = !self.show_diff;
                 self.scroll = 0;
+            }
+            // Too narrow for two columns: say so rather than flip a state nothing shows.
+            (Command::ToggleSplit, _) if !self.split && self.detail_width.get() < SPLIT_MIN_WIDTH => {
+                *cx.status =
+                    Some(format!("side by side needs {SPLIT_MIN_WIDTH} columns for the diff (it has {}); widen the terminal", self.detail_width.get()));
             }
             (Command::ToggleSplit, _) => {
                 self.split = !self.split;
@@ -288,6 +296,7 @@ fn draw_detail(s: &LibraryScreen, app: &App, frame: &mut Frame, area: Rect, v: u
     let t = &app.theme;
     let focused = app.pane == Pane::Right;
     let Some(name) = entries.get(s.function.min(entries.len().saturating_sub(1))) else { return };
+    s.detail_width.set(area.width);
     if s.show_diff {
         let base = s.base_version(&app.run);
         let base_label = base.map(|b| format!("v{}", app.run.versions[b].version)).unwrap_or_else(|| "nothing".into());

@@ -1,5 +1,6 @@
 //! The Model log screen: every model call of the run (role, purpose, tokens, status) and the
-//! selected call's full prompt and reply; `/` searches all of them and highlights the matches.
+//! selected call's full prompt and reply (code keeps its indentation); `/` searches all of
+//! them, counts and highlights the matching calls, and scrolls the call to its first match.
 
 use crossterm::event::KeyEvent;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -15,7 +16,7 @@ use crate::tui::app::App;
 use crate::tui::highlight::Highlighter;
 use crate::tui::keymap::{Command, Context};
 use crate::tui::run_state::{CallStatus, RunState};
-use crate::tui::text::wrap;
+use crate::tui::text::wrap_indented;
 use crate::tui::text_input::{InputOutcome, TextInput};
 use crate::tui::ui::{human_count, pane_block};
 
@@ -30,6 +31,11 @@ pub struct ModelLogScreen {
     /// run on each frame would cost more than the frame.
     hits: Hits,
     table: Kept<TableState>,
+    /// A jump to a match is pending: the next draw scrolls the call to its first matching line
+    /// (only drawing knows where the wrapped lines fall).
+    seek_match: bool,
+    /// The scroll position the last draw used, to go on from after a seek.
+    drawn_scroll: std::cell::Cell<usize>,
 }
 
 /// The search's matches: the query, and per call whether it matches and the status it had
@@ -63,6 +69,7 @@ impl ModelLogScreen {
             if self.call_matches(cx.run, i, &q) {
                 self.call = i;
                 self.scroll = 0;
+                self.seek_match = true;
                 return;
             }
         }
@@ -98,8 +105,14 @@ impl Component for ModelLogScreen {
             (c, Pane::Left) if is_nav(c) => {
                 self.call = step(self.call, cx.run.calls.len(), c);
                 self.scroll = 0;
+                self.seek_match = false;
             }
-            (c, Pane::Right) if is_nav(c) => self.scroll = scroll(self.scroll, c),
+            (c, Pane::Right) if is_nav(c) => {
+                if std::mem::take(&mut self.seek_match) {
+                    self.scroll = self.drawn_scroll.get();
+                }
+                self.scroll = scroll(self.scroll, c);
+            }
             _ => return false,
         }
         true
@@ -171,7 +184,10 @@ fn draw_screen(s: &ModelLogScreen, app: &App, frame: &mut Frame, area: Rect) {
         header.push("tokens");
     }
     let title = match query {
-        Some(q) => format!(" Model calls ({}) · /{q} ", app.run.calls.len()),
+        Some(q) => {
+            let hits = s.hits.calls.iter().filter(|(hit, _)| *hit).count();
+            format!(" /{q}: {hits} of {} calls ", app.run.calls.len())
+        }
         None => format!(" Model calls ({}) ", app.run.calls.len()),
     };
     let table = Table::new(rows, widths)
@@ -246,7 +262,7 @@ fn draw_detail(s: &ModelLogScreen, app: &App, frame: &mut Frame, area: Rect) {
     let mut lines: Vec<Line> = Vec::new();
     let mut section = |label: String, style: Style, body: &str| {
         lines.push(Line::styled(label, style));
-        for l in wrap(body, width.saturating_sub(2)) {
+        for l in wrap_indented(body, width.saturating_sub(2)) {
             let mut spans = vec![Span::raw("  ")];
             spans.extend(highlight_matches(&l, query, t.text(), t.search_match()));
             lines.push(Line::from(spans));
@@ -273,9 +289,21 @@ fn draw_detail(s: &ModelLogScreen, app: &App, frame: &mut Frame, area: Rect) {
     };
     section(reply_label.to_string(), t.role(Role::Assistant), &body);
     let h = inner.height as usize;
-    let scroll = s.scroll.min(lines.len().saturating_sub(h));
+    let wanted = match query.filter(|_| s.seek_match) {
+        // Two lines of context above the first match.
+        Some(q) => first_line_with(&lines, q).map(|i| i.saturating_sub(2)).unwrap_or(s.scroll),
+        None => s.scroll,
+    };
+    let scroll = wanted.min(lines.len().saturating_sub(h));
+    s.drawn_scroll.set(scroll);
     let visible: Vec<Line> = lines.into_iter().skip(scroll).take(h).collect();
     frame.render_widget(Paragraph::new(visible), inner);
+}
+
+/// The first drawn line that contains `query` (case-insensitive).
+fn first_line_with(lines: &[Line], query: &str) -> Option<usize> {
+    let q = query.to_lowercase();
+    lines.iter().position(|l| l.spans.iter().map(|s| s.content.as_ref()).collect::<String>().to_lowercase().contains(&q))
 }
 
 #[cfg(test)]
