@@ -226,7 +226,8 @@ fn parse_methods(names: &[String]) -> Result<Vec<Method>> {
 /// runs folder.
 fn publish(cells: &[Cell], envs: &[String], methods: &[Method], out: Option<&Path>, folder: Option<&Path>) -> Result<()> {
     let text = table(cells, envs, methods);
-    println!("{text}");
+    // The files are written even when the reader of stdout went away.
+    let printed = super::output::line(&text);
     let csv = csv(cells, envs, methods);
     // The cells as JSON too, for `learnact plot` and other tools.
     let json = serde_json::to_vec_pretty(cells)?;
@@ -244,7 +245,7 @@ fn publish(cells: &[Cell], envs: &[String], methods: &[Method], out: Option<&Pat
             write_atomic(&out.with_extension("json"), &json)?;
         }
     }
-    Ok(())
+    Ok(printed?)
 }
 
 pub fn run(args: &BenchArgs) -> Result<()> {

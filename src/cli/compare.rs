@@ -39,7 +39,7 @@ pub fn compare(args: &CompareArgs) -> Result<()> {
     }
     let terminal = std::io::stdout().is_terminal() && std::io::stdin().is_terminal();
     if args.md || (args.out.is_none() && !terminal) {
-        print!("{}", comparison.markdown());
+        super::output::text(comparison.markdown())?;
         return Ok(());
     }
     if args.out.is_some() {

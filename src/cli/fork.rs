@@ -186,7 +186,8 @@ pub fn run(args: &ForkArgs) -> Result<()> {
     settings.fork = Some(origin);
     dir.write_config(&settings)?;
     if wants_tui(args.headless, args.json) {
-        return super::ui::resume_in_tui(settings, dir, file, false, args.ui.options());
+        let view = super::ui::LiveView { models: &args.models, replay: false, in_process: false, ui: args.ui.options() };
+        return super::ui::live_in_tui(settings, dir, file, view);
     }
     run_headless(settings, dir, file, false, args.json)
 }

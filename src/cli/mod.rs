@@ -5,12 +5,15 @@ mod bench;
 mod choices;
 mod compare;
 mod console_review;
+mod detach;
 mod envs;
 mod fork;
 mod models;
+mod output;
 mod play;
 mod run_cmd;
 mod runs;
+mod show_text;
 mod status_line;
 mod transcripts;
 mod ui;
@@ -63,7 +66,8 @@ enum Command {
     /// Open a run in the terminal UI; with --follow, watch a run another process is writing;
     /// with --review, also decide its waiting reviews from here.
     Show(ui::ShowArgs),
-    /// Watch a run another process is writing (`show --follow`); --review to decide its reviews.
+    /// Come back to a run that goes on without a terminal (`train` left running, or headless):
+    /// follow it, decide its reviews, and stop it or leave it running when you quit.
     Attach(ui::ShowArgs),
     /// Write a run's learned actions as a Python module (stdout, or FILE plus FILE.json);
     /// with --transcripts, what happened in it instead.
@@ -87,6 +91,9 @@ enum Command {
         #[arg(long, default_value = "envs")]
         out: String,
     },
+    /// Internal: the engine of a run started from a terminal, in a process of its own.
+    #[command(name = "__engine", hide = true)]
+    Engine(detach::EngineArgs),
     /// Internal: the sandbox process that runs learned Python code.
     #[command(name = "__sandbox-worker", hide = true)]
     SandboxWorker,
@@ -108,18 +115,19 @@ pub fn main() -> ExitCode {
         Some(Command::Export { dir, out, transcripts: Some(format) }) => transcripts::export(&dir, format, out.as_ref()),
         Some(Command::Export { dir, out, transcripts: None }) => runs::export(&dir, out.as_ref()),
         Some(Command::Show(args)) => ui::show(&args),
-        Some(Command::Attach(args)) => ui::show(&ui::ShowArgs { follow: true, ..args }),
+        Some(Command::Attach(args)) => ui::attach(&args),
         Some(Command::Compare(args)) => compare::compare(&args),
         Some(Command::Plot(args)) => compare::plot(&args),
         Some(Command::GenerateProblems { out }) => generate_problems(&out),
+        Some(Command::Engine(args)) => detach::engine(&args),
         Some(Command::SandboxWorker) => return ExitCode::from(crate::python::worker::worker_main() as u8),
         None if std::io::IsTerminal::is_terminal(&std::io::stdout()) && std::io::IsTerminal::is_terminal(&std::io::stdin()) => ui::home(&cli.ui),
-        None => {
-            println!("learnact: LLM agents that learn their own actions.\n");
-            println!("Run `learnact` in a terminal for the interactive UI, `learnact train --env blockworld --headless`");
-            println!("for a run without it, or `learnact --help` for every command.");
-            Ok(())
-        }
+        None => output::text(
+            "learnact: LLM agents that learn their own actions.\n\n\
+                 Run `learnact` in a terminal for the interactive UI, `learnact train --env blockworld --headless`\n\
+                 for a run without it, or `learnact --help` for every command.\n",
+        )
+        .map_err(Into::into),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -144,7 +152,7 @@ fn generate_problems(out: &str) -> anyhow::Result<()> {
         for p in &problems {
             std::fs::write(dir.join(format!("{}.pddl", p.name)), &p.pddl)?;
         }
-        println!("{domain}: {} problems in {}", problems.len(), dir.display());
+        output::line(format_args!("{domain}: {} problems in {}", problems.len(), dir.display()))?;
     }
     Ok(())
 }

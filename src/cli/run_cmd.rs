@@ -8,6 +8,7 @@ use std::sync::{Arc, Mutex};
 
 use anyhow::{bail, Result};
 use tokio::sync::mpsc::{unbounded_channel, UnboundedReceiver};
+use tokio::sync::oneshot;
 
 use crate::env::Dialect;
 use crate::learn::emitter::Emitter;
@@ -24,6 +25,7 @@ use crate::run::events::{Event, EventRecord, Library, Results};
 use crate::run::store::{new_run_id, results_markdown, RunDir};
 
 use super::models::{self, ModelArgs};
+use super::output;
 use super::status_line::StatusLine;
 
 #[derive(Debug, Clone, clap::Args)]
@@ -74,6 +76,10 @@ pub struct TrainArgs {
     /// Run without the terminal UI.
     #[arg(long)]
     pub headless: bool,
+    /// In a terminal, run the engine inside the UI's process (quitting the UI stops the run)
+    /// instead of in a process of its own.
+    #[arg(long, hide = true)]
+    pub in_process: bool,
     /// Headless output as JSON lines (one event per line) on stdout.
     #[arg(long)]
     pub json: bool,
@@ -182,8 +188,9 @@ pub fn budget_reached(e: &anyhow::Error) -> bool {
 }
 
 /// Prints events as progress lines on stderr (under a live status line when stderr is a
-/// terminal), or as JSON lines on stdout.
-pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool, status: StatusLine) {
+/// terminal), or as JSON lines on stdout. Returns early, saying so on `reader_gone`, when the
+/// reader of the JSON lines went away (`learnact train --json | head -2`).
+pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool, status: StatusLine, reader_gone: oneshot::Sender<()>) {
     let (mut phase, mut calls, mut episodes, mut tokens) = (String::new(), 0u64, 0u64, 0u64);
     while let Some(r) = rx.recv().await {
         if status.is_shown() {
@@ -203,7 +210,12 @@ pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool, 
         }
         if json {
             if r.event.is_durable() {
-                println!("{}", serde_json::to_string(&r).unwrap_or_default());
+                if let Err(e) = output::line(serde_json::to_string(&r).unwrap_or_default()) {
+                    if output::is_broken_pipe(&e) {
+                        let _ = reader_gone.send(());
+                        return;
+                    }
+                }
             }
             continue;
         }
@@ -263,12 +275,12 @@ fn reviewer_for(mode: ReviewMode, dir: &RunDir, json: bool, status: &StatusLine)
     }
 }
 
-fn report(results: &Results, dir: &RunDir, json: bool) {
+fn report(results: &Results, dir: &RunDir, json: bool) -> std::io::Result<()> {
     if json {
-        return;
+        return Ok(());
     }
-    println!("{}", results_markdown(results));
-    println!("Run directory: {}", dir.path.display());
+    output::line(results_markdown(results))?;
+    output::line(format_args!("Run directory: {}", dir.path.display()))
 }
 
 /// Runs to the end without the UI, printing progress and then the results table.
@@ -276,15 +288,23 @@ pub(super) fn run_headless(settings: RunSettings, dir: RunDir, file: FileConfig,
     let status = StatusLine::on_stderr(!json);
     let reviewer = reviewer_for(settings.review, &dir, json, &status);
     let (tx, rx) = unbounded_channel();
+    let (gone_tx, gone_rx) = oneshot::channel();
     let rt = session::runtime()?;
     let results = rt.block_on(async {
-        let printer = tokio::spawn(print_progress(rx, json, status));
-        let out = execute(Launch { settings, dir: dir.clone(), file, reviewer, replay, watchers: vec![tx] }).await;
+        let printer = tokio::spawn(print_progress(rx, json, status, gone_tx));
+        // Nobody reads the events any more: the run stops (resumable), quietly, as a
+        // command whose pipe closed does.
+        let out = tokio::select! {
+            out = execute(Launch { settings, dir: dir.clone(), file, reviewer, replay, watchers: vec![tx] }) => out,
+            Ok(()) = gone_rx => return None,
+        };
         let _ = printer.await;
-        out
+        Some(out)
     });
+    rt.shutdown_background();
+    let Some(results) = results else { return Err(std::io::Error::from(std::io::ErrorKind::BrokenPipe).into()) };
     let results = results.map_err(|e| failed(e, &dir))?;
-    report(&results, &dir, json);
+    report(&results, &dir, json)?;
     Ok(())
 }
 
@@ -310,7 +330,8 @@ pub fn train(args: &TrainArgs) -> Result<()> {
     let settings = session::settings(&args.request(&file)?, &file, &path)?;
     let dir = RunDir::create(&path)?;
     if wants_tui(args.headless, args.json) {
-        return super::ui::train_in_tui(settings, dir, file, args.ui.options());
+        let view = super::ui::LiveView { models: &args.models, replay: false, in_process: args.in_process, ui: args.ui.options() };
+        return super::ui::live_in_tui(settings, dir, file, view);
     }
     run_headless(settings, dir, file, false, args.json)
 }
@@ -325,6 +346,9 @@ pub struct ResumeArgs {
     /// Run without the terminal UI (the default when stdin or stdout is not a terminal).
     #[arg(long)]
     pub headless: bool,
+    /// As `train --in-process`.
+    #[arg(long, hide = true)]
+    pub in_process: bool,
     /// Headless output as JSON lines (one event per line) on stdout.
     #[arg(long)]
     pub json: bool,
@@ -350,7 +374,9 @@ pub fn resume(args: &ResumeArgs) -> Result<()> {
             let show = super::ui::ShowArgs { dir: dir.path.clone(), follow: false, review: false, reviewer_name: None, ui: args.ui.clone() };
             return super::ui::show(&show);
         }
-        return super::ui::resume_in_tui(settings, dir, file, args.replay, args.ui.options());
+        let models = ModelArgs { config: args.config.clone(), ..Default::default() };
+        let view = super::ui::LiveView { models: &models, replay: args.replay, in_process: args.in_process, ui: args.ui.options() };
+        return super::ui::live_in_tui(settings, dir, file, view);
     }
     run_headless(settings, dir, file, args.replay, args.json)
 }
@@ -395,9 +421,9 @@ pub fn eval(args: &EvalArgs) -> Result<()> {
         Ok::<_, anyhow::Error>(learn::test(&ctx, &library).await?)
     })?;
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&results)?);
+        output::line(serde_json::to_string_pretty(&results)?)?;
     } else {
-        println!("{}", results_markdown(&results));
+        output::line(results_markdown(&results))?;
     }
     Ok(())
 }

@@ -11,13 +11,14 @@ use crate::run::events::{Event, EventRecord};
 use crate::run::liveness;
 use crate::run::store::{list_runs, now_ms, python_module, read_log, write_atomic, RunDir};
 
+use super::output;
 use super::run_cmd::final_library;
 
 /// Reviews of a run that wait for a decision: how many, since when, and whether one of them
 /// timed out and was paused.
 #[derive(Debug, Default, PartialEq)]
-struct Waiting {
-    count: usize,
+pub(super) struct Waiting {
+    pub count: usize,
     since_ms: Option<u64>,
     paused: bool,
 }
@@ -48,7 +49,7 @@ fn ago(since_ms: u64) -> String {
 }
 
 /// One sentence on where a run stands.
-fn status_of(live: bool, records: &[EventRecord]) -> (String, Waiting) {
+pub(super) fn status_of(live: bool, records: &[EventRecord]) -> (String, Waiting) {
     let waiting = waiting_reviews(records);
     let reviews = |w: &Waiting| {
         let n = if w.count == 1 { "1 review".to_string() } else { format!("{} reviews", w.count) };
@@ -94,16 +95,16 @@ pub fn list(root: &Path, json: bool) -> Result<()> {
                     "live": live, "waiting_reviews": w.count, "waiting_since_ms": w.since_ms, "paused": w.paused})
             })
             .collect();
-        println!("{}", serde_json::to_string_pretty(&v)?);
+        output::line(serde_json::to_string_pretty(&v)?)?;
         return Ok(());
     }
     if rows.is_empty() {
-        println!("No runs under {}. Start one with `learnact train --env blockworld`.", root.display());
+        output::line(format_args!("No runs under {}. Start one with `learnact train --env blockworld`.", root.display()))?;
         return Ok(());
     }
-    println!("{:<48} {:<11} {:<16} {:<14} status", "run", "env", "method", "agent model");
+    output::line(format_args!("{:<48} {:<11} {:<16} {:<14} status", "run", "env", "method", "agent model"))?;
     for (p, e, m, model, s, ..) in rows {
-        println!("{:<48} {:<11} {:<16} {:<14} {s}", p.display(), e, m, model);
+        output::line(format_args!("{:<48} {:<11} {:<16} {:<14} {s}", p.display(), e, m, model))?;
     }
     Ok(())
 }
@@ -113,7 +114,7 @@ pub fn export(dir: &Path, out: Option<&PathBuf>) -> Result<()> {
     let library = final_library(&run)?;
     let module = python_module(&library);
     match out {
-        None => print!("{module}"),
+        None => output::text(&module)?,
         Some(path) => {
             write_atomic(path, module.as_bytes())?;
             let json_path = path.with_extension("json");

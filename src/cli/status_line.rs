@@ -48,7 +48,10 @@ impl StatusLine {
     pub fn println(&self, line: &str) {
         match &self.bar {
             Some(b) if !b.is_hidden() => b.println(line),
-            _ => eprintln!("{line}"),
+            // Not `eprintln!`: it panics when the reader of stderr went away.
+            _ => {
+                let _ = writeln!(std::io::stderr().lock(), "{line}");
+            }
         }
     }
 

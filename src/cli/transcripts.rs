@@ -26,7 +26,7 @@ pub fn export(dir: &Path, format: Format, out: Option<&PathBuf>) -> Result<()> {
         Format::Jsonl => transcript.to_json_lines(),
     };
     match out {
-        None => print!("{text}"),
+        None => super::output::text(&text)?,
         Some(path) => {
             write_atomic(path, text.as_bytes())?;
             eprintln!("wrote {}", path.display());

@@ -1,7 +1,10 @@
 //! Starting the terminal UI: the home screen (`learnact` with no arguments), the live view of
-//! `learnact train` in a terminal, and `learnact show`. The engine runs as a task beside the UI
-//! and talks to it only through events and review tickets.
+//! `learnact train` in a terminal, `learnact show` and `learnact attach`. The engine of `train`
+//! runs in a process of its own (`detach`) and the UI follows its run directory; the home
+//! screen's runs, and `train --in-process`, run the engine as a task beside the UI, talking to
+//! it only through events and review tickets.
 
+use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::sync::Arc;
 
@@ -70,23 +73,32 @@ fn start(settings: RunSettings, dir: RunDir, file: FileConfig, replay: bool) -> 
     LiveRun { events: events_rx, reviews: tickets, validate_edit: Box::new(validate_edit) }
 }
 
-/// `learnact train` in a terminal: the live view of the run.
-pub fn train_in_tui(settings: RunSettings, dir: RunDir, file: FileConfig, ui: UiOptions) -> Result<()> {
-    let path = dir.path.clone();
-    let rt = session::runtime()?;
-    rt.block_on(async { tui::run_live(start(settings, dir, file, false), ui).await })?;
-    rt.shutdown_background();
-    eprintln!("Run directory: {} (continue an unfinished run with `learnact resume {}`)", path.display(), path.display());
-    Ok(())
+/// How `train` and `resume` run in a terminal.
+pub struct LiveView<'a> {
+    /// Where the engine's process finds the configuration (`--config`, `--max-concurrent`).
+    pub models: &'a ModelArgs,
+    pub replay: bool,
+    /// The engine as a task of the UI's process, which quitting stops (tests, debugging).
+    pub in_process: bool,
+    pub ui: UiOptions,
 }
 
-/// `learnact resume` in a terminal: the same live view, the engine continuing the run.
-pub fn resume_in_tui(settings: RunSettings, dir: RunDir, file: FileConfig, replay: bool, ui: UiOptions) -> Result<()> {
+/// `learnact train` or `resume` in a terminal: the engine in a process of its own and the UI
+/// as a viewer that decides its reviews; quitting asks whether to leave the run going.
+pub fn live_in_tui(settings: RunSettings, dir: RunDir, file: FileConfig, view: LiveView) -> Result<()> {
     let path = dir.path.clone();
     let rt = session::runtime()?;
-    rt.block_on(async { tui::run_live(start(settings, dir, file, replay), ui).await })?;
+    if view.in_process {
+        rt.block_on(async { tui::run_live(start(settings, dir, file, view.replay), view.ui).await })?;
+        rt.shutdown_background();
+        eprintln!("Run directory: {} (continue an unfinished run with `learnact resume {}`)", path.display(), path.display());
+        return Ok(());
+    }
+    super::detach::start(&settings, &dir, view.models, view.replay)?;
+    let viewer = tui::Viewer { follow: true, review_as: Some(local_reviewer_name("tui")), stoppable: true };
+    rt.block_on(tui::show_run(&path, viewer, Box::new(validate_edit), view.ui))?;
     rt.shutdown_background();
-    eprintln!("Run directory: {} (continue an unfinished run with `learnact resume {}`)", path.display(), path.display());
+    eprintln!("{}", super::detach::farewell(&dir));
     Ok(())
 }
 
@@ -169,9 +181,24 @@ pub struct ShowArgs {
     pub ui: UiArgs,
 }
 
-/// Opens a run in the UI: finished, or followed as another process writes it.
+/// Opens a run in the UI: finished, or followed as another process writes it. Without a
+/// terminal (`show DIR </dev/null`, `show DIR | less`) it prints the run's summary instead.
 pub fn show(args: &ShowArgs) -> Result<()> {
+    view(args, false)
+}
+
+/// `learnact attach DIR`: back to a run, as the person running it: its reviews are decided
+/// from here, and quitting asks whether to stop it or leave it running.
+pub fn attach(args: &ShowArgs) -> Result<()> {
+    view(&ShowArgs { follow: true, review: true, ..args.clone() }, true)
+}
+
+fn view(args: &ShowArgs, stoppable: bool) -> Result<()> {
     let run = RunDir::open(&args.dir)?;
+    if !(std::io::stdout().is_terminal() && std::io::stdin().is_terminal()) {
+        super::output::text(super::show_text::summary(&run.path)?)?;
+        return Ok(());
+    }
     let review_as = args.review.then(|| args.reviewer_name.clone().unwrap_or_else(|| local_reviewer_name("attach")));
     if let Some(name) = &review_as {
         if name.trim().is_empty() || name.len() > 200 || name.contains('\n') {
@@ -180,7 +207,11 @@ pub fn show(args: &ShowArgs) -> Result<()> {
     }
     let follow = args.follow || args.review;
     let rt = session::runtime()?;
-    rt.block_on(tui::show_run(&run.path, follow, review_as, Box::new(validate_edit), args.ui.options()))?;
+    let viewer = tui::Viewer { follow, review_as, stoppable };
+    rt.block_on(tui::show_run(&run.path, viewer, Box::new(validate_edit), args.ui.options()))?;
     rt.shutdown_background();
+    if stoppable {
+        eprintln!("{}", super::detach::farewell(&run));
+    }
     Ok(())
 }

@@ -1,11 +1,13 @@
 //! Whether a run's engine is alive: the engine holds an exclusive lock on `engine.lock` in the
 //! run directory for as long as it runs. The operating system drops the lock when the process
 //! ends in any way (kill -9 included), so a stale file never makes a dead run look alive, and
-//! a second engine on the same run is refused instead of interleaving its events.
+//! a second engine on the same run is refused instead of interleaving its events. The file
+//! also names the engine's process, so a viewer can stop a run it came back to.
 
 use std::fs::{File, OpenOptions, TryLockError};
 use std::io::{Read, Seek, SeekFrom, Write};
 use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
 
 fn lock_path(run_dir: &Path) -> PathBuf {
     run_dir.join("engine.lock")
@@ -43,6 +45,31 @@ pub fn hold(run_dir: &Path) -> Result<EngineLock, LockError> {
     file.seek(SeekFrom::Start(0)).map_err(io)?;
     writeln!(file, "{}", std::process::id()).map_err(io)?;
     Ok(EngineLock { _file: file })
+}
+
+/// The process id the engine recorded, while it holds the lock.
+pub fn engine_pid(run_dir: &Path) -> Option<u32> {
+    if !is_live(run_dir) {
+        return None;
+    }
+    std::fs::read_to_string(lock_path(run_dir)).ok()?.trim().parse().ok()
+}
+
+/// Stops the run's engine: SIGTERM to the process holding the lock, and SIGKILL if it still
+/// holds it after `patience`. True when an engine was running. The run stays resumable, as
+/// after any kill.
+pub fn stop(run_dir: &Path, patience: Duration) -> bool {
+    let Some(pid) = engine_pid(run_dir).and_then(|p| rustix::process::Pid::from_raw(p as i32)) else { return false };
+    let _ = rustix::process::kill_process(pid, rustix::process::Signal::TERM);
+    let start = Instant::now();
+    while is_live(run_dir) {
+        if start.elapsed() > patience {
+            let _ = rustix::process::kill_process(pid, rustix::process::Signal::KILL);
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    true
 }
 
 /// True while some process holds the run's engine lock.

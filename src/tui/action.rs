@@ -32,6 +32,8 @@ pub enum Action {
     Resize,
     /// The engine's event channel closed (the run task ended).
     EngineClosed,
+    /// Whether a followed run's engine holds its lock (checked about once a second).
+    EngineLiveness(bool),
     /// A message for the footer (e.g. the follow tailer's problems).
     Status(String),
     /// A decision sent through the run directory was filed (`Ok(None)`), lost to one filed
@@ -46,6 +48,8 @@ pub enum Action {
 #[derive(Debug, Clone, PartialEq)]
 pub enum Effect {
     Quit,
+    /// Stop the followed run's engine (the person chose to when quitting).
+    StopRun,
     OpenEditor {
         review: u64,
         seed: String,

@@ -44,12 +44,23 @@ pub struct App {
     pub live: bool,
     /// The run is watched read-only (`show --follow`).
     pub read_only: bool,
+    /// For a run followed through its directory: whether its engine holds the run's lock
+    /// (`run::liveness`), as last checked. `None` when nobody checks (this process's own
+    /// engine, or a log opened without `--follow`).
+    pub engine_alive: Option<bool>,
+    /// This viewer is the person running the followed run (`train`, `attach`): quitting while
+    /// its engine runs asks whether to stop it or leave it running.
+    pub stoppable: bool,
+    /// That question is on screen.
+    pub quit_prompt: bool,
     /// Startup problems (bad config files) for the banner.
     pub warnings: Vec<String>,
     pub status: Option<String>,
     pub mouse: bool,
     /// Pane areas from the last draw, for mouse hit-testing: (left, right).
     pub last_panes: Cell<(Rect, Rect)>,
+    /// The frame was too small for the layout at the last draw (only quit and help act then).
+    pub too_small: Cell<bool>,
     dirty: bool,
 }
 
@@ -68,10 +79,14 @@ impl App {
             now_ms: 0,
             live: false,
             read_only: false,
+            engine_alive: None,
+            stoppable: false,
+            quit_prompt: false,
             warnings: Vec::new(),
             status: None,
             mouse: false,
             last_panes: Cell::new(Default::default()),
+            too_small: Cell::new(false),
             dirty: true,
         }
     }
@@ -92,6 +107,11 @@ impl App {
         self
     }
 
+    /// A followed run's engine is known to be gone while its log says it has not ended.
+    pub fn engine_gone(&self) -> bool {
+        self.engine_alive == Some(false) && matches!(self.run.status, RunStatus::Running | RunStatus::Waiting)
+    }
+
     /// Whether something changed since the last draw; clears the flag.
     pub fn take_dirty(&mut self) -> bool {
         std::mem::replace(&mut self.dirty, false)
@@ -110,9 +130,10 @@ impl App {
     /// The active screen, the review overlay and the shared state they may change, borrowed
     /// apart so a component can change its own state and the shared one in one call.
     fn parts<'a>(&'a mut self, effects: &'a mut Vec<Effect>) -> (Option<&'a mut dyn Component>, &'a mut ReviewOverlay, Cx<'a>) {
+        let engine_gone = self.engine_alive == Some(false) && matches!(self.run.status, RunStatus::Running | RunStatus::Waiting);
         let App { run, keymap, highlighter, pane, status, now_ms, screen, screens, review, .. } = self;
         let active = screens.get_mut(*screen);
-        (active, review, Cx { run, keymap, highlighter, pane, status, effects, now_ms: *now_ms })
+        (active, review, Cx { run, keymap, highlighter, pane, status, effects, now_ms: *now_ms, engine_gone })
     }
 
     /// Apply one action; returns what the runtime must do.
@@ -164,6 +185,14 @@ impl App {
                 before != self.elapsed_secs()
             }
             Action::Resize => true,
+            Action::EngineLiveness(alive) => {
+                let was_gone = self.engine_gone();
+                self.engine_alive = Some(alive);
+                if self.engine_gone() && !was_gone {
+                    self.status = Some("the run's engine is gone (killed or stopped); `learnact resume DIR` continues the run".into());
+                }
+                was_gone != self.engine_gone()
+            }
             Action::EngineClosed => {
                 self.live = false;
                 self.review.engine_closed();
@@ -200,7 +229,7 @@ impl App {
     pub fn elapsed_secs(&self) -> u64 {
         let Some(start) = self.run.started_ms else { return 0 };
         let end = match self.run.status {
-            RunStatus::Running if self.live => self.now_ms.max(self.run.last_event_ms),
+            RunStatus::Running if self.live || self.engine_alive == Some(true) => self.now_ms.max(self.run.last_event_ms),
             _ => self.run.last_event_ms,
         };
         end.saturating_sub(start) / 1000
@@ -208,6 +237,18 @@ impl App {
 
     fn on_key(&mut self, key: KeyEvent, effects: &mut Vec<Effect>) {
         self.status = None;
+        if self.quit_prompt {
+            return self.answer_quit_prompt(&key, effects);
+        }
+        if self.too_small.get() {
+            // The screen says only "q quits": nothing may happen unseen behind it.
+            match self.keymap.lookup(Context::Global, Key::from_event(&key)) {
+                Some(Command::Quit) => self.quit(effects),
+                Some(Command::Help) => self.help.visible = !self.help.visible,
+                _ => {}
+            }
+            return;
+        }
         {
             // Text fields take every key first.
             let (active, review, mut cx) = self.parts(effects);
@@ -222,7 +263,7 @@ impl App {
         let global = self.keymap.lookup(Context::Global, k);
         if self.screen == Screen::Compare {
             match self.keymap.lookup(Context::Compare, k) {
-                Some(Command::Quit) => effects.push(Effect::Quit),
+                Some(Command::Quit) => self.quit(effects),
                 Some(Command::Help) => self.help.visible = true,
                 Some(cmd) => self.screen_command(cmd, effects),
                 None => {}
@@ -237,7 +278,7 @@ impl App {
                 }
                 // Help and quit still work from the overlay.
                 (None, Some(Command::Help)) => self.help.visible = true,
-                (None, Some(Command::Quit)) => effects.push(Effect::Quit),
+                (None, Some(Command::Quit)) => self.quit(effects),
                 _ => {}
             }
             return;
@@ -249,12 +290,35 @@ impl App {
             Command::Help => self.help.visible = true,
             _ if self.screen == Screen::Home => self.screen_command(cmd, effects),
             c if switch(self.screen, c).is_some() => self.screen = switch(self.screen, c).unwrap_or(self.screen),
-            Command::Quit => effects.push(Effect::Quit),
+            Command::Quit => self.quit(effects),
             Command::OpenReview if self.review.queue.is_empty() => self.status = Some("no review is waiting".into()),
             Command::OpenReview => self.review.visible = true,
             Command::FocusLeft => self.pane = Pane::Left,
             Command::FocusRight => self.pane = Pane::Right,
             other => self.screen_command(other, effects),
+        }
+    }
+
+    /// Quit, or, for the person running a run that goes on, ask first whether to stop it.
+    fn quit(&mut self, effects: &mut Vec<Effect>) {
+        let going = self.engine_alive == Some(true) && matches!(self.run.status, RunStatus::Running | RunStatus::Waiting);
+        if self.stoppable && going {
+            self.quit_prompt = true;
+        } else {
+            effects.push(Effect::Quit);
+        }
+    }
+
+    /// The quit question's keys: leave it running (the default), stop it, or stay.
+    fn answer_quit_prompt(&mut self, key: &KeyEvent, effects: &mut Vec<Effect>) {
+        use crossterm::event::{KeyCode, KeyModifiers};
+        let ctrl_c = key.code == KeyCode::Char('c') && key.modifiers.contains(KeyModifiers::CONTROL);
+        match key.code {
+            _ if ctrl_c => effects.push(Effect::Quit),
+            KeyCode::Enter | KeyCode::Char('l' | 'L' | 'q') => effects.push(Effect::Quit),
+            KeyCode::Char('s' | 'S') => effects.extend([Effect::StopRun, Effect::Quit]),
+            KeyCode::Esc | KeyCode::Char('c') => self.quit_prompt = false,
+            _ => {}
         }
     }
 

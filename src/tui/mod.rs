@@ -142,10 +142,24 @@ pub async fn run_live(run: LiveRun, ui: UiOptions) -> anyhow::Result<()> {
     runtime::run(app, sources, ui.mouse).await
 }
 
-/// `learnact show DIR [--follow] [--review]`: open a run from its event log; with `follow`,
-/// keep reading what another process appends. Its waiting reviews are shown; with `review_as`
-/// (a reviewer name) this viewer decides them through the run directory, else it only watches.
-pub async fn show_run(run_dir: &Path, follow: bool, review_as: Option<String>, validate: app::Validator, ui: UiOptions) -> anyhow::Result<()> {
+/// How a viewer of a run directory takes part.
+#[derive(Debug, Clone, Default)]
+pub struct Viewer {
+    /// Keep reading what the run's engine appends.
+    pub follow: bool,
+    /// Decide the waiting reviews through the run directory, under this name (else watch).
+    pub review_as: Option<String>,
+    /// The person running it (`train`, `attach`): quitting asks whether to stop the run or
+    /// leave it running.
+    pub stoppable: bool,
+}
+
+/// `learnact show DIR [--follow] [--review]`, `attach DIR` and the live view of `train`: open
+/// a run from its event log; with `follow`, keep reading what another process appends. Its
+/// waiting reviews are shown; with `review_as` this viewer decides them through the run
+/// directory, else it only watches.
+pub async fn show_run(run_dir: &Path, viewer: Viewer, validate: app::Validator, ui: UiOptions) -> anyhow::Result<()> {
+    let Viewer { follow, review_as, stoppable } = viewer;
     let path = run_dir.join("events.jsonl");
     let mut reader = loader::LogReader::open(&path)?;
     // Load before taking over the terminal so a bad log is a plain one-line error.
@@ -153,11 +167,13 @@ pub async fn show_run(run_dir: &Path, follow: bool, review_as: Option<String>, v
     let mut app = new_app(&ui, if review_as.is_some() { validate } else { no_edits() });
     app.read_only = review_as.is_none();
     app.review.access = if review_as.is_some() { app::ReviewAccess::Decide } else { app::ReviewAccess::Watch };
+    app.stoppable = stoppable && follow;
     for r in records {
         app.handle(app::Action::Engine(r));
     }
     let inbox = review_as.map(|name| (run_dir.to_path_buf(), name));
-    let sources = runtime::Sources { tail: follow.then_some(reader), inbox, ..Default::default() };
+    let followed = follow.then(|| run_dir.to_path_buf());
+    let sources = runtime::Sources { tail: follow.then_some(reader), inbox, followed, ..Default::default() };
     runtime::run(app, sources, ui.mouse).await
 }
 

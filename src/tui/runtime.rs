@@ -17,6 +17,7 @@ use super::terminal::TerminalGuard;
 use super::{editor, ui, Launcher};
 use crate::learn::review::ReviewTicket;
 use crate::run::events::EventRecord;
+use crate::run::liveness::{is_live, stop};
 use crate::run::review_files::{file_decision, Filing};
 
 const FRAME: Duration = Duration::from_millis(33);
@@ -31,6 +32,8 @@ pub struct Sources {
     pub launcher: Option<Box<dyn Launcher>>,
     /// The followed run's directory and the name this viewer decides under (`--review`).
     pub inbox: Option<(std::path::PathBuf, String)>,
+    /// The followed run's directory, whose engine lock is checked once a second.
+    pub followed: Option<std::path::PathBuf>,
 }
 
 async fn recv_or_pending<T>(rx: &mut Option<UnboundedReceiver<T>>) -> Option<T> {
@@ -68,6 +71,9 @@ async fn event_loop(app: &mut App, sources: &mut Sources, guard: &mut TerminalGu
     // Something changed since the last frame (kept across iterations: a frame can be due
     // later than the change because of the 30 fps cap).
     let mut dirty = false;
+    if let Some(dir) = &sources.followed {
+        app.handle(Action::EngineLiveness(is_live(dir)));
+    }
     loop {
         dirty |= app.take_dirty();
         if dirty && last_frame.elapsed() >= FRAME {
@@ -105,20 +111,30 @@ async fn event_loop(app: &mut App, sources: &mut Sources, guard: &mut TerminalGu
                 Some(t) => { app.handle(Action::Review(t)); }
                 None => sources.reviews = None,
             },
-            _ = clock.tick(), if ticking => { app.handle(Action::Tick(now_ms())); }
-            _ = tail_timer.tick(), if sources.tail.is_some() => {
-                if let Some(tail) = sources.tail.as_mut() {
-                    match tail.poll(false) {
-                        Ok(recs) => for r in recs { app.handle(Action::Engine(r)); },
-                        Err(e) => { app.handle(Action::Status(format!("stopped following: {e}"))); sources.tail = None; }
+            _ = clock.tick(), if ticking => {
+                if let Some(dir) = sources.followed.clone() {
+                    let alive = is_live(&dir);
+                    // An engine writes its last events before it lets go of the lock: read
+                    // them first, so a run that just finished does not look dead for a moment.
+                    if !alive {
+                        poll_tail(app, sources);
                     }
+                    app.handle(Action::EngineLiveness(alive));
                 }
+                app.handle(Action::Tick(now_ms()));
             }
+            _ = tail_timer.tick(), if sources.tail.is_some() => poll_tail(app, sources),
             _ = tokio::time::sleep_until(next_frame), if dirty => {}
         }
         for effect in effects {
             match effect {
                 Effect::Quit => return Ok(()),
+                Effect::StopRun => {
+                    if let Some(dir) = sources.followed.clone() {
+                        draw_message(app, guard, "stopping the run…")?;
+                        let _was_running = tokio::task::spawn_blocking(move || stop(&dir, Duration::from_secs(5))).await;
+                    }
+                }
                 Effect::OpenEditor { review, seed } => {
                     // The EventStream must be dropped, not just left unpolled, or it keeps
                     // reading stdin and steals the editor's keys.
@@ -163,6 +179,29 @@ async fn event_loop(app: &mut App, sources: &mut Sources, guard: &mut TerminalGu
                     }
                 }
             }
+        }
+    }
+}
+
+/// Shows `message` in the footer at once (before something slow).
+fn draw_message(app: &mut App, guard: &mut TerminalGuard, message: &str) -> anyhow::Result<()> {
+    app.quit_prompt = false;
+    app.status = Some(message.to_string());
+    draw(app, guard)
+}
+
+/// What the followed log gained since the last look.
+fn poll_tail(app: &mut App, sources: &mut Sources) {
+    let Some(tail) = sources.tail.as_mut() else { return };
+    match tail.poll(false) {
+        Ok(recs) => {
+            for r in recs {
+                app.handle(Action::Engine(r));
+            }
+        }
+        Err(e) => {
+            app.handle(Action::Status(format!("stopped following: {e}")));
+            sources.tail = None;
         }
     }
 }

@@ -17,7 +17,8 @@ pub const MIN_HEIGHT: u16 = 16;
 
 pub fn draw(app: &App, frame: &mut Frame) {
     let area = frame.area();
-    if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
+    app.too_small.set(area.width < MIN_WIDTH || area.height < MIN_HEIGHT);
+    if app.too_small.get() {
         too_small(app, frame, area);
         return;
     }
@@ -35,13 +36,34 @@ pub fn draw(app: &App, frame: &mut Frame) {
     widgets::footer::draw(app, frame, footer);
     app.review.draw(app, frame, body.union(footer));
     app.help.draw(app, frame, area);
+    if app.quit_prompt {
+        quit_prompt(app, frame, area);
+    }
+}
+
+/// The question of `q` while the run goes on: its engine runs in a process of its own, so
+/// quitting the viewer need not stop it.
+fn quit_prompt(app: &App, frame: &mut Frame, area: Rect) {
+    let t = &app.theme;
+    let key = |k: &str| Span::styled(format!("{k:<11}"), t.accent());
+    let lines = vec![
+        Line::styled("The run is still going.", t.title()),
+        Line::raw(""),
+        Line::from(vec![key("l / Enter"), Span::raw("leave it running (`learnact attach` comes back)")]),
+        Line::from(vec![key("s"), Span::raw("stop the run (`learnact resume` continues it)")]),
+        Line::from(vec![key("Esc"), Span::raw("stay here")]),
+    ];
+    let rect = centered(area, 64, lines.len() as u16 + 2);
+    frame.render_widget(Clear, rect);
+    let block = Block::default().borders(Borders::ALL).border_style(t.overlay_border()).title(Line::styled(" Quit ", t.overlay_border()));
+    frame.render_widget(Paragraph::new(lines).block(block).wrap(Wrap { trim: false }), rect);
 }
 
 fn too_small(app: &App, frame: &mut Frame, area: Rect) {
     let lines = vec![
         Line::styled("Terminal too small", app.theme.warning()),
         Line::from(format!("{}×{}, need at least {MIN_WIDTH}×{MIN_HEIGHT}", area.width, area.height)),
-        Line::styled("Enlarge the window; q quits", app.theme.muted()),
+        Line::styled(if app.quit_prompt { "q leaves the run running, s stops it, Esc stays" } else { "Enlarge the window; q quits" }, app.theme.muted()),
     ];
     let h = (lines.len() as u16).min(area.height);
     let y = area.y + area.height.saturating_sub(h) / 2;

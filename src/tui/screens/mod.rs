@@ -137,6 +137,8 @@ pub struct Cx<'a> {
     pub status: &'a mut Option<String>,
     pub effects: &'a mut Vec<Effect>,
     pub now_ms: u64,
+    /// A followed run's engine is gone: decisions filed now wait for `learnact resume`.
+    pub engine_gone: bool,
 }
 
 /// One screen (gitui's `Component` and `DrawableComponent` in one trait).

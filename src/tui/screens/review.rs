@@ -182,7 +182,7 @@ impl ReviewOverlay {
         let Some(front) = self.queue.front_mut() else { return };
         let deciding = matches!(cmd, Command::Accept | Command::Reject | Command::Edit | Command::EditNote);
         if deciding && front.reply.is_none() && self.access != ReviewAccess::Decide {
-            *cx.status = Some("read-only: attach with `learnact show --follow DIR --review` to decide".into());
+            *cx.status = Some("read-only: attach with `learnact attach DIR` to decide".into());
             return;
         }
         match cmd {
@@ -236,7 +236,11 @@ impl ReviewOverlay {
         cx.run.decided_here.insert(r.review);
         let time = cx.now_ms.max(cx.run.last_event_ms);
         self.scroll = 0;
-        cx.run.push_history(time, HistoryKind::Decision, format!("{} {summary} ({stat}) (you)", decision_text(&decision)));
+        // Filed while the followed run's engine is gone, the decision waits in the run
+        // directory for `learnact resume`, which takes it before asking anyone.
+        let later = r.reply.is_none() && cx.engine_gone;
+        let who = if later { "you; taken when the run resumes" } else { "you" };
+        cx.run.push_history(time, HistoryKind::Decision, format!("{} {summary} ({stat}) ({who})", decision_text(&decision)));
         match r.reply.take() {
             Some(tx) => {
                 self.replies.push((r.review, tx, cx.run.history.len() - 1));
@@ -249,7 +253,11 @@ impl ReviewOverlay {
                 if let ReviewDecision::Edit { text } = &decision {
                     self.last_sent_edit = Some(text.clone());
                 }
-                *cx.status = Some(format!("{} review #{}: sent to the run", decision_text(&decision), r.review));
+                *cx.status = Some(if later {
+                    format!("{} review #{}: filed; the run's engine is gone, so it is taken when the run resumes", decision_text(&decision), r.review)
+                } else {
+                    format!("{} review #{}: sent to the run", decision_text(&decision), r.review)
+                });
                 cx.effects.push(Effect::FileDecision { review: r.review, decision });
                 self.sent.push(r);
             }
@@ -345,6 +353,16 @@ impl ReviewOverlay {
     }
 }
 
+/// A reason as a sentence of its own: one line, ending with a full stop ("…, found newline"
+/// must not run into the next sentence).
+fn sentence(reason: &str) -> String {
+    let one_line = reason.split_whitespace().collect::<Vec<_>>().join(" ");
+    match one_line.chars().last() {
+        Some('.' | '!' | '?') | None => one_line,
+        Some(_) => format!("{one_line}."),
+    }
+}
+
 fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
     let t = &app.theme;
     let Some(r) = o.active() else { return };
@@ -382,7 +400,7 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
     if let Some((_, why)) = &r.rejected_edit {
         let key = |c| app.keymap.hint(X::Review, c);
         let (edit, accept, reject) = (key(C::Edit), key(C::Accept), key(C::Reject));
-        for l in wrap(&format!("✘ Edit refused: {why} Press {edit} to edit again, {accept} to accept the original, {reject} to reject."), width) {
+        for l in wrap(&format!("✘ Edit refused: {} Press {edit} to edit again, {accept} to accept the original, {reject} to reject.", sentence(why)), width) {
             lines.push(Line::styled(l, t.failure().add_modifier(Modifier::BOLD)));
         }
     }
@@ -439,7 +457,7 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
     items.push((X::Review, C::Hide, "hide"));
     let mut line = hints(app, &items);
     if watching {
-        line.insert(0, Span::styled("read-only: decided from a terminal attached with --review · ", t.muted()));
+        line.insert(0, Span::styled("read-only: decided from `learnact attach` · ", t.muted()));
     }
     frame.render_widget(Paragraph::new(Line::from(line)), keys);
 }

@@ -1,4 +1,6 @@
-//! The two header lines (run identity, progress and spend) and the screen tabs.
+//! The two header lines (run identity and state; then what needs the person, progress and
+//! spend) and the screen tabs. The second line is cut at the right edge, so it is ordered by
+//! what matters: waiting reviews, read-only, where the run is, then the budget and the totals.
 
 use ratatui::layout::Rect;
 use ratatui::style::{Modifier, Style};
@@ -21,6 +23,8 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
         None => ("…", "…", "…", "…", 0),
     };
     let status = match &run.status {
+        // A followed run whose engine let go of its lock: killed, or stopped without a word.
+        RunStatus::Waiting | RunStatus::Running if app.engine_gone() => Span::styled("✘ engine gone", base.patch(t.failure())),
         RunStatus::Waiting => Span::styled("◌ waiting", base.patch(t.muted())),
         RunStatus::Running if app.read_only || app.review.access == ReviewAccess::Decide => Span::styled("● following", base.patch(t.running())),
         RunStatus::Running if app.live => Span::styled("● running", base.patch(t.running())),
@@ -36,9 +40,17 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
     let pad = (area.width as usize).saturating_sub(width(&left) + right_w);
     let line1 = Line::from(vec![Span::styled(left, base.add_modifier(Modifier::BOLD)), Span::styled(" ".repeat(pad), base), status, Span::styled(clock, base)]);
     let phase = run.phase.map(phase_name).unwrap_or("starting");
-    let mut parts = vec![Span::styled(format!(" iteration {}/{} · {phase}", run.iteration, iters), base.add_modifier(Modifier::BOLD))];
-    // Before the totals: with a budget, what counts against it is what matters most, and it
-    // must show at 80 columns.
+    let mut parts = Vec::new();
+    if !app.review.queue.is_empty() {
+        parts.push(Span::styled(format!(" ⚑ {} review(s) waiting (v)", app.review.queue.len()), base.patch(t.warning()).add_modifier(Modifier::BOLD)));
+        parts.push(Span::styled(" ·", base));
+    }
+    if app.read_only {
+        parts.push(Span::styled(" read-only", base.patch(t.muted())));
+        parts.push(Span::styled(" ·", base));
+    }
+    parts.push(Span::styled(format!(" iteration {}/{} · {phase}", run.iteration, iters), base.add_modifier(Modifier::BOLD)));
+    // Before the totals: with a budget, what counts against it is what matters most.
     if let Some(budget) = &run.budget {
         parts.push(Span::styled(format!(" · spent/budget {}", spent_of_budget(budget, &run.budget_spent)), base.patch(t.warning())));
     }
@@ -57,13 +69,6 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
     if let Some((parent, iteration)) = &run.forked {
         parts.push(Span::styled(format!(" · ⑂ {parent}@{iteration}"), base.patch(t.muted())));
     }
-    if !app.review.queue.is_empty() {
-        parts.push(Span::styled(" · ", base));
-        parts.push(Span::styled(format!("⚑ {} review(s) waiting (v)", app.review.queue.len()), base.patch(t.warning())));
-    }
-    if app.read_only {
-        parts.push(Span::styled(" · read-only", base.patch(t.muted())));
-    }
     let line2 = Line::from(parts);
     frame.render_widget(Paragraph::new(vec![line1, line2]).style(base), area);
 }
@@ -76,6 +81,14 @@ pub fn draw_tabs(app: &App, frame: &mut Frame, area: Rect) {
         let style = if *s == app.screen { t.tab_active() } else { Style::new().patch(t.muted()) };
         spans.push(Span::styled(label, style));
         spans.push(Span::raw("  "));
+    }
+    // The review badge, at the right end where the eye looks for it on every screen.
+    if !app.review.queue.is_empty() {
+        let badge = format!("⚑ {} ", app.review.queue.len());
+        let used: usize = spans.iter().map(|s| width(&s.content)).sum();
+        let pad = (area.width as usize).saturating_sub(used + width(&badge));
+        spans.push(Span::raw(" ".repeat(pad)));
+        spans.push(Span::styled(badge, t.warning().add_modifier(Modifier::BOLD)));
     }
     frame.render_widget(Paragraph::new(Line::from(spans)), area);
 }

@@ -1,0 +1,115 @@
+//! The run outlives its terminal: `learnact train` (and `resume`) in a terminal starts the
+//! engine as a process of its own, in a session of its own (`learnact __engine DIR`, its
+//! output in `DIR/engine.log`), and the UI is one more viewer of the run directory, as
+//! `learnact attach DIR` is. Closing the terminal, a dropped SSH connection or `q` then
+//! "leave it running" take only the viewer away; `attach` comes back to the run.
+
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::Duration;
+
+use anyhow::{bail, Context as _, Result};
+
+use crate::learn::settings::RunSettings;
+use crate::run::liveness;
+use crate::run::store::RunDir;
+
+use super::models::{self, ModelArgs};
+
+/// `learnact __engine DIR`: the engine of a run started from a terminal.
+#[derive(Debug, Clone, clap::Args)]
+pub struct EngineArgs {
+    /// The run directory (its `run.toml` holds the settings).
+    pub dir: PathBuf,
+    /// Answer every model call from the run's cache.
+    #[arg(long)]
+    pub replay: bool,
+    /// The configuration file the starting command read.
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+    /// As `train --max-concurrent`.
+    #[arg(long)]
+    pub max_concurrent: Option<u64>,
+}
+
+/// Runs the engine of `args.dir` to its end, as a headless run with nobody to ask: its reviews
+/// wait in the run directory for a viewer (the UI that started it, or `attach`).
+pub fn engine(args: &EngineArgs) -> Result<()> {
+    // A session of its own: the terminal's hangup is not sent here. (Fails only for a process
+    // group leader, which a freshly spawned child is not.)
+    let _ = rustix::process::setsid();
+    let dir = RunDir::open(&args.dir)?;
+    let settings: RunSettings = dir.read_config()?;
+    let file = models::load_config(&ModelArgs { config: args.config.clone(), max_concurrent: args.max_concurrent, ..Default::default() })?;
+    super::run_cmd::run_headless(settings, dir, file, args.replay, false)
+}
+
+/// The log of a detached engine.
+pub fn engine_log(dir: &Path) -> PathBuf {
+    dir.join("engine.log")
+}
+
+/// Writes the run's settings and starts its engine in a process of its own; returns once the
+/// engine holds the run (or has already finished it).
+pub fn start(settings: &RunSettings, dir: &RunDir, models: &ModelArgs, replay: bool) -> Result<()> {
+    if liveness::is_live(&dir.path) {
+        bail!("{} is already running; `learnact attach {}` comes back to it", dir.path.display(), dir.path.display());
+    }
+    dir.write_config(settings)?;
+    let log_path = engine_log(&dir.path);
+    let log = std::fs::OpenOptions::new().create(true).append(true).open(&log_path).with_context(|| format!("cannot write {}", log_path.display()))?;
+    let mut command = Command::new(own_executable());
+    command.arg("__engine").arg(&dir.path);
+    if replay {
+        command.arg("--replay");
+    }
+    if let Some(config) = &models.config {
+        command.arg("--config").arg(config);
+    }
+    if let Some(n) = models.max_concurrent {
+        command.arg("--max-concurrent").arg(n.to_string());
+    }
+    let child = command.stdin(Stdio::null()).stdout(log.try_clone()?).stderr(log).spawn().context("cannot start the run's engine")?;
+    wait_until_started(&dir.path, child)
+}
+
+/// Waits until the engine holds the run's lock and its log exists, or has ended (a run so
+/// short it finished, or an engine that failed: its last words are the error).
+fn wait_until_started(dir: &Path, mut child: Child) -> Result<()> {
+    let log = dir.join("events.jsonl");
+    loop {
+        if liveness::is_live(dir) && log.exists() {
+            return Ok(());
+        }
+        if let Some(status) = child.try_wait()? {
+            if status.success() && log.exists() {
+                return Ok(());
+            }
+            let text = std::fs::read_to_string(engine_log(dir)).unwrap_or_default();
+            let last = text.lines().rev().find(|l| !l.trim().is_empty()).unwrap_or("no message");
+            bail!("the run's engine stopped at once ({status}): {}", last.trim_start_matches("learnact: error: "));
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+/// The program this process runs: the running image even when its file was rebuilt.
+fn own_executable() -> PathBuf {
+    let running = PathBuf::from("/proc/self/exe");
+    if cfg!(target_os = "linux") && running.exists() {
+        return running;
+    }
+    std::env::current_exe().unwrap_or_else(|_| PathBuf::from("learnact"))
+}
+
+/// What the terminal says when its viewer of a detached run quits.
+pub fn farewell(dir: &RunDir) -> String {
+    let d = dir.path.display();
+    if dir.read_results().is_some() {
+        return format!("Run directory: {d}");
+    }
+    match liveness::engine_pid(&dir.path) {
+        Some(pid) => format!("The run goes on in the background (pid {pid}, log {}): `learnact attach {d}` comes back to it.", engine_log(&dir.path).display()),
+        None => format!("The run stopped: `learnact resume {d}` continues it (its engine's output: {}).", engine_log(&dir.path).display()),
+    }
+}

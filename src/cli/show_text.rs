@@ -1,0 +1,59 @@
+//! `learnact show DIR` without a terminal (`show DIR | less`, `show DIR </dev/null`): the run's
+//! summary as Markdown on stdout instead of the UI, as `compare` does: where it stands (the
+//! sentence `learnact runs` gives it), its settings, the test results, the best μ per
+//! iteration and the learned library.
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use anyhow::Result;
+
+use crate::run::compare::RunSummary;
+use crate::run::liveness;
+use crate::run::store::{read_log, results_markdown, RunDir};
+
+use super::runs::status_of;
+
+/// The summary of the run in `dir`.
+pub fn summary(dir: &Path) -> Result<String> {
+    let run = RunDir::open(dir)?;
+    let records = if run.events_path().exists() { read_log(&run.events_path())?.records } else { Vec::new() };
+    let (status, waiting) = status_of(liveness::is_live(dir), &records);
+    let s = RunSummary::load(dir, "A")?;
+    let mut out = format!("# Run {}\n\n", s.name());
+    let rows = [
+        ("directory", format!("`{}`", dir.display())),
+        ("environment", s.env.clone()),
+        ("method", s.method.clone()),
+        ("agent model", s.agent_model.clone()),
+        ("learner model", s.learner_model.clone()),
+        ("status", status),
+    ];
+    out.push_str("| | |\n|---|---|\n");
+    for (label, value) in rows {
+        let _ = writeln!(out, "| {label} | {} |", value.replace('|', "\\|"));
+    }
+    if waiting.count > 0 {
+        let _ = writeln!(out, "\nDecide the waiting review(s) with `learnact show --follow {} --review`.", dir.display());
+    }
+    if !s.curve.is_empty() {
+        out.push_str("\n## Best μ per iteration\n\n| iteration | candidate | μ | training success | step accuracy |\n|---|---|---|---|---|\n");
+        for p in &s.curve {
+            let _ = writeln!(out, "| {} | {} | {:.3} | {:.2} | {:.2} |", p.iteration, p.candidate, p.mu, p.p_succ, p.p_stepacc);
+        }
+    }
+    match &s.results {
+        Some(results) => {
+            out.push('\n');
+            out.push_str(&results_markdown(results).replacen("# Results", "## Results", 1));
+        }
+        None => out.push_str("\nNo test results yet.\n"),
+    }
+    let library = s.library_source();
+    if library.trim().is_empty() {
+        out.push_str("\nNo learned actions.\n");
+    } else {
+        let _ = write!(out, "\n## Learned library\n\n```python\n{}\n```\n", library.trim_end());
+    }
+    Ok(out)
+}
