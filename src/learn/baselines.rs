@@ -206,7 +206,8 @@ pub async fn code_as_policy(ctx: &Context, problem: &str) -> Result<ProblemResul
     sampling.stop.clear();
     sampling.max_tokens = Some(sampling.max_tokens.unwrap_or(0).max(PROGRAM_MAX_TOKENS));
     let asked = ctx
-        .ask_with(
+        .ask_in(
+            Some(id),
             ModelRole::Agent,
             &format!("program for {problem}"),
             &format!("{id}/program"),

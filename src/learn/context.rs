@@ -260,6 +260,12 @@ impl Context {
         Ok(self.ask_with(role, purpose, scope, messages, self.sampling(role, temperature), sample).await?.text)
     }
 
+    /// `ask` for the next step of `episode`: the call's events name the episode, so a watcher
+    /// knows where its streamed text goes while episodes run side by side.
+    pub async fn ask_in_episode(&self, episode: u64, role: ModelRole, purpose: &str, scope: &str, messages: Vec<Message>) -> Result<String, EngineError> {
+        Ok(self.ask_in(Some(episode), role, purpose, scope, messages, self.sampling(role, None), 0).await?.text)
+    }
+
     /// [`Context::ask`] with the reply's end (a reply cut at the token limit says so).
     pub async fn ask_reply(
         &self,
@@ -285,6 +291,21 @@ impl Context {
         sampling: Sampling,
         sample: u32,
     ) -> Result<Reply, EngineError> {
+        self.ask_in(None, role, purpose, scope, messages, sampling, sample).await
+    }
+
+    /// [`Context::ask_with`] for a call that belongs to `episode` (its events name it).
+    #[allow(clippy::too_many_arguments)]
+    pub async fn ask_in(
+        &self,
+        episode: Option<u64>,
+        role: ModelRole,
+        purpose: &str,
+        scope: &str,
+        messages: Vec<Message>,
+        sampling: Sampling,
+        sample: u32,
+    ) -> Result<Reply, EngineError> {
         let model = match role {
             ModelRole::Agent => &self.agent,
             ModelRole::Learner => &self.learner,
@@ -299,7 +320,15 @@ impl Context {
                 return Err(EngineError::BudgetReached { limit, budget: *self.ledger.budget(), spent: self.ledger.spent() });
             }
         }
-        self.emit(Event::ModelCallStarted { call, role, purpose: purpose.to_string(), model: model.label.clone(), messages: request.messages.clone() })?;
+        self.emit(Event::ModelCallStarted {
+            call,
+            role,
+            purpose: purpose.to_string(),
+            model: model.label.clone(),
+            messages: request.messages.clone(),
+            episode,
+            sample: Some(sample),
+        })?;
         let started = Instant::now();
         let emitter = self.emitter.clone();
         let mut on_event = move |event: StreamEvent| {
