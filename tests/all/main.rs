@@ -24,6 +24,7 @@ mod prompts;
 mod real_replies;
 mod remote_review;
 mod reply_corpus;
+mod run_model_calls;
 mod review_gate;
 mod sandbox;
 mod shipped_envs;
