@@ -16,7 +16,7 @@ use super::gate::review;
 use super::library::{describe, merge, validate_on, ReviseContext};
 use super::proposal::{code_blocks, parse_improvement, ImproveKind};
 use super::review::ReviewMode;
-use super::score::{best, score, select_basic_error_case, select_error_case, ErrorCase, Score};
+use super::score::{ranking, score, select_basic_error_case, select_error_case, ErrorCase, Score};
 
 #[derive(Serialize)]
 struct CreateContext<'a> {
@@ -540,10 +540,8 @@ async fn choose(
 ) -> Result<(Vec<EpisodeRecord>, Library), EngineError> {
     let results = evaluate(ctx, iteration, pool, first_number).await?;
     let scores: Vec<Score> = results.iter().map(|(_, s)| *s).collect();
-    let mut order: Vec<usize> = (0..pool.len()).collect();
     // Best first, ties in pool order (the incumbent is first from the second round on).
-    order.sort_by(|&a, &b| scores[b].mu.partial_cmp(&scores[a].mu).unwrap_or(std::cmp::Ordering::Equal).then(a.cmp(&b)));
-    debug_assert_eq!(Some(order[0]), best(&scores));
+    let order = ranking(&scores);
     let mut chosen = None;
     for &c in &order {
         // The first of a pool that has an incumbent is taken without asking: the incumbent, or

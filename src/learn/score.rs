@@ -49,16 +49,36 @@ pub fn score(episodes: &[EpisodeRecord], scoring: Scoring) -> Score {
     }
 }
 
-/// The best candidate: the first maximum, so ties keep the earlier one (the incumbent comes
-/// first in the pool).
-pub fn best(scores: &[Score]) -> Option<usize> {
+/// Scores closer than this are a tie: sums of the same fractions in another order differ in the
+/// last bits.
+const TIE: f64 = 1e-12;
+
+/// The position in `among` of the first maximum of μ, ties (within [`TIE`]) keeping the earlier.
+fn first_best(scores: &[Score], among: &[usize]) -> Option<usize> {
     let mut best: Option<usize> = None;
-    for (i, s) in scores.iter().enumerate() {
-        if best.is_none_or(|b| s.mu > scores[b].mu + 1e-12) {
-            best = Some(i);
+    for (at, &i) in among.iter().enumerate() {
+        if best.is_none_or(|b| scores[i].mu > scores[among[b]].mu + TIE) {
+            best = Some(at);
         }
     }
     best
+}
+
+/// The candidates best first, under the one rule for ties used wherever candidates are
+/// compared: μ within [`TIE`] is a tie, and a tie keeps pool order (the incumbent comes first
+/// in the pool).
+pub fn ranking(scores: &[Score]) -> Vec<usize> {
+    let mut left: Vec<usize> = (0..scores.len()).collect();
+    let mut order = Vec::with_capacity(left.len());
+    while let Some(at) = first_best(scores, &left) {
+        order.push(left.remove(at));
+    }
+    order
+}
+
+/// The best candidate: the first of [`ranking`].
+pub fn best(scores: &[Score]) -> Option<usize> {
+    ranking(scores).first().copied()
 }
 
 /// The failing step chosen for ActionLearn.
@@ -126,6 +146,19 @@ pub fn select_basic_error_case(episodes: &[EpisodeRecord]) -> Option<ErrorCase> 
 mod tests {
     use super::*;
     use crate::run::events::SubStep;
+
+    #[test]
+    fn ranking_and_best_share_one_rule_for_ties() {
+        let mu = |mu: f64| Score { p_succ: 0.0, p_stepacc: 0.0, mu };
+        // 0.1 + 0.2 is a hair above 0.3: a tie, kept in pool order, where a plain sort would
+        // put candidate 1 first and disagree with best().
+        let scores = [mu(0.3), mu(0.1 + 0.2), mu(0.5), mu(0.2)];
+        assert_eq!(ranking(&scores), [2, 0, 1, 3]);
+        assert_eq!(best(&scores), Some(2));
+        let near = [mu(0.3), mu(0.1 + 0.2)];
+        assert_eq!((ranking(&near), best(&near)), (vec![0, 1], Some(0)));
+        assert_eq!(best(&[]), None);
+    }
 
     fn step(function: Option<&str>, valid: bool, inner: &[bool]) -> StepRecord {
         StepRecord {

@@ -98,13 +98,20 @@ fn log_lines(dir: &Path) -> usize {
     std::fs::read_to_string(dir.join("events.jsonl")).map(|t| t.lines().count()).unwrap_or(0)
 }
 
-/// Starts `args`, kills it with SIGKILL once the log has `at` lines (or when it ends).
+/// Starts `args`, kills it with SIGKILL once the log has `at` lines. Returns whether it was
+/// killed: false when it finished first; a run that failed by itself fails the test.
 fn run_and_kill(args: &[String], dir: &Path, at: usize) -> bool {
-    let mut child = bin().args(args).stdin(Stdio::null()).stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
+    let mut child = bin().args(args).stdin(Stdio::null()).stdout(Stdio::null()).stderr(Stdio::piped()).spawn().unwrap();
     let deadline = Instant::now() + Duration::from_secs(300);
     loop {
         if let Some(status) = child.try_wait().unwrap() {
-            return !status.success();
+            let mut stderr = String::new();
+            if let Some(mut e) = child.stderr.take() {
+                use std::io::Read;
+                let _ = e.read_to_string(&mut stderr);
+            }
+            assert!(status.success(), "the run failed by itself before it was killed ({status}): {stderr}");
+            return false;
         }
         if log_lines(dir) >= at || Instant::now() > deadline {
             child.kill().unwrap();

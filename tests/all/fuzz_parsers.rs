@@ -121,7 +121,9 @@ proptest! {
             match Problem::parse(&mangled, &domain) {
                 Ok(p) => {
                     if let Ok(task) = Task::new(domain, p) {
-                        prop_assert!(task.atoms.len() >= task.goal.len().min(1));
+                        // Every goal atom and every atom's objects are ones the task knows.
+                        prop_assert!(task.goal.iter().all(|&g| (g as usize) < task.atoms.len()), "a goal atom outside the task's atoms");
+                        prop_assert!(task.atoms.iter().all(|(p, args)| usize::from(*p) < task.domain.predicates.len() && args.iter().all(|&o| usize::from(o) < task.objects.len())));
                     }
                 }
                 Err(e) => check_error_position(&mangled, e.pos.line, e.pos.col),

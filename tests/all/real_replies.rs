@@ -177,10 +177,15 @@ fn run_and_check(replies: Vec<(String, String)>, tag: &str) -> Vec<Value> {
             e["prompt_tokens"].as_u64().unwrap_or(0) > 0 && (empty || e["completion_tokens"].as_u64().unwrap_or(0) > 0),
             "a call without token counts: {e}"
         );
-        assert_ne!(e["usage_source"], "reported", "the server reported nothing, so the figures are marked as counted: {e}");
+        // A reported figure writes no `usage_source` at all: the field must be there and say how
+        // the figures were had.
+        let source = e["usage_source"].as_str();
+        assert!(matches!(source, Some("counted" | "estimated" | "counted_by_server")), "the server reported nothing, so the figures are marked as counted: {e}");
     }
     for e in log.iter().filter(|e| e["type"] == "episode_step") {
-        assert!(e["action"] != "Action: " && e["action"] != "Action: ```", "a turn without an action was recorded as one: {e}");
+        // The log holds the parsed action (or `(no action)`), never the reply's label or a fence.
+        let action = e["action"].as_str().unwrap_or("");
+        assert!(!action.trim().is_empty() && !action.starts_with("Action:") && !action.contains("```"), "a turn without an action was recorded as one: {e}");
     }
     let failed_training = log.iter().any(|e| e["type"] == "episode_finished" && e["success"] == false);
     if failed_training {

@@ -7,6 +7,11 @@ use learnact::agent::parse_reply;
 use learnact::learn::library::{description_problem, usage_problem};
 use learnact::learn::proposal::{code_blocks, parse_improvement, ImproveKind};
 
+fn is_fence(line: &str) -> bool {
+    let l = line.trim_start();
+    l.starts_with("```") || l.starts_with("~~~")
+}
+
 #[test]
 fn agent_turns_in_the_habits_of_chat_models() {
     let cases: &[(&str, Option<&str>, Option<&str>)] = &[
@@ -71,18 +76,37 @@ fn every_recorded_reply_of_the_local_model_is_read_without_a_panic() {
                     assert!(!a.is_empty() && !a.starts_with("```") && !a.contains("\nObservation"), "{reply:?} → {a:?}");
                 }
             }
+            // What a reader takes is in the reply, line for line, and holds no fence.
             "create" => {
-                let _ = code_blocks(reply);
+                let blocks = code_blocks(reply);
+                if !reply.contains("```") && !reply.contains("~~~") {
+                    assert!(blocks.is_empty(), "code from a reply without a fence: {reply:?}");
+                }
+                for line in blocks.iter().flat_map(|b| b.lines()).filter(|l| !l.trim().is_empty()) {
+                    assert!(!is_fence(line) && reply.lines().any(|r| r.trim_end() == line.trim_end()), "{line:?} is not a code line of {reply:?}");
+                }
             }
-            "learn" => {
-                let _ = parse_improvement(reply);
-            }
+            "learn" => match parse_improvement(reply) {
+                Ok(i) => {
+                    assert!(reply.to_ascii_lowercase().contains("improve"), "read without an Improve label: {reply:?}");
+                    assert!(!i.content.trim().is_empty(), "{reply:?}");
+                    if i.kind == ImproveKind::Update {
+                        for line in i.content.lines().chain(i.test_case.iter().flat_map(|t| t.lines())).filter(|l| !l.trim().is_empty()) {
+                            assert!(!is_fence(line) && reply.contains(line.trim()), "{line:?} is not in {reply:?}");
+                        }
+                    }
+                }
+                Err(reason) => assert!(!reason.is_empty(), "an unreadable reply gets a reason: {reply:?}"),
+            },
             "describe" => {
-                let _ = description_problem(reply);
+                if description_problem(reply).is_none() {
+                    assert!(!reply.trim().is_empty() && !reply.contains("```") && !reply.lines().any(|l| l.trim_start().starts_with("def ")), "{reply:?}");
+                }
             }
-            "usage" => {
-                let _ = usage_problem(reply);
-            }
+            "usage" => match usage_problem(reply) {
+                None => assert!(reply.lines().any(|l| l.trim().starts_with("Action:")), "an example without an Action line: {reply:?}"),
+                Some(reason) => assert!(!reason.is_empty(), "{reply:?}"),
+            },
             other => panic!("unknown kind {other}"),
         }
     }

@@ -101,7 +101,9 @@ async fn best_mode_asks_only_about_winners() {
 #[tokio::test(flavor = "multi_thread")]
 async fn an_accepted_edit_is_adopted_with_its_comments_and_not_asked_again() {
     let commented = "# Lift the block off the one below, then put it on the target.\ndef lift_and_place(block, below, target):\n    Unstack(block, below)  # the arm must be empty here\n    Stack(block, target)\n";
-    let reviewer = Arc::new(ScriptedReviewer::new([ReviewDecision::Edit { text: commented.into() }]));
+    // Every other proposal is rejected, so the edited one is the only library there is to adopt.
+    let decisions = std::iter::once(ReviewDecision::Edit { text: commented.into() }).chain(std::iter::repeat_n(ReviewDecision::Reject, 20));
+    let reviewer = Arc::new(ScriptedReviewer::new(decisions));
     let (ctx, mut rx) = context(ReviewMode::Each, reviewer.clone());
     let library = learn(&ctx).await.unwrap();
     let asked = reviewer.asked.lock().clone();
@@ -114,7 +116,12 @@ async fn an_accepted_edit_is_adopted_with_its_comments_and_not_asked_again() {
     });
     let source = &added.expect("the edit entered the pool").actions[0].source;
     assert!(source.contains("# Lift the block off") && source.contains("# the arm must be empty here"), "{source}");
-    if let Some(a) = library.get("lift_and_place") {
-        assert!(a.source.contains("# the arm must be empty here"), "the adopted library keeps the comments");
-    }
+    let adopted = events.iter().find_map(|e| match e {
+        Event::LibraryAdopted { library, .. } => library.get("lift_and_place").map(|a| a.source.clone()),
+        _ => None,
+    });
+    let adopted = adopted.expect("the edited library was adopted");
+    assert!(adopted.contains("# the arm must be empty here"), "the adopted library keeps the comments: {adopted}");
+    let learned = library.get("lift_and_place").expect("the run ends with the edited function");
+    assert!(learned.source.contains("# the arm must be empty here"), "{}", learned.source);
 }
