@@ -238,7 +238,9 @@ pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool, 
             Event::LearningConverged { iteration } => format!("  no error case left after iteration {iteration}"),
             Event::Notice { message } => format!("  note: {message}"),
             Event::ModelCallFailed { error, .. } => format!("  model call failed: {error}"),
-            Event::ModelCallRetried { attempt, reason, delay_ms, .. } => format!("  model call asked again in {:.1} s (attempt {attempt} failed: {reason})", *delay_ms as f64 / 1000.0),
+            Event::ModelCallRetried { attempt, reason, delay_ms, .. } => {
+                format!("  model call asked again in {:.1} s (attempt {attempt} failed: {reason})", *delay_ms as f64 / 1000.0)
+            }
             Event::RunFailed { error } => format!("run stopped: {error}"),
             Event::BudgetSet { budget } => format!("budget: {}", budget.summary()),
             Event::RunForked { parent_run_id, iteration, .. } => format!("forked from {parent_run_id} at iteration {iteration}"),

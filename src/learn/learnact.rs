@@ -233,8 +233,9 @@ async fn propose_from_sample(
     };
     let messages = fit_trajectory(episode, case.step, ctx.prompt_budget(ModelRole::Learner), prompt)?;
     let scope = format!("learn/{iteration}/{k}");
-    let reply =
-        ctx.ask_reply(ModelRole::Learner, &format!("learn #{k}"), &format!("{scope}/try/0"), messages.clone(), Some(ctx.settings.sample_temperature), k).await?;
+    let reply = ctx
+        .ask_reply(ModelRole::Learner, &format!("learn #{k}"), &format!("{scope}/try/0"), messages.clone(), Some(ctx.settings.sample_temperature), k)
+        .await?;
     // An answer that cannot be read is asked for again with the reason, up to the code tries,
     // as a failed code check is; the conversation that follows is the one that was read.
     let mut cut = reply.was_cut().then(|| cut_reply_error(&reply));
@@ -329,7 +330,8 @@ async fn propose_from_sample(
                         Ok(format!("{}\n{}", i.content, i.test_case.unwrap_or_default()))
                     };
                     let mut ctx_tries =
-                        code_until_valid(ctx, incumbent, retry, &format!("learn #{k} fix"), &format!("{scope}/fix"), k, Some(&episode.problem), extract).await?;
+                        code_until_valid(ctx, incumbent, retry, &format!("learn #{k} fix"), &format!("{scope}/fix"), k, Some(&episode.problem), extract)
+                            .await?;
                     if let Err(e) = &mut ctx_tries {
                         *e = format!("{e} (first error: {error})");
                     }

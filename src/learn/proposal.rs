@@ -133,7 +133,8 @@ fn test_case_code(after_label: &str) -> Option<String> {
     if !fenced.trim().is_empty() {
         return Some(fenced);
     }
-    let lines: Vec<&str> = after_label.trim_start_matches([' ', '\t']).lines().skip_while(|l| l.trim().is_empty()).take_while(|l| !l.trim().is_empty()).collect();
+    let lines: Vec<&str> =
+        after_label.trim_start_matches([' ', '\t']).lines().skip_while(|l| l.trim().is_empty()).take_while(|l| !l.trim().is_empty()).collect();
     let code = lines.iter().map(|l| l.trim_end().trim_matches('`')).collect::<Vec<_>>().join("\n");
     let code = code.trim();
     (!code.is_empty() && crate::python::source::analyze(code, &[]).is_ok()).then(|| format!("{code}\n"))

@@ -69,6 +69,18 @@ pub struct OpenAiClient {
     config: ClientConfig,
     http: reqwest::Client,
     slots: Arc<Semaphore>,
+    /// The server's tokenizer endpoint, found on first use.
+    tokenizer: Arc<tokio::sync::OnceCell<Tokenizer>>,
+}
+
+/// Where a local server counts tokens with the model's own tokenizer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Tokenizer {
+    /// llama-cpp-python: `POST /extras/tokenize/count {"input": TEXT}` → `{"count": N}`.
+    LlamaCppPython,
+    /// llama.cpp's server: `POST /tokenize {"content": TEXT}` → `{"tokens": [...]}`.
+    LlamaCpp,
+    None,
 }
 
 fn classify(e: reqwest::Error) -> LlmError {
@@ -201,7 +213,7 @@ impl OpenAiClient {
             .build()
             .map_err(|e| LlmError::Config(format!("cannot build the HTTP client: {}", root_cause(&e))))?;
         let slots = Arc::new(Semaphore::new(config.max_concurrent.max(1)));
-        Ok(OpenAiClient { config, http, slots })
+        Ok(OpenAiClient { config, http, slots, tokenizer: Arc::new(tokio::sync::OnceCell::new()) })
     }
 
     pub fn config(&self) -> &ClientConfig {
@@ -326,6 +338,48 @@ impl OpenAiClient {
         Ok(completions(items, j.get("usage").map(usage_of).unwrap_or_default())?)
     }
 
+    /// The tokens of `text` as the server's own tokenizer counts them, where the server offers
+    /// a tokenizer endpoint (llama-cpp-python, llama.cpp); `None` elsewhere. The endpoint is
+    /// probed once.
+    pub async fn count_tokens(&self, text: &str) -> Option<u64> {
+        let kind = *self
+            .tokenizer
+            .get_or_init(|| async {
+                if self.config.azure_api_version.is_some() {
+                    return Tokenizer::None;
+                }
+                for kind in [Tokenizer::LlamaCppPython, Tokenizer::LlamaCpp] {
+                    if self.count_with(kind, "hello").await.is_some() {
+                        return kind;
+                    }
+                }
+                Tokenizer::None
+            })
+            .await;
+        self.count_with(kind, text).await
+    }
+
+    async fn count_with(&self, kind: Tokenizer, text: &str) -> Option<u64> {
+        // The tokenizer endpoints sit at the server's root, beside `/v1`.
+        let root = self.config.base_url.trim_end_matches('/');
+        let root = root.strip_suffix("/v1").unwrap_or(root);
+        let (url, body) = match kind {
+            Tokenizer::LlamaCppPython => (format!("{root}/extras/tokenize/count"), json!({"input": text})),
+            Tokenizer::LlamaCpp => (format!("{root}/tokenize"), json!({"content": text})),
+            Tokenizer::None => return None,
+        };
+        let mut r = self.http.post(url).json(&body).timeout(Duration::from_secs(10));
+        if let Some(key) = &self.config.api_key {
+            r = r.bearer_auth(key.expose());
+        }
+        let resp = r.send().await.ok().filter(|r| r.status().is_success())?;
+        let j: Json = resp.json().await.ok()?;
+        match kind {
+            Tokenizer::LlamaCppPython => j.get("count").and_then(Json::as_u64),
+            _ => j.get("tokens").and_then(Json::as_array).map(|t| t.len() as u64),
+        }
+    }
+
     /// How this client's requests are retried.
     pub fn retry_policy(&self) -> RetryPolicy {
         RetryPolicy { max_retries: self.config.max_retries, backoff_base: self.config.backoff_base, backoff_max: self.config.backoff_max }
@@ -343,7 +397,13 @@ impl OpenAiClient {
         let _slot = self.slots.acquire().await.map_err(|_| LlmError::Config("the client is shut down".into()))?;
         let body = self.body(req, n, stream);
         let total = self.config.total_timeout;
-        let once = async { if stream { self.stream_once(&body, on_event).await } else { self.plain_once(&body).await } };
+        let once = async {
+            if stream {
+                self.stream_once(&body, on_event).await
+            } else {
+                self.plain_once(&body).await
+            }
+        };
         tokio::time::timeout(total, once).await.map_err(|_| LlmError::Timeout(format!("the request took longer than {} s", total.as_secs_f64())))?
     }
 

@@ -12,7 +12,7 @@ use super::openai::{OpenAiClient, INTERRUPTED};
 use super::retry::{retrying, AttemptError, EventSink};
 use super::scripted::{estimate_tokens, ScriptedModel};
 use super::tokens::TokenCounter;
-use super::types::{ChatRequest, Completion, LlmError, Message, StreamEvent, Usage};
+use super::types::{ChatRequest, Completion, LlmError, Message, StreamEvent, Usage, UsageSource};
 
 /// What answers the requests.
 pub enum Backend {
@@ -130,14 +130,24 @@ impl Model {
                     let turn = gate.turn().await;
                     let mut on_event = sink.lock().await;
                     let outcome = client.attempt(&one, 1, true, &mut **on_event).await;
-                    if let Err(AttemptError { error: LlmError::BadResponse(m), .. }) = &outcome {
-                        // The server serves one request at a time and gave the model to another
-                        // one: from now on this endpoint gets one request at a time.
-                        if m == INTERRUPTED && !turn.is_alone() {
-                            gate.make_serial();
+                    match outcome {
+                        // Counted within the turn: on a server that serves one request at a
+                        // time, a count would take the model from another request's stream.
+                        Ok((completions, reported)) => {
+                            let reply = completions.first().map_or("", |c| c.text.as_str());
+                            let counted = count_by_server(client, reported, &one.messages, reply).await;
+                            Ok((completions, counted))
                         }
+                        Err(AttemptError { error: LlmError::BadResponse(m), retry_after }) => {
+                            // The server serves one request at a time and gave the model to
+                            // another one: from now on this endpoint gets one request at a time.
+                            if m == INTERRUPTED && !turn.is_alone() {
+                                gate.make_serial();
+                            }
+                            Err(AttemptError { error: LlmError::BadResponse(m), retry_after })
+                        }
+                        Err(e) => Err(e),
                     }
-                    outcome
                 })
                 .await?;
                 let completion = completions.into_iter().next().ok_or_else(|| LlmError::BadResponse("no choices in the answer".into()))?;
@@ -164,6 +174,27 @@ impl Model {
         }
         Ok(SampleAnswer { cost_usd: self.cost(usage), completion, usage, cached: false })
     }
+}
+
+/// The server's usage with what it left out counted by the server's own tokenizer, where it
+/// has one: the messages' texts in one request (with the chat format's tokens around each
+/// message), the reply in another.
+async fn count_by_server(client: &OpenAiClient, reported: Usage, messages: &[Message], reply: &str) -> Usage {
+    let mut usage = reported;
+    if usage.prompt_tokens == 0 {
+        let text = messages.iter().map(|m| m.content.as_str()).collect::<Vec<_>>().join("\n");
+        if let Some(n) = client.count_tokens(&text).await {
+            usage.prompt_tokens = n + super::tokens::chat_overhead(messages.len());
+            usage.source = usage.source.max(UsageSource::CountedByServer);
+        }
+    }
+    if usage.completion_tokens == 0 && !reply.is_empty() {
+        if let Some(n) = client.count_tokens(reply).await {
+            usage.completion_tokens = n;
+            usage.source = usage.source.max(UsageSource::CountedByServer);
+        }
+    }
+    usage
 }
 
 /// The server's usage with what it left out counted here. A zero is taken for "not told": no

@@ -115,17 +115,18 @@ mod tests {
                 told.push(format!("{attempt}: {reason}"));
             }
         };
-        let sink = EventSink::new(&mut on);
         let tries = AtomicU32::new(0);
-        let got = retrying(&policy(3), &sink, || async {
-            match tries.fetch_add(1, Ordering::SeqCst) {
-                0 => Err(failure(LlmError::Connection("reset by peer".into()))),
-                1 => Err(failure(LlmError::Http { status: 502, message: "bad gateway".into() })),
-                _ => Ok("answer"),
-            }
-        })
-        .await;
-        drop(sink);
+        let got = {
+            let sink = EventSink::new(&mut on);
+            retrying(&policy(3), &sink, || async {
+                match tries.fetch_add(1, Ordering::SeqCst) {
+                    0 => Err(failure(LlmError::Connection("reset by peer".into()))),
+                    1 => Err(failure(LlmError::Http { status: 502, message: "bad gateway".into() })),
+                    _ => Ok("answer"),
+                }
+            })
+            .await
+        };
         assert_eq!(got, Ok(("answer", 3)));
         assert_eq!(told.len(), 2, "{told:?}");
         assert!(told[0].starts_with("1: cannot reach") && told[1].starts_with("2: the model server answered HTTP 502"), "{told:?}");
@@ -156,17 +157,18 @@ mod tests {
                 delays.push(delay);
             }
         };
-        let sink = EventSink::new(&mut on);
         let tries = AtomicU32::new(0);
-        let got = retrying(&policy(2), &sink, || async {
-            if tries.fetch_add(1, Ordering::SeqCst) == 0 {
-                Err(AttemptError { error: LlmError::Http { status: 429, message: "slow down".into() }, retry_after: Some(Duration::from_secs(7)) })
-            } else {
-                Ok(())
-            }
-        })
-        .await;
-        drop(sink);
+        let got = {
+            let sink = EventSink::new(&mut on);
+            retrying(&policy(2), &sink, || async {
+                if tries.fetch_add(1, Ordering::SeqCst) == 0 {
+                    Err(AttemptError { error: LlmError::Http { status: 429, message: "slow down".into() }, retry_after: Some(Duration::from_secs(7)) })
+                } else {
+                    Ok(())
+                }
+            })
+            .await
+        };
         assert_eq!(got, Ok(((), 2)));
         assert_eq!(delays, [Duration::from_secs(7)]);
     }

@@ -64,8 +64,13 @@ impl TokenCounter {
 
     /// The prompt tokens of a chat request with these messages.
     pub fn count_messages(&self, messages: &[Message]) -> u64 {
-        messages.iter().map(|m| PER_MESSAGE + self.count(&m.content)).sum::<u64>() + REPLY_PRIMING
+        messages.iter().map(|m| self.count(&m.content)).sum::<u64>() + chat_overhead(messages.len())
     }
+}
+
+/// The tokens a chat request of `messages` messages adds around their texts.
+pub fn chat_overhead(messages: usize) -> u64 {
+    messages as u64 * PER_MESSAGE + REPLY_PRIMING
 }
 
 /// The context window (prompt and reply together, in tokens) of well-known models, by the name

@@ -37,6 +37,9 @@ pub enum UsageSource {
     /// The server said how many tokens the call took.
     #[default]
     Reported,
+    /// The server said nothing in its answer, and its own tokenizer counted the text when asked
+    /// (llama-cpp-python's `/extras/tokenize/count`, llama.cpp's `/tokenize`).
+    CountedByServer,
     /// The server said nothing (or zero), and the tokens were counted here with the model's own
     /// tokenizer.
     Counted,
@@ -49,5 +52,15 @@ impl UsageSource {
     /// Whether the figures are the server's own.
     pub fn is_reported(&self) -> bool {
         *self == UsageSource::Reported
+    }
+
+    /// How the figures were had, as results and the UI say it.
+    pub fn label(&self) -> &'static str {
+        match self {
+            UsageSource::Reported => "reported",
+            UsageSource::CountedByServer => "counted by server",
+            UsageSource::Counted => "counted",
+            UsageSource::Estimated => "estimated",
+        }
     }
 }

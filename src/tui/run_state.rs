@@ -529,7 +529,10 @@ impl RunState {
                     t,
                     HistoryKind::Adopted,
                     match mu {
-                        Some(mu) => format!("iteration {iteration}: candidate {candidate} adopted as library v{version} (μ {mu:.3}, {} functions)", library.actions.len()),
+                        Some(mu) => format!(
+                            "iteration {iteration}: candidate {candidate} adopted as library v{version} (μ {mu:.3}, {} functions)",
+                            library.actions.len()
+                        ),
                         None => format!("iteration {iteration}: candidate {candidate} adopted as library v{version} ({} functions)", library.actions.len()),
                     },
                 );

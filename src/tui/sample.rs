@@ -116,7 +116,14 @@ impl Script {
             });
             last_obs = obs.to_string();
         }
-        self.push(Event::EpisodeFinished { episode, success, steps: steps.len() as u32, valid_steps, progress: if success { 1.0 } else { 0.5 }, failure: None });
+        self.push(Event::EpisodeFinished {
+            episode,
+            success,
+            steps: steps.len() as u32,
+            valid_steps,
+            progress: if success { 1.0 } else { 0.5 },
+            failure: None,
+        });
         episode
     }
 }

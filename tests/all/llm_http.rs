@@ -39,6 +39,12 @@ async fn read_request(sock: &mut TcpStream) -> Option<Seen> {
 }
 
 async fn serve(replies: Vec<Reply>) -> Server {
+    serve_counting(replies, None).await
+}
+
+/// [`serve`] with llama-cpp-python's token counting endpoint, which counts every text as
+/// `count` tokens.
+async fn serve_counting(replies: Vec<Reply>, count: Option<u64>) -> Server {
     let listener = TcpListener::bind("127.0.0.1:0").await.unwrap();
     let url = format!("http://{}/v1", listener.local_addr().unwrap());
     let queue = Arc::new(Mutex::new(VecDeque::from(replies)));
@@ -51,6 +57,22 @@ async fn serve(replies: Vec<Reply>) -> Server {
             let seen = seen2.clone();
             tokio::spawn(async move {
                 let Some(req) = read_request(&mut sock).await else { return };
+                // Only chat requests are answered from the queue: anything else (the probe for
+                // a tokenizer endpoint) is not found here.
+                if !req.head.contains("/chat/completions") {
+                    match count {
+                        Some(n) if req.head.starts_with("POST /extras/tokenize/count ") && req.body.contains("\"input\"") => {
+                            let body = format!("{{\"count\": {n}}}");
+                            let head =
+                                format!("HTTP/1.1 200 OK\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n", body.len());
+                            let _ = sock.write_all(format!("{head}{body}").as_bytes()).await;
+                        }
+                        _ => {
+                            let _ = sock.write_all(b"HTTP/1.1 404 Not Found\r\nContent-Length: 0\r\nConnection: close\r\n\r\n").await;
+                        }
+                    }
+                    return;
+                }
                 seen.lock().unwrap().push(req);
                 let reply = queue.lock().unwrap().pop_front();
                 match reply {
@@ -325,6 +347,17 @@ async fn a_stream_without_usage_is_counted_and_marked_so() {
 }
 
 #[tokio::test]
+async fn a_server_with_a_tokenizer_counts_what_its_stream_left_out() {
+    use learnact::llm::UsageSource;
+    let server = serve_counting(vec![stream_without_usage(" Stack('b1', 'b2')", "stop")], Some(42)).await;
+    let answer = http_model(&server.url, "local-llama").sample(&agent_request(), "test/step/0", 0, &mut |_| {}).await.unwrap();
+    assert_eq!(answer.usage.source, UsageSource::CountedByServer);
+    assert_eq!(answer.usage.source.label(), "counted by server");
+    // Two messages' texts in one count, with the chat format's tokens around each message.
+    assert_eq!((answer.usage.prompt_tokens, answer.usage.completion_tokens), (42 + learnact::llm::tokens::chat_overhead(2), 42));
+}
+
+#[tokio::test]
 async fn reported_usage_is_kept_with_its_cached_tokens_and_a_cut_reply_says_so() {
     use learnact::llm::UsageSource;
     let usage = serde_json::json!({"choices": [], "usage": {"prompt_tokens": 40, "completion_tokens": 256, "prompt_tokens_details": {"cached_tokens": 32}}})
@@ -387,12 +420,14 @@ async fn one_slot_server() -> OneSlotServer {
             let (overlap, requests, in_flight, generation, cut_seen, busy_once) =
                 (overlap2.clone(), requests2.clone(), in_flight.clone(), generation.clone(), cut_seen.clone(), busy_once.clone());
             tokio::spawn(async move {
-                let Some(Seen { body, .. }) = read_request(&mut sock).await else { return };
+                let Some(Seen { head, body }) = read_request(&mut sock).await else { return };
+                if !head.contains("/chat/completions") {
+                    let _ = sock.write_all(b"HTTP/1.1 404 Not Found\r\nContent-Length: 0\r\nConnection: close\r\n\r\n").await;
+                    return;
+                }
                 *requests.lock().unwrap() += 1;
                 if body.contains("busy") && !busy_once.swap(true, Ordering::SeqCst) {
-                    let _ = sock
-                        .write_all(b"HTTP/1.1 503 Busy\r\nRetry-After: 1\r\nContent-Length: 4\r\nConnection: close\r\n\r\nbusy")
-                        .await;
+                    let _ = sock.write_all(b"HTTP/1.1 503 Busy\r\nRetry-After: 1\r\nContent-Length: 4\r\nConnection: close\r\n\r\nbusy").await;
                     return;
                 }
                 let now = in_flight.fetch_add(1, Ordering::SeqCst) + 1;

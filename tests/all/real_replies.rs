@@ -85,6 +85,12 @@ fn handle(mut sock: TcpStream, replies: &[(String, String)], turns: &Mutex<HashM
     }
     let body = String::from_utf8_lossy(&body).to_string();
     let request: Value = serde_json::from_str(&body).unwrap_or(Value::Null);
+    // Only chat requests are answered: a probe for a tokenizer endpoint finds none here, as
+    // the fixture's figures were never counted by the server.
+    if request.get("messages").is_none() {
+        let _ = sock.write_all(b"HTTP/1.1 404 Not Found\r\nContent-Length: 0\r\nConnection: close\r\n\r\n");
+        return;
+    }
     let messages = request["messages"].as_array().cloned().unwrap_or_default();
     let reply = choose(replies, &kind_of(&messages), turns);
     let stream = request["stream"].as_bool().unwrap_or(false);
@@ -180,7 +186,10 @@ fn run_and_check(replies: Vec<(String, String)>, tag: &str) -> Vec<Value> {
         // A reported figure writes no `usage_source` at all: the field must be there and say how
         // the figures were had.
         let source = e["usage_source"].as_str();
-        assert!(matches!(source, Some("counted" | "estimated" | "counted_by_server")), "the server reported nothing, so the figures are marked as counted: {e}");
+        assert!(
+            matches!(source, Some("counted" | "estimated" | "counted_by_server")),
+            "the server reported nothing, so the figures are marked as counted: {e}"
+        );
     }
     for e in log.iter().filter(|e| e["type"] == "episode_step") {
         // The log holds the parsed action (or `(no action)`), never the reply's label or a fence.
@@ -249,5 +258,41 @@ fn a_tiny_training_against_a_live_server() {
     assert!(log.iter().any(|e| e["type"] == "run_finished"), "the run finished");
     for e in log.iter().filter(|e| e["type"] == "model_call_finished") {
         assert!(e["prompt_tokens"].as_u64().unwrap_or(0) > 0, "a call without token counts: {e}");
+    }
+}
+
+/// The count of a prompt that the server's tokenizer gave, as a run records it for a stream
+/// without usage, is within 2% of the server's own count of the same request (the usage of a
+/// plain answer). Against SmolLM2 under llama-cpp-python (`../shared/tools/local-llm/serve.sh`,
+/// port 8766): `LEARNACT_LIVE_BASE_URL=http://127.0.0.1:8766/v1 LEARNACT_LIVE_MODEL=smollm2
+/// cargo test --test all live_token -- --ignored`.
+#[tokio::test]
+#[ignore = "opt-in: set LEARNACT_LIVE_BASE_URL and LEARNACT_LIVE_MODEL and run with --ignored"]
+async fn live_token_counts_from_the_servers_tokenizer_match_its_usage() {
+    use learnact::llm::config::Limits;
+    use learnact::llm::limits::Gate;
+    use learnact::llm::openai::{ClientConfig, OpenAiClient};
+    use learnact::llm::provider::{Backend, Model};
+    use learnact::llm::{ChatRequest, Message, Sampling, UsageSource};
+    let url = std::env::var("LEARNACT_LIVE_BASE_URL").expect("LEARNACT_LIVE_BASE_URL names the server, e.g. http://127.0.0.1:8766/v1");
+    let model = std::env::var("LEARNACT_LIVE_MODEL").expect("LEARNACT_LIVE_MODEL names the model the server serves");
+    let parts = learnact::agent::EnvParts::from_config(&learnact::env::catalog::find("blockworld").expect("blockworld ships").config);
+    let user = format!("{}\n\n{}\n\nGoal: b1 is on b2.\nObservation: b1 is on the table. b2 is on the table.\nAction:", parts.instruction, parts.example);
+    let messages = vec![Message::system(parts.system.clone()), Message::user(user)];
+    let request = ChatRequest { messages, sampling: Sampling { max_tokens: Some(8), ..Sampling::default() }, n: 1 };
+    let client = || OpenAiClient::new(ClientConfig::new(url.clone(), model.clone())).unwrap();
+    // The server's own figure: llama-cpp-python reports usage in a plain answer.
+    let plain = client().chat(&request, false, &mut |_| {}).await.unwrap();
+    let theirs = plain.usage.prompt_tokens;
+    assert!(theirs > 100, "the server reported its prompt tokens: {:?}", plain.usage);
+    let live = Model::new(format!("local/{model}"), Backend::Http(client()), Arc::new(Gate::new(Limits::default())), None);
+    let answer = live.sample(&request, "live/count", 0, &mut |_| {}).await.unwrap();
+    let ours = answer.usage.prompt_tokens;
+    if answer.usage.source == UsageSource::Reported {
+        assert_eq!(ours, theirs, "the stream reported usage itself");
+    } else {
+        assert_eq!(answer.usage.source, UsageSource::CountedByServer, "{:?}", answer.usage);
+        let off = (ours as f64 - theirs as f64).abs() / theirs as f64;
+        assert!(off <= 0.02, "counted {ours} prompt tokens, the server says {theirs} ({:.1}% off)", off * 100.0);
     }
 }

@@ -58,14 +58,19 @@ async fn serve(policy: Arc<Policy>) -> (String, Arc<Mutex<Vec<serde_json::Value>
             let Ok((mut sock, _)) = listener.accept().await else { return };
             let (seen, policy) = (seen2.clone(), policy.clone());
             tokio::spawn(async move {
-                let Some((_, body)) = super::support::read_http_request(&mut sock).await else { return };
+                let Some((head, body)) = super::support::read_http_request(&mut sock).await else { return };
+                if !head.contains("/chat/completions") {
+                    let _ = sock.write_all(b"HTTP/1.1 404 Not Found\r\nContent-Length: 0\r\nConnection: close\r\n\r\n").await;
+                    return;
+                }
                 let request: serde_json::Value = serde_json::from_str(&body).unwrap_or_default();
                 let answer = policy(&request);
                 seen.lock().unwrap().push(request);
                 match answer {
                     Answer::Status(code) => {
                         let body = r#"{"error":{"message":"this request is refused"}}"#;
-                        let head = format!("HTTP/1.1 {code} Refused\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n", body.len());
+                        let head =
+                            format!("HTTP/1.1 {code} Refused\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n", body.len());
                         let _ = sock.write_all(head.as_bytes()).await;
                         let _ = sock.write_all(body.as_bytes()).await;
                     }
@@ -102,9 +107,27 @@ fn config(root: &Path, section: &str, url: &str) -> String {
 
 fn train_args(config: &str, dir: &Path, samples: u32, extra: &[&str]) -> Vec<String> {
     let samples = samples.to_string();
-    let mut args: Vec<String> = ["train", "--env", "gripper", "--model", "scripted", "--learner-model", "counting", "--config", config, "--samples", &samples, "--iterations", "2", "--test", "p02", "--headless", "--run-dir"]
-        .map(String::from)
-        .to_vec();
+    let mut args: Vec<String> = [
+        "train",
+        "--env",
+        "gripper",
+        "--model",
+        "scripted",
+        "--learner-model",
+        "counting",
+        "--config",
+        config,
+        "--samples",
+        &samples,
+        "--iterations",
+        "2",
+        "--test",
+        "p02",
+        "--headless",
+        "--run-dir",
+    ]
+    .map(String::from)
+    .to_vec();
     args.push(dir.display().to_string());
     args.extend(extra.iter().map(|s| s.to_string()));
     args
@@ -127,7 +150,8 @@ async fn a_new_iteration_asks_again_and_a_resumed_run_asks_nothing_it_had_asked(
     let whole: PathBuf = root.join("whole");
     assert!(succeeded(&learnact(train_args(&config, &whole, 1, &[])).await), "the run finishes");
     let asked: Vec<serde_json::Value> = seen.lock().unwrap().clone();
-    let learn_prompts: Vec<&serde_json::Value> = asked.iter().filter(|b| prompt(b).contains("## Task: improve the high-level actions")).map(|b| &b["messages"]).collect();
+    let learn_prompts: Vec<&serde_json::Value> =
+        asked.iter().filter(|b| prompt(b).contains("## Task: improve the high-level actions")).map(|b| &b["messages"]).collect();
     assert!(!learn_prompts.is_empty(), "ActionLearn asked the learner");
     let repeated = learn_prompts.iter().filter(|m| **m == learn_prompts[0]).count();
     assert_eq!(repeated, 2, "iteration 2 asked the same ActionLearn prompt again instead of taking iteration 1's sample from the cache");
@@ -143,7 +167,8 @@ async fn a_new_iteration_asks_again_and_a_resumed_run_asks_nothing_it_had_asked(
     assert!(events(&part).iter().any(|e| matches!(e, Event::BudgetReached { .. })));
     let before = seen.lock().unwrap().len();
     assert!(before > 0 && before < asked.len(), "the stop came part way: {before} of {} requests", asked.len());
-    let resumed = learnact(["resume", &part.display().to_string(), "--config", &config, "--headless", "--max-model-calls", "100000"].map(String::from).to_vec()).await;
+    let resumed =
+        learnact(["resume", &part.display().to_string(), "--config", &config, "--headless", "--max-model-calls", "100000"].map(String::from).to_vec()).await;
     assert!(succeeded(&resumed), "the resumed run finishes");
     let after = seen.lock().unwrap().len() - before;
     assert_eq!(before + after, asked.len(), "the resumed run asked {after} requests; with the {before} before the stop that should be the whole run's");
@@ -195,11 +220,27 @@ async fn an_agent_call_the_server_refuses_fails_its_episode_and_the_run_finishes
     let (url, seen) = serve(Arc::new(policy)).await;
     let config = config(&root, "agent", &url);
     let dir = root.join("run");
-    let args = ["train", "--method", "act", "--env", "gripper", "--model", "counting", "--config", &config, "--test", "p01,p02", "--max-steps", "4", "--headless", "--run-dir"]
-        .map(String::from)
-        .into_iter()
-        .chain([dir.display().to_string()])
-        .collect();
+    let args = [
+        "train",
+        "--method",
+        "act",
+        "--env",
+        "gripper",
+        "--model",
+        "counting",
+        "--config",
+        &config,
+        "--test",
+        "p01,p02",
+        "--max-steps",
+        "4",
+        "--headless",
+        "--run-dir",
+    ]
+    .map(String::from)
+    .into_iter()
+    .chain([dir.display().to_string()])
+    .collect();
     let out = learnact(args).await;
     assert!(succeeded(&out), "the run finishes");
     assert!(seen.lock().unwrap().len() > 4, "the other episode went on asking");

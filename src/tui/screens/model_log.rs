@@ -9,7 +9,7 @@ use ratatui::widgets::{Cell, Paragraph, Row, Table, TableState};
 use ratatui::Frame;
 
 use super::{is_nav, scroll, step, CommandInfo, Component, Cx, Kept, Pane};
-use crate::llm::types::{Role, UsageSource};
+use crate::llm::types::Role;
 use crate::run::events::ModelRole;
 use crate::tui::app::App;
 use crate::tui::highlight::Highlighter;
@@ -217,10 +217,8 @@ fn draw_detail(s: &ModelLogScreen, app: &App, frame: &mut Frame, area: Rect) {
         return;
     };
     let mut notes = String::new();
-    match c.usage_source {
-        UsageSource::Reported => {}
-        UsageSource::Counted => notes.push_str(" (counted)"),
-        UsageSource::Estimated => notes.push_str(" (estimated)"),
+    if !c.usage_source.is_reported() {
+        notes.push_str(&format!(" ({})", c.usage_source.label()));
     }
     if c.cached_prompt_tokens > 0 {
         notes.push_str(&format!(" · {} prompt tokens cached", c.cached_prompt_tokens));
