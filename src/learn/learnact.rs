@@ -17,7 +17,7 @@ use super::gate::review;
 use super::library::{describe, merge, validate_on, ReviseContext};
 use super::proposal::{code_blocks, parse_improvement, ImproveKind};
 use super::review::ReviewMode;
-use super::score::{best, score, select_basic_error_case, select_error_case, ErrorCase, Score};
+use super::score::{ranking, score, select_basic_error_case, select_error_case, ErrorCase, Score};
 use super::settings::Ablation;
 
 #[derive(Serialize)]
@@ -281,8 +281,9 @@ async fn propose_from_sample(
     };
     let messages = fit_trajectory(episode, case.step, ctx.prompt_budget(ModelRole::Learner), prompt)?;
     let scope = format!("learn/{iteration}/{k}");
-    let reply =
-        ctx.ask_reply(ModelRole::Learner, &format!("learn #{k}"), &format!("{scope}/try/0"), messages.clone(), Some(ctx.settings.sample_temperature), k).await?;
+    let reply = ctx
+        .ask_reply(ModelRole::Learner, &format!("learn #{k}"), &format!("{scope}/try/0"), messages.clone(), Some(ctx.settings.sample_temperature), k)
+        .await?;
     // An answer that cannot be read is asked for again with the reason, up to the code tries,
     // as a failed code check is; the conversation that follows is the one that was read.
     let mut cut = reply.was_cut().then(|| cut_reply_error(&reply));
@@ -380,7 +381,8 @@ async fn propose_from_sample(
                         Ok(format!("{}\n{}", i.content, i.test_case.unwrap_or_default()))
                     };
                     let mut ctx_tries =
-                        code_until_valid(ctx, incumbent, retry, &format!("learn #{k} fix"), &format!("{scope}/fix"), k, Some(&episode.problem), extract).await?;
+                        code_until_valid(ctx, incumbent, retry, &format!("learn #{k} fix"), &format!("{scope}/fix"), k, Some(&episode.problem), extract)
+                            .await?;
                     if let Err(e) = &mut ctx_tries {
                         *e = format!("{e} (first error: {error})");
                     }
@@ -591,10 +593,8 @@ async fn choose(
 ) -> Result<(Vec<EpisodeRecord>, Library), EngineError> {
     let results = evaluate(ctx, iteration, pool, first_number).await?;
     let scores: Vec<Score> = results.iter().map(|(_, s)| *s).collect();
-    let mut order: Vec<usize> = (0..pool.len()).collect();
     // Best first, ties in pool order (the incumbent is first from the second round on).
-    order.sort_by(|&a, &b| scores[b].mu.partial_cmp(&scores[a].mu).unwrap_or(std::cmp::Ordering::Equal).then(a.cmp(&b)));
-    debug_assert_eq!(Some(order[0]), best(&scores));
+    let order = ranking(&scores);
     let mut chosen = None;
     for &c in &order {
         // The first of a pool that has an incumbent is taken without asking: the incumbent, or

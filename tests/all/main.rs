@@ -31,6 +31,7 @@ mod remote_review;
 mod reply_corpus;
 mod request_order;
 mod review_gate;
+mod run_model_calls;
 mod sandbox;
 mod shipped_envs;
 mod steering;
