@@ -24,13 +24,13 @@ fn learned_kinds(events: &[Event]) -> Vec<ProposalKind> {
 fn every_ablation_is_a_bench_method_that_leaves_out_its_part() {
     let root = fresh_dir("ablations", "bench");
     let split = root.join("split.toml");
-    std::fs::write(&split, "train = [\"p01\", \"p04\"]\ntest = [\"p02\"]\n").unwrap();
+    std::fs::write(&split, "train = [\"p07\", \"p08\", \"p16\"]\ntest = [\"p02\"]\n").unwrap();
     let runs = root.join("runs");
     let methods = "learnact,learnact-no-descriptions,learnact-no-usage,learnact-sampling-only,learnact-no-updates,learnact-no-notes,learnact-no-sampling";
     let out = run_learnact(&[
         "bench",
         "--env",
-        "gripper",
+        "barman",
         "--methods",
         methods,
         "--model",
@@ -38,7 +38,7 @@ fn every_ablation_is_a_bench_method_that_leaves_out_its_part() {
         "--samples",
         "3",
         "--iterations",
-        "2",
+        "1",
         "--split",
         split.to_str().unwrap(),
         "--runs-dir",
@@ -49,7 +49,7 @@ fn every_ablation_is_a_bench_method_that_leaves_out_its_part() {
     for m in methods.split(',') {
         assert!(text.contains(&format!("| {m} |")), "a row for {m}: {text}");
     }
-    let run = |m: &str| runs.join(format!("gripper-{m}-s0"));
+    let run = |m: &str| runs.join(format!("barman-{m}-s0"));
     let libraries = |events: &[Event]| -> Vec<learnact::run::events::Library> {
         events.iter().filter_map(|e| if let Event::CandidateAdded { library, .. } = e { Some(library.clone()) } else { None }).collect()
     };

@@ -2,7 +2,7 @@
 //! model's answer to each: it must understand every prompt this program sends and answer in
 //! the format the engine parses.
 
-use learnact::agent::{agent_messages, parse_reply, render, EnvParts, HistoryEntry, Template};
+use learnact::agent::{agent_messages, keep_basic_actions, parse_reply, render, EnvParts, HistoryEntry, Template};
 use learnact::env::catalog;
 use learnact::learn::proposal::{code_blocks, parse_improvement};
 use learnact::llm::scripted::ScriptedModel;
@@ -64,7 +64,15 @@ fn learner_prompts_render_and_get_usable_answers() {
     let p = parts("blockworld");
     let create = render(
         Template::CreateActions,
-        &json!({"instruction": p.instruction, "example": p.example, "action_example": p.action_example, "function_example": p.function_example}),
+        &json!({
+            "instruction": p.instruction,
+            "example": p.example,
+            "action_example": p.action_example,
+            "function_example": p.function_example,
+            "own_example": false,
+            "basic_actions": p.basic_actions,
+            "keep_basic": keep_basic_actions("", false).unwrap(),
+        }),
     )
     .unwrap();
     insta::assert_snapshot!("create_actions", create);
@@ -91,6 +99,11 @@ fn learner_prompts_render_and_get_usable_answers() {
         &json!({
             "instruction": p.instruction,
             "action_example": p.action_example,
+            "basic_actions": p.basic_actions,
+            "keep_basic": keep_basic_actions("", true).unwrap(),
+            "kinds": "both",
+            "basic_action": "",
+            "keep_failed_basic": "",
             "goal": "The goal is that b1 is on b2.",
             "module": "def move_block(block, below, target):\n    Unstack(below, block)\n    Stack(block, target)\n",
             "trajectory": "Goal: The goal is that b1 is on b2.\nObservation: b1 is clear. b1 is on b3.\nAction: move_block('b1', 'b3', 'b2')\nObservation: failed",
@@ -101,7 +114,8 @@ fn learner_prompts_render_and_get_usable_answers() {
     )
     .unwrap();
     insta::assert_snapshot!("learn_action", learn);
-    let answers: Vec<_> = (0..8).map(|k| parse_improvement(&ask(&p, learn.clone(), 0.7, k)).unwrap()).collect();
+    assert!(!learn.contains("Improve: Update: [<") && !learn.contains("Improve: Plan: [<"), "both kinds are asked for");
+    let answers: Vec<_> = (0..32).map(|k| parse_improvement(&ask(&p, learn.clone(), 0.7, k)).unwrap()).collect();
     assert!(answers.iter().all(|a| a.target.as_deref() == Some("move_block")));
     let kinds: std::collections::BTreeSet<_> = answers.iter().map(|a| format!("{:?}", a.kind)).collect();
     assert_eq!(kinds.len(), 2, "some samples update, some write a note: {answers:?}");
