@@ -141,7 +141,7 @@ pub fn from_python(text: &str) -> Result<Library, String> {
         .functions
         .iter()
         .map(|f| {
-            let source = without_docstring(&f.source);
+            let source = without_docstring(&f.source).trim_end().to_string() + "\n";
             let doc = f.docstring.as_deref().map(cleandoc).unwrap_or_default();
             let mut parts = doc.split("\n\nNote: ");
             let description = parts.next().unwrap_or("").trim().to_string();
