@@ -41,6 +41,10 @@ fn train(dir: &Path, extra: &[&str]) -> Output {
         "1",
         "--test",
         "p01,p02",
+        // A seed whose scripted samples leave an error case after iteration 0, so that the
+        // run learns (with seed 0 the offline model's first library solves the training set).
+        "--seed",
+        "1",
         "--run-dir",
         s(dir),
     ];
