@@ -66,7 +66,14 @@ fn say(text: &str) {
 }
 
 fn describe(review: u64, request: &ReviewRequest) -> String {
-    let mut out = format!("\n── review #{review}: {} proposal, iteration {}, candidate {} ──\n", request.kind, request.iteration, request.candidate);
+    let name = crate::run::names::proposal_name(request.iteration, request.candidate);
+    let mut out = format!("\n── review #{review}: {name}, {} proposal ──\n", request.kind);
+    if let Some(failed) = &request.failed_check {
+        out += &format!(
+            "it failed its code check after the automatic tries: {}\nthe learner's last reply:\n{}\nedit it into shape, or reject it to discard it\n",
+            failed.error, failed.reply
+        );
+    }
     if let Some(r) = &request.reason {
         out += &format!("reason: {r}\n");
     }
@@ -84,7 +91,9 @@ fn describe(review: u64, request: &ReviewRequest) -> String {
 }
 
 fn edit_seed(request: &ReviewRequest) -> (String, &'static str) {
-    if request.kind == ProposalKind::Plan {
+    if let Some(failed) = &request.failed_check {
+        (failed.code.clone(), ".py")
+    } else if request.kind == ProposalKind::Plan {
         (request.proposed.actions.iter().flat_map(|a| a.notes.last()).next().cloned().unwrap_or_default(), ".txt")
     } else {
         (request.proposed.module_source(), ".py")
@@ -122,7 +131,7 @@ async fn ask_console(stdin: Arc<StdinLines>, status: StatusLine, review: u64, re
             "e" | "edit" => {
                 let (seed, suffix) = edit_seed(&request);
                 match tokio::task::spawn_blocking(move || crate::tui::editor::edit_text(&seed, suffix)).await {
-                    Ok(Ok(text)) => ReviewDecision::Edit { text },
+                    Ok(Ok(text)) => ReviewDecision::edit(text),
                     Ok(Err(e)) => {
                         say(&format!("{e}\n"));
                         continue;

@@ -20,7 +20,8 @@ use crate::llm::budget::Budget;
 use crate::llm::cache::ModelCache;
 use crate::llm::config::FileConfig;
 use crate::python::runtime::RuntimeConfig;
-use crate::run::events::{Event, EventRecord, Library, Results};
+use crate::run::events::{Event, EventRecord, Library, Phase, Results};
+use crate::run::names::proposal_name;
 use crate::run::store::{new_run_id, results_markdown, RunDir};
 
 use super::models::{self, ModelArgs};
@@ -35,8 +36,11 @@ pub struct TrainArgs {
     pub method: Method,
     #[command(flatten)]
     pub models: ModelArgs,
-    /// When a person is asked about proposals: auto (never), each, or best.
-    #[arg(long, value_enum, default_value_t = ReviewMode::Auto)]
+    /// When a person is asked about proposals: each (every proposal, before it enters the
+    /// pool; the default, as on the home screen), best (each iteration's winner, before it is
+    /// adopted), or auto (never). Without a terminal a review waits for
+    /// `learnact show --follow DIR --review`.
+    #[arg(long, value_enum, default_value_t = ReviewMode::Each)]
     pub review: ReviewMode,
     /// K: samples per creation and learning step (default 4; at least 1).
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
@@ -77,8 +81,9 @@ pub struct TrainArgs {
     /// Headless output as JSON lines (one event per line) on stdout.
     #[arg(long)]
     pub json: bool,
-    /// Simulated latency of the scripted model, in milliseconds.
-    #[arg(long, default_value_t = 0, hide = true)]
+    /// How long the offline `scripted` model takes per reply, in milliseconds: a pace a person
+    /// can follow (the home screen's Pace; 0 runs as fast as it goes).
+    #[arg(long, default_value_t = 0)]
     pub scripted_latency_ms: u64,
     #[command(flatten)]
     pub data: DataArgs,
@@ -212,25 +217,30 @@ pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool, 
                 format!("run {run_id}: {method} on {env}, agent {agent_model}, learner {learner_model}")
             }
             Event::RunResumed { .. } => "resuming: finished model calls come from the cache".into(),
+            Event::PhaseStarted { phase: Phase::Test, .. } => "test stage".into(),
             Event::PhaseStarted { iteration, phase } => format!("iteration {iteration}: {phase:?}").to_lowercase(),
             Event::EpisodeFinished { success, steps, valid_steps, .. } => {
                 format!("  episode {} in {steps} steps ({valid_steps} valid)", if *success { "solved" } else { "failed" })
             }
             Event::CandidateScored { iteration, candidate, p_succ, p_stepacc, mu } => {
-                format!("  candidate {iteration}.{candidate}: p_succ {p_succ:.2}  p_stepacc {p_stepacc:.2}  μ {mu:.3}")
+                format!("  {}: p_succ {p_succ:.2}  p_stepacc {p_stepacc:.2}  μ {mu:.3}", proposal_name(*iteration, *candidate))
             }
-            Event::LibraryAdopted { iteration, candidate, version, library, .. } => {
+            Event::LibraryAdopted { iteration, candidate, version, library, by_person, unscored, .. } => {
                 let names: Vec<&str> = library.actions.iter().map(|a| a.name.as_str()).collect();
-                format!("  adopted v{version} (iteration {iteration}, candidate {candidate}): {}", names.join(", "))
+                let whose = if by_person.is_some() { ", a person's edit" } else { "" };
+                let unscored = if *unscored { ", not scored" } else { "" };
+                format!("  adopted v{version} ({}{whose}{unscored}): {}", proposal_name(*iteration, *candidate), names.join(", "))
             }
             Event::ErrorCaseSelected { function, info, .. } if function.is_empty() => format!("  error case (a basic action): {info}"),
             Event::ErrorCaseSelected { function, info, .. } => format!("  error case: {function}: {info}"),
-            Event::ProposalDiscarded { candidate, reason, .. } => format!("  proposal {candidate} discarded: {reason}"),
+            Event::ProposalDiscarded { iteration, candidate, reason, .. } => format!("  {} discarded: {reason}", proposal_name(*iteration, *candidate)),
             Event::ReviewRequested { review, request } if request.edit_error.is_some() => {
-                format!("  review #{review} waiting: the edit of the {} proposal was refused ({})", request.kind, request.edit_error.as_deref().unwrap_or(""))
+                let name = proposal_name(request.iteration, request.candidate);
+                format!("  review #{review} waiting: the edit of {name} ({}) was refused ({})", request.kind, request.edit_error.as_deref().unwrap_or(""))
             }
             Event::ReviewRequested { review, request } => {
-                format!("  review #{review} waiting: {} proposal, iteration {}, candidate {}", request.kind, request.iteration, request.candidate)
+                let failed = if request.failed_check.is_some() { ", failed its code check: edit it into shape or reject it" } else { "" };
+                format!("  review #{review} waiting: {} ({}{failed})", proposal_name(request.iteration, request.candidate), request.kind)
             }
             Event::ReviewTimedOut { review, waited_secs, outcome } => format!("  review #{review}: nobody answered in {waited_secs} s; {outcome}"),
             Event::ReviewDecided { decision, reviewer, .. } => format!("  review: {reviewer} {}.", decision.sentence()),

@@ -113,6 +113,7 @@ impl Launcher for EngineLauncher {
             samples: Some(choice.samples),
             iterations: Some(choice.iterations),
             seed: choice.seed,
+            scripted_latency_ms: choice.pace_ms,
             ..RunRequest::new(choice.env.clone(), method, agent, learner)
         };
         let settings = session::settings(&request, &self.file, &path)?;
@@ -138,8 +139,9 @@ pub fn home(ui: &UiArgs) -> Result<()> {
             learner_model: learner.model.clone(),
             samples: 4,
             iterations: 2,
-            review: "best".into(),
+            review: "each".into(),
             seed: 0,
+            pace_ms: 250,
         },
         offline_notice: offline
             .then(|| "No API key found: using the offline `scripted` model, a deterministic stand-in (its results are not an LLM's).".to_string()),

@@ -96,7 +96,15 @@ pub async fn reflexion_policy(ctx: &Context, react: bool) -> Result<Library, Eng
         if !plan.is_empty() {
             library.policy.push(plan);
         }
-        ctx.emit(Event::LibraryAdopted { iteration: round + 1, candidate: 0, version: round + 1, mu: 0.0, library: library.clone() })?;
+        ctx.emit(Event::LibraryAdopted {
+            iteration: round + 1,
+            candidate: 0,
+            version: round + 1,
+            mu: 0.0,
+            library: library.clone(),
+            by_person: None,
+            unscored: false,
+        })?;
     }
     Ok(library)
 }
@@ -263,7 +271,15 @@ pub async fn voyager_skills(ctx: &Context) -> Result<Library, EngineError> {
                     let (merged, _) = merge(&library, &m.functions);
                     library = describe(ctx, merged).await?;
                     version += 1;
-                    ctx.emit(Event::LibraryAdopted { iteration: 0, candidate: 0, version, mu: 1.0, library: library.clone() })?;
+                    ctx.emit(Event::LibraryAdopted {
+                        iteration: 0,
+                        candidate: 0,
+                        version,
+                        mu: 1.0,
+                        library: library.clone(),
+                        by_person: None,
+                        unscored: false,
+                    })?;
                 }
                 break;
             }

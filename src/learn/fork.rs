@@ -24,7 +24,7 @@ pub struct ForkStart {
     pub version: u32,
     /// The candidate of iteration `iteration - 1` that library was.
     pub candidate: u32,
-    /// How many candidates the parent's iteration `iteration - 1` had.
+    /// The first candidate number the parent's iteration `iteration - 1` did not use.
     pub candidates: u32,
     /// That candidate's training episodes, in training-problem order.
     pub episodes: Vec<EpisodeRecord>,
@@ -97,7 +97,12 @@ pub fn start(records: &[EventRecord], iteration: u32, train: &[String], code: Op
     let candidates = records
         .iter()
         .filter_map(|r| match &r.event {
-            Event::CandidateAdded { iteration, candidate, .. } if *iteration == previous => Some(candidate + 1),
+            // Rejected and discarded proposals keep their numbers too: the fork's library
+            // takes the first number none of them had.
+            Event::CandidateAdded { iteration, candidate, .. } | Event::ProposalDiscarded { iteration, candidate, .. } if *iteration == previous => {
+                Some(candidate + 1)
+            }
+            Event::ReviewRequested { request, .. } if request.iteration == previous => Some(request.candidate + 1),
             _ => None,
         })
         .max()
@@ -192,8 +197,8 @@ mod tests {
     fn parent() -> Vec<EventRecord> {
         let mut events = vec![
             Event::PhaseStarted { iteration: 0, phase: Phase::Create },
-            Event::CandidateAdded { iteration: 0, candidate: 0, kind: ProposalKind::Creation, library: library("a") },
-            Event::CandidateAdded { iteration: 0, candidate: 1, kind: ProposalKind::Creation, library: library("b") },
+            Event::CandidateAdded { iteration: 0, candidate: 0, kind: ProposalKind::Creation, library: library("a"), by_person: None },
+            Event::CandidateAdded { iteration: 0, candidate: 1, kind: ProposalKind::Creation, library: library("b"), by_person: None },
             Event::PhaseStarted { iteration: 0, phase: Phase::Solve },
         ];
         for (id, c, problem) in [(10, 0, "p01"), (11, 1, "p02"), (12, 1, "p01")] {
@@ -234,10 +239,10 @@ mod tests {
         events.extend([
             Event::CandidateScored { iteration: 0, candidate: 0, p_succ: 0.0, p_stepacc: 0.0, mu: 0.0 },
             Event::CandidateScored { iteration: 0, candidate: 1, p_succ: 0.0, p_stepacc: 0.5, mu: 0.5 },
-            Event::LibraryAdopted { iteration: 0, candidate: 1, version: 1, mu: 0.5, library: library("b") },
+            Event::LibraryAdopted { iteration: 0, candidate: 1, version: 1, mu: 0.5, library: library("b"), by_person: None, unscored: false },
             Event::ErrorCaseSelected { iteration: 0, episode: 12, step: 1, substep: Some(0), function: "b".into(), info: "no".into() },
             Event::PhaseStarted { iteration: 1, phase: Phase::Learn },
-            Event::CandidateAdded { iteration: 1, candidate: 0, kind: ProposalKind::Incumbent, library: library("b") },
+            Event::CandidateAdded { iteration: 1, candidate: 0, kind: ProposalKind::Incumbent, library: library("b"), by_person: None },
             Event::PhaseStarted { iteration: 1, phase: Phase::Solve },
             Event::CandidateScored { iteration: 1, candidate: 0, p_succ: 0.0, p_stepacc: 0.5, mu: 0.5 },
             Event::Notice { message: "learning stopped".into() },

@@ -5,10 +5,14 @@
 //! too, so two answers at once cannot both count, and is recorded as an event with who gave it.
 //! An edit is checked like learner code before it counts; a refused edit goes back to the
 //! reviewer with the reason. An edit that passes the check is adopted as it is.
+//!
+//! A proposal that failed its code check (`ReviewRequest::failed_check`) has nothing to accept:
+//! a person may edit it into shape or reject it (no rule decides it), and a timeout that would
+//! accept it discards it instead.
 
 use std::time::Duration;
 
-use crate::run::events::{Event, Library, ProposalKind, ReviewDecision, ReviewRequest};
+use crate::run::events::{Event, Library, PersonEdit, ProposalKind, ReviewDecision, ReviewRequest};
 use crate::run::review_files::{file_decision, read_ballot, reviews_dir, Ballot, Filing};
 
 use super::context::{stable_id, Context, EngineError};
@@ -21,20 +25,42 @@ const MAX_EDIT_ROUNDS: u32 = 8;
 /// How often the run directory is looked at for a decision from elsewhere.
 const BALLOT_POLL: Duration = Duration::from_millis(200);
 
-/// Asks about `request`. Returns the library to use, or `None` when the proposal is rejected.
-pub async fn review(ctx: &Context, scope: &str, mut request: ReviewRequest) -> Result<Option<Library>, EngineError> {
+/// What a review decided about a proposal it did not reject.
+#[derive(Debug, Clone)]
+pub struct Decided {
+    /// The library to use: the proposal's, or the person's edit of it.
+    pub library: Library,
+    /// Whether a person's edit replaced the proposal (a rescue when it had failed its check).
+    pub by_person: Option<PersonEdit>,
+    /// The person chose to adopt their edit without scoring it.
+    pub unscored: bool,
+}
+
+/// Asks about `request`. Returns what to use, or `None` when the proposal is rejected.
+pub async fn review(ctx: &Context, scope: &str, mut request: ReviewRequest) -> Result<Option<Decided>, EngineError> {
+    let failed = request.failed_check.is_some();
     for round in 0..MAX_EDIT_ROUNDS {
         let review = stable_id(&format!("review/{scope}/{round}"));
         ctx.emit(Event::ReviewRequested { review, request: request.clone() })?;
         let (decision, reviewer) = decide(ctx, review, &request).await?;
-        ctx.emit(Event::ReviewDecided { review, decision: decision.clone(), reviewer })?;
+        ctx.emit(Event::ReviewDecided { review, decision: decision.clone(), reviewer: reviewer.clone() })?;
         match decision {
-            ReviewDecision::Accept => return Ok(Some(request.proposed)),
+            ReviewDecision::Accept if failed => {
+                if reviewer == "timeout" {
+                    return Ok(None);
+                }
+                request.edit_error =
+                    Some("this proposal failed its code check, so there is nothing to accept as it is: edit it into shape, or reject it".into());
+            }
+            ReviewDecision::Accept => return Ok(Some(Decided { library: request.proposed, by_person: None, unscored: false })),
             ReviewDecision::Reject => return Ok(None),
             // The reviewer wrote the edit, so once it passes the check it is their decision:
             // asking them to accept their own text again would only repeat the question.
-            ReviewDecision::Edit { text } => match apply_edit(ctx, &request, &text).await {
-                Ok(library) => return Ok(Some(library)),
+            ReviewDecision::Edit { text, unscored } => match apply_edit(ctx, &request, &text).await {
+                Ok(library) => {
+                    let by_person = if failed { PersonEdit::Rescued } else { PersonEdit::Edited };
+                    return Ok(Some(Decided { library, by_person: Some(by_person), unscored }));
+                }
                 Err(error) => request.edit_error = Some(error),
             },
         }

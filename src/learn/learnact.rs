@@ -8,7 +8,8 @@ use serde::Serialize;
 use crate::agent::{render, PromptBudget, Template};
 use crate::llm::Message;
 use crate::python::source::FunctionInfo;
-use crate::run::events::{Event, Library, ModelRole, Phase, ProposalKind, ReviewRequest, Stage};
+use crate::run::events::{Event, FailedCheck, Library, ModelRole, PersonEdit, Phase, ProposalKind, ReviewRequest, Stage};
+use crate::run::names::candidate_name;
 
 use super::context::{setup, Context, EngineError};
 use super::episode::{run_episode, EpisodeRecord, EpisodeSpec};
@@ -43,6 +44,13 @@ struct LearnContext<'a> {
     substeps: &'a str,
 }
 
+/// Code that still failed its check after the automatic tries: the sentence a discard gives,
+/// and what a reviewer needs to put it into shape.
+struct CheckFailure {
+    reason: String,
+    check: FailedCheck,
+}
+
 /// Asks for code until it passes the checks (or the tries run out), feeding each failure back.
 async fn code_until_valid(
     ctx: &Context,
@@ -52,29 +60,107 @@ async fn code_until_valid(
     scope: &str,
     sample: u32,
     extract: impl Fn(&str) -> Result<String, String>,
-) -> Result<Result<Vec<FunctionInfo>, String>, EngineError> {
-    let mut last_error = String::new();
+) -> Result<Result<Vec<FunctionInfo>, CheckFailure>, EngineError> {
+    let mut last = FailedCheck { error: String::new(), reply: String::new(), code: String::new() };
     for attempt in 0..ctx.settings.code_tries.max(1) {
         let reply =
             ctx.ask(ModelRole::Learner, purpose, &format!("{scope}/try/{attempt}"), messages.clone(), Some(ctx.settings.sample_temperature), sample).await?;
         // A reply without code is fed back like any other failure: small models often answer
         // in prose first and write the code when told.
-        let error = match extract(&reply) {
+        let (error, code) = match extract(&reply) {
             Ok(code) => match validate(ctx, base, &code).await {
                 Ok(functions) => return Ok(Ok(functions)),
-                Err(e) => e,
+                Err(e) => (e, code),
             },
-            Err(e) => e,
+            Err(e) => (e, code_blocks(&reply).join("\n")),
         };
-        last_error = error.clone();
+        last = FailedCheck { error: error.clone(), reply: reply.clone(), code };
         messages.push(Message::assistant(reply));
         messages.push(Message::user(render(Template::FixCode, &FixContext { error: &error }).map_err(setup)?));
     }
-    Ok(Err(format!("the code still failed after {} tries: {last_error}", ctx.settings.code_tries.max(1))))
+    let reason = format!("the code still failed after {} tries: {}", ctx.settings.code_tries.max(1), last.error);
+    Ok(Err(CheckFailure { reason, check: last }))
 }
 
-/// ActionCreation for sample `k`.
-async fn create_candidate(ctx: &Context, k: u32) -> Result<Option<Library>, EngineError> {
+/// A proposal on its way to the pool: its review request, which carries its number, kind,
+/// target and library, and for one that failed its code check the reason a discard gives.
+struct Proposal {
+    request: ReviewRequest,
+    failed: Option<String>,
+}
+
+impl Proposal {
+    fn new(iteration: u32, candidate: u32, kind: ProposalKind, current: &Library, proposed: Library) -> Proposal {
+        let request = ReviewRequest {
+            iteration,
+            candidate,
+            kind,
+            target: None,
+            reason: None,
+            failed_case: None,
+            test_case: None,
+            current: current.clone(),
+            proposed,
+            edit_error: None,
+            mu: None,
+            current_mu: None,
+            failed_check: None,
+        };
+        Proposal { request, failed: None }
+    }
+
+    /// The proposal's code failed its check: `proposed` stays the action space as it is.
+    fn failed(mut self, failure: CheckFailure) -> Proposal {
+        self.request.proposed = self.request.current.clone();
+        self.request.failed_check = Some(failure.check);
+        self.failed = Some(failure.reason);
+        self
+    }
+}
+
+/// A library in an iteration's pool with the identity it keeps from its review to its
+/// adoption.
+#[derive(Debug, Clone)]
+struct Entry {
+    number: u32,
+    kind: ProposalKind,
+    library: Library,
+    /// The function an Update or Plan is aimed at (an edit of a Plan's note needs it).
+    target: Option<String>,
+    by_person: Option<PersonEdit>,
+}
+
+/// Whether a proposal enters the pool, as the review mode has it: `each` asks about every
+/// proposal; a proposal that failed its code check goes to the person in `each` and `best`
+/// mode (to be edited into shape or rejected) and is discarded in `auto` mode.
+async fn admit(ctx: &Context, scope: &str, proposal: Proposal) -> Result<Option<Entry>, EngineError> {
+    let r = &proposal.request;
+    let entry = Entry { number: r.candidate, kind: r.kind, library: r.proposed.clone(), target: r.target.clone(), by_person: None };
+    let ask = match (&proposal.failed, ctx.settings.review) {
+        (Some(reason), ReviewMode::Auto) => {
+            let reply = r.failed_check.as_ref().map(|c| c.reply.clone()).unwrap_or_default();
+            ctx.emit(Event::ProposalDiscarded { iteration: r.iteration, candidate: r.candidate, reason: reason.clone(), reply })?;
+            return Ok(None);
+        }
+        (Some(_), _) | (None, ReviewMode::Each) => true,
+        (None, _) => false,
+    };
+    if !ask {
+        return Ok(Some(entry));
+    }
+    // An edit chosen to go unscored is scored with the pool anyway: nothing is adopted here.
+    Ok(review(ctx, scope, proposal.request).await?.map(|d| Entry { library: d.library, by_person: d.by_person, ..entry }))
+}
+
+/// Adds an entry to the pool, as an event and in the pool.
+fn add(ctx: &Context, iteration: u32, pool: &mut Vec<Entry>, entry: Entry) -> Result<(), EngineError> {
+    ctx.emit(Event::CandidateAdded { iteration, candidate: entry.number, kind: entry.kind, library: entry.library.clone(), by_person: entry.by_person })?;
+    pool.push(entry);
+    Ok(())
+}
+
+/// ActionCreation for sample `k`, proposed as candidate `k` of iteration 0.
+async fn create_candidate(ctx: &Context, k: u32) -> Result<Proposal, EngineError> {
     let prompt = render(
         Template::CreateActions,
         &CreateContext {
@@ -94,13 +180,12 @@ async fn create_candidate(ctx: &Context, k: u32) -> Result<Option<Library>, Engi
             Ok(code)
         }
     };
-    match code_until_valid(ctx, &Library::default(), messages, &format!("create actions #{k}"), &format!("create/{k}"), k, extract).await? {
-        Ok(functions) => Ok(Some(describe(ctx, merge(&Library::default(), &functions).0).await?)),
-        Err(reason) => {
-            ctx.emit(Event::ProposalDiscarded { iteration: 0, candidate: k, reason, reply: String::new() })?;
-            Ok(None)
-        }
-    }
+    let empty = Library::default();
+    let checked = code_until_valid(ctx, &empty, messages, &format!("create actions #{k}"), &format!("create/{k}"), k, extract).await?;
+    Ok(match checked {
+        Ok(functions) => Proposal::new(0, k, ProposalKind::Creation, &empty, describe(ctx, merge(&empty, &functions).0).await?),
+        Err(failure) => Proposal::new(0, k, ProposalKind::Creation, &empty, empty.clone()).failed(failure),
+    })
 }
 
 /// The episode up to step `upto`, with the first `omit` steps left out (and said to be).
@@ -147,7 +232,8 @@ fn substeps_text(episode: &EpisodeRecord, case: &ErrorCase) -> String {
     }
 }
 
-/// One ActionLearn proposal (sample `k`) for the error case.
+/// One ActionLearn proposal (sample `k`, candidate `k + 1` after the incumbent) for the error
+/// case; `None` when the answer could not be read.
 async fn propose(
     ctx: &Context,
     iteration: u32,
@@ -155,7 +241,8 @@ async fn propose(
     incumbent: &Library,
     episode: &EpisodeRecord,
     case: &ErrorCase,
-) -> Result<Option<(ReviewRequest, Library)>, EngineError> {
+) -> Result<Option<Proposal>, EngineError> {
+    let number = k + 1;
     let module = incumbent.module_source();
     let trajectory = trajectory_text(episode, case.step, 0);
     let substeps = substeps_text(episode, case);
@@ -209,7 +296,7 @@ async fn propose(
             Err(reason) => {
                 ctx.emit(Event::ProposalDiscarded {
                     iteration,
-                    candidate: k,
+                    candidate: number,
                     reason: format!("unreadable answer after {tries} tries: {reason}"),
                     reply: first,
                 })?;
@@ -222,20 +309,12 @@ async fn propose(
     } else {
         format!("{trajectory}\n\nAtomic steps of {}:\n{substeps}", case.function)
     };
-    let mut request = ReviewRequest {
-        iteration,
-        candidate: k,
-        kind: ProposalKind::Plan,
-        target: improvement.target.clone(),
-        reason: Some(improvement.reason.clone()),
-        failed_case: Some(failed_case),
-        test_case: improvement.test_case.clone(),
-        current: incumbent.clone(),
-        proposed: incumbent.clone(),
-        edit_error: None,
-        mu: None,
-        current_mu: None,
-    };
+    let mut proposal = Proposal::new(iteration, number, ProposalKind::Plan, incumbent, incumbent.clone());
+    let request = &mut proposal.request;
+    request.target = improvement.target.clone();
+    request.reason = Some(improvement.reason.clone());
+    request.failed_case = Some(failed_case);
+    request.test_case = improvement.test_case.clone();
     match improvement.kind {
         ImproveKind::Plan => {
             let named = improvement.target.as_deref().filter(|t| incumbent.get(t).is_some());
@@ -244,15 +323,16 @@ async fn propose(
             let Some(a) = library.actions.iter_mut().find(|a| a.name == target) else {
                 // A failed basic step has no function to attach a note to unless the reply names one.
                 let reason = format!("the Plan's note names no function of the library ({})", improvement.target.as_deref().unwrap_or("none"));
-                ctx.emit(Event::ProposalDiscarded { iteration, candidate: k, reason, reply: first })?;
+                ctx.emit(Event::ProposalDiscarded { iteration, candidate: number, reason, reply: first })?;
                 return Ok(None);
             };
             a.notes.push(improvement.content.clone());
             request.target = Some(target.to_string());
-            request.proposed = library.clone();
-            Ok(Some((request, library)))
+            request.proposed = library;
+            Ok(Some(proposal))
         }
         ImproveKind::Update => {
+            request.kind = ProposalKind::Update;
             // The first answer is checked as is; failures are fed back for more tries.
             let code = format!("{}\n{}", improvement.content, improvement.test_case.clone().unwrap_or_default());
             let checked = match validate(ctx, incumbent, &code).await {
@@ -265,47 +345,44 @@ async fn propose(
                         let i = parse_improvement(reply)?;
                         Ok(format!("{}\n{}", i.content, i.test_case.unwrap_or_default()))
                     };
-                    let mut ctx_tries = code_until_valid(ctx, incumbent, retry, &format!("learn #{k} fix"), &format!("{scope}/fix"), k, extract).await?;
-                    if let Err(e) = &mut ctx_tries {
-                        *e = format!("{e} (first error: {error})");
+                    let mut tried = code_until_valid(ctx, incumbent, retry, &format!("learn #{k} fix"), &format!("{scope}/fix"), k, extract).await?;
+                    if let Err(failure) = &mut tried {
+                        failure.reason = format!("{} (first error: {error})", failure.reason);
+                        if failure.check.code.trim().is_empty() {
+                            // No later reply had readable code: the first answer's is what to fix.
+                            failure.check.code = code;
+                        }
                     }
-                    ctx_tries
+                    tried
                 }
             };
             match checked {
                 Ok(functions) => {
                     let (merged, _) = merge(incumbent, &functions);
-                    let library = describe(ctx, merged).await?;
-                    request.kind = ProposalKind::Update;
-                    request.proposed = library.clone();
-                    Ok(Some((request, library)))
+                    request.proposed = describe(ctx, merged).await?;
+                    Ok(Some(proposal))
                 }
-                Err(reason) => {
-                    ctx.emit(Event::ProposalDiscarded { iteration, candidate: k, reason, reply: String::new() })?;
-                    Ok(None)
-                }
+                Err(failure) => Ok(Some(proposal.failed(failure))),
             }
         }
     }
 }
 
-/// Runs every candidate on every training problem and scores it.
-/// Candidates are numbered from `first` (0 but for a fork's own library, which joins the
-/// parent's candidates of its iteration).
-async fn evaluate(ctx: &Context, iteration: u32, pool: &[Library], first: u32) -> Result<Vec<(Vec<EpisodeRecord>, Score)>, EngineError> {
+/// Runs every candidate on every training problem and scores it, under its own number.
+async fn evaluate(ctx: &Context, iteration: u32, pool: &[Entry]) -> Result<Vec<(Vec<EpisodeRecord>, Score)>, EngineError> {
     ctx.emit(Event::PhaseStarted { iteration, phase: Phase::Solve })?;
-    let jobs = pool.iter().enumerate().map(|(c, library)| async move {
-        let c = first as usize + c;
+    let jobs = pool.iter().map(|entry| async move {
+        let c = entry.number;
         let episodes = join_all(ctx.settings.train.iter().map(|problem| {
             let spec = EpisodeSpec {
                 iteration,
-                candidate: Some(c as u32),
+                candidate: Some(c),
                 stage: Stage::Train,
                 problem: problem.clone(),
                 max_steps: ctx.settings.learn_max_steps,
                 react: false,
-                library: library.clone(),
-                tag: String::new(),
+                library: entry.library.clone(),
+                tag: scoring_tag(entry),
                 loaded: None,
             };
             async move { run_episode(ctx, &spec).await }
@@ -314,47 +391,31 @@ async fn evaluate(ctx: &Context, iteration: u32, pool: &[Library], first: u32) -
         .into_iter()
         .collect::<Result<Vec<_>, _>>()?;
         let s = score(&episodes, ctx.settings.scoring);
-        ctx.emit(Event::CandidateScored { iteration, candidate: c as u32, p_succ: s.p_succ, p_stepacc: s.p_stepacc, mu: s.mu })?;
+        ctx.emit(Event::CandidateScored { iteration, candidate: c, p_succ: s.p_succ, p_stepacc: s.p_stepacc, mu: s.mu })?;
         Ok::<_, EngineError>((episodes, s))
     });
     join_all(jobs).await.into_iter().collect()
 }
 
-/// ActionCreation: the first pool of candidates, with their kinds.
-async fn create_pool(ctx: &Context) -> Result<(Vec<Library>, Vec<ProposalKind>), EngineError> {
+/// Keeps the episodes of a candidate scored again after a person's edit apart from the ones
+/// of the proposal as it was (the same candidate number runs the same problems twice).
+fn scoring_tag(entry: &Entry) -> String {
+    match entry.by_person {
+        Some(PersonEdit::Edited) if entry.kind != ProposalKind::Incumbent => "edited".into(),
+        _ => String::new(),
+    }
+}
+
+/// ActionCreation: the first pool of candidates, each under its sample's number.
+async fn create_pool(ctx: &Context) -> Result<Vec<Entry>, EngineError> {
     let k = ctx.settings.samples.max(1);
-    let ask_each = ctx.settings.review == ReviewMode::Each;
     ctx.emit(Event::PhaseStarted { iteration: 0, phase: Phase::Create })?;
     let created = join_all((0..k).map(|i| create_candidate(ctx, i))).await;
-    let mut pool: Vec<Library> = Vec::new();
-    let mut kinds: Vec<ProposalKind> = Vec::new();
-    for (i, c) in created.into_iter().enumerate() {
-        let Some(library) = c? else { continue };
-        let library = if ask_each {
-            let request = ReviewRequest {
-                iteration: 0,
-                candidate: i as u32,
-                kind: ProposalKind::Creation,
-                target: None,
-                reason: None,
-                failed_case: None,
-                test_case: None,
-                current: Library::default(),
-                proposed: library,
-                edit_error: None,
-                mu: None,
-                current_mu: None,
-            };
-            match review(ctx, &format!("create/{i}"), request).await? {
-                Some(l) => l,
-                None => continue,
-            }
-        } else {
-            library
-        };
-        ctx.emit(Event::CandidateAdded { iteration: 0, candidate: pool.len() as u32, kind: ProposalKind::Creation, library: library.clone() })?;
-        pool.push(library);
-        kinds.push(ProposalKind::Creation);
+    let mut pool: Vec<Entry> = Vec::new();
+    for (i, proposal) in created.into_iter().enumerate() {
+        if let Some(entry) = admit(ctx, &format!("create/{i}"), proposal?).await? {
+            add(ctx, 0, &mut pool, entry)?;
+        }
     }
     if pool.is_empty() {
         // One bad sample must not cost a whole run: go on as Act would, with the basic actions
@@ -362,11 +423,11 @@ async fn create_pool(ctx: &Context) -> Result<(Vec<Library>, Vec<ProposalKind>),
         ctx.emit(Event::Notice {
             message: format!("no candidate action library survived creation (all {k} samples were discarded or rejected); learning goes on with the basic actions only, and ActionLearn may add functions")
         })?;
-        ctx.emit(Event::CandidateAdded { iteration: 0, candidate: 0, kind: ProposalKind::Creation, library: Library::default() })?;
-        pool.push(Library::default());
-        kinds.push(ProposalKind::Creation);
+        // Numbered after the samples, so it is not taken for one of them.
+        let entry = Entry { number: k, kind: ProposalKind::Creation, library: Library::default(), target: None, by_person: None };
+        add(ctx, 0, &mut pool, entry)?;
     }
-    Ok((pool, kinds))
+    Ok(pool)
 }
 
 /// The learning stage of LearnAct. Returns the learned library.
@@ -376,16 +437,11 @@ async fn create_pool(ctx: &Context) -> Result<(Vec<Library>, Vec<ProposalKind>),
 /// that library alone is scored, as one more candidate of iteration N-1, and adopted.
 pub async fn learn(ctx: &Context) -> Result<Library, EngineError> {
     let k = ctx.settings.samples.max(1);
-    let ask_each = ctx.settings.review == ReviewMode::Each;
     let mut incumbent: Option<Library> = None;
     let mut version = 0;
-    let mut first_number = 0;
     let mut carried: Option<(Vec<EpisodeRecord>, Library)> = None;
-    let (mut pool, mut kinds, first_iteration) = match &ctx.fork {
-        None => {
-            let (pool, kinds) = create_pool(ctx).await?;
-            (pool, kinds, 0)
-        }
+    let (mut pool, first_iteration) = match &ctx.fork {
+        None => (create_pool(ctx).await?, 0),
         Some(fork) => {
             incumbent = Some(fork.library.clone());
             version = fork.version;
@@ -393,27 +449,35 @@ pub async fn learn(ctx: &Context) -> Result<Library, EngineError> {
             match &fork.code {
                 None => {
                     carried = Some((fork.episodes.clone(), fork.library.clone()));
-                    (vec![], vec![], previous)
+                    (vec![], previous)
                 }
                 Some(code) => {
                     let library = super::fork::edited_library(ctx, fork, code).await?;
-                    first_number = fork.candidates;
-                    ctx.emit(Event::CandidateAdded { iteration: previous, candidate: first_number, kind: ProposalKind::Forked, library: library.clone() })?;
-                    (vec![library], vec![ProposalKind::Forked], previous)
+                    let mut pool = Vec::new();
+                    let entry = Entry { number: fork.candidates, kind: ProposalKind::Forked, library, target: None, by_person: None };
+                    add(ctx, previous, &mut pool, entry)?;
+                    (pool, previous)
                 }
             }
         }
     };
     for iteration in first_iteration..=ctx.settings.iterations {
-        let (episodes, library) = match carried.take() {
-            Some(state) => state,
-            None => choose(ctx, iteration, &pool, &kinds, first_number, incumbent.as_ref(), &mut version).await?,
+        let (episodes, library, unscored) = match carried.take() {
+            Some((episodes, library)) => (episodes, library, false),
+            None => choose(ctx, iteration, &pool, incumbent.as_ref(), &mut version).await?,
         };
-        first_number = 0;
         let failed = episodes.iter().filter(|e| !e.success).count();
         let episodes = &episodes;
         incumbent = Some(library.clone());
         if iteration == ctx.settings.iterations {
+            break;
+        }
+        if unscored {
+            ctx.emit(Event::Notice {
+                message: format!(
+                    "learning stopped after iteration {iteration}: the library adopted was a person's edit adopted without scoring, so no training episode shows where it fails"
+                ),
+            })?;
             break;
         }
         let case = select_error_case(episodes, ctx.settings.scoring)
@@ -439,89 +503,103 @@ pub async fn learn(ctx: &Context) -> Result<Library, EngineError> {
             function: case.function.clone(),
             info: case.info.clone(),
         })?;
-        ctx.emit(Event::PhaseStarted { iteration: iteration + 1, phase: Phase::Learn })?;
-        let proposals = join_all((0..k).map(|i| propose(ctx, iteration + 1, i, &library, episode, &case))).await;
-        pool = vec![library.clone()];
-        kinds = vec![ProposalKind::Incumbent];
-        ctx.emit(Event::CandidateAdded { iteration: iteration + 1, candidate: 0, kind: ProposalKind::Incumbent, library: library.clone() })?;
+        let next = iteration + 1;
+        ctx.emit(Event::PhaseStarted { iteration: next, phase: Phase::Learn })?;
+        let proposals = join_all((0..k).map(|i| propose(ctx, next, i, &library, episode, &case))).await;
+        pool = Vec::new();
+        add(ctx, next, &mut pool, Entry { number: 0, kind: ProposalKind::Incumbent, library: library.clone(), target: None, by_person: None })?;
         for (i, p) in proposals.into_iter().enumerate() {
-            let Some((request, proposed)) = p? else { continue };
-            let kind = request.kind;
-            let proposed = if ask_each {
-                match review(ctx, &format!("learn/{}/{i}", iteration + 1), request).await? {
-                    Some(l) => l,
-                    None => continue,
-                }
-            } else {
-                proposed
-            };
-            ctx.emit(Event::CandidateAdded { iteration: iteration + 1, candidate: pool.len() as u32, kind, library: proposed.clone() })?;
-            pool.push(proposed);
-            kinds.push(kind);
+            let Some(proposal) = p? else { continue };
+            if let Some(entry) = admit(ctx, &format!("learn/{next}/{i}"), proposal).await? {
+                add(ctx, next, &mut pool, entry)?;
+            }
         }
     }
     Ok(incumbent.unwrap_or_default())
 }
 
+/// What a round adopted: the adopted library's training episodes, the library, and whether it
+/// was adopted without scoring (a person's choice).
+type Chosen = (Vec<EpisodeRecord>, Library, bool);
+
 /// Scores the pool and adopts the best candidate (asking the reviewer about it in `best` mode).
-/// Returns the adopted library's training episodes and the library.
-async fn choose(
-    ctx: &Context,
-    iteration: u32,
-    pool: &[Library],
-    kinds: &[ProposalKind],
-    first_number: u32,
-    incumbent: Option<&Library>,
-    version: &mut u32,
-) -> Result<(Vec<EpisodeRecord>, Library), EngineError> {
-    let results = evaluate(ctx, iteration, pool, first_number).await?;
+/// A winner a person edits is scored as edited, under its own number, and adopted with its own
+/// score (or, as they choose, adopted unscored).
+async fn choose(ctx: &Context, iteration: u32, pool: &[Entry], incumbent: Option<&Library>, version: &mut u32) -> Result<Chosen, EngineError> {
+    let results = evaluate(ctx, iteration, pool).await?;
     let scores: Vec<Score> = results.iter().map(|(_, s)| *s).collect();
     let mut order: Vec<usize> = (0..pool.len()).collect();
     // Best first, ties in pool order (the incumbent is first from the second round on).
     order.sort_by(|&a, &b| scores[b].mu.partial_cmp(&scores[a].mu).unwrap_or(std::cmp::Ordering::Equal).then(a.cmp(&b)));
     debug_assert_eq!(Some(order[0]), best(&scores));
-    let mut chosen = None;
+    let mut rejected: Vec<u32> = Vec::new();
     for &c in &order {
+        let entry = &pool[c];
+        let (episodes, s) = &results[c];
         // The first of a pool that has an incumbent is taken without asking: the incumbent, or
         // the library a person gave a fork (alone in its pool).
         let is_incumbent = incumbent.is_some() && c == 0;
         if ctx.settings.review != ReviewMode::Best || is_incumbent {
-            chosen = Some((c, pool[c].clone()));
-            break;
+            adopt(ctx, iteration, entry, Some(*s), incumbent, version)?;
+            return Ok((episodes.clone(), entry.library.clone(), false));
         }
-        let request = ReviewRequest {
-            iteration,
-            candidate: first_number + c as u32,
-            kind: kinds[c],
-            target: None,
-            reason: Some(format!("the best candidate of round {iteration} (μ = {:.3})", scores[c].mu)),
-            failed_case: None,
-            test_case: None,
-            current: incumbent.cloned().unwrap_or_default(),
-            proposed: pool[c].clone(),
-            edit_error: None,
-            mu: Some(scores[c].mu),
-            // The incumbent is the pool's first library from the second round on.
-            current_mu: incumbent.is_some().then(|| scores[0].mu),
+        let reason = match rejected.last() {
+            None => format!("the best candidate of iteration {iteration} (μ = {:.3})", s.mu),
+            Some(_) => {
+                let names: Vec<String> = rejected.iter().map(|&n| candidate_name(n)).collect();
+                format!("the next best candidate of iteration {iteration} (μ = {:.3}), after {} was rejected", s.mu, names.join(", "))
+            }
         };
-        if let Some(l) = review(ctx, &format!("best/{iteration}/{c}"), request).await? {
-            chosen = Some((c, l));
-            break;
+        let mut request = Proposal::new(iteration, entry.number, entry.kind, incumbent.unwrap_or(&Library::default()), entry.library.clone()).request;
+        request.target = entry.target.clone();
+        request.reason = Some(reason);
+        request.mu = Some(s.mu);
+        // The incumbent is the pool's first library from the second round on.
+        request.current_mu = incumbent.is_some().then(|| scores[0].mu);
+        let Some(decided) = review(ctx, &format!("best/{iteration}/{}", entry.number), request).await? else {
+            rejected.push(entry.number);
+            continue;
+        };
+        if decided.by_person.is_none() {
+            adopt(ctx, iteration, entry, Some(*s), incumbent, version)?;
+            return Ok((episodes.clone(), entry.library.clone(), false));
         }
-    }
-    let Some((c, library)) = chosen else {
-        return Err(EngineError::NoCandidates("every candidate was rejected".into()));
-    };
-    let (episodes, s) = &results[c];
-    let changed = incumbent != Some(&library);
-    if changed || *version == 0 {
-        *version += 1;
-        if let Some(dir) = &ctx.run_dir {
-            dir.write_library(*version, &library)?;
+        // A person's edit: what is adopted carries its own numbers, never the proposal's.
+        let edited = Entry { library: decided.library, by_person: decided.by_person, ..entry.clone() };
+        if decided.unscored {
+            adopt(ctx, iteration, &edited, None, incumbent, version)?;
+            return Ok((Vec::new(), edited.library, true));
         }
-        ctx.emit(Event::LibraryAdopted { iteration, candidate: first_number + c as u32, version: *version, mu: s.mu, library: library.clone() })?;
+        let mut again = Vec::new();
+        add(ctx, iteration, &mut again, edited)?;
+        let mut rescored = evaluate(ctx, iteration, &again).await?;
+        let (episodes, s) = rescored.pop().ok_or_else(|| EngineError::NoCandidates("the edited candidate was not scored".into()))?;
+        adopt(ctx, iteration, &again[0], Some(s), incumbent, version)?;
+        return Ok((episodes, again.remove(0).library, false));
     }
-    Ok((episodes.clone(), library))
+    Err(EngineError::NoCandidates("every candidate was rejected".into()))
+}
+
+/// Makes `entry` the action space: a new version when it changes it (or is the first), with
+/// its own score (`None`: adopted unscored).
+fn adopt(ctx: &Context, iteration: u32, entry: &Entry, score: Option<Score>, incumbent: Option<&Library>, version: &mut u32) -> Result<(), EngineError> {
+    if incumbent == Some(&entry.library) && *version != 0 {
+        return Ok(());
+    }
+    *version += 1;
+    if let Some(dir) = &ctx.run_dir {
+        dir.write_library(*version, &entry.library)?;
+    }
+    ctx.emit(Event::LibraryAdopted {
+        iteration,
+        candidate: entry.number,
+        version: *version,
+        mu: score.map(|s| s.mu).unwrap_or(0.0),
+        library: entry.library.clone(),
+        by_person: entry.by_person,
+        unscored: score.is_none(),
+    })?;
+    Ok(())
 }
 
 #[cfg(test)]

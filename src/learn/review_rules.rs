@@ -74,10 +74,10 @@ impl ReviewRule {
     }
 }
 
-/// The first rule that decides `request`. A proposal coming back after a refused edit is the
-/// person's business, so no rule takes it from them.
+/// The first rule that decides `request`. A proposal coming back after a refused edit, or one
+/// that failed its code check, is the person's business, so no rule takes it from them.
 pub fn first_match<'r>(rules: &'r [ReviewRule], request: &ReviewRequest) -> Option<&'r ReviewRule> {
-    if request.edit_error.is_some() {
+    if request.edit_error.is_some() || request.failed_check.is_some() {
         return None;
     }
     rules.iter().find(|r| r.matches(request))
@@ -180,6 +180,7 @@ mod tests {
             current: lib(current),
             proposed: lib(proposed),
             edit_error: None,
+            failed_check: None,
             mu,
             current_mu,
         }
@@ -233,6 +234,17 @@ mod tests {
         let mut r = request(ProposalKind::Update, &["a"], &["a", "b"], Some(1.5), Some(1.2));
         assert!(first_match(&rules, &r).is_some());
         r.edit_error = Some("NameError".into());
+        assert!(first_match(&rules, &r).is_none());
+    }
+
+    #[test]
+    fn no_rule_decides_a_proposal_that_failed_its_check() {
+        let rules =
+            [ReviewRule { name: "all".into(), decide: RuleDecision::Accept, kinds: vec![], min_mu_gain: None, max_mu_gain: None, removes_functions: None }];
+        let mut r = request(ProposalKind::Update, &["a"], &["a"], None, None);
+        assert!(first_match(&rules, &r).is_some());
+        r.failed_check =
+            Some(crate::run::events::FailedCheck { error: "NameError: is_clear".into(), reply: String::new(), code: "def f():\n    is_clear()\n".into() });
         assert!(first_match(&rules, &r).is_none());
     }
 

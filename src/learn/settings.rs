@@ -108,13 +108,22 @@ pub fn is_household(env: &str) -> bool {
     env == "alfworld" || env.starts_with("alfworld-")
 }
 
+/// An `f32` setting as a person wrote it: `0.7`, not the `0.699999988079071` its widening to
+/// the f64 of TOML and JSON would give.
+fn as_written<S: serde::Serializer>(value: &f32, serializer: S) -> Result<S::Ok, S::Error> {
+    let shortest: f64 = value.to_string().parse().unwrap_or(f64::from(*value));
+    serializer.serialize_f64(shortest)
+}
+
 /// One model role as configured (no secrets).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ModelChoice {
     pub model: String,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub base_url: Option<String>,
+    #[serde(serialize_with = "as_written")]
     pub temperature: f32,
+    #[serde(serialize_with = "as_written")]
     pub top_p: f32,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_tokens: Option<u32>,
@@ -172,6 +181,7 @@ pub struct RunSettings {
     /// Tries for learner code that fails to run (the first try included).
     pub code_tries: u32,
     /// Temperature of the learner's K samples.
+    #[serde(serialize_with = "as_written")]
     pub sample_temperature: f32,
     pub scoring: Scoring,
     /// Plan notes go to the function the reply names (else to the function that failed).
@@ -272,5 +282,20 @@ impl RunSettings {
             budget: Budget::default(),
             fork: None,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn temperatures_are_written_as_a_person_wrote_them() {
+        let all: Vec<String> = (1..=5).map(|i| format!("p{i:02}")).collect();
+        let s = RunSettings::new("r".into(), "blockworld", Method::Learnact, Preset::Improved, vec!["p01".into()], &all);
+        let text = toml::to_string_pretty(&s).unwrap();
+        assert!(text.contains("sample_temperature = 0.7\n"), "{text}");
+        let back: RunSettings = toml::from_str(&text).unwrap();
+        assert_eq!(back.sample_temperature, s.sample_temperature, "read back to the same f32");
     }
 }

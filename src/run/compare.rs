@@ -46,6 +46,64 @@ pub struct RunSummary {
     pub library: Library,
     /// Whether the log ends with a failure (the run can be resumed).
     pub failed: bool,
+    /// What people decided in the run's reviews.
+    pub reviews: ReviewTally,
+}
+
+/// What people decided in a run's reviews. An edit that was refused and tried again counts
+/// once, as the decision that settled it.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct ReviewTally {
+    /// Proposals a reviewer was asked about.
+    pub asked: usize,
+    pub accepted: usize,
+    pub rejected: usize,
+    /// Proposals replaced by a person's edit.
+    pub edited: usize,
+    /// Proposals that failed their code check and a person's edit put into shape.
+    pub rescued: usize,
+}
+
+impl ReviewTally {
+    pub fn from_events<'a>(events: impl IntoIterator<Item = &'a Event>) -> ReviewTally {
+        use std::collections::{HashMap, HashSet};
+        let mut requests: HashMap<u64, (u32, u32)> = HashMap::new();
+        let mut settled: HashMap<(u32, u32), super::events::ReviewDecision> = HashMap::new();
+        let mut by_person: HashMap<(u32, u32), super::events::PersonEdit> = HashMap::new();
+        let mut asked: HashSet<(u32, u32)> = HashSet::new();
+        for e in events {
+            match e {
+                Event::ReviewRequested { review, request } => {
+                    requests.insert(*review, (request.iteration, request.candidate));
+                    asked.insert((request.iteration, request.candidate));
+                }
+                Event::ReviewDecided { review, decision, .. } => {
+                    if let Some(key) = requests.get(review) {
+                        settled.insert(*key, decision.clone());
+                    }
+                }
+                Event::CandidateAdded { iteration, candidate, by_person: Some(p), .. }
+                | Event::LibraryAdopted { iteration, candidate, by_person: Some(p), .. } => {
+                    by_person.insert((*iteration, *candidate), *p);
+                }
+                _ => {}
+            }
+        }
+        let count = |f: &dyn Fn(&super::events::ReviewDecision) -> bool| settled.values().filter(|d| f(d)).count();
+        let person = |p| by_person.values().filter(|x| **x == p).count();
+        ReviewTally {
+            asked: asked.len(),
+            accepted: count(&|d| matches!(d, super::events::ReviewDecision::Accept)),
+            rejected: count(&|d| matches!(d, super::events::ReviewDecision::Reject)),
+            edited: person(super::events::PersonEdit::Edited),
+            rescued: person(super::events::PersonEdit::Rescued),
+        }
+    }
+
+    /// `4 asked: 2 accepted, 1 rejected, 1 edited, 0 rescued`.
+    pub fn sentence(&self) -> String {
+        format!("{} asked: {} accepted, {} rejected, {} edited, {} rescued", self.asked, self.accepted, self.rejected, self.edited, self.rescued)
+    }
 }
 
 impl RunSummary {
@@ -91,6 +149,7 @@ impl RunSummary {
             curve: learning_curve(&records),
             library,
             failed,
+            reviews: ReviewTally::from_events(records.iter().map(|r| &r.event)),
         })
     }
 
@@ -427,6 +486,12 @@ impl Comparison {
             out.push('\n');
         }
 
+        out.push_str("\n## Reviews\n\n");
+        out.push_str("Proposals put to a reviewer and what was decided (edited: replaced by a person's edit; rescued: failed its code check and put into shape by a person).\n\n");
+        for r in runs {
+            out.push_str(&format!("- {}: {}\n", r.letter, r.reviews.sentence()));
+        }
+
         out.push_str("\n## Final action libraries\n");
         for (i, r) in runs.iter().enumerate().skip(1) {
             out.push_str(&format!("\n### A → {}\n\n", r.letter));
@@ -520,6 +585,7 @@ mod tests {
                 ..Library::default()
             },
             failed: false,
+            reviews: ReviewTally::default(),
         }
     }
 

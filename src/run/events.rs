@@ -10,8 +10,10 @@ pub use crate::shared::{LearnedAction, Library};
 
 /// The version written into `run_started`. Bump it when an event changes shape; keep the reader
 /// able to load older logs. 2: `budget_set`, `budget_reached`, `run_forked` and the `forked`
-/// proposal kind.
-pub const EVENT_SCHEMA: u32 = 2;
+/// proposal kind. 3: `by_person` on `candidate_added` and `library_adopted`, `unscored` on
+/// `library_adopted`, `failed_check` on review requests, an Edit decision's `unscored`; candidate
+/// numbers keep their proposal's number (older logs renumbered the pool after a rejection).
+pub const EVENT_SCHEMA: u32 = 3;
 
 /// One line of `events.jsonl`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -81,6 +83,29 @@ pub struct SubStep {
     pub valid: bool,
 }
 
+/// What a person made of a proposal before it entered the pool or was adopted.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PersonEdit {
+    /// A reviewer replaced the proposal with their own edit.
+    Edited,
+    /// The proposal had failed its code check after the automatic tries, and a reviewer's edit
+    /// put it into shape.
+    Rescued,
+}
+
+/// A proposal whose code still failed its check after the automatic tries: what a reviewer
+/// needs to put it into shape.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct FailedCheck {
+    /// The last error of the check.
+    pub error: String,
+    /// The learner's last reply.
+    pub reply: String,
+    /// The code read from that reply (what an edit starts from).
+    pub code: String,
+}
+
 /// A proposal the engine asks a reviewer about before it enters the candidate pool.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ReviewRequest {
@@ -112,6 +137,10 @@ pub struct ReviewRequest {
     /// The score of the action space now, when there is one to compare with.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub current_mu: Option<f64>,
+    /// Set for a proposal that failed its code check: it can only be edited or rejected, and
+    /// `proposed` is the action space unchanged.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub failed_check: Option<FailedCheck>,
 }
 
 impl ReviewRequest {
@@ -131,18 +160,27 @@ pub enum ReviewDecision {
     /// a Plan the note's text.
     Edit {
         text: String,
+        /// Adopt the edit without scoring it first (`best` mode; the adoption says "not scored").
+        #[serde(default, skip_serializing_if = "is_false")]
+        unscored: bool,
     },
 }
 
 impl ReviewDecision {
+    /// An edit to be scored before it is adopted.
+    pub fn edit(text: impl Into<String>) -> ReviewDecision {
+        ReviewDecision::Edit { text: text.into(), unscored: false }
+    }
+
     /// What the reviewer did, as the end of a sentence: "accepted the proposal".
     pub fn sentence(&self) -> String {
         match self {
             ReviewDecision::Accept => "accepted the proposal".into(),
             ReviewDecision::Reject => "rejected the proposal".into(),
-            ReviewDecision::Edit { text } => {
+            ReviewDecision::Edit { text, unscored } => {
                 let lines = text.lines().count();
-                format!("replaced the proposal with their own edit ({lines} line{})", if lines == 1 { "" } else { "s" })
+                let unscored = if *unscored { ", to be adopted without scoring" } else { "" };
+                format!("replaced the proposal with their own edit ({lines} line{}{unscored})", if lines == 1 { "" } else { "s" })
             }
         }
     }
@@ -172,6 +210,10 @@ pub struct ProblemResult {
 
 fn is_zero(n: &u64) -> bool {
     *n == 0
+}
+
+fn is_false(b: &bool) -> bool {
+    !*b
 }
 
 /// Model use in one phase of a run.
@@ -279,11 +321,16 @@ pub enum Event {
         error: String,
     },
     /// A candidate library entered the pool of iteration `iteration`.
+    /// A candidate number keeps the number its proposal was reviewed under (creation: the
+    /// sample; learning: the sample + 1, the incumbent being 0). The same number added again
+    /// is that candidate as a person edited it, to be scored anew.
     CandidateAdded {
         iteration: u32,
         candidate: u32,
         kind: ProposalKind,
         library: Library,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        by_person: Option<PersonEdit>,
     },
     /// A learner reply that could not be used (no code, no known format, code that never ran).
     ProposalDiscarded {
@@ -354,8 +401,14 @@ pub enum Event {
         iteration: u32,
         candidate: u32,
         version: u32,
+        /// The adopted library's own score (0 when `unscored`).
         mu: f64,
         library: Library,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        by_person: Option<PersonEdit>,
+        /// A person's edit adopted without scoring it, as they chose.
+        #[serde(default, skip_serializing_if = "is_false")]
+        unscored: bool,
     },
     ErrorCaseSelected {
         iteration: u32,
@@ -453,7 +506,7 @@ mod tests {
 
     #[test]
     fn review_decisions_are_tagged() {
-        let edit = ReviewDecision::Edit { text: "def f():\n    pass\n".into() };
+        let edit = ReviewDecision::edit("def f():\n    pass\n");
         let json = serde_json::to_string(&edit).unwrap();
         assert!(json.starts_with(r#"{"decision":"edit""#));
         assert_eq!(serde_json::from_str::<ReviewDecision>(&json).unwrap(), edit);

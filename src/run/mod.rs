@@ -7,6 +7,7 @@ pub mod compare;
 pub mod curve;
 pub mod events;
 pub mod liveness;
+pub mod names;
 pub mod plot;
 pub mod review_files;
 pub mod store;

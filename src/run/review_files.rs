@@ -148,7 +148,7 @@ mod tests {
     fn a_filed_decision_reads_back() {
         let dir = run_dir("roundtrip");
         assert_eq!(read_ballot(&dir, 7), Ballot::Empty);
-        let edit = ReviewDecision::Edit { text: "def f():\n    pass\n".into() };
+        let edit = ReviewDecision::edit("def f():\n    pass\n");
         assert_eq!(file_decision(&dir, 7, &edit, "ann").unwrap(), Filing::Filed);
         match read_ballot(&dir, 7) {
             Ballot::Decided(d) => {

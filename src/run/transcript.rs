@@ -7,6 +7,7 @@ use std::collections::HashMap;
 
 use serde::Serialize;
 
+use crate::run::names::{candidate_name, EpisodeNames};
 use crate::shared::Message;
 
 use super::events::{Event, EventRecord, ModelRole, Stage, SubStep};
@@ -41,6 +42,8 @@ pub struct Outcome {
 pub enum Item {
     Episode {
         episode: u64,
+        /// What people call it: `p03 · episode 2`.
+        name: String,
         iteration: u32,
         candidate: Option<u32>,
         stage: Stage,
@@ -83,6 +86,7 @@ impl Transcript {
     pub fn from_events(records: &[EventRecord]) -> Transcript {
         let mut t = Transcript::default();
         let mut episodes: HashMap<u64, usize> = HashMap::new();
+        let mut names = EpisodeNames::default();
         let mut calls: HashMap<u64, usize> = HashMap::new();
         for r in records {
             match &r.event {
@@ -99,6 +103,7 @@ impl Transcript {
                     episodes.insert(*episode, t.items.len());
                     t.items.push(Item::Episode {
                         episode: *episode,
+                        name: names.started(*episode, problem),
                         iteration: *iteration,
                         candidate: *candidate,
                         stage: *stage,
@@ -186,19 +191,20 @@ impl Transcript {
             count(|i| matches!(i, Item::Episode { .. })),
             count(|i| matches!(i, Item::LearnerExchange { .. }))
         ));
+        let mut exchanges = 0;
         for item in &self.items {
             out.push('\n');
             match item {
                 Item::Fork { parent_run_id, iteration } => {
                     out.push_str(&format!("---\n\n**Forked from run {parent_run_id} at iteration {iteration}:** everything above is the parent's; what follows is this run's own.\n"));
                 }
-                Item::Episode { episode, iteration, candidate, stage, problem, goal, observation, steps, outcome } => {
+                Item::Episode { name, iteration, candidate, stage, goal, observation, steps, outcome, .. } => {
                     let stage = match stage {
                         Stage::Train => "training",
                         Stage::Test => "test",
                     };
-                    let candidate = candidate.map(|c| format!(", candidate {c}")).unwrap_or_default();
-                    out.push_str(&format!("## Episode {episode}: {problem} ({stage}, iteration {iteration}{candidate})\n\n"));
+                    let candidate = candidate.map(|c| format!(", {}", candidate_name(c))).unwrap_or_default();
+                    out.push_str(&format!("## Episode: {name} ({stage}, iteration {iteration}{candidate})\n\n"));
                     out.push_str(&format!("**Goal:** {}\n\n", goal.trim()));
                     out.push_str(&quote("Observation", observation));
                     for s in steps {
@@ -235,8 +241,10 @@ impl Transcript {
                         None => "**Unfinished** (the run stopped during this episode).\n".to_string(),
                     });
                 }
-                Item::LearnerExchange { call, purpose, model, messages, reply, error, cached, prompt_tokens, completion_tokens } => {
-                    out.push_str(&format!("## Learner exchange {call}: {purpose}\n\n"));
+                Item::LearnerExchange { purpose, model, messages, reply, error, cached, prompt_tokens, completion_tokens, .. } => {
+                    // Numbered in order: the call's id is internal.
+                    exchanges += 1;
+                    out.push_str(&format!("## Learner exchange {exchanges}: {purpose}\n\n"));
                     let from = if *cached { ", answered from the cache" } else { "" };
                     out.push_str(&format!("Model {model}, {prompt_tokens} prompt and {completion_tokens} completion tokens{from}.\n\n### Prompt\n\n"));
                     for m in messages {
@@ -367,7 +375,8 @@ mod tests {
             .collect();
         assert_eq!(kinds, ["learner", "episode", "learner"], "agent calls are the episodes' steps, not exchanges");
         let md = t.to_markdown();
-        assert_eq!(md.matches("\n## Episode ").count(), 1);
+        assert_eq!(md.matches("\n## Episode: ").count(), 1);
+        assert!(md.contains("\n## Episode: p01 · episode 1 (training, iteration 0, candidate A)\n"), "named as people see it, no id: {md}");
         assert_eq!(md.matches("\n## Learner exchange ").count(), 2);
         assert!(md.contains("**Goal:** b1 on b2") && md.contains("> b1 is clear.\n> b2 is clear.\n"), "{md}");
         assert!(md.contains("**Step 1** `f('b1')` · invalid") && md.contains("- sub-step `Pickup('b1')` ✘: You cannot."), "{md}");

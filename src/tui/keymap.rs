@@ -91,6 +91,8 @@ pub enum Command {
     PrevMatch,
     ClearSearch,
     Accept,
+    /// Adopt a checked edit of an iteration's winner without scoring it.
+    AcceptUnscored,
     Reject,
     Edit,
     EditNote,

@@ -62,6 +62,10 @@ pub fn changed_functions(current: &Library, proposed: &Library) -> Vec<String> {
 /// The text a person edits for a proposal: for a Plan the note, for code proposals the Python
 /// source of the proposed (new or changed) functions; Creation proposals give the whole module.
 pub fn edit_seed(req: &ReviewRequest) -> String {
+    if let Some(failed) = &req.failed_check {
+        // The code that failed its check is what there is to put into shape.
+        return failed.code.clone();
+    }
     if req.kind == ProposalKind::Plan {
         return plan_note(req).unwrap_or_default();
     }

@@ -86,6 +86,9 @@ pub struct RunChoice {
     /// `auto`, `each` or `best`.
     pub review: String,
     pub seed: u64,
+    /// How long the offline `scripted` model takes per reply, in milliseconds, so that a
+    /// person can follow the run (real models take the time they take).
+    pub pace_ms: u64,
 }
 
 /// What the home screen offers.

@@ -10,7 +10,9 @@ use std::collections::HashMap;
 
 use crate::llm::budget::{budget_sentence, Budget, Spend};
 use crate::llm::types::{Message, UsageSource};
-use crate::run::events::{Event, EventRecord, Library, ModelRole, Phase, ProposalKind, Results, ReviewDecision, ReviewRequest, Stage, SubStep};
+use crate::run::compare::ReviewTally;
+use crate::run::events::{Event, EventRecord, Library, ModelRole, PersonEdit, Phase, ProposalKind, Results, ReviewDecision, ReviewRequest, Stage, SubStep};
+use crate::run::names::{candidate_letter, candidate_name, proposal_name, EpisodeNames};
 
 /// Header facts from `RunStarted`.
 #[derive(Debug, Clone, Default)]
@@ -106,6 +108,10 @@ impl Step {
 #[derive(Debug, Clone)]
 pub struct Episode {
     pub id: u64,
+    /// What people see: `p03 · episode 2` (never the id).
+    pub name: String,
+    /// The candidate was a person's edit when the episode began (it scores the edit).
+    pub edited: bool,
     pub iteration: u32,
     pub candidate: Option<u32>,
     pub stage: Stage,
@@ -138,7 +144,8 @@ impl Episode {
     }
 }
 
-/// A candidate library of one iteration with its score.
+/// A candidate library of one iteration with its score, under the number it was proposed
+/// with. A rejected proposal stays listed, marked.
 #[derive(Debug, Clone)]
 pub struct Candidate {
     pub iteration: u32,
@@ -147,6 +154,24 @@ pub struct Candidate {
     pub library: Library,
     pub score: Option<Score>,
     pub adopted: bool,
+    /// A reviewer rejected it (in `each` mode before it was scored, in `best` mode after).
+    pub rejected: bool,
+    /// A person's edit replaced the proposal (or rescued one that failed its check).
+    pub by_person: Option<PersonEdit>,
+    /// The proposal's own score before a person's edit replaced it (`best` mode).
+    pub score_before_edit: Option<Score>,
+}
+
+impl Candidate {
+    /// `B`, `B ✎` for a person's edit.
+    pub fn label(&self) -> String {
+        let mark = match self.by_person {
+            Some(PersonEdit::Edited) => " ✎",
+            Some(PersonEdit::Rescued) => " ✚",
+            None => "",
+        };
+        format!("{}{mark}", candidate_letter(self.candidate))
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -164,6 +189,20 @@ pub struct LibraryVersion {
     pub candidate: u32,
     pub mu: f64,
     pub library: Library,
+    pub by_person: Option<PersonEdit>,
+    /// Adopted without scoring, as a person chose (`mu` means nothing then).
+    pub unscored: bool,
+}
+
+impl LibraryVersion {
+    /// `μ 1.50`, or `not scored`.
+    pub fn mu_text(&self) -> String {
+        if self.unscored {
+            "not scored".into()
+        } else {
+            format!("μ {:.2}", self.mu)
+        }
+    }
 }
 
 /// A review as recorded in the log: the request and, once made, the decision.
@@ -214,6 +253,7 @@ pub struct RunState {
     pub counted_calls: u64,
     pub episodes: Vec<Episode>,
     episode_index: HashMap<u64, usize>,
+    episode_names: EpisodeNames,
     pub candidates: Vec<Candidate>,
     pub versions: Vec<LibraryVersion>,
     pub reviews: Vec<ReviewRecord>,
@@ -253,6 +293,7 @@ impl Default for RunState {
             counted_calls: 0,
             episodes: Vec::new(),
             episode_index: HashMap::new(),
+            episode_names: EpisodeNames::default(),
             candidates: Vec::new(),
             versions: Vec::new(),
             reviews: Vec::new(),
@@ -273,6 +314,41 @@ impl RunState {
     pub fn episode(&self, id: u64) -> Option<&Episode> {
         self.episode_index.get(&id).map(|&i| &self.episodes[i])
     }
+    /// What a review is about, for people (`iteration 1 · candidate B`; never the review's id).
+    pub fn review_name(&self, review: u64) -> String {
+        self.reviews.iter().find(|r| r.review == review).map(|r| proposal_name(r.request.iteration, r.request.candidate)).unwrap_or_else(|| "a review".into())
+    }
+
+    /// An episode's short name for people (`p03 · episode 2`).
+    pub fn episode_name(&self, id: u64) -> String {
+        self.episode_names.name(id)
+    }
+
+    /// What people decided in this run's reviews, counted as `compare` counts them.
+    pub fn review_tally(&self) -> ReviewTally {
+        let mut settled: HashMap<(u32, u32), &ReviewDecision> = HashMap::new();
+        for r in &self.reviews {
+            let key = (r.request.iteration, r.request.candidate);
+            match &r.decision {
+                Some((d, _)) => {
+                    settled.insert(key, d);
+                }
+                None => {
+                    settled.remove(&key);
+                }
+            }
+        }
+        let asked: std::collections::HashSet<(u32, u32)> = self.reviews.iter().map(|r| (r.request.iteration, r.request.candidate)).collect();
+        let person = |kind| self.candidates.iter().filter(|c| c.by_person == Some(kind)).count();
+        ReviewTally {
+            asked: asked.len(),
+            accepted: settled.values().filter(|d| matches!(d, ReviewDecision::Accept)).count(),
+            rejected: settled.values().filter(|d| matches!(d, ReviewDecision::Reject)).count(),
+            edited: person(PersonEdit::Edited),
+            rescued: person(PersonEdit::Rescued),
+        }
+    }
+
     pub fn call(&self, id: u64) -> Option<&ModelCall> {
         self.call_index.get(&id).map(|&i| &self.calls[i])
     }
@@ -343,9 +419,14 @@ impl RunState {
                 self.push_history(t, HistoryKind::Notice, format!("run resumed (events before #{from_seq} are from the earlier process)"));
             }
             Event::PhaseStarted { iteration, phase } => {
-                self.iteration = *iteration;
                 self.phase = Some(*phase);
-                self.push_history(t, HistoryKind::Phase, format!("iteration {iteration}: {}", phase_name(*phase)));
+                // The test stage follows learning, whichever iteration learning stopped at.
+                if *phase == Phase::Test {
+                    self.push_history(t, HistoryKind::Phase, "test stage".to_string());
+                } else {
+                    self.iteration = *iteration;
+                    self.push_history(t, HistoryKind::Phase, format!("iteration {iteration}: {}", phase_name(*phase)));
+                }
             }
             Event::ModelCallStarted { call, role, purpose, model, messages } => {
                 let mut entry = ModelCall {
@@ -427,43 +508,67 @@ impl RunState {
                         }
                     }
                 }
-                self.push_history(t, HistoryKind::Problem, format!("model call #{call} failed: {error}"));
+                let which = self.call(*call).map(|c| format!(" ({})", c.purpose)).unwrap_or_default();
+                self.push_history(t, HistoryKind::Problem, format!("a model call failed{which}: {error}"));
             }
-            Event::CandidateAdded { iteration, candidate, kind, library } => {
-                self.candidates.push(Candidate {
-                    iteration: *iteration,
-                    candidate: *candidate,
-                    kind: *kind,
-                    library: library.clone(),
-                    score: None,
-                    adopted: false,
-                });
+            Event::CandidateAdded { iteration, candidate, kind, library, by_person } => {
+                match self.candidates.iter_mut().find(|c| c.iteration == *iteration && c.candidate == *candidate) {
+                    // The same number again: a person's edit of that candidate, scored anew.
+                    Some(c) => {
+                        c.score_before_edit = c.score.take().or(c.score_before_edit);
+                        c.library = library.clone();
+                        c.by_person = *by_person;
+                        c.rejected = false;
+                    }
+                    None => self.candidates.push(Candidate {
+                        iteration: *iteration,
+                        candidate: *candidate,
+                        kind: *kind,
+                        library: library.clone(),
+                        score: None,
+                        adopted: false,
+                        rejected: false,
+                        by_person: *by_person,
+                        score_before_edit: None,
+                    }),
+                }
             }
             Event::ProposalDiscarded { iteration, candidate, reason, .. } => {
-                self.push_history(t, HistoryKind::Discarded, format!("iteration {iteration} candidate {candidate} discarded: {reason}"));
+                self.push_history(t, HistoryKind::Discarded, format!("{} discarded: {reason}", proposal_name(*iteration, *candidate)));
             }
             Event::ReviewRequested { review, request } => {
                 self.reviews.push(ReviewRecord { review: *review, request: request.clone(), decision: None });
             }
             Event::ReviewTimedOut { review, waited_secs, outcome } => {
-                self.push_history(t, HistoryKind::Notice, format!("review #{review}: nobody answered in {waited_secs} s; {outcome}"));
+                let name = self.review_name(*review);
+                self.push_history(t, HistoryKind::Notice, format!("review of {name}: nobody answered in {waited_secs} s; {outcome}"));
             }
             Event::ReviewDecided { review, decision, reviewer } => {
-                let summary = match self.reviews.iter_mut().find(|r| r.review == *review) {
+                let request = match self.reviews.iter_mut().find(|r| r.review == *review) {
                     Some(r) => {
                         r.decision = Some((decision.clone(), reviewer.clone()));
-                        review_summary(&r.request)
+                        Some(r.request.clone())
                     }
-                    None => format!("review #{review}"),
+                    None => None,
                 };
+                let summary = request.as_ref().map(review_summary).unwrap_or_else(|| "a review not in the log".to_string());
+                if let (Some(r), ReviewDecision::Reject) = (&request, decision) {
+                    self.mark_rejected(r);
+                }
                 if !self.decided_here.contains(review) {
-                    self.push_history(t, HistoryKind::Decision, format!("{} {summary} ({reviewer})", decision_text(decision)));
+                    let what = request.as_ref().map(|r| decision_line(decision, r)).unwrap_or_else(|| decision_text(decision).to_string());
+                    self.push_history(t, HistoryKind::Decision, format!("{what} {summary} ({reviewer})"));
                 }
             }
             Event::EpisodeStarted { episode, iteration, candidate, stage, problem, goal, observation, max_steps } => {
+                let name = self.episode_names.started(*episode, problem);
+                let edited = *stage == Stage::Train
+                    && self.candidates.iter().any(|c| c.iteration == *iteration && Some(c.candidate) == *candidate && c.by_person.is_some());
                 self.episode_index.insert(*episode, self.episodes.len());
                 self.episodes.push(Episode {
                     id: *episode,
+                    name,
+                    edited,
                     iteration: *iteration,
                     candidate: *candidate,
                     stage: *stage,
@@ -512,15 +617,33 @@ impl RunState {
                     c.score = Some(score);
                 }
             }
-            Event::LibraryAdopted { iteration, candidate, version, mu, library } => {
+            Event::LibraryAdopted { iteration, candidate, version, mu, library, by_person, unscored } => {
                 for c in self.candidates.iter_mut().filter(|c| c.iteration == *iteration) {
                     c.adopted = c.candidate == *candidate;
                 }
-                self.versions.push(LibraryVersion { version: *version, iteration: *iteration, candidate: *candidate, mu: *mu, library: library.clone() });
+                self.versions.push(LibraryVersion {
+                    version: *version,
+                    iteration: *iteration,
+                    candidate: *candidate,
+                    mu: *mu,
+                    library: library.clone(),
+                    by_person: *by_person,
+                    unscored: *unscored,
+                });
+                let whose = match by_person {
+                    Some(PersonEdit::Edited) => " (a person's edit)",
+                    Some(PersonEdit::Rescued) => " (rescued by a person)",
+                    None => "",
+                };
+                let score = if *unscored { "not scored".to_string() } else { format!("μ {mu:.3}") };
                 self.push_history(
                     t,
                     HistoryKind::Adopted,
-                    format!("iteration {iteration}: candidate {candidate} adopted as library v{version} (μ {mu:.3}, {} functions)", library.actions.len()),
+                    format!(
+                        "iteration {iteration}: {}{whose} adopted as library v{version} ({score}, {} functions)",
+                        candidate_name(*candidate),
+                        library.actions.len()
+                    ),
                 );
             }
             Event::ErrorCaseSelected { iteration, episode, step, substep, function, info } => {
@@ -529,10 +652,12 @@ impl RunState {
                     let idx = e.steps.iter().position(|s| s.step == *step).unwrap_or(*step as usize);
                     e.error_case = Some((idx.min(e.steps.len().saturating_sub(1)), *substep));
                 }
+                let whose = self.episode(*episode).and_then(|e| e.candidate).map(|c| format!(" of {}", candidate_name(c))).unwrap_or_default();
+                let inside = if function.is_empty() { String::new() } else { format!(" ({function})") };
                 self.push_history(
                     t,
                     HistoryKind::ErrorCase,
-                    format!("iteration {iteration}: error case in episode {episode} step {step} ({function}): {info}"),
+                    format!("iteration {iteration}: error case in {}{whose}, step {step}{inside}: {info}", self.episode_name(*episode)),
                 );
             }
             Event::LearningConverged { iteration } => {
@@ -585,6 +710,26 @@ impl RunState {
         }
     }
 
+    /// A rejected proposal stays listed, marked: in `best` mode it was in the pool already;
+    /// in `each` mode it never entered it.
+    fn mark_rejected(&mut self, r: &ReviewRequest) {
+        match self.candidates.iter_mut().find(|c| c.iteration == r.iteration && c.candidate == r.candidate) {
+            Some(c) => c.rejected = true,
+            None => self.candidates.push(Candidate {
+                iteration: r.iteration,
+                candidate: r.candidate,
+                kind: r.kind,
+                library: r.proposed.clone(),
+                score: None,
+                adopted: false,
+                rejected: true,
+                by_person: None,
+                score_before_edit: None,
+            }),
+        }
+        self.candidates.sort_by_key(|c| (c.iteration, c.candidate));
+    }
+
     /// Which episode an agent call belongs to. `ModelCallStarted` does not say, so the rule is:
     /// 1. candidates are the running episodes with no agent call in flight (an episode asks
     ///    for one step at a time);
@@ -634,10 +779,22 @@ pub fn kind_name(k: ProposalKind) -> &'static str {
     }
 }
 
-/// "iteration 1 candidate 2 · Update `put_in`"
+/// "iteration 1 · candidate B · Update `put_in`"
 pub fn review_summary(r: &ReviewRequest) -> String {
     let target = r.target.as_deref().map(|t| format!(" `{t}`")).unwrap_or_default();
-    format!("iteration {} candidate {} · {}{target}", r.iteration, r.candidate, kind_name(r.kind))
+    let failed = if r.failed_check.is_some() { " (failed its check)" } else { "" };
+    format!("{} · {}{target}{failed}", proposal_name(r.iteration, r.candidate), kind_name(r.kind))
+}
+
+/// What a decision did to this proposal, as History says it: an edit of a proposal that
+/// failed its check rescued it.
+pub fn decision_line(d: &ReviewDecision, r: &ReviewRequest) -> String {
+    match d {
+        ReviewDecision::Edit { .. } if r.failed_check.is_some() => "✚ rescued by an edit".into(),
+        ReviewDecision::Reject if r.failed_check.is_some() => "✘ discarded".into(),
+        ReviewDecision::Edit { unscored: true, .. } => "✎ edited and accepted, not scored,".into(),
+        _ => decision_text(d).into(),
+    }
 }
 
 pub fn decision_text(d: &ReviewDecision) -> &'static str {

@@ -197,6 +197,7 @@ pub fn update_request() -> ReviewRequest {
         edit_error: None,
         mu: None,
         current_mu: None,
+        failed_check: None,
     }
 }
 
@@ -215,6 +216,7 @@ pub fn plan_request() -> ReviewRequest {
         edit_error: None,
         mu: None,
         current_mu: None,
+        failed_check: None,
     }
 }
 
@@ -294,7 +296,7 @@ pub fn sample_events() -> Vec<EventRecord> {
     // Iteration 0: ActionCreation.
     s.push(Event::PhaseStarted { iteration: 0, phase: Phase::Create });
     s.call(ModelRole::Learner, "create actions", "Write Python functions over goto, take, put, open_receptacle, cool.", &library_v0().module_source());
-    s.push(Event::CandidateAdded { iteration: 0, candidate: 0, kind: ProposalKind::Creation, library: library_v0() });
+    s.push(Event::CandidateAdded { iteration: 0, candidate: 0, kind: ProposalKind::Creation, library: library_v0(), by_person: None });
     s.push(Event::PhaseStarted { iteration: 0, phase: Phase::Describe });
     s.call(
         ModelRole::Learner,
@@ -306,7 +308,7 @@ pub fn sample_events() -> Vec<EventRecord> {
     let e1 = s.episode(0, Some(0), Stage::Train, "cool-1", &failing_steps(), false);
     s.episode(0, Some(0), Stage::Train, "cool-2", &good_steps(), true);
     s.push(Event::CandidateScored { iteration: 0, candidate: 0, p_succ: 0.5, p_stepacc: 0.857, mu: 1.357 });
-    s.push(Event::LibraryAdopted { iteration: 0, candidate: 0, version: 0, mu: 1.357, library: library_v0() });
+    s.push(Event::LibraryAdopted { iteration: 0, candidate: 0, version: 0, mu: 1.357, library: library_v0(), by_person: None, unscored: false });
     // Iteration 1: learn from the failed put_in.
     s.push(Event::PhaseStarted { iteration: 1, phase: Phase::Learn });
     s.push(Event::ErrorCaseSelected {
@@ -325,8 +327,8 @@ pub fn sample_events() -> Vec<EventRecord> {
     );
     s.push(Event::ReviewRequested { review: 1, request: update_request() });
     s.push(Event::ReviewDecided { review: 1, decision: ReviewDecision::Accept, reviewer: "auto".into() });
-    s.push(Event::CandidateAdded { iteration: 1, candidate: 0, kind: ProposalKind::Update, library: library_v1() });
-    s.push(Event::CandidateAdded { iteration: 1, candidate: 1, kind: ProposalKind::Incumbent, library: library_v0() });
+    s.push(Event::CandidateAdded { iteration: 1, candidate: 0, kind: ProposalKind::Update, library: library_v1(), by_person: None });
+    s.push(Event::CandidateAdded { iteration: 1, candidate: 1, kind: ProposalKind::Incumbent, library: library_v0(), by_person: None });
     s.push(Event::ProposalDiscarded {
         iteration: 1,
         candidate: 2,
@@ -339,14 +341,14 @@ pub fn sample_events() -> Vec<EventRecord> {
     s.episode(1, Some(1), Stage::Train, "cool-1", &failing_steps(), false);
     s.push(Event::CandidateScored { iteration: 1, candidate: 0, p_succ: 1.0, p_stepacc: 1.0, mu: 2.0 });
     s.push(Event::CandidateScored { iteration: 1, candidate: 1, p_succ: 0.5, p_stepacc: 0.857, mu: 1.357 });
-    s.push(Event::LibraryAdopted { iteration: 1, candidate: 0, version: 1, mu: 2.0, library: library_v1() });
+    s.push(Event::LibraryAdopted { iteration: 1, candidate: 0, version: 1, mu: 2.0, library: library_v1(), by_person: None, unscored: false });
     // Iteration 2: a Plan note.
     s.push(Event::PhaseStarted { iteration: 2, phase: Phase::Learn });
     s.push(Event::ReviewRequested { review: 2, request: plan_request() });
     s.push(Event::ReviewDecided { review: 2, decision: ReviewDecision::Accept, reviewer: "auto".into() });
-    s.push(Event::CandidateAdded { iteration: 2, candidate: 1, kind: ProposalKind::Plan, library: library_v2() });
+    s.push(Event::CandidateAdded { iteration: 2, candidate: 1, kind: ProposalKind::Plan, library: library_v2(), by_person: None });
     s.push(Event::CandidateScored { iteration: 2, candidate: 1, p_succ: 1.0, p_stepacc: 1.0, mu: 2.0 });
-    s.push(Event::LibraryAdopted { iteration: 2, candidate: 1, version: 2, mu: 2.0, library: library_v2() });
+    s.push(Event::LibraryAdopted { iteration: 2, candidate: 1, version: 2, mu: 2.0, library: library_v2(), by_person: None, unscored: false });
     // Test stage.
     s.push(Event::PhaseStarted { iteration: 2, phase: Phase::Test });
     s.episode(2, None, Stage::Test, "cool-3", &good_steps(), true);
@@ -527,6 +529,7 @@ pub fn comparison() -> crate::run::compare::Comparison {
         curve: crate::run::curve::learning_curve(records),
         library,
         failed: false,
+        reviews: Default::default(),
     };
     Comparison::of(vec![
         summary("20261213-101500-alfworld-cool-learnact", "A", "learnact", "4", results_a, library_v2(), &events),

@@ -321,6 +321,7 @@ fn home_options() -> HomeOptions {
             iterations: 2,
             review: "each".into(),
             seed: 0,
+            pace_ms: 0,
         },
         offline_notice: Some("No API key found: using the offline scripted model.".into()),
     }
@@ -418,7 +419,7 @@ fn valid_edit_is_rediffed_and_sent_as_edit() {
     let text = screen_text(&app, 80, 24);
     assert!(text.contains("Edited and checked"), "{text}");
     app.act(key('a'));
-    assert_eq!(rx.try_recv().unwrap(), ReviewDecision::Edit { text: edited.into() });
+    assert_eq!(rx.try_recv().unwrap(), ReviewDecision::edit(edited));
     assert!(app.run.history.last().unwrap().text.contains("edited"));
 }
 
@@ -496,7 +497,7 @@ fn plan_note_inline_edit() {
     assert!(app.review.note_input.is_none());
     assert_eq!(app.review.queue.front().unwrap().edited.as_deref(), Some("Try countertops first."));
     app.act(key('a'));
-    assert_eq!(rx.try_recv().unwrap(), ReviewDecision::Edit { text: "Try countertops first.".into() });
+    assert_eq!(rx.try_recv().unwrap(), ReviewDecision::edit("Try countertops first."));
 }
 
 #[test]
@@ -669,9 +670,9 @@ fn a_refused_remote_edit_comes_back_with_the_text_that_was_sent() {
     let edit = "def mine():\n    pass\n".to_string();
     app.handle(Action::EditorDone { review: 5, result: Ok(edit.clone()) });
     let effects = app.handle(key('a'));
-    assert_eq!(effects, vec![Effect::FileDecision { review: 5, decision: ReviewDecision::Edit { text: edit.clone() } }]);
+    assert_eq!(effects, vec![Effect::FileDecision { review: 5, decision: ReviewDecision::edit(edit.clone()) }]);
     app.handle(Action::DecisionFiled { review: 5, outcome: Ok(None) });
-    app.handle(Action::Engine(record(901, Event::ReviewDecided { review: 5, decision: ReviewDecision::Edit { text: edit.clone() }, reviewer: "me".into() })));
+    app.handle(Action::Engine(record(901, Event::ReviewDecided { review: 5, decision: ReviewDecision::edit(edit.clone()), reviewer: "me".into() })));
     let mut again = sample::update_request();
     again.edit_error = Some("NameError: name 'Fly' is not defined".into());
     app.handle(Action::Engine(record(902, Event::ReviewRequested { review: 6, request: again })));

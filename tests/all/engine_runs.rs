@@ -52,6 +52,8 @@ fn every_method_trains_evaluates_and_exports() {
         let dir_s = dir.to_str().unwrap();
         let out = run(&[
             "train",
+            "--review",
+            "auto",
             "--env",
             "blockworld",
             "--method",
@@ -88,10 +90,27 @@ fn every_method_trains_evaluates_and_exports() {
 }
 
 fn train_args(dir: &str) -> Vec<String> {
-    ["train", "--env", "gripper", "--model", "scripted", "--headless", "--samples", "3", "--iterations", "2", "--scripted-latency-ms", "3", "--run-dir", dir]
-        .iter()
-        .map(|s| s.to_string())
-        .collect()
+    [
+        "train",
+        "--review",
+        "auto",
+        "--env",
+        "gripper",
+        "--model",
+        "scripted",
+        "--headless",
+        "--samples",
+        "3",
+        "--iterations",
+        "2",
+        "--scripted-latency-ms",
+        "3",
+        "--run-dir",
+        dir,
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect()
 }
 
 fn log_lines(dir: &Path) -> usize {
@@ -175,7 +194,20 @@ fn a_dead_model_server_leaves_a_resumable_run_and_one_clear_message() {
     let dir = root.join("run");
     let dir_s = dir.to_str().unwrap();
     // Nothing listens on port 9 (discard) on a test machine; connections are refused at once.
-    let out = run(&["train", "--env", "blockworld", "--model", "tiny-model", "--base-url", "http://127.0.0.1:9/v1", "--headless", "--run-dir", dir_s]);
+    let out = run(&[
+        "train",
+        "--review",
+        "auto",
+        "--env",
+        "blockworld",
+        "--model",
+        "tiny-model",
+        "--base-url",
+        "http://127.0.0.1:9/v1",
+        "--headless",
+        "--run-dir",
+        dir_s,
+    ]);
     assert!(!out.status.success());
     let err = String::from_utf8_lossy(&out.stderr);
     let last = err.lines().last().unwrap_or("");
@@ -194,6 +226,8 @@ fn replay_runs_from_the_cache_alone() {
     let first = root.join("first");
     let out = run(&[
         "train",
+        "--review",
+        "auto",
         "--env",
         "blockworld",
         "--method",
@@ -275,7 +309,7 @@ fn a_run_whose_program_file_is_deleted_still_starts_its_sandboxes() {
     };
     let run_dir = dir.join("run");
     let child = Command::new(&program)
-        .args(["train", "--env", "blockworld", "--samples", "1", "--iterations", "1", "--headless", "--run-dir", run_dir.to_str().unwrap()])
+        .args(["train", "--review", "auto", "--env", "blockworld", "--samples", "1", "--iterations", "1", "--headless", "--run-dir", run_dir.to_str().unwrap()])
         .env_remove("OPENAI_API_KEY")
         .env("XDG_CONFIG_HOME", "/nonexistent-learnact-test")
         .stdin(Stdio::null())

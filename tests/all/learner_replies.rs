@@ -119,6 +119,8 @@ async fn hand_written_learner_replies_become_an_update_a_note_on_the_named_funct
     let bin = env!("CARGO_BIN_EXE_learnact");
     let args = [
         "train",
+        "--review",
+        "auto",
         "--env",
         "gripper",
         "--model",

@@ -80,7 +80,7 @@ fn the_engine_runs_an_agent_against_fakellm() {
     let dir = std::env::temp_dir().join(format!("learnact-fakellm-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     let out = Command::new(env!("CARGO_BIN_EXE_learnact"))
-        .args(["train", "--env", "blockworld", "--method", "act", "--model", "mock-model", "--base-url", &server.url])
+        .args(["train", "--review", "auto", "--env", "blockworld", "--method", "act", "--model", "mock-model", "--base-url", &server.url])
         .args(["--headless", "--test", "p01,p02", "--max-steps", "3", "--run-dir", dir.to_str().unwrap()])
         .env_remove("OPENAI_API_KEY")
         .env("XDG_CONFIG_HOME", "/nonexistent-learnact-test")

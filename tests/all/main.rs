@@ -25,6 +25,7 @@ mod real_replies;
 mod remote_review;
 mod reply_corpus;
 mod review_gate;
+mod review_identity;
 mod sandbox;
 mod shipped_envs;
 mod steering;

@@ -60,6 +60,8 @@ fn a_domain_the_project_does_not_ship_trains_evaluates_and_benches() {
     let run_dir = root.join("run");
     let out = run(&[
         "train",
+        "--review",
+        "auto",
         "--domain",
         s(&domain),
         "--problems",
@@ -125,7 +127,22 @@ fn agentboards_blockworld_files_train_on_three_and_test_on_the_other_seven() {
     let folder = data("agentboard-pddl/blockworld");
     let root = temp("agentboard");
     let dir = root.join("default");
-    ok(&run(&["train", "--env", "blockworld", "--problems", s(&folder), "--method", "act", "--model", "scripted", "--headless", "--run-dir", s(&dir)]));
+    ok(&run(&[
+        "train",
+        "--review",
+        "auto",
+        "--env",
+        "blockworld",
+        "--problems",
+        s(&folder),
+        "--method",
+        "act",
+        "--model",
+        "scripted",
+        "--headless",
+        "--run-dir",
+        s(&dir),
+    ]));
     let names = tested(&dir);
     assert_eq!(names.len(), 7, "{names:?}");
     assert_eq!(names.first().map(String::as_str), Some("problem4"));
@@ -134,6 +151,8 @@ fn agentboards_blockworld_files_train_on_three_and_test_on_the_other_seven() {
     let paper = root.join("paper");
     ok(&run(&[
         "train",
+        "--review",
+        "auto",
         "--env",
         "blockworld",
         "--problems",
@@ -162,6 +181,8 @@ fn agentboards_blockworld_files_train_on_three_and_test_on_the_other_seven() {
     let filed = root.join("filed");
     ok(&run(&[
         "train",
+        "--review",
+        "auto",
         "--env",
         "blockworld",
         "--problems",
@@ -178,9 +199,12 @@ fn agentboards_blockworld_files_train_on_three_and_test_on_the_other_seven() {
     ]));
     assert_eq!(tested(&filed), ["problem10", "problem9"]);
     // The paper's split needs the paper's files.
-    one_sentence(&run(&["train", "--env", "blockworld", "--split", "paper", "--model", "scripted", "--headless"]), "--split paper needs --problems");
     one_sentence(
-        &run(&["train", "--env", "gripper", "--problems", s(&data("agentboard-pddl/blockworld")), "--model", "scripted", "--headless"]),
+        &run(&["train", "--review", "auto", "--env", "blockworld", "--split", "paper", "--model", "scripted", "--headless"]),
+        "--split paper needs --problems",
+    );
+    one_sentence(
+        &run(&["train", "--review", "auto", "--env", "gripper", "--problems", s(&data("agentboard-pddl/blockworld")), "--model", "scripted", "--headless"]),
         "is a problem for domain 'blocksworld-4ops', not for 'gripper-strips'",
     );
 }
@@ -206,6 +230,8 @@ fn a_folder_of_real_alfworld_trial_folders_trains_on_three_games_and_tests_on_th
     let dir = root.join("run");
     ok(&run(&[
         "train",
+        "--review",
+        "auto",
         "--env",
         "alfworld",
         "--problems",
@@ -229,15 +255,16 @@ fn a_folder_of_real_alfworld_trial_folders_trains_on_three_games_and_tests_on_th
     let listed: serde_json::Value = serde_json::from_str(&listed).unwrap();
     assert_eq!(listed["problems"].as_array().unwrap().len(), 1, "{listed}");
     one_sentence(&run(&["envs", "--env", "alfworld-examine", "--problems", s(&games.join("two-trial"))]), "none of the 1 ALFWorld games");
-    one_sentence(&run(&["train", "--env", "alfworld", "--problems", s(&root.join("run")), "--headless"]), "no ALFWorld games");
+    one_sentence(&run(&["train", "--review", "auto", "--env", "alfworld", "--problems", s(&root.join("run")), "--headless"]), "no ALFWorld games");
 }
 
 #[test]
 fn bad_problem_folders_get_one_sentence_each() {
     let root = temp("bad");
     let domain = data("hanoi/domain.pddl");
-    let train =
-        |dir: &Path| run(&["train", "--domain", s(&domain), "--problems", s(dir), "--model", "scripted", "--headless", "--run-dir", s(&root.join("r"))]);
+    let train = |dir: &Path| {
+        run(&["train", "--review", "auto", "--domain", s(&domain), "--problems", s(dir), "--model", "scripted", "--headless", "--run-dir", s(&root.join("r"))])
+    };
     one_sentence(&train(&root.join("missing")), "does not exist");
     let empty = root.join("empty");
     std::fs::create_dir_all(&empty).unwrap();
@@ -254,14 +281,20 @@ fn bad_problem_folders_get_one_sentence_each() {
     copy_dir(&data("hanoi"), &duplicate);
     std::fs::copy(duplicate.join("p2.pddl"), duplicate.join("p2.PDDL")).unwrap();
     one_sentence(&train(&duplicate), "two problems are named 'p2'");
-    let named = run(&["train", "--domain", s(&domain), "--problems", s(&data("hanoi")), "--train", "p1,p1", "--headless"]);
+    let named = run(&["train", "--review", "auto", "--domain", s(&domain), "--problems", s(&data("hanoi")), "--train", "p1,p1", "--headless"]);
     one_sentence(&named, "named twice");
-    one_sentence(&run(&["train", "--domain", s(&domain), "--problems", s(&data("hanoi")), "--train", "p7", "--headless"]), "no problem 'p7'");
-    one_sentence(&run(&["train", "--domain", s(&root.join("nowhere.pddl")), "--problems", s(&data("hanoi")), "--headless"]), "domain file");
-    one_sentence(&run(&["train", "--domain", s(&domain), "--headless"]), "--domain FILE needs --problems DIR");
+    one_sentence(
+        &run(&["train", "--review", "auto", "--domain", s(&domain), "--problems", s(&data("hanoi")), "--train", "p7", "--headless"]),
+        "no problem 'p7'",
+    );
+    one_sentence(&run(&["train", "--review", "auto", "--domain", s(&root.join("nowhere.pddl")), "--problems", s(&data("hanoi")), "--headless"]), "domain file");
+    one_sentence(&run(&["train", "--review", "auto", "--domain", s(&domain), "--headless"]), "--domain FILE needs --problems DIR");
     let split = root.join("split.toml");
     std::fs::write(&split, "train = [\"p1\"\n").unwrap();
-    one_sentence(&run(&["train", "--domain", s(&domain), "--problems", s(&data("hanoi")), "--split", s(&split), "--headless"]), "malformed split file");
+    one_sentence(
+        &run(&["train", "--review", "auto", "--domain", s(&domain), "--problems", s(&data("hanoi")), "--split", s(&split), "--headless"]),
+        "malformed split file",
+    );
 }
 
 #[test]

@@ -142,7 +142,7 @@ fn run_and_check(replies: Vec<(String, String)>, tag: &str) -> Vec<Value> {
     let dir = std::env::temp_dir().join(format!("learnact-real-replies-{tag}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     let out = Command::new(env!("CARGO_BIN_EXE_learnact"))
-        .args(["train", "--env", "blockworld", "--model", "smollm2", "--base-url", &url, "--samples", "2", "--iterations", "1"])
+        .args(["train", "--review", "auto", "--env", "blockworld", "--model", "smollm2", "--base-url", &url, "--samples", "2", "--iterations", "1"])
         .args(["--train", "p04", "--test", "p01", "--max-steps", "4", "--headless", "--run-dir"])
         .arg(&dir)
         .env_remove("OPENAI_API_KEY")
@@ -233,7 +233,7 @@ fn a_tiny_training_against_a_live_server() {
     let dir = std::env::temp_dir().join(format!("learnact-live-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     let out = Command::new(env!("CARGO_BIN_EXE_learnact"))
-        .args(["train", "--env", "blockworld", "--model", &model, "--base-url", &url, "--samples", "1", "--iterations", "1"])
+        .args(["train", "--review", "auto", "--env", "blockworld", "--model", &model, "--base-url", &url, "--samples", "1", "--iterations", "1"])
         .args(["--train", "p04", "--test", "p01", "--max-steps", "4", "--max-concurrent", "1", "--headless", "--run-dir"])
         .arg(&dir)
         .stdin(Stdio::null())

@@ -41,11 +41,7 @@ const EDITED: &str = "def lift_and_place(block, below, target):\n    Unstack(blo
 
 #[tokio::test(flavor = "multi_thread")]
 async fn each_mode_asks_about_every_proposal_and_checks_edits() {
-    let reviewer = Arc::new(ScriptedReviewer::new([
-        ReviewDecision::Reject,
-        ReviewDecision::Edit { text: "def broken(:\n    pass\n".into() },
-        ReviewDecision::Edit { text: EDITED.into() },
-    ]));
+    let reviewer = Arc::new(ScriptedReviewer::new([ReviewDecision::Reject, ReviewDecision::edit("def broken(:\n    pass\n"), ReviewDecision::edit(EDITED)]));
     let (ctx, mut rx) = context(ReviewMode::Each, reviewer.clone());
     let library = learn(&ctx).await.unwrap();
     let asked = reviewer.asked.lock().clone();
@@ -101,7 +97,7 @@ async fn best_mode_asks_only_about_winners() {
 #[tokio::test(flavor = "multi_thread")]
 async fn an_accepted_edit_is_adopted_with_its_comments_and_not_asked_again() {
     let commented = "# Lift the block off the one below, then put it on the target.\ndef lift_and_place(block, below, target):\n    Unstack(block, below)  # the arm must be empty here\n    Stack(block, target)\n";
-    let reviewer = Arc::new(ScriptedReviewer::new([ReviewDecision::Edit { text: commented.into() }]));
+    let reviewer = Arc::new(ScriptedReviewer::new([ReviewDecision::edit(commented)]));
     let (ctx, mut rx) = context(ReviewMode::Each, reviewer.clone());
     let library = learn(&ctx).await.unwrap();
     let asked = reviewer.asked.lock().clone();

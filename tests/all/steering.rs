@@ -30,6 +30,8 @@ fn ok(out: &Output, what: &str) {
 fn train(dir: &Path, extra: &[&str]) -> Output {
     let mut args = vec![
         "train",
+        "--review",
+        "auto",
         "--env",
         "blockworld",
         "--model",
@@ -256,7 +258,25 @@ fn bad_fork_requests_get_one_sentence() {
     one_line_error(&run(&["fork", p, "--iteration", "2", "--run-dir", t]), "needs at least 2 iterations");
     assert!(!target.exists(), "a refused fork writes nothing");
     let act = root.join("act");
-    ok(&run(&["train", "--env", "blockworld", "--method", "act", "--model", "scripted", "--headless", "--test", "p01", "--run-dir", s(&act)]), "an act run");
+    ok(
+        &run(&[
+            "train",
+            "--review",
+            "auto",
+            "--env",
+            "blockworld",
+            "--method",
+            "act",
+            "--model",
+            "scripted",
+            "--headless",
+            "--test",
+            "p01",
+            "--run-dir",
+            s(&act),
+        ]),
+        "an act run",
+    );
     one_line_error(&run(&["fork", s(&act), "--iteration", "1", "--run-dir", t]), "only learnact runs");
     one_line_error(&run(&["export", s(&root), "--transcripts", "md"]), "is not a run directory");
 }
@@ -274,7 +294,7 @@ fn transcripts_hold_every_episode_and_every_learner_exchange() {
     let md = run(&["export", s(&dir), "--transcripts", "md"]);
     ok(&md, "export md");
     let text = String::from_utf8_lossy(&md.stdout);
-    assert_eq!(text.matches("\n## Episode ").count(), episodes, "every episode");
+    assert_eq!(text.matches("\n## Episode: ").count(), episodes, "every episode");
     assert_eq!(text.matches("\n## Learner exchange ").count(), exchanges, "every learner exchange");
     assert!(
         text.contains("**Goal:**") && text.contains("### Prompt") && text.contains("### Reply") && text.contains("- sub-step `"),

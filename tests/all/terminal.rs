@@ -174,7 +174,21 @@ fn resume_opens_the_ui_in_a_terminal_and_stays_headless_when_asked() {
     let run = dir.join("run");
     // An unfinished run: train headless and stop it once its log has some events.
     let mut child = Command::new(bin)
-        .args(["train", "--env", "blockworld", "--headless", "--samples", "1", "--iterations", "1", "--scripted-latency-ms", "200", "--run-dir"])
+        .args([
+            "train",
+            "--review",
+            "auto",
+            "--env",
+            "blockworld",
+            "--headless",
+            "--samples",
+            "1",
+            "--iterations",
+            "1",
+            "--scripted-latency-ms",
+            "200",
+            "--run-dir",
+        ])
         .arg(&run)
         .env("XDG_CONFIG_HOME", "/nonexistent")
         .env_remove("OPENAI_API_KEY")

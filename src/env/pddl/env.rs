@@ -316,8 +316,11 @@ impl PddlEnv {
             };
             if !task.fits(obj, &params[i].ty) {
                 return Err(format!(
-                    "{} cannot take '{name}' as '{}': that needs a {}, and '{name}' is a {}.",
-                    text.python, text.params[i], params[i].ty, task.object_types[obj as usize]
+                    "{} cannot take '{name}' as '{}': that needs {}, and '{name}' is {}.",
+                    text.python,
+                    text.params[i],
+                    with_article(&params[i].ty),
+                    with_article(&task.object_types[obj as usize])
                 ));
             }
             objects.push(obj);
@@ -529,5 +532,20 @@ impl Environment for PddlEnv {
 
     fn progress(&self) -> f64 {
         self.progress
+    }
+}
+
+/// A type's name after "a" or "an", as it is said: `a block`, `an obj`.
+fn with_article(ty: &str) -> String {
+    let an = ty.chars().next().is_some_and(|c| "aeiouAEIOU".contains(c));
+    format!("{} {ty}", if an { "an" } else { "a" })
+}
+
+#[cfg(test)]
+mod article_tests {
+    #[test]
+    fn types_take_the_article_they_are_said_with() {
+        assert_eq!(super::with_article("obj"), "an obj");
+        assert_eq!(super::with_article("block"), "a block");
     }
 }

@@ -1,5 +1,6 @@
 //! The Candidates screen: the K candidate libraries of every iteration with p_succ, p_stepacc
-//! and μ, the adopted one marked, and a chart of the best μ per iteration.
+//! and μ, under the letters their reviews gave them; the adopted one marked, a rejected one
+//! kept and marked, a person's edit marked; and a chart of the best μ per iteration.
 
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Modifier;
@@ -56,12 +57,24 @@ fn draw_screen(s: &CandidatesScreen, app: &App, frame: &mut Frame, area: Rect) {
         .iter()
         .map(|c| {
             let s = c.score;
-            let mark = if c.adopted { Span::styled("★", t.warning()) } else { Span::raw(" ") };
-            let style = if c.adopted { t.title() } else { t.text() };
+            let mark = if c.adopted {
+                Span::styled("★", t.warning())
+            } else if c.rejected {
+                Span::styled("✘", t.failure())
+            } else {
+                Span::raw(" ")
+            };
+            let style = if c.adopted {
+                t.title()
+            } else if c.rejected {
+                t.muted()
+            } else {
+                t.text()
+            };
             Row::new(vec![
                 Cell::from(mark),
                 Cell::from(c.iteration.to_string()),
-                Cell::from(c.candidate.to_string()),
+                Cell::from(c.label()),
                 Cell::from(kind_name(c.kind)),
                 Cell::from(c.library.actions.len().to_string()),
                 Cell::from(fmt(s.map(|s| s.p_succ))),
@@ -74,7 +87,7 @@ fn draw_screen(s: &CandidatesScreen, app: &App, frame: &mut Frame, area: Rect) {
     let widths = [
         Constraint::Length(1),
         Constraint::Length(4),
-        Constraint::Length(4),
+        Constraint::Length(5),
         Constraint::Length(9),
         Constraint::Length(5),
         Constraint::Length(7),
@@ -84,7 +97,7 @@ fn draw_screen(s: &CandidatesScreen, app: &App, frame: &mut Frame, area: Rect) {
     let table = Table::new(rows, widths)
         .header(Row::new(vec!["", "it", "cand", "kind", "fns", "p_succ", "p_stepacc", "μ"]).style(t.muted().add_modifier(Modifier::BOLD)))
         .row_highlight_style(t.selection())
-        .block(pane_block(app, " Candidates (★ adopted) ", true));
+        .block(pane_block(app, " Candidates (★ adopted ✘ rejected ✎ edited ✚ rescued) ", true));
     let mut state = s.state.at(table_area);
     state.select((!app.run.candidates.is_empty()).then(|| s.candidate.min(app.run.candidates.len() - 1)));
     frame.render_stateful_widget(table, table_area, &mut *state);

@@ -17,6 +17,7 @@ use ratatui::Frame;
 
 use super::{is_nav, step, CommandInfo, Component, Cx, Kept, Pane};
 use crate::run::events::Stage;
+use crate::run::names::candidate_letter;
 use crate::tui::app::App;
 use crate::tui::keymap::{Command, Context};
 use crate::tui::run_state::{Episode, EpisodeStatus, Step};
@@ -128,7 +129,7 @@ fn draw_list(s: &EpisodesScreen, app: &App, frame: &mut Frame, area: Rect) {
         .map(|e| {
             let who = match (e.stage, e.candidate) {
                 (Stage::Test, _) => "test".to_string(),
-                (Stage::Train, Some(c)) => format!("i{} c{}", e.iteration, c),
+                (Stage::Train, Some(c)) => format!("i{} {}{}", e.iteration, candidate_letter(c), if e.edited { "✎" } else { "" }),
                 (Stage::Train, None) => format!("i{}", e.iteration),
             };
             let acc = e.step_accuracy().map(|a| format!("{:>3.0}%", a * 100.0)).unwrap_or_else(|| "   -".into());
@@ -240,7 +241,7 @@ fn intro_lines(app: &App, e: &Episode, width: usize) -> Vec<Line<'static>> {
 fn live_lines(app: &App, e: &Episode, width: usize) -> Vec<Line<'static>> {
     let t = &app.theme;
     let Some(call) = e.live_call.and_then(|c| app.run.call(c)) else { return Vec::new() };
-    let mut lines = vec![Line::styled(format!("   ⋯  agent is replying (call #{})", call.id), t.running())];
+    let mut lines = vec![Line::styled("   ⋯  agent is replying".to_string(), t.running())];
     let text = if call.reply.is_empty() { "…".to_string() } else { format!("{}▌", call.reply) };
     for l in wrap(&text, width.saturating_sub(8)) {
         lines.push(Line::from(vec![Span::raw("       "), Span::styled(l, t.running())]));
@@ -258,7 +259,7 @@ fn draw_trajectory(s: &EpisodesScreen, app: &App, frame: &mut Frame, area: Rect)
     };
     let title = format!(
         " Trajectory · {} · {} · {} steps{} ",
-        e.problem,
+        e.name,
         match e.status {
             EpisodeStatus::Running => "running",
             EpisodeStatus::Solved => "solved",

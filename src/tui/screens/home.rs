@@ -27,13 +27,37 @@ pub enum Field {
     Iterations,
     Review,
     Seed,
+    Pace,
     Start,
 }
 
-pub const FIELDS: [Field; 9] =
-    [Field::Env, Field::Method, Field::AgentModel, Field::LearnerModel, Field::Samples, Field::Iterations, Field::Review, Field::Seed, Field::Start];
+pub const FIELDS: [Field; 10] = [
+    Field::Env,
+    Field::Method,
+    Field::AgentModel,
+    Field::LearnerModel,
+    Field::Samples,
+    Field::Iterations,
+    Field::Review,
+    Field::Seed,
+    Field::Pace,
+    Field::Start,
+];
 
 pub const REVIEW_MODES: [&str; 3] = ["auto", "each", "best"];
+
+/// The scripted model's paces offered, in milliseconds per reply: as fast as it goes, and
+/// slower ones a person can follow.
+pub const PACES_MS: [u64; 5] = [0, 100, 250, 500, 1000];
+
+/// `250 ms a reply (offline model)`.
+pub fn pace_text(ms: u64) -> String {
+    if ms == 0 {
+        "as fast as it goes (offline model)".into()
+    } else {
+        format!("{ms} ms a reply (offline model)")
+    }
+}
 
 impl Field {
     pub fn label(self) -> &'static str {
@@ -46,6 +70,7 @@ impl Field {
             Field::Iterations => "Iterations",
             Field::Review => "Review",
             Field::Seed => "Seed",
+            Field::Pace => "Pace",
             Field::Start => "",
         }
     }
@@ -122,6 +147,11 @@ impl HomeScreen {
                 }
             }
             Field::Seed => c.seed = (c.seed as i64 + delta as i64).max(0) as u64,
+            Field::Pace => {
+                if let Some(v) = cycle(&PACES_MS, &c.pace_ms, delta) {
+                    c.pace_ms = v;
+                }
+            }
             Field::Start => {}
         }
     }
@@ -137,6 +167,7 @@ impl HomeScreen {
             Field::Iterations => c.iterations.to_string(),
             Field::Review => c.review.clone(),
             Field::Seed => c.seed.to_string(),
+            Field::Pace => pace_text(c.pace_ms),
             Field::Start => String::new(),
         }
     }

@@ -13,6 +13,7 @@ use ratatui::widgets::{List, ListItem, ListState, Paragraph};
 use ratatui::Frame;
 
 use super::{is_nav, scroll, step, CommandInfo, Component, Cx, Kept, Pane};
+use crate::run::names::candidate_letter;
 use crate::tui::app::App;
 use crate::tui::diff::{DiffColors, DiffDocument, DiffPainter};
 use crate::tui::highlight::{Highlighter, StyledLine};
@@ -231,7 +232,8 @@ fn draw_screen(s: &LibraryScreen, app: &App, frame: &mut Frame, area: Rect) {
             } else {
                 " "
             };
-            let text = format!("{mark} v{} it{} c{} μ {:.2}", ver.version, ver.iteration, ver.candidate, ver.mu);
+            let edit = if ver.by_person.is_some() { "✎" } else { "" };
+            let text = format!("{mark} v{} it{} {}{edit} {}", ver.version, ver.iteration, candidate_letter(ver.candidate), ver.mu_text());
             let style = if i == v {
                 t.title()
             } else if Some(i) == base {

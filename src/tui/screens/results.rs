@@ -36,6 +36,15 @@ impl Component for ResultsScreen {
     }
 }
 
+/// The run's reviews in one line, when it had any: how many a person edited or rescued.
+fn reviews_line(app: &App) -> Line<'static> {
+    let tally = app.run.review_tally();
+    if tally.asked == 0 {
+        return Line::default();
+    }
+    Line::styled(format!(" reviews: {} ", tally.sentence()), app.theme.muted())
+}
+
 fn draw_screen(s: &ResultsScreen, app: &App, frame: &mut Frame, area: Rect) {
     let t = &app.theme;
     let Some(r) = &app.run.results else {
@@ -60,7 +69,7 @@ fn draw_screen(s: &ResultsScreen, app: &App, frame: &mut Frame, area: Rect) {
     let summary_table =
         Table::new(summary_rows, [Constraint::Min(10), Constraint::Min(10), Constraint::Length(9), Constraint::Length(9), Constraint::Length(9)])
             .header(Row::new(vec!["model", "method", "success%", "progress%", "step acc%"]).style(t.muted().add_modifier(Modifier::BOLD)))
-            .block(pane_block(app, format!(" Test results · {} · {} problems ", r.env, r.problems.len()), false));
+            .block(pane_block(app, format!(" Test results · {} · {} problems ", r.env, r.problems.len()), false).title_bottom(reviews_line(app)));
     frame.render_widget(summary_table, summary);
 
     let mut rows: Vec<Row> = r

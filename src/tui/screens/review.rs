@@ -23,12 +23,13 @@ use tokio::sync::oneshot;
 use super::Cx;
 use crate::learn::review::ReviewTicket;
 use crate::run::events::{Event, EventRecord, Library, ProposalKind, ReviewDecision, ReviewRequest};
+use crate::run::names::proposal_name;
 use crate::tui::app::{App, Effect, Validator};
 use crate::tui::diff::{DiffColors, DiffDocument, DiffPainter};
 use crate::tui::highlight::Highlighter;
 use crate::tui::keymap::{Command, Command as C, Context, Context as X};
 use crate::tui::library_text::{apply_edit, edit_seed, library_text};
-use crate::tui::run_state::{decision_text, review_summary, HistoryKind, RunState};
+use crate::tui::run_state::{decision_line, decision_text, review_summary, HistoryKind, RunState};
 use crate::tui::text::wrap;
 use crate::tui::text_input::{InputOutcome, TextInput};
 use crate::tui::ui::hints;
@@ -180,7 +181,7 @@ impl ReviewOverlay {
 
     pub fn handle(&mut self, cmd: Command, cx: &mut Cx) {
         let Some(front) = self.queue.front_mut() else { return };
-        let deciding = matches!(cmd, Command::Accept | Command::Reject | Command::Edit | Command::EditNote);
+        let deciding = matches!(cmd, Command::Accept | Command::AcceptUnscored | Command::Reject | Command::Edit | Command::EditNote);
         if deciding && front.reply.is_none() && self.access != ReviewAccess::Decide {
             *cx.status = Some("read-only: attach with `learnact show --follow DIR --review` to decide".into());
             return;
@@ -188,12 +189,26 @@ impl ReviewOverlay {
         match cmd {
             Command::Accept => {
                 let decision = match &front.edited {
-                    Some(text) => ReviewDecision::Edit { text: text.clone() },
+                    Some(text) => ReviewDecision::edit(text.clone()),
+                    None if front.request.failed_check.is_some() => {
+                        let (edit, reject) = (cx.keymap.hint(Context::Review, Command::Edit), cx.keymap.hint(Context::Review, Command::Reject));
+                        *cx.status = Some(format!(
+                            "this proposal failed its code check, so there is nothing to accept: press {edit} to edit it into shape, or {reject} to discard it"
+                        ));
+                        return;
+                    }
                     None => ReviewDecision::Accept,
                 };
                 self.decide(decision, cx);
             }
             Command::Reject => self.decide(ReviewDecision::Reject, cx),
+            Command::AcceptUnscored => match (&front.edited, front.request.mu) {
+                (Some(text), Some(_)) => {
+                    let decision = ReviewDecision::Edit { text: text.clone(), unscored: true };
+                    self.decide(decision, cx);
+                }
+                _ => *cx.status = Some("only your checked edit of an iteration's winner (review mode best) can be adopted without scoring".into()),
+            },
             Command::Edit => {
                 let seed = front
                     .edited
@@ -236,20 +251,21 @@ impl ReviewOverlay {
         cx.run.decided_here.insert(r.review);
         let time = cx.now_ms.max(cx.run.last_event_ms);
         self.scroll = 0;
-        cx.run.push_history(time, HistoryKind::Decision, format!("{} {summary} ({stat}) (you)", decision_text(&decision)));
+        cx.run.push_history(time, HistoryKind::Decision, format!("{} {summary} ({stat}) (you)", decision_line(&decision, &r.request)));
+        let name = proposal_name(r.request.iteration, r.request.candidate);
         match r.reply.take() {
             Some(tx) => {
                 self.replies.push((r.review, tx, cx.run.history.len() - 1));
-                *cx.status = Some(format!("{} review #{}", decision_text(&decision), r.review));
+                *cx.status = Some(format!("{} {name}", decision_line(&decision, &r.request)));
                 cx.effects.push(Effect::Reply { review: r.review, decision });
             }
             None => {
                 // From another terminal: the run takes it from its directory; until it does,
                 // the review is kept in case the decision cannot be filed.
-                if let ReviewDecision::Edit { text } = &decision {
+                if let ReviewDecision::Edit { text, .. } = &decision {
                     self.last_sent_edit = Some(text.clone());
                 }
-                *cx.status = Some(format!("{} review #{}: sent to the run", decision_text(&decision), r.review));
+                *cx.status = Some(format!("{} {name}: sent to the run", decision_line(&decision, &r.request)));
                 cx.effects.push(Effect::FileDecision { review: r.review, decision });
                 self.sent.push(r);
             }
@@ -277,7 +293,8 @@ impl ReviewOverlay {
                 // filed first: that one counts, and the history must say so.
                 if self.access == ReviewAccess::Live && reviewer != "tui" && cx.run.decided_here.remove(review) {
                     let time = cx.now_ms.max(cx.run.last_event_ms);
-                    let text = format!("review #{review}: {reviewer} had decided first ({}); your decision was not used", decision_text(decision));
+                    let text =
+                        format!("{}: {reviewer} had decided first ({}); your decision was not used", cx.run.review_name(*review), decision_text(decision));
                     cx.run.push_history(time, HistoryKind::Decision, text.clone());
                     *cx.status = Some(text);
                 }
@@ -287,7 +304,7 @@ impl ReviewOverlay {
                     if pos == 0 {
                         self.scroll = 0;
                     }
-                    *cx.status = Some(format!("review #{review} was decided by {reviewer}: {}", decision_text(decision)));
+                    *cx.status = Some(format!("{} was decided by {reviewer}: {}", cx.run.review_name(*review), decision_text(decision)));
                 }
             }
             _ => {}
@@ -302,7 +319,7 @@ impl ReviewOverlay {
                 // Theirs counts; the log's decision event will say so in the history.
                 cx.run.decided_here.remove(&review);
                 self.sent.retain(|r| r.review != review);
-                *cx.status = Some(format!("review #{review} had already been decided by {first}; your decision was not used"));
+                *cx.status = Some(format!("{} had already been decided by {first}; your decision was not used", cx.run.review_name(review)));
             }
             Err(e) => {
                 cx.run.decided_here.remove(&review);
@@ -372,10 +389,22 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
             lines.push(Line::from(vec![Span::styled(label, t.muted()), Span::styled(l, t.text())]));
         }
     }
+    if let Some(failed) = r.request.failed_check.as_ref().filter(|_| r.edited.is_none()) {
+        let key = |c| app.keymap.hint(X::Review, c);
+        let text = format!(
+            "⚠ Failed its code check after the automatic tries: {} Press {} to edit it into shape (checked, then scored), or {} to discard it.",
+            failed.error.trim(),
+            key(C::Edit),
+            key(C::Reject)
+        );
+        for l in wrap(&text, width) {
+            lines.push(Line::styled(l, t.warning().add_modifier(Modifier::BOLD)));
+        }
+    }
     if r.edited.is_some() {
         let undo = app.keymap.hint(X::Review, C::UndoEdit);
         lines.push(Line::styled(
-            format!("✎ Edited and checked: the diff shows your version; accept sends it ({undo} drops the edit)."),
+            format!("✎ Edited and checked: the diff shows your version; accept sends it to be scored and adopted ({undo} drops the edit)."),
             t.info().add_modifier(Modifier::BOLD),
         ));
     }
@@ -408,6 +437,9 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
     };
     section("Failed case", &r.request.failed_case);
     section("Test case", &r.request.test_case);
+    if let Some(failed) = &r.request.failed_check {
+        section("The learner's last reply", &Some(failed.reply.clone()));
+    }
     let h = body.height as usize;
     let scroll = o.scroll.min(lines.len().saturating_sub(h));
     let more = lines.len() > scroll + h;
@@ -428,9 +460,19 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
         return;
     }
     let watching = o.access == ReviewAccess::Watch;
-    let mut items = if watching { vec![] } else { vec![(X::Review, C::Accept, "accept"), (X::Review, C::Reject, "reject"), (X::Review, C::Edit, "edit")] };
+    let failed = r.request.failed_check.is_some() && r.edited.is_none();
+    let mut items = if watching {
+        vec![]
+    } else if failed {
+        vec![(X::Review, C::Edit, "edit into shape"), (X::Review, C::Reject, "discard")]
+    } else {
+        vec![(X::Review, C::Accept, "accept"), (X::Review, C::Reject, "reject"), (X::Review, C::Edit, "edit")]
+    };
     if r.request.kind == ProposalKind::Plan && !watching {
         items.push((X::Review, C::EditNote, "note"));
+    }
+    if r.edited.is_some() && r.request.mu.is_some() && !watching {
+        items.push((X::Review, C::AcceptUnscored, "adopt unscored"));
     }
     if o.queue.len() > 1 {
         items.push((X::Review, C::NextReview, "next"));
