@@ -428,8 +428,8 @@ fn a_rejected_candidate_keeps_its_letter_on_every_screen() {
     let (_, first) = wait_for_any(&session, &["a accept"]);
     assert!(first.contains("iteration 0 · candidate A · Creation"), "{first}");
     tmux(&["send-keys", "-t", &session, "r", ""]);
-    let (_, second) = wait_for_any(&session, &["iteration 0 · candidate B · Creation"]);
-    assert!(second.contains("a accept"), "{second}");
+    let (_, second) = wait_for_any(&session, &["Review 1 of 1 · iteration 0 · candidate B · Creation"]);
+    assert!(second.contains("✘ rejected iteration 0 · candidate A"), "the decision is confirmed under the candidate's name: {second}");
     tmux(&["send-keys", "-t", &session, "a", ""]);
     wait_for_any(&session, &["finished"]);
     tmux(&["send-keys", "-t", &session, "6", ""]);
