@@ -186,7 +186,7 @@ pub fn library_v2() -> Library {
 pub fn update_request() -> ReviewRequest {
     ReviewRequest {
         iteration: 1,
-        candidate: 0,
+        candidate: 1,
         kind: ProposalKind::Update,
         target: Some("put_in".into()),
         reason: Some("put_in fails when the receptacle is closed: put is invalid until the cabinet is opened.".into()),
@@ -327,8 +327,9 @@ pub fn sample_events() -> Vec<EventRecord> {
     );
     s.push(Event::ReviewRequested { review: 1, request: update_request() });
     s.push(Event::ReviewDecided { review: 1, decision: ReviewDecision::Accept, reviewer: "auto".into() });
-    s.push(Event::CandidateAdded { iteration: 1, candidate: 0, kind: ProposalKind::Update, library: library_v1(), by_person: None });
-    s.push(Event::CandidateAdded { iteration: 1, candidate: 1, kind: ProposalKind::Incumbent, library: library_v0(), by_person: None });
+    // The incumbent is candidate A of a learning iteration; sample k is candidate k + 1.
+    s.push(Event::CandidateAdded { iteration: 1, candidate: 0, kind: ProposalKind::Incumbent, library: library_v0(), by_person: None });
+    s.push(Event::CandidateAdded { iteration: 1, candidate: 1, kind: ProposalKind::Update, library: library_v1(), by_person: None });
     s.push(Event::ProposalDiscarded {
         iteration: 1,
         candidate: 2,
@@ -336,12 +337,12 @@ pub fn sample_events() -> Vec<EventRecord> {
         reply: "I think the agent should try harder.".into(),
     });
     s.push(Event::PhaseStarted { iteration: 1, phase: Phase::Solve });
-    s.episode(1, Some(0), Stage::Train, "cool-1", &good_steps(), true);
-    s.episode(1, Some(0), Stage::Train, "cool-2", &good_steps(), true);
-    s.episode(1, Some(1), Stage::Train, "cool-1", &failing_steps(), false);
-    s.push(Event::CandidateScored { iteration: 1, candidate: 0, p_succ: 1.0, p_stepacc: 1.0, mu: 2.0 });
-    s.push(Event::CandidateScored { iteration: 1, candidate: 1, p_succ: 0.5, p_stepacc: 0.857, mu: 1.357 });
-    s.push(Event::LibraryAdopted { iteration: 1, candidate: 0, version: 1, mu: 2.0, library: library_v1(), by_person: None, unscored: false });
+    s.episode(1, Some(1), Stage::Train, "cool-1", &good_steps(), true);
+    s.episode(1, Some(1), Stage::Train, "cool-2", &good_steps(), true);
+    s.episode(1, Some(0), Stage::Train, "cool-1", &failing_steps(), false);
+    s.push(Event::CandidateScored { iteration: 1, candidate: 1, p_succ: 1.0, p_stepacc: 1.0, mu: 2.0 });
+    s.push(Event::CandidateScored { iteration: 1, candidate: 0, p_succ: 0.5, p_stepacc: 0.857, mu: 1.357 });
+    s.push(Event::LibraryAdopted { iteration: 1, candidate: 1, version: 1, mu: 2.0, library: library_v1(), by_person: None, unscored: false });
     // Iteration 2: a Plan note.
     s.push(Event::PhaseStarted { iteration: 2, phase: Phase::Learn });
     s.push(Event::ReviewRequested { review: 2, request: plan_request() });

@@ -464,7 +464,7 @@ fn messages_name_the_keys_of_the_users_keymap() {
     let text = screen_text(&app, 160, 48);
     assert!(text.contains("Press E to edit again, A to accept the original, R to reject."), "{text}");
     app.handle(Action::EditorDone { review: 7, result: Ok("def put_in(obj, receptacle):\n    return put(obj, receptacle)\n".into()) });
-    assert_eq!(app.status.as_deref(), Some("edit checked: press A to accept it, U to go back to the proposal"));
+    assert_eq!(app.status.as_deref(), Some("edit checked: press A to accept it (it is scored before it is adopted), U to go back to the proposal"));
     assert!(screen_text(&app, 160, 48).contains("(U drops the edit)"));
     app.handle(code(KeyCode::Esc)); // hide the overlay
     app.handle(key('?'));
@@ -575,11 +575,15 @@ fn home_enter_launches_with_the_chosen_settings() {
     for _ in 0..7 {
         app.handle(key('j'));
     }
+    assert_eq!(app.screens.home.as_ref().unwrap().current(), super::screens::home::Field::Pace);
+    app.handle(key('l')); // pace → 100 ms a reply
+    app.handle(key('j'));
     assert_eq!(app.screens.home.as_ref().unwrap().current(), super::screens::home::Field::Start);
     let effects = app.handle(code(KeyCode::Enter));
     let Some(Effect::Launch(choice)) = effects.first() else { panic!("{effects:?}") };
     assert_eq!(choice.env, "blocksworld");
     assert_eq!(choice.method, "act");
+    assert_eq!(choice.pace_ms, 100, "the pace chosen on the form goes to the run");
     app.handle(Action::Launched(validator()));
     assert_eq!(app.screen, Screen::Episodes);
     assert!(app.live);
@@ -788,4 +792,81 @@ fn a_live_decision_that_lost_to_another_terminal_is_corrected_in_the_history() {
     app.handle(Action::Engine(record(950, Event::ReviewDecided { review: 12, decision: ReviewDecision::Reject, reviewer: "ann@box (attach)".into() })));
     let history: Vec<&str> = app.run.history.iter().map(|h| h.text.as_str()).collect();
     assert!(history.iter().any(|h| h.contains("ann@box (attach) had decided first") && h.contains("not used")), "{history:?}");
+}
+
+// ---------------------------------------------------------------- one identity per proposal
+
+/// The Update of iteration 1 as it would come after failing its code check.
+fn failed_update_request() -> ReviewRequest {
+    let mut r = sample::update_request();
+    r.proposed = r.current.clone();
+    r.failed_check = Some(crate::run::events::FailedCheck {
+        error: "line 3: `is_open` is not defined.".into(),
+        reply: "Improve: Update: [put_in]\n```python\ndef put_in(obj, receptacle):\n    if not is_open(receptacle):\n        open_receptacle(receptacle)\n```"
+            .into(),
+        code: "def put_in(obj, receptacle):\n    if not is_open(receptacle):\n        open_receptacle(receptacle)\n".into(),
+    });
+    r
+}
+
+#[test]
+fn a_failed_proposal_is_edited_into_shape_or_discarded_never_accepted_as_it_is() {
+    let mut app = app_with(sample::live_events());
+    let (t, mut rx) = ticket(7, failed_update_request());
+    app.handle(Action::Review(t));
+    snap("review_failed_check", &app);
+    app.act(key('a'));
+    assert!(rx.try_recv().is_err(), "nothing to accept as it is");
+    assert!(app.status.as_deref().unwrap_or("").contains("failed its code check"), "{:?}", app.status);
+    let effects = app.handle(key('e'));
+    let Some(Effect::OpenEditor { seed, .. }) = effects.first().cloned() else { panic!("{effects:?}") };
+    assert!(seed.contains("is_open(receptacle)"), "the edit starts from the code that failed: {seed}");
+    let fixed = "def put_in(obj, receptacle):\n    open_receptacle(receptacle)\n    return put(obj, receptacle)\n";
+    app.handle(Action::EditorDone { review: 7, result: Ok(fixed.into()) });
+    app.act(key('a'));
+    assert_eq!(rx.try_recv().unwrap(), ReviewDecision::edit(fixed));
+    let last = &app.run.history.last().unwrap().text;
+    assert!(last.starts_with("✚ rescued by an edit iteration 1 · candidate B · Update `put_in` (failed its check)"), "{last}");
+}
+
+#[test]
+fn a_checked_edit_of_a_winner_can_be_adopted_unscored() {
+    let mut app = app_with(sample::live_events());
+    let mut winner = sample::update_request();
+    winner.mu = Some(1.5);
+    let (t, mut rx) = ticket(7, winner);
+    app.handle(Action::Review(t));
+    let edited = "def put_in(obj, receptacle):\n    open_receptacle(receptacle)\n    return put(obj, receptacle)\n";
+    app.handle(Action::EditorDone { review: 7, result: Ok(edited.into()) });
+    assert!(app.status.as_deref().unwrap_or("").contains("S to adopt it without scoring"), "{:?}", app.status);
+    app.act(key('S'));
+    assert_eq!(rx.try_recv().unwrap(), ReviewDecision::Edit { text: edited.into(), unscored: true });
+
+    // Before scoring (review mode each) there is no winner's score to skip.
+    let (t, mut rx) = ticket(8, sample::update_request());
+    app.handle(Action::Review(t));
+    app.handle(Action::EditorDone { review: 8, result: Ok(edited.into()) });
+    app.act(key('S'));
+    assert!(rx.try_recv().is_err());
+    assert!(app.status.as_deref().unwrap_or("").contains("review mode best"), "{:?}", app.status);
+}
+
+#[test]
+fn a_rejected_proposal_stays_listed_under_its_letter() {
+    use crate::run::events::Event;
+    let mut events = sample::sample_events();
+    let seq = events.len() as u64;
+    let mut rejected = sample::plan_request();
+    rejected.candidate = 3;
+    events.push(record(seq, Event::ReviewRequested { review: 77, request: rejected }));
+    events.push(record(seq + 1, Event::ReviewDecided { review: 77, decision: ReviewDecision::Reject, reviewer: "me".into() }));
+    let mut app = app_with(events);
+    let c = app.run.candidates.iter().find(|c| (c.iteration, c.candidate) == (2, 3)).expect("the rejected proposal is listed");
+    assert!(c.rejected && !c.adopted && c.label() == "D");
+    app.handle(key('3'));
+    let text = screen_text(&app, 80, 24);
+    let row = text.lines().find(|l| l.contains(" D ")).unwrap_or_else(|| panic!("{text}"));
+    assert!(row.contains('✘') && row.contains("Plan"), "{row}");
+    let history = app.run.history.iter().map(|h| h.text.as_str()).collect::<Vec<_>>();
+    assert!(history.contains(&"✘ rejected iteration 2 · candidate D · Plan `find_and_take` (me)"), "{history:#?}");
 }

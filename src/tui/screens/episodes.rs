@@ -257,8 +257,10 @@ fn draw_trajectory(s: &EpisodesScreen, app: &App, frame: &mut Frame, area: Rect)
         frame.render_widget(Paragraph::new(Line::styled("No episode yet: the run is creating actions.", t.muted())).block(block), area);
         return;
     };
+    // Narrow panes drop the word "Trajectory" before the episode's name.
+    let label = if area.width >= 70 { " Trajectory ·" } else { "" };
     let title = format!(
-        " Trajectory · {} · {} · {} steps{} ",
+        "{label} {} · {} · {} steps{} ",
         e.name,
         match e.status {
             EpisodeStatus::Running => "running",

@@ -348,7 +348,14 @@ impl ReviewOverlay {
                     Ok(()) => {
                         r.set_edit(trimmed);
                         let (accept, undo) = (cx.keymap.hint(Context::Review, Command::Accept), cx.keymap.hint(Context::Review, Command::UndoEdit));
-                        *cx.status = Some(format!("edit checked: press {accept} to accept it, {undo} to go back to the proposal"));
+                        // A winner was scored before the question: its edit may skip scoring.
+                        let unscored = match r.request.mu {
+                            Some(_) => format!(", {} to adopt it without scoring", cx.keymap.hint(Context::Review, Command::AcceptUnscored)),
+                            None => String::new(),
+                        };
+                        *cx.status = Some(format!(
+                            "edit checked: press {accept} to accept it (it is scored before it is adopted){unscored}, {undo} to go back to the proposal"
+                        ));
                     }
                     Err(reason) => r.rejected_edit = Some((trimmed, reason)),
                 }
@@ -417,10 +424,19 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
     }
     lines.push(Line::raw(""));
     let what = if r.request.kind == ProposalKind::Plan { "note" } else { "code" };
-    lines.push(Line::styled(format!("── Proposal vs current action space ({}, {what})", r.diff.stat()), t.accent().add_modifier(Modifier::BOLD)));
-    if r.diff.is_empty() {
-        lines.push(Line::styled("  (no change)", t.muted()));
+    let failed_code = r.request.failed_check.as_ref().filter(|_| r.edited.is_none()).map(|f| f.code.clone());
+    if let Some(code) = &failed_code {
+        // Nothing passed the check, so there is no diff: the code is what there is to fix.
+        lines.push(Line::styled("── The code that failed its check", t.accent().add_modifier(Modifier::BOLD)));
+        for l in code.lines() {
+            lines.push(Line::from(vec![Span::raw("  "), Span::styled(l.to_string(), t.text())]));
+        }
     } else {
+        lines.push(Line::styled(format!("── Proposal vs current action space ({}, {what})", r.diff.stat()), t.accent().add_modifier(Modifier::BOLD)));
+    }
+    if failed_code.is_none() && r.diff.is_empty() {
+        lines.push(Line::styled("  (no change)", t.muted()));
+    } else if failed_code.is_none() {
         let painter = DiffPainter { doc: &r.diff, colors: r.colors.as_deref(), theme: t };
         let split = o.split && width >= 100;
         let n = r.diff.len(split);
