@@ -161,10 +161,10 @@ async fn hand_written_learner_replies_become_an_update_a_note_on_the_named_funct
     assert!(function(&noted, "carry_two_balls").notes.is_empty(), "the failing function gets no note");
     // The unreadable reply is discarded with its text and the reason.
     let discarded = events.iter().find_map(|e| match e {
-        Event::ProposalDiscarded { iteration: 1, candidate: 2, reason, reply } => Some((reason.clone(), reply.clone())),
+        Event::ProposalDiscarded { iteration: 1, candidate: 3, reason, reply } => Some((reason.clone(), reply.clone())),
         _ => None,
     });
-    let (reason, reply) = discarded.expect("sample 2 was discarded");
+    let (reason, reply) = discarded.expect("sample 2 (candidate D, after the incumbent A) was discarded");
     assert!(reason.starts_with("unreadable answer after"), "{reason}");
     assert_eq!(reply, UNREADABLE);
     // The Update fixes the training episodes, so it is the library adopted at the end.
