@@ -204,7 +204,7 @@ pub fn library_v2() -> Library {
 pub fn update_request() -> ReviewRequest {
     ReviewRequest {
         iteration: 1,
-        candidate: 0,
+        candidate: 1,
         kind: ProposalKind::Update,
         target: Some("put_in".into()),
         reason: Some("put_in fails when the receptacle is closed: put is invalid until the cabinet is opened.".into()),
@@ -215,6 +215,7 @@ pub fn update_request() -> ReviewRequest {
         edit_error: None,
         mu: None,
         current_mu: None,
+        failed_check: None,
     }
 }
 
@@ -233,6 +234,7 @@ pub fn plan_request() -> ReviewRequest {
         edit_error: None,
         mu: None,
         current_mu: None,
+        failed_check: None,
     }
 }
 
@@ -312,7 +314,7 @@ pub fn sample_events() -> Vec<EventRecord> {
     // Iteration 0: ActionCreation.
     s.push(Event::PhaseStarted { iteration: 0, phase: Phase::Create });
     s.call(ModelRole::Learner, "create actions", "Write Python functions over goto, take, put, open_receptacle, cool.", &library_v0().module_source());
-    s.push(Event::CandidateAdded { iteration: 0, candidate: 0, kind: ProposalKind::Creation, library: library_v0() });
+    s.push(Event::CandidateAdded { iteration: 0, candidate: 0, kind: ProposalKind::Creation, library: library_v0(), by_person: None });
     s.push(Event::PhaseStarted { iteration: 0, phase: Phase::Describe });
     s.call(
         ModelRole::Learner,
@@ -324,7 +326,7 @@ pub fn sample_events() -> Vec<EventRecord> {
     let e1 = s.episode(0, Some(0), Stage::Train, "cool-1", &failing_steps(), false);
     s.episode(0, Some(0), Stage::Train, "cool-2", &good_steps(), true);
     s.push(Event::CandidateScored { iteration: 0, candidate: 0, p_succ: 0.5, p_stepacc: 0.857, mu: 1.357 });
-    s.push(Event::LibraryAdopted { iteration: 0, candidate: 0, version: 0, mu: Some(1.357), library: library_v0() });
+    s.push(Event::LibraryAdopted { iteration: 0, candidate: 0, version: 0, mu: Some(1.357), library: library_v0(), by_person: None, unscored: false });
     // Iteration 1: learn from the failed put_in.
     s.push(Event::PhaseStarted { iteration: 1, phase: Phase::Learn });
     s.push(Event::ErrorCaseSelected {
@@ -343,8 +345,9 @@ pub fn sample_events() -> Vec<EventRecord> {
     );
     s.push(Event::ReviewRequested { review: 1, request: update_request() });
     s.push(Event::ReviewDecided { review: 1, decision: ReviewDecision::Accept, reviewer: "auto".into() });
-    s.push(Event::CandidateAdded { iteration: 1, candidate: 0, kind: ProposalKind::Update, library: library_v1() });
-    s.push(Event::CandidateAdded { iteration: 1, candidate: 1, kind: ProposalKind::Incumbent, library: library_v0() });
+    // The incumbent is candidate A of a learning iteration; sample k is candidate k + 1.
+    s.push(Event::CandidateAdded { iteration: 1, candidate: 0, kind: ProposalKind::Incumbent, library: library_v0(), by_person: None });
+    s.push(Event::CandidateAdded { iteration: 1, candidate: 1, kind: ProposalKind::Update, library: library_v1(), by_person: None });
     s.push(Event::ProposalDiscarded {
         iteration: 1,
         candidate: 2,
@@ -352,19 +355,19 @@ pub fn sample_events() -> Vec<EventRecord> {
         reply: "I think the agent should try harder.".into(),
     });
     s.push(Event::PhaseStarted { iteration: 1, phase: Phase::Solve });
-    s.episode(1, Some(0), Stage::Train, "cool-1", &good_steps(), true);
-    s.episode(1, Some(0), Stage::Train, "cool-2", &good_steps(), true);
-    s.episode(1, Some(1), Stage::Train, "cool-1", &failing_steps(), false);
-    s.push(Event::CandidateScored { iteration: 1, candidate: 0, p_succ: 1.0, p_stepacc: 1.0, mu: 2.0 });
-    s.push(Event::CandidateScored { iteration: 1, candidate: 1, p_succ: 0.5, p_stepacc: 0.857, mu: 1.357 });
-    s.push(Event::LibraryAdopted { iteration: 1, candidate: 0, version: 1, mu: Some(2.0), library: library_v1() });
+    s.episode(1, Some(1), Stage::Train, "cool-1", &good_steps(), true);
+    s.episode(1, Some(1), Stage::Train, "cool-2", &good_steps(), true);
+    s.episode(1, Some(0), Stage::Train, "cool-1", &failing_steps(), false);
+    s.push(Event::CandidateScored { iteration: 1, candidate: 1, p_succ: 1.0, p_stepacc: 1.0, mu: 2.0 });
+    s.push(Event::CandidateScored { iteration: 1, candidate: 0, p_succ: 0.5, p_stepacc: 0.857, mu: 1.357 });
+    s.push(Event::LibraryAdopted { iteration: 1, candidate: 1, version: 1, mu: Some(2.0), library: library_v1(), by_person: None, unscored: false });
     // Iteration 2: a Plan note.
     s.push(Event::PhaseStarted { iteration: 2, phase: Phase::Learn });
     s.push(Event::ReviewRequested { review: 2, request: plan_request() });
     s.push(Event::ReviewDecided { review: 2, decision: ReviewDecision::Accept, reviewer: "auto".into() });
-    s.push(Event::CandidateAdded { iteration: 2, candidate: 1, kind: ProposalKind::Plan, library: library_v2() });
+    s.push(Event::CandidateAdded { iteration: 2, candidate: 1, kind: ProposalKind::Plan, library: library_v2(), by_person: None });
     s.push(Event::CandidateScored { iteration: 2, candidate: 1, p_succ: 1.0, p_stepacc: 1.0, mu: 2.0 });
-    s.push(Event::LibraryAdopted { iteration: 2, candidate: 1, version: 2, mu: Some(2.0), library: library_v2() });
+    s.push(Event::LibraryAdopted { iteration: 2, candidate: 1, version: 2, mu: Some(2.0), library: library_v2(), by_person: None, unscored: false });
     // Test stage.
     s.push(Event::PhaseStarted { iteration: 2, phase: Phase::Test });
     s.episode(2, None, Stage::Test, "cool-3", &good_steps(), true);
@@ -546,6 +549,7 @@ pub fn comparison() -> crate::run::compare::Comparison {
         curve: crate::run::curve::learning_curve(records),
         library,
         failed: false,
+        reviews: Default::default(),
     };
     Comparison::of(vec![
         summary("20261213-101500-alfworld-cool-learnact", "A", "learnact", "4", results_a, library_v2(), &events),

@@ -32,6 +32,7 @@ mod reply_corpus;
 mod request_order;
 mod review_gate;
 mod run_model_calls;
+mod review_identity;
 mod sandbox;
 mod shipped_envs;
 mod steering;

@@ -23,12 +23,13 @@ use tokio::sync::oneshot;
 use super::Cx;
 use crate::learn::review::ReviewTicket;
 use crate::run::events::{Event, EventRecord, Library, ProposalKind, ReviewDecision, ReviewRequest};
+use crate::run::names::proposal_name;
 use crate::tui::app::{App, Effect, Validator};
 use crate::tui::diff::{DiffColors, DiffDocument, DiffPainter};
 use crate::tui::highlight::Highlighter;
 use crate::tui::keymap::{Command, Command as C, Context, Context as X};
 use crate::tui::library_text::{apply_edit, edit_seed, library_text};
-use crate::tui::run_state::{decision_text, review_summary, HistoryKind, RunState};
+use crate::tui::run_state::{decision_line, decision_text, review_summary, HistoryKind, RunState};
 use crate::tui::text::wrap;
 use crate::tui::text_input::{InputOutcome, TextInput};
 use crate::tui::ui::hints;
@@ -180,7 +181,7 @@ impl ReviewOverlay {
 
     pub fn handle(&mut self, cmd: Command, cx: &mut Cx) {
         let Some(front) = self.queue.front_mut() else { return };
-        let deciding = matches!(cmd, Command::Accept | Command::Reject | Command::Edit | Command::EditNote);
+        let deciding = matches!(cmd, Command::Accept | Command::AcceptUnscored | Command::Reject | Command::Edit | Command::EditNote);
         if deciding && front.reply.is_none() && self.access != ReviewAccess::Decide {
             *cx.status = Some("read-only: attach with `learnact attach DIR` to decide".into());
             return;
@@ -188,12 +189,26 @@ impl ReviewOverlay {
         match cmd {
             Command::Accept => {
                 let decision = match &front.edited {
-                    Some(text) => ReviewDecision::Edit { text: text.clone() },
+                    Some(text) => ReviewDecision::edit(text.clone()),
+                    None if front.request.failed_check.is_some() => {
+                        let (edit, reject) = (cx.keymap.hint(Context::Review, Command::Edit), cx.keymap.hint(Context::Review, Command::Reject));
+                        *cx.status = Some(format!(
+                            "this proposal failed its code check, so there is nothing to accept: press {edit} to edit it into shape, or {reject} to discard it"
+                        ));
+                        return;
+                    }
                     None => ReviewDecision::Accept,
                 };
                 self.decide(decision, cx);
             }
             Command::Reject => self.decide(ReviewDecision::Reject, cx),
+            Command::AcceptUnscored => match (&front.edited, front.request.mu) {
+                (Some(text), Some(_)) => {
+                    let decision = ReviewDecision::Edit { text: text.clone(), unscored: true };
+                    self.decide(decision, cx);
+                }
+                _ => *cx.status = Some("only your checked edit of an iteration's winner (review mode best) can be adopted without scoring".into()),
+            },
             Command::Edit => {
                 let seed = front
                     .edited
@@ -240,23 +255,24 @@ impl ReviewOverlay {
         // directory for `learnact resume`, which takes it before asking anyone.
         let later = r.reply.is_none() && cx.engine_gone;
         let who = if later { "you; taken when the run resumes" } else { "you" };
-        cx.run.push_history(time, HistoryKind::Decision, format!("{} {summary} ({stat}) ({who})", decision_text(&decision)));
+        cx.run.push_history(time, HistoryKind::Decision, format!("{} {summary} ({stat}) ({who})", decision_line(&decision, &r.request)));
+        let name = proposal_name(r.request.iteration, r.request.candidate);
         match r.reply.take() {
             Some(tx) => {
                 self.replies.push((r.review, tx, cx.run.history.len() - 1));
-                *cx.status = Some(format!("{} review #{}", decision_text(&decision), r.review));
+                *cx.status = Some(format!("{} {name}", decision_line(&decision, &r.request)));
                 cx.effects.push(Effect::Reply { review: r.review, decision });
             }
             None => {
                 // From another terminal: the run takes it from its directory; until it does,
                 // the review is kept in case the decision cannot be filed.
-                if let ReviewDecision::Edit { text } = &decision {
+                if let ReviewDecision::Edit { text, .. } = &decision {
                     self.last_sent_edit = Some(text.clone());
                 }
                 *cx.status = Some(if later {
-                    format!("{} review #{}: filed; the run's engine is gone, so it is taken when the run resumes", decision_text(&decision), r.review)
+                    format!("{} {name}: filed; the run's engine is gone, so it is taken when the run resumes", decision_line(&decision, &r.request))
                 } else {
-                    format!("{} review #{}: sent to the run", decision_text(&decision), r.review)
+                    format!("{} {name}: sent to the run", decision_line(&decision, &r.request))
                 });
                 cx.effects.push(Effect::FileDecision { review: r.review, decision });
                 self.sent.push(r);
@@ -285,7 +301,8 @@ impl ReviewOverlay {
                 // filed first: that one counts, and the history must say so.
                 if self.access == ReviewAccess::Live && reviewer != "tui" && cx.run.decided_here.remove(review) {
                     let time = cx.now_ms.max(cx.run.last_event_ms);
-                    let text = format!("review #{review}: {reviewer} had decided first ({}); your decision was not used", decision_text(decision));
+                    let text =
+                        format!("{}: {reviewer} had decided first ({}); your decision was not used", cx.run.review_name(*review), decision_text(decision));
                     cx.run.push_history(time, HistoryKind::Decision, text.clone());
                     *cx.status = Some(text);
                 }
@@ -295,7 +312,7 @@ impl ReviewOverlay {
                     if pos == 0 {
                         self.scroll = 0;
                     }
-                    *cx.status = Some(format!("review #{review} was decided by {reviewer}: {}", decision_text(decision)));
+                    *cx.status = Some(format!("{} was decided by {reviewer}: {}", cx.run.review_name(*review), decision_text(decision)));
                 }
             }
             _ => {}
@@ -310,7 +327,7 @@ impl ReviewOverlay {
                 // Theirs counts; the log's decision event will say so in the history.
                 cx.run.decided_here.remove(&review);
                 self.sent.retain(|r| r.review != review);
-                *cx.status = Some(format!("review #{review} had already been decided by {first}; your decision was not used"));
+                *cx.status = Some(format!("{} had already been decided by {first}; your decision was not used", cx.run.review_name(review)));
             }
             Err(e) => {
                 cx.run.decided_here.remove(&review);
@@ -339,7 +356,14 @@ impl ReviewOverlay {
                     Ok(()) => {
                         r.set_edit(trimmed);
                         let (accept, undo) = (cx.keymap.hint(Context::Review, Command::Accept), cx.keymap.hint(Context::Review, Command::UndoEdit));
-                        *cx.status = Some(format!("edit checked: press {accept} to accept it, {undo} to go back to the proposal"));
+                        // A winner was scored before the question: its edit may skip scoring.
+                        let unscored = match r.request.mu {
+                            Some(_) => format!(", {} to adopt it without scoring", cx.keymap.hint(Context::Review, Command::AcceptUnscored)),
+                            None => String::new(),
+                        };
+                        *cx.status = Some(format!(
+                            "edit checked: press {accept} to accept it (it is scored before it is adopted){unscored}, {undo} to go back to the proposal"
+                        ));
                     }
                     Err(reason) => r.rejected_edit = Some((trimmed, reason)),
                 }
@@ -390,10 +414,22 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
             lines.push(Line::from(vec![Span::styled(label, t.muted()), Span::styled(l, t.text())]));
         }
     }
+    if let Some(failed) = r.request.failed_check.as_ref().filter(|_| r.edited.is_none()) {
+        let key = |c| app.keymap.hint(X::Review, c);
+        let text = format!(
+            "⚠ Failed its code check after the automatic tries: {} Press {} to edit it into shape (checked, then scored), or {} to discard it.",
+            failed.error.trim(),
+            key(C::Edit),
+            key(C::Reject)
+        );
+        for l in wrap(&text, width) {
+            lines.push(Line::styled(l, t.warning().add_modifier(Modifier::BOLD)));
+        }
+    }
     if r.edited.is_some() {
         let undo = app.keymap.hint(X::Review, C::UndoEdit);
         lines.push(Line::styled(
-            format!("✎ Edited and checked: the diff shows your version; accept sends it ({undo} drops the edit)."),
+            format!("✎ Edited and checked: the diff shows your version; accept sends it to be scored and adopted ({undo} drops the edit)."),
             t.info().add_modifier(Modifier::BOLD),
         ));
     }
@@ -406,10 +442,19 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
     }
     lines.push(Line::raw(""));
     let what = if r.request.kind == ProposalKind::Plan { "note" } else { "code" };
-    lines.push(Line::styled(format!("── Proposal vs current action space ({}, {what})", r.diff.stat()), t.accent().add_modifier(Modifier::BOLD)));
-    if r.diff.is_empty() {
-        lines.push(Line::styled("  (no change)", t.muted()));
+    let failed_code = r.request.failed_check.as_ref().filter(|_| r.edited.is_none()).map(|f| f.code.clone());
+    if let Some(code) = &failed_code {
+        // Nothing passed the check, so there is no diff: the code is what there is to fix.
+        lines.push(Line::styled("── The code that failed its check", t.accent().add_modifier(Modifier::BOLD)));
+        for l in code.lines() {
+            lines.push(Line::from(vec![Span::raw("  "), Span::styled(l.to_string(), t.text())]));
+        }
     } else {
+        lines.push(Line::styled(format!("── Proposal vs current action space ({}, {what})", r.diff.stat()), t.accent().add_modifier(Modifier::BOLD)));
+    }
+    if failed_code.is_none() && r.diff.is_empty() {
+        lines.push(Line::styled("  (no change)", t.muted()));
+    } else if failed_code.is_none() {
         let painter = DiffPainter { doc: &r.diff, colors: r.colors.as_deref(), theme: t };
         let split = o.split && width >= 100;
         let n = r.diff.len(split);
@@ -426,6 +471,9 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
     };
     section("Failed case", &r.request.failed_case);
     section("Test case", &r.request.test_case);
+    if let Some(failed) = &r.request.failed_check {
+        section("The learner's last reply", &Some(failed.reply.clone()));
+    }
     let h = body.height as usize;
     let scroll = o.scroll.min(lines.len().saturating_sub(h));
     let more = lines.len() > scroll + h;
@@ -446,9 +494,19 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
         return;
     }
     let watching = o.access == ReviewAccess::Watch;
-    let mut items = if watching { vec![] } else { vec![(X::Review, C::Accept, "accept"), (X::Review, C::Reject, "reject"), (X::Review, C::Edit, "edit")] };
+    let failed = r.request.failed_check.is_some() && r.edited.is_none();
+    let mut items = if watching {
+        vec![]
+    } else if failed {
+        vec![(X::Review, C::Edit, "edit into shape"), (X::Review, C::Reject, "discard")]
+    } else {
+        vec![(X::Review, C::Accept, "accept"), (X::Review, C::Reject, "reject"), (X::Review, C::Edit, "edit")]
+    };
     if r.request.kind == ProposalKind::Plan && !watching {
         items.push((X::Review, C::EditNote, "note"));
+    }
+    if r.edited.is_some() && r.request.mu.is_some() && !watching {
+        items.push((X::Review, C::AcceptUnscored, "adopt unscored"));
     }
     if o.queue.len() > 1 {
         items.push((X::Review, C::NextReview, "next"));
