@@ -114,6 +114,12 @@ pub trait Environment: Send {
     /// The number of actions taken since the reset.
     fn steps(&self) -> usize;
 
+    /// The total cost of the actions taken since the reset, for environments whose actions
+    /// have costs (PDDL's `total-cost`); `None` elsewhere.
+    fn plan_cost(&self) -> Option<u64> {
+        None
+    }
+
     /// The raw commands the environment itself lists as admissible now, for environments that
     /// have such a list (the household game); `None` elsewhere.
     fn admissible_commands(&self) -> Option<Vec<String>> {

@@ -1,17 +1,23 @@
-//! PDDL domain and problem definitions for the STRIPS subset (typed or untyped, constants,
-//! 0-ary predicates, conjunctive positive preconditions, add and delete effects), read from the
-//! s-expression tree with every structural error located by line and column.
+//! PDDL domain and problem definitions for the classical subset planners accept: STRIPS with
+//! types (`either` included), constants, negative and disjunctive conditions, equality,
+//! quantifiers, conditional effects, action costs (`total-cost`) and derived predicates. They
+//! are read from the s-expression tree with every error located by line and column; what a
+//! classical planner would refuse too (durations, numeric fluents) is "unsupported", not
+//! "malformed".
+
+use rustc_hash::FxHashSet;
 
 use super::sexpr::{parse_one, PddlError, Pos, Sexpr};
 
-/// A name with its declared type (`object` when untyped).
+/// A name with its declared type (`object` when untyped; `(either a b)` for a union).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct TypedName {
     pub name: String,
     pub ty: String,
 }
 
-/// An argument of an atom inside an action schema: a parameter (by index) or a constant.
+/// An argument of an atom inside a schema: a variable (by its index in the scope: the action's
+/// parameters, then quantified variables from the outside in) or a constant.
 #[derive(Debug, Clone, PartialEq, Eq, Hash)]
 pub enum Term {
     Param(usize),
@@ -24,19 +30,70 @@ pub struct AtomPattern {
     pub args: Vec<Term>,
 }
 
+/// A first-order condition (precondition, effect condition, goal, derived-predicate body).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Condition {
+    Atom(AtomPattern),
+    Not(Box<Condition>),
+    And(Vec<Condition>),
+    Or(Vec<Condition>),
+    Equal(Term, Term),
+    /// The variables are pushed onto the scope in order, so the first gets the index just
+    /// after the variables already in scope.
+    Forall(Vec<TypedName>, Box<Condition>),
+    Exists(Vec<TypedName>, Box<Condition>),
+}
+
+/// Effects that apply only for some bindings of extra variables (`forall`) or in some states
+/// (`when`); the condition is read in the state before the action.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ConditionalEffect {
+    /// Variables beyond the action's parameters, outermost first.
+    pub vars: Vec<TypedName>,
+    /// A conjunction; empty means always.
+    pub condition: Vec<Condition>,
+    pub add: Vec<AtomPattern>,
+    pub delete: Vec<AtomPattern>,
+}
+
+/// What one `(increase (total-cost) ...)` adds.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum CostTerm {
+    Number(u64),
+    /// A function whose values the problem's `:init` gives.
+    Function(String, Vec<Term>),
+}
+
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ActionSchema {
     pub name: String,
     pub params: Vec<TypedName>,
+    /// The positive atoms of the precondition's top-level conjunction (over basic predicates):
+    /// what grounding matches against reachable atoms.
     pub precondition: Vec<AtomPattern>,
+    /// The precondition's other conjuncts: negations, equalities, disjunctions, quantifiers and
+    /// derived atoms.
+    pub condition: Vec<Condition>,
+    /// Unconditional effects.
     pub add: Vec<AtomPattern>,
     pub delete: Vec<AtomPattern>,
+    pub conditional: Vec<ConditionalEffect>,
+    /// The terms the action adds to `total-cost`; empty costs 0 in a domain with action costs.
+    pub cost: Vec<CostTerm>,
 }
 
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PredicateDecl {
     pub name: String,
     pub params: Vec<TypedName>,
+}
+
+/// `(:derived (p ?x) BODY)`: `p(x)` holds in a state exactly when BODY does (least fixpoint).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct DerivedRule {
+    pub predicate: String,
+    pub params: Vec<TypedName>,
+    pub body: Condition,
 }
 
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -46,7 +103,12 @@ pub struct Domain {
     pub types: Vec<TypedName>,
     pub constants: Vec<TypedName>,
     pub predicates: Vec<PredicateDecl>,
+    /// Numeric functions (`total-cost` and the static ones action costs read).
+    pub functions: Vec<PredicateDecl>,
+    pub derived: Vec<DerivedRule>,
     pub actions: Vec<ActionSchema>,
+    /// Whether some action increases `total-cost`: plans then have a cost besides a length.
+    pub has_costs: bool,
 }
 
 /// A ground atom written with object names.
@@ -62,11 +124,20 @@ pub struct Problem {
     pub domain: String,
     pub objects: Vec<TypedName>,
     pub init: Vec<GroundAtom>,
+    /// The positive atoms of the goal's top-level conjunction.
     pub goal: Vec<GroundAtom>,
+    /// The goal's other conjuncts (constants only).
+    pub goal_conditions: Vec<Condition>,
+    /// `(= (f a b) 3)` in `:init`: the values action costs read.
+    pub function_values: Vec<(GroundAtom, u64)>,
 }
 
 fn err(pos: Pos, msg: impl Into<String>) -> PddlError {
     PddlError::new(pos, msg)
+}
+
+fn unsupported(pos: Pos, feature: impl Into<String>) -> PddlError {
+    PddlError::unsupported(pos, feature)
 }
 
 fn expect_list<'a>(e: &'a Sexpr, what: &str) -> Result<&'a [Sexpr], PddlError> {
@@ -100,6 +171,30 @@ fn header<'a>(root: &'a Sexpr, kind: &str) -> Result<(String, &'a [Sexpr]), Pddl
     }
 }
 
+/// The type after `-`: a name, or `(either a b ...)` kept as that text.
+fn type_expr(e: &Sexpr) -> Result<String, PddlError> {
+    match e.list() {
+        None => expect_name(e, "a type name"),
+        Some(items) => match items.split_first() {
+            Some((head, alternatives)) if head.atom() == Some("either") && !alternatives.is_empty() => {
+                let names: Vec<String> = alternatives.iter().map(|a| expect_name(a, "a type name")).collect::<Result<_, _>>()?;
+                Ok(format!("(either {})", names.join(" ")))
+            }
+            _ => Err(err(e.pos(), "expected a type name or '(either TYPE ...)' after '-'")),
+        },
+    }
+}
+
+/// The alternatives of a type: the names inside `(either ...)`, or the name itself.
+pub fn type_alternatives(ty: &str) -> impl Iterator<Item = &str> {
+    let inner = ty.strip_prefix("(either ").and_then(|t| t.strip_suffix(')'));
+    let (whole, parts) = match inner {
+        Some(parts) => (None, Some(parts.split(' '))),
+        None => (Some(ty), None),
+    };
+    whole.into_iter().chain(parts.into_iter().flatten())
+}
+
 /// Parses a typed list such as `a b - t c - u d` (the trailing `d` gets `object`).
 fn typed_list(items: &[Sexpr], variables: bool) -> Result<Vec<TypedName>, PddlError> {
     let mut out = Vec::new();
@@ -110,12 +205,7 @@ fn typed_list(items: &[Sexpr], variables: bool) -> Result<Vec<TypedName>, PddlEr
         let text = expect_atom(item, "a name")?;
         if text == "-" {
             let ty_expr = items.get(i + 1).ok_or_else(|| err(item.pos(), "expected a type after '-'"))?;
-            if let Some(list) = ty_expr.list() {
-                let what = list.first().and_then(Sexpr::atom).unwrap_or("");
-                let msg = if what == "either" { "'either' types are not supported" } else { "expected a type name after '-'" };
-                return Err(err(ty_expr.pos(), msg));
-            }
-            let ty = expect_name(ty_expr, "a type name")?;
+            let ty = type_expr(ty_expr)?;
             if pending.is_empty() {
                 return Err(err(item.pos(), "'-' must follow at least one name"));
             }
@@ -137,10 +227,36 @@ fn typed_list(items: &[Sexpr], variables: bool) -> Result<Vec<TypedName>, PddlEr
     Ok(out)
 }
 
-/// Flattens `(and a b ...)` or a single atom into its conjuncts; `(and)` is empty.
+/// Function declarations: `(total-cost) - number (f ?x - t) - number`.
+fn function_list(items: &[Sexpr]) -> Result<Vec<PredicateDecl>, PddlError> {
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < items.len() {
+        let item = &items[i];
+        match item.list() {
+            Some(decl) => {
+                let name = expect_name(decl.first().ok_or_else(|| err(item.pos(), "empty function declaration"))?, "a function name")?;
+                out.push(PredicateDecl { name, params: typed_list(&decl[1..], true)? });
+                i += 1;
+            }
+            None if item.atom() == Some("-") => {
+                let ty = items.get(i + 1).ok_or_else(|| err(item.pos(), "expected a type after '-'"))?;
+                if ty.atom() != Some("number") {
+                    return Err(unsupported(ty.pos(), "object-valued functions"));
+                }
+                i += 2;
+            }
+            None => return Err(err(item.pos(), "expected a function declaration like '(total-cost)'")),
+        }
+    }
+    Ok(out)
+}
+
+/// Flattens `(and a b ...)` or a single formula into its conjuncts; `(and)` and `()` are empty.
 fn conjuncts(e: &Sexpr) -> Result<Vec<&Sexpr>, PddlError> {
     let items = expect_list(e, "a formula")?;
     match items.first().and_then(Sexpr::atom) {
+        None if items.is_empty() => Ok(Vec::new()),
         Some("and") => {
             let mut out = Vec::new();
             for c in &items[1..] {
@@ -152,76 +268,205 @@ fn conjuncts(e: &Sexpr) -> Result<Vec<&Sexpr>, PddlError> {
     }
 }
 
-const UNSUPPORTED: &[(&str, &str)] = &[
-    ("or", "disjunctions"),
-    ("imply", "implications"),
-    ("forall", "universal quantifiers"),
-    ("exists", "existential quantifiers"),
-    ("when", "conditional effects"),
-    ("=", "equality"),
-    ("increase", "numeric effects"),
-    ("decrease", "numeric effects"),
-];
+/// Keywords of numeric PDDL: classical planners refuse them beyond `total-cost`.
+const NUMERIC_COMPARISONS: &[&str] = &["<", ">", "<=", ">="];
+const NUMERIC_EFFECTS: &[&str] = &["increase", "decrease", "assign", "scale-up", "scale-down"];
 
-fn check_supported(head: &str, pos: Pos) -> Result<(), PddlError> {
-    if let Some((_, what)) = UNSUPPORTED.iter().find(|(k, _)| *k == head) {
-        return Err(err(pos, format!("{what} ('{head}') are not supported; only STRIPS is")));
-    }
-    Ok(())
-}
-
-struct SchemaScope<'a> {
-    params: &'a [TypedName],
-    constants: &'a [TypedName],
+/// What a condition or effect may name, shared by domains and problems.
+struct Names<'a> {
     predicates: &'a [PredicateDecl],
+    functions: &'a [PredicateDecl],
+    types: &'a [TypedName],
+    /// Derived predicates may not be changed by effects.
+    derived: &'a FxHashSet<String>,
+    is_constant: &'a dyn Fn(&str) -> bool,
+    /// What a non-variable argument is called in messages: a domain's "constant", a problem's
+    /// "object".
+    constant_word: &'a str,
 }
 
-impl SchemaScope<'_> {
+/// The variables in scope while a formula is read: the action's parameters, then quantified
+/// variables.
+struct Scope<'a> {
+    names: &'a Names<'a>,
+    vars: Vec<TypedName>,
+}
+
+impl Scope<'_> {
+    fn term(&self, a: &Sexpr) -> Result<Term, PddlError> {
+        let text = expect_atom(a, "an argument")?;
+        if text.starts_with('?') {
+            // Inner variables shadow outer ones.
+            let idx = self.vars.iter().rposition(|p| p.name == text).ok_or_else(|| err(a.pos(), format!("unknown variable '{text}'")))?;
+            Ok(Term::Param(idx))
+        } else if (self.names.is_constant)(text) {
+            Ok(Term::Const(text.to_string()))
+        } else {
+            Err(err(a.pos(), format!("unknown {} '{text}'", self.names.constant_word)))
+        }
+    }
+
     fn atom(&self, e: &Sexpr) -> Result<AtomPattern, PddlError> {
         let items = expect_list(e, "an atom")?;
         let head = items.first().ok_or_else(|| err(e.pos(), "empty formula '()'"))?;
         let name = expect_atom(head, "a predicate name")?;
-        check_supported(name, head.pos())?;
-        if name == "not" {
-            return Err(err(head.pos(), "negative preconditions ('not') are not supported"));
-        }
-        let decl = self.predicates.iter().find(|p| p.name == name).ok_or_else(|| err(head.pos(), format!("unknown predicate '{name}'")))?;
+        let Some(decl) = self.names.predicates.iter().find(|p| p.name == name) else {
+            if self.names.functions.iter().any(|f| f.name == name) {
+                return Err(unsupported(head.pos(), format!("numeric fluents (the function '{name}' used as a fact)")));
+            }
+            return Err(err(head.pos(), format!("unknown predicate '{name}'")));
+        };
         if decl.params.len() != items.len() - 1 {
             return Err(err(head.pos(), format!("predicate '{name}' takes {} arguments, found {}", decl.params.len(), items.len() - 1)));
         }
-        let mut args = Vec::new();
-        for a in &items[1..] {
-            let text = expect_atom(a, "an argument")?;
-            if text.starts_with('?') {
-                let idx = self.params.iter().position(|p| p.name == text).ok_or_else(|| err(a.pos(), format!("unknown variable '{text}'")))?;
-                args.push(Term::Param(idx));
-            } else if self.constants.iter().any(|c| c.name == text) {
-                args.push(Term::Const(text.to_string()));
-            } else {
-                return Err(err(a.pos(), format!("unknown constant '{text}'")));
-            }
-        }
+        let args = items[1..].iter().map(|a| self.term(a)).collect::<Result<_, _>>()?;
         Ok(AtomPattern { predicate: name.to_string(), args })
     }
 
-    fn effects(&self, e: &Sexpr) -> Result<(Vec<AtomPattern>, Vec<AtomPattern>), PddlError> {
-        let (mut add, mut del) = (Vec::new(), Vec::new());
-        for c in conjuncts(e)? {
-            let items = expect_list(c, "an effect")?;
-            if items.first().and_then(Sexpr::atom) == Some("not") {
-                match &items[1..] {
-                    [inner] => del.push(self.atom(inner)?),
-                    _ => return Err(err(c.pos(), "'not' takes exactly one atom")),
-                }
-            } else {
-                add.push(self.atom(c)?);
+    fn quantified(&mut self, items: &[Sexpr], pos: Pos, keyword: &str) -> Result<(Vec<TypedName>, Condition), PddlError> {
+        let [vars, body] = items else {
+            return Err(err(pos, format!("expected '({keyword} (VARIABLES) FORMULA)'")));
+        };
+        let vars = typed_list(expect_list(vars, "the quantified variables")?, true)?;
+        self.check_types(&vars, pos)?;
+        let depth = self.vars.len();
+        self.vars.extend(vars.iter().cloned());
+        let body = self.condition(body);
+        self.vars.truncate(depth);
+        Ok((vars, body?))
+    }
+
+    fn check_types(&self, vars: &[TypedName], pos: Pos) -> Result<(), PddlError> {
+        vars.iter().try_for_each(|v| check_type_known(self.names.types, &v.ty, pos))
+    }
+
+    fn condition(&mut self, e: &Sexpr) -> Result<Condition, PddlError> {
+        let items = expect_list(e, "a formula")?;
+        let Some(head) = items.first() else {
+            return Ok(Condition::And(Vec::new()));
+        };
+        let keyword = expect_atom(head, "a predicate name or a connective")?;
+        let args = &items[1..];
+        Ok(match keyword {
+            "and" => Condition::And(args.iter().map(|c| self.condition(c)).collect::<Result<_, _>>()?),
+            "or" => Condition::Or(args.iter().map(|c| self.condition(c)).collect::<Result<_, _>>()?),
+            "not" => match args {
+                [inner] => Condition::Not(Box::new(self.condition(inner)?)),
+                _ => return Err(err(e.pos(), "'not' takes exactly one formula")),
+            },
+            "imply" => match args {
+                [a, b] => Condition::Or(vec![Condition::Not(Box::new(self.condition(a)?)), self.condition(b)?]),
+                _ => return Err(err(e.pos(), "'imply' takes exactly two formulas")),
+            },
+            "forall" => {
+                let (vars, body) = self.quantified(args, e.pos(), "forall")?;
+                Condition::Forall(vars, Box::new(body))
             }
+            "exists" => {
+                let (vars, body) = self.quantified(args, e.pos(), "exists")?;
+                Condition::Exists(vars, Box::new(body))
+            }
+            "=" => match args {
+                [a, b] if a.list().is_none() && b.list().is_none() => Condition::Equal(self.term(a)?, self.term(b)?),
+                [_, _] => return Err(unsupported(head.pos(), "numeric fluents (a comparison '=' of numbers)")),
+                _ => return Err(err(e.pos(), "'=' takes exactly two arguments")),
+            },
+            k if NUMERIC_COMPARISONS.contains(&k) => return Err(unsupported(head.pos(), format!("numeric fluents (the comparison '{k}')"))),
+            "preference" => return Err(unsupported(head.pos(), "preferences")),
+            _ => Condition::Atom(self.atom(e)?),
+        })
+    }
+
+    /// Reads an effect into the effect that is being collected (`current`), opening a new one
+    /// at each `forall` or `when`.
+    fn effect(&mut self, e: &Sexpr, current: &mut ConditionalEffect, cost: &mut Vec<CostTerm>, out: &mut Vec<ConditionalEffect>) -> Result<(), PddlError> {
+        let items = expect_list(e, "an effect")?;
+        let Some(head) = items.first() else {
+            return Ok(());
+        };
+        let keyword = expect_atom(head, "a predicate name or an effect keyword")?;
+        let args = &items[1..];
+        match keyword {
+            "and" => args.iter().try_for_each(|c| self.effect(c, current, cost, out))?,
+            "not" => match args {
+                [inner] => current.delete.push(self.effect_atom(inner)?),
+                _ => return Err(err(e.pos(), "'not' takes exactly one atom")),
+            },
+            "forall" => {
+                let [vars, body] = args else {
+                    return Err(err(e.pos(), "expected '(forall (VARIABLES) EFFECT)'"));
+                };
+                let vars = typed_list(expect_list(vars, "the quantified variables")?, true)?;
+                self.check_types(&vars, e.pos())?;
+                let depth = self.vars.len();
+                self.vars.extend(vars.iter().cloned());
+                let mut inner = ConditionalEffect { vars: current.vars.iter().chain(&vars).cloned().collect(), condition: current.condition.clone(), add: vec![], delete: vec![] };
+                let read = self.effect(body, &mut inner, cost, out);
+                self.vars.truncate(depth);
+                read?;
+                push_effect(inner, out);
+            }
+            "when" => {
+                let [condition, body] = args else {
+                    return Err(err(e.pos(), "expected '(when CONDITION EFFECT)'"));
+                };
+                let mut inner = current.clone();
+                inner.add.clear();
+                inner.delete.clear();
+                inner.condition.push(self.condition(condition)?);
+                self.effect(body, &mut inner, cost, out)?;
+                push_effect(inner, out);
+            }
+            k if NUMERIC_EFFECTS.contains(&k) => {
+                let target = args.first().and_then(Sexpr::list).and_then(|l| l.first()).and_then(Sexpr::atom);
+                if k != "increase" || target != Some("total-cost") {
+                    return Err(unsupported(head.pos(), format!("numeric fluents (the effect '{k}' on something other than total-cost)")));
+                }
+                if !current.vars.is_empty() || !current.condition.is_empty() {
+                    return Err(unsupported(head.pos(), "action costs inside 'forall' or 'when'"));
+                }
+                match args {
+                    [_, amount] => cost.push(self.cost_term(amount)?),
+                    _ => return Err(err(e.pos(), "expected '(increase (total-cost) AMOUNT)'")),
+                }
+            }
+            _ => current.add.push(self.effect_atom(e)?),
         }
-        Ok((add, del))
+        Ok(())
+    }
+
+    fn effect_atom(&self, e: &Sexpr) -> Result<AtomPattern, PddlError> {
+        let atom = self.atom(e)?;
+        if self.names.derived.contains(&atom.predicate) {
+            return Err(err(e.pos(), format!("an effect changes the derived predicate '{}'", atom.predicate)));
+        }
+        Ok(atom)
+    }
+
+    fn cost_term(&self, e: &Sexpr) -> Result<CostTerm, PddlError> {
+        if let Some(text) = e.atom() {
+            return text.parse().map(CostTerm::Number).map_err(|_| unsupported(e.pos(), format!("action costs that are not whole numbers ('{text}')")));
+        }
+        let items = expect_list(e, "a cost")?;
+        let head = items.first().ok_or_else(|| err(e.pos(), "empty cost '()'"))?;
+        let name = expect_atom(head, "a function name")?;
+        let Some(decl) = self.names.functions.iter().find(|f| f.name == name) else {
+            return Err(unsupported(head.pos(), format!("numeric fluents (the cost expression '{name}')")));
+        };
+        if decl.params.len() != items.len() - 1 {
+            return Err(err(head.pos(), format!("function '{name}' takes {} arguments, found {}", decl.params.len(), items.len() - 1)));
+        }
+        Ok(CostTerm::Function(name.to_string(), items[1..].iter().map(|a| self.term(a)).collect::<Result<_, _>>()?))
     }
 }
 
-fn parse_action(items: &[Sexpr], pos: Pos, domain: &Domain) -> Result<ActionSchema, PddlError> {
+fn push_effect(effect: ConditionalEffect, out: &mut Vec<ConditionalEffect>) {
+    if !effect.add.is_empty() || !effect.delete.is_empty() {
+        out.push(effect);
+    }
+}
+
+fn parse_action(items: &[Sexpr], pos: Pos, names: &Names) -> Result<ActionSchema, PddlError> {
     let name = expect_name(items.get(1).ok_or_else(|| err(pos, "expected an action name"))?, "an action name")?;
     let mut params = Vec::new();
     let mut pre_expr = None;
@@ -243,111 +488,233 @@ fn parse_action(items: &[Sexpr], pos: Pos, domain: &Domain) -> Result<ActionSche
             return Err(err(pos, format!("action '{name}' declares parameter '{}' twice", p.name)));
         }
     }
-    let scope = SchemaScope { params: &params, constants: &domain.constants, predicates: &domain.predicates };
-    let precondition = match pre_expr {
-        Some(e) => conjuncts(e)?.into_iter().map(|c| scope.atom(c)).collect::<Result<_, _>>()?,
-        None => Vec::new(),
+    let mut scope = Scope { names, vars: params.clone() };
+    let mut precondition = Vec::new();
+    let mut condition = Vec::new();
+    if let Some(e) = pre_expr {
+        for c in conjuncts(e)? {
+            match scope.condition(c)? {
+                Condition::Atom(a) if !names.derived.contains(&a.predicate) => precondition.push(a),
+                Condition::And(parts) if parts.is_empty() => {}
+                other => condition.push(other),
+            }
+        }
+    }
+    let Some(e) = eff_expr else {
+        return Err(err(pos, format!("action '{name}' has no ':effect'")));
     };
-    let (add, delete) = match eff_expr {
-        Some(e) => scope.effects(e)?,
-        None => return Err(err(pos, format!("action '{name}' has no ':effect'"))),
-    };
-    Ok(ActionSchema { name, params, precondition, add, delete })
+    let mut plain = ConditionalEffect { vars: vec![], condition: vec![], add: vec![], delete: vec![] };
+    let mut conditional = Vec::new();
+    let mut cost = Vec::new();
+    scope.effect(e, &mut plain, &mut cost, &mut conditional)?;
+    Ok(ActionSchema { name, params, precondition, condition, add: plain.add, delete: plain.delete, conditional, cost })
 }
 
-fn check_type_known(domain: &Domain, ty: &str, pos: Pos) -> Result<(), PddlError> {
-    if ty == "object" || domain.types.iter().any(|t| t.name == ty) {
-        Ok(())
-    } else {
-        Err(err(pos, format!("unknown type '{ty}'")))
+fn check_type_known(types: &[TypedName], ty: &str, pos: Pos) -> Result<(), PddlError> {
+    for alt in type_alternatives(ty) {
+        if alt != "object" && !types.iter().any(|t| t.name == alt) {
+            return Err(err(pos, format!("unknown type '{alt}'")));
+        }
     }
+    Ok(())
+}
+
+/// The sections that no classical planner reads, with the feature each stands for.
+fn unsupported_section(key: &str) -> Option<&'static str> {
+    Some(match key {
+        ":durative-action" => "durative actions",
+        ":constraints" => "constraints",
+        ":process" | ":event" => "processes and events",
+        _ => return None,
+    })
 }
 
 impl Domain {
     pub fn parse(src: &str) -> Result<Domain, PddlError> {
         let root = parse_one(src)?;
         let (name, sections) = header(&root, "domain")?;
-        let mut domain = Domain { name, types: vec![], constants: vec![], predicates: vec![], actions: vec![] };
+        let mut domain =
+            Domain { name, types: vec![], constants: vec![], predicates: vec![], functions: vec![], derived: vec![], actions: vec![], has_costs: false };
         // Actions may refer to constants declared in a later section (tyreworld puts its constants
-        // after the predicates), so declarations are read first and actions afterwards.
+        // after the predicates), so declarations are read first, rules and actions afterwards.
         let mut actions = Vec::new();
+        let mut derived = Vec::new();
         for section in sections {
             let items = expect_list(section, "a domain section")?;
             let key = items.first().map(|k| expect_atom(k, "a section keyword")).transpose()?.unwrap_or("");
             match key {
                 ":requirements" => {}
-                ":types" => domain.types.extend(typed_list(&items[1..], false)?),
+                ":types" => {
+                    for t in typed_list(&items[1..], false)? {
+                        // A type declared twice (some IPC files do) keeps the parent it was
+                        // given, whichever declaration gave one.
+                        match domain.types.iter_mut().find(|u| u.name == t.name) {
+                            Some(existing) if existing.ty == "object" => existing.ty = t.ty,
+                            Some(_) => {}
+                            None => domain.types.push(t),
+                        }
+                    }
+                }
                 ":constants" => domain.constants.extend(typed_list(&items[1..], false)?),
                 ":predicates" => {
                     for p in &items[1..] {
                         let pitems = expect_list(p, "a predicate declaration")?;
                         let pname = expect_name(pitems.first().ok_or_else(|| err(p.pos(), "empty predicate declaration"))?, "a predicate name")?;
-                        if domain.predicates.iter().any(|q| q.name == pname) {
-                            return Err(err(p.pos(), format!("predicate '{pname}' is declared twice")));
-                        }
                         let params = typed_list(&pitems[1..], true)?;
-                        domain.predicates.push(PredicateDecl { name: pname, params });
+                        match domain.predicates.iter().find(|q| q.name == pname) {
+                            Some(q) if q.params.len() == params.len() => {}
+                            Some(_) => return Err(err(p.pos(), format!("predicate '{pname}' is declared twice with different arities"))),
+                            None => domain.predicates.push(PredicateDecl { name: pname, params }),
+                        }
                     }
                 }
+                ":functions" => domain.functions.extend(function_list(&items[1..])?),
                 ":action" => actions.push((items, section.pos())),
-                ":functions" | ":derived" | ":durative-action" => return Err(err(section.pos(), format!("'{key}' is not supported; only STRIPS is"))),
+                ":derived" => derived.push((items, section.pos())),
                 "" => return Err(err(section.pos(), "empty section '()'")),
-                other => return Err(err(section.pos(), format!("unknown domain section '{other}'"))),
+                other => match unsupported_section(other) {
+                    Some(feature) => return Err(unsupported(section.pos(), feature)),
+                    None => return Err(err(section.pos(), format!("unknown domain section '{other}'"))),
+                },
             }
         }
-        for t in domain.types.clone() {
-            check_type_known(&domain, &t.ty, root.pos())?;
+        for t in &domain.types {
+            check_type_known(&domain.types, &t.ty, root.pos())?;
         }
+        for c in &domain.constants {
+            check_type_known(&domain.types, &c.ty, root.pos())?;
+        }
+        let constants: FxHashSet<String> = domain.constants.iter().map(|c| c.name.clone()).collect();
+        let is_constant = |name: &str| constants.contains(name);
+        let mut derived_names = FxHashSet::default();
+        for (items, pos) in &derived {
+            let head = items.get(1).and_then(Sexpr::list).and_then(|h| h.first()).and_then(Sexpr::atom);
+            derived_names.insert(head.ok_or_else(|| err(*pos, "expected '(:derived (PREDICATE ?x ...) FORMULA)'"))?.to_string());
+        }
+        let names = Names { predicates: &domain.predicates, functions: &domain.functions, types: &domain.types, derived: &derived_names, is_constant: &is_constant, constant_word: "constant" };
+        let mut rules = Vec::new();
+        for (items, pos) in derived {
+            rules.push(parse_derived(items, pos, &names)?);
+        }
+        let mut parsed = Vec::new();
         for (items, pos) in actions {
-            let action = parse_action(items, pos, &domain)?;
-            if domain.actions.iter().any(|a| a.name == action.name) {
+            let action = parse_action(items, pos, &names)?;
+            if parsed.iter().any(|a: &ActionSchema| a.name == action.name) {
                 return Err(err(pos, format!("action '{}' is defined twice", action.name)));
             }
             for p in &action.params {
-                check_type_known(&domain, &p.ty, pos)?;
+                check_type_known(&domain.types, &p.ty, pos)?;
             }
-            domain.actions.push(action);
+            parsed.push(action);
         }
+        domain.has_costs = parsed.iter().any(|a| !a.cost.is_empty());
+        domain.derived = rules;
+        domain.actions = parsed;
         Ok(domain)
     }
 
-    /// Whether `ty` is `ancestor` or one of its subtypes.
+    /// Whether `ty` is `ancestor` or one of its subtypes (for `either`, any alternative of
+    /// `ty` in any alternative of `ancestor`).
     pub fn is_subtype(&self, ty: &str, ancestor: &str) -> bool {
+        type_alternatives(ancestor).any(|anc| type_alternatives(ty).any(|t| self.is_simple_subtype(t, anc)))
+    }
+
+    fn is_simple_subtype(&self, ty: &str, ancestor: &str) -> bool {
         let mut current = ty;
         for _ in 0..=self.types.len() {
             if current == ancestor || ancestor == "object" {
                 return true;
             }
             match self.types.iter().find(|t| t.name == current) {
-                Some(t) if t.ty != current => current = &t.ty,
+                Some(t) if t.ty != current && !t.ty.starts_with('(') => current = &t.ty,
                 _ => return false,
             }
         }
         false
     }
+
+    /// Predicates that no action changes and no rule derives: their truth is fixed by `:init`.
+    pub fn static_predicates(&self) -> FxHashSet<&str> {
+        let changed: FxHashSet<&str> = self
+            .actions
+            .iter()
+            .flat_map(|a| a.add.iter().chain(&a.delete).chain(a.conditional.iter().flat_map(|c| c.add.iter().chain(&c.delete))))
+            .map(|p| p.predicate.as_str())
+            .chain(self.derived.iter().map(|r| r.predicate.as_str()))
+            .collect();
+        self.predicates.iter().map(|p| p.name.as_str()).filter(|p| !changed.contains(p)).collect()
+    }
 }
 
-fn ground_atom(e: &Sexpr, domain: &Domain, objects: &[TypedName]) -> Result<GroundAtom, PddlError> {
-    let items = expect_list(e, "a ground atom")?;
+fn parse_derived(items: &[Sexpr], pos: Pos, names: &Names) -> Result<DerivedRule, PddlError> {
+    let [_, head, body] = items else {
+        return Err(err(pos, "expected '(:derived (PREDICATE ?x ...) FORMULA)'"));
+    };
+    let head_items = expect_list(head, "the derived predicate")?;
+    let predicate = expect_name(head_items.first().ok_or_else(|| err(head.pos(), "empty derived predicate"))?, "a predicate name")?;
+    let decl = names.predicates.iter().find(|p| p.name == predicate).ok_or_else(|| err(head.pos(), format!("unknown predicate '{predicate}'")))?;
+    let params = typed_list(&head_items[1..], true)?;
+    if params.len() != decl.params.len() {
+        return Err(err(head.pos(), format!("predicate '{predicate}' takes {} arguments, found {}", decl.params.len(), params.len())));
+    }
+    // A rule's head may leave out the types its declaration gives.
+    let params: Vec<TypedName> =
+        params.into_iter().zip(&decl.params).map(|(p, d)| if p.ty == "object" { TypedName { name: p.name, ty: d.ty.clone() } } else { p }).collect();
+    for p in &params {
+        check_type_known(names.types, &p.ty, pos)?;
+    }
+    let mut scope = Scope { names, vars: params.clone() };
+    let body = scope.condition(body)?;
+    Ok(DerivedRule { predicate, params, body })
+}
+
+/// Reads one `:init` fact into the problem: an atom or a function value.
+fn init_fact(e: &Sexpr, names: &Names, problem: &mut Problem) -> Result<(), PddlError> {
+    let items = expect_list(e, "a fact")?;
     let head = items.first().ok_or_else(|| err(e.pos(), "empty formula '()'"))?;
-    let name = expect_atom(head, "a predicate name")?;
-    check_supported(name, head.pos())?;
-    if name == "not" {
-        return Err(err(head.pos(), "negative literals ('not') are not supported here"));
-    }
-    let decl = domain.predicates.iter().find(|p| p.name == name).ok_or_else(|| err(head.pos(), format!("unknown predicate '{name}'")))?;
-    if decl.params.len() != items.len() - 1 {
-        return Err(err(head.pos(), format!("predicate '{name}' takes {} arguments, found {}", decl.params.len(), items.len() - 1)));
-    }
-    let mut args = Vec::new();
-    for a in &items[1..] {
-        let text = expect_name(a, "an object name")?;
-        if !objects.iter().any(|o| o.name == text) {
-            return Err(err(a.pos(), format!("unknown object '{text}'")));
+    let keyword = expect_atom(head, "a predicate name")?;
+    match (keyword, &items[1..]) {
+        ("=", [f, value]) => {
+            let fitems = expect_list(f, "a function term")?;
+            let fname = expect_name(fitems.first().ok_or_else(|| err(f.pos(), "empty function term"))?, "a function name")?;
+            if !names.functions.iter().any(|d| d.name == fname) {
+                return Err(err(f.pos(), format!("unknown function '{fname}'")));
+            }
+            let args = fitems[1..].iter().map(|a| ground_name(a, names)).collect::<Result<_, _>>()?;
+            let text = expect_atom(value, "a number")?;
+            // Only whole costs are read; other values belong to numeric fluents, which nothing
+            // here reads, so they are skipped rather than refused.
+            if let Ok(n) = text.parse::<u64>() {
+                problem.function_values.push((GroundAtom { predicate: fname, args }, n));
+            }
+            Ok(())
         }
-        args.push(text);
+        ("at", [time, _]) if time.atom().is_some_and(|t| t.parse::<f64>().is_ok()) => Err(unsupported(head.pos(), "timed initial literals")),
+        ("not", _) => Ok(()), // closed world: a negative fact states what holds anyway
+        _ => {
+            let scope = Scope { names, vars: vec![] };
+            let atom = scope.atom(e)?;
+            let args = atom.args.into_iter().map(|t| match t {
+                Term::Const(c) => c,
+                Term::Param(_) => String::new(), // unreachable: no variables in scope
+            });
+            let atom = GroundAtom { predicate: atom.predicate, args: args.collect() };
+            if names.derived.contains(&atom.predicate) {
+                return Err(err(e.pos(), format!("the initial state sets the derived predicate '{}'", atom.predicate)));
+            }
+            problem.init.push(atom);
+            Ok(())
+        }
     }
-    Ok(GroundAtom { predicate: name.to_string(), args })
+}
+
+fn ground_name(a: &Sexpr, names: &Names) -> Result<String, PddlError> {
+    let text = expect_name(a, "an object name")?;
+    if (names.is_constant)(&text) {
+        Ok(text)
+    } else {
+        Err(err(a.pos(), format!("unknown object '{text}'")))
+    }
 }
 
 impl Problem {
@@ -356,7 +723,8 @@ impl Problem {
     pub fn parse(src: &str, domain: &Domain) -> Result<Problem, PddlError> {
         let root = parse_one(src)?;
         let (name, sections) = header(&root, "problem")?;
-        let mut problem = Problem { name, domain: String::new(), objects: domain.constants.clone(), init: vec![], goal: vec![] };
+        let mut problem =
+            Problem { name, domain: String::new(), objects: domain.constants.clone(), init: vec![], goal: vec![], goal_conditions: vec![], function_values: vec![] };
         let mut init_expr = None;
         let mut goal_expr = None;
         for section in sections {
@@ -376,7 +744,7 @@ impl Problem {
                 ":requirements" => {}
                 ":objects" => {
                     for o in typed_list(&items[1..], false)? {
-                        check_type_known(domain, &o.ty, section.pos())?;
+                        check_type_known(&domain.types, &o.ty, section.pos())?;
                         match problem.objects.iter().find(|x| x.name == o.name) {
                             Some(existing) if existing.ty == o.ty || domain.constants.contains(existing) => {}
                             Some(_) => return Err(err(section.pos(), format!("object '{}' is declared twice", o.name))),
@@ -389,7 +757,9 @@ impl Problem {
                     [g] => goal_expr = Some(g),
                     _ => return Err(err(section.pos(), "expected '(:goal FORMULA)'")),
                 },
+                // The metric ranks plans; the goal test does not depend on it.
                 ":metric" => {}
+                ":constraints" => return Err(unsupported(section.pos(), "constraints")),
                 "" => return Err(err(section.pos(), "empty section '()'")),
                 other => return Err(err(section.pos(), format!("unknown problem section '{other}'"))),
             }
@@ -397,15 +767,28 @@ impl Problem {
         if problem.domain.is_empty() {
             return Err(err(root.pos(), "the problem has no '(:domain NAME)'"));
         }
+        let objects: FxHashSet<String> = problem.objects.iter().map(|o| o.name.clone()).collect();
+        let is_object = |name: &str| objects.contains(name);
+        let derived: FxHashSet<String> = domain.derived.iter().map(|r| r.predicate.clone()).collect();
+        let names = Names { predicates: &domain.predicates, functions: &domain.functions, types: &domain.types, derived: &derived, is_constant: &is_object, constant_word: "object" };
         for a in init_expr.ok_or_else(|| err(root.pos(), "the problem has no ':init'"))? {
-            let atom = ground_atom(a, domain, &problem.objects)?;
-            if !problem.init.contains(&atom) {
-                problem.init.push(atom);
-            }
+            init_fact(a, &names, &mut problem)?;
         }
+        let mut seen = FxHashSet::default();
+        problem.init.retain(|a| seen.insert(a.clone()));
         let goal = goal_expr.ok_or_else(|| err(root.pos(), "the problem has no ':goal'"))?;
+        let mut scope = Scope { names: &names, vars: vec![] };
         for g in conjuncts(goal)? {
-            problem.goal.push(ground_atom(g, domain, &problem.objects)?);
+            match scope.condition(g)? {
+                Condition::Atom(a) if !derived.contains(&a.predicate) => {
+                    let args = a.args.into_iter().filter_map(|t| match t {
+                        Term::Const(c) => Some(c),
+                        Term::Param(_) => None,
+                    });
+                    problem.goal.push(GroundAtom { predicate: a.predicate, args: args.collect() });
+                }
+                other => problem.goal_conditions.push(other),
+            }
         }
         Ok(problem)
     }
@@ -451,10 +834,139 @@ mod tests {
         assert_eq!(e.to_string(), "line 4, column 17: unknown predicate 'onn'");
         let e = Domain::parse("(define (domain b) (:predicates (p)) (:action a :effect (not (p) (p))))").unwrap_err();
         assert!(e.message.contains("exactly one"), "{e}");
-        let e = Domain::parse("(define (domain b) (:predicates (p)) (:action a :precondition (not (p)) :effect (p)))").unwrap_err();
-        assert!(e.message.contains("negative"), "{e}");
+        let e = Domain::parse("(define (domain b) (:predicates (p)) (:action a :precondition (not (p) (p)) :effect (p)))").unwrap_err();
+        assert!(e.message.contains("exactly one formula"), "{e}");
         let d = Domain::parse(BLOCKS).unwrap();
         let e = Problem::parse("(define (problem p) (:domain b) (:objects b1) (:init (clear b9)) (:goal (clear b1)))", &d).unwrap_err();
         assert_eq!(e.to_string(), "line 1, column 61: unknown object 'b9'");
+    }
+
+    fn parse(src: &str) -> Result<Domain, String> {
+        Domain::parse(src).map_err(|e| e.to_string())
+    }
+
+    #[test]
+    fn either_types_and_subtypes() {
+        let d = parse(
+            "(define (domain z) (:types person aircraft city - object pilot - person)
+               (:predicates (at ?x - (either person aircraft) ?c - city))
+               (:action fly :parameters (?a - aircraft ?p - (either pilot aircraft) ?c - city) :precondition (at ?a ?c) :effect (at ?p ?c)))",
+        )
+        .unwrap();
+        assert_eq!(d.predicates[0].params[0].ty, "(either person aircraft)");
+        assert_eq!(d.actions[0].params[1].ty, "(either pilot aircraft)");
+        assert!(d.is_subtype("pilot", "(either pilot aircraft)"));
+        assert!(d.is_subtype("aircraft", "(either pilot aircraft)"));
+        assert!(!d.is_subtype("person", "(either pilot aircraft)"));
+        assert!(!d.is_subtype("city", "(either person aircraft)"));
+        let e = parse("(define (domain z) (:types a) (:predicates (p ?x - (either a b))) (:action x :parameters (?x - (either a b)) :effect (p ?x)))");
+        assert!(e.unwrap_err().contains("unknown type 'b'"));
+    }
+
+    #[test]
+    fn preconditions_split_into_atoms_and_other_conditions() {
+        let d = parse(
+            "(define (domain q) (:types t) (:constants c - t)
+               (:predicates (p ?x) (q ?x ?y) (r))
+               (:action a :parameters (?x ?y - t)
+                 :precondition (and (p ?x) (not (q ?x ?y)) (not (= ?x ?y)) (or (r) (p ?y)) (imply (r) (p c))
+                                    (forall (?z - t) (q ?z ?x)) (exists (?z) (and (p ?z) (= ?z c))))
+                 :effect (and (r) (not (p ?x)) (when (p ?y) (q ?y ?y)) (forall (?z - t) (when (q ?z ?x) (and (p ?z) (not (q ?z ?x))))))))",
+        )
+        .unwrap();
+        let a = &d.actions[0];
+        assert_eq!(a.precondition, vec![AtomPattern { predicate: "p".into(), args: vec![Term::Param(0)] }]);
+        assert_eq!(a.condition.len(), 6);
+        assert!(matches!(&a.condition[0], Condition::Not(inner) if matches!(inner.as_ref(), Condition::Atom(_))));
+        assert!(matches!(&a.condition[1], Condition::Not(inner) if matches!(inner.as_ref(), Condition::Equal(Term::Param(0), Term::Param(1)))));
+        // imply is read as (or (not A) B); a quantified variable comes after the parameters.
+        assert!(matches!(&a.condition[3], Condition::Or(parts) if matches!(parts[0], Condition::Not(_))));
+        match &a.condition[4] {
+            Condition::Forall(vars, body) => {
+                assert_eq!(vars[0].ty, "t");
+                assert_eq!(**body, Condition::Atom(AtomPattern { predicate: "q".into(), args: vec![Term::Param(2), Term::Param(0)] }));
+            }
+            other => panic!("{other:?}"),
+        }
+        assert_eq!((a.add.len(), a.delete.len()), (1, 1));
+        assert_eq!(a.conditional.len(), 2);
+        assert!(a.conditional[0].vars.is_empty() && a.conditional[0].add.len() == 1);
+        let nested = &a.conditional[1];
+        assert_eq!((nested.vars.len(), nested.condition.len(), nested.add.len(), nested.delete.len()), (1, 1, 1, 1));
+        assert!(!d.has_costs);
+    }
+
+    #[test]
+    fn action_costs_read_from_functions_and_init() {
+        let d = parse(
+            "(define (domain c) (:requirements :action-costs) (:predicates (at ?x) (road ?x ?y))
+               (:functions (total-cost) - number (len ?x ?y) - number)
+               (:action go :parameters (?x ?y) :precondition (and (at ?x) (road ?x ?y))
+                 :effect (and (at ?y) (not (at ?x)) (increase (total-cost) (len ?x ?y))))
+               (:action wait :parameters () :effect (and (increase (total-cost) 2))))",
+        )
+        .unwrap();
+        assert!(d.has_costs);
+        assert_eq!(d.actions[0].cost, vec![CostTerm::Function("len".into(), vec![Term::Param(0), Term::Param(1)])]);
+        assert_eq!(d.actions[1].cost, vec![CostTerm::Number(2)]);
+        let p = Problem::parse(
+            "(define (problem p) (:domain c) (:objects a b) (:init (at a) (road a b) (= (total-cost) 0) (= (len a b) 7))
+               (:goal (at b)) (:metric minimize (total-cost)))",
+            &d,
+        )
+        .unwrap();
+        assert_eq!(p.function_values.len(), 2);
+        assert_eq!(p.function_values[1], (GroundAtom { predicate: "len".into(), args: vec!["a".into(), "b".into()] }, 7));
+    }
+
+    #[test]
+    fn unsupported_pddl_is_named_with_its_position() {
+        let e = parse("(define (domain d) (:predicates (p))\n  (:durative-action a :parameters () :duration (= ?duration 1) :condition () :effect ()))");
+        assert_eq!(e.unwrap_err(), "unsupported PDDL: durative actions (line 2, column 3)");
+        let fuel = "(define (domain d) (:predicates (p)) (:functions (fuel) - number)
+           (:action a :precondition (> (fuel) 0) :effect (and (p) (decrease (fuel) 1))))";
+        assert_eq!(parse(fuel).unwrap_err(), "unsupported PDDL: numeric fluents (the comparison '>') (line 2, column 38)");
+        let fuel_effect = "(define (domain d) (:predicates (p)) (:functions (fuel) - number) (:action a :effect (and (p) (decrease (fuel) 1))))";
+        assert!(parse(fuel_effect).unwrap_err().starts_with("unsupported PDDL: numeric fluents (the effect 'decrease'"));
+        let e = Domain::parse(fuel).unwrap_err();
+        assert_eq!(e.unsupported.as_deref(), Some("numeric fluents (the comparison '>')"));
+        let ok = Domain::parse("(define (domain d) (:predicates (p)) (:action a :effect (p)))").unwrap();
+        let e = Problem::parse("(define (problem q) (:domain d) (:init (at 5 (p))) (:goal (p)))", &ok).unwrap_err();
+        assert_eq!(e.to_string(), "unsupported PDDL: timed initial literals (line 1, column 41)");
+    }
+
+    #[test]
+    fn quirks_of_real_files_are_tolerated() {
+        // Upper case names, no space before '?', a parameter name repeated in a predicate, a type
+        // declared twice, an action named like a predicate, and features missing from
+        // :requirements.
+        let d = parse(
+            "(define (domain Q) (:requirements :strips)
+               (:types plane city plane - object)
+               (:predicates (AT ?x ?x) (board ?p - plane) (in ?p - plane?c - city))
+               (:action board :parameters (?a - plane?c - city)
+                 :precondition (and (not (board?a)) (AT ?a ?a)) :effect (board ?a)))",
+        )
+        .unwrap();
+        assert_eq!(d.types.len(), 2);
+        assert_eq!(d.actions[0].params[1], TypedName { name: "?c".into(), ty: "city".into() });
+        let p = Problem::parse("(define (PROBLEM P1) (:domain q) (:objects P1 - PLANE C - City) (:INIT (At p1 P1)) (:goal (BOARD P1)))", &d).unwrap();
+        assert_eq!(p.objects[0].name, "p1");
+        assert_eq!(p.goal[0].predicate, "board");
+    }
+
+    #[test]
+    fn derived_predicates_are_rules_not_action_atoms() {
+        let d = parse(
+            "(define (domain r) (:predicates (edge ?x ?y) (at ?x) (reach ?x))
+               (:derived (reach ?x) (or (at ?x) (exists (?y) (and (reach ?y) (edge ?y ?x)))))
+               (:action go :parameters (?x) :precondition (reach ?x) :effect (at ?x)))",
+        )
+        .unwrap();
+        assert_eq!(d.derived.len(), 1);
+        assert!(d.actions[0].precondition.is_empty(), "a derived atom is not matched at grounding");
+        assert_eq!(d.actions[0].condition.len(), 1);
+        let e = parse("(define (domain r) (:predicates (a) (b)) (:derived (a) (b)) (:action x :effect (a)))");
+        assert!(e.unwrap_err().contains("changes the derived predicate 'a'"));
     }
 }

@@ -8,6 +8,7 @@ use rustc_hash::FxHashMap;
 
 use super::spec::PddlSpec;
 use super::task::{ActionId, ObjId, State, Task};
+use super::explain::unmet_condition;
 use super::text::{clean_literal, learnact_literal, lower_first, py_format, StateText, LEARNACT};
 use super::tokenize::word_tokenize;
 use crate::env::{parse_call, ActionSpec, Call, CallError, Dialect, Environment, Reset, StepResult, Value};
@@ -48,6 +49,8 @@ pub struct PddlEnv {
     progress: f64,
     done: bool,
     steps: usize,
+    /// The total cost of the actions taken (their number when the domain has no action costs).
+    cost: u64,
     /// `learnact` dialect: what each command text parses to, and which command text each call
     /// line becomes. Parsing depends only on the text; agents repeat commands a lot.
     commands: FxHashMap<String, Arc<ParsedCommand>>,
@@ -71,7 +74,8 @@ const CACHE_LIMIT: usize = 4096;
 const CACHE_MAX_LINE: usize = 512;
 
 enum Outcome {
-    Changed(State),
+    /// The next state and the cost of the action that led there.
+    Changed(State, u64),
     Invalid(String),
 }
 
@@ -86,6 +90,7 @@ impl PddlEnv {
             progress: 0.0,
             done: false,
             steps: 0,
+            cost: 0,
             commands: FxHashMap::default(),
             call_lines: FxHashMap::default(),
             clean_lines: FxHashMap::default(),
@@ -113,17 +118,18 @@ impl PddlEnv {
 
     fn goal_share(&self) -> f64 {
         let task = &self.world.task;
-        if task.goal.is_empty() {
+        if task.goal_size() == 0 {
             return 1.0;
         }
-        task.goal_satisfied_count(&self.state) as f64 / task.goal.len() as f64
+        task.goal_satisfied_count(&self.state) as f64 / task.goal_size() as f64
     }
 
     fn finish(&mut self, outcome: Outcome) -> StepResult {
         self.steps += 1;
         let valid = match outcome {
-            Outcome::Changed(next) => {
+            Outcome::Changed(next, cost) => {
                 self.state = next;
+                self.cost += cost;
                 self.progress = self.progress.max(self.goal_share());
                 self.done = self.world.task.is_goal(&self.state);
                 let mut obs = self.world.text.render_after_step(&self.state, self.observation.len() + 32);
@@ -149,14 +155,15 @@ impl PddlEnv {
         StepResult { observation: self.observation.clone(), valid, done: self.done, progress: self.progress }
     }
 
-    /// Applies a ground action if its preconditions hold and it changes the state.
-    fn try_apply(&self, action: Option<ActionId>) -> Option<State> {
+    /// Applies a ground action if its preconditions hold and it changes the state: the next
+    /// state and the action's cost.
+    fn try_apply(&self, action: Option<ActionId>) -> Option<(State, u64)> {
         let a = &self.world.task.actions[action? as usize];
         if !a.applicable(&self.state) {
             return None;
         }
-        let next = a.apply(&self.state);
-        (next != self.state).then_some(next)
+        let next = self.world.task.successor(a, &self.state);
+        (next != self.state).then_some((next, a.cost))
     }
 
     fn applicable_without_repeats(&self, schema: usize) -> impl Iterator<Item = ActionId> + '_ {
@@ -206,7 +213,7 @@ impl PddlEnv {
             return Outcome::Invalid(LEARNACT.parse_failure.clone());
         }
         match self.try_apply(task.action_id(*schema, objects)) {
-            Some(next) => Outcome::Changed(next),
+            Some((next, cost)) => Outcome::Changed(next, cost),
             None => Outcome::Invalid(LEARNACT.no_effect.clone()),
         }
     }
@@ -329,8 +336,8 @@ impl PddlEnv {
     fn clean_apply(&self, schema: usize, objects: &[ObjId]) -> Outcome {
         let world = &self.world;
         let task = &world.task;
-        if let Some(next) = self.try_apply(task.action_id(schema, objects)) {
-            return Outcome::Changed(next);
+        if let Some((next, cost)) = self.try_apply(task.action_id(schema, objects)) {
+            return Outcome::Changed(next, cost);
         }
         let args: Vec<Value> = objects.iter().map(|&o| Value::Str(task.objects[o as usize].clone())).collect();
         let call = Call { name: world.spec.actions[schema].python.clone(), args, kwargs: vec![] };
@@ -345,6 +352,9 @@ impl PddlEnv {
                     lower_first(condition.trim_end_matches('.'))
                 ));
             }
+        }
+        if let Some(reason) = unmet_condition(task, &world.spec, schema, objects, &self.state) {
+            return Outcome::Invalid(format!("{call} is not possible now: {reason}."));
         }
         Outcome::Invalid(format!("{call} would change nothing, so it was not taken."))
     }
@@ -429,6 +439,7 @@ impl Environment for PddlEnv {
         self.observation = self.world.initial_observation.clone();
         self.done = false;
         self.steps = 0;
+        self.cost = 0;
         self.progress = self.initial_progress();
         Reset { observation: self.observation.clone(), goal: self.world.text.goal.clone() }
     }
@@ -529,5 +540,9 @@ impl Environment for PddlEnv {
 
     fn progress(&self) -> f64 {
         self.progress
+    }
+
+    fn plan_cost(&self) -> Option<u64> {
+        self.world.task.domain.has_costs.then_some(self.cost)
     }
 }

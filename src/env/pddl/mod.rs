@@ -3,6 +3,7 @@
 
 pub mod ast;
 pub mod env;
+pub mod explain;
 pub mod generate;
 pub mod planner;
 pub mod sexpr;
@@ -24,14 +25,23 @@ use crate::env::Dialect;
 /// Why a domain and problem could not be made into an environment.
 #[derive(Debug, thiserror::Error)]
 pub enum LoadError {
-    #[error("malformed domain {source_name}: {error}")]
+    #[error("{}", file_error("domain", source_name, error))]
     Domain { source_name: String, error: PddlError },
-    #[error("malformed problem {source_name}: {error}")]
+    #[error("{}", file_error("problem", source_name, error))]
     Problem { source_name: String, error: PddlError },
     #[error("cannot ground problem {source_name}: {error}")]
     Ground { source_name: String, error: task::GroundError },
     #[error("{0}")]
     Spec(String),
+}
+
+/// "malformed domain X: line 3, column 4: …", or "domain X: unsupported PDDL: durative actions
+/// (line 5, column 3)" for well-formed PDDL beyond the classical subset.
+fn file_error(kind: &str, source_name: &str, error: &PddlError) -> String {
+    match error.unsupported {
+        Some(_) => format!("{kind} {source_name}: {error}"),
+        None => format!("malformed {kind} {source_name}: {error}"),
+    }
 }
 
 /// The source text of a domain or problem with a name for messages (a path or a built-in id).

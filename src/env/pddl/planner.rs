@@ -54,7 +54,7 @@ impl<'a> Relaxed<'a> {
                     supporter: &mut Vec<Option<ActionId>>,
                     heap: &mut BinaryHeap<Reverse<(usize, AtomId)>>| {
             let c = pre_cost[act as usize] + 1;
-            for &e in &task.actions[act as usize].add {
+            for e in task.actions[act as usize].all_adds() {
                 if c < cost[e as usize] {
                     cost[e as usize] = c;
                     supporter[e as usize] = Some(act);
@@ -163,7 +163,7 @@ pub fn plan_from(task: &Task, start: &State, max_expansions: usize) -> Result<Ve
             if !act.applicable(&state) {
                 continue;
             }
-            let next = act.apply(&state);
+            let next = task.successor(act, &state);
             if index.contains_key(&next) {
                 continue;
             }

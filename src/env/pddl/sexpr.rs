@@ -21,19 +21,37 @@ impl fmt::Display for Pos {
     }
 }
 
-/// A syntax or structure error in a PDDL file.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{pos}: {message}")]
+/// A syntax or structure error in a PDDL file, or a feature that is well-formed PDDL but beyond
+/// the classical subset (then `unsupported` names it).
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PddlError {
     pub pos: Pos,
     pub message: String,
+    pub unsupported: Option<String>,
 }
 
 impl PddlError {
     pub fn new(pos: Pos, message: impl Into<String>) -> Self {
-        PddlError { pos, message: message.into() }
+        PddlError { pos, message: message.into(), unsupported: None }
+    }
+
+    /// Well-formed PDDL that needs more than a classical planner reads (durations, numbers).
+    pub fn unsupported(pos: Pos, feature: impl Into<String>) -> Self {
+        let feature = feature.into();
+        PddlError { pos, message: format!("unsupported PDDL: {feature}"), unsupported: Some(feature) }
     }
 }
+
+impl fmt::Display for PddlError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match &self.unsupported {
+            Some(feature) => write!(f, "unsupported PDDL: {feature} ({})", self.pos),
+            None => write!(f, "{}: {}", self.pos, self.message),
+        }
+    }
+}
+
+impl std::error::Error for PddlError {}
 
 /// One node of the s-expression tree: an atom (symbol, variable, keyword) or a list.
 #[derive(Debug, Clone, PartialEq)]

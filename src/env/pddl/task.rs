@@ -1,9 +1,12 @@
 //! A grounded planning task: objects, ground atoms and ground actions of one problem, found by
-//! relaxed reachability from the initial state, plus the bit-set states they act on.
+//! relaxed reachability from the initial state, plus the bit-set states they act on. Conditions
+//! beyond positive atoms (negation, equality, disjunction, quantifiers) and conditional effects
+//! are grounded into small formulas over atoms, simplified with what `:init` fixes; derived
+//! predicates become ground rules evaluated stratum by stratum after every action.
 
-use rustc_hash::FxHashMap;
+use rustc_hash::{FxHashMap, FxHashSet};
 
-use super::ast::{ActionSchema, AtomPattern, Domain, GroundAtom, Problem, Term};
+use super::ast::{ActionSchema, AtomPattern, Condition, CostTerm, Domain, GroundAtom, Problem, Term, TypedName};
 
 pub type ObjId = u16;
 pub type AtomId = u32;
@@ -66,31 +69,120 @@ impl State {
     }
 }
 
+/// A ground condition over the task's atoms, in negation normal form.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum GCond {
+    True,
+    False,
+    Atom(AtomId),
+    NotAtom(AtomId),
+    And(Vec<GCond>),
+    Or(Vec<GCond>),
+}
+
+impl GCond {
+    pub fn holds(&self, state: &State) -> bool {
+        match self {
+            GCond::True => true,
+            GCond::False => false,
+            GCond::Atom(a) => state.contains(*a),
+            GCond::NotAtom(a) => !state.contains(*a),
+            GCond::And(parts) => parts.iter().all(|p| p.holds(state)),
+            GCond::Or(parts) => parts.iter().any(|p| p.holds(state)),
+        }
+    }
+
+    /// A conjunction without `True` parts; `False` if any part is.
+    fn all(parts: Vec<GCond>) -> GCond {
+        let mut kept = Vec::with_capacity(parts.len());
+        for p in parts {
+            match p {
+                GCond::True => {}
+                GCond::False => return GCond::False,
+                GCond::And(inner) => kept.extend(inner),
+                other => kept.push(other),
+            }
+        }
+        match kept.len() {
+            0 => GCond::True,
+            1 => kept.pop().unwrap_or(GCond::True),
+            _ => GCond::And(kept),
+        }
+    }
+
+    /// A disjunction without `False` parts; `True` if any part is.
+    fn any(parts: Vec<GCond>) -> GCond {
+        let mut kept = Vec::with_capacity(parts.len());
+        for p in parts {
+            match p {
+                GCond::False => {}
+                GCond::True => return GCond::True,
+                GCond::Or(inner) => kept.extend(inner),
+                other => kept.push(other),
+            }
+        }
+        match kept.len() {
+            0 => GCond::False,
+            1 => kept.pop().unwrap_or(GCond::False),
+            _ => GCond::Or(kept),
+        }
+    }
+
+    /// Every atom the condition reads.
+    pub fn atoms(&self, out: &mut Vec<AtomId>) {
+        match self {
+            GCond::True | GCond::False => {}
+            GCond::Atom(a) | GCond::NotAtom(a) => out.push(*a),
+            GCond::And(parts) | GCond::Or(parts) => parts.iter().for_each(|p| p.atoms(out)),
+        }
+    }
+}
+
+/// A conditional effect of a ground action: its condition is read in the state before.
 #[derive(Debug, Clone)]
-pub struct GroundAction {
-    pub schema: usize,
-    pub args: Vec<ObjId>,
-    pub pre: Vec<AtomId>,
+pub struct GroundEffect {
+    pub condition: GCond,
     pub add: Vec<AtomId>,
     pub del: Vec<AtomId>,
 }
 
+#[derive(Debug, Clone)]
+pub struct GroundAction {
+    pub schema: usize,
+    pub args: Vec<ObjId>,
+    /// Atoms that must hold; `condition` is the rest of the precondition.
+    pub pre: Vec<AtomId>,
+    pub condition: GCond,
+    pub add: Vec<AtomId>,
+    pub del: Vec<AtomId>,
+    pub effects: Vec<GroundEffect>,
+    /// What the action adds to `total-cost` (1 in a domain without action costs).
+    pub cost: u64,
+}
+
 impl GroundAction {
     pub fn applicable(&self, state: &State) -> bool {
-        self.pre.iter().all(|&a| state.contains(a))
+        self.pre.iter().all(|&a| state.contains(a)) && self.condition.holds(state)
     }
 
-    /// Applies the action: all deletes first, then all adds (so an atom both deleted and added
-    /// stays true).
+    /// Applies the action's effects (not the derived predicates: [`Task::successor`] does both):
+    /// all deletes first, then all adds (so an atom both deleted and added stays true); effect
+    /// conditions are read in `state`.
     pub fn apply(&self, state: &State) -> State {
         let mut next = state.clone();
-        for &d in &self.del {
+        let fired: Vec<&GroundEffect> = self.effects.iter().filter(|e| e.condition.holds(state)).collect();
+        for &d in self.del.iter().chain(fired.iter().flat_map(|e| &e.del)) {
             next.remove(d);
         }
-        for &a in &self.add {
+        for &a in self.add.iter().chain(fired.iter().flat_map(|e| &e.add)) {
             next.insert(a);
         }
         next
+    }
+
+    /// Every atom the action may add, conditional effects included.
+    pub fn all_adds(&self) -> impl Iterator<Item = AtomId> + '_ {
+        self.add.iter().chain(self.effects.iter().flat_map(|e| &e.add)).copied()
     }
 
     pub fn has_repeated_args(&self) -> bool {
@@ -132,9 +224,23 @@ pub struct Task {
     /// Ground actions of each schema, in grounding order.
     pub actions_of_schema: Vec<Vec<ActionId>>,
     pub init: State,
+    /// The goal's positive atoms; `goal_conditions` are its other conjuncts.
     pub goal: Vec<AtomId>,
+    pub goal_conditions: Vec<GCond>,
+    /// Derived predicates' ground rules, in strata: a stratum reads only the ones before it
+    /// negatively.
+    pub axioms: Vec<Vec<Axiom>>,
+    /// Every atom of a derived predicate, cleared before the rules are applied again.
+    derived_atoms: Vec<AtomId>,
     /// Per type name, which objects are of that type (or a subtype).
     type_members: FxHashMap<String, Vec<bool>>,
+}
+
+/// A ground rule of a derived predicate: `head` holds when `body` does.
+#[derive(Debug, Clone)]
+pub struct Axiom {
+    pub head: AtomId,
+    pub body: GCond,
 }
 
 /// Ground actions by (schema, objects). Arguments are packed into one integer when they fit,
@@ -170,7 +276,10 @@ impl ActionIndex {
 }
 
 /// Refuses tasks whose grounding would not fit in memory or time.
-const MAX_GROUND_ACTIONS: usize = 500_000;
+pub const MAX_GROUND_ACTIONS: usize = 500_000;
+/// The same for the ground formulas of conditions, effects and derived predicates, counted in
+/// parts (atoms and connectives).
+pub const MAX_CONDITION_PARTS: usize = 5_000_000;
 
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum GroundError {
@@ -178,6 +287,25 @@ pub enum GroundError {
     TooManyObjects(usize),
     #[error("grounding produced more than {MAX_GROUND_ACTIONS} actions; the problem is too large")]
     TooManyActions,
+    #[error("grounding produced more than {MAX_GROUND_ACTIONS} rules of derived predicates; the problem is too large")]
+    TooManyAxioms,
+    #[error("the ground conditions and effects have more than {MAX_CONDITION_PARTS} parts; the problem is too large")]
+    TooLargeConditions,
+    #[error("action {action} costs ({function}), which ':init' gives no value")]
+    MissingCost { action: String, function: String },
+    #[error("the derived predicate '{0}' depends on its own negation, which has no meaning (the rules are not stratified)")]
+    NotStratified(String),
+}
+
+/// What grounding knows before it starts: which facts are fixed, and how much it has built.
+struct GroundCtx {
+    /// Per predicate, whether no action or rule changes it.
+    is_static: Vec<bool>,
+    /// The initial atoms, by id.
+    init: State,
+    parts: usize,
+    members: FxHashMap<String, Vec<ObjId>>,
+    costs: FxHashMap<(String, Vec<ObjId>), u64>,
 }
 
 impl Task {
@@ -203,6 +331,9 @@ impl Task {
             action_index: ActionIndex::default(),
             init: State::empty(0),
             goal: Vec::new(),
+            goal_conditions: Vec::new(),
+            axioms: Vec::new(),
+            derived_atoms: Vec::new(),
             type_members: FxHashMap::default(),
         };
         let mut types: Vec<String> = task.domain.types.iter().map(|t| t.name.clone()).collect();
@@ -213,13 +344,277 @@ impl Task {
         }
         let init: Vec<AtomId> = task.problem.init.clone().iter().map(|a| task.intern_ground(a)).collect();
         task.goal = task.problem.goal.clone().iter().map(|a| task.intern_ground(a)).collect();
-        task.ground(&init)?;
+        let statics = task.domain.static_predicates();
+        let is_static = task.domain.predicates.iter().map(|p| statics.contains(p.name.as_str())).collect();
+        let mut init_state = State::empty(task.atoms.len());
+        init.iter().for_each(|&a| init_state.insert(a));
+        let mut costs = FxHashMap::default();
+        for (f, value) in &task.problem.function_values {
+            let args = f.args.iter().filter_map(|a| task.object_id(a)).collect();
+            costs.insert((f.predicate.clone(), args), *value);
+        }
+        let mut ctx = GroundCtx { is_static, init: init_state, parts: 0, members: FxHashMap::default(), costs };
+        task.ground(&init, &mut ctx)?;
+        let goal_conditions = task.problem.goal_conditions.clone();
+        task.goal_conditions = goal_conditions.iter().map(|c| task.ground_condition(&mut ctx, c, &mut Vec::new(), true)).collect::<Result<_, _>>()?;
+        task.ground_axioms(&mut ctx)?;
         let mut state = State::empty(task.atoms.len());
         for a in init {
             state.insert(a);
         }
+        task.apply_axioms(&mut state);
         task.init = state;
         Ok(task)
+    }
+
+    /// The state after an action: its effects, then the derived predicates again.
+    pub fn successor(&self, action: &GroundAction, state: &State) -> State {
+        let mut next = action.apply(state);
+        self.apply_axioms(&mut next);
+        next
+    }
+
+    /// Sets the derived atoms of `state` to the least fixpoint of their rules, stratum by
+    /// stratum.
+    pub fn apply_axioms(&self, state: &mut State) {
+        if self.axioms.is_empty() {
+            return;
+        }
+        for &a in &self.derived_atoms {
+            state.remove(a);
+        }
+        for stratum in &self.axioms {
+            loop {
+                let mut changed = false;
+                for axiom in stratum {
+                    if !state.contains(axiom.head) && axiom.body.holds(state) {
+                        state.insert(axiom.head);
+                        changed = true;
+                    }
+                }
+                if !changed {
+                    break;
+                }
+            }
+        }
+    }
+
+    /// The objects that may fill a variable of type `ty`.
+    fn members(&self, ctx: &mut GroundCtx, ty: &str) -> Vec<ObjId> {
+        if let Some(m) = ctx.members.get(ty) {
+            return m.clone();
+        }
+        let m: Vec<ObjId> = (0..self.objects.len() as ObjId).filter(|&o| self.fits(o, ty)).collect();
+        ctx.members.insert(ty.to_string(), m.clone());
+        m
+    }
+
+    fn count_part(ctx: &mut GroundCtx) -> Result<(), GroundError> {
+        ctx.parts += 1;
+        if ctx.parts > MAX_CONDITION_PARTS {
+            return Err(GroundError::TooLargeConditions);
+        }
+        Ok(())
+    }
+
+    fn term_object(&self, term: &Term, binding: &[ObjId]) -> Option<ObjId> {
+        match term {
+            Term::Param(i) => binding.get(*i).copied(),
+            Term::Const(c) => self.object_id(c),
+        }
+    }
+
+    /// Grounds a condition under `binding` (`positive` false: its negation), simplified with
+    /// the static facts and equality.
+    fn ground_condition(&mut self, ctx: &mut GroundCtx, cond: &Condition, binding: &mut Vec<ObjId>, positive: bool) -> Result<GCond, GroundError> {
+        Self::count_part(ctx)?;
+        let truth = |holds: bool| if holds == positive { GCond::True } else { GCond::False };
+        Ok(match cond {
+            Condition::Atom(pattern) => {
+                let Some(pred) = self.predicate_index.get(&pattern.predicate).copied() else {
+                    return Ok(truth(false));
+                };
+                let Some(args) = pattern.args.iter().map(|t| self.term_object(t, binding)).collect::<Option<Vec<ObjId>>>() else {
+                    return Ok(truth(false));
+                };
+                if ctx.is_static[pred as usize] {
+                    truth(self.atom_id(pred, &args).is_some_and(|a| ctx.init.contains(a)))
+                } else {
+                    let id = self.intern(pred, args);
+                    if positive {
+                        GCond::Atom(id)
+                    } else {
+                        GCond::NotAtom(id)
+                    }
+                }
+            }
+            Condition::Not(inner) => self.ground_condition(ctx, inner, binding, !positive)?,
+            Condition::Equal(a, b) => truth(self.term_object(a, binding) == self.term_object(b, binding)),
+            Condition::And(parts) | Condition::Or(parts) => {
+                let conjunction = matches!(cond, Condition::And(_)) == positive;
+                let mut out = Vec::with_capacity(parts.len());
+                for p in parts {
+                    let g = self.ground_condition(ctx, p, binding, positive)?;
+                    // A conjunction with a false part is false; a disjunction with a true one true.
+                    if (conjunction && g == GCond::False) || (!conjunction && g == GCond::True) {
+                        return Ok(g);
+                    }
+                    out.push(g);
+                }
+                if conjunction {
+                    GCond::all(out)
+                } else {
+                    GCond::any(out)
+                }
+            }
+            Condition::Forall(vars, body) | Condition::Exists(vars, body) => {
+                let conjunction = matches!(cond, Condition::Forall(..)) == positive;
+                let mut out = Vec::new();
+                let mut stop = None;
+                self.for_each_binding(ctx, vars, binding, &mut |task, ctx, binding| {
+                    let g = task.ground_condition(ctx, body, binding, positive)?;
+                    if (conjunction && g == GCond::False) || (!conjunction && g == GCond::True) {
+                        stop = Some(g);
+                        return Ok(false);
+                    }
+                    out.push(g);
+                    Ok(true)
+                })?;
+                match stop {
+                    Some(g) => g,
+                    None if conjunction => GCond::all(out),
+                    None => GCond::any(out),
+                }
+            }
+        })
+    }
+
+    /// Calls `f` with `binding` extended by every combination of objects for `vars`, until it
+    /// returns false.
+    fn for_each_binding(
+        &mut self,
+        ctx: &mut GroundCtx,
+        vars: &[TypedName],
+        binding: &mut Vec<ObjId>,
+        f: &mut dyn FnMut(&mut Task, &mut GroundCtx, &mut Vec<ObjId>) -> Result<bool, GroundError>,
+    ) -> Result<bool, GroundError> {
+        let Some((first, rest)) = vars.split_first() else {
+            return f(self, ctx, binding);
+        };
+        for obj in self.members(ctx, &first.ty) {
+            binding.push(obj);
+            let go_on = self.for_each_binding(ctx, rest, binding, f);
+            binding.pop();
+            if !go_on? {
+                return Ok(false);
+            }
+        }
+        Ok(true)
+    }
+
+    fn ground_conjunction(&mut self, ctx: &mut GroundCtx, conds: &[Condition], binding: &mut Vec<ObjId>) -> Result<GCond, GroundError> {
+        let mut out = Vec::with_capacity(conds.len());
+        for c in conds {
+            let g = self.ground_condition(ctx, c, binding, true)?;
+            if g == GCond::False {
+                return Ok(g);
+            }
+            out.push(g);
+        }
+        Ok(GCond::all(out))
+    }
+
+    fn ground_atoms(&mut self, pats: &[AtomPattern], binding: &[ObjId]) -> Vec<AtomId> {
+        pats.iter()
+            .filter_map(|p| {
+                let pred = *self.predicate_index.get(&p.predicate)?;
+                let args = p.args.iter().map(|t| self.term_object(t, binding)).collect::<Option<Vec<ObjId>>>()?;
+                Some(self.intern(pred, args))
+            })
+            .collect()
+    }
+
+    /// The parts of a new ground action beyond its atoms: its condition, its conditional effects
+    /// and its cost; None when the condition is false whatever the state.
+    fn ground_extras(&mut self, ctx: &mut GroundCtx, schema: &ActionSchema, args: &[ObjId]) -> Result<Option<(GCond, Vec<GroundEffect>, u64)>, GroundError> {
+        let mut binding = args.to_vec();
+        let condition = self.ground_conjunction(ctx, &schema.condition, &mut binding)?;
+        if condition == GCond::False {
+            return Ok(None);
+        }
+        let mut effects = Vec::new();
+        for ce in &schema.conditional {
+            self.for_each_binding(ctx, &ce.vars, &mut binding, &mut |task, ctx, binding| {
+                let condition = task.ground_conjunction(ctx, &ce.condition, binding)?;
+                if condition != GCond::False {
+                    let add = task.ground_atoms(&ce.add, binding);
+                    let del = task.ground_atoms(&ce.delete, binding);
+                    ctx.parts += add.len() + del.len();
+                    effects.push(GroundEffect { condition, add, del });
+                }
+                Ok(true)
+            })?;
+        }
+        let mut cost = if self.domain.has_costs { 0 } else { 1 };
+        for term in &schema.cost {
+            cost += match term {
+                CostTerm::Number(n) => *n,
+                CostTerm::Function(name, terms) => {
+                    let objs: Vec<ObjId> = terms.iter().filter_map(|t| self.term_object(t, args)).collect();
+                    match ctx.costs.get(&(name.clone(), objs.clone())) {
+                        Some(v) => *v,
+                        None => {
+                            let names: Vec<&str> = objs.iter().map(|&o| self.objects[o as usize].as_str()).collect();
+                            let argv: Vec<&str> = args.iter().map(|&o| self.objects[o as usize].as_str()).collect();
+                            return Err(GroundError::MissingCost {
+                                action: format!("({} {})", schema.name, argv.join(" ")).replace(" )", ")"),
+                                function: std::iter::once(name.as_str()).chain(names).collect::<Vec<_>>().join(" "),
+                            });
+                        }
+                    }
+                }
+            };
+        }
+        Ok(Some((condition, effects, cost)))
+    }
+
+    /// Grounds the rules of derived predicates for every binding of their heads and orders
+    /// them in strata.
+    fn ground_axioms(&mut self, ctx: &mut GroundCtx) -> Result<(), GroundError> {
+        let rules = self.domain.derived.clone();
+        if rules.is_empty() {
+            return Ok(());
+        }
+        let strata = derived_strata(&self.domain)?;
+        let mut by_stratum: Vec<Vec<Axiom>> = vec![Vec::new(); strata.values().copied().max().unwrap_or(0) + 1];
+        let mut count = 0usize;
+        let mut derived = FxHashSet::default();
+        for rule in &rules {
+            let Some(pred) = self.predicate_index.get(&rule.predicate).copied() else { continue };
+            let stratum = strata.get(&rule.predicate).copied().unwrap_or(0);
+            let mut found = Vec::new();
+            self.for_each_binding(ctx, &rule.params, &mut Vec::new(), &mut |task, ctx, binding| {
+                let body = task.ground_condition(ctx, &rule.body, binding, true)?;
+                if body != GCond::False {
+                    let head = task.intern(pred, binding.clone());
+                    found.push(Axiom { head, body });
+                    count += 1;
+                    if count > MAX_GROUND_ACTIONS {
+                        return Err(GroundError::TooManyAxioms);
+                    }
+                }
+                Ok(true)
+            })?;
+            derived.extend(found.iter().map(|a| a.head));
+            by_stratum[stratum].extend(found);
+        }
+        // Every atom of a derived predicate is recomputed, also those no rule can make true.
+        let derived_preds: FxHashSet<u16> = rules.iter().filter_map(|r| self.predicate_index.get(&r.predicate).copied()).collect();
+        let mut all: Vec<AtomId> = (0..self.atoms.len() as AtomId).filter(|&a| derived_preds.contains(&self.atoms[a as usize].0)).collect();
+        all.sort_unstable();
+        self.derived_atoms = all;
+        self.axioms = by_stratum;
+        Ok(())
     }
 
     fn intern_ground(&mut self, atom: &GroundAtom) -> AtomId {
@@ -300,11 +695,16 @@ impl Task {
     }
 
     pub fn is_goal(&self, state: &State) -> bool {
-        self.goal.iter().all(|&g| state.contains(g))
+        self.goal.iter().all(|&g| state.contains(g)) && self.goal_conditions.iter().all(|c| c.holds(state))
+    }
+
+    /// How many conjuncts the goal has: its atoms and its other conditions.
+    pub fn goal_size(&self) -> usize {
+        self.goal.len() + self.goal_conditions.len()
     }
 
     pub fn goal_satisfied_count(&self, state: &State) -> usize {
-        self.goal.iter().filter(|&&g| state.contains(g)).count()
+        self.goal.iter().filter(|&&g| state.contains(g)).count() + self.goal_conditions.iter().filter(|c| c.holds(state)).count()
     }
 
     pub fn applicable(&self, state: &State) -> impl Iterator<Item = ActionId> + '_ {
@@ -315,7 +715,9 @@ impl Task {
     /// Relaxed reachability, semi-naive: each round matches every schema's preconditions
     /// against the reachable atoms, keeping only bindings that use at least one atom reached in
     /// the previous round, until no new ground action appears.
-    fn ground(&mut self, init: &[AtomId]) -> Result<(), GroundError> {
+    fn ground(&mut self, init: &[AtomId], ctx: &mut GroundCtx) -> Result<(), GroundError> {
+        let schemas = self.domain.actions.clone();
+        let mut rejected: FxHashSet<(usize, Vec<ObjId>)> = FxHashSet::default();
         let npred = self.domain.predicates.len();
         let mut reached_by_pred: Vec<Vec<AtomId>> = vec![Vec::new(); npred];
         let mut reached = State::empty(self.atoms.len());
@@ -352,7 +754,7 @@ impl Task {
                     return Err(GroundError::TooManyActions);
                 }
                 for args in found {
-                    if self.action_index.get(si, &args).is_none() && seen.insert((si, args.clone())) {
+                    if self.action_index.get(si, &args).is_none() && !rejected.contains(&(si, args.clone())) && seen.insert((si, args.clone())) {
                         new_actions.push((si, args));
                     }
                 }
@@ -366,6 +768,10 @@ impl Task {
                 if self.actions.len() >= MAX_GROUND_ACTIONS {
                     return Err(GroundError::TooManyActions);
                 }
+                let Some((condition, effects, cost)) = self.ground_extras(ctx, &schemas[si], &args)? else {
+                    rejected.insert((si, args));
+                    continue;
+                };
                 let schema = &compiled[si];
                 let ground = |pats: &[(u16, Vec<CTerm>)], task: &mut Task| -> Vec<AtomId> {
                     pats.iter()
@@ -384,7 +790,7 @@ impl Task {
                 let pre = ground(&schema.pre, self);
                 let add = ground(&schema.add, self);
                 let del = ground(&schema.del, self);
-                for &a in &add {
+                for a in add.iter().chain(effects.iter().flat_map(|e| &e.add)).copied() {
                     if !reached.contains(a) {
                         reached.insert(a);
                         reached_by_pred[self.atoms[a as usize].0 as usize].push(a);
@@ -393,7 +799,7 @@ impl Task {
                 let id = self.actions.len() as ActionId;
                 self.action_index.insert(si, &args, id);
                 self.actions_of_schema[si].push(id);
-                self.actions.push(GroundAction { schema: si, args, pre, add, del });
+                self.actions.push(GroundAction { schema: si, args, pre, condition, add, del, effects, cost });
             }
         }
     }
@@ -486,6 +892,47 @@ impl Task {
         binding[i] = None;
     }
 }
+/// The stratum of each derived predicate: a rule reads a derived predicate of its own stratum or
+/// lower positively, and only of a lower one negatively.
+fn derived_strata(domain: &Domain) -> Result<FxHashMap<String, usize>, GroundError> {
+    let derived: FxHashSet<&str> = domain.derived.iter().map(|r| r.predicate.as_str()).collect();
+    let mut strata: FxHashMap<String, usize> = derived.iter().map(|p| (p.to_string(), 0)).collect();
+    let mut uses = Vec::new();
+    for _ in 0..=derived.len() + 1 {
+        let mut changed = false;
+        for rule in &domain.derived {
+            uses.clear();
+            derived_uses(&rule.body, true, &derived, &mut uses);
+            for &(pred, positive) in &uses {
+                let need = strata.get(pred).copied().unwrap_or(0) + usize::from(!positive);
+                let current = strata.get(&rule.predicate).copied().unwrap_or(0);
+                if need > current {
+                    if need > derived.len() {
+                        return Err(GroundError::NotStratified(rule.predicate.clone()));
+                    }
+                    strata.insert(rule.predicate.clone(), need);
+                    changed = true;
+                }
+            }
+        }
+        if !changed {
+            return Ok(strata);
+        }
+    }
+    Err(GroundError::NotStratified(domain.derived.first().map(|r| r.predicate.clone()).unwrap_or_default()))
+}
+
+/// The derived predicates a condition reads, each with whether it reads it positively.
+fn derived_uses<'a>(cond: &'a Condition, positive: bool, derived: &FxHashSet<&str>, out: &mut Vec<(&'a str, bool)>) {
+    match cond {
+        Condition::Atom(a) if derived.contains(a.predicate.as_str()) => out.push((a.predicate.as_str(), positive)),
+        Condition::Atom(_) | Condition::Equal(..) => {}
+        Condition::Not(inner) => derived_uses(inner, !positive, derived, out),
+        Condition::And(parts) | Condition::Or(parts) => parts.iter().for_each(|p| derived_uses(p, positive, derived, out)),
+        Condition::Forall(_, body) | Condition::Exists(_, body) => derived_uses(body, positive, derived, out),
+    }
+}
+
 struct MatchScope<'a> {
     schema: &'a CompiledSchema,
     reached: &'a [Vec<AtomId>],
