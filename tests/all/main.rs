@@ -20,6 +20,7 @@ mod learner_replies;
 mod llm_fakellm;
 mod llm_http;
 mod own_benchmark;
+mod pddl_features;
 mod prompts;
 mod real_replies;
 mod remote_review;

@@ -578,8 +578,13 @@ impl Domain {
                 },
             }
         }
-        for t in &domain.types {
-            check_type_known(&domain.types, &t.ty, root.pos())?;
+        // A parent type that is never declared itself (`robot box - thing`) is a type of
+        // objects, as planners read it.
+        let parents: Vec<String> = domain.types.iter().flat_map(|t| type_alternatives(&t.ty).map(str::to_string).collect::<Vec<_>>()).collect();
+        for parent in parents {
+            if parent != "object" && !domain.types.iter().any(|t| t.name == parent) {
+                domain.types.push(TypedName { name: parent, ty: "object".into() });
+            }
         }
         for c in &domain.constants {
             check_type_known(&domain.types, &c.ty, root.pos())?;
@@ -698,11 +703,11 @@ fn init_fact(e: &Sexpr, names: &Names, problem: &mut Problem) -> Result<(), Pddl
                 Term::Const(c) => c,
                 Term::Param(_) => String::new(), // unreachable: no variables in scope
             });
-            let atom = GroundAtom { predicate: atom.predicate, args: args.collect() };
-            if names.derived.contains(&atom.predicate) {
-                return Err(err(e.pos(), format!("the initial state sets the derived predicate '{}'", atom.predicate)));
+            // A derived atom in `:init` (IPC blocks problems state `(clear a)` for a domain that
+            // derives it) is recomputed from the rules anyway, as planners do.
+            if !names.derived.contains(&atom.predicate) {
+                problem.init.push(GroundAtom { predicate: atom.predicate, args: args.collect() });
             }
-            problem.init.push(atom);
             Ok(())
         }
     }

@@ -1,0 +1,311 @@
+//! The classical PDDL subset beyond STRIPS (issue 21, item 2), on real IPC files vendored in
+//! `tests/data/pddl-features` (see its SOURCE.md) and on small domains written here: each
+//! feature loads, grounds, words its refusals in both dialects, and a fixed plan written in the
+//! test data replays to the goal. An opt-in test walks a local copy of a benchmark suite.
+
+use std::path::Path;
+use std::sync::Arc;
+
+use learnact::env::pddl::text::LEARNACT;
+use learnact::env::pddl::{load_world, parse_domain, planner, LoadError, PddlEnv, PddlSpec, PddlWorld, Source};
+use learnact::env::{Dialect, Environment};
+
+fn world_from(domain: &str, problem: &str, dialect: Dialect) -> Result<Arc<PddlWorld>, LoadError> {
+    let d = parse_domain(&Source { name: "domain.pddl", text: domain })?;
+    load_world(d, &Source { name: "problem.pddl", text: problem }, |d| Ok(PddlSpec::derive(d)), dialect)
+}
+
+fn vendored(dir: &str, problem: &str) -> (String, String) {
+    let root = super::support::data("pddl-features").join(dir);
+    let read = |f: &str| std::fs::read_to_string(root.join(f)).unwrap_or_else(|e| panic!("{dir}/{f}: {e}"));
+    (read("domain.pddl"), read(problem))
+}
+
+fn env_for(dir: &str, problem: &str, dialect: Dialect) -> PddlEnv {
+    let (d, p) = vendored(dir, problem);
+    PddlEnv::new(world_from(&d, &p, dialect).unwrap_or_else(|e| panic!("{dir}: {e}")))
+}
+
+/// The call an agent writes for a plan line such as `(fly plane1 city0 city1 fl2 fl1)`.
+fn call_for(world: &PddlWorld, line: &str) -> String {
+    let inner = line.trim().trim_start_matches('(').trim_end_matches(')').to_lowercase();
+    let mut words = inner.split_whitespace();
+    let name = words.next().unwrap();
+    let task = &world.task;
+    let schema = task.domain.actions.iter().position(|a| a.name == name).unwrap_or_else(|| panic!("no action {name}"));
+    let objects: Vec<_> = words.map(|w| task.object_id(w).unwrap_or_else(|| panic!("no object {w}"))).collect();
+    let id = task.action_id(schema, &objects).unwrap_or_else(|| panic!("{line} was not grounded"));
+    world.call_text(id)
+}
+
+/// Replays every line of a plan file, each valid, the goal reached only after the last.
+fn replay(env: &mut PddlEnv, plan: &str) -> usize {
+    let world = env.world().clone();
+    let lines: Vec<&str> = plan.lines().filter(|l| l.trim_start().starts_with('(')).collect();
+    env.reset();
+    assert!(!env.success(), "the goal must not hold before the plan");
+    for (i, line) in lines.iter().enumerate() {
+        let r = env.step(&call_for(&world, line));
+        assert!(r.valid, "step {} {line}: {}", i + 1, r.observation);
+        assert_eq!(r.done, i + 1 == lines.len(), "step {} {line}: done too early or not at the end", i + 1);
+    }
+    assert!(env.success());
+    lines.len()
+}
+
+fn plan_file(dir: &str, name: &str) -> String {
+    std::fs::read_to_string(super::support::data("pddl-features").join(dir).join(name)).unwrap()
+}
+
+#[test]
+fn zenotravel_with_glued_variables_replays_in_both_dialects() {
+    // The FD suite's zenotravel writes `(aircraft?a)` and upper-case names in its problem.
+    for dialect in [Dialect::Clean, Dialect::Learnact] {
+        let mut env = env_for("zenotravel", "p01.pddl", dialect);
+        assert_eq!(replay(&mut env, &plan_file("zenotravel", "p01.plan")), 7);
+        assert_eq!(env.plan_cost(), None, "a domain without action costs reports none");
+    }
+}
+
+#[test]
+fn elevators_action_costs_add_up_and_leave_the_goal_test_alone() {
+    let mut env = env_for("elevators", "p01.pddl", Dialect::Clean);
+    let world = env.world().clone();
+    assert!(world.task.domain.has_costs);
+    assert_eq!(replay(&mut env, &plan_file("elevators", "p01.plan")), 14);
+    // 9 + 9 + 6 + 7 + 6 + 7, worked out by hand from the problem's travel-slow table.
+    assert_eq!(env.plan_cost(), Some(44));
+    env.reset();
+    assert_eq!(env.plan_cost(), Some(0));
+    let first = call_for(&world, "(move-up-slow slow1-0 n4 n8)");
+    env.step(&first);
+    assert_eq!(env.plan_cost(), Some(9));
+    // A refused step costs nothing.
+    let r = env.step(&first);
+    assert!(!r.valid);
+    assert_eq!(env.plan_cost(), Some(9));
+}
+
+#[test]
+fn elevators_costs_in_the_learnact_dialect() {
+    // The original's parser skips groundings with a repeated object, so only the first moves
+    // are replayed here (the plan's `leave p2 slow0-0 n1 n1 n0` repeats n1).
+    let mut env = env_for("elevators", "p01.pddl", Dialect::Learnact);
+    let world = env.world().clone();
+    for line in ["(move-up-slow slow1-0 n4 n8)", "(board p0 slow1-0 n8 n0 n1)", "(move-down-slow slow1-0 n8 n4)"] {
+        assert!(env.step(&call_for(&world, line)).valid, "{line}");
+    }
+    assert_eq!(env.plan_cost(), Some(18));
+}
+
+#[test]
+fn assembly_quantifiers_disjunctions_and_conditional_effects_replay() {
+    for dialect in [Dialect::Clean, Dialect::Learnact] {
+        let mut env = env_for("assembly", "prob02.pddl", dialect);
+        assert_eq!(replay(&mut env, &plan_file("assembly", "prob02.plan")), 28);
+    }
+}
+
+#[test]
+fn assembly_conditional_effect_fires_only_when_its_condition_holds() {
+    let mut env = env_for("assembly", "prob02.pddl", Dialect::Clean);
+    let world = env.world().clone();
+    let task = &world.task;
+    let complete = |env: &PddlEnv, whole: &str| {
+        let pred = task.domain.predicates.iter().position(|p| p.name == "complete").unwrap() as u16;
+        task.atom_id(pred, &[task.object_id(whole).unwrap()]).is_some_and(|a| env.state().contains(a))
+    };
+    env.step(&call_for(&world, "(assemble frob hack)"));
+    env.step(&call_for(&world, "(assemble foobar hack)"));
+    assert!(!complete(&env, "hack"), "tube is still missing");
+    env.step(&call_for(&world, "(assemble tube hack)"));
+    assert!(complete(&env, "hack"), "the last part completes the whole");
+}
+
+#[test]
+fn assembly_refusals_name_the_failing_condition() {
+    let mut env = env_for("assembly", "prob02.pddl", Dialect::Clean);
+    let world = env.world().clone();
+    let call = call_for(&world, "(assemble whatsis socket)");
+    let r = env.step(&call);
+    assert!(!r.valid);
+    assert_eq!(
+        r.observation,
+        format!("{call} is not possible now: its condition (forall (?res - resource) (or (not (requires socket ?res)) (committed ?res socket))) does not hold.")
+    );
+    let mut env = env_for("assembly", "prob02.pddl", Dialect::Learnact);
+    let r = env.step(&call);
+    assert_eq!((r.valid, r.observation.as_str()), (false, LEARNACT.no_effect.as_str()));
+}
+
+#[test]
+fn derived_predicates_are_recomputed_after_every_action() {
+    for dialect in [Dialect::Clean, Dialect::Learnact] {
+        let mut env = env_for("blocks-axioms", "p01.pddl", dialect);
+        assert_eq!(replay(&mut env, &plan_file("blocks-axioms", "p01.plan")), 6);
+    }
+    let mut env = env_for("blocks-axioms", "p01.pddl", Dialect::Clean);
+    let world = env.world().clone();
+    assert!(!world.task.axioms.is_empty());
+    // (clear a) is derived: c is on a, so a cannot be picked up.
+    let call = call_for(&world, "(pick-up a)");
+    let r = env.step(&call);
+    assert!(!r.valid);
+    assert!(r.observation.starts_with(&format!("{call} is not possible now: it requires that ")), "{}", r.observation);
+    assert!(r.observation.contains("clear") && r.observation.ends_with("which is not the case."), "{}", r.observation);
+    // Holding c makes (handempty) false and (clear a) true at once.
+    assert!(env.step(&call_for(&world, "(unstack c a)")).valid);
+    assert!(!env.step(&call_for(&world, "(pick-up b)")).valid, "the hand is not empty");
+    assert!(env.step(&call_for(&world, "(put-down c)")).valid);
+    assert!(env.step(&call_for(&world, "(pick-up a)")).valid, "a is clear now");
+}
+
+/// A small domain for the sentences of negation, equality and `either`.
+const ROOMS: &str = "(define (domain rooms) (:requirements :typing :negative-preconditions :equality)
+  (:types robot box - thing room)
+  (:predicates (at ?t - (either robot box) ?r - room) (locked ?r - room) (holding ?r - robot ?b - box) (free ?r - robot))
+  (:action go :parameters (?r - robot ?from ?to - room)
+    :precondition (and (at ?r ?from) (not (= ?from ?to)) (not (locked ?to)))
+    :effect (and (at ?r ?to) (not (at ?r ?from))))
+  (:action push :parameters (?t - (either robot box) ?from ?to - room)
+    :precondition (and (at ?t ?from) (not (= ?from ?to)) (not (locked ?to)))
+    :effect (and (at ?t ?to) (not (at ?t ?from))))
+  (:action unlock :parameters (?r - robot ?x - room) :precondition (and (locked ?x) (exists (?y - room) (at ?r ?y))) :effect (not (locked ?x))))";
+const ROOMS_P: &str = "(define (problem r1) (:domain rooms) (:objects r2d2 - robot crate - box kitchen hall - room)
+  (:init (at r2d2 kitchen) (at crate kitchen) (locked hall) (free r2d2))
+  (:goal (and (at crate hall) (not (locked hall)) (not (at r2d2 kitchen)))))";
+
+#[test]
+fn negation_equality_and_either_in_both_dialects() {
+    let world = world_from(ROOMS, ROOMS_P, Dialect::Clean).unwrap();
+    let mut env = PddlEnv::new(world.clone());
+    let go = call_for(&world, "(go r2d2 kitchen hall)");
+    let r = env.step(&go);
+    // The sentence of the atom is the spec's (derived from the PDDL here).
+    let locked = learnact::env::pddl::text::clean_literal(&world.spec, "locked", &["hall"]);
+    assert_eq!(r.observation, format!("{go} is not possible now: it requires this to be false, and it is true: {}", learnact::env::pddl::text::lower_first(&locked)));
+    // Equality is settled at grounding, so this action is not even grounded; the refusal still
+    // names the reason.
+    let same = format!("{}('r2d2', 'kitchen', 'kitchen')", world.spec.actions[0].python);
+    let r = env.step(&same);
+    assert_eq!(r.observation, format!("{same} is not possible now: it requires two different objects, and 'kitchen' is given twice."));
+    for line in ["(unlock r2d2 hall)", "(push crate kitchen hall)", "(go r2d2 kitchen hall)"] {
+        let r = env.step(&call_for(&world, line));
+        assert!(r.valid, "{line}: {}", r.observation);
+    }
+    assert!(env.success(), "a goal with negative conjuncts holds");
+    // `either`: push takes the robot and the box, but not a room.
+    let push = &world.actions[1];
+    assert_eq!(push.params[0].kind, "(either robot box)");
+    let r = env.step("push('hall', 'kitchen', 'hall')");
+    assert!(!r.valid && r.observation.contains("(either robot box)"), "{}", r.observation);
+    let learnact = PddlEnv::new(world_from(ROOMS, ROOMS_P, Dialect::Learnact).unwrap());
+    let mut learnact = learnact;
+    // The original's parser looks for an action with some applicable grounding; no `go`
+    // applies while the hall is locked, so it answers as for an unreadable command.
+    let r = learnact.step(&go);
+    assert_eq!((r.valid, r.observation.as_str()), (false, LEARNACT.parse_failure.as_str()));
+    assert!(learnact.step(&call_for(&world, "(unlock r2d2 hall)")).valid);
+    assert!(learnact.step(&go).valid);
+}
+
+#[test]
+fn goal_progress_counts_conditions_beyond_atoms() {
+    let mut env = PddlEnv::new(world_from(ROOMS, ROOMS_P, Dialect::Clean).unwrap());
+    let world = env.world().clone();
+    assert_eq!(world.task.goal_size(), 3);
+    // (not (locked hall)) is one of three conjuncts.
+    let r = env.step(&call_for(&world, "(unlock r2d2 hall)"));
+    assert!((r.progress - 1.0 / 3.0).abs() < 1e-9, "{}", r.progress);
+}
+
+#[test]
+fn unsupported_pddl_is_not_called_malformed() {
+    let durative = "(define (domain d) (:requirements :durative-actions) (:predicates (p))\n  (:durative-action a :parameters () :duration (= ?duration 1)\n    :condition (at start (p)) :effect (at end (p))))";
+    let e = world_from(durative, "(define (problem q) (:domain d) (:init) (:goal (p)))", Dialect::Clean).unwrap_err().to_string();
+    assert_eq!(e, "domain domain.pddl: unsupported PDDL: durative actions (line 2, column 3)");
+    let numeric = "(define (domain n) (:predicates (at ?x)) (:functions (fuel) - number)\n (:action go :parameters (?x) :precondition (>= (fuel) 1) :effect (and (at ?x) (decrease (fuel) 1))))";
+    let e = world_from(numeric, "(define (problem q) (:domain n) (:init) (:goal (at a)))", Dialect::Clean).unwrap_err().to_string();
+    assert_eq!(e, "domain domain.pddl: unsupported PDDL: numeric fluents (the comparison '>=') (line 2, column 46)");
+    let e = world_from(ROOMS, "(define (problem q) (:domain rooms) (:objects a - robot) (:init (free a)) (:goal (at a)))", Dialect::Clean).unwrap_err();
+    assert!(e.to_string().starts_with("malformed problem problem.pddl: "), "{e}");
+}
+
+#[test]
+fn grounding_stays_bounded_with_the_bound_in_the_sentence() {
+    let objects: Vec<String> = (0..48).map(|i| format!("o{i}")).collect();
+    let domain = "(define (domain big) (:predicates (p ?a ?b ?c ?d) (q))
+      (:action a :parameters () :precondition (forall (?a ?b ?c ?d) (p ?a ?b ?c ?d)) :effect (q))
+      (:action b :parameters (?a ?b ?c ?d) :precondition (q) :effect (p ?a ?b ?c ?d)))";
+    let problem = format!("(define (problem b) (:domain big) (:objects {}) (:init) (:goal (q)))", objects.join(" "));
+    let e = world_from(domain, &problem, Dialect::Clean).unwrap_err().to_string();
+    assert_eq!(e, "cannot ground problem problem.pddl: the ground conditions and effects have more than 5000000 parts; the problem is too large");
+}
+
+#[test]
+fn a_missing_action_cost_is_one_sentence() {
+    let (d, p) = vendored("elevators", "p01.pddl");
+    let p = p.replace("(= (travel-slow n4 n8) 9)", "");
+    let e = world_from(&d, &p, Dialect::Clean).unwrap_err().to_string();
+    assert!(e.contains("costs (travel-slow n4 n8), which ':init' gives no value"), "{e}");
+}
+
+/// The domain file of a problem in a benchmark folder: `domain.pddl`, or one named after the
+/// problem (`p01-domain.pddl`, `domain_p01.pddl`, `domain-p01.pddl`).
+fn domain_of(dir: &Path, problem: &str) -> Option<std::path::PathBuf> {
+    let stem = problem.trim_end_matches(".pddl");
+    [format!("{stem}-domain.pddl"), format!("domain_{stem}.pddl"), format!("domain-{stem}.pddl"), "domain.pddl".to_string()]
+        .into_iter()
+        .map(|n| dir.join(n))
+        .find(|p| p.exists())
+}
+
+/// Opt-in: `LEARNACT_PDDL_SUITE=/path/to/downward-benchmarks cargo test --test all suite_share -- --ignored --nocapture`
+/// loads the first problem of every domain folder, finds a plan with the crate's planner and
+/// replays it in the environment, then prints the share that load and the share that replay.
+#[test]
+#[ignore]
+fn suite_share_that_loads_and_replays() {
+    let Ok(root) = std::env::var("LEARNACT_PDDL_SUITE") else {
+        panic!("set LEARNACT_PDDL_SUITE to a folder of benchmark domains (one folder per domain)");
+    };
+    let mut dirs: Vec<_> = std::fs::read_dir(&root).unwrap().filter_map(|e| e.ok()).map(|e| e.path()).filter(|p| p.is_dir()).collect();
+    dirs.sort();
+    let (mut total, mut loaded, mut replayed) = (0, 0, 0);
+    for dir in dirs {
+        let mut problems: Vec<String> = std::fs::read_dir(&dir)
+            .unwrap()
+            .filter_map(|e| e.ok())
+            .map(|e| e.file_name().to_string_lossy().into_owned())
+            .filter(|n| n.ends_with(".pddl") && !n.contains("domain"))
+            .collect();
+        problems.sort();
+        let Some(problem) = problems.first() else { continue };
+        let Some(domain) = domain_of(&dir, problem) else { continue };
+        total += 1;
+        let name = dir.file_name().unwrap().to_string_lossy().into_owned();
+        let d = std::fs::read_to_string(&domain).unwrap();
+        let p = std::fs::read_to_string(dir.join(problem)).unwrap();
+        let world = match world_from(&d, &p, Dialect::Clean) {
+            Ok(w) => w,
+            Err(e) => {
+                println!("{name}: does not load: {e}");
+                continue;
+            }
+        };
+        loaded += 1;
+        let plan = match planner::plan(&world.task, 200_000) {
+            Ok(plan) => plan,
+            Err(e) => {
+                println!("{name}: loads; no plan found ({e})");
+                continue;
+            }
+        };
+        let mut env = PddlEnv::new(world.clone());
+        let ok = plan.iter().all(|&a| env.step(&world.call_text(a)).valid) && env.success();
+        replayed += usize::from(ok);
+        println!("{name}: loads; a plan of {} steps {}", plan.len(), if ok { "replays" } else { "does NOT replay" });
+    }
+    let pct = |n: usize| if total == 0 { 0.0 } else { 100.0 * n as f64 / total as f64 };
+    println!("{loaded} of {total} domains load ({:.0}%); {replayed} replay a plan ({:.0}%)", pct(loaded), pct(replayed));
+}
