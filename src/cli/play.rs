@@ -91,6 +91,9 @@ struct StepLine<'a> {
     valid: bool,
     progress: f64,
     done: bool,
+    /// The plan's cost so far, in domains with action costs.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    cost: Option<u64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     substeps: Option<&'a [SubStep]>,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -149,6 +152,7 @@ fn json_lines(runtime: &mut ActionRuntime, admissible: bool) -> anyhow::Result<(
             valid: result.valid,
             progress: result.progress,
             done: result.done,
+            cost: runtime.env().plan_cost(),
             substeps: learned.then_some(result.substeps.as_slice()),
             error: result.error.as_deref(),
             admissible: listed(runtime),
@@ -213,7 +217,9 @@ fn interactive(runtime: &mut ActionRuntime, env_name: &str, problem: &str) -> an
                     println!("  printed: {}", r.output.trim_end());
                 }
                 let mark = if r.valid { "ok" } else { "invalid" };
-                println!("{}\n  ({mark}; progress {:.0}%{})", r.observation, r.progress * 100.0, if r.done { "; goal reached" } else { "" });
+                // Domains with action costs (PDDL's total-cost) show the plan's cost so far.
+                let cost = runtime.env().plan_cost().map(|c| format!("; cost {c}")).unwrap_or_default();
+                println!("{}\n  ({mark}; progress {:.0}%{cost}{})", r.observation, r.progress * 100.0, if r.done { "; goal reached" } else { "" });
             }
         }
     }

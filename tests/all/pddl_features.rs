@@ -68,6 +68,18 @@ fn zenotravel_with_glued_variables_replays_in_both_dialects() {
 }
 
 #[test]
+fn storage_either_and_a_type_declared_twice_replay() {
+    let env = env_for("storage", "p01.pddl", Dialect::Clean);
+    let domain = &env.world().task.domain;
+    assert!(domain.is_subtype("storearea", "surface"), "the second declaration of area gives its parent");
+    assert_eq!(domain.predicates[1].params[0].ty, "(either storearea crate)");
+    for dialect in [Dialect::Clean, Dialect::Learnact] {
+        let mut env = env_for("storage", "p01.pddl", dialect);
+        assert_eq!(replay(&mut env, &plan_file("storage", "p01.plan")), 2);
+    }
+}
+
+#[test]
 fn elevators_action_costs_add_up_and_leave_the_goal_test_alone() {
     let mut env = env_for("elevators", "p01.pddl", Dialect::Clean);
     let world = env.world().clone();
@@ -131,7 +143,9 @@ fn assembly_refusals_name_the_failing_condition() {
     assert!(!r.valid);
     assert_eq!(
         r.observation,
-        format!("{call} is not possible now: its condition (forall (?res - resource) (or (not (requires socket ?res)) (committed ?res socket))) does not hold.")
+        format!(
+            "{call} is not possible now: its condition (forall (?res - resource) (or (not (requires socket ?res)) (committed ?res socket))) does not hold."
+        )
     );
     let mut env = env_for("assembly", "prob02.pddl", Dialect::Learnact);
     let r = env.step(&call);
@@ -154,7 +168,11 @@ fn derived_predicates_are_recomputed_after_every_action() {
     assert!(r.observation.starts_with(&format!("{call} is not possible now: it requires that ")), "{}", r.observation);
     assert!(r.observation.contains("clear") && r.observation.ends_with("which is not the case."), "{}", r.observation);
     // Holding c makes (handempty) false and (clear a) true at once.
-    assert!(env.step(&call_for(&world, "(unstack c a)")).valid);
+    let r = env.step(&call_for(&world, "(unstack c a)"));
+    assert!(r.valid);
+    // Derived facts change with every step, so the observation states them each time.
+    let clear_a = learnact::env::pddl::text::clean_literal(&world.spec, "clear", &["a"]);
+    assert!(r.observation.contains(clear_a.trim_end_matches('.')), "{}", r.observation);
     assert!(!env.step(&call_for(&world, "(pick-up b)")).valid, "the hand is not empty");
     assert!(env.step(&call_for(&world, "(put-down c)")).valid);
     assert!(env.step(&call_for(&world, "(pick-up a)")).valid, "a is clear now");
@@ -183,7 +201,10 @@ fn negation_equality_and_either_in_both_dialects() {
     let r = env.step(&go);
     // The sentence of the atom is the spec's (derived from the PDDL here).
     let locked = learnact::env::pddl::text::clean_literal(&world.spec, "locked", &["hall"]);
-    assert_eq!(r.observation, format!("{go} is not possible now: it requires this to be false, and it is true: {}", learnact::env::pddl::text::lower_first(&locked)));
+    assert_eq!(
+        r.observation,
+        format!("{go} is not possible now: it requires this to be false, and it is true: {}", learnact::env::pddl::text::lower_first(&locked))
+    );
     // Equality is settled at grounding, so this action is not even grounded; the refusal still
     // names the reason.
     let same = format!("{}('r2d2', 'kitchen', 'kitchen')", world.spec.actions[0].python);
@@ -308,4 +329,45 @@ fn suite_share_that_loads_and_replays() {
     }
     let pct = |n: usize| if total == 0 { 0.0 } else { 100.0 * n as f64 / total as f64 };
     println!("{loaded} of {total} domains load ({:.0}%); {replayed} replay a plan ({:.0}%)", pct(loaded), pct(replayed));
+}
+
+#[test]
+fn play_shows_the_plan_cost_of_a_domain_with_action_costs() {
+    use std::io::Write;
+    let dir = super::support::data("pddl-features/elevators");
+    let mut env = env_for("elevators", "p01.pddl", Dialect::Clean);
+    let world = env.world().clone();
+    let plan = plan_file("elevators", "p01.plan");
+    let calls: Vec<String> = plan.lines().filter(|l| l.starts_with('(')).map(|l| call_for(&world, l)).collect();
+    env.reset();
+    let mut child = super::support::learnact_command()
+        .args(["play", "--domain", dir.join("domain.pddl").to_str().unwrap(), "--problem", dir.join("p01.pddl").to_str().unwrap()])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    child.stdin.take().unwrap().write_all(format!("{}\n", calls.join("\n")).as_bytes()).unwrap();
+    let out = child.wait_with_output().unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{stdout}\n{}", String::from_utf8_lossy(&out.stderr));
+    // Not a terminal: one JSON line per step.
+    let lines: Vec<serde_json::Value> = stdout.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    assert_eq!(lines.len(), calls.len() + 1);
+    assert_eq!(lines[1]["cost"], 9, "{}", lines[1]);
+    let last = &lines[calls.len()];
+    assert_eq!((last["cost"].as_u64(), last["done"].as_bool()), (Some(44), Some(true)), "{last}");
+    // Without action costs a step line has no cost field.
+    let mut child = super::support::learnact_command()
+        .args(["play", "--env", "blockworld"])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    child.stdin.take().unwrap().write_all(b"look\n").unwrap();
+    let out = child.wait_with_output().unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let step: serde_json::Value = serde_json::from_str(stdout.lines().nth(1).unwrap()).unwrap();
+    assert_eq!(step["step"], 1, "{step}");
+    assert!(step.get("cost").is_none(), "{step}");
 }

@@ -400,7 +400,12 @@ impl Scope<'_> {
                 self.check_types(&vars, e.pos())?;
                 let depth = self.vars.len();
                 self.vars.extend(vars.iter().cloned());
-                let mut inner = ConditionalEffect { vars: current.vars.iter().chain(&vars).cloned().collect(), condition: current.condition.clone(), add: vec![], delete: vec![] };
+                let mut inner = ConditionalEffect {
+                    vars: current.vars.iter().chain(&vars).cloned().collect(),
+                    condition: current.condition.clone(),
+                    add: vec![],
+                    delete: vec![],
+                };
                 let read = self.effect(body, &mut inner, cost, out);
                 self.vars.truncate(depth);
                 read?;
@@ -596,7 +601,14 @@ impl Domain {
             let head = items.get(1).and_then(Sexpr::list).and_then(|h| h.first()).and_then(Sexpr::atom);
             derived_names.insert(head.ok_or_else(|| err(*pos, "expected '(:derived (PREDICATE ?x ...) FORMULA)'"))?.to_string());
         }
-        let names = Names { predicates: &domain.predicates, functions: &domain.functions, types: &domain.types, derived: &derived_names, is_constant: &is_constant, constant_word: "constant" };
+        let names = Names {
+            predicates: &domain.predicates,
+            functions: &domain.functions,
+            types: &domain.types,
+            derived: &derived_names,
+            is_constant: &is_constant,
+            constant_word: "constant",
+        };
         let mut rules = Vec::new();
         for (items, pos) in derived {
             rules.push(parse_derived(items, pos, &names)?);
@@ -728,8 +740,15 @@ impl Problem {
     pub fn parse(src: &str, domain: &Domain) -> Result<Problem, PddlError> {
         let root = parse_one(src)?;
         let (name, sections) = header(&root, "problem")?;
-        let mut problem =
-            Problem { name, domain: String::new(), objects: domain.constants.clone(), init: vec![], goal: vec![], goal_conditions: vec![], function_values: vec![] };
+        let mut problem = Problem {
+            name,
+            domain: String::new(),
+            objects: domain.constants.clone(),
+            init: vec![],
+            goal: vec![],
+            goal_conditions: vec![],
+            function_values: vec![],
+        };
         let mut init_expr = None;
         let mut goal_expr = None;
         for section in sections {
@@ -775,7 +794,14 @@ impl Problem {
         let objects: FxHashSet<String> = problem.objects.iter().map(|o| o.name.clone()).collect();
         let is_object = |name: &str| objects.contains(name);
         let derived: FxHashSet<String> = domain.derived.iter().map(|r| r.predicate.clone()).collect();
-        let names = Names { predicates: &domain.predicates, functions: &domain.functions, types: &domain.types, derived: &derived, is_constant: &is_object, constant_word: "object" };
+        let names = Names {
+            predicates: &domain.predicates,
+            functions: &domain.functions,
+            types: &domain.types,
+            derived: &derived,
+            is_constant: &is_object,
+            constant_word: "object",
+        };
         for a in init_expr.ok_or_else(|| err(root.pos(), "the problem has no ':init'"))? {
             init_fact(a, &names, &mut problem)?;
         }

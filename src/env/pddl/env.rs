@@ -6,9 +6,9 @@ use std::sync::Arc;
 
 use rustc_hash::FxHashMap;
 
+use super::explain::unmet_condition;
 use super::spec::PddlSpec;
 use super::task::{ActionId, ObjId, State, Task};
-use super::explain::unmet_condition;
 use super::text::{clean_literal, learnact_literal, lower_first, py_format, StateText, LEARNACT};
 use super::tokenize::word_tokenize;
 use crate::env::{parse_call, ActionSpec, Call, CallError, Dialect, Environment, Reset, StepResult, Value};

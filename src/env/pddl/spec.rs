@@ -74,8 +74,8 @@ impl PddlSpec {
                 ActionText { python: python_name(&a.name), params, doc, learnact }
             })
             .collect();
-        let changed: HashSet<&str> = domain.actions.iter().flat_map(|a| a.add.iter().chain(&a.delete)).map(|p| p.predicate.as_str()).collect();
-        let stated_once = domain.predicates.iter().map(|p| p.name.clone()).filter(|p| !changed.contains(p.as_str())).collect();
+        // Conditional effects and derived predicates change facts too.
+        let stated_once = domain.static_predicates().into_iter().map(str::to_string).collect();
         PddlSpec { actions, clean: BTreeMap::new(), hidden: HashSet::new(), stated_once, lists_look_around: false }
     }
 

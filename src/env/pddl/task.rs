@@ -297,6 +297,9 @@ pub enum GroundError {
     NotStratified(String),
 }
 
+/// What [`Task::for_each_binding`] calls for each binding: false stops the walk.
+type BindingVisitor<'a> = dyn FnMut(&mut Task, &mut GroundCtx, &mut Vec<ObjId>) -> Result<bool, GroundError> + 'a;
+
 /// What grounding knows before it starts: which facts are fixed, and how much it has built.
 struct GroundCtx {
     /// Per predicate, whether no action or rule changes it.
@@ -491,13 +494,7 @@ impl Task {
 
     /// Calls `f` with `binding` extended by every combination of objects for `vars`, until it
     /// returns false.
-    fn for_each_binding(
-        &mut self,
-        ctx: &mut GroundCtx,
-        vars: &[TypedName],
-        binding: &mut Vec<ObjId>,
-        f: &mut dyn FnMut(&mut Task, &mut GroundCtx, &mut Vec<ObjId>) -> Result<bool, GroundError>,
-    ) -> Result<bool, GroundError> {
+    fn for_each_binding(&mut self, ctx: &mut GroundCtx, vars: &[TypedName], binding: &mut Vec<ObjId>, f: &mut BindingVisitor) -> Result<bool, GroundError> {
         let Some((first, rest)) = vars.split_first() else {
             return f(self, ctx, binding);
         };
@@ -998,5 +995,94 @@ mod tests {
         assert_eq!(s.iter().collect::<Vec<_>>(), vec![2, 130]);
         s.remove(2);
         assert!(!s.contains(2) && s.contains(130));
+    }
+
+    fn task(domain: &str, problem: &str) -> Task {
+        let d = Domain::parse(domain).unwrap();
+        let p = Problem::parse(problem, &d).unwrap();
+        Task::new(d, p).unwrap()
+    }
+
+    #[test]
+    fn static_conditions_decide_grounding_and_fluent_ones_wait_for_the_state() {
+        let t = task(
+            "(define (domain g) (:predicates (link ?x ?y) (at ?x) (busy ?x))
+               (:action go :parameters (?x ?y) :precondition (and (at ?x) (not (= ?x ?y)) (or (link ?x ?y) (link ?y ?x)) (not (busy ?y)))
+                 :effect (and (at ?y) (not (at ?x)) (busy ?x))))",
+            "(define (problem p) (:domain g) (:objects a b c) (:init (at a) (link a b) (link c b)) (:goal (at c)))",
+        );
+        // Equality and the static links leave a-b, b-a, b-c and c-b; busy stays a condition.
+        let mut pairs: Vec<(String, String)> =
+            t.actions.iter().map(|a| (t.objects[a.args[0] as usize].clone(), t.objects[a.args[1] as usize].clone())).collect();
+        pairs.sort();
+        assert_eq!(pairs, [("a", "b"), ("b", "a"), ("b", "c"), ("c", "b")].map(|(x, y)| (x.to_string(), y.to_string())));
+        assert!(t.actions.iter().all(|a| matches!(a.condition, GCond::NotAtom(_))));
+        let ab = &t.actions[t.action_id(0, &[0, 1]).unwrap() as usize];
+        let s1 = t.successor(ab, &t.init);
+        let ba = &t.actions[t.action_id(0, &[1, 0]).unwrap() as usize];
+        assert!(!ba.applicable(&s1), "a is busy now");
+    }
+
+    #[test]
+    fn conditional_effects_read_the_state_before_the_action() {
+        let t = task(
+            "(define (domain c) (:predicates (on ?x) (lit ?x) (switch))
+               (:action flip :parameters () :precondition (and)
+                 :effect (and (switch) (forall (?x) (when (on ?x) (and (lit ?x) (not (on ?x))))) (when (switch) (not (switch))))))",
+            "(define (problem p) (:domain c) (:objects a b) (:init (on a)) (:goal (lit a)))",
+        );
+        let flip = &t.actions[0];
+        // (when (on b) ...) is kept: on is fluent (flip deletes it); nothing is known statically.
+        assert_eq!(flip.effects.len(), 3);
+        let s1 = t.successor(flip, &t.init);
+        assert!(t.is_goal(&s1));
+        let names = |s: &State| {
+            let mut v: Vec<String> = s.iter().map(|a| format!("{:?}", t.atom_to_ground(a))).collect();
+            v.sort();
+            v
+        };
+        // (switch) was false before, so the delete did not fire: the add wins.
+        assert!(names(&s1).iter().any(|n| n.contains("switch")), "{:?}", names(&s1));
+        let s2 = t.successor(flip, &s1);
+        assert!(names(&s2).iter().any(|n| n.contains("switch")), "deletes before adds: the add wins again");
+    }
+
+    #[test]
+    fn derived_predicates_follow_their_strata() {
+        let t = task(
+            "(define (domain r) (:predicates (edge ?x ?y) (at ?x) (reach ?x) (unreached ?x))
+               (:derived (reach ?x) (or (at ?x) (exists (?y) (and (reach ?y) (edge ?y ?x)))))
+               (:derived (unreached ?x) (not (reach ?x)))
+               (:action cut :parameters (?x ?y) :precondition (edge ?x ?y) :effect (not (edge ?x ?y))))",
+            "(define (problem p) (:domain r) (:objects a b c d) (:init (at a) (edge a b) (edge b c)) (:goal (unreached c)))",
+        );
+        assert_eq!(t.axioms.len(), 2, "unreached reads reach negatively, so it comes later");
+        assert!(!t.is_goal(&t.init), "c is reachable through b");
+        let cut = &t.actions[t.action_id(0, &[1, 2]).unwrap() as usize];
+        assert!(t.is_goal(&t.successor(cut, &t.init)));
+        let e = Task::new(
+            Domain::parse("(define (domain n) (:predicates (p) (q)) (:derived (p) (not (p))) (:action a :effect (q)))").unwrap(),
+            Problem::parse(
+                "(define (problem x) (:domain n) (:init) (:goal (q)))",
+                &Domain::parse("(define (domain n) (:predicates (p) (q)) (:derived (p) (not (p))) (:action a :effect (q)))").unwrap(),
+            )
+            .unwrap(),
+        )
+        .unwrap_err();
+        assert!(e.to_string().contains("not stratified"), "{e}");
+    }
+
+    #[test]
+    fn action_costs_are_ground_per_action() {
+        let t = task(
+            "(define (domain c) (:predicates (at ?x) (road ?x ?y)) (:functions (total-cost) (len ?x ?y))
+               (:action go :parameters (?x ?y) :precondition (and (at ?x) (road ?x ?y)) :effect (and (at ?y) (increase (total-cost) (len ?x ?y)))))",
+            "(define (problem p) (:domain c) (:objects a b c) (:init (at a) (road a b) (road b c) (= (len a b) 3) (= (len b c) 4)) (:goal (at c)))",
+        );
+        let mut costs: Vec<u64> = t.actions.iter().map(|a| a.cost).collect();
+        costs.sort();
+        assert_eq!(costs, [3, 4]);
+        let unit = blocks();
+        assert!(unit.actions.iter().all(|a| a.cost == 1), "a domain without costs counts steps");
     }
 }

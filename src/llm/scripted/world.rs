@@ -153,7 +153,15 @@ impl PddlKnowledge {
             types.insert(c.name.clone(), c.ty.clone());
         }
         let objects = types.into_iter().map(|(name, ty)| TypedName { name, ty }).collect();
-        let problem = Problem { name: "observed".into(), domain: self.domain.name.clone(), objects, init: state.to_vec(), goal_conditions: vec![], function_values: vec![], goal: goal.to_vec() };
+        let problem = Problem {
+            name: "observed".into(),
+            domain: self.domain.name.clone(),
+            objects,
+            init: state.to_vec(),
+            goal_conditions: vec![],
+            function_values: vec![],
+            goal: goal.to_vec(),
+        };
         let task = Task::new(self.domain.clone(), problem).ok()?;
         Some(ObservedTask { task, python_names: self.python_names.clone() })
     }
