@@ -5,18 +5,20 @@
 use futures_util::future::join_all;
 use serde::Serialize;
 
-use crate::agent::{render, PromptBudget, Template};
+use crate::agent::{keep_basic_actions, render, PromptBudget, Template};
+use crate::llm::turns::in_lane;
 use crate::llm::Message;
 use crate::python::source::FunctionInfo;
 use crate::run::events::{Event, Library, ModelRole, Phase, ProposalKind, ReviewRequest, Stage};
 
-use super::context::{setup, Context, EngineError};
+use super::context::{setup, stable_id, Context, EngineError, Reply};
 use super::episode::{run_episode, EpisodeRecord, EpisodeSpec};
 use super::gate::review;
-use super::library::{describe, merge, validate, ReviseContext};
+use super::library::{describe, merge, validate_on, ReviseContext};
 use super::proposal::{code_blocks, parse_improvement, ImproveKind};
 use super::review::ReviewMode;
 use super::score::{best, score, select_basic_error_case, select_error_case, ErrorCase, Score};
+use super::settings::Ablation;
 
 #[derive(Serialize)]
 struct CreateContext<'a> {
@@ -24,6 +26,10 @@ struct CreateContext<'a> {
     example: &'a str,
     action_example: &'a str,
     function_example: &'a str,
+    /// Show the environment's own example functions rather than another task's.
+    own_example: bool,
+    basic_actions: &'a [String],
+    keep_basic: String,
 }
 
 #[derive(Serialize)]
@@ -35,6 +41,13 @@ struct FixContext<'a> {
 struct LearnContext<'a> {
     instruction: &'a str,
     action_example: &'a str,
+    basic_actions: &'a [String],
+    keep_basic: &'a str,
+    /// The improvements this run may propose: `both`, `update` or `plan`.
+    kinds: &'a str,
+    /// The basic action of an error case without a learned call, if there is one.
+    basic_action: &'a str,
+    keep_failed_basic: &'a str,
     goal: &'a str,
     module: &'a str,
     trajectory: &'a str,
@@ -43,7 +56,25 @@ struct LearnContext<'a> {
     substeps: &'a str,
 }
 
+/// What the learner is told of a reply the server stopped at the token limit: the code in it is
+/// unfinished, not wrong.
+fn cut_reply_error(reply: &Reply) -> String {
+    format!("your answer was cut after {} tokens, the limit of one reply; write less: only the code asked for, without explanations", reply.completion_tokens)
+}
+
+/// The conversation of a learner's retries within its context budget: the first prompt and the
+/// latest exchange stay, the oldest failed tries go first.
+fn fit_conversation(messages: &mut Vec<Message>, budget: Option<PromptBudget>) {
+    let Some(budget) = budget else { return };
+    // messages: [system, prompt, (reply, feedback)*]
+    while messages.len() > 4 && !budget.fits(messages) {
+        messages.drain(2..4);
+    }
+}
+
 /// Asks for code until it passes the checks (or the tries run out), feeding each failure back.
+/// The test case runs on `problem` (the error case's own), else on the first training problem.
+#[allow(clippy::too_many_arguments, reason = "the parts of one learner request, each used once")]
 async fn code_until_valid(
     ctx: &Context,
     base: &Library,
@@ -51,30 +82,56 @@ async fn code_until_valid(
     purpose: &str,
     scope: &str,
     sample: u32,
+    problem: Option<&str>,
     extract: impl Fn(&str) -> Result<String, String>,
 ) -> Result<Result<Vec<FunctionInfo>, String>, EngineError> {
     let mut last_error = String::new();
     for attempt in 0..ctx.settings.code_tries.max(1) {
-        let reply =
-            ctx.ask(ModelRole::Learner, purpose, &format!("{scope}/try/{attempt}"), messages.clone(), Some(ctx.settings.sample_temperature), sample).await?;
+        fit_conversation(&mut messages, ctx.prompt_budget(ModelRole::Learner));
+        let reply = ctx
+            .ask_reply(ModelRole::Learner, purpose, &format!("{scope}/try/{attempt}"), messages.clone(), Some(ctx.settings.sample_temperature), sample)
+            .await?;
         // A reply without code is fed back like any other failure: small models often answer
         // in prose first and write the code when told.
-        let error = match extract(&reply) {
-            Ok(code) => match validate(ctx, base, &code).await {
-                Ok(functions) => return Ok(Ok(functions)),
+        let error = if reply.was_cut() {
+            cut_reply_error(&reply)
+        } else {
+            match extract(&reply.text) {
+                Ok(code) => match validate_on(ctx, base, &code, problem).await {
+                    Ok(functions) => return Ok(Ok(functions)),
+                    Err(e) => e,
+                },
                 Err(e) => e,
-            },
-            Err(e) => e,
+            }
         };
         last_error = error.clone();
-        messages.push(Message::assistant(reply));
+        messages.push(Message::assistant(reply.text));
         messages.push(Message::user(render(Template::FixCode, &FixContext { error: &error }).map_err(setup)?));
     }
     Ok(Err(format!("the code still failed after {} tries: {last_error}", ctx.settings.code_tries.max(1))))
 }
 
+/// A sample whose model call failed for good (refused, filtered, cut or late every time) is
+/// discarded with the reason; the other samples go on.
+fn discard_failed_call<T>(ctx: &Context, iteration: u32, candidate: u32, outcome: Result<Option<T>, EngineError>) -> Result<Option<T>, EngineError> {
+    match outcome {
+        Err(e) => match e.call_failure() {
+            Some(reason) => {
+                ctx.emit(Event::ProposalDiscarded { iteration, candidate, reason, reply: String::new() })?;
+                Ok(None)
+            }
+            None => Err(e),
+        },
+        ok => ok,
+    }
+}
+
 /// ActionCreation for sample `k`.
 async fn create_candidate(ctx: &Context, k: u32) -> Result<Option<Library>, EngineError> {
+    discard_failed_call(ctx, 0, k, create_from_sample(ctx, k).await)
+}
+
+async fn create_from_sample(ctx: &Context, k: u32) -> Result<Option<Library>, EngineError> {
     let prompt = render(
         Template::CreateActions,
         &CreateContext {
@@ -82,6 +139,9 @@ async fn create_candidate(ctx: &Context, k: u32) -> Result<Option<Library>, Engi
             example: &ctx.parts.example,
             action_example: &ctx.parts.action_example,
             function_example: &ctx.parts.function_example,
+            own_example: ctx.settings.creation_example_from_env,
+            basic_actions: &ctx.parts.basic_actions,
+            keep_basic: keep_basic_actions("", false).map_err(setup)?,
         },
     )
     .map_err(setup)?;
@@ -94,7 +154,7 @@ async fn create_candidate(ctx: &Context, k: u32) -> Result<Option<Library>, Engi
             Ok(code)
         }
     };
-    match code_until_valid(ctx, &Library::default(), messages, &format!("create actions #{k}"), &format!("create/{k}"), k, extract).await? {
+    match code_until_valid(ctx, &Library::default(), messages, &format!("create actions #{k}"), &format!("create/{k}"), k, None, extract).await? {
         Ok(functions) => Ok(Some(describe(ctx, merge(&Library::default(), &functions).0).await?)),
         Err(reason) => {
             ctx.emit(Event::ProposalDiscarded { iteration: 0, candidate: k, reason, reply: String::new() })?;
@@ -147,8 +207,41 @@ fn substeps_text(episode: &EpisodeRecord, case: &ErrorCase) -> String {
     }
 }
 
+/// The basic action an error case without a learned call failed in (empty when there is none).
+fn failed_basic_action<'a>(ctx: &Context, episode: &'a EpisodeRecord, case: &ErrorCase) -> &'a str {
+    if !case.function.is_empty() {
+        return "";
+    }
+    let name = episode.steps.get(case.step).and_then(|s| s.action.as_deref()).and_then(|a| a.split('(').next()).map(str::trim).unwrap_or("");
+    if ctx.parts.basic_actions.iter().any(|b| b == name) {
+        name
+    } else {
+        ""
+    }
+}
+
+/// Why an improvement of this kind is not taken in this run (an ablation leaves it out).
+fn kind_refused(kinds: &str, kind: ImproveKind) -> Option<String> {
+    match (kinds, kind) {
+        ("plan", ImproveKind::Update) => Some("this run learns notes only: answer with a Plan (a note on a function), not an Update".into()),
+        ("update", ImproveKind::Plan) => Some("this run learns by rewriting functions only: answer with an Update, not a Plan".into()),
+        _ => None,
+    }
+}
+
 /// One ActionLearn proposal (sample `k`) for the error case.
 async fn propose(
+    ctx: &Context,
+    iteration: u32,
+    k: u32,
+    incumbent: &Library,
+    episode: &EpisodeRecord,
+    case: &ErrorCase,
+) -> Result<Option<(ReviewRequest, Library)>, EngineError> {
+    discard_failed_call(ctx, iteration, k, propose_from_sample(ctx, iteration, k, incumbent, episode, case).await)
+}
+
+async fn propose_from_sample(
     ctx: &Context,
     iteration: u32,
     k: u32,
@@ -159,12 +252,22 @@ async fn propose(
     let module = incumbent.module_source();
     let trajectory = trajectory_text(episode, case.step, 0);
     let substeps = substeps_text(episode, case);
+    let kinds = Ablation::improvement_kinds(ctx.settings.ablation);
+    let notes = kinds != "update";
+    let keep_basic = keep_basic_actions("", notes).map_err(setup)?;
+    let basic_action = failed_basic_action(ctx, episode, case);
+    let keep_failed_basic = keep_basic_actions(basic_action, notes).map_err(setup)?;
     let prompt = |trajectory: &str| -> Result<Vec<Message>, EngineError> {
         let user = render(
             Template::LearnAction,
             &LearnContext {
                 instruction: &ctx.parts.instruction,
                 action_example: &ctx.parts.action_example,
+                basic_actions: &ctx.parts.basic_actions,
+                keep_basic: &keep_basic,
+                kinds,
+                basic_action,
+                keep_failed_basic: &keep_failed_basic,
                 goal: &episode.goal,
                 module: &module,
                 trajectory,
@@ -178,15 +281,24 @@ async fn propose(
     };
     let messages = fit_trajectory(episode, case.step, ctx.prompt_budget(ModelRole::Learner), prompt)?;
     let scope = format!("learn/{iteration}/{k}");
-    let first =
-        ctx.ask(ModelRole::Learner, &format!("learn #{k}"), &format!("{scope}/try/0"), messages.clone(), Some(ctx.settings.sample_temperature), k).await?;
+    let reply = ctx
+        .ask_reply(ModelRole::Learner, &format!("learn #{k}"), &format!("{scope}/try/0"), messages.clone(), Some(ctx.settings.sample_temperature), k)
+        .await?;
     // An answer that cannot be read is asked for again with the reason, up to the code tries,
     // as a failed code check is; the conversation that follows is the one that was read.
-    let mut first = first;
+    let mut cut = reply.was_cut().then(|| cut_reply_error(&reply));
+    let mut first = reply.text;
     let mut messages = messages;
     let mut tries = 1;
     let improvement = loop {
-        match parse_improvement(&first) {
+        let read = match cut.take() {
+            Some(reason) => Err(reason),
+            None => parse_improvement(&first).and_then(|i| match kind_refused(kinds, i.kind) {
+                Some(reason) => Err(reason),
+                None => Ok(i),
+            }),
+        };
+        match read {
             Ok(i) => break i,
             Err(reason) if tries < ctx.settings.code_tries.max(1) => {
                 let revise =
@@ -194,8 +306,9 @@ async fn propose(
                         .map_err(setup)?;
                 messages.push(Message::assistant(first));
                 messages.push(Message::user(revise));
-                first = ctx
-                    .ask(
+                fit_conversation(&mut messages, ctx.prompt_budget(ModelRole::Learner));
+                let reply = ctx
+                    .ask_reply(
                         ModelRole::Learner,
                         &format!("learn #{k} again"),
                         &format!("{scope}/read/{tries}"),
@@ -204,6 +317,8 @@ async fn propose(
                         k,
                     )
                     .await?;
+                cut = reply.was_cut().then(|| cut_reply_error(&reply));
+                first = reply.text;
                 tries += 1;
             }
             Err(reason) => {
@@ -255,7 +370,7 @@ async fn propose(
         ImproveKind::Update => {
             // The first answer is checked as is; failures are fed back for more tries.
             let code = format!("{}\n{}", improvement.content, improvement.test_case.clone().unwrap_or_default());
-            let checked = match validate(ctx, incumbent, &code).await {
+            let checked = match validate_on(ctx, incumbent, &code, Some(&episode.problem)).await {
                 Ok(functions) => Ok(functions),
                 Err(error) => {
                     let mut retry = messages;
@@ -265,7 +380,9 @@ async fn propose(
                         let i = parse_improvement(reply)?;
                         Ok(format!("{}\n{}", i.content, i.test_case.unwrap_or_default()))
                     };
-                    let mut ctx_tries = code_until_valid(ctx, incumbent, retry, &format!("learn #{k} fix"), &format!("{scope}/fix"), k, extract).await?;
+                    let mut ctx_tries =
+                        code_until_valid(ctx, incumbent, retry, &format!("learn #{k} fix"), &format!("{scope}/fix"), k, Some(&episode.problem), extract)
+                            .await?;
                     if let Err(e) = &mut ctx_tries {
                         *e = format!("{e} (first error: {error})");
                     }
@@ -325,7 +442,7 @@ async fn create_pool(ctx: &Context) -> Result<(Vec<Library>, Vec<ProposalKind>),
     let k = ctx.settings.samples.max(1);
     let ask_each = ctx.settings.review == ReviewMode::Each;
     ctx.emit(Event::PhaseStarted { iteration: 0, phase: Phase::Create })?;
-    let created = join_all((0..k).map(|i| create_candidate(ctx, i))).await;
+    let created = join_all((0..k).map(|i| in_lane(stable_id(&format!("lane/create/{i}")), create_candidate(ctx, i)))).await;
     let mut pool: Vec<Library> = Vec::new();
     let mut kinds: Vec<ProposalKind> = Vec::new();
     for (i, c) in created.into_iter().enumerate() {
@@ -440,7 +557,9 @@ pub async fn learn(ctx: &Context) -> Result<Library, EngineError> {
             info: case.info.clone(),
         })?;
         ctx.emit(Event::PhaseStarted { iteration: iteration + 1, phase: Phase::Learn })?;
-        let proposals = join_all((0..k).map(|i| propose(ctx, iteration + 1, i, &library, episode, &case))).await;
+        let proposals =
+            join_all((0..k).map(|i| in_lane(stable_id(&format!("lane/propose/{iteration}/{i}")), propose(ctx, iteration + 1, i, &library, episode, &case))))
+                .await;
         pool = vec![library.clone()];
         kinds = vec![ProposalKind::Incumbent];
         ctx.emit(Event::CandidateAdded { iteration: iteration + 1, candidate: 0, kind: ProposalKind::Incumbent, library: library.clone() })?;
@@ -519,7 +638,7 @@ async fn choose(
         if let Some(dir) = &ctx.run_dir {
             dir.write_library(*version, &library)?;
         }
-        ctx.emit(Event::LibraryAdopted { iteration, candidate: first_number + c as u32, version: *version, mu: s.mu, library: library.clone() })?;
+        ctx.emit(Event::LibraryAdopted { iteration, candidate: first_number + c as u32, version: *version, mu: Some(s.mu), library: library.clone() })?;
     }
     Ok((episodes.clone(), library))
 }

@@ -206,7 +206,7 @@ impl RunDir {
             .iter()
             .rev()
             .find_map(|r| match &r.event {
-                Event::LibraryAdopted { library, .. } => Some(library.clone()),
+                Event::LibraryAdopted { library, .. } | Event::LibraryGiven { library, .. } => Some(library.clone()),
                 _ => None,
             })
             .unwrap_or_default())
@@ -269,7 +269,10 @@ fn with_docstring(source: &str, doc: &str) -> String {
 
 /// A results table in Markdown, like the paper's.
 pub fn results_markdown(r: &Results) -> String {
-    let mut out = format!("# Results: {} on {} (agent model: {})\n\n", r.method, r.env, r.model);
+    let mut out = match &r.library {
+        Some(library) => format!("# Results: {} on {} (agent model: {}; library given: {library})\n\n", r.method, r.env, r.model),
+        None => format!("# Results: {} on {} (agent model: {})\n\n", r.method, r.env, r.model),
+    };
     out.push_str("| problem | success | progress | steps | valid steps |\n|---|---|---|---|---|\n");
     for p in &r.problems {
         out.push_str(&format!("| {} | {} | {:.2} | {} | {} |\n", p.problem, if p.success { "yes" } else { "no" }, p.progress, p.steps, p.valid_steps));
@@ -305,7 +308,9 @@ pub fn results_markdown(r: &Results) -> String {
         }
         let cached = sum(|u| u.cached_prompt_tokens);
         if cached > 0 {
-            out.push_str(&format!("\n{cached} prompt tokens were answered from the servers' prompt caches.\n"));
+            let prompt = sum(|u| u.prompt_tokens).max(cached);
+            let share = 100.0 * cached as f64 / prompt.max(1) as f64;
+            out.push_str(&format!("\ncache share: {cached} of {prompt} prompt tokens ({share:.0}%) were taken from the servers' prompt caches.\n"));
         }
         let cut = sum(|u| u.truncated_calls);
         if cut > 0 {
@@ -471,6 +476,7 @@ mod tests {
             success_rate: 1.0,
             progress_rate: 1.0,
             step_accuracy: 1.0,
+            library: None,
             usage: vec![],
         };
         dir.write_results(&r).unwrap();
@@ -504,7 +510,7 @@ mod tests {
         let md = results_markdown(&r);
         assert!(md.contains("| create | 2 | 100 | 20 | 0.0100 |") && md.contains("| solve | 3 | ~300 | ~9 | ~0.0000 |"), "{md}");
         assert!(md.contains("no token figures for 3 of 5 calls; they were counted here, with the model's tokenizer."), "{md}");
-        assert!(md.contains("64 prompt tokens were answered") && md.contains("1 replies were cut"), "{md}");
+        assert!(md.contains("cache share: 64 of 400 prompt tokens (16%)") && md.contains("1 replies were cut"), "{md}");
         // results.json written before these fields existed still loads.
         let old: PhaseUsage = serde_json::from_str(r#"{"phase":"solve","calls":1,"prompt_tokens":5,"completion_tokens":1,"cost_usd":0.0}"#).unwrap();
         assert_eq!((old.counted_calls, old.cached_prompt_tokens), (0, 0));
