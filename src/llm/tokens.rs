@@ -78,7 +78,8 @@ impl TokenCounter {
                 continue;
             }
             if a.role == b.role {
-                let shared = a.content.char_indices().zip(b.content.chars()).find(|((_, x), y)| x != y).map_or(a.content.len().min(b.content.len()), |((i, _), _)| i);
+                let shared =
+                    a.content.char_indices().zip(b.content.chars()).find(|((_, x), y)| x != y).map_or(a.content.len().min(b.content.len()), |((i, _), _)| i);
                 // The last shared token may be split differently once the texts part.
                 tokens += (PER_MESSAGE + self.count(&b.content[..shared])).saturating_sub(1);
             }

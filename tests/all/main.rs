@@ -24,6 +24,7 @@ mod llm_fakellm;
 mod llm_http;
 mod outlives_terminal;
 mod own_benchmark;
+mod pddl_features;
 mod prompts;
 mod python_names;
 mod real_replies;

@@ -91,9 +91,8 @@ async fn act_run(order: &str) -> (Seen, Vec<Event>) {
     ]
     .map(String::from)
     .to_vec();
-    let out = tokio::task::spawn_blocking(move || super::support::learnact_command().args(args).stdin(std::process::Stdio::null()).output().unwrap())
-        .await
-        .unwrap();
+    let out =
+        tokio::task::spawn_blocking(move || super::support::learnact_command().args(args).stdin(std::process::Stdio::null()).output().unwrap()).await.unwrap();
     assert!(out.status.success(), "train failed: {}\n{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
     let events = std::fs::read_to_string(run.join("events.jsonl"))
         .unwrap()
@@ -131,6 +130,7 @@ async fn a_one_slot_server_gets_each_episodes_steps_back_to_back_and_rereads_far
         arrival.total_chars
     );
     // The run counts what the server's cache could take, and says so in its results.
-    let cached: u64 = events.iter().filter_map(|e| if let Event::ModelCallFinished { cached_prompt_tokens, .. } = e { Some(*cached_prompt_tokens) } else { None }).sum();
+    let cached: u64 =
+        events.iter().filter_map(|e| if let Event::ModelCallFinished { cached_prompt_tokens, .. } = e { Some(*cached_prompt_tokens) } else { None }).sum();
     assert!(cached > 0, "the calls record the prompt tokens a one-cache server reuses");
 }

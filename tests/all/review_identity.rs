@@ -166,7 +166,7 @@ impl Outcome {
     fn adopted(&self, iteration: u32) -> Option<(u32, f64, Option<PersonEdit>, Library)> {
         self.events.iter().find_map(|e| match e {
             Event::LibraryAdopted { iteration: i, candidate, mu, by_person, library, .. } if *i == iteration => {
-                Some((*candidate, *mu, *by_person, library.clone()))
+                Some((*candidate, mu.unwrap_or(0.0), *by_person, library.clone()))
             }
             _ => None,
         })
