@@ -44,7 +44,15 @@ fn diff_app() -> App {
         app.handle(Action::Engine(EventRecord {
             seq: i as u64,
             time_ms: 1000 + i as u64,
-            event: Event::LibraryAdopted { iteration: i as u32, candidate: 0, version: i as u32, mu: Some(1.0), library: lib, by_person: None, unscored: false },
+            event: Event::LibraryAdopted {
+                iteration: i as u32,
+                candidate: 0,
+                version: i as u32,
+                mu: Some(1.0),
+                library: lib,
+                by_person: None,
+                unscored: false,
+            },
         }));
     }
     app.screen = Screen::Library;

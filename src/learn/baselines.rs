@@ -106,7 +106,15 @@ pub async fn reflexion_policy(ctx: &Context, react: bool) -> Result<Library, Eng
             library.policy.push(plan);
         }
         // The policy is adopted before any episode ran with it: it has no score yet.
-        ctx.emit(Event::LibraryAdopted { iteration: round + 1, candidate: 0, version: round + 1, mu: None, library: library.clone(), by_person: None, unscored: false })?;
+        ctx.emit(Event::LibraryAdopted {
+            iteration: round + 1,
+            candidate: 0,
+            version: round + 1,
+            mu: None,
+            library: library.clone(),
+            by_person: None,
+            unscored: false,
+        })?;
     }
     Ok(library)
 }
@@ -297,7 +305,15 @@ pub async fn voyager_skills(ctx: &Context) -> Result<Library, EngineError> {
                     library = describe(ctx, merged).await?;
                     version += 1;
                     // Verified by one program's success on its problem, not scored as a library.
-                    ctx.emit(Event::LibraryAdopted { iteration: 0, candidate: 0, version, mu: None, library: library.clone(), by_person: None, unscored: false })?;
+                    ctx.emit(Event::LibraryAdopted {
+                        iteration: 0,
+                        candidate: 0,
+                        version,
+                        mu: None,
+                        library: library.clone(),
+                        by_person: None,
+                        unscored: false,
+                    })?;
                 }
                 break;
             }

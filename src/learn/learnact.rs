@@ -461,7 +461,9 @@ async fn propose_from_sample(
                         let i = parse_improvement(reply)?;
                         Ok(format!("{}\n{}", i.content, i.test_case.unwrap_or_default()))
                     };
-                    let mut tried = code_until_valid(ctx, incumbent, retry, &format!("learn #{k} fix"), &format!("{scope}/fix"), k, Some(&episode.problem), extract).await?;
+                    let mut tried =
+                        code_until_valid(ctx, incumbent, retry, &format!("learn #{k} fix"), &format!("{scope}/fix"), k, Some(&episode.problem), extract)
+                            .await?;
                     if let Err(failure) = &mut tried {
                         failure.reason = format!("{} (first error: {error})", failure.reason);
                         if failure.check.code.trim().is_empty() {
@@ -622,7 +624,8 @@ pub async fn learn(ctx: &Context) -> Result<Library, EngineError> {
         })?;
         let next = iteration + 1;
         ctx.emit(Event::PhaseStarted { iteration: next, phase: Phase::Learn })?;
-        let proposals = join_all((0..k).map(|i| in_lane(stable_id(&format!("lane/propose/{next}/{i}")), propose(ctx, next, i, &library, episode, &case)))).await;
+        let proposals =
+            join_all((0..k).map(|i| in_lane(stable_id(&format!("lane/propose/{next}/{i}")), propose(ctx, next, i, &library, episode, &case)))).await;
         pool = Vec::new();
         add(ctx, next, &mut pool, Entry { number: 0, kind: ProposalKind::Incumbent, library: library.clone(), target: None, by_person: None })?;
         for (i, p) in proposals.into_iter().enumerate() {

@@ -669,7 +669,16 @@ impl RunState {
             }
             Event::LibraryGiven { source, library } => {
                 // Given, not chosen by a score: the version has no μ.
-                self.versions.push(LibraryVersion { version: 1, iteration: 0, candidate: 0, mu: None, given: true, library: library.clone(), by_person: None, unscored: false });
+                self.versions.push(LibraryVersion {
+                    version: 1,
+                    iteration: 0,
+                    candidate: 0,
+                    mu: None,
+                    given: true,
+                    library: library.clone(),
+                    by_person: None,
+                    unscored: false,
+                });
                 self.push_history(t, HistoryKind::Adopted, format!("library given from {source} ({} functions); the run tests it", library.actions.len()));
             }
             Event::ErrorCaseSelected { iteration, episode, step, substep, function, info } => {

@@ -107,7 +107,7 @@ async fn act_run(order: &str) -> (Seen, Vec<Event>) {
 /// How often consecutive requests came from different episodes (told apart by their goals).
 fn episode_switches(prompts: &[String]) -> usize {
     // The task's goal is the last "Goal:" line; the in-context example's comes before it.
-    let goal = |p: &String| p.lines().filter(|l| l.starts_with("Goal:")).last().unwrap_or("").to_string();
+    let goal = |p: &String| p.lines().rfind(|l| l.starts_with("Goal:")).unwrap_or("").to_string();
     prompts.windows(2).filter(|w| goal(&w[0]) != goal(&w[1])).count()
 }
 
