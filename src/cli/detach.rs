@@ -14,7 +14,7 @@ use crate::learn::settings::RunSettings;
 use crate::run::liveness;
 use crate::run::store::RunDir;
 
-use super::models::{self, ModelArgs};
+use super::models::ModelArgs;
 
 /// `learnact __engine DIR`: the engine of a run started from a terminal.
 #[derive(Debug, Clone, clap::Args)]
@@ -30,18 +30,9 @@ pub struct EngineArgs {
     /// As `train --max-concurrent`.
     #[arg(long)]
     pub max_concurrent: Option<u64>,
-}
-
-/// Runs the engine of `args.dir` to its end, as a headless run with nobody to ask: its reviews
-/// wait in the run directory for a viewer (the UI that started it, or `attach`).
-pub fn engine(args: &EngineArgs) -> Result<()> {
-    // A session of its own: the terminal's hangup is not sent here. (Fails only for a process
-    // group leader, which a freshly spawned child is not.)
-    let _ = rustix::process::setsid();
-    let dir = RunDir::open(&args.dir)?;
-    let settings: RunSettings = dir.read_config()?;
-    let file = models::load_config(&ModelArgs { config: args.config.clone(), max_concurrent: args.max_concurrent, ..Default::default() })?;
-    super::run_cmd::run_headless(settings, dir, file, args.replay, false)
+    /// As `train --request-order`.
+    #[arg(long)]
+    pub request_order: Option<String>,
 }
 
 /// The log of a detached engine.
@@ -65,6 +56,9 @@ pub fn start(settings: &RunSettings, dir: &RunDir, models: &ModelArgs, replay: b
     }
     if let Some(config) = &models.config {
         command.arg("--config").arg(config);
+    }
+    if let Some(order) = &models.request_order {
+        command.arg("--request-order").arg(order);
     }
     if let Some(n) = models.max_concurrent {
         command.arg("--max-concurrent").arg(n.to_string());

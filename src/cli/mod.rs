@@ -119,7 +119,7 @@ pub fn main() -> ExitCode {
         Some(Command::Compare(args)) => compare::compare(&args),
         Some(Command::Plot(args)) => compare::plot(&args),
         Some(Command::GenerateProblems { out }) => generate_problems(&out),
-        Some(Command::Engine(args)) => detach::engine(&args),
+        Some(Command::Engine(args)) => run_cmd::engine(&args),
         Some(Command::SandboxWorker) => return ExitCode::from(crate::python::worker::worker_main() as u8),
         None if std::io::IsTerminal::is_terminal(&std::io::stdout()) && std::io::IsTerminal::is_terminal(&std::io::stdin()) => ui::home(&cli.ui),
         None => output::text(

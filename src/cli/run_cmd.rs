@@ -529,3 +529,20 @@ fn eval_as_run(args: &EvalArgs, is_run: bool) -> Result<()> {
     settings.given_library = Some(given::store(&dir, &loaded).map_err(anyhow::Error::msg)?);
     run_headless(settings, dir, file, false, args.json)
 }
+
+/// Runs the engine of `args.dir` to its end, as a headless run with nobody to ask: its reviews
+/// wait in the run directory for a viewer (the UI that started it, or `attach`).
+pub fn engine(args: &super::detach::EngineArgs) -> Result<()> {
+    // A session of its own: the terminal's hangup is not sent here. (Fails only for a process
+    // group leader, which a freshly spawned child is not.)
+    let _ = rustix::process::setsid();
+    let dir = RunDir::open(&args.dir)?;
+    let settings: RunSettings = dir.read_config()?;
+    let file = models::load_config(&ModelArgs {
+        config: args.config.clone(),
+        max_concurrent: args.max_concurrent,
+        request_order: args.request_order.clone(),
+        ..Default::default()
+    })?;
+    run_headless(settings, dir, file, args.replay, false)
+}

@@ -162,10 +162,11 @@ fn redefining_answer(body: &serde_json::Value) -> String {
 fn train(url: &str, dir: &std::path::Path, extra: &[&str]) -> std::process::Output {
     let config = dir.with_extension("toml");
     std::fs::write(&config, format!("[learner]\nbase_url = \"{url}\"\nseed = 1\n")).unwrap();
-    let mut args: Vec<String> = ["train", "--env", "blockworld", "--model", "scripted", "--learner-model", "hand-written", "--headless", "--test", "p01"]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
+    let mut args: Vec<String> =
+        ["train", "--review", "auto", "--env", "blockworld", "--model", "scripted", "--learner-model", "hand-written", "--headless", "--test", "p01"]
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
     args.extend(["--config".into(), config.display().to_string(), "--run-dir".into(), dir.display().to_string()]);
     args.extend(extra.iter().map(|s| s.to_string()));
     Command::new(env!("CARGO_BIN_EXE_learnact")).args(args).env_remove("OPENAI_API_KEY").env("NO_COLOR", "1").output().unwrap()

@@ -87,12 +87,7 @@ pub(crate) async fn serve(answer: fn(&serde_json::Value) -> String) -> (String, 
                 let request: serde_json::Value = serde_json::from_str(&body).unwrap_or_default();
                 seen.lock().unwrap().push(body);
                 let text = answer(&request);
-                let _ = sock.write_all(b"HTTP/1.1 200 OK\r\nContent-Type: text/event-stream\r\nConnection: close\r\n\r\n").await;
-                let delta = serde_json::json!({"choices": [{"index": 0, "delta": {"content": text}, "finish_reason": null}]});
-                let stop = serde_json::json!({"choices": [{"index": 0, "delta": {}, "finish_reason": "stop"}]});
-                for e in [delta.to_string(), stop.to_string(), "[DONE]".to_string()] {
-                    let _ = sock.write_all(format!("data: {e}\n\n").as_bytes()).await;
-                }
+                super::support::write_streamed_reply(&mut sock, &text).await;
                 let _ = sock.shutdown().await;
             });
         }

@@ -28,6 +28,8 @@ fn trained(root: &Path) -> std::path::PathBuf {
     let d = dir.to_str().unwrap();
     ok(&run_learnact(&[
         "train",
+        "--review",
+        "auto",
         "--env",
         "blockworld",
         "--model",

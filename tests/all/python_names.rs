@@ -94,6 +94,8 @@ fn a_train_run_on_such_a_domain_shows_python_names_and_takes_a_library_that_call
     let parent = root.join("run");
     let args = [
         "train",
+        "--review",
+        "auto",
         "--domain",
         s(&domain),
         "--problems",

@@ -49,12 +49,7 @@ async fn serve_one_slot() -> (String, Arc<Mutex<Seen>>) {
                 s.prompts.push(prompt);
             }
             let text = REPLY;
-            let _ = sock.write_all(b"HTTP/1.1 200 OK\r\nContent-Type: text/event-stream\r\nConnection: close\r\n\r\n").await;
-            let delta = serde_json::json!({"choices": [{"index": 0, "delta": {"content": text}, "finish_reason": null}]});
-            let stop = serde_json::json!({"choices": [{"index": 0, "delta": {}, "finish_reason": "stop"}]});
-            for e in [delta.to_string(), stop.to_string(), "[DONE]".to_string()] {
-                let _ = sock.write_all(format!("data: {e}\n\n").as_bytes()).await;
-            }
+            super::support::write_streamed_reply(&mut sock, text).await;
             let _ = sock.shutdown().await;
         }
     });

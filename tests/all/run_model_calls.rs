@@ -75,12 +75,7 @@ async fn serve(policy: Arc<Policy>) -> (String, Arc<Mutex<Vec<serde_json::Value>
                         let _ = sock.write_all(body.as_bytes()).await;
                     }
                     Answer::Text(text) => {
-                        let _ = sock.write_all(b"HTTP/1.1 200 OK\r\nContent-Type: text/event-stream\r\nConnection: close\r\n\r\n").await;
-                        let delta = serde_json::json!({"choices": [{"index": 0, "delta": {"content": text}, "finish_reason": null}]});
-                        let stop = serde_json::json!({"choices": [{"index": 0, "delta": {}, "finish_reason": "stop"}]});
-                        for e in [delta.to_string(), stop.to_string(), "[DONE]".to_string()] {
-                            let _ = sock.write_all(format!("data: {e}\n\n").as_bytes()).await;
-                        }
+                        super::support::write_streamed_reply(&mut sock, &text).await;
                     }
                 }
                 let _ = sock.shutdown().await;
@@ -109,6 +104,8 @@ fn train_args(config: &str, dir: &Path, samples: u32, extra: &[&str]) -> Vec<Str
     let samples = samples.to_string();
     let mut args: Vec<String> = [
         "train",
+        "--review",
+        "auto",
         "--env",
         "gripper",
         "--model",
@@ -222,6 +219,8 @@ async fn an_agent_call_the_server_refuses_fails_its_episode_and_the_run_finishes
     let dir = root.join("run");
     let args = [
         "train",
+        "--review",
+        "auto",
         "--method",
         "act",
         "--env",

@@ -39,6 +39,18 @@ pub async fn read_http_request(sock: &mut tokio::net::TcpStream) -> Option<(Stri
     }
 }
 
+/// Answers a chat request on `sock` with `text` as a server's event stream: one delta, the stop,
+/// and `[DONE]` (the socket is left open for the caller to shut).
+pub async fn write_streamed_reply(sock: &mut tokio::net::TcpStream, text: &str) {
+    use tokio::io::AsyncWriteExt;
+    let _ = sock.write_all(b"HTTP/1.1 200 OK\r\nContent-Type: text/event-stream\r\nConnection: close\r\n\r\n").await;
+    let delta = serde_json::json!({"choices": [{"index": 0, "delta": {"content": text}, "finish_reason": null}]});
+    let stop = serde_json::json!({"choices": [{"index": 0, "delta": {}, "finish_reason": "stop"}]});
+    for e in [delta.to_string(), stop.to_string(), "[DONE]".to_string()] {
+        let _ = sock.write_all(format!("data: {e}\n\n").as_bytes()).await;
+    }
+}
+
 /// The learnact binary with no API key and no user configuration, so that it runs offline.
 pub fn learnact_command() -> std::process::Command {
     let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_learnact"));

@@ -21,7 +21,20 @@ fn assert_quiet(out: &Output, what: &str) {
 }
 
 fn train(dir: &Path) {
-    let out = run_learnact(&["train", "--env", "blockworld", "--headless", "--samples", "2", "--iterations", "1", "--run-dir", dir.to_str().unwrap()]);
+    let out = run_learnact(&[
+        "train",
+        "--review",
+        "auto",
+        "--env",
+        "blockworld",
+        "--headless",
+        "--samples",
+        "2",
+        "--iterations",
+        "1",
+        "--run-dir",
+        dir.to_str().unwrap(),
+    ]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
 }
 
@@ -43,7 +56,7 @@ fn a_closed_stdout_ends_commands_quietly() {
     }
     for (name, json) in [("headless", false), ("json", true)] {
         let dir = root.join(name).to_str().unwrap().to_string();
-        let mut args = vec!["train", "--env", "blockworld", "--headless", "--samples", "2", "--iterations", "1", "--run-dir", &dir];
+        let mut args = vec!["train", "--review", "auto", "--env", "blockworld", "--headless", "--samples", "2", "--iterations", "1", "--run-dir", &dir];
         if json {
             args.push("--json");
         }
