@@ -12,7 +12,6 @@ use crate::run::liveness;
 use crate::run::store::{list_runs, now_ms, python_module, read_log, write_atomic, RunDir};
 
 use super::output;
-use super::run_cmd::final_library;
 
 /// Reviews of a run that wait for a decision: how many, since when, and whether one of them
 /// timed out and was paused.
@@ -111,7 +110,7 @@ pub fn list(root: &Path, json: bool) -> Result<()> {
 
 pub fn export(dir: &Path, out: Option<&PathBuf>) -> Result<()> {
     let run = RunDir::open(dir)?;
-    let library = final_library(&run)?;
+    let library = run.final_library()?;
     let module = python_module(&library);
     match out {
         None => output::text(&module)?,

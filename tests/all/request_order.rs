@@ -36,7 +36,12 @@ async fn serve_one_slot() -> (String, Arc<Mutex<Seen>>) {
         // Requests are served one after another, on this one task.
         loop {
             let Ok((mut sock, _)) = listener.accept().await else { return };
-            let Some((_, body)) = super::support::read_http_request(&mut sock).await else { continue };
+            let Some((head, body)) = super::support::read_http_request(&mut sock).await else { continue };
+            if !head.contains("/chat/completions") {
+                // The tokenizer probe and anything else: this server has none of it.
+                let _ = sock.write_all(b"HTTP/1.1 404 Not Found\r\nContent-Length: 0\r\nConnection: close\r\n\r\n").await;
+                continue;
+            }
             let request: serde_json::Value = serde_json::from_str(&body).unwrap_or_default();
             let prompt = prompt_text(&request);
             {

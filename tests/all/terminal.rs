@@ -80,14 +80,15 @@ fn the_offline_default_runs_with_a_review_and_restores_the_terminal() {
     assert!(home.contains("scripted"), "{home}");
     assert!(home.contains("offline"), "the screen says the model is offline: {home}");
     tmux(&["send-keys", "-t", &session, "Enter", ""]);
-    // The default review mode asks before each iteration's winner is adopted.
+    // The default review mode (each) asks about every proposal before it enters the pool.
     let review = wait_for(&session, "a accept");
     assert!(review.contains("Review"), "{review}");
     tmux(&["send-keys", "-t", &session, "a", ""]);
-    // Accept whatever else is asked until the run finishes.
+    // Accept whatever else is asked until the run finishes. After a decision the overlay's
+    // key line gives way to what was decided, so a waiting review is known by its title too.
     loop {
-        let (which, _) = wait_for_any(&session, &["a accept", "finished"]);
-        if which == 1 {
+        let (which, _) = wait_for_any(&session, &["finished", "a accept", "Review "]);
+        if which == 0 {
             break;
         }
         tmux(&["send-keys", "-t", &session, "a", ""]);
