@@ -257,7 +257,7 @@ impl Context {
         temperature: Option<f32>,
         sample: u32,
     ) -> Result<String, EngineError> {
-        Ok(self.ask_with(role, purpose, scope, messages, self.sampling(role, temperature), sample).await?.text)
+        Ok(self.ask_reply(role, purpose, scope, messages, temperature, sample).await?.text)
     }
 
     /// `ask` for the next step of `episode`: the call's events name the episode, so a watcher
