@@ -134,6 +134,16 @@ impl Launcher for EngineLauncher {
     }
 }
 
+/// The home screen's seed. With the offline model on blockworld, seed 3 is one whose run shows
+/// the whole loop: creation, a failing sub-step, Update and Plan proposals in both learning
+/// iterations, and a test stage (seed 0 solves its training problems at once and stops after
+/// creation). `tests/all/terminal.rs` checks that the default run still does.
+const DEMO_SEED: u64 = 3;
+
+/// Half a second a reply: the default run then takes about forty seconds besides the person's
+/// reviews, slow enough to watch the episodes move.
+const DEMO_PACE_MS: u64 = 500;
+
 /// `learnact` with no arguments.
 pub fn home(ui: &UiArgs) -> Result<()> {
     let models_args = ModelArgs::default();
@@ -152,8 +162,8 @@ pub fn home(ui: &UiArgs) -> Result<()> {
             samples: 4,
             iterations: 2,
             review: "each".into(),
-            seed: 0,
-            pace_ms: 250,
+            seed: DEMO_SEED,
+            pace_ms: DEMO_PACE_MS,
         },
         offline_notice: offline
             .then(|| "No API key found: using the offline `scripted` model, a deterministic stand-in (its results are not an LLM's).".to_string()),

@@ -86,13 +86,19 @@ fn the_offline_default_runs_with_a_review_and_restores_the_terminal() {
     tmux(&["send-keys", "-t", &session, "a", ""]);
     // Accept whatever else is asked until the run finishes. After a decision the overlay's
     // key line gives way to what was decided, so a waiting review is known by its title too.
+    let mut titles = vec![review.lines().find(|l| l.contains("Review ")).unwrap_or_default().to_string()];
     loop {
-        let (which, _) = wait_for_any(&session, &["finished", "a accept", "Review "]);
+        let (which, screen) = wait_for_any(&session, &["finished", "a accept", "Review "]);
         if which == 0 {
             break;
         }
+        titles.extend(screen.lines().filter(|l| l.contains("Review ")).map(str::to_string));
         tmux(&["send-keys", "-t", &session, "a", ""]);
         std::thread::sleep(Duration::from_millis(300));
+    }
+    // The demo shows the whole loop: the person was shown an Update and a Plan proposal.
+    for kind in ["· Update `", "· Plan `"] {
+        assert!(titles.iter().any(|t| t.contains(kind)), "no review titled {kind:?} on screen; titles seen: {titles:#?}");
     }
     tmux(&["send-keys", "-t", &session, "q", ""]);
     let screen = wait_for(&session, "TTY:");
@@ -107,6 +113,15 @@ fn the_offline_default_runs_with_a_review_and_restores_the_terminal() {
     let log = std::fs::read_to_string(run.join("events.jsonl")).unwrap();
     assert!(log.contains("\"type\":\"review_decided\""), "the decision was recorded");
     assert!(log.contains("\"type\":\"run_finished\""));
+    // ... creation, a failing sub-step, Update and Plan proposals asked about, and a test stage.
+    let events: Vec<serde_json::Value> = log.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    let asked: Vec<&str> =
+        events.iter().filter(|e| e["type"] == "review_requested").filter_map(|e| e["request"]["kind"].as_str()).collect();
+    for kind in ["creation", "update", "plan"] {
+        assert!(asked.contains(&kind), "the default run asked about no {kind} proposal; asked: {asked:?}");
+    }
+    assert!(events.iter().any(|e| e["type"] == "error_case_selected" && e["substep"].is_u64()), "a failing sub-step was chosen");
+    assert!(events.iter().any(|e| e["type"] == "phase_started" && e["phase"] == "test"), "the run reached its test stage");
     tmux(&["kill-session", "-t", &session]);
 }
 
