@@ -1,12 +1,12 @@
 //! Starting the terminal UI: the home screen (`learnact` with no arguments), the live view of
 //! `learnact train` in a terminal, `learnact show` and `learnact attach`. The engine of `train`
-//! runs in a process of its own (`detach`) and the UI follows its run directory; the home
-//! screen's runs, and `train --in-process`, run the engine as a task beside the UI, talking to
+//! runs in a process of its own (`detach`) and the UI follows its run directory, and so do the
+//! home screen's runs; `train --in-process` runs the engine as a task beside the UI, talking to
 //! it only through events and review tickets.
 
 use std::io::IsTerminal;
 use std::path::PathBuf;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 
 use anyhow::{Context as _, Result};
 use tokio::sync::mpsc::unbounded_channel;
@@ -20,7 +20,7 @@ use crate::python::source::analyze;
 use crate::run::events::{ProposalKind, ReviewRequest};
 use crate::run::review_files::local_reviewer_name;
 use crate::run::store::{new_run_id, RunDir};
-use crate::tui::{self, ColorChoice, HomeOptions, Launcher, LiveRun, RunChoice, UiOptions};
+use crate::tui::{self, ColorChoice, HomeOptions, Launched, Launcher, LiveRun, RunChoice, UiOptions};
 
 use super::models::{self, ModelArgs};
 
@@ -105,10 +105,12 @@ pub fn live_in_tui(settings: RunSettings, dir: RunDir, file: FileConfig, view: L
 struct EngineLauncher {
     file: FileConfig,
     models: ModelArgs,
+    /// The run directories started, for the words after the UI closes.
+    started: Arc<Mutex<Vec<RunDir>>>,
 }
 
 impl Launcher for EngineLauncher {
-    fn launch(&mut self, choice: &RunChoice) -> Result<LiveRun> {
+    fn launch(&mut self, choice: &RunChoice) -> Result<Launched> {
         let method = Method::parse(&choice.method).with_context(|| format!("unknown method '{}'", choice.method))?;
         let review = match choice.review.as_str() {
             "each" => ReviewMode::Each,
@@ -130,7 +132,13 @@ impl Launcher for EngineLauncher {
         };
         let settings = session::settings(&request, &self.file, &path)?;
         let dir = RunDir::create(&path)?;
-        Ok(start(settings, dir, self.file.clone(), false))
+        // In a process of its own, as `train` runs it, so that the run outlives the terminal.
+        super::detach::start(&settings, &dir, &models, false)?;
+        let launched = Launched::Detached { dir: path, reviewer: local_reviewer_name("tui"), validate: Box::new(validate_edit) };
+        if let Ok(mut started) = self.started.lock() {
+            started.push(dir);
+        }
+        Ok(launched)
     }
 }
 
@@ -169,8 +177,15 @@ pub fn home(ui: &UiArgs) -> Result<()> {
             .then(|| "No API key found: using the offline `scripted` model, a deterministic stand-in (its results are not an LLM's).".to_string()),
     };
     let rt = session::runtime()?;
-    rt.block_on(tui::run_home(home, Box::new(EngineLauncher { file, models: models_args }), ui.options()))?;
+    let started = Arc::new(Mutex::new(Vec::new()));
+    let launcher = EngineLauncher { file, models: models_args, started: started.clone() };
+    rt.block_on(tui::run_home(home, Box::new(launcher), ui.options()))?;
     rt.shutdown_background();
+    if let Ok(started) = started.lock() {
+        for dir in started.iter() {
+            eprintln!("{}", super::detach::farewell(dir));
+        }
+    }
     Ok(())
 }
 

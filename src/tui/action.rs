@@ -27,6 +27,9 @@ pub enum Action {
     LaunchFailed(String),
     /// A run was launched: switch to the live view with its validator.
     Launched(Validator),
+    /// The home screen started a run in a process of its own: follow its directory and decide
+    /// its reviews there, as the person running it.
+    Followed(Validator),
     /// Wall-clock time for the elapsed counter, milliseconds since the Unix epoch.
     Tick(u64),
     Resize,

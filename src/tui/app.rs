@@ -179,6 +179,15 @@ impl App {
                 self.screen = Screen::Episodes;
                 true
             }
+            Action::Followed(validate) => {
+                self.review.validate = validate;
+                self.review.access = ReviewAccess::Decide;
+                self.read_only = false;
+                self.stoppable = true;
+                self.run = RunState::default();
+                self.screen = Screen::Episodes;
+                true
+            }
             Action::Tick(now) => {
                 let before = self.elapsed_secs();
                 self.now_ms = now;

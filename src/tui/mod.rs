@@ -104,9 +104,19 @@ pub struct HomeOptions {
     pub offline_notice: Option<String>,
 }
 
+/// A run the home screen started, and how the UI takes part in it.
+pub enum Launched {
+    /// The engine is a task of this process (tests): quitting the UI ends the run.
+    InProcess(LiveRun),
+    /// The engine runs in a process of its own and writes `dir`; the UI follows the directory
+    /// and decides its reviews there under `reviewer`, as `learnact attach` does, so the run
+    /// outlives the terminal.
+    Detached { dir: PathBuf, reviewer: String, validate: app::Validator },
+}
+
 /// Starts a run for the home screen.
 pub trait Launcher: Send {
-    fn launch(&mut self, choice: &RunChoice) -> anyhow::Result<LiveRun>;
+    fn launch(&mut self, choice: &RunChoice) -> anyhow::Result<Launched>;
 }
 
 /// Terminal options from the command line.

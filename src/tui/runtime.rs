@@ -14,7 +14,7 @@ use tokio::sync::mpsc::UnboundedReceiver;
 use super::app::{Action, App, Effect};
 use super::loader::LogReader;
 use super::terminal::TerminalGuard;
-use super::{editor, ui, Launcher};
+use super::{editor, ui, Launched, Launcher};
 use crate::learn::review::ReviewTicket;
 use crate::run::events::EventRecord;
 use crate::run::liveness::{is_live, stop};
@@ -167,12 +167,26 @@ async fn event_loop(app: &mut App, sources: &mut Sources, guard: &mut TerminalGu
                 Effect::Launch(choice) => {
                     let Some(launcher) = sources.launcher.as_mut() else { continue };
                     match launcher.launch(&choice) {
-                        Ok(live) => {
+                        Ok(Launched::InProcess(live)) => {
                             sources.events = Some(live.events);
                             sources.reviews = Some(live.reviews);
                             app.handle(Action::Launched(live.validate_edit));
                             app.handle(Action::Tick(now_ms()));
                         }
+                        Ok(Launched::Detached { dir, reviewer, validate }) => match LogReader::open(&dir.join("events.jsonl")) {
+                            Ok(reader) => {
+                                sources.tail = Some(reader);
+                                sources.inbox = Some((dir.clone(), reviewer));
+                                app.handle(Action::Followed(validate));
+                                app.handle(Action::EngineLiveness(is_live(&dir)));
+                                sources.followed = Some(dir);
+                                poll_tail(app, sources);
+                                app.handle(Action::Tick(now_ms()));
+                            }
+                            Err(e) => {
+                                app.handle(Action::LaunchFailed(format!("{e:#}")));
+                            }
+                        },
                         Err(e) => {
                             app.handle(Action::LaunchFailed(format!("{e:#}")));
                         }
