@@ -207,6 +207,31 @@ pub fn signature(action: &LearnedAction) -> String {
     format!("{}({})", action.name, params.join(", "))
 }
 
+/// Where the agent prompt shows the library's usage example beside the environment's own
+/// example of basic actions. A small model continues the pattern nearest it, so the place
+/// decides whether it calls learned functions at all (docs/qwen-measurement.md).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, serde::Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum UsageExample {
+    /// Before the basic example (as LearnAct's agent prompt has it).
+    #[default]
+    First,
+    /// After the basic example, nearest the task.
+    Last,
+    /// Instead of the basic example, when the library has one.
+    Only,
+}
+
+impl UsageExample {
+    fn name(self) -> &'static str {
+        match self {
+            UsageExample::First => "first",
+            UsageExample::Last => "last",
+            UsageExample::Only => "only",
+        }
+    }
+}
+
 /// One earlier turn of the episode as the prompt shows it.
 #[derive(Debug, Clone, Serialize)]
 pub struct HistoryEntry {
@@ -229,6 +254,7 @@ struct AgentContext<'a> {
     has_notes: bool,
     policy: &'a [String],
     usage: &'a str,
+    usage_example: &'static str,
     example: &'a str,
     react: bool,
     thought_answer: &'a str,
@@ -263,7 +289,7 @@ pub fn agent_messages(
     react: bool,
     memory: usize,
 ) -> Result<Vec<Message>, RenderError> {
-    agent_messages_within(parts, library, goal, observation, history, react, memory, None)
+    agent_messages_within(parts, library, goal, observation, history, react, memory, None, UsageExample::First)
 }
 
 /// [`agent_messages`] within a prompt budget: the oldest shown turns are left out, one at a
@@ -280,6 +306,7 @@ pub fn agent_messages_within(
     react: bool,
     memory: usize,
     budget: Option<PromptBudget>,
+    usage_example: UsageExample,
 ) -> Result<Vec<Message>, RenderError> {
     let mut shown = &history[history.len().saturating_sub(memory)..];
     let actions: Vec<ActionLine> =
@@ -295,6 +322,7 @@ pub fn agent_messages_within(
                 has_notes,
                 policy: &library.policy,
                 usage: library.usage.trim(),
+                usage_example: usage_example.name(),
                 example: if react { &parts.react_example } else { &parts.example },
                 react,
                 thought_answer: parts.thought_answer,
@@ -335,6 +363,15 @@ mod tests {
     }
 
     #[test]
+    fn without_a_usage_example_every_place_shows_the_basic_example_alone() {
+        for place in [UsageExample::First, UsageExample::Last, UsageExample::Only] {
+            let user = agent_messages_within(&parts(), &Library::default(), "g", "o", &[], false, 10, None, place).unwrap()[1].content.clone();
+            assert_eq!(user.matches("Action: Stack('a', 'b')").count(), 1, "{place:?}: {user}");
+            assert!(user.contains("Here are examples:\nAction: Stack('a', 'b')\n"), "{place:?}: {user}");
+        }
+    }
+
+    #[test]
     fn the_learnact_dialect_answers_thoughts_as_the_original_did() {
         let mut p = parts();
         p.react_example = "Goal: g\nObservation: OK.\nThink: a goes on b.\nObservation: OK.\nAction: Stack('a', 'b')".into();
@@ -370,7 +407,7 @@ mod tests {
         let whole = counter.count_messages(&full);
         let budget = PromptBudget { tokens: whole - 100, counter: &counter };
         let cut =
-            agent_messages_within(&parts(), &Library::default(), "The goal is a tower.", "All blocks are on the table.", &history, false, 50, Some(budget))
+            agent_messages_within(&parts(), &Library::default(), "The goal is a tower.", "All blocks are on the table.", &history, false, 50, Some(budget), UsageExample::First)
                 .unwrap();
         assert!(budget.fits(&cut));
         let user = &cut[1].content;
@@ -384,12 +421,12 @@ mod tests {
         assert!(omitted > 0 && user.contains(&format!("({omitted} earlier steps are not shown.)")), "{user}");
         let roomy = PromptBudget { tokens: whole, counter: &counter };
         let same =
-            agent_messages_within(&parts(), &Library::default(), "The goal is a tower.", "All blocks are on the table.", &history, false, 50, Some(roomy))
+            agent_messages_within(&parts(), &Library::default(), "The goal is a tower.", "All blocks are on the table.", &history, false, 50, Some(roomy), UsageExample::First)
                 .unwrap();
         assert_eq!(same, full, "a prompt that fits is left as it is");
         let tiny = PromptBudget { tokens: 1, counter: &counter };
         let bare =
-            agent_messages_within(&parts(), &Library::default(), "The goal is a tower.", "All blocks are on the table.", &history, false, 50, Some(tiny))
+            agent_messages_within(&parts(), &Library::default(), "The goal is a tower.", "All blocks are on the table.", &history, false, 50, Some(tiny), UsageExample::First)
                 .unwrap();
         assert!(bare[1].content.contains("(30 earlier steps are not shown.)") && bare[1].content.ends_with("Action:"), "{}", bare[1].content);
     }

@@ -337,6 +337,7 @@ pub fn run(args: &BenchArgs) -> Result<()> {
                     source: args.data.source(),
                     budget: args.budget.budget(),
                     ablation: row.ablation,
+                    usage_example: args.models.usage_example,
                     ..RunRequest::new(env.clone(), method, agent, learner)
                 };
                 let mut settings = session::settings(&request, &file, &path)?;

@@ -54,6 +54,11 @@ pub struct ModelArgs {
     /// The learner model's context window in tokens, as for --agent-context-window.
     #[arg(long, value_name = "TOKENS")]
     pub learner_context_window: Option<u64>,
+    /// Where the agent prompt shows the learned library's usage example: first (default, before
+    /// the basic example), last (nearest the task) or only (instead of the basic example; the
+    /// one shape that made a 1.5B local model call learned functions at all).
+    #[arg(long, value_enum, value_name = "PLACE")]
+    pub usage_example: Option<crate::agent::UsageExample>,
 }
 
 /// Stop sequences from the command line: `\n`, `\t` and `\\` unescaped; a single empty value

@@ -123,6 +123,7 @@ impl TrainArgs {
             scripted_latency_ms: self.scripted_latency_ms,
             budget: self.budget.budget(),
             ablation: self.ablation,
+            usage_example: self.models.usage_example,
             ..RunRequest::new(self.env.clone(), self.method, agent, learner)
         })
     }
@@ -524,6 +525,9 @@ fn eval_as_run(args: &EvalArgs, is_run: bool) -> Result<()> {
     }
     if let Some(m) = args.max_steps {
         settings.test_max_steps = m.max(1);
+    }
+    if let Some(u) = args.models.usage_example {
+        settings.usage_example = u;
     }
     let dir = RunDir::create(&path)?;
     settings.given_library = Some(given::store(&dir, &loaded).map_err(anyhow::Error::msg)?);

@@ -11,6 +11,7 @@ use std::time::Duration;
 use anyhow::{bail, Context as _, Result};
 use tokio::sync::mpsc::UnboundedSender;
 
+use crate::agent::UsageExample;
 use crate::env::alfworld::TaskType;
 use crate::env::problem_set::{self, ProblemSet, SplitFile};
 use crate::env::{catalog, Dialect};
@@ -66,6 +67,8 @@ pub struct RunRequest {
     pub budget: Budget,
     /// The part of LearnAct to leave out (the paper's ablations; LearnAct only).
     pub ablation: Option<Ablation>,
+    /// Where the agent prompt shows the library's usage example (default: the preset's).
+    pub usage_example: Option<UsageExample>,
 }
 
 impl RunRequest {
@@ -91,6 +94,7 @@ impl RunRequest {
             scripted_latency_ms: 0,
             budget: Budget::default(),
             ablation: None,
+            usage_example: None,
         }
     }
 }
@@ -244,6 +248,9 @@ pub fn settings(request: &RunRequest, file: &FileConfig, dir: &Path) -> Result<R
     }
     if let Some(d) = request.dialect {
         s.dialect = d;
+    }
+    if let Some(u) = request.usage_example {
+        s.usage_example = u;
     }
     if let Some(m) = request.max_steps {
         s.test_max_steps = m.max(1);

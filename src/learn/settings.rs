@@ -5,6 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::env::problem_set::ProblemSet;
+use crate::agent::UsageExample;
 use crate::env::Dialect;
 use crate::llm::budget::Budget;
 
@@ -275,6 +276,9 @@ pub struct RunSettings {
     /// Simulated latency of the scripted model per call, in milliseconds.
     #[serde(default)]
     pub scripted_latency_ms: u64,
+    /// Where the agent prompt shows the library's usage example.
+    #[serde(default)]
+    pub usage_example: UsageExample,
     /// How long a review may wait for a person before `on_timeout` applies (none: forever).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub review_timeout_secs: Option<u64>,
@@ -360,6 +364,7 @@ impl RunSettings {
             ablation: None,
             given_library: None,
             scripted_latency_ms: 0,
+            usage_example: UsageExample::First,
             review_timeout_secs: None,
             on_timeout: OnTimeout::default(),
             review_rules: Vec::new(),

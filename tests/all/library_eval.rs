@@ -176,3 +176,53 @@ async fn bench_tests_a_given_library_as_one_more_row_beside_the_methods() {
     let r = results(&row);
     assert_eq!((r.library.as_deref(), r.problems.len()), (Some(format!("run {run_id}").as_str()), 2), "tested on the bench's problems");
 }
+
+/// `--usage-example` moves the library's usage example in the agent prompt: after the basic
+/// example (`last`), or in its place (`only`), and the run records the choice.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_usage_example_goes_where_usage_example_puts_it() {
+    let (url, seen) = serve(agent_answer).await;
+    let root = fresh_dir("library-eval", "usage-place");
+    let learned = trained(&root);
+    let usage = learnact::run::store::RunDir::open(&learned).unwrap().final_library().unwrap().usage.trim().to_string();
+    assert!(!usage.is_empty(), "the offline model wrote a usage example");
+    let config = learnact::env::catalog::find("blockworld").unwrap().config.clone();
+    let basic = config.example.trim().to_string();
+    for place in ["first", "last", "only"] {
+        seen.lock().unwrap().clear();
+        let dir = root.join(format!("eval-{place}"));
+        let (l, d, u) = (learned.clone(), dir.clone(), url.clone());
+        let out = tokio::task::spawn_blocking(move || {
+            run_learnact(&[
+                "eval",
+                l.to_str().unwrap(),
+                "--model",
+                "other-agent",
+                "--base-url",
+                &u,
+                "--usage-example",
+                place,
+                "--problems",
+                "p01",
+                "--run-dir",
+                d.to_str().unwrap(),
+            ])
+        })
+        .await
+        .unwrap();
+        ok(&out);
+        let toml = std::fs::read_to_string(dir.join("run.toml")).unwrap();
+        assert!(toml.contains(&format!("usage_example = \"{place}\"")), "run.toml records the place: {toml}");
+        let prompts = agent_prompts(&seen.lock().unwrap());
+        assert!(!prompts.is_empty(), "the agent was asked");
+        for p in &prompts {
+            let at_usage = p.find(&usage).unwrap_or_else(|| panic!("{place}: the usage example is shown: {p}"));
+            match (place, p.find(&basic)) {
+                ("first", Some(at_basic)) => assert!(at_usage < at_basic, "first: the usage example comes before the basic one: {p}"),
+                ("last", Some(at_basic)) => assert!(at_basic < at_usage, "last: the basic example comes before the usage one: {p}"),
+                ("only", None) => {}
+                (_, found) => panic!("{place}: the basic example is {}shown: {p}", if found.is_some() { "" } else { "not " }),
+            }
+        }
+    }
+}
