@@ -265,7 +265,8 @@ fn a_tiny_training_against_a_live_server() {
 /// without usage, is within 2% of the server's own count of the same request (the usage of a
 /// plain answer). Against SmolLM2 under llama-cpp-python (`../shared/tools/local-llm/serve.sh`,
 /// port 8766): `LEARNACT_LIVE_BASE_URL=http://127.0.0.1:8766/v1 LEARNACT_LIVE_MODEL=smollm2
-/// cargo test --test all live_token -- --ignored`.
+/// cargo test --test all live_token -- --ignored`; against the Qwen server (port 8768) with
+/// `LEARNACT_LIVE_MODEL=qwen`.
 #[tokio::test]
 #[ignore = "opt-in: set LEARNACT_LIVE_BASE_URL and LEARNACT_LIVE_MODEL and run with --ignored"]
 async fn live_token_counts_from_the_servers_tokenizer_match_its_usage() {
