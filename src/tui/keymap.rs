@@ -19,7 +19,9 @@ pub enum Context {
     Navigate,
     Episodes,
     Library,
+    Candidates,
     ModelLog,
+    History,
     Review,
     Home,
     Input,
@@ -27,12 +29,14 @@ pub enum Context {
 }
 
 impl Context {
-    pub const ALL: [Context; 9] = [
+    pub const ALL: [Context; 11] = [
         Context::Global,
         Context::Navigate,
         Context::Episodes,
         Context::Library,
+        Context::Candidates,
         Context::ModelLog,
+        Context::History,
         Context::Review,
         Context::Home,
         Context::Input,
@@ -44,7 +48,9 @@ impl Context {
             Context::Navigate => "Lists and panes",
             Context::Episodes => "Episodes screen",
             Context::Library => "Library screen",
+            Context::Candidates => "Candidates screen",
             Context::ModelLog => "Model log screen",
+            Context::History => "History screen",
             Context::Review => "Review overlay",
             Context::Home => "Home screen",
             Context::Input => "Text input",
@@ -78,6 +84,8 @@ pub enum Command {
     FocusRight,
     ToggleExpand,
     ExpandAll,
+    /// Episodes: show only the failed ones, or all again.
+    FailedOnly,
     Follow,
     JumpFailure,
     ToggleDiff,
@@ -90,7 +98,13 @@ pub enum Command {
     NextMatch,
     PrevMatch,
     ClearSearch,
+    /// Candidates: open the selected candidate's code and diff.
+    OpenCandidate,
+    /// Leave a detail view for the list it was opened from.
+    Back,
     Accept,
+    /// Accept every remaining proposal of the iteration under review (asked once).
+    AcceptAll,
     /// Adopt a checked edit of an iteration's winner without scoring it.
     AcceptUnscored,
     Reject,
@@ -354,7 +368,9 @@ impl Keymap {
         match context {
             Context::Episodes => &[Context::Episodes, Context::Navigate, Context::Global],
             Context::Library => &[Context::Library, Context::Navigate, Context::Global],
+            Context::Candidates => &[Context::Candidates, Context::Navigate, Context::Global],
             Context::ModelLog => &[Context::ModelLog, Context::Navigate, Context::Global],
+            Context::History => &[Context::History, Context::Navigate, Context::Global],
             Context::Compare => &[Context::Compare, Context::Navigate, Context::Global],
             Context::Navigate => &[Context::Navigate, Context::Global],
             Context::Global => &[Context::Global],

@@ -27,7 +27,7 @@
 //! screens); `text` (display-width clipping and wrapping); `run_state` (events folded into
 //! data), `runtime` (event loop), `terminal` (take over / restore), `keymap`, `theme`,
 //! `color`, `config`, `highlight` (syntect), `diff` (similar), `library_text`, `editor`,
-//! `loader`, `text_input`; `sample` builds a realistic run for tests and benchmarks.
+//! `loader`, `text_input`, `search` (the `/` search the screens share); `sample` builds a realistic run for tests and benchmarks.
 
 pub mod action;
 pub mod app;
@@ -44,6 +44,7 @@ pub mod runtime;
 #[doc(hidden)]
 pub mod sample;
 pub mod screens;
+pub mod search;
 pub mod terminal;
 pub mod text;
 pub mod text_input;

@@ -215,7 +215,7 @@ fn snapshot_model_log_search() {
         app.handle(key(c));
     }
     app.handle(code(KeyCode::Enter));
-    assert!(app.screens.model_log.search.as_deref() == Some("cabinet"));
+    assert!(app.screens.model_log.search.query.as_deref() == Some("cabinet"));
     snap("model_log_search", &app);
 }
 

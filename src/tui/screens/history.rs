@@ -1,35 +1,74 @@
 //! The History screen: the run's story in one list: phases, adopted versions, error cases,
-//! review decisions (the person's and the automatic reviewer's), notices and problems.
+//! review decisions (the person's and the automatic reviewer's), notices and problems. `/`
+//! searches it: the matching entries are counted in the title and highlighted, and `n`/`N`
+//! move the selection (and the list with it) from one to the next.
 
+use crossterm::event::KeyEvent;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{List, ListItem, ListState};
 use ratatui::Frame;
 
-use super::{is_nav, step, Component, Cx, Kept};
+use super::{is_nav, step, CommandInfo, Component, Cx, Kept};
 use crate::tui::app::App;
 use crate::tui::keymap::{Command, Context};
 use crate::tui::run_state::HistoryKind;
+use crate::tui::search::{highlight_matches, Search, SearchStep};
 use crate::tui::text::clip;
 use crate::tui::ui::{hms, pane_block};
 
 #[derive(Default)]
 pub struct HistoryScreen {
     pub selected: usize,
+    pub search: Search,
     state: Kept<ListState>,
+}
+
+impl HistoryScreen {
+    fn apply(&mut self, step: SearchStep, cx: &mut Cx) -> bool {
+        match step {
+            SearchStep::Jump { dir, inclusive } => {
+                let history = &cx.run.history;
+                match self.search.find(self.selected, history.len(), dir, inclusive, |i| self.search.matches(&history[i].text)) {
+                    Some(i) => self.selected = i,
+                    None => *cx.status = Some(self.search.not_found("history entry")),
+                }
+            }
+            SearchStep::Handled => {}
+            SearchStep::Ignored => return false,
+        }
+        true
+    }
 }
 
 impl Component for HistoryScreen {
     fn context(&self) -> Context {
-        Context::Navigate
+        Context::History
+    }
+
+    fn capture_key(&mut self, key: &KeyEvent, cx: &mut Cx) -> bool {
+        let step = self.search.key(key, cx.keymap);
+        self.apply(step, cx)
     }
 
     fn handle(&mut self, cmd: Command, cx: &mut Cx) -> bool {
+        let found = self.search.command(cmd);
+        if found != SearchStep::Ignored {
+            return self.apply(found, cx);
+        }
         if !is_nav(cmd) {
             return false;
         }
         self.selected = step(self.selected, cx.run.history.len(), cmd);
         true
+    }
+
+    fn commands(&self) -> Vec<CommandInfo> {
+        vec![(Context::History, Command::Search, "search"), (Context::History, Command::NextMatch, "next")]
+    }
+
+    fn search(&self) -> Option<&Search> {
+        Some(&self.search)
     }
 
     fn draw(&self, app: &App, frame: &mut Frame, area: Rect) {
@@ -42,6 +81,8 @@ fn draw_screen(s: &HistoryScreen, app: &App, frame: &mut Frame, area: Rect) {
     app.last_panes.set((area, area));
     let start = app.run.started_ms.unwrap_or(0);
     let width = area.width.saturating_sub(14) as usize;
+    let query = s.search.query.as_deref();
+    let mut hits = 0;
     let items: Vec<ListItem> = app
         .run
         .history
@@ -57,12 +98,19 @@ fn draw_screen(s: &HistoryScreen, app: &App, frame: &mut Frame, area: Rect) {
                 HistoryKind::Problem => t.failure(),
                 HistoryKind::Fork => t.title(),
             };
+            hits += usize::from(s.search.matches(&h.text));
             let when = hms(h.time_ms.saturating_sub(start) / 1000);
-            ListItem::new(Line::from(vec![Span::styled(format!("{when}  "), t.muted()), Span::styled(clip(&h.text, width), style)]))
+            let mut spans = vec![Span::styled(format!("{when}  "), t.muted())];
+            spans.extend(highlight_matches(&clip(&h.text, width), query, style, t.search_match()));
+            ListItem::new(Line::from(spans))
         })
         .collect();
     let mut state = s.state.at(area);
     state.select((!app.run.history.is_empty()).then(|| s.selected.min(app.run.history.len() - 1)));
-    let list = List::new(items).highlight_style(t.selection_unfocused()).block(pane_block(app, " Run history ", true));
+    let title = match s.search.title(hits, app.run.history.len(), "entries") {
+        Some(found) => format!(" Run history · {found} "),
+        None => " Run history ".to_string(),
+    };
+    let list = List::new(items).highlight_style(t.selection_unfocused()).block(pane_block(app, title, true));
     frame.render_stateful_widget(list, area, &mut *state);
 }

@@ -2,10 +2,13 @@
 //! left; on the right the selected function as highlighted Python (with its description,
 //! notes and usage example as comments) or its diff against an earlier version, unified or
 //! side by side. The diff and the highlighting are computed in `prepare`, keyed by what they
-//! were computed from, so scrolling and redrawing reuse them.
+//! were computed from, so scrolling and redrawing reuse them. `/` searches the functions of
+//! the viewed version (name, code, description, notes, usage): matching entries are marked
+//! and counted, and a jump selects one and scrolls its text to the first matching line.
 
 use std::sync::Arc;
 
+use crossterm::event::KeyEvent;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Modifier;
 use ratatui::text::{Line, Span};
@@ -15,11 +18,12 @@ use ratatui::Frame;
 use super::{is_nav, scroll, step, CommandInfo, Component, Cx, Kept, Pane};
 use crate::run::names::candidate_letter;
 use crate::tui::app::App;
-use crate::tui::diff::{DiffColors, DiffDocument, DiffPainter};
+use crate::tui::diff::{DiffColors, DiffDocument, DiffPainter, DiffRow};
 use crate::tui::highlight::{Highlighter, StyledLine};
 use crate::tui::keymap::{Command, Context};
 use crate::tui::library_text::{action_text, usage_text};
 use crate::tui::run_state::RunState;
+use crate::tui::search::{contains, scroll_to, Search, SearchStep};
 use crate::tui::text::clip;
 use crate::tui::ui::pane_block;
 
@@ -40,6 +44,11 @@ pub struct LibraryScreen {
     /// How many versions back the diff base is (1 = previous version).
     pub base_back: usize,
     pub scroll: usize,
+    pub search: Search,
+    /// A jump to a match is pending: the next draw scrolls the entry to its first matching line.
+    seek_match: bool,
+    /// The scroll position the last draw used, to go on from after a seek.
+    drawn_scroll: std::cell::Cell<usize>,
     diff: Option<CachedDiff>,
     source: Option<CachedSource>,
     versions_list: Kept<ListState>,
@@ -57,6 +66,9 @@ impl Default for LibraryScreen {
             split: false,
             base_back: 1,
             scroll: 0,
+            search: Search::default(),
+            seek_match: false,
+            drawn_scroll: std::cell::Cell::new(0),
             diff: None,
             source: None,
             versions_list: Kept::default(),
@@ -115,13 +127,56 @@ impl LibraryScreen {
     }
 }
 
+impl LibraryScreen {
+    /// Whether entry `name` of the viewed version matches the search.
+    fn entry_matches(&self, run: &RunState, name: &str) -> bool {
+        let Some(v) = self.viewed_version(run) else { return false };
+        self.search.matches(name) || self.search.matches(&Self::text_of(run, v, name))
+    }
+
+    fn apply(&mut self, step: SearchStep, cx: &mut Cx) -> bool {
+        match step {
+            SearchStep::Jump { dir, inclusive } => {
+                let entries = self.entries(cx.run);
+                match self.search.find(self.function, entries.len(), dir, inclusive, |i| self.entry_matches(cx.run, &entries[i])) {
+                    Some(i) => {
+                        self.function = i;
+                        self.scroll = 0;
+                        self.seek_match = true;
+                    }
+                    None => *cx.status = Some(self.search.not_found("function of this version")),
+                }
+            }
+            SearchStep::Handled => {}
+            SearchStep::Ignored => return false,
+        }
+        true
+    }
+}
+
 impl Component for LibraryScreen {
     fn context(&self) -> Context {
         Context::Library
     }
 
+    fn capture_key(&mut self, key: &KeyEvent, cx: &mut Cx) -> bool {
+        let step = self.search.key(key, cx.keymap);
+        self.apply(step, cx)
+    }
+
+    fn search(&self) -> Option<&Search> {
+        Some(&self.search)
+    }
+
     fn handle(&mut self, cmd: Command, cx: &mut Cx) -> bool {
+        let found = self.search.command(cmd);
+        if found != SearchStep::Ignored {
+            return self.apply(found, cx);
+        }
         let nversions = cx.run.versions.len();
+        if std::mem::take(&mut self.seek_match) && *cx.pane == Pane::Right && is_nav(cmd) {
+            self.scroll = self.drawn_scroll.get();
+        }
         match (cmd, *cx.pane) {
             (c, Pane::Left) if is_nav(c) => {
                 self.function = step(self.function, self.entries(cx.run).len(), c);
@@ -169,6 +224,7 @@ impl Component for LibraryScreen {
             (Context::Library, Command::ToggleSplit, "split"),
             (Context::Library, Command::PrevVersion, "version"),
             (Context::Library, Command::OlderBase, "base"),
+            (Context::Library, Command::Search, "search"),
         ]
     }
 
@@ -263,6 +319,7 @@ fn draw_screen(s: &LibraryScreen, app: &App, frame: &mut Frame, area: Rect) {
     let lib = &app.run.versions[v].library;
     let entries = s.entries(&app.run);
     let focused_left = app.pane == Pane::Left;
+    let mut hits = 0;
     let items: Vec<ListItem> = entries
         .iter()
         .map(|name| {
@@ -283,16 +340,19 @@ fn draw_screen(s: &LibraryScreen, app: &App, frame: &mut Frame, area: Rect) {
                 "~" => t.warning(),
                 _ => t.text(),
             };
-            ListItem::new(Line::from(vec![Span::styled(format!("{mark} "), style), Span::raw(name.clone())]))
+            let hit = s.search.query.is_some() && s.entry_matches(&app.run, name);
+            hits += usize::from(hit);
+            let name_style = if hit { t.search_match() } else { t.text() };
+            ListItem::new(Line::from(vec![Span::styled(format!("{mark} "), style), Span::styled(name.clone(), name_style)]))
         })
         .collect();
     let mut fs = s.functions_list.at(funcs);
     fs.select(Some(s.function.min(entries.len().saturating_sub(1))));
-    let list = List::new(items).highlight_style(if focused_left { t.selection() } else { t.selection_unfocused() }).block(pane_block(
-        app,
-        format!(" Functions v{} ", app.run.versions[v].version),
-        focused_left,
-    ));
+    let title = match s.search.title(hits, entries.len(), "entries") {
+        Some(found) => format!(" v{} · {found} ", app.run.versions[v].version),
+        None => format!(" Functions v{} ", app.run.versions[v].version),
+    };
+    let list = List::new(items).highlight_style(if focused_left { t.selection() } else { t.selection_unfocused() }).block(pane_block(app, title, focused_left));
     frame.render_stateful_widget(list, funcs, &mut *fs);
 
     draw_detail(s, app, frame, right, v, &entries);
@@ -319,7 +379,16 @@ fn draw_detail(s: &LibraryScreen, app: &App, frame: &mut Frame, area: Rect, v: u
         }
         let total = doc.len(split);
         let h = inner.height as usize;
-        let scroll = s.scroll.min(total.saturating_sub(h));
+        let seek = s.search.query.as_deref().filter(|_| s.seek_match).and_then(|q| {
+            let row_has = |i: usize| matches!(&doc.rows[i], DiffRow::Line { text, .. } if contains(text, q));
+            if split {
+                doc.pairs.iter().position(|(l, r)| l.is_some_and(row_has) || r.is_some_and(row_has))
+            } else {
+                (0..doc.rows.len()).position(row_has)
+            }
+        });
+        let scroll = seek.map(scroll_to).unwrap_or(s.scroll).min(total.saturating_sub(h));
+        s.drawn_scroll.set(scroll);
         let painter = DiffPainter { doc: &doc, colors: Some(&colors), theme: t };
         let lines = if split { painter.side_by_side(scroll..scroll + h, inner.width) } else { painter.unified(scroll..scroll + h, inner.width) };
         frame.render_widget(Paragraph::new(lines), inner);
@@ -331,7 +400,14 @@ fn draw_detail(s: &LibraryScreen, app: &App, frame: &mut Frame, area: Rect, v: u
     frame.render_widget(block, area);
     let h = inner.height as usize;
     let total = highlighted.len();
-    let scroll = s.scroll.min(total.saturating_sub(h));
+    let seek = s
+        .search
+        .query
+        .as_deref()
+        .filter(|_| s.seek_match)
+        .and_then(|q| highlighted.iter().position(|spans| contains(&spans.iter().map(|(_, text)| text.as_str()).collect::<String>(), q)));
+    let scroll = seek.map(scroll_to).unwrap_or(s.scroll).min(total.saturating_sub(h));
+    s.drawn_scroll.set(scroll);
     let gw = total.max(1).to_string().len();
     let lines: Vec<Line> = highlighted
         .iter()

@@ -27,6 +27,7 @@ use super::app::{App, Effect};
 use super::highlight::Highlighter;
 use super::keymap::{Command, Context, Keymap};
 use super::run_state::RunState;
+use super::search::Search;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Screen {
@@ -162,6 +163,11 @@ pub trait Component {
 
     /// Compute what `draw` needs that is slow (diffs, highlighting); called after every action.
     fn prepare(&mut self, _run: &RunState, _highlighter: &Highlighter) {}
+
+    /// The screen's `/` search, if it has one (the footer shows the field while it is typed).
+    fn search(&self) -> Option<&Search> {
+        None
+    }
 
     fn draw(&self, app: &App, frame: &mut Frame, area: Rect);
 }

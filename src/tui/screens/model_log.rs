@@ -16,17 +16,16 @@ use crate::tui::app::App;
 use crate::tui::highlight::Highlighter;
 use crate::tui::keymap::{Command, Context};
 use crate::tui::run_state::{CallStatus, RunState};
+use crate::tui::search::{first_line_with, highlight_matches, scroll_to, Search, SearchStep};
 use crate::tui::text::wrap_indented;
-use crate::tui::text_input::{InputOutcome, TextInput};
 use crate::tui::ui::{human_count, pane_block};
 
 #[derive(Default)]
 pub struct ModelLogScreen {
     pub call: usize,
     pub scroll: usize,
-    pub search: Option<String>,
-    /// The search field while it is being typed in (shown in the footer).
-    pub search_input: Option<TextInput>,
+    /// `/`: the search, shared with the other screens that have one.
+    pub search: Search,
     /// Which calls match the search, computed in `prepare`: lowercasing every prompt of the
     /// run on each frame would cost more than the frame.
     hits: Hits,
@@ -48,32 +47,35 @@ struct Hits {
 
 impl ModelLogScreen {
     /// Whether a model call matches the search (case-insensitive, prompt or reply).
-    pub fn call_matches(&self, run: &RunState, i: usize, query: &str) -> bool {
-        let q = query.to_lowercase();
+    pub fn call_matches(&self, run: &RunState, i: usize) -> bool {
         let Some(c) = run.calls.get(i) else { return false };
-        c.reply.to_lowercase().contains(&q) || c.purpose.to_lowercase().contains(&q) || c.messages.iter().any(|m| m.content.to_lowercase().contains(&q))
+        let s = &self.search;
+        s.matches(&c.reply) || s.matches(&c.purpose) || c.messages.iter().any(|m| s.matches(&m.content))
     }
 
     /// Move the selection to the next (`dir` 1) or previous (-1) matching call; `inclusive`
     /// accepts the current one.
     fn jump_to_match(&mut self, cx: &mut Cx, dir: i64, inclusive: bool) {
-        let Some(q) = self.search.clone() else { return };
-        let n = cx.run.calls.len();
-        if n == 0 {
+        if self.search.query.is_none() {
             return;
         }
-        let start = self.call as i64;
-        for k in 0..n as i64 {
-            let off = if inclusive { k } else { k + 1 };
-            let i = (start + dir * off).rem_euclid(n as i64) as usize;
-            if self.call_matches(cx.run, i, &q) {
+        match self.search.find(self.call, cx.run.calls.len(), dir, inclusive, |i| self.call_matches(cx.run, i)) {
+            Some(i) => {
                 self.call = i;
                 self.scroll = 0;
                 self.seek_match = true;
-                return;
             }
+            None => *cx.status = Some(self.search.not_found("model call")),
         }
-        *cx.status = Some(format!("no model call contains “{q}”"));
+    }
+
+    fn apply(&mut self, step: SearchStep, cx: &mut Cx) -> bool {
+        match step {
+            SearchStep::Jump { dir, inclusive } => self.jump_to_match(cx, dir, inclusive),
+            SearchStep::Handled => {}
+            SearchStep::Ignored => return false,
+        }
+        true
     }
 }
 
@@ -83,25 +85,16 @@ impl Component for ModelLogScreen {
     }
 
     fn capture_key(&mut self, key: &KeyEvent, cx: &mut Cx) -> bool {
-        let Some(input) = &mut self.search_input else { return false };
-        match input.handle(key, cx.keymap) {
-            InputOutcome::Confirmed => {
-                let q = self.search_input.take().map(|i| i.text).unwrap_or_default();
-                self.search = if q.trim().is_empty() { None } else { Some(q) };
-                self.jump_to_match(cx, 1, true);
-            }
-            InputOutcome::Cancelled => self.search_input = None,
-            _ => {}
-        }
-        true
+        let step = self.search.key(key, cx.keymap);
+        self.apply(step, cx)
     }
 
     fn handle(&mut self, cmd: Command, cx: &mut Cx) -> bool {
+        let found = self.search.command(cmd);
+        if found != SearchStep::Ignored {
+            return self.apply(found, cx);
+        }
         match (cmd, *cx.pane) {
-            (Command::Search, _) => self.search_input = Some(TextInput::new(self.search.as_deref().unwrap_or(""))),
-            (Command::NextMatch, _) => self.jump_to_match(cx, 1, false),
-            (Command::PrevMatch, _) => self.jump_to_match(cx, -1, false),
-            (Command::ClearSearch, _) => self.search = None,
             (c, Pane::Left) if is_nav(c) => {
                 self.call = step(self.call, cx.run.calls.len(), c);
                 self.scroll = 0;
@@ -118,21 +111,27 @@ impl Component for ModelLogScreen {
         true
     }
 
+    fn search(&self) -> Option<&Search> {
+        Some(&self.search)
+    }
+
     fn commands(&self) -> Vec<CommandInfo> {
         vec![(Context::ModelLog, Command::Search, "search"), (Context::ModelLog, Command::NextMatch, "next")]
     }
 
     fn prepare(&mut self, run: &RunState, _highlighter: &Highlighter) {
-        if self.hits.query != self.search {
-            self.hits = Hits { query: self.search.clone(), calls: Vec::new() };
+        if self.hits.query != self.search.query {
+            self.hits = Hits { query: self.search.query.clone(), calls: Vec::new() };
         }
-        let Some(q) = self.search.as_deref() else { return };
+        if self.search.query.is_none() {
+            return;
+        }
         self.hits.calls.truncate(run.calls.len());
         for (i, c) in run.calls.iter().enumerate() {
             match self.hits.calls.get(i) {
                 Some((_, status)) if *status == c.status && c.status != CallStatus::Streaming => {}
-                Some(_) => self.hits.calls[i] = (self.call_matches(run, i, q), c.status),
-                None => self.hits.calls.push((self.call_matches(run, i, q), c.status)),
+                Some(_) => self.hits.calls[i] = (self.call_matches(run, i), c.status),
+                None => self.hits.calls.push((self.call_matches(run, i), c.status)),
             }
         }
     }
@@ -147,7 +146,7 @@ fn draw_screen(s: &ModelLogScreen, app: &App, frame: &mut Frame, area: Rect) {
     let left_w = if area.width >= 120 { 50 } else { 34 };
     let [left, right] = Layout::horizontal([Constraint::Length(left_w), Constraint::Min(20)]).areas(area);
     app.last_panes.set((left, right));
-    let query = s.search.as_deref();
+    let query = s.search.query.as_deref();
     let rows: Vec<Row> = app
         .run
         .calls
@@ -183,11 +182,9 @@ fn draw_screen(s: &ModelLogScreen, app: &App, frame: &mut Frame, area: Rect) {
         widths.push(Constraint::Length(6));
         header.push("tokens");
     }
-    let title = match query {
-        Some(q) => {
-            let hits = s.hits.calls.iter().filter(|(hit, _)| *hit).count();
-            format!(" /{q}: {hits} of {} calls ", app.run.calls.len())
-        }
+    let hits = s.hits.calls.iter().filter(|(hit, _)| *hit).count();
+    let title = match s.search.title(hits, app.run.calls.len(), "calls") {
+        Some(found) => format!(" {found} "),
         None => format!(" Model calls ({}) ", app.run.calls.len()),
     };
     let table = Table::new(rows, widths)
@@ -198,31 +195,6 @@ fn draw_screen(s: &ModelLogScreen, app: &App, frame: &mut Frame, area: Rect) {
     state.select((!app.run.calls.is_empty()).then(|| s.call.min(app.run.calls.len() - 1)));
     frame.render_stateful_widget(table, left, &mut *state);
     draw_detail(s, app, frame, right);
-}
-
-/// Split `text` into spans with every case-insensitive occurrence of `query` highlighted.
-fn highlight_matches(text: &str, query: Option<&str>, base: Style, hit: Style) -> Vec<Span<'static>> {
-    let Some(q) = query.filter(|q| !q.is_empty()) else { return vec![Span::styled(text.to_string(), base)] };
-    let lower = text.to_lowercase();
-    let ql = q.to_lowercase();
-    // Lowercasing can change byte lengths outside ASCII; then skip highlighting for the line.
-    if lower.len() != text.len() {
-        return vec![Span::styled(text.to_string(), base)];
-    }
-    let mut spans = Vec::new();
-    let mut at = 0;
-    while let Some(pos) = lower[at..].find(&ql) {
-        let s = at + pos;
-        if s > at {
-            spans.push(Span::styled(text[at..s].to_string(), base));
-        }
-        spans.push(Span::styled(text[s..s + ql.len()].to_string(), hit));
-        at = s + ql.len();
-    }
-    if at < text.len() {
-        spans.push(Span::styled(text[at..].to_string(), base));
-    }
-    spans
 }
 
 fn draw_detail(s: &ModelLogScreen, app: &App, frame: &mut Frame, area: Rect) {
@@ -256,7 +228,7 @@ fn draw_detail(s: &ModelLogScreen, app: &App, frame: &mut Frame, area: Rect) {
     let inner = block.inner(area);
     frame.render_widget(block, area);
     let width = inner.width as usize;
-    let query = s.search.as_deref();
+    let query = s.search.query.as_deref();
     let mut lines: Vec<Line> = Vec::new();
     let mut section = |label: String, style: Style, body: &str| {
         lines.push(Line::styled(label, style));
@@ -289,19 +261,13 @@ fn draw_detail(s: &ModelLogScreen, app: &App, frame: &mut Frame, area: Rect) {
     let h = inner.height as usize;
     let wanted = match query.filter(|_| s.seek_match) {
         // Two lines of context above the first match.
-        Some(q) => first_line_with(&lines, q).map(|i| i.saturating_sub(2)).unwrap_or(s.scroll),
+        Some(q) => first_line_with(&lines, q).map(scroll_to).unwrap_or(s.scroll),
         None => s.scroll,
     };
     let scroll = wanted.min(lines.len().saturating_sub(h));
     s.drawn_scroll.set(scroll);
     let visible: Vec<Line> = lines.into_iter().skip(scroll).take(h).collect();
     frame.render_widget(Paragraph::new(visible), inner);
-}
-
-/// The first drawn line that contains `query` (case-insensitive).
-fn first_line_with(lines: &[Line], query: &str) -> Option<usize> {
-    let q = query.to_lowercase();
-    lines.iter().position(|l| l.spans.iter().map(|s| s.content.as_ref()).collect::<String>().to_lowercase().contains(&q))
 }
 
 #[cfg(test)]
@@ -318,13 +284,13 @@ mod tests {
             run.apply(&r);
         }
         let hl = Highlighter::new("ansi", ColorLevel::None, None);
-        let mut screen = ModelLogScreen { search: Some("cabinet".into()), ..Default::default() };
+        let mut screen = ModelLogScreen { search: Search { query: Some("cabinet".into()), input: None }, ..Default::default() };
         screen.prepare(&run, &hl);
-        let expected: Vec<bool> = (0..run.calls.len()).map(|i| screen.call_matches(&run, i, "cabinet")).collect();
+        let expected: Vec<bool> = (0..run.calls.len()).map(|i| screen.call_matches(&run, i)).collect();
         assert_eq!(screen.hits.calls.iter().map(|(hit, _)| *hit).collect::<Vec<_>>(), expected);
         assert!(expected.contains(&true) && expected.contains(&false), "{expected:?}");
 
-        screen.search = Some("zebra".into());
+        screen.search.query = Some("zebra".into());
         screen.prepare(&run, &hl);
         assert!(screen.hits.calls.iter().all(|(hit, _)| !hit));
         let last = run.calls.last().unwrap();

@@ -13,7 +13,7 @@ use crate::tui::ui::hints;
 
 pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
     let t = &app.theme;
-    if let Some(input) = &app.screens.model_log.search_input {
+    if let Some(input) = app.active_screen().and_then(|s| s.search()).and_then(|s| s.input.as_ref()) {
         let line = Line::from(vec![Span::styled("/", t.accent()), Span::raw(input.text.clone()), Span::styled("▏", t.accent())]);
         frame.render_widget(Paragraph::new(line), area);
         return;
