@@ -1,6 +1,10 @@
 //! The Candidates screen: the K candidate libraries of every iteration with p_succ, p_stepacc
 //! and μ, under the letters their reviews gave them; the adopted one marked, a rejected one
-//! kept and marked, a person's edit marked; and a chart of the best μ per iteration.
+//! kept and marked, a person's edit marked; and a chart of the best μ per iteration. Enter on
+//! a row opens that candidate: its functions, and its code or its diff against the current
+//! library (the newest adopted version), until Esc.
+
+use std::sync::Arc;
 
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Modifier;
@@ -9,34 +13,212 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Axis, Cell, Chart, Dataset, GraphType, Paragraph, Row, Table, TableState};
 use ratatui::Frame;
 
-use super::{is_nav, step, Component, Cx, Kept};
+use super::{is_nav, scroll, step, CommandInfo, Component, Cx, Kept};
+use crate::run::names::proposal_name;
 use crate::tui::app::App;
+use crate::tui::diff::{DiffColors, DiffDocument, DiffPainter};
+use crate::tui::highlight::{Highlighter, StyledLine};
 use crate::tui::keymap::{Command, Context};
-use crate::tui::run_state::kind_name;
+use crate::tui::library_text::library_text;
+use crate::tui::run_state::{kind_name, Candidate, RunState};
+use crate::tui::text::clip;
 use crate::tui::ui::pane_block;
+
+/// Below this width a side-by-side diff is unreadable; unified is used instead.
+const SPLIT_MIN_WIDTH: u16 = 100;
 
 #[derive(Default)]
 pub struct CandidatesScreen {
     pub candidate: usize,
+    /// The candidate opened with Enter, shown instead of the table until Esc.
+    pub open: Option<OpenCandidate>,
     state: Kept<TableState>,
+}
+
+/// An opened candidate: which one (by its identity, as the table may gain rows), what is
+/// shown of it, and the texts computed for that in `prepare`.
+pub struct OpenCandidate {
+    pub iteration: u32,
+    pub candidate: u32,
+    /// The diff against the current library (else the candidate's code).
+    pub show_diff: bool,
+    pub split: bool,
+    pub scroll: usize,
+    prepared: Option<Prepared>,
+}
+
+/// What drawing an opened candidate needs, and what it was computed from.
+struct Prepared {
+    /// The candidate's library text and the current library's (version index, text).
+    key: (String, Option<usize>, String),
+    code: Arc<Vec<StyledLine>>,
+    diff: Arc<DiffDocument>,
+    colors: Arc<DiffColors>,
+}
+
+impl OpenCandidate {
+    fn of<'a>(&self, run: &'a RunState) -> Option<&'a Candidate> {
+        run.candidates.iter().find(|c| (c.iteration, c.candidate) == (self.iteration, self.candidate))
+    }
 }
 
 impl Component for CandidatesScreen {
     fn context(&self) -> Context {
-        Context::Navigate
+        Context::Candidates
     }
 
     fn handle(&mut self, cmd: Command, cx: &mut Cx) -> bool {
-        if !is_nav(cmd) {
-            return false;
+        if let Some(open) = &mut self.open {
+            match cmd {
+                Command::Back => self.open = None,
+                Command::ToggleDiff => {
+                    open.show_diff = !open.show_diff;
+                    open.scroll = 0;
+                }
+                Command::ToggleSplit => {
+                    open.split = !open.split;
+                    open.show_diff = true;
+                }
+                c if is_nav(c) => open.scroll = scroll(open.scroll, c),
+                _ => return false,
+            }
+            return true;
         }
-        self.candidate = step(self.candidate, cx.run.candidates.len(), cmd);
+        match cmd {
+            Command::OpenCandidate => {
+                let Some(c) = cx.run.candidates.get(self.candidate.min(cx.run.candidates.len().saturating_sub(1))) else {
+                    *cx.status = Some("no candidate yet".into());
+                    return true;
+                };
+                self.open = Some(OpenCandidate { iteration: c.iteration, candidate: c.candidate, show_diff: true, split: false, scroll: 0, prepared: None });
+            }
+            c if is_nav(c) => self.candidate = step(self.candidate, cx.run.candidates.len(), c),
+            _ => return false,
+        }
         true
     }
 
-    fn draw(&self, app: &App, frame: &mut Frame, area: Rect) {
-        draw_screen(self, app, frame, area);
+    fn commands(&self) -> Vec<CommandInfo> {
+        match &self.open {
+            Some(open) => vec![
+                (Context::Candidates, Command::ToggleDiff, if open.show_diff { "code" } else { "diff" }),
+                (Context::Candidates, Command::ToggleSplit, "split"),
+                (Context::Candidates, Command::Back, "back"),
+            ],
+            None => vec![(Context::Candidates, Command::OpenCandidate, "open")],
+        }
     }
+
+    fn prepare(&mut self, run: &RunState, highlighter: &Highlighter) {
+        let Some(open) = &mut self.open else { return };
+        let Some(c) = open.of(run) else { return };
+        let current = run.versions.len().checked_sub(1);
+        let key = (library_text(&c.library), current, current.map(|v| library_text(&run.versions[v].library)).unwrap_or_default());
+        if open.prepared.as_ref().is_some_and(|p| p.key == key) {
+            return;
+        }
+        let diff = Arc::new(DiffDocument::new(&key.2, &key.0, 3));
+        let colors = Arc::new(DiffColors::new(&diff, highlighter));
+        open.prepared = Some(Prepared { code: highlighter.highlight(&key.0), diff, colors, key });
+    }
+
+    fn draw(&self, app: &App, frame: &mut Frame, area: Rect) {
+        match &self.open {
+            Some(open) => draw_open(open, app, frame, area),
+            None => draw_screen(self, app, frame, area),
+        }
+    }
+}
+
+/// An opened candidate: its functions on the left (marked against the current library), its
+/// code or diff on the right.
+fn draw_open(open: &OpenCandidate, app: &App, frame: &mut Frame, area: Rect) {
+    let t = &app.theme;
+    let name = proposal_name(open.iteration, open.candidate);
+    let (Some(c), Some(p)) = (open.of(&app.run), open.prepared.as_ref()) else {
+        let block = pane_block(app, format!(" {name} "), true);
+        frame.render_widget(Paragraph::new(Line::styled("This candidate is not in the run.", t.muted())).block(block), area);
+        return;
+    };
+    let left_w = if area.width >= 120 { 36 } else { 26 };
+    let [left, right] = Layout::horizontal([Constraint::Length(left_w), Constraint::Min(20)]).areas(area);
+    app.last_panes.set((left, right));
+    let current = app.run.current_library();
+    let base_label = current.map(|v| format!("v{}", v.version)).unwrap_or_else(|| "no library yet".into());
+    let mut lines = vec![
+        Line::styled(clip(&format!("{} · {}", kind_name(c.kind), c.label()), left_w as usize - 2), t.title()),
+        Line::styled(
+            match c.score {
+                Some(s) => format!("μ {:.3} (p_succ {:.2}, p_stepacc {:.2})", s.mu, s.p_succ, s.p_stepacc),
+                None => "not scored".into(),
+            },
+            t.muted(),
+        ),
+    ];
+    let state = if c.adopted {
+        "★ adopted"
+    } else if c.rejected {
+        "✘ rejected"
+    } else {
+        ""
+    };
+    if !state.is_empty() {
+        lines.push(Line::styled(state, if c.adopted { t.warning() } else { t.failure() }));
+    }
+    lines.push(Line::raw(""));
+    lines.push(Line::styled(format!("Functions (vs {base_label})"), t.muted()));
+    for a in &c.library.actions {
+        let (mark, style) = match current.and_then(|v| v.library.get(&a.name)) {
+            None => ("+", t.success()),
+            Some(old) if old != a => ("~", t.warning()),
+            Some(_) => (" ", t.text()),
+        };
+        lines.push(Line::from(vec![Span::styled(format!("{mark} "), style), Span::raw(clip(&a.name, left_w as usize - 4))]));
+    }
+    for a in current.map(|v| v.library.actions.as_slice()).unwrap_or_default().iter().filter(|a| c.library.get(&a.name).is_none()) {
+        lines.push(Line::from(vec![Span::styled("− ", t.failure()), Span::raw(clip(&a.name, left_w as usize - 4))]));
+    }
+    frame.render_widget(Paragraph::new(lines).block(pane_block(app, format!(" {name} "), false)), left);
+
+    let split = open.split && right.width >= SPLIT_MIN_WIDTH;
+    let title = if open.show_diff {
+        let mode = if split { "side by side" } else { "unified" };
+        format!(" diff against the current library ({base_label}) · {} · {mode} ", p.diff.stat())
+    } else {
+        format!(" code of {} ", c.label())
+    };
+    let block = pane_block(app, title, true);
+    let inner = block.inner(right);
+    frame.render_widget(block, right);
+    let h = inner.height as usize;
+    if open.show_diff {
+        if p.diff.is_empty() {
+            frame.render_widget(Paragraph::new(Line::styled(format!("The same as the current library ({base_label})."), t.muted())), inner);
+            return;
+        }
+        let total = p.diff.len(split);
+        let scroll = open.scroll.min(total.saturating_sub(h));
+        let painter = DiffPainter { doc: &p.diff, colors: Some(&p.colors), theme: t };
+        let lines = if split { painter.side_by_side(scroll..scroll + h, inner.width) } else { painter.unified(scroll..scroll + h, inner.width) };
+        frame.render_widget(Paragraph::new(lines), inner);
+        return;
+    }
+    let total = p.code.len();
+    let scroll = open.scroll.min(total.saturating_sub(h));
+    let gw = total.max(1).to_string().len();
+    let lines: Vec<Line> = p
+        .code
+        .iter()
+        .enumerate()
+        .skip(scroll)
+        .take(h)
+        .map(|(i, spans)| {
+            let mut out = vec![Span::styled(format!("{:>gw$} ", i + 1), t.gutter())];
+            out.extend(spans.iter().map(|(s, text)| Span::styled(text.clone(), *s)));
+            Line::from(out)
+        })
+        .collect();
+    frame.render_widget(Paragraph::new(lines).style(t.text().remove_modifier(Modifier::BOLD)), inner);
 }
 
 fn draw_screen(s: &CandidatesScreen, app: &App, frame: &mut Frame, area: Rect) {

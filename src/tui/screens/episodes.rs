@@ -1,7 +1,8 @@
 //! The Episodes screen: every candidate × problem episode with its live status on the left;
 //! the selected episode's trajectory on the right (goal, each step's action and observation,
 //! learned calls expandable into their atomic sub-steps, the failing step marked, and the
-//! agent's reply streaming in at the bottom while it is generated).
+//! agent's reply streaming in at the bottom while it is generated). `F` narrows the list to
+//! the failed episodes (the title says how many of how many) and back.
 //!
 //! The trajectory can hold 10,000 steps: only the steps on screen are laid out, starting from a
 //! remembered first visible step, so a frame costs the same however long the episode is.
@@ -20,7 +21,8 @@ use crate::run::events::Stage;
 use crate::run::names::candidate_letter;
 use crate::tui::app::App;
 use crate::tui::keymap::{Command, Context};
-use crate::tui::run_state::{Episode, EpisodeStatus, Step};
+use crate::tui::highlight::Highlighter;
+use crate::tui::run_state::{Episode, EpisodeStatus, RunState, Step};
 use crate::tui::text::{self, clip, wrap};
 use crate::tui::ui::pane_block;
 
@@ -31,9 +33,32 @@ pub struct EpisodesScreen {
     pub step: Option<usize>,
     pub expanded: HashSet<(u64, usize)>,
     pub expand_all: bool,
+    /// Only the failed episodes are listed.
+    pub failed_only: bool,
     /// First visible step (kept by the renderer so the selection stays in view).
     pub traj_top: StdCell<usize>,
     table: Kept<TableState>,
+}
+
+impl EpisodesScreen {
+    /// The episodes listed (indexes into `RunState::episodes`): all, or the failed ones.
+    pub fn listed(&self, episodes: &[Episode]) -> Vec<usize> {
+        (0..episodes.len()).filter(|&i| !self.failed_only || episodes[i].status == EpisodeStatus::Failed).collect()
+    }
+
+    /// The selected episode's row in the list, if it is listed.
+    fn row(&self, listed: &[usize]) -> Option<usize> {
+        listed.iter().position(|&i| i == self.episode)
+    }
+
+    /// Select `episode`, starting its trajectory from the newest step.
+    fn select(&mut self, episode: usize) {
+        if episode != self.episode {
+            self.episode = episode;
+            self.step = None;
+            self.traj_top.set(0);
+        }
+    }
 }
 
 impl Component for EpisodesScreen {
@@ -44,9 +69,19 @@ impl Component for EpisodesScreen {
     fn handle(&mut self, cmd: Command, cx: &mut Cx) -> bool {
         let selected = cx.run.episodes.get(self.episode);
         match (cmd, *cx.pane) {
+            (Command::FailedOnly, _) => {
+                self.failed_only = !self.failed_only;
+                let listed = self.listed(&cx.run.episodes);
+                if self.failed_only && listed.is_empty() {
+                    *cx.status = Some("no episode has failed yet".into());
+                }
+            }
             (c, Pane::Left) if is_nav(c) => {
+                let listed = self.listed(&cx.run.episodes);
                 let before = self.episode;
-                self.episode = step(self.episode, cx.run.episodes.len(), c);
+                if let Some(&next) = listed.get(step(self.row(&listed).unwrap_or(0), listed.len(), c)) {
+                    self.episode = next;
+                }
                 if before != self.episode {
                     self.step = None;
                     self.traj_top.set(0);
@@ -72,7 +107,12 @@ impl Component for EpisodesScreen {
                 self.expanded.clear();
             }
             (Command::Follow, _) => {
-                // Select the newest running episode and follow its tail.
+                // Select the newest running episode and follow its tail; a running episode
+                // has not failed, so it is listed only among all of them.
+                if self.failed_only {
+                    self.failed_only = false;
+                    *cx.status = Some("showing all episodes, to follow the live one".into());
+                }
                 if let Some(i) = cx.run.episodes.iter().rposition(|e| e.status == EpisodeStatus::Running) {
                     self.episode = i;
                 } else if !cx.run.episodes.is_empty() {
@@ -97,7 +137,19 @@ impl Component for EpisodesScreen {
             (Context::Episodes, Command::ToggleExpand, "expand"),
             (Context::Episodes, Command::JumpFailure, "failure"),
             (Context::Episodes, Command::Follow, "follow"),
+            (Context::Episodes, Command::FailedOnly, if self.failed_only { "all" } else { "failed" }),
         ]
+    }
+
+    /// With the filter on, the selection is always a listed episode: it stays if it is one,
+    /// else moves to the next listed (an episode that fails later joins the list).
+    fn prepare(&mut self, run: &RunState, _highlighter: &Highlighter) {
+        let listed = self.listed(&run.episodes);
+        if self.failed_only && self.row(&listed).is_none() {
+            if let Some(&i) = listed.iter().find(|&&i| i > self.episode).or(listed.last()) {
+                self.select(i);
+            }
+        }
     }
 
     fn draw(&self, app: &App, frame: &mut Frame, area: Rect) {
@@ -122,10 +174,10 @@ fn draw_list(s: &EpisodesScreen, app: &App, frame: &mut Frame, area: Rect) {
     let t = &app.theme;
     let focused = app.pane == Pane::Left;
     let wide = area.width >= 40;
-    let rows: Vec<Row> = app
-        .run
-        .episodes
+    let listed = s.listed(&app.run.episodes);
+    let rows: Vec<Row> = listed
         .iter()
+        .map(|&i| &app.run.episodes[i])
         .map(|e| {
             let who = match (e.stage, e.candidate) {
                 (Stage::Test, _) => "test".to_string(),
@@ -151,10 +203,24 @@ fn draw_list(s: &EpisodesScreen, app: &App, frame: &mut Frame, area: Rect) {
         .header(Row::new(header).style(t.muted().add_modifier(Modifier::BOLD)))
         .row_highlight_style(if focused { t.selection() } else { t.selection_unfocused() })
         .column_spacing(1)
-        .block(pane_block(app, format!(" Episodes ({}) ", app.run.episodes.len()), focused));
+        .block(pane_block(app, episodes_title(s, &listed, app.run.episodes.len()), focused));
     let mut state = s.table.at(area);
-    state.select((!app.run.episodes.is_empty()).then(|| s.episode.min(app.run.episodes.len() - 1)));
+    state.select(s.row(&listed));
     frame.render_stateful_widget(table, area, &mut *state);
+    if listed.is_empty() && s.failed_only {
+        let inner = area.inner(ratatui::layout::Margin { horizontal: 1, vertical: 2 });
+        let all = app.keymap.hint(Context::Episodes, Command::FailedOnly);
+        frame.render_widget(Paragraph::new(wrap(&format!("No episode has failed yet ({all} shows all)."), inner.width as usize).join("\n")).style(t.muted()), inner);
+    }
+}
+
+/// `Episodes (8)`, or with the filter on `Episodes · failed 3 of 8`.
+fn episodes_title(s: &EpisodesScreen, listed: &[usize], all: usize) -> String {
+    if s.failed_only {
+        format!(" Episodes · failed {} of {all} ", listed.len())
+    } else {
+        format!(" Episodes ({all}) ")
+    }
 }
 
 /// The lines of one step at a given width.
@@ -252,8 +318,13 @@ fn live_lines(app: &App, e: &Episode, width: usize) -> Vec<Line<'static>> {
 fn draw_trajectory(s: &EpisodesScreen, app: &App, frame: &mut Frame, area: Rect) {
     let t = &app.theme;
     let focused = app.pane == Pane::Right;
-    let Some(e) = app.run.episodes.get(s.episode) else {
+    let shown = app.run.episodes.get(s.episode).filter(|e| !s.failed_only || e.status == EpisodeStatus::Failed);
+    let Some(e) = shown else {
         let block = pane_block(app, " Trajectory ", focused);
+        if s.failed_only {
+            frame.render_widget(Paragraph::new(Line::styled("No failed episode to show.", t.muted())).block(block), area);
+            return;
+        }
         frame.render_widget(Paragraph::new(Line::styled("No episode yet: the run is creating actions.", t.muted())).block(block), area);
         return;
     };
