@@ -158,7 +158,8 @@ impl App {
                 true
             }
             Action::Review(ticket) => {
-                self.review.push_ticket(ticket);
+                let (_, review, mut cx) = self.parts(&mut effects);
+                review.push_ticket(ticket, &mut cx);
                 true
             }
             Action::EditorDone { review, result } => {

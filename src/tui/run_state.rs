@@ -263,6 +263,8 @@ pub struct RunState {
     pub candidates: Vec<Candidate>,
     pub versions: Vec<LibraryVersion>,
     pub reviews: Vec<ReviewRecord>,
+    /// Proposals discarded before any review: (iteration, candidate).
+    pub discarded: std::collections::HashSet<(u32, u32)>,
     pub history: Vec<HistoryEntry>,
     pub results: Option<Results>,
     pub converged: bool,
@@ -303,6 +305,7 @@ impl Default for RunState {
             candidates: Vec::new(),
             versions: Vec::new(),
             reviews: Vec::new(),
+            discarded: Default::default(),
             history: Vec::new(),
             results: None,
             converged: false,
@@ -353,6 +356,21 @@ impl RunState {
             edited: person(PersonEdit::Edited),
             rescued: person(PersonEdit::Rescued),
         }
+    }
+
+    /// How many proposals of `iteration` still wait for a decision, counting those `waiting`
+    /// now (candidate numbers). In review mode `each` the engine asks about every sample of
+    /// the iteration in turn (creation numbers them from 0, learning from 1, after the
+    /// incumbent), so the count includes the samples it has yet to ask about, less those
+    /// discarded or decided; in other modes only the waiting ones are known.
+    pub fn proposals_left(&self, iteration: u32, waiting: &std::collections::BTreeSet<u32>) -> usize {
+        let Some(info) = self.info.as_ref().filter(|i| i.review == "each") else { return waiting.len() };
+        let numbers = if iteration == 0 { 0..info.samples } else { 1..info.samples + 1 };
+        let decided = |n: u32| {
+            let latest = self.reviews.iter().rev().find(|r| (r.request.iteration, r.request.candidate) == (iteration, n));
+            latest.is_some_and(|r| r.decision.is_some())
+        };
+        numbers.filter(|n| waiting.contains(n) || !(self.discarded.contains(&(iteration, *n)) || decided(*n))).count()
     }
 
     pub fn call(&self, id: u64) -> Option<&ModelCall> {
@@ -550,6 +568,7 @@ impl RunState {
                 }
             }
             Event::ProposalDiscarded { iteration, candidate, reason, .. } => {
+                self.discarded.insert((*iteration, *candidate));
                 self.push_history(t, HistoryKind::Discarded, format!("{} discarded: {reason}", proposal_name(*iteration, *candidate)));
             }
             Event::ReviewRequested { review, request } => {

@@ -1,6 +1,6 @@
 //! The help overlay, generated from the keymap: every context's bindings with their
 //! descriptions, so it is always what the keys really do. What is on screen comes first (the
-//! review overlay's keys, then the screen's own), and a cue says when more lies below.
+//! review overlay's keys, then the screen's own), and cues say when more lies below or above.
 
 use ratatui::layout::Rect;
 use ratatui::style::Modifier;
@@ -16,16 +16,22 @@ use crate::tui::ui::centered;
 pub struct HelpOverlay {
     pub visible: bool,
     pub scroll: usize,
+    /// The furthest scroll the last draw allowed, so scrolling past the end is not counted
+    /// (the way back up starts at once).
+    max_scroll: std::cell::Cell<usize>,
 }
 
 impl HelpOverlay {
     /// A key while the overlay is open: it scrolls or closes it, nothing else.
     pub fn handle(&mut self, key: Key, keymap: &Keymap) {
+        let max = self.max_scroll.get();
         match keymap.lookup(Context::Navigate, key) {
-            Some(Command::Down) => self.scroll += 1,
-            Some(Command::Up) => self.scroll = self.scroll.saturating_sub(1),
-            Some(Command::PageDown) => self.scroll += 10,
-            Some(Command::PageUp) => self.scroll = self.scroll.saturating_sub(10),
+            Some(Command::Down) => self.scroll = (self.scroll + 1).min(max),
+            Some(Command::Up) => self.scroll = self.scroll.min(max).saturating_sub(1),
+            Some(Command::PageDown) => self.scroll = (self.scroll + 10).min(max),
+            Some(Command::PageUp) => self.scroll = self.scroll.min(max).saturating_sub(10),
+            Some(Command::Top) => self.scroll = 0,
+            Some(Command::Bottom) => self.scroll = max,
             Some(Command::Quit) | Some(Command::Help) => self.visible = false,
             _ if keymap.lookup(Context::Input, key) == Some(Command::Cancel) => self.visible = false,
             _ => {}
@@ -67,13 +73,25 @@ fn draw_overlay(o: &HelpOverlay, app: &App, frame: &mut Frame, area: Rect) {
         lines.push(Line::raw(""));
     }
     let h = inner.height as usize;
+    o.max_scroll.set(lines.len().saturating_sub(h));
     let scroll = o.scroll.min(lines.len().saturating_sub(h));
     let more = lines.len() > scroll + h;
+    let total = lines.len();
     frame.render_widget(Paragraph::new(lines.into_iter().skip(scroll).take(h).collect::<Vec<_>>()), inner);
-    if more && inner.height > 0 {
-        let cue = format!(" ↓ more ({}) ", app.keymap.hint(Context::Navigate, Command::Down));
-        let w = crate::tui::text::width(&cue) as u16;
-        let mark = Rect { x: inner.right().saturating_sub(w), y: inner.bottom() - 1, width: w.min(inner.width), height: 1 };
-        frame.render_widget(Paragraph::new(Line::styled(cue, t.muted().add_modifier(Modifier::REVERSED))), mark);
+    if inner.height == 0 {
+        return;
+    }
+    // Where the view is, and which way there is more: "↓ more (j) · 1–20 of 97".
+    let mut cue = |arrow: &str, cmd: Command, y: u16| {
+        let text = format!(" {arrow} more ({}) · {}–{} of {total} ", app.keymap.hint(Context::Navigate, cmd), scroll + 1, (scroll + h).min(total));
+        let w = crate::tui::text::width(&text) as u16;
+        let mark = Rect { x: inner.right().saturating_sub(w), y, width: w.min(inner.width), height: 1 };
+        frame.render_widget(Paragraph::new(Line::styled(text, t.muted().add_modifier(Modifier::REVERSED))), mark);
+    };
+    if more {
+        cue("↓", Command::Down, inner.bottom() - 1);
+    }
+    if scroll > 0 {
+        cue("↑", Command::Up, inner.y);
     }
 }

@@ -1,7 +1,10 @@
 //! The review overlay: the queue of proposals waiting for the person, drawn over the screen
 //! with the failed case each answers, the learner's reason, its kind, its diff against the
 //! current action space (re-diffed after an edit) and its test case, plus the keys to accept,
-//! reject or edit it.
+//! reject or edit it. `A` accepts every remaining proposal of the iteration under review
+//! after one question: this one now, and each later one of the same iteration as it arrives,
+//! one decision per proposal as if the person had pressed `a` on each (a proposal that failed
+//! its code check, or whose edit was refused, still waits for the person).
 //!
 //! A decision leaves `App::handle` as an effect: `Effect::Reply` for a review this process's
 //! engine asked about (the runtime performs it with `App::send_reply`, which answers the
@@ -99,6 +102,10 @@ pub struct ReviewOverlay {
     sent: Vec<PendingReview>,
     /// The text of the last edit sent from here, to start from if the run refuses it.
     last_sent_edit: Option<String>,
+    /// `A` asks first: (iteration, how many of its proposals are left).
+    pub accept_all_prompt: Option<(u32, usize)>,
+    /// Every proposal of this iteration is accepted as it arrives (the person said so).
+    pub accepting_all: Option<u32>,
 }
 
 impl ReviewOverlay {
@@ -114,6 +121,8 @@ impl ReviewOverlay {
             replies: Vec::new(),
             sent: Vec::new(),
             last_sent_edit: None,
+            accept_all_prompt: None,
+            accepting_all: None,
         }
     }
 
@@ -135,9 +144,73 @@ impl ReviewOverlay {
     }
 
     /// A ticket from this process's engine.
-    pub fn push_ticket(&mut self, ticket: ReviewTicket) {
+    pub fn push_ticket(&mut self, ticket: ReviewTicket, cx: &mut Cx) {
         let ReviewTicket { review, request, reply } = ticket;
         self.enqueue(PendingReview::new(review, request, Some(reply)));
+        self.accept_remaining(cx);
+    }
+
+    /// `A`: ask once whether to accept every proposal of this iteration that is left.
+    fn ask_accept_all(&mut self, cx: &mut Cx) {
+        let Some(front) = self.queue.front() else { return };
+        let iteration = front.request.iteration;
+        let waiting = self.queue.iter().filter(|r| r.request.iteration == iteration).map(|r| r.request.candidate).collect();
+        self.accept_all_prompt = Some((iteration, cx.run.proposals_left(iteration, &waiting).max(1)));
+    }
+
+    /// The answer to `A`'s question: y (or Enter) accepts, n (or Esc) does nothing.
+    fn answer_accept_all(&mut self, key: &KeyEvent, cx: &mut Cx) {
+        use crossterm::event::KeyCode;
+        let Some((iteration, _)) = self.accept_all_prompt else { return };
+        match key.code {
+            KeyCode::Char('y' | 'Y') | KeyCode::Enter => {
+                self.accept_all_prompt = None;
+                self.accepting_all = Some(iteration);
+                self.accept_remaining(cx);
+            }
+            KeyCode::Char('n' | 'N') | KeyCode::Esc => {
+                self.accept_all_prompt = None;
+                *cx.status = Some("nothing was accepted".into());
+            }
+            _ => {}
+        }
+    }
+
+    /// While every proposal of an iteration is being accepted: accept those of it that wait,
+    /// as `a` would (an edit checked here is sent as the edit); a proposal that failed its
+    /// check, or whose edit the run refused, is left to the person. A proposal of another
+    /// iteration ends it.
+    fn accept_remaining(&mut self, cx: &mut Cx) {
+        let Some(iteration) = self.accepting_all else { return };
+        if self.queue.iter().any(|r| r.request.iteration > iteration) {
+            self.accepting_all = None;
+            return;
+        }
+        let mut left_to_you = Vec::new();
+        while let Some(pos) = self.queue.iter().position(|r| r.request.iteration == iteration && !left_to_you.contains(&r.review)) {
+            let r = &self.queue[pos];
+            let decision = match &r.edited {
+                Some(text) => ReviewDecision::edit(text.clone()),
+                None if r.request.failed_check.is_some() || r.rejected_edit.is_some() => {
+                    left_to_you.push(r.review);
+                    continue;
+                }
+                None => ReviewDecision::Accept,
+            };
+            if let Some(r) = self.queue.remove(pos) {
+                self.queue.push_front(r);
+            }
+            self.decide_as(decision, cx, Some(iteration));
+        }
+        if let Some(r) = left_to_you.first().and_then(|id| self.queue.iter().position(|r| r.review == *id)).and_then(|pos| self.queue.remove(pos)) {
+            let why = if r.request.failed_check.is_some() { "failed its code check" } else { "has an edit the run refused" };
+            *cx.status = Some(format!(
+                "{} {why}, so it waits for you; the other proposals of iteration {iteration} are accepted as they come",
+                proposal_name(r.request.iteration, r.request.candidate)
+            ));
+            self.queue.push_front(r);
+            self.visible = true;
+        }
     }
 
     /// The engine's channel closed: tickets that can no longer be answered are dropped with it.
@@ -163,8 +236,13 @@ impl ReviewOverlay {
         }
     }
 
-    /// Keys for the inline note editor, which takes every key while open.
+    /// Keys for the inline note editor, which takes every key while open, and for the
+    /// question of `A`.
     pub fn capture_key(&mut self, key: &KeyEvent, cx: &mut Cx) -> bool {
+        if self.accept_all_prompt.is_some() {
+            self.answer_accept_all(key, cx);
+            return true;
+        }
         let Some(input) = &mut self.note_input else { return false };
         match input.handle(key, cx.keymap) {
             InputOutcome::Confirmed => {
@@ -181,7 +259,7 @@ impl ReviewOverlay {
 
     pub fn handle(&mut self, cmd: Command, cx: &mut Cx) {
         let Some(front) = self.queue.front_mut() else { return };
-        let deciding = matches!(cmd, Command::Accept | Command::AcceptUnscored | Command::Reject | Command::Edit | Command::EditNote);
+        let deciding = matches!(cmd, Command::Accept | Command::AcceptAll | Command::AcceptUnscored | Command::Reject | Command::Edit | Command::EditNote);
         if deciding && front.reply.is_none() && self.access != ReviewAccess::Decide {
             *cx.status = Some("read-only: attach with `learnact attach DIR` to decide".into());
             return;
@@ -201,6 +279,7 @@ impl ReviewOverlay {
                 };
                 self.decide(decision, cx);
             }
+            Command::AcceptAll => self.ask_accept_all(cx),
             Command::Reject => self.decide(ReviewDecision::Reject, cx),
             Command::AcceptUnscored => match (&front.edited, front.request.mu) {
                 (Some(text), Some(_)) => {
@@ -245,6 +324,11 @@ impl ReviewOverlay {
 
     /// Decide the front review: record it in the history and return the decision as an effect.
     fn decide(&mut self, decision: ReviewDecision, cx: &mut Cx) {
+        self.decide_as(decision, cx, None);
+    }
+
+    /// `decide`, saying in the history when it was one of accepting all of an iteration.
+    fn decide_as(&mut self, decision: ReviewDecision, cx: &mut Cx, all_of: Option<u32>) {
         let Some(mut r) = self.queue.pop_front() else { return };
         let summary = review_summary(&r.request);
         let stat = r.diff.stat();
@@ -254,7 +338,11 @@ impl ReviewOverlay {
         // Filed while the followed run's engine is gone, the decision waits in the run
         // directory for `learnact resume`, which takes it before asking anyone.
         let later = r.reply.is_none() && cx.engine_gone;
-        let who = if later { "you; taken when the run resumes" } else { "you" };
+        let who = match (later, all_of) {
+            (true, _) => "you; taken when the run resumes".to_string(),
+            (false, Some(i)) => format!("you, accepting all of iteration {i}"),
+            (false, None) => "you".to_string(),
+        };
         cx.run.push_history(time, HistoryKind::Decision, format!("{} {summary} ({stat}) ({who})", decision_line(&decision, &r.request)));
         let name = proposal_name(r.request.iteration, r.request.candidate);
         match r.reply.take() {
@@ -295,6 +383,7 @@ impl ReviewOverlay {
                     pending.rejected_edit = Some((text, why.clone()));
                 }
                 self.enqueue(pending);
+                self.accept_remaining(cx);
             }
             Event::ReviewDecided { review, decision, reviewer } => {
                 // This run's own UI answered, but a decision from another terminal had been
@@ -487,6 +576,12 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
         let line = Line::from(vec![Span::styled("note> ", t.accent()), Span::raw(note.text.clone()), Span::styled("▏", t.accent())]);
         frame.render_widget(Paragraph::new(line), input_area);
     }
+    if let Some((iteration, n)) = o.accept_all_prompt {
+        let what = if n == 1 { "the 1 remaining proposal".to_string() } else { format!("all {n} remaining proposals") };
+        let question = format!("accept {what} of iteration {iteration}? y/n");
+        frame.render_widget(Paragraph::new(Line::styled(question, t.warning().add_modifier(Modifier::BOLD))), keys);
+        return;
+    }
     // The overlay covers the footer, so its messages (a refused or late decision, a decision
     // taken elsewhere) are shown here instead of the keys until the next key.
     if let Some(msg) = &app.status {
@@ -500,7 +595,7 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
     } else if failed {
         vec![(X::Review, C::Edit, "edit into shape"), (X::Review, C::Reject, "discard")]
     } else {
-        vec![(X::Review, C::Accept, "accept"), (X::Review, C::Reject, "reject"), (X::Review, C::Edit, "edit")]
+        vec![(X::Review, C::Accept, "accept"), (X::Review, C::Reject, "reject"), (X::Review, C::Edit, "edit"), (X::Review, C::AcceptAll, "accept all")]
     };
     if r.request.kind == ProposalKind::Plan && !watching {
         items.push((X::Review, C::EditNote, "note"));
