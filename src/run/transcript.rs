@@ -1,16 +1,18 @@
 //! Transcripts of a run, from its event log alone: every episode (goal, first observation, each
-//! step with the agent's action, its atomic sub-steps and the observation) and every exchange
-//! with the learner (the prompt's messages and the reply), in the order they began. Written as
-//! Markdown for people or as JSON lines (one item a line, tagged by `kind`) for tools.
+//! step with the agent's action, its atomic sub-steps and the observation), every exchange
+//! with the learner (the prompt's messages and the reply) and every review (what was proposed,
+//! as a diff against the action space then, and what the person decided: accepted, rejected,
+//! or their own edit, scored or not, and what was adopted), in the order they began. Written
+//! as Markdown for people or as JSON lines (one item a line, tagged by `kind`) for tools.
 
 use std::collections::HashMap;
 
 use serde::Serialize;
 
-use crate::run::names::{candidate_name, EpisodeNames};
-use crate::shared::Message;
+use crate::run::names::{candidate_name, proposal_name, EpisodeNames};
+use crate::shared::{LearnedAction, Library, Message};
 
-use super::events::{Event, EventRecord, ModelRole, Stage, SubStep};
+use super::events::{Event, EventRecord, ModelRole, PersonEdit, ProposalKind, ReviewDecision, ReviewRequest, Stage, SubStep};
 
 /// One step of an episode as it was taken.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -70,6 +72,114 @@ pub enum Item {
     },
     /// Where a forked run's own events begin.
     Fork { parent_run_id: String, iteration: u32 },
+    /// A proposal put to a reviewer, and what they decided.
+    Review {
+        /// What people call it: `iteration 1 · candidate B`.
+        name: String,
+        iteration: u32,
+        candidate: u32,
+        proposal: ProposalKind,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        target: Option<String>,
+        /// The learner's stated reason for the failure it answers.
+        #[serde(skip_serializing_if = "Option::is_none")]
+        reason: Option<String>,
+        /// The proposal's score, when it was scored before the question (`best` mode).
+        #[serde(skip_serializing_if = "Option::is_none")]
+        mu: Option<f64>,
+        /// What it would change: a unified diff of the functions (with their notes) against
+        /// the action space then; for a proposal that failed its code check, that code.
+        proposed: String,
+        /// Why its code check failed, for one that did.
+        #[serde(skip_serializing_if = "Option::is_none")]
+        failed_check: Option<String>,
+        /// Why the run refused the reviewer's earlier edit, when this asks again after one.
+        #[serde(skip_serializing_if = "Option::is_none")]
+        edit_refused: Option<String>,
+        /// None when the run stopped while the review waited.
+        decision: Option<Decision>,
+        /// The library version it became, when it was adopted.
+        #[serde(skip_serializing_if = "Option::is_none")]
+        adopted: Option<Adoption>,
+    },
+}
+
+/// What a reviewer decided about a proposal.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Decision {
+    /// `accept`, `reject` or `edit`.
+    pub decision: String,
+    /// Who: a person's name, `tui`, `console`, `rule:NAME`, `timeout`.
+    pub reviewer: String,
+    /// The person's own text (code, or a Plan's note) for an edit.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub edit: Option<String>,
+    /// The edit was to be adopted without scoring it.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub unscored: bool,
+}
+
+/// The version a reviewed proposal was adopted as.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Adoption {
+    pub version: u32,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mu: Option<f64>,
+    /// Adopted without scoring (a person's choice).
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub unscored: bool,
+    /// What was adopted was a person's edit (or a proposal a person's edit rescued).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub by_person: Option<PersonEdit>,
+}
+
+/// A function as a review shows it: its source and its notes as comments.
+fn function_text(a: &LearnedAction) -> String {
+    let mut out = a.source.trim_end().to_string();
+    out.push('\n');
+    for note in &a.notes {
+        out.push_str(&format!("# Note: {}\n", one_line(note)));
+    }
+    out
+}
+
+fn library_functions(lib: &Library) -> String {
+    lib.actions.iter().map(function_text).collect::<Vec<_>>().join("\n")
+}
+
+/// What a proposal would change, as a reviewer saw it.
+fn proposed_text(r: &ReviewRequest) -> String {
+    if let Some(failed) = &r.failed_check {
+        return failed.code.clone();
+    }
+    let (old, new) = (library_functions(&r.current), library_functions(&r.proposed));
+    similar::TextDiff::from_lines(&old, &new).unified_diff().context_radius(2).header("action space then", "proposed").to_string()
+}
+
+fn review_item(r: &ReviewRequest) -> Item {
+    Item::Review {
+        name: proposal_name(r.iteration, r.candidate),
+        iteration: r.iteration,
+        candidate: r.candidate,
+        proposal: r.kind,
+        target: r.target.clone(),
+        reason: r.reason.clone().filter(|s| !s.trim().is_empty()),
+        mu: r.mu,
+        proposed: proposed_text(r),
+        failed_check: r.failed_check.as_ref().map(|f| f.error.clone()),
+        edit_refused: r.edit_error.clone(),
+        decision: None,
+        adopted: None,
+    }
+}
+
+fn decision_of(d: &ReviewDecision, reviewer: &str) -> Decision {
+    let (decision, edit, unscored) = match d {
+        ReviewDecision::Accept => ("accept", None, false),
+        ReviewDecision::Reject => ("reject", None, false),
+        ReviewDecision::Edit { text, unscored } => ("edit", Some(text.clone()), *unscored),
+    };
+    Decision { decision: decision.into(), reviewer: reviewer.to_string(), edit, unscored }
 }
 
 /// A run's transcript.
@@ -88,8 +198,30 @@ impl Transcript {
         let mut episodes: HashMap<u64, usize> = HashMap::new();
         let mut names = EpisodeNames::default();
         let mut calls: HashMap<u64, usize> = HashMap::new();
+        let mut reviews: HashMap<u64, usize> = HashMap::new();
         for r in records {
             match &r.event {
+                Event::ReviewRequested { review, request } => {
+                    // A resumed run asks a waiting review again under the same id: one item.
+                    if !reviews.contains_key(review) {
+                        reviews.insert(*review, t.items.len());
+                        t.items.push(review_item(request));
+                    }
+                }
+                Event::ReviewDecided { review, decision: d, reviewer } => {
+                    if let Some(Item::Review { decision, .. }) = reviews.get(review).and_then(|&i| t.items.get_mut(i)) {
+                        *decision = Some(decision_of(d, reviewer));
+                    }
+                }
+                Event::LibraryAdopted { iteration: it, candidate: c, version, mu, by_person, unscored, .. } => {
+                    // The review that let it through: its last one not rejected.
+                    let taken = t.items.iter_mut().rev().find(|i| {
+                        matches!(i, Item::Review { iteration, candidate, decision: Some(d), .. } if (iteration, candidate) == (it, c) && d.decision != "reject")
+                    });
+                    if let Some(Item::Review { adopted, .. }) = taken {
+                        *adopted = Some(Adoption { version: *version, mu: *mu, unscored: *unscored, by_person: *by_person });
+                    }
+                }
                 // A fork's log holds its parent's start first: the fork's own names the run.
                 Event::RunStarted { run_id, env, method, .. } => {
                     t.run_id = run_id.clone();
@@ -185,11 +317,12 @@ impl Transcript {
         let count = |f: fn(&Item) -> bool| self.items.iter().filter(|i| f(i)).count();
         let mut out = format!("# Transcripts of run {}\n\n", self.run_id);
         out.push_str(&format!(
-            "{} on {}: {} episodes and {} learner exchanges, in the order they began.\n",
+            "{} on {}: {} episodes, {} learner exchanges and {} reviews, in the order they began.\n",
             self.method,
             self.env,
             count(|i| matches!(i, Item::Episode { .. })),
-            count(|i| matches!(i, Item::LearnerExchange { .. }))
+            count(|i| matches!(i, Item::LearnerExchange { .. })),
+            count(|i| matches!(i, Item::Review { .. }))
         ));
         let mut exchanges = 0;
         for item in &self.items {
@@ -241,6 +374,7 @@ impl Transcript {
                         None => "**Unfinished** (the run stopped during this episode).\n".to_string(),
                     });
                 }
+                Item::Review { .. } => out.push_str(&review_markdown(item)),
                 Item::LearnerExchange { purpose, model, messages, reply, error, cached, prompt_tokens, completion_tokens, .. } => {
                     // Numbered in order: the call's id is internal.
                     exchanges += 1;
@@ -263,6 +397,68 @@ impl Transcript {
     }
 }
 
+/// One review: what was proposed, what the reviewer decided, and what was adopted.
+fn review_markdown(item: &Item) -> String {
+    let Item::Review { name, proposal, target, reason, mu, proposed, failed_check, edit_refused, decision, adopted, .. } = item else {
+        return String::new();
+    };
+    let kind = match proposal {
+        ProposalKind::Creation => "Creation",
+        ProposalKind::Update => "Update",
+        ProposalKind::Plan => "Plan",
+        ProposalKind::Incumbent => "Incumbent",
+        ProposalKind::Forked => "Forked",
+    };
+    let target = target.as_deref().map(|t| format!(" `{t}`")).unwrap_or_default();
+    let mut out = format!("## Review: {name} ({kind}{target})\n\n");
+    if let Some(r) = reason {
+        out.push_str(&format!("**The learner's reason:** {}\n\n", one_line(r)));
+    }
+    if let Some(mu) = mu {
+        out.push_str(&format!("Scored before the question: μ {mu:.3}.\n\n"));
+    }
+    if let Some(e) = edit_refused {
+        out.push_str(&format!("Asked again: the run refused the reviewer's edit ({}).\n\n", one_line(e)));
+    }
+    match failed_check {
+        Some(e) => {
+            out.push_str(&format!("**Failed its code check** after the automatic tries: {}\n\n", one_line(e)));
+            out.push_str(&fenced("The code that failed", proposed));
+        }
+        None if proposed.trim().is_empty() => out.push_str("**Proposed:** no change to the action space.\n\n"),
+        None => out.push_str(&fenced_as("Proposed (against the action space then)", proposed, "diff")),
+    }
+    out.push_str(&match decision {
+        None => "**Decision:** none (the run stopped while this review waited).\n".to_string(),
+        Some(d) => match (d.decision.as_str(), &d.edit) {
+            ("accept", _) => format!("**Decision:** accepted by {}.\n", d.reviewer),
+            ("reject", _) if failed_check.is_some() => format!("**Decision:** discarded by {}.\n", d.reviewer),
+            ("reject", _) => format!("**Decision:** rejected by {}.\n", d.reviewer),
+            (_, edit) => {
+                let scoring = if d.unscored { "to be adopted not scored" } else { "scored before it could be adopted" };
+                let rescued = if failed_check.is_some() { ", which rescued the proposal" } else { "" };
+                let mut s = format!("**Decision:** edited by a person ({}){rescued}, {scoring}:\n\n", d.reviewer);
+                s.push_str(&fenced("", edit.as_deref().unwrap_or("")));
+                s
+            }
+        },
+    });
+    if let Some(a) = adopted {
+        let score = match a.mu {
+            _ if a.unscored => "not scored".to_string(),
+            Some(mu) => format!("μ {mu:.3}"),
+            None => "no score".to_string(),
+        };
+        let whose = match a.by_person {
+            Some(PersonEdit::Edited) => ", edited by a person",
+            Some(PersonEdit::Rescued) => ", rescued by a person's edit",
+            None => "",
+        };
+        out.push_str(&format!("\n**Adopted** as library v{} ({score}{whose}).\n", a.version));
+    }
+    out
+}
+
 fn one_line(text: &str) -> String {
     text.split_whitespace().collect::<Vec<_>>().join(" ")
 }
@@ -278,10 +474,14 @@ fn quote(label: &str, text: &str) -> String {
 
 /// The text in a fence longer than any run of backticks inside it, under an optional label.
 fn fenced(label: &str, text: &str) -> String {
+    fenced_as(label, text, "text")
+}
+
+fn fenced_as(label: &str, text: &str, language: &str) -> String {
     let longest = text.split(|c| c != '`').map(str::len).max().unwrap_or(0);
     let fence = "`".repeat(longest.max(2) + 1);
     let head = if label.is_empty() { String::new() } else { format!("**{label}**\n\n") };
-    format!("{head}{fence}text\n{}\n{fence}\n\n", text.trim_end())
+    format!("{head}{fence}{language}\n{}\n{fence}\n\n", text.trim_end())
 }
 
 #[cfg(test)]
@@ -386,6 +586,7 @@ mod tests {
                 Item::Episode { .. } => "episode",
                 Item::LearnerExchange { .. } => "learner",
                 Item::Fork { .. } => "fork",
+                Item::Review { .. } => "review",
             })
             .collect();
         assert_eq!(kinds, ["learner", "episode", "learner"], "agent calls are the episodes' steps, not exchanges");

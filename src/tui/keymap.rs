@@ -433,11 +433,11 @@ mod tests {
     #[test]
     fn user_overrides_replace_one_command() {
         let mut w = Vec::new();
-        let map = Keymap::load(Some("[global]\nquit = [\"ctrl-q\"]\n[review]\naccept = \"A\"\n"), &mut w);
+        let map = Keymap::load(Some("[global]\nquit = [\"ctrl-q\"]\n[review]\naccept = \"Y\"\n"), &mut w);
         assert!(w.is_empty(), "{w:?}");
         assert_eq!(map.lookup(Context::Global, Key::parse("q").unwrap()), None);
         assert_eq!(map.lookup(Context::Global, Key::parse("ctrl-q").unwrap()), Some(Command::Quit));
-        assert_eq!(map.lookup(Context::Review, Key::parse("A").unwrap()), Some(Command::Accept));
+        assert_eq!(map.lookup(Context::Review, Key::parse("Y").unwrap()), Some(Command::Accept));
         assert_eq!(map.lookup(Context::Review, Key::parse("y").unwrap()), None);
         assert_eq!(map.hint(Context::Global, Command::Help), "?");
     }

@@ -140,7 +140,7 @@ fn draw_open(open: &OpenCandidate, app: &App, frame: &mut Frame, area: Rect) {
         frame.render_widget(Paragraph::new(Line::styled("This candidate is not in the run.", t.muted())).block(block), area);
         return;
     };
-    let left_w = if area.width >= 120 { 36 } else { 26 };
+    let left_w = if area.width >= 120 { 36 } else { 30 };
     let [left, right] = Layout::horizontal([Constraint::Length(left_w), Constraint::Min(20)]).areas(area);
     app.last_panes.set((left, right));
     let current = app.run.current_library();
@@ -149,12 +149,15 @@ fn draw_open(open: &OpenCandidate, app: &App, frame: &mut Frame, area: Rect) {
         Line::styled(clip(&format!("{} · {}", kind_name(c.kind), c.label()), left_w as usize - 2), t.title()),
         Line::styled(
             match c.score {
-                Some(s) => format!("μ {:.3} (p_succ {:.2}, p_stepacc {:.2})", s.mu, s.p_succ, s.p_stepacc),
+                Some(s) => format!("μ {:.3}", s.mu),
                 None => "not scored".into(),
             },
-            t.muted(),
+            t.text(),
         ),
     ];
+    if let Some(s) = c.score {
+        lines.push(Line::styled(clip(&format!("p_succ {:.2} · p_stepacc {:.2}", s.p_succ, s.p_stepacc), left_w as usize - 2), t.muted()));
+    }
     let state = if c.adopted {
         "★ adopted"
     } else if c.rejected {

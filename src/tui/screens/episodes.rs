@@ -210,7 +210,8 @@ fn draw_list(s: &EpisodesScreen, app: &App, frame: &mut Frame, area: Rect) {
     if listed.is_empty() && s.failed_only {
         let inner = area.inner(ratatui::layout::Margin { horizontal: 1, vertical: 2 });
         let all = app.keymap.hint(Context::Episodes, Command::FailedOnly);
-        frame.render_widget(Paragraph::new(wrap(&format!("No episode has failed yet ({all} shows all)."), inner.width as usize).join("\n")).style(t.muted()), inner);
+        let lines = vec![Line::raw("No episode has failed yet."), Line::raw(format!("{all} shows all."))];
+        frame.render_widget(Paragraph::new(lines).style(t.muted()), inner);
     }
 }
 

@@ -81,17 +81,18 @@ fn draw_overlay(o: &HelpOverlay, app: &App, frame: &mut Frame, area: Rect) {
     if inner.height == 0 {
         return;
     }
-    // Where the view is, and which way there is more: "↓ more (j) · 1–20 of 97".
-    let mut cue = |arrow: &str, cmd: Command, y: u16| {
-        let text = format!(" {arrow} more ({}) · {}–{} of {total} ", app.keymap.hint(Context::Navigate, cmd), scroll + 1, (scroll + h).min(total));
+    // Which way there is more, and where the view is ("↓ more below · lines 1–20 of 97"), on
+    // the frame's border so that no line of help is covered.
+    let mut cue = |more: &str, y: u16| {
+        let text = format!(" {more} · lines {}–{} of {total} ", scroll + 1, (scroll + h).min(total));
         let w = crate::tui::text::width(&text) as u16;
-        let mark = Rect { x: inner.right().saturating_sub(w), y, width: w.min(inner.width), height: 1 };
+        let mark = Rect { x: inner.right().saturating_sub(w + 1), y, width: w.min(inner.width), height: 1 };
         frame.render_widget(Paragraph::new(Line::styled(text, t.muted().add_modifier(Modifier::REVERSED))), mark);
     };
     if more {
-        cue("↓", Command::Down, inner.bottom() - 1);
+        cue("↓ more below", inner.bottom());
     }
     if scroll > 0 {
-        cue("↑", Command::Up, inner.y);
+        cue("↑ more above", inner.y.saturating_sub(1));
     }
 }

@@ -348,17 +348,19 @@ fn draw_screen(s: &LibraryScreen, app: &App, frame: &mut Frame, area: Rect) {
         .collect();
     let mut fs = s.functions_list.at(funcs);
     fs.select(Some(s.function.min(entries.len().saturating_sub(1))));
-    let title = match s.search.title(hits, entries.len(), "entries") {
-        Some(found) => format!(" v{} · {found} ", app.run.versions[v].version),
-        None => format!(" Functions v{} ", app.run.versions[v].version),
-    };
-    let list = List::new(items).highlight_style(if focused_left { t.selection() } else { t.selection_unfocused() }).block(pane_block(app, title, focused_left));
+    let list = List::new(items).highlight_style(if focused_left { t.selection() } else { t.selection_unfocused() }).block(pane_block(
+        app,
+        format!(" Functions v{} ", app.run.versions[v].version),
+        focused_left,
+    ));
     frame.render_stateful_widget(list, funcs, &mut *fs);
 
-    draw_detail(s, app, frame, right, v, &entries);
+    // The search's count goes with the text on the right, where the title has room for it.
+    let found = s.search.title(hits, entries.len(), "entries").map(|f| format!("· {f} ")).unwrap_or_default();
+    draw_detail(s, app, frame, right, v, &entries, &found);
 }
 
-fn draw_detail(s: &LibraryScreen, app: &App, frame: &mut Frame, area: Rect, v: usize, entries: &[String]) {
+fn draw_detail(s: &LibraryScreen, app: &App, frame: &mut Frame, area: Rect, v: usize, entries: &[String], found: &str) {
     let t = &app.theme;
     let focused = app.pane == Pane::Right;
     let Some(name) = entries.get(s.function.min(entries.len().saturating_sub(1))) else { return };
@@ -369,7 +371,7 @@ fn draw_detail(s: &LibraryScreen, app: &App, frame: &mut Frame, area: Rect, v: u
         let Some((doc, colors)) = s.diff.as_ref().filter(|(k, _, _)| *k == s.diff_key(&app.run)).map(|(_, d, c)| (d.clone(), c.clone())) else { return };
         let split = s.split && area.width >= SPLIT_MIN_WIDTH;
         let mode = if split { "side by side" } else { "unified" };
-        let title = format!(" {name}: {base_label} → v{} · {} · {mode} ", app.run.versions[v].version, doc.stat());
+        let title = format!(" {name}: {base_label} → v{} · {} · {mode} {found}", app.run.versions[v].version, doc.stat());
         let block = pane_block(app, title, focused);
         let inner = block.inner(area);
         frame.render_widget(block, area);
@@ -395,7 +397,7 @@ fn draw_detail(s: &LibraryScreen, app: &App, frame: &mut Frame, area: Rect, v: u
         return;
     }
     let Some(highlighted) = s.source.as_ref().filter(|(k, _)| *k == (v, s.function)).map(|(_, h)| h.clone()) else { return };
-    let block = pane_block(app, format!(" {name} · v{} ", app.run.versions[v].version), focused);
+    let block = pane_block(app, format!(" {name} · v{} {found}", app.run.versions[v].version), focused);
     let inner = block.inner(area);
     frame.render_widget(block, area);
     let h = inner.height as usize;

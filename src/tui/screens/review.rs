@@ -595,7 +595,7 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
     } else if failed {
         vec![(X::Review, C::Edit, "edit into shape"), (X::Review, C::Reject, "discard")]
     } else {
-        vec![(X::Review, C::Accept, "accept"), (X::Review, C::Reject, "reject"), (X::Review, C::Edit, "edit"), (X::Review, C::AcceptAll, "accept all")]
+        vec![(X::Review, C::Accept, "accept"), (X::Review, C::Reject, "reject"), (X::Review, C::Edit, "edit"), (X::Review, C::AcceptAll, "all")]
     };
     if r.request.kind == ProposalKind::Plan && !watching {
         items.push((X::Review, C::EditNote, "note"));

@@ -1,5 +1,6 @@
 //! The bottom line: a status or warning message when there is one, else the key hints of the
-//! current screen (taken from the keymap, so they follow rebinding).
+//! current screen (taken from the keymap, so they follow rebinding); where they do not all fit,
+//! the screen's last hints give way and help and quit stay.
 
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
@@ -27,11 +28,19 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
         frame.render_widget(Paragraph::new(Line::styled(format!(" ⚠ {w}{more}"), t.warning())), area);
         return;
     }
-    let mut all: Vec<CommandInfo> = vec![(X::Global, C::NextScreen, "screen"), (X::Navigate, C::FocusRight, "pane")];
-    all.extend(app.active_screen().map(|s| s.commands()).unwrap_or_default());
-    all.push((X::Global, C::Help, "help"));
-    all.push((X::Global, C::Quit, "quit"));
-    let mut spans = vec![Span::raw(" ")];
-    spans.extend(hints(app, &all));
-    frame.render_widget(Paragraph::new(Line::from(spans)), area);
+    // Where the screen's hints do not all fit, its last ones give way: help and quit stay.
+    let mut own = app.active_screen().map(|s| s.commands()).unwrap_or_default();
+    let line = loop {
+        let mut all: Vec<CommandInfo> = vec![(X::Global, C::NextScreen, "screen"), (X::Navigate, C::FocusRight, "pane")];
+        all.extend(own.iter().copied());
+        all.push((X::Global, C::Help, "help"));
+        all.push((X::Global, C::Quit, "quit"));
+        let mut spans = vec![Span::raw(" ")];
+        spans.extend(hints(app, &all));
+        let line = Line::from(spans);
+        if line.width() <= area.width as usize || own.pop().is_none() {
+            break line;
+        }
+    };
+    frame.render_widget(Paragraph::new(line), area);
 }
