@@ -33,6 +33,7 @@ mod reply_corpus;
 mod request_order;
 mod review_gate;
 mod review_identity;
+mod review_transcripts;
 mod run_model_calls;
 mod sandbox;
 mod shipped_envs;

@@ -307,3 +307,47 @@ fn a_headless_run_is_reviewed_from_another_terminal_while_a_spectator_watches() 
     assert!(log.contains("\"reviewer\":\"ann\""), "the decision is recorded under the reviewer's name");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `A` on the first review of a `--review each` run: one question, then every proposal of
+/// the iteration is accepted, each as a decision of its own that the engine records and the
+/// History lists, and the run finishes without asking again.
+#[test]
+fn accepting_all_proposals_of_an_iteration_asks_once_and_decides_each() {
+    if !super::support::require(
+        "terminal::accepting_all_proposals_of_an_iteration_asks_once_and_decides_each",
+        "tmux is not installed",
+        super::support::has_program("tmux"),
+    ) {
+        return;
+    }
+    let session = format!("learnact-accept-all-{}", std::process::id());
+    let dir = super::support::fresh_dir("terminal", "accept-all");
+    let run = dir.join("run");
+    let bin = env!("CARGO_BIN_EXE_learnact");
+    // Gripper's creation gives three proposals, all of iteration 0, asked one after another.
+    let cmd = format!(
+        "env -u OPENAI_API_KEY XDG_CONFIG_HOME=/nonexistent TERM=xterm-256color {bin} train --env gripper --model scripted --review each --samples 3 --iterations 1 --run-dir {}; echo EXITED-$?; sleep 60",
+        run.display()
+    );
+    assert!(Command::new("tmux").args(["new-session", "-d", "-s", &session, "-x", "140", "-y", "40", &cmd]).status().unwrap().success());
+    let screen = wait_for(&session, "A all");
+    assert!(screen.contains("iteration 0 · candidate A"), "{screen}");
+    tmux(&["send-keys", "-t", &session, "A", ""]);
+    let screen = wait_for(&session, "? y/n");
+    assert!(screen.contains("accept all 3 remaining proposals of iteration 0? y/n"), "{screen}");
+    tmux(&["send-keys", "-t", &session, "y", ""]);
+    wait_for(&session, "finished");
+    tmux(&["send-keys", "-t", &session, "6", ""]);
+    let screen = wait_for(&session, "Run history");
+    assert_eq!(screen.matches("accepting all of iteration 0").count(), 3, "one History line per proposal:\n{screen}");
+    tmux(&["send-keys", "-t", &session, "q", ""]);
+    let screen = wait_for(&session, "EXITED-");
+    tmux(&["kill-session", "-t", &session]);
+    assert!(screen.contains("EXITED-0"), "{screen}");
+    let log = std::fs::read_to_string(run.join("events.jsonl")).unwrap();
+    let decided: Vec<&str> = log.lines().filter(|l| l.contains("\"type\":\"review_decided\"")).collect();
+    assert_eq!(decided.len(), 3, "the engine received one decision per proposal:\n{}", decided.join("\n"));
+    assert!(decided.iter().all(|l| l.contains("\"decision\":\"accept\"")), "{decided:#?}");
+    assert!(!log.contains("\"reviewer\":\"auto\""), "decided by the person, not the automatic reviewer");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -1,0 +1,134 @@
+//! Transcripts carry the review decisions: real runs made by the binary (gripper, the offline
+//! model, no terminal), their reviews decided through the run directory as a person attached
+//! from elsewhere would (`docs/review-protocol.md`), then `export --transcripts md` read back.
+//! Each review says what was proposed and what was decided, under the candidate's short name;
+//! an edit says it is a person's, and one adopted unscored says "not scored".
+
+use std::path::Path;
+use std::process::{Child, Stdio};
+use std::time::{Duration, Instant};
+
+use learnact::run::events::{Event, EventRecord, ReviewDecision, ReviewRequest};
+use learnact::run::names::proposal_name;
+use learnact::run::review_files::file_decision;
+use learnact::run::store::read_log;
+
+use super::support::{fresh_dir, learnact_command, run_learnact};
+
+fn start(run: &Path, mode: &str, samples: &str) -> Child {
+    learnact_command()
+        .args(["train", "--env", "gripper", "--headless", "--review", mode, "--samples", samples, "--iterations", "1", "--run-dir"])
+        .arg(run)
+        .env_remove("CI")
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap()
+}
+
+fn records(run: &Path) -> Vec<EventRecord> {
+    read_log(&run.join("events.jsonl")).map(|l| l.records).unwrap_or_default()
+}
+
+/// Decides each review as it waits with `decide` (given its request and how many came before)
+/// until the run's process ends; returns the log.
+fn decide_until_done(mut child: Child, run: &Path, decide: impl Fn(&ReviewRequest, usize) -> ReviewDecision) -> Vec<EventRecord> {
+    let start = Instant::now();
+    let mut decided: Vec<u64> = Vec::new();
+    loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            let mut err = String::new();
+            let _ = std::io::Read::read_to_string(child.stderr.as_mut().unwrap(), &mut err);
+            assert!(status.success(), "the run failed: {err}");
+            break;
+        }
+        for r in records(run) {
+            if let Event::ReviewRequested { review, request } = r.event {
+                if !decided.contains(&review) {
+                    let _ = file_decision(run, review, &decide(&request, decided.len()), "ann").unwrap();
+                    decided.push(review);
+                }
+            }
+        }
+        assert!(start.elapsed() < Duration::from_secs(300), "the run did not finish");
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    records(run)
+}
+
+/// A person's edit of a proposal: its functions with a comment of theirs.
+fn edited(request: &ReviewRequest) -> String {
+    let source = request.proposed.module_source();
+    let (head, body) = source.split_once('\n').unwrap();
+    format!("{head}\n    # checked by ann\n{body}")
+}
+
+fn transcript(run: &Path) -> String {
+    let out = run_learnact(&["export", run.to_str().unwrap(), "--transcripts", "md"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    String::from_utf8(out.stdout).unwrap()
+}
+
+/// The section of the transcript about one review: from its heading to the next section.
+fn section<'a>(md: &'a str, name: &str) -> &'a str {
+    let at = md.find(&format!("\n## Review: {name} ")).unwrap_or_else(|| panic!("no review of {name} in:\n{md}"));
+    let rest = &md[at + 1..];
+    &rest[..rest[3..].find("\n## ").map(|i| i + 3).unwrap_or(rest.len())]
+}
+
+#[test]
+fn each_review_says_what_was_proposed_and_what_was_decided() {
+    let dir = fresh_dir("review-transcripts", "each");
+    let run = dir.join("run");
+    // The first proposal rejected, the second edited, the rest accepted.
+    let log = decide_until_done(start(&run, "each", "3"), &run, |request, n| match n {
+        0 => ReviewDecision::Reject,
+        1 => ReviewDecision::edit(edited(request)),
+        _ => ReviewDecision::Accept,
+    });
+    let asked: Vec<ReviewRequest> = log.iter().filter_map(|r| if let Event::ReviewRequested { request, .. } = &r.event { Some(request.clone()) } else { None }).collect();
+    assert!(asked.len() >= 3, "three proposals were asked about: {}", asked.len());
+    let md = transcript(&run);
+    assert_eq!(md.matches("\n## Review: ").count(), asked.len(), "every review:\n{md}");
+
+    let rejected = section(&md, &proposal_name(asked[0].iteration, asked[0].candidate));
+    assert!(rejected.contains("(Creation)") && rejected.contains("**Decision:** rejected by ann."), "{rejected}");
+    assert!(rejected.contains("```diff") && rejected.contains("+def "), "what was proposed is shown: {rejected}");
+    assert!(!rejected.contains("**Adopted**"), "{rejected}");
+
+    let edit = section(&md, &proposal_name(asked[1].iteration, asked[1].candidate));
+    assert!(edit.contains("**Decision:** edited by a person (ann), scored before it could be adopted:"), "{edit}");
+    assert!(edit.contains("# checked by ann"), "the person's own text: {edit}");
+
+    let accepted = section(&md, &proposal_name(asked[2].iteration, asked[2].candidate));
+    assert!(accepted.contains("**Decision:** accepted by ann."), "{accepted}");
+
+    // The adopted candidate's review says which version it became; the others do not.
+    let adopted: Vec<(u32, u32, u32)> = log
+        .iter()
+        .filter_map(|r| if let Event::LibraryAdopted { iteration, candidate, version, .. } = r.event { Some((iteration, candidate, version)) } else { None })
+        .collect();
+    let (iteration, candidate, version) = adopted[0];
+    let winner = section(&md, &proposal_name(iteration, candidate));
+    assert!(winner.contains(&format!("**Adopted** as library v{version} (μ ")), "{winner}");
+    if candidate == asked[1].candidate {
+        assert!(winner.contains(", edited by a person)."), "{winner}");
+    }
+    assert_eq!(md.matches("**Adopted**").count(), adopted.len(), "{md}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn an_edit_adopted_without_scoring_says_not_scored() {
+    let dir = fresh_dir("review-transcripts", "best");
+    let run = dir.join("run");
+    let log = decide_until_done(start(&run, "best", "2"), &run, |request, _| ReviewDecision::Edit { text: edited(request), unscored: true });
+    let asked = log.iter().find_map(|r| if let Event::ReviewRequested { request, .. } = &r.event { Some(request.clone()) } else { None }).unwrap();
+    let md = transcript(&run);
+    let review = section(&md, &proposal_name(asked.iteration, asked.candidate));
+    assert!(review.contains("Scored before the question: μ "), "a winner in best mode is scored first: {review}");
+    assert!(review.contains("**Decision:** edited by a person (ann), to be adopted not scored:"), "{review}");
+    assert!(review.contains("**Adopted** as library v") && review.contains("(not scored, edited by a person)."), "{review}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
