@@ -96,19 +96,21 @@ async fn event_loop(app: &mut App, sources: &mut Sources, guard: &mut TerminalGu
                 }
             }
             rec = recv_or_pending(&mut sources.events) => match rec {
+                // An event may decide too (a review that arrives while every proposal of its
+                // iteration is being accepted), so its effects are performed like a key's.
                 Some(rec) => {
-                    app.handle(Action::Engine(rec));
+                    effects = app.handle(Action::Engine(rec));
                     // Take everything already queued so a burst of tokens costs one frame.
                     if let Some(rx) = sources.events.as_mut() {
                         for _ in 0..4096 {
-                            match rx.try_recv() { Ok(r) => { app.handle(Action::Engine(r)); } Err(_) => break }
+                            match rx.try_recv() { Ok(r) => effects.extend(app.handle(Action::Engine(r))), Err(_) => break }
                         }
                     }
                 }
                 None => { sources.events = None; app.handle(Action::EngineClosed); }
             },
             ticket = recv_or_pending(&mut sources.reviews) => match ticket {
-                Some(t) => { app.handle(Action::Review(t)); }
+                Some(t) => effects = app.handle(Action::Review(t)),
                 None => sources.reviews = None,
             },
             _ = clock.tick(), if ticking => {
@@ -117,13 +119,13 @@ async fn event_loop(app: &mut App, sources: &mut Sources, guard: &mut TerminalGu
                     // An engine writes its last events before it lets go of the lock: read
                     // them first, so a run that just finished does not look dead for a moment.
                     if !alive {
-                        poll_tail(app, sources);
+                        effects = poll_tail(app, sources);
                     }
                     app.handle(Action::EngineLiveness(alive));
                 }
                 app.handle(Action::Tick(now_ms()));
             }
-            _ = tail_timer.tick(), if sources.tail.is_some() => poll_tail(app, sources),
+            _ = tail_timer.tick(), if sources.tail.is_some() => effects = poll_tail(app, sources),
             _ = tokio::time::sleep_until(next_frame), if dirty => {}
         }
         for effect in effects {
@@ -190,18 +192,15 @@ fn draw_message(app: &mut App, guard: &mut TerminalGuard, message: &str) -> anyh
     draw(app, guard)
 }
 
-/// What the followed log gained since the last look.
-fn poll_tail(app: &mut App, sources: &mut Sources) {
-    let Some(tail) = sources.tail.as_mut() else { return };
+/// What the followed log gained since the last look; returns what its events ask for.
+fn poll_tail(app: &mut App, sources: &mut Sources) -> Vec<Effect> {
+    let Some(tail) = sources.tail.as_mut() else { return Vec::new() };
     match tail.poll(false) {
-        Ok(recs) => {
-            for r in recs {
-                app.handle(Action::Engine(r));
-            }
-        }
+        Ok(recs) => recs.into_iter().flat_map(|r| app.handle(Action::Engine(r))).collect(),
         Err(e) => {
             app.handle(Action::Status(format!("stopped following: {e}")));
             sources.tail = None;
+            Vec::new()
         }
     }
 }

@@ -87,7 +87,8 @@ fn each_review_says_what_was_proposed_and_what_was_decided() {
         1 => ReviewDecision::edit(edited(request)),
         _ => ReviewDecision::Accept,
     });
-    let asked: Vec<ReviewRequest> = log.iter().filter_map(|r| if let Event::ReviewRequested { request, .. } = &r.event { Some(request.clone()) } else { None }).collect();
+    let asked: Vec<ReviewRequest> =
+        log.iter().filter_map(|r| if let Event::ReviewRequested { request, .. } = &r.event { Some(request.clone()) } else { None }).collect();
     assert!(asked.len() >= 3, "three proposals were asked about: {}", asked.len());
     let md = transcript(&run);
     assert_eq!(md.matches("\n## Review: ").count(), asked.len(), "every review:\n{md}");
@@ -115,7 +116,8 @@ fn each_review_says_what_was_proposed_and_what_was_decided() {
     if candidate == asked[1].candidate {
         assert!(winner.contains(", edited by a person)."), "{winner}");
     }
-    assert_eq!(md.matches("**Adopted**").count(), adopted.len(), "{md}");
+    // A later iteration may keep its incumbent, which no review let through.
+    assert!(md.matches("**Adopted**").count() <= adopted.len(), "{md}");
     let _ = std::fs::remove_dir_all(&dir);
 }
 
