@@ -201,12 +201,10 @@ impl Transcript {
         let mut reviews: HashMap<u64, usize> = HashMap::new();
         for r in records {
             match &r.event {
-                Event::ReviewRequested { review, request } => {
-                    // A resumed run asks a waiting review again under the same id: one item.
-                    if !reviews.contains_key(review) {
-                        reviews.insert(*review, t.items.len());
-                        t.items.push(review_item(request));
-                    }
+                // A resumed run asks a waiting review again under the same id: one item.
+                Event::ReviewRequested { review, request } if !reviews.contains_key(review) => {
+                    reviews.insert(*review, t.items.len());
+                    t.items.push(review_item(request));
                 }
                 Event::ReviewDecided { review, decision: d, reviewer } => {
                     if let Some(Item::Review { decision, .. }) = reviews.get(review).and_then(|&i| t.items.get_mut(i)) {

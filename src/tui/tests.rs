@@ -1178,11 +1178,10 @@ fn history_search_counts_highlights_and_moves_between_matches() {
 fn a_long_history_scrolls_to_the_match() {
     use crate::run::events::Event;
     let mut events = sample::sample_events();
-    let mut seq = events.len() as u64;
-    for i in 0..60 {
+    let first = events.len() as u64;
+    for i in 0..60u64 {
         let message = if i == 50 { "the zebra notice".to_string() } else { format!("notice {i}") };
-        events.push(record(seq, Event::Notice { message }));
-        seq += 1;
+        events.push(record(first + i, Event::Notice { message }));
     }
     let mut app = app_with(events);
     app.handle(key('6'));
