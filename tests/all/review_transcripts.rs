@@ -105,6 +105,13 @@ fn each_review_says_what_was_proposed_and_what_was_decided() {
     let accepted = section(&md, &proposal_name(asked[2].iteration, asked[2].candidate));
     assert!(accepted.contains("**Decision:** accepted by ann."), "{accepted}");
 
+    let jsonl = run_learnact(&["export", run.to_str().unwrap(), "--transcripts", "jsonl"]);
+    let lines: Vec<serde_json::Value> = String::from_utf8_lossy(&jsonl.stdout).lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    let reviews: Vec<&serde_json::Value> = lines.iter().filter(|l| l["kind"] == "review").collect();
+    assert_eq!(reviews.len(), asked.len(), "for tools too");
+    assert_eq!((reviews[0]["decision"]["decision"].as_str(), reviews[1]["decision"]["decision"].as_str()), (Some("reject"), Some("edit")));
+    assert_eq!(reviews[1]["decision"]["reviewer"], "ann");
+
     // The adopted candidate's review says which version it became; the others do not.
     let adopted: Vec<(u32, u32, u32)> = log
         .iter()

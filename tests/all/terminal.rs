@@ -340,6 +340,23 @@ fn accepting_all_proposals_of_an_iteration_asks_once_and_decides_each() {
     tmux(&["send-keys", "-t", &session, "6", ""]);
     let screen = wait_for(&session, "Run history");
     assert_eq!(screen.matches("accepting all of iteration 0").count(), 3, "one History line per proposal:\n{screen}");
+    // The other new keys, in the real terminal: History's search, the failed episodes, an
+    // opened candidate.
+    tmux(&["send-keys", "-t", &session, "/", ""]);
+    tmux(&["send-keys", "-t", &session, "-l", "accepting all"]);
+    tmux(&["send-keys", "-t", &session, "Enter", ""]);
+    wait_for(&session, "Run history · /accepting all: 3 of ");
+    let log = std::fs::read_to_string(run.join("events.jsonl")).unwrap();
+    let finished: Vec<&str> = log.lines().filter(|l| l.contains("\"type\":\"episode_finished\"")).collect();
+    let (episodes, failed) = (finished.len(), finished.iter().filter(|l| l.contains("\"success\":false")).count());
+    tmux(&["send-keys", "-t", &session, "1", ""]);
+    tmux(&["send-keys", "-t", &session, "F", ""]);
+    wait_for(&session, &format!("Episodes · failed {failed} of {episodes}"));
+    tmux(&["send-keys", "-t", &session, "3", ""]);
+    tmux(&["send-keys", "-t", &session, "Enter", ""]);
+    wait_for(&session, "diff against the current library");
+    tmux(&["send-keys", "-t", &session, "Escape", ""]);
+    wait_for(&session, "Candidates (★ adopted");
     tmux(&["send-keys", "-t", &session, "q", ""]);
     let screen = wait_for(&session, "EXITED-");
     tmux(&["kill-session", "-t", &session]);
