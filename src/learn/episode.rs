@@ -115,8 +115,18 @@ async fn solve(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRecord, Engin
     let mut failure = None;
     for step in 0..spec.max_steps {
         let budget = ctx.prompt_budget(ModelRole::Agent);
-        let messages = agent_messages_within(&ctx.parts, &spec.library, &reset.goal, &reset.observation, &history, spec.react, ctx.settings.memory, budget, ctx.settings.usage_example)
-            .map_err(|e| EngineError::Setup(e.to_string()))?;
+        let messages = agent_messages_within(
+            &ctx.parts,
+            &spec.library,
+            &reset.goal,
+            &reset.observation,
+            &history,
+            spec.react,
+            ctx.settings.memory,
+            budget,
+            ctx.settings.usage_example,
+        )
+        .map_err(|e| EngineError::Setup(e.to_string()))?;
         let asked =
             ctx.ask_in_episode(id, ModelRole::Agent, &format!("agent {} step {}", spec.problem, step + 1), &format!("{id}/step/{step}"), messages).await;
         // A call that failed for good ends this episode as failed, not the run.

@@ -4,8 +4,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::env::problem_set::ProblemSet;
 use crate::agent::UsageExample;
+use crate::env::problem_set::ProblemSet;
 use crate::env::Dialect;
 use crate::llm::budget::Budget;
 

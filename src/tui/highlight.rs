@@ -27,6 +27,21 @@ const MAX_LINES: usize = 10_000;
 /// Styled pieces of one source line.
 pub type StyledLine = Vec<(Style, String)>;
 
+/// `height` highlighted lines from `scroll` on, each behind its line number in the gutter.
+pub fn numbered(code: &[StyledLine], scroll: usize, height: usize, gutter: Style) -> Vec<ratatui::text::Line<'static>> {
+    let width = code.len().max(1).to_string().len();
+    code.iter()
+        .enumerate()
+        .skip(scroll)
+        .take(height)
+        .map(|(i, spans)| {
+            let mut out = vec![ratatui::text::Span::styled(format!("{:>width$} ", i + 1), gutter)];
+            out.extend(spans.iter().map(|(s, text)| ratatui::text::Span::styled(text.clone(), *s)));
+            ratatui::text::Line::from(out)
+        })
+        .collect()
+}
+
 fn syntax_set() -> &'static SyntaxSet {
     static SET: OnceLock<SyntaxSet> = OnceLock::new();
     SET.get_or_init(SyntaxSet::load_defaults_newlines)

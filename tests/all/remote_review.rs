@@ -11,7 +11,6 @@ use std::time::{Duration, Instant};
 
 use learnact::run::events::{Event, EventRecord, ReviewDecision};
 use learnact::run::review_files::{decision_path, file_decision, reviews_dir, Filing};
-use learnact::run::store::read_log;
 
 /// Generous: the machine may be busy. Nothing here measures time; it only bounds a hang.
 const PATIENCE: Duration = Duration::from_secs(300);
@@ -31,19 +30,11 @@ fn bin() -> Command {
 
 /// A headless run with no terminal (stdin is /dev/null), as under nohup.
 fn start(args: &[&str], run: &Path) -> Child {
-    bin()
-        .args(["train", "--env", "gripper", "--headless", "--review", "best", "--samples", "2", "--iterations", "1", "--run-dir"])
-        .arg(run)
-        .args(args)
-        .stdin(Stdio::null())
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap()
+    super::support::headless_gripper(run, "best", "2").env_remove("CI").args(args).spawn().unwrap()
 }
 
 fn records(run: &Path) -> Vec<EventRecord> {
-    read_log(&run.join("events.jsonl")).map(|l| l.records).unwrap_or_default()
+    super::support::log_records(run)
 }
 
 /// Reviews requested and not decided, oldest first.

@@ -5,30 +5,21 @@
 //! an edit says it is a person's, and one adopted unscored says "not scored".
 
 use std::path::Path;
-use std::process::{Child, Stdio};
+use std::process::Child;
 use std::time::{Duration, Instant};
 
 use learnact::run::events::{Event, EventRecord, ReviewDecision, ReviewRequest};
 use learnact::run::names::proposal_name;
 use learnact::run::review_files::file_decision;
-use learnact::run::store::read_log;
 
-use super::support::{fresh_dir, learnact_command, run_learnact};
+use super::support::{fresh_dir, headless_gripper, log_records, run_learnact};
 
 fn start(run: &Path, mode: &str, samples: &str) -> Child {
-    learnact_command()
-        .args(["train", "--env", "gripper", "--headless", "--review", mode, "--samples", samples, "--iterations", "1", "--run-dir"])
-        .arg(run)
-        .env_remove("CI")
-        .stdin(Stdio::null())
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap()
+    headless_gripper(run, mode, samples).env_remove("CI").spawn().unwrap()
 }
 
 fn records(run: &Path) -> Vec<EventRecord> {
-    read_log(&run.join("events.jsonl")).map(|l| l.records).unwrap_or_default()
+    log_records(run)
 }
 
 /// Decides each review as it waits with `decide` (given its request and how many came before)

@@ -58,6 +58,23 @@ pub fn learnact_command() -> std::process::Command {
     c
 }
 
+/// `learnact train` on gripper with one learning iteration, headless and with no terminal
+/// (stdin is /dev/null, as under nohup), so that its reviews wait in the run directory.
+pub fn headless_gripper(run: &Path, review: &str, samples: &str) -> std::process::Command {
+    let mut c = learnact_command();
+    c.args(["train", "--env", "gripper", "--headless", "--review", review, "--samples", samples, "--iterations", "1", "--run-dir"])
+        .arg(run)
+        .stdin(std::process::Stdio::null())
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped());
+    c
+}
+
+/// The records of a run's event log so far (none while it cannot be read).
+pub fn log_records(run: &Path) -> Vec<learnact::run::events::EventRecord> {
+    learnact::run::store::read_log(&run.join("events.jsonl")).map(|l| l.records).unwrap_or_default()
+}
+
 /// Runs the offline binary with `args` and no input.
 pub fn run_learnact(args: &[&str]) -> std::process::Output {
     learnact_command().args(args).stdin(std::process::Stdio::null()).output().expect("binary runs")

@@ -115,8 +115,7 @@ fn the_offline_default_runs_with_a_review_and_restores_the_terminal() {
     assert!(log.contains("\"type\":\"run_finished\""));
     // ... creation, a failing sub-step, Update and Plan proposals asked about, and a test stage.
     let events: Vec<serde_json::Value> = log.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
-    let asked: Vec<&str> =
-        events.iter().filter(|e| e["type"] == "review_requested").filter_map(|e| e["request"]["kind"].as_str()).collect();
+    let asked: Vec<&str> = events.iter().filter(|e| e["type"] == "review_requested").filter_map(|e| e["request"]["kind"].as_str()).collect();
     for kind in ["creation", "update", "plan"] {
         assert!(asked.contains(&kind), "the default run asked about no {kind} proposal; asked: {asked:?}");
     }

@@ -208,19 +208,7 @@ fn draw_open(open: &OpenCandidate, app: &App, frame: &mut Frame, area: Rect) {
     }
     let total = p.code.len();
     let scroll = open.scroll.min(total.saturating_sub(h));
-    let gw = total.max(1).to_string().len();
-    let lines: Vec<Line> = p
-        .code
-        .iter()
-        .enumerate()
-        .skip(scroll)
-        .take(h)
-        .map(|(i, spans)| {
-            let mut out = vec![Span::styled(format!("{:>gw$} ", i + 1), t.gutter())];
-            out.extend(spans.iter().map(|(s, text)| Span::styled(text.clone(), *s)));
-            Line::from(out)
-        })
-        .collect();
+    let lines = crate::tui::highlight::numbered(&p.code, scroll, h, t.gutter());
     frame.render_widget(Paragraph::new(lines).style(t.text().remove_modifier(Modifier::BOLD)), inner);
 }
 

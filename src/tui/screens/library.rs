@@ -410,17 +410,6 @@ fn draw_detail(s: &LibraryScreen, app: &App, frame: &mut Frame, area: Rect, v: u
         .and_then(|q| highlighted.iter().position(|spans| contains(&spans.iter().map(|(_, text)| text.as_str()).collect::<String>(), q)));
     let scroll = seek.map(scroll_to).unwrap_or(s.scroll).min(total.saturating_sub(h));
     s.drawn_scroll.set(scroll);
-    let gw = total.max(1).to_string().len();
-    let lines: Vec<Line> = highlighted
-        .iter()
-        .enumerate()
-        .skip(scroll)
-        .take(h)
-        .map(|(i, spans)| {
-            let mut out = vec![Span::styled(format!("{:>gw$} ", i + 1), t.gutter())];
-            out.extend(spans.iter().map(|(s, text)| Span::styled(text.clone(), *s)));
-            Line::from(out)
-        })
-        .collect();
+    let lines = crate::tui::highlight::numbered(&highlighted, scroll, h, t.gutter());
     frame.render_widget(Paragraph::new(lines).style(t.text().remove_modifier(Modifier::BOLD)), inner);
 }
