@@ -72,6 +72,11 @@ pub struct PlayArgs {
     /// Invalid basic actions raise ActionFailed inside learned code instead of returning the error text.
     #[arg(long)]
     pub strict: bool,
+    /// Replay a planner's plan instead of reading stdin: an IPC plan file, one `(action arg …)`
+    /// a line, `;` comments (Fast Downward's `sas_plan`). Writes JSON lines; fails unless every
+    /// step is valid and the goal holds after the last.
+    #[arg(long, value_name = "FILE", conflicts_with = "json")]
+    pub plan: Option<String>,
 }
 
 #[derive(Serialize)]
@@ -116,11 +121,63 @@ pub fn run(args: &PlayArgs) -> anyhow::Result<()> {
         let source = std::fs::read_to_string(path).with_context(|| format!("cannot read {path}"))?;
         runtime.load(&source).with_context(|| format!("{path} was not loaded"))?;
     }
+    if let Some(path) = &args.plan {
+        let text = std::fs::read_to_string(path).with_context(|| format!("cannot read {path}"))?;
+        return replay_plan(&mut runtime, &text, path);
+    }
     if args.json || !std::io::stdin().is_terminal() {
         json_lines(&mut runtime, args.admissible)
     } else {
         interactive(&mut runtime, &opened.env_name, &opened.problem_name)
     }
+}
+
+/// The steps of an IPC plan file: its non-empty lines that are not `;` comments.
+fn plan_steps(text: &str) -> impl Iterator<Item = (usize, &str)> {
+    text.lines().enumerate().map(|(i, l)| (i + 1, l.trim())).filter(|(_, l)| !l.is_empty() && !l.starts_with(';'))
+}
+
+fn replay_plan(runtime: &mut ActionRuntime, text: &str, path: &str) -> anyhow::Result<()> {
+    let mut calls = Vec::new();
+    for (line, step) in plan_steps(text) {
+        let Some(call) = runtime.env().plan_step_line(step) else {
+            anyhow::bail!("{path}, line {line}: {step:?} is not a plan step such as (action arg …), or this environment has no PDDL plans");
+        };
+        calls.push(call);
+    }
+    let start = runtime.reset();
+    let mut out = std::io::stdout().lock();
+    serde_json::to_writer(&mut out, &StartLine { step: 0, observation: &start.observation, goal: &start.goal, admissible: None })?;
+    writeln!(out)?;
+    let mut first_invalid = None;
+    for (n, call) in calls.iter().enumerate() {
+        let result = runtime.execute(call);
+        if !result.valid && first_invalid.is_none() {
+            first_invalid = Some((n + 1, call.clone(), result.observation.clone()));
+        }
+        let record = StepLine {
+            step: n + 1,
+            action: call,
+            observation: &result.observation,
+            valid: result.valid,
+            progress: result.progress,
+            done: result.done,
+            cost: runtime.env().plan_cost(),
+            substeps: None,
+            error: result.error.as_deref(),
+            admissible: None,
+        };
+        serde_json::to_writer(&mut out, &record)?;
+        writeln!(out)?;
+    }
+    out.flush()?;
+    if let Some((n, call, observation)) = first_invalid {
+        anyhow::bail!("{path}: step {n}, {call}, was refused: {observation}");
+    }
+    if !runtime.env().success() {
+        anyhow::bail!("{path}: the goal does not hold after the plan's {} steps", calls.len());
+    }
+    Ok(())
 }
 
 fn json_lines(runtime: &mut ActionRuntime, admissible: bool) -> anyhow::Result<()> {

@@ -121,6 +121,13 @@ pub trait Environment: Send {
         None
     }
 
+    /// The action line for one step of a planner's plan, `(name arg …)` as IPC plan files
+    /// write it, for environments that come from PDDL; `None` elsewhere or when the text is
+    /// not such a step.
+    fn plan_step_line(&self, _step: &str) -> Option<String> {
+        None
+    }
+
     /// The raw commands the environment itself lists as admissible now, for environments that
     /// have such a list (the household game); `None` elsewhere.
     fn admissible_commands(&self) -> Option<Vec<String>> {

@@ -576,6 +576,18 @@ impl Environment for PddlEnv {
         self.progress
     }
 
+    fn plan_step_line(&self, step: &str) -> Option<String> {
+        // Planners write names in any case; the task holds them lower-cased.
+        let inner = step.trim().strip_prefix('(')?.strip_suffix(')')?.to_lowercase();
+        let mut words = inner.split_whitespace();
+        let name = words.next()?;
+        let schema = self.world.task.domain.actions.iter().position(|a| a.name == name);
+        // An unknown action keeps its name, so the step says it is unknown.
+        let python = schema.map_or_else(|| name.to_string(), |s| self.world.spec.actions[s].python.clone());
+        let args = words.map(|w| Value::Str(w.to_string())).collect();
+        Some(Call { name: python, args, kwargs: vec![] }.to_string())
+    }
+
     fn plan_cost(&self) -> Option<u64> {
         self.world.task.domain.has_costs.then_some(self.cost)
     }
