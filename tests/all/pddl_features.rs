@@ -371,3 +371,51 @@ fn play_shows_the_plan_cost_of_a_domain_with_action_costs() {
     assert_eq!(step["step"], 1, "{step}");
     assert!(step.get("cost").is_none(), "{step}");
 }
+
+/// `play --plan` with the arguments after it; (exit success, stdout lines as JSON, stderr).
+fn play_plan(dir: &str, problem: &str, plan_text: &str) -> (bool, Vec<serde_json::Value>, String) {
+    let data = super::support::data(&format!("pddl-features/{dir}"));
+    let plan = std::env::temp_dir().join(format!("learnact-plan-{}-{dir}-{}.plan", std::process::id(), plan_text.len()));
+    std::fs::write(&plan, plan_text).unwrap();
+    let out = super::support::learnact_command()
+        .args(["play", "--domain", data.join("domain.pddl").to_str().unwrap(), "--problem", data.join(problem).to_str().unwrap()])
+        .args(["--plan", plan.to_str().unwrap()])
+        .stdin(std::process::Stdio::null())
+        .output()
+        .unwrap();
+    let _ = std::fs::remove_file(&plan);
+    let lines = String::from_utf8_lossy(&out.stdout).lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    (out.status.success(), lines, String::from_utf8_lossy(&out.stderr).into_owned())
+}
+
+#[test]
+fn play_replays_a_planners_plan_file() {
+    // Fast Downward writes lower case; other planners upper case. Comments and blank lines are skipped.
+    let plan = plan_file("zenotravel", "p01.plan").to_uppercase().replace("; COST", "\n; cost");
+    let (ok, lines, err) = play_plan("zenotravel", "p01.pddl", &plan);
+    assert!(ok, "{err}");
+    assert_eq!(lines.len(), 8, "the start and seven steps");
+    assert_eq!(lines[1]["action"], "refuel('plane1', 'city0', 'fl1', 'fl2')");
+    assert!(lines[1..].iter().all(|l| l["valid"] == true), "{lines:?}");
+    assert_eq!((lines[7]["done"].as_bool(), lines[6]["done"].as_bool()), (Some(true), Some(false)));
+    // Action costs: the last line carries the plan's cost.
+    let (ok, lines, err) = play_plan("elevators", "p01.pddl", &plan_file("elevators", "p01.plan"));
+    assert!(ok, "{err}");
+    assert_eq!(lines.last().unwrap()["cost"], 44);
+}
+
+#[test]
+fn play_plan_fails_with_the_step_that_was_refused_or_a_short_plan() {
+    let plan = plan_file("zenotravel", "p01.plan");
+    let (ok, lines, err) = play_plan("zenotravel", "p01.pddl", &plan.replacen("(refuel plane1 city0 fl1 fl2)", "(debark person1 plane1 city0)", 1));
+    assert!(!ok);
+    assert!(err.contains("step 1, debark('person1', 'plane1', 'city0'), was refused"), "{err}");
+    assert_eq!(lines[1]["valid"], false);
+    let short: String = plan.lines().take(3).map(|l| format!("{l}\n")).collect();
+    let (ok, _, err) = play_plan("zenotravel", "p01.pddl", &short);
+    assert!(!ok);
+    assert!(err.contains("the goal does not hold after the plan's 3 steps"), "{err}");
+    let (ok, _, err) = play_plan("zenotravel", "p01.pddl", "fly plane1 city0 city1 fl1 fl0\n");
+    assert!(!ok);
+    assert!(err.contains("line 1: \"fly plane1 city0 city1 fl1 fl0\" is not a plan step"), "{err}");
+}
