@@ -236,8 +236,9 @@ pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool, 
             Event::RunResumed { .. } => "resuming: finished model calls come from the cache".into(),
             Event::PhaseStarted { phase: Phase::Test, .. } => "test stage".into(),
             Event::PhaseStarted { iteration, phase } => format!("iteration {iteration}: {phase:?}").to_lowercase(),
-            Event::EpisodeFinished { success, steps, valid_steps, failure: None, .. } => {
-                format!("  episode {} in {steps} steps ({valid_steps} valid)", if *success { "solved" } else { "failed" })
+            Event::EpisodeFinished { success, steps, valid_steps, failure: None, cost, .. } => {
+                let cost = cost.map(|c| format!(", plan cost {c}")).unwrap_or_default();
+                format!("  episode {} in {steps} steps ({valid_steps} valid{cost})", if *success { "solved" } else { "failed" })
             }
             Event::EpisodeFinished { steps, failure: Some(why), .. } => format!("  episode failed after {steps} steps: {why}"),
             Event::CandidateScored { iteration, candidate, p_succ, p_stepacc, mu } => {

@@ -151,6 +151,7 @@ struct ProgramRun {
     substeps: Vec<SubStep>,
     error: Option<String>,
     observation: String,
+    cost: Option<u64>,
 }
 
 async fn run_program(ctx: &Context, problem: &str, module: String, max_steps: u32) -> Result<ProgramRun, EngineError> {
@@ -162,7 +163,7 @@ async fn run_program(ctx: &Context, problem: &str, module: String, max_steps: u3
         let mut runtime = ActionRuntime::new(env, dialect, config);
         runtime.reset();
         if let Err(e) = runtime.load(&module) {
-            return ProgramRun { success: false, progress: 0.0, substeps: vec![], error: Some(e.to_string()), observation: String::new() };
+            return ProgramRun { success: false, progress: 0.0, substeps: vec![], error: Some(e.to_string()), observation: String::new(), cost: None };
         }
         let outcome = runtime.execute("run_program()");
         ProgramRun {
@@ -171,6 +172,7 @@ async fn run_program(ctx: &Context, problem: &str, module: String, max_steps: u3
             substeps: outcome.substeps.into_iter().map(|s| SubStep { action: s.action, observation: s.observation, valid: s.valid }).collect(),
             error: outcome.error,
             observation: outcome.observation,
+            cost: runtime.env().plan_cost(),
         }
     })
     .await
@@ -229,8 +231,8 @@ pub async fn code_as_policy(ctx: &Context, problem: &str) -> Result<ProblemResul
         Err(e) => {
             // The program could not be had: this problem fails, the others go on.
             let failure = Some(e.call_failure().ok_or(e)?);
-            ctx.emit(Event::EpisodeFinished { episode: id, success: false, steps: 0, valid_steps: 0, progress: 0.0, failure })?;
-            return Ok(ProblemResult { problem: problem.to_string(), success: false, progress: 0.0, steps: 0, valid_steps: 0 });
+            ctx.emit(Event::EpisodeFinished { episode: id, success: false, steps: 0, valid_steps: 0, progress: 0.0, failure, cost: None })?;
+            return Ok(ProblemResult { problem: problem.to_string(), success: false, progress: 0.0, steps: 0, valid_steps: 0, cost: None });
         }
     };
     let code = code_blocks(&reply).join("\n");
@@ -249,8 +251,9 @@ pub async fn code_as_policy(ctx: &Context, problem: &str) -> Result<ProblemResul
         substeps: run.substeps,
         error: run.error,
     })?;
-    ctx.emit(Event::EpisodeFinished { episode: id, success: run.success, steps, valid_steps, progress: run.progress, failure: None })?;
-    Ok(ProblemResult { problem: problem.to_string(), success: run.success, progress: run.progress, steps, valid_steps })
+    let cost = run.cost;
+    ctx.emit(Event::EpisodeFinished { episode: id, success: run.success, steps, valid_steps, progress: run.progress, failure: None, cost })?;
+    Ok(ProblemResult { problem: problem.to_string(), success: run.success, progress: run.progress, steps, valid_steps, cost })
 }
 
 /// Voyager's skill library: for each training problem up to `code_tries` rounds of writing

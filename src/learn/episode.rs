@@ -66,6 +66,9 @@ pub struct EpisodeRecord {
     pub steps: Vec<StepRecord>,
     pub success: bool,
     pub progress: f64,
+    /// The cost of the actions taken, in domains with action costs (PDDL's `total-cost`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cost: Option<u64>,
 }
 
 impl EpisodeRecord {
@@ -204,9 +207,10 @@ async fn solve(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRecord, Engin
             break;
         }
     }
-    let record = EpisodeRecord { id, problem: spec.problem.clone(), goal: reset.goal, initial: reset.observation, steps, success, progress };
+    let cost = runtime.as_ref().and_then(|r| r.env().plan_cost());
+    let record = EpisodeRecord { id, problem: spec.problem.clone(), goal: reset.goal, initial: reset.observation, steps, success, progress, cost };
     let acting: Vec<&StepRecord> = record.acting_steps().collect();
     let valid_steps = acting.iter().filter(|s| s.valid && !s.failed_inside()).count() as u32;
-    ctx.emit(Event::EpisodeFinished { episode: id, success, steps: acting.len() as u32, valid_steps, progress, failure })?;
+    ctx.emit(Event::EpisodeFinished { episode: id, success, steps: acting.len() as u32, valid_steps, progress, failure, cost })?;
     Ok(record)
 }

@@ -132,6 +132,7 @@ fn episodes_of(records: &[EventRecord], iteration: u32, candidate: u32, library:
                     steps: vec![],
                     success: false,
                     progress: 0.0,
+                    cost: None,
                 });
             }
             Event::EpisodeStep { episode, reply, action, observation, valid, substeps, error, .. } => {
@@ -149,10 +150,11 @@ fn episodes_of(records: &[EventRecord], iteration: u32, candidate: u32, library:
                     error: error.clone(),
                 });
             }
-            Event::EpisodeFinished { episode, success, progress, .. } => {
+            Event::EpisodeFinished { episode, success, progress, cost, .. } => {
                 if let Some(e) = episodes.iter_mut().find(|e| e.id == *episode) {
                     e.success = *success;
                     e.progress = *progress;
+                    e.cost = *cost;
                 }
             }
             _ => {}
@@ -234,7 +236,7 @@ mod tests {
                 substeps: vec![],
                 error: None,
             });
-            events.push(Event::EpisodeFinished { episode: id, success: false, steps: 2, valid_steps: 0, progress: 0.0, failure: None });
+            events.push(Event::EpisodeFinished { episode: id, success: false, steps: 2, valid_steps: 0, progress: 0.0, failure: None, cost: None });
         }
         events.extend([
             Event::CandidateScored { iteration: 0, candidate: 0, p_succ: 0.0, p_stepacc: 0.0, mu: 0.0 },

@@ -745,6 +745,7 @@ mod tests {
             steps: (0..steps).map(step).collect(),
             success: false,
             progress: 0.0,
+            cost: None,
         }
     }
 

@@ -96,6 +96,7 @@ pub async fn test(ctx: &Context, library: &Library) -> Result<Results, EngineErr
             progress: e.progress,
             steps: acting.len() as u32,
             valid_steps: acting.iter().filter(|st| st.valid && !st.failed_inside()).count() as u32,
+            cost: e.cost,
         })
     });
     let problems = join_all(jobs).await.into_iter().collect::<Result<Vec<_>, EngineError>>()?;

@@ -410,6 +410,9 @@ impl Comparison {
         out.push_str(&row("success rate", &|r| r.results.as_ref().map(|x| pct(x.success_rate)).unwrap_or_else(|| "–".into())));
         out.push_str(&row("progress rate", &|r| r.results.as_ref().map(|x| pct(x.progress_rate)).unwrap_or_else(|| "–".into())));
         out.push_str(&row("step accuracy", &|r| r.results.as_ref().map(|x| pct(x.step_accuracy)).unwrap_or_else(|| "–".into())));
+        if runs.iter().any(|r| r.results.as_ref().is_some_and(|x| x.problems.iter().any(|p| p.cost.is_some()))) {
+            out.push_str(&row("plan cost (mean over solved)", &|r| r.results.as_ref().and_then(mean_solved_cost).unwrap_or_else(|| "–".into())));
+        }
         for note in [&self.env_note, &self.problems_note].into_iter().flatten() {
             out.push_str(&format!("\n**Note:** {note}\n"));
         }
@@ -511,6 +514,15 @@ impl Comparison {
     }
 }
 
+/// The mean plan cost over a run's solved problems, with their number (action-cost domains).
+fn mean_solved_cost(r: &Results) -> Option<String> {
+    let costs: Vec<u64> = r.problems.iter().filter(|p| p.success).filter_map(|p| p.cost).collect();
+    if costs.is_empty() {
+        return None;
+    }
+    Some(format!("{:.1} ({} solved)", costs.iter().sum::<u64>() as f64 / costs.len() as f64, costs.len()))
+}
+
 fn md_cell(s: &str) -> String {
     s.replace('|', "\\|").replace('\n', " ")
 }
@@ -555,8 +567,10 @@ mod tests {
         settings.insert("method".to_string(), method.to_string());
         settings.insert("run_id".to_string(), format!("run-{letter}"));
         settings.insert("samples".to_string(), "4".to_string());
-        let problems: Vec<ProblemResult> =
-            problems.iter().map(|(n, s, p)| ProblemResult { problem: n.to_string(), success: *s, progress: *p, steps: 5, valid_steps: 4 }).collect();
+        let problems: Vec<ProblemResult> = problems
+            .iter()
+            .map(|(n, s, p)| ProblemResult { problem: n.to_string(), success: *s, progress: *p, steps: 5, valid_steps: 4, cost: None })
+            .collect();
         RunSummary {
             dir: PathBuf::from(format!("runs/{method}")),
             letter: letter.into(),

@@ -210,6 +210,10 @@ pub struct ProblemResult {
     pub progress: f64,
     pub steps: u32,
     pub valid_steps: u32,
+    /// The plan's cost (the sum of the actions' costs), in domains with action costs
+    /// (PDDL's `total-cost`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cost: Option<u64>,
 }
 
 fn is_zero(n: &u64) -> bool {
@@ -414,6 +418,9 @@ pub enum Event {
         /// why. The episode counts as failed; the run went on.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         failure: Option<String>,
+        /// The cost of the actions taken, in domains with action costs (PDDL's `total-cost`).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        cost: Option<u64>,
     },
     CandidateScored {
         iteration: u32,

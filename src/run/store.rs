@@ -273,9 +273,16 @@ pub fn results_markdown(r: &Results) -> String {
         Some(library) => format!("# Results: {} on {} (agent model: {}; library given: {library})\n\n", r.method, r.env, r.model),
         None => format!("# Results: {} on {} (agent model: {})\n\n", r.method, r.env, r.model),
     };
-    out.push_str("| problem | success | progress | steps | valid steps |\n|---|---|---|---|---|\n");
+    // Domains with action costs (PDDL's total-cost) add the cost of each episode's actions.
+    let costs = r.problems.iter().any(|p| p.cost.is_some());
+    out.push_str(if costs {
+        "| problem | success | progress | steps | valid steps | plan cost |\n|---|---|---|---|---|---|\n"
+    } else {
+        "| problem | success | progress | steps | valid steps |\n|---|---|---|---|---|\n"
+    });
     for p in &r.problems {
-        out.push_str(&format!("| {} | {} | {:.2} | {} | {} |\n", p.problem, if p.success { "yes" } else { "no" }, p.progress, p.steps, p.valid_steps));
+        let cost = if costs { format!(" {} |", p.cost.map(|c| c.to_string()).unwrap_or_else(|| "–".into())) } else { String::new() };
+        out.push_str(&format!("| {} | {} | {:.2} | {} | {} |{cost}\n", p.problem, if p.success { "yes" } else { "no" }, p.progress, p.steps, p.valid_steps));
     }
     out.push_str(&format!(
         "\n**Success rate** {:.1}% · **progress rate** {:.1}% · **step accuracy** {:.1}% over {} problems\n",
@@ -472,7 +479,7 @@ mod tests {
             env: "blockworld".into(),
             method: "learnact".into(),
             model: "scripted".into(),
-            problems: vec![ProblemResult { problem: "p01".into(), success: true, progress: 1.0, steps: 4, valid_steps: 4 }],
+            problems: vec![ProblemResult { problem: "p01".into(), success: true, progress: 1.0, steps: 4, valid_steps: 4, cost: None }],
             success_rate: 1.0,
             progress_rate: 1.0,
             step_accuracy: 1.0,

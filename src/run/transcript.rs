@@ -360,7 +360,7 @@ mod tests {
                     error: None,
                 },
             ),
-            rec(5, Event::EpisodeFinished { episode: 3, success: false, steps: 1, valid_steps: 0, progress: 0.0, failure: None }),
+            rec(5, Event::EpisodeFinished { episode: 3, success: false, steps: 1, valid_steps: 0, progress: 0.0, failure: None, cost: None }),
             rec(
                 6,
                 Event::ModelCallStarted {

@@ -419,3 +419,70 @@ fn play_plan_fails_with_the_step_that_was_refused_or_a_short_plan() {
     assert!(!ok);
     assert!(err.contains("line 1: \"fly plane1 city0 city1 fl1 fl0\" is not a plan step"), "{err}");
 }
+
+/// The cost of driving from t0 to the goal town of each problem in `tests/data/action-costs`.
+const ROAD_COSTS: [(&str, u64); 4] = [("p1", 2), ("p2", 6), ("p3", 11), ("p4", 17)];
+
+#[test]
+fn an_episode_in_an_action_cost_domain_reports_its_plan_cost() {
+    use super::support::{fresh_dir, run_learnact};
+    let root = fresh_dir("action-costs", "train");
+    let problems = super::support::data("action-costs");
+    let run = root.join("run");
+    let args = ["train", "--review", "auto", "--method", "act", "--model", "scripted", "--headless"];
+    let domain = problems.join("domain.pddl");
+    let dirs = ["--domain", domain.to_str().unwrap(), "--problems", problems.to_str().unwrap(), "--run-dir", run.to_str().unwrap()];
+    let out = run_learnact(&[&args[..], &dirs[..]].concat());
+    let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
+    assert!(out.status.success(), "{stdout}\n{}", String::from_utf8_lossy(&out.stderr));
+    // results.json: each solved test problem carries the cost of its actions.
+    let results: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(run.join("results.json")).unwrap()).unwrap();
+    let tested = results["problems"].as_array().unwrap();
+    assert!(!tested.is_empty());
+    for p in tested {
+        let name = p["problem"].as_str().unwrap();
+        let expected = ROAD_COSTS.iter().find(|(n, _)| name.contains(n)).map(|(_, c)| *c).unwrap_or_else(|| panic!("{name}"));
+        assert_eq!((p["success"].as_bool(), p["cost"].as_u64()), (Some(true), Some(expected)), "{p}");
+    }
+    // The event log's episode records, the headless progress lines and the results table.
+    let events = std::fs::read_to_string(run.join("events.jsonl")).unwrap();
+    let finished: Vec<serde_json::Value> =
+        events.lines().map(|l| serde_json::from_str::<serde_json::Value>(l).unwrap()).filter(|e| e["type"] == "episode_finished").collect();
+    assert!(!finished.is_empty() && finished.iter().all(|e| e["cost"].is_u64()), "{finished:?}");
+    let progress = String::from_utf8_lossy(&out.stderr);
+    assert!(progress.contains("(4 valid, plan cost 17)"), "the headless progress lines: {progress}");
+    let table = std::fs::read_to_string(run.join("results.md")).unwrap();
+    assert!(table.contains("| valid steps | plan cost |"), "{table}");
+    // compare: the mean cost over solved problems.
+    let out = run_learnact(&["compare", run.to_str().unwrap(), run.to_str().unwrap()]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    let mean = tested.iter().map(|p| p["cost"].as_u64().unwrap()).sum::<u64>() as f64 / tested.len() as f64;
+    assert!(text.contains(&format!("| plan cost (mean over solved) | {mean:.1} ({} solved) |", tested.len())), "{text}");
+}
+
+#[test]
+fn a_domain_without_action_costs_reports_no_plan_cost() {
+    use super::support::{fresh_dir, run_learnact};
+    let root = fresh_dir("action-costs", "none");
+    let run = root.join("run");
+    let out = run_learnact(&[
+        "train",
+        "--review",
+        "auto",
+        "--method",
+        "act",
+        "--model",
+        "scripted",
+        "--headless",
+        "--env",
+        "gripper",
+        "--test",
+        "p01",
+        "--run-dir",
+        run.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let results = std::fs::read_to_string(run.join("results.json")).unwrap();
+    assert!(!results.contains("\"cost\""), "{results}");
+    assert!(!std::fs::read_to_string(run.join("results.md")).unwrap().contains("plan cost"));
+}

@@ -1,0 +1,8 @@
+(define (problem roads-1) (:domain roads)
+  (:objects t0 t1 t2 t3 t4 - town)
+  (:init (at t0)
+    (road t0 t1) (road t1 t2) (road t2 t3) (road t3 t4)
+    (= (road-length t0 t1) 2) (= (road-length t1 t2) 3) (= (road-length t2 t3) 4) (= (road-length t3 t4) 5)
+    (= (total-cost) 0))
+  (:goal (at t1))
+  (:metric minimize (total-cost)))
