@@ -97,6 +97,9 @@ struct DomainAction {
     requires: Vec<String>,
     adds: Vec<String>,
     deletes: Vec<String>,
+    /// What the action costs, in domains with action costs: a number, or the functions of the
+    /// problem it adds up, written as the state writes facts (`road-length(from_, to)`).
+    cost: Option<String>,
 }
 
 #[derive(Serialize)]
@@ -105,6 +108,10 @@ struct DomainInstruction<'a> {
     actions: Vec<DomainAction>,
     stated_once: Vec<String>,
     action_example: &'a str,
+    /// The domain has action costs (PDDL's `total-cost`).
+    has_costs: bool,
+    /// A cost that a function of the problem gives, as the instruction's example of one.
+    cost_function_example: Option<String>,
 }
 
 /// An in-context example for a domain no environment file describes: the first steps of the
@@ -116,30 +123,46 @@ impl EnvParts {
     /// basic actions with their conditions and effects written as the state writes facts, and
     /// the example is the opening of a plan on one of the problems.
     pub fn for_domain(world: &std::sync::Arc<crate::env::pddl::PddlWorld>) -> Result<EnvParts, RenderError> {
-        use crate::env::pddl::ast::{AtomPattern, Term};
+        use crate::env::pddl::ast::{AtomPattern, CostTerm, Term};
         use crate::env::Environment;
         let domain = &world.task.domain;
-        let actions = domain
+        let actions: Vec<DomainAction> = domain
             .actions
             .iter()
             .zip(&world.actions)
             .map(|(schema, spec)| {
-                let fact = |p: &AtomPattern| {
-                    let args: Vec<String> = p
-                        .args
+                let written = |name: &str, args: &[Term]| {
+                    let args: Vec<String> = args
                         .iter()
                         .map(|t| match t {
                             Term::Param(i) => spec.params.get(*i).map(|p| p.name.clone()).unwrap_or_default(),
                             Term::Const(c) => format!("'{c}'"),
                         })
                         .collect();
-                    format!("{}({})", p.predicate, args.join(", "))
+                    format!("{name}({})", args.join(", "))
                 };
+                let fact = |p: &AtomPattern| written(&p.predicate, &p.args);
+                let cost = domain.has_costs.then(|| {
+                    let terms: Vec<String> = schema
+                        .cost
+                        .iter()
+                        .map(|c| match c {
+                            CostTerm::Number(n) => n.to_string(),
+                            CostTerm::Function(name, args) => written(name, args),
+                        })
+                        .collect();
+                    if terms.is_empty() {
+                        "0".to_string()
+                    } else {
+                        terms.join(" + ")
+                    }
+                });
                 DomainAction {
                     signature: spec.signature(),
                     requires: schema.precondition.iter().map(fact).collect(),
                     adds: schema.add.iter().map(fact).collect(),
                     deletes: schema.delete.iter().map(fact).collect(),
+                    cost,
                 }
             })
             .collect();
@@ -164,8 +187,19 @@ impl EnvParts {
         };
         let mut stated_once: Vec<String> = world.spec.stated_once.iter().cloned().collect();
         stated_once.sort();
-        let instruction =
-            render(Template::DomainInstruction, &DomainInstruction { domain: &domain.name, actions, stated_once, action_example: &action_example })?;
+        // The first cost that a function of the problem gives, written as in the action's line.
+        let cost_function_example = actions.iter().filter_map(|a| a.cost.as_deref()).flat_map(|c| c.split(" + ")).find(|t| t.contains('(')).map(str::to_string);
+        let instruction = render(
+            Template::DomainInstruction,
+            &DomainInstruction {
+                domain: &domain.name,
+                actions,
+                stated_once,
+                action_example: &action_example,
+                has_costs: domain.has_costs,
+                cost_function_example,
+            },
+        )?;
         Ok(EnvParts {
             name: domain.name.clone(),
             system: "You are an expert planner who solves problems step by step.".into(),

@@ -486,3 +486,45 @@ fn a_domain_without_action_costs_reports_no_plan_cost() {
     assert!(!results.contains("\"cost\""), "{results}");
     assert!(!std::fs::read_to_string(run.join("results.md")).unwrap().contains("plan cost"));
 }
+
+#[test]
+fn a_domains_instruction_says_what_each_action_costs() {
+    use learnact::agent::EnvParts;
+    let dir = super::support::data("action-costs");
+    let d = std::fs::read_to_string(dir.join("domain.pddl")).unwrap();
+    let p = std::fs::read_to_string(dir.join("p2.pddl")).unwrap();
+    let parts = EnvParts::for_domain(&world_from(&d, &p, Dialect::Clean).unwrap()).unwrap();
+    assert!(parts.instruction.contains("Actions have costs: each action below says what it costs"), "{}", parts.instruction);
+    assert!(parts.instruction.contains("A cost written like road-length(from_, to) is a number the problem fixes"), "{}", parts.instruction);
+    assert!(parts.instruction.contains("; afterwards at(from_) no longer hold; costs road-length(from_, to)."), "{}", parts.instruction);
+    // Elevators: numbers and functions, and actions that cost nothing.
+    let (d, p) = vendored("elevators", "p01.pddl");
+    let parts = EnvParts::for_domain(&world_from(&d, &p, Dialect::Clean).unwrap()).unwrap();
+    assert!(parts.instruction.contains("costs travel-slow(f1, f2).") && parts.instruction.contains("costs 0."), "{}", parts.instruction);
+    // Without action costs nothing is said about them.
+    let (d, p) = vendored("zenotravel", "p01.pddl");
+    let parts = EnvParts::for_domain(&world_from(&d, &p, Dialect::Clean).unwrap()).unwrap();
+    assert!(!parts.instruction.contains("cost"), "{}", parts.instruction);
+}
+
+#[test]
+fn the_learners_prompt_says_the_domain_has_action_costs() {
+    use super::support::{fresh_dir, run_learnact};
+    let root = fresh_dir("action-costs", "learn");
+    let problems = super::support::data("action-costs");
+    let domain = problems.join("domain.pddl");
+    let run = root.join("run");
+    let args = ["train", "--review", "auto", "--model", "scripted", "--samples", "1", "--iterations", "1", "--headless"];
+    let dirs = ["--domain", domain.to_str().unwrap(), "--problems", problems.to_str().unwrap(), "--run-dir", run.to_str().unwrap()];
+    let out = run_learnact(&[&args[..], &dirs[..]].concat());
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let md = root.join("run.md");
+    let out = run_learnact(&["export", run.to_str().unwrap(), "--transcripts", "md", "--out", md.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = std::fs::read_to_string(&md).unwrap();
+    // The learner's first exchange (creating actions), up to the next section.
+    let start = text.find("## Learner exchange 1: create actions").expect("a learner exchange");
+    let learner = &text[start..];
+    let learner = &learner[..learner[3..].find("\n## ").map_or(learner.len(), |i| i + 3)];
+    assert!(learner.contains("Actions have costs") && learner.contains("costs road-length(from_, to)"), "{learner}");
+}
