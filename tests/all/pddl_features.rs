@@ -528,3 +528,18 @@ fn the_learners_prompt_says_the_domain_has_action_costs() {
     let learner = &learner[..learner[3..].find("\n## ").map_or(learner.len(), |i| i + 3)];
     assert!(learner.contains("Actions have costs") && learner.contains("costs road-length(from_, to)"), "{learner}");
 }
+
+#[test]
+fn the_goal_sentence_states_conjuncts_beyond_positive_atoms() {
+    let domain = "(define (domain g) (:requirements :adl :typing) (:types ball room)
+      (:predicates (at ?b - ball ?r - room) (busy))
+      (:action carry :parameters (?b - ball ?from ?to - room) :precondition (at ?b ?from) :effect (and (not (at ?b ?from)) (at ?b ?to))))";
+    let problem = "(define (problem g1) (:domain g) (:objects b1 b2 - ball r1 r2 - room) (:init (at b1 r1) (at b2 r1) (busy))
+      (:goal (and (at b1 r2) (not (busy)) (forall (?b - ball) (at ?b r2)))))";
+    let world = world_from(domain, problem, Dialect::Clean).unwrap();
+    assert_eq!(world.text.goal, "The goal is that at(b1, r2), it is not the case that busy, and (forall (?b - ball) (at ?b r2)) holds.");
+    // Only quantified conditions: the goal is not "already reached".
+    let only = problem.replace("(and (at b1 r2) (not (busy)) (forall (?b - ball) (at ?b r2)))", "(exists (?b - ball) (at ?b r2))");
+    let world = world_from(domain, &only, Dialect::Clean).unwrap();
+    assert_eq!(world.text.goal, "The goal is that (exists (?b - ball) (at ?b r2)) holds.");
+}

@@ -178,6 +178,9 @@ impl StateText {
                 let mut goals: Vec<String> = task.goal.iter().map(|&g| lower_first(texts[g as usize].trim_end_matches('.'))).collect();
                 goals.sort_by(|a, b| natural_cmp(a, b));
                 goals.dedup();
+                // Conjuncts beyond positive atoms (negations, quantifiers, disjunctions) are part
+                // of the goal too; they keep the problem's order after the atoms.
+                goals.extend(task.problem.goal_conditions.iter().map(|c| goal_condition_text(task, spec, c)));
                 clean_goal_sentence(&goals)
             }
         };
@@ -244,6 +247,19 @@ pub fn lower_first(s: &str) -> String {
         Some(c) => c.to_lowercase().chain(chars).collect(),
         None => String::new(),
     }
+}
+
+/// A goal conjunct that is not a positive atom, in the clean dialect's words: a negated fact as
+/// a sentence, anything else as the problem writes it.
+fn goal_condition_text(task: &Task, spec: &PddlSpec, cond: &super::ast::Condition) -> String {
+    use super::ast::{Condition, Term};
+    if let Condition::Not(inner) = cond {
+        if let Condition::Atom(p) = inner.as_ref() {
+            let args: Vec<&str> = p.args.iter().map(|t| if let Term::Const(c) = t { c.as_str() } else { "?" }).collect();
+            return format!("it is not the case that {}", lower_first(clean_literal(spec, &p.predicate, &args).trim_end_matches('.')));
+        }
+    }
+    format!("{} holds", super::explain::pddl_text(task, cond, &[]))
 }
 
 fn clean_goal_sentence(goals: &[String]) -> String {
