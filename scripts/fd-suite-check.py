@@ -109,11 +109,16 @@ def check(folder, learnact, python, fast_downward, limit):
         row["plan"] = True
         code, out, err = run([learnact, "play", "--domain", domain, "--problem", problem, "--plan", plan], 300)
         steps = sum(1 for l in open(plan) if l.strip().startswith("("))
+        planner_cost = re.search(r";\s*cost\s*=\s*(\d+)", open(plan).read())
         if code == 0:
-            row["replays"] = True
             last = json.loads(out.strip().splitlines()[-1])
             cost = f", cost {last['cost']}" if "cost" in last else ""
-            row["reason"] = row["reason"] or f"{steps} steps{cost}"
+            # A domain with action costs must add up to the cost the planner reports.
+            if "cost" in last and planner_cost and int(planner_cost.group(1)) != last["cost"]:
+                row["reason"] = f"replays, but costs {last['cost']} where Fast Downward says {planner_cost.group(1)}"
+            else:
+                row["replays"] = True
+                row["reason"] = row["reason"] or f"{steps} steps{cost}"
         else:
             row["reason"] = row["reason"] or first_line(err) or f"exit {code}"
     return row
