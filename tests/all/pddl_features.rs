@@ -371,3 +371,175 @@ fn play_shows_the_plan_cost_of_a_domain_with_action_costs() {
     assert_eq!(step["step"], 1, "{step}");
     assert!(step.get("cost").is_none(), "{step}");
 }
+
+/// `play --plan` with the arguments after it; (exit success, stdout lines as JSON, stderr).
+fn play_plan(dir: &str, problem: &str, plan_text: &str) -> (bool, Vec<serde_json::Value>, String) {
+    let data = super::support::data(&format!("pddl-features/{dir}"));
+    let plan = std::env::temp_dir().join(format!("learnact-plan-{}-{dir}-{}.plan", std::process::id(), plan_text.len()));
+    std::fs::write(&plan, plan_text).unwrap();
+    let out = super::support::learnact_command()
+        .args(["play", "--domain", data.join("domain.pddl").to_str().unwrap(), "--problem", data.join(problem).to_str().unwrap()])
+        .args(["--plan", plan.to_str().unwrap()])
+        .stdin(std::process::Stdio::null())
+        .output()
+        .unwrap();
+    let _ = std::fs::remove_file(&plan);
+    let lines = String::from_utf8_lossy(&out.stdout).lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    (out.status.success(), lines, String::from_utf8_lossy(&out.stderr).into_owned())
+}
+
+#[test]
+fn play_replays_a_planners_plan_file() {
+    // Fast Downward writes lower case; other planners upper case. Comments and blank lines are skipped.
+    let plan = plan_file("zenotravel", "p01.plan").to_uppercase().replace("; COST", "\n; cost");
+    let (ok, lines, err) = play_plan("zenotravel", "p01.pddl", &plan);
+    assert!(ok, "{err}");
+    assert_eq!(lines.len(), 8, "the start and seven steps");
+    assert_eq!(lines[1]["action"], "refuel('plane1', 'city0', 'fl1', 'fl2')");
+    assert!(lines[1..].iter().all(|l| l["valid"] == true), "{lines:?}");
+    assert_eq!((lines[7]["done"].as_bool(), lines[6]["done"].as_bool()), (Some(true), Some(false)));
+    // Action costs: the last line carries the plan's cost.
+    let (ok, lines, err) = play_plan("elevators", "p01.pddl", &plan_file("elevators", "p01.plan"));
+    assert!(ok, "{err}");
+    assert_eq!(lines.last().unwrap()["cost"], 44);
+}
+
+#[test]
+fn play_plan_fails_with_the_step_that_was_refused_or_a_short_plan() {
+    let plan = plan_file("zenotravel", "p01.plan");
+    let (ok, lines, err) = play_plan("zenotravel", "p01.pddl", &plan.replacen("(refuel plane1 city0 fl1 fl2)", "(debark person1 plane1 city0)", 1));
+    assert!(!ok);
+    assert!(err.contains("step 1, debark('person1', 'plane1', 'city0'), was refused"), "{err}");
+    assert_eq!(lines[1]["valid"], false);
+    let short: String = plan.lines().take(3).map(|l| format!("{l}\n")).collect();
+    let (ok, _, err) = play_plan("zenotravel", "p01.pddl", &short);
+    assert!(!ok);
+    assert!(err.contains("the goal does not hold after the plan's 3 steps"), "{err}");
+    let (ok, _, err) = play_plan("zenotravel", "p01.pddl", "fly plane1 city0 city1 fl1 fl0\n");
+    assert!(!ok);
+    assert!(err.contains("line 1: \"fly plane1 city0 city1 fl1 fl0\" is not a plan step"), "{err}");
+}
+
+/// The cost of driving from t0 to the goal town of each problem in `tests/data/action-costs`.
+const ROAD_COSTS: [(&str, u64); 4] = [("p1", 2), ("p2", 6), ("p3", 11), ("p4", 17)];
+
+#[test]
+fn an_episode_in_an_action_cost_domain_reports_its_plan_cost() {
+    use super::support::{fresh_dir, run_learnact};
+    let root = fresh_dir("action-costs", "train");
+    let problems = super::support::data("action-costs");
+    let run = root.join("run");
+    let args = ["train", "--review", "auto", "--method", "act", "--model", "scripted", "--headless"];
+    let domain = problems.join("domain.pddl");
+    let dirs = ["--domain", domain.to_str().unwrap(), "--problems", problems.to_str().unwrap(), "--run-dir", run.to_str().unwrap()];
+    let out = run_learnact(&[&args[..], &dirs[..]].concat());
+    let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
+    assert!(out.status.success(), "{stdout}\n{}", String::from_utf8_lossy(&out.stderr));
+    // results.json: each solved test problem carries the cost of its actions.
+    let results: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(run.join("results.json")).unwrap()).unwrap();
+    let tested = results["problems"].as_array().unwrap();
+    assert!(!tested.is_empty());
+    for p in tested {
+        let name = p["problem"].as_str().unwrap();
+        let expected = ROAD_COSTS.iter().find(|(n, _)| name.contains(n)).map(|(_, c)| *c).unwrap_or_else(|| panic!("{name}"));
+        assert_eq!((p["success"].as_bool(), p["cost"].as_u64()), (Some(true), Some(expected)), "{p}");
+    }
+    // The event log's episode records, the headless progress lines and the results table.
+    let events = std::fs::read_to_string(run.join("events.jsonl")).unwrap();
+    let finished: Vec<serde_json::Value> =
+        events.lines().map(|l| serde_json::from_str::<serde_json::Value>(l).unwrap()).filter(|e| e["type"] == "episode_finished").collect();
+    assert!(!finished.is_empty() && finished.iter().all(|e| e["cost"].is_u64()), "{finished:?}");
+    let progress = String::from_utf8_lossy(&out.stderr);
+    assert!(progress.contains("(4 valid, plan cost 17)"), "the headless progress lines: {progress}");
+    let table = std::fs::read_to_string(run.join("results.md")).unwrap();
+    assert!(table.contains("| valid steps | plan cost |"), "{table}");
+    // compare: the mean cost over solved problems.
+    let out = run_learnact(&["compare", run.to_str().unwrap(), run.to_str().unwrap()]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    let mean = tested.iter().map(|p| p["cost"].as_u64().unwrap()).sum::<u64>() as f64 / tested.len() as f64;
+    assert!(text.contains(&format!("| plan cost (mean over solved) | {mean:.1} ({} solved) |", tested.len())), "{text}");
+}
+
+#[test]
+fn a_domain_without_action_costs_reports_no_plan_cost() {
+    use super::support::{fresh_dir, run_learnact};
+    let root = fresh_dir("action-costs", "none");
+    let run = root.join("run");
+    let out = run_learnact(&[
+        "train",
+        "--review",
+        "auto",
+        "--method",
+        "act",
+        "--model",
+        "scripted",
+        "--headless",
+        "--env",
+        "gripper",
+        "--test",
+        "p01",
+        "--run-dir",
+        run.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let results = std::fs::read_to_string(run.join("results.json")).unwrap();
+    assert!(!results.contains("\"cost\""), "{results}");
+    assert!(!std::fs::read_to_string(run.join("results.md")).unwrap().contains("plan cost"));
+}
+
+#[test]
+fn a_domains_instruction_says_what_each_action_costs() {
+    use learnact::agent::EnvParts;
+    let dir = super::support::data("action-costs");
+    let d = std::fs::read_to_string(dir.join("domain.pddl")).unwrap();
+    let p = std::fs::read_to_string(dir.join("p2.pddl")).unwrap();
+    let parts = EnvParts::for_domain(&world_from(&d, &p, Dialect::Clean).unwrap()).unwrap();
+    assert!(parts.instruction.contains("Actions have costs: each action below says what it costs"), "{}", parts.instruction);
+    assert!(parts.instruction.contains("A cost written like road-length(from_, to) is a number the problem fixes"), "{}", parts.instruction);
+    assert!(parts.instruction.contains("; afterwards at(from_) no longer hold; costs road-length(from_, to)."), "{}", parts.instruction);
+    // Elevators: numbers and functions, and actions that cost nothing.
+    let (d, p) = vendored("elevators", "p01.pddl");
+    let parts = EnvParts::for_domain(&world_from(&d, &p, Dialect::Clean).unwrap()).unwrap();
+    assert!(parts.instruction.contains("costs travel-slow(f1, f2).") && parts.instruction.contains("costs 0."), "{}", parts.instruction);
+    // Without action costs nothing is said about them.
+    let (d, p) = vendored("zenotravel", "p01.pddl");
+    let parts = EnvParts::for_domain(&world_from(&d, &p, Dialect::Clean).unwrap()).unwrap();
+    assert!(!parts.instruction.contains("cost"), "{}", parts.instruction);
+}
+
+#[test]
+fn the_learners_prompt_says_the_domain_has_action_costs() {
+    use super::support::{fresh_dir, run_learnact};
+    let root = fresh_dir("action-costs", "learn");
+    let problems = super::support::data("action-costs");
+    let domain = problems.join("domain.pddl");
+    let run = root.join("run");
+    let args = ["train", "--review", "auto", "--model", "scripted", "--samples", "1", "--iterations", "1", "--headless"];
+    let dirs = ["--domain", domain.to_str().unwrap(), "--problems", problems.to_str().unwrap(), "--run-dir", run.to_str().unwrap()];
+    let out = run_learnact(&[&args[..], &dirs[..]].concat());
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let md = root.join("run.md");
+    let out = run_learnact(&["export", run.to_str().unwrap(), "--transcripts", "md", "--out", md.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = std::fs::read_to_string(&md).unwrap();
+    // The learner's first exchange (creating actions), up to the next section.
+    let start = text.find("## Learner exchange 1: create actions").expect("a learner exchange");
+    let learner = &text[start..];
+    let learner = &learner[..learner[3..].find("\n## ").map_or(learner.len(), |i| i + 3)];
+    assert!(learner.contains("Actions have costs") && learner.contains("costs road-length(from_, to)"), "{learner}");
+}
+
+#[test]
+fn the_goal_sentence_states_conjuncts_beyond_positive_atoms() {
+    let domain = "(define (domain g) (:requirements :adl :typing) (:types ball room)
+      (:predicates (at ?b - ball ?r - room) (busy))
+      (:action carry :parameters (?b - ball ?from ?to - room) :precondition (at ?b ?from) :effect (and (not (at ?b ?from)) (at ?b ?to))))";
+    let problem = "(define (problem g1) (:domain g) (:objects b1 b2 - ball r1 r2 - room) (:init (at b1 r1) (at b2 r1) (busy))
+      (:goal (and (at b1 r2) (not (busy)) (forall (?b - ball) (at ?b r2)))))";
+    let world = world_from(domain, problem, Dialect::Clean).unwrap();
+    assert_eq!(world.text.goal, "The goal is that at(b1, r2), it is not the case that busy, and (forall (?b - ball) (at ?b r2)) holds.");
+    // Only quantified conditions: the goal is not "already reached".
+    let only = problem.replace("(and (at b1 r2) (not (busy)) (forall (?b - ball) (at ?b r2)))", "(exists (?b - ball) (at ?b r2))");
+    let world = world_from(domain, &only, Dialect::Clean).unwrap();
+    assert_eq!(world.text.goal, "The goal is that (exists (?b - ball) (at ?b r2)) holds.");
+}
