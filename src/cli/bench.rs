@@ -2,6 +2,7 @@
 //! directory, summarised as a table like the paper's (success and progress rate per environment
 //! and their average, mean ± spread over seeds).
 
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -12,7 +13,7 @@ use crate::env::Dialect;
 use crate::learn::given::{self, LoadedLibrary};
 use crate::learn::review::AutoReviewer;
 use crate::learn::session::{self, execute, problems_from, Launch, RunRequest};
-use crate::learn::settings::{Ablation, Method, Preset};
+use crate::learn::settings::{Ablation, Method, ModelChoice, Preset};
 use crate::run::plot::mean_sd;
 use crate::run::store::{new_run_id, write_atomic, RunDir};
 
@@ -51,14 +52,17 @@ pub struct BenchArgs {
     pub dialect: Option<Dialect>,
     #[command(flatten)]
     pub data: DataArgs,
-    /// Run only share I of N (0 ≤ I < N) of the (method × environment × seed) runs, e.g. 3/8;
-    /// combine the shards' folders with --merge.
+    /// Run only share I of N (0 ≤ I < N) of the runs, e.g. 3/8: those whose position in the
+    /// fixed (environment × method × seed) order is I modulo N. Combine the shards' folders with
+    /// --merge.
     #[arg(long, value_name = "I/N", value_parser = parse_shard)]
     pub shard: Option<Shard>,
     /// Combine the run folders of a sharded bench into one table: --merge OUT DIR...
     #[arg(long, num_args = 2.., value_names = ["OUT", "DIR"], conflicts_with_all = ["shard", "env"])]
     pub merge: Option<Vec<PathBuf>>,
-    /// Write the table here (Markdown with a CSV beside it, or JSON when the name ends in .json).
+    /// Write the table here: `table.md` writes the Markdown table with `table.csv` and
+    /// `table.json` beside it (the extension replaced); a name ending in .json or .csv writes
+    /// only that.
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Where the runs go (default: runs/bench-<time>).
@@ -100,8 +104,23 @@ pub struct RunOutcome {
     pub budget_stopped: bool,
 }
 
+/// One run of a bench, named by its place in the table.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct RunKey {
+    pub env: String,
+    pub method: String,
+    pub seed: u64,
+}
+
+impl std::fmt::Display for RunKey {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{} {} seed {}", self.env, self.method, self.seed)
+    }
+}
+
 /// `bench.json` in a bench's runs folder: what the bench was asked for and what its runs gave,
-/// which is all `--merge` needs.
+/// which is all `--merge` needs. It is written before the first run and after each one, so a
+/// shard that was cancelled or failed says which of its runs it did not finish.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct BenchRecord {
     pub envs: Vec<String>,
@@ -109,7 +128,22 @@ pub struct BenchRecord {
     pub seeds: u64,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub shard: Option<Shard>,
+    /// The runs this folder is to hold (a shard's share of the bench). Empty in records of
+    /// older builds, which were written only once every run was done.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub planned: Vec<RunKey>,
+    /// What makes folders parts of one bench besides its methods and seeds: models, preset,
+    /// dialect, data, budget. Shards that differ here come from different benches.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub setup: BTreeMap<String, String>,
     pub runs: Vec<RunOutcome>,
+}
+
+impl BenchRecord {
+    /// The planned runs that have no outcome yet.
+    fn unfinished(&self) -> Vec<&RunKey> {
+        self.planned.iter().filter(|k| !self.runs.iter().any(|r| (&r.env, &r.method, r.seed) == (&k.env, &k.method, k.seed))).collect()
+    }
 }
 
 const RECORD: &str = "bench.json";
@@ -162,7 +196,12 @@ pub fn table(cells: &[Cell], envs: &[String], methods: &[String]) -> String {
                 None => out.push_str(" – |"),
             }
         }
-        out.push_str(&format!(" {:.1} / {:.1} |\n", 100.0 * mean_sd(&avg_s).0, 100.0 * mean_sd(&avg_p).0));
+        if avg_s.is_empty() {
+            // Not run here (another shard's runs, or only budget-stopped ones): no figure.
+            out.push_str(" – |\n");
+        } else {
+            out.push_str(&format!(" {:.1} / {:.1} |\n", 100.0 * mean_sd(&avg_s).0, 100.0 * mean_sd(&avg_p).0));
+        }
     }
     let stopped: u64 = cells.iter().map(|c| c.budget_stopped).sum();
     if stopped > 0 {
@@ -255,10 +294,20 @@ fn library_row(path: &Path) -> Result<Row> {
     Ok(Row { name: format!("library {label}"), method, ablation: None, library: Some(loaded) })
 }
 
-/// Prints the table and writes it to `out` (Markdown with CSV beside it, or JSON) and into the
-/// runs folder.
-fn publish(cells: &[Cell], envs: &[String], methods: &[String], out: Option<&Path>, folder: Option<&Path>) -> Result<()> {
-    let text = table(cells, envs, methods);
+/// Where `--out OUT` puts the table's `ext` form: OUT with its extension replaced, as
+/// `table.md` gets `table.csv` and `table.json` beside it.
+pub fn beside(out: &Path, ext: &str) -> PathBuf {
+    out.with_extension(ext)
+}
+
+/// Prints the table (and `note` below it) and writes it to `out` (Markdown with CSV and JSON
+/// beside it, or only JSON or CSV when `out` ends so) and into the runs folder.
+fn publish(cells: &[Cell], envs: &[String], methods: &[String], note: Option<&str>, out: Option<&Path>, folder: Option<&Path>) -> Result<()> {
+    let mut text = table(cells, envs, methods);
+    if let Some(note) = note {
+        text.push('\n');
+        text.push_str(note);
+    }
     // The files are written even when the reader of stdout went away.
     let printed = super::output::line(&text);
     let csv = csv(cells, envs, methods);
@@ -270,15 +319,72 @@ fn publish(cells: &[Cell], envs: &[String], methods: &[String], out: Option<&Pat
         write_atomic(&folder.join("table.json"), &json)?;
     }
     if let Some(out) = out {
-        if out.extension().is_some_and(|e| e == "json") {
-            write_atomic(out, &json)?;
-        } else {
-            write_atomic(out, text.as_bytes())?;
-            write_atomic(&out.with_extension("csv"), csv.as_bytes())?;
-            write_atomic(&out.with_extension("json"), &json)?;
+        match out.extension().and_then(|e| e.to_str()) {
+            Some("json") => write_atomic(out, &json)?,
+            Some("csv") => write_atomic(out, csv.as_bytes())?,
+            _ => {
+                write_atomic(out, text.as_bytes())?;
+                write_atomic(&beside(out, "csv"), csv.as_bytes())?;
+                write_atomic(&beside(out, "json"), &json)?;
+            }
         }
     }
     Ok(printed?)
+}
+
+/// A bench's runs in their fixed order, environment × method (row) × seed, as (environment,
+/// row, seed); a row with `Some(env)` is tested on that environment only (a run's library).
+/// A shard takes the runs whose index here is its own modulo the count.
+fn plan(envs: &[String], rows: &[Option<&str>], seeds: u64) -> Vec<(usize, usize, u64)> {
+    let mut order = Vec::new();
+    for (e, env) in envs.iter().enumerate() {
+        for (r, only) in rows.iter().enumerate() {
+            if only.is_some_and(|o| o != env) {
+                continue;
+            }
+            for seed in 0..seeds {
+                order.push((e, r, seed));
+            }
+        }
+    }
+    order
+}
+
+fn in_shard(position: usize, shard: Option<Shard>) -> bool {
+    shard.is_none_or(|s| position as u64 % s.count == s.index)
+}
+
+/// The settings that make two shards parts of one bench, by the names a person knows them by.
+fn setup(args: &BenchArgs, agent: &ModelChoice, learner: &ModelChoice) -> BTreeMap<String, String> {
+    let model = |c: &ModelChoice| match &c.base_url {
+        Some(url) => format!("{} at {url}", c.model),
+        None => c.model.clone(),
+    };
+    let shown = |v: Option<String>| v.unwrap_or_else(|| "the default".into());
+    let path = |p: &Option<PathBuf>| shown(p.as_ref().map(|p| p.display().to_string()));
+    let libraries: Vec<String> = args.library.iter().map(|p| p.display().to_string()).collect();
+    BTreeMap::from([
+        ("agent model".to_string(), model(agent)),
+        ("learner model".to_string(), model(learner)),
+        ("preset".to_string(), format!("{:?}", args.preset)),
+        ("dialect".to_string(), shown(args.dialect.map(|d| format!("{d:?}")))),
+        ("samples".to_string(), shown(args.samples.map(|n| n.to_string()))),
+        ("iterations".to_string(), shown(args.iterations.map(|n| n.to_string()))),
+        ("problems".to_string(), path(&args.data.problems)),
+        ("domain".to_string(), path(&args.data.domain)),
+        ("split".to_string(), shown(args.data.split.clone())),
+        ("budget".to_string(), format!("{:?}", args.budget.budget())),
+        ("libraries".to_string(), libraries.join(", ")),
+    ])
+}
+
+/// "a, b, c and 2 more": the first few of a list for one sentence.
+fn first_few<T: std::fmt::Display>(items: &[T]) -> String {
+    let shown: Vec<String> = items.iter().take(3).map(|i| i.to_string()).collect();
+    match items.len() {
+        n if n > 3 => format!("{} and {} more", shown.join(", "), n - 3),
+        _ => shown.join(", "),
+    }
 }
 
 pub fn run(args: &BenchArgs) -> Result<()> {
@@ -307,64 +413,63 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         bail!("--problems DIR goes with one environment; run one bench per folder and merge them, or list one --env");
     }
     let file = models::load_config(&args.models)?;
+    let (agent, learner) = models::choices(&args.models, &file)?;
     let root = args.runs_dir.clone().unwrap_or_else(|| PathBuf::from("runs").join(new_run_id("bench", "all")));
     std::fs::create_dir_all(&root).with_context(|| format!("cannot create {}", root.display()))?;
     let rt = session::runtime()?;
-    let mut outcomes: Vec<RunOutcome> = Vec::new();
-    let mut position = 0u64;
-    for env in &envs {
-        for row in &rows {
-            // A run's library belongs to its environment.
-            if row.library.as_ref().and_then(|l| l.run.as_ref()).is_some_and(|r| &r.env != env) {
-                continue;
+    // A run's library belongs to its environment.
+    let only: Vec<Option<&str>> = rows.iter().map(|r| r.library.as_ref().and_then(|l| l.run.as_ref()).map(|r| r.env.as_str())).collect();
+    let order = plan(&envs, &only, args.seeds);
+    let mine: Vec<(usize, usize, u64)> = order.iter().enumerate().filter(|(p, _)| in_shard(*p, args.shard)).map(|(_, x)| *x).collect();
+    let mut record = BenchRecord {
+        envs: envs.clone(),
+        methods: methods.clone(),
+        seeds: args.seeds,
+        shard: args.shard,
+        planned: mine.iter().map(|&(e, r, seed)| RunKey { env: envs[e].clone(), method: rows[r].name.clone(), seed }).collect(),
+        setup: setup(args, &agent, &learner),
+        runs: Vec::new(),
+    };
+    let save = |record: &BenchRecord| -> Result<()> { Ok(write_atomic(&root.join(RECORD), &serde_json::to_vec_pretty(record)?)?) };
+    save(&record)?;
+    for &(e, r, seed) in &mine {
+        let (env, row) = (&envs[e], &rows[r]);
+        let method = row.method;
+        let slug: String = row.name.chars().map(|c| if c.is_alphanumeric() || c == '-' { c } else { '-' }).collect();
+        let path = root.join(format!("{}-{slug}-s{seed}", env.replace('/', "-")));
+        let (agent, learner) = models::choices(&args.models, &file)?;
+        let request = RunRequest {
+            samples: args.samples,
+            iterations: args.iterations,
+            seed,
+            preset: args.preset,
+            dialect: args.dialect,
+            source: args.data.source(),
+            budget: args.budget.budget(),
+            ablation: row.ablation,
+            ..RunRequest::new(env.clone(), method, agent, learner)
+        };
+        let mut settings = session::settings(&request, &file, &path)?;
+        // A shard that is run again (a retried pod, a re-submitted array task) picks up its
+        // finished runs and resumes the one it was stopped in.
+        let dir = if path.join("events.jsonl").exists() {
+            if path.join("results.json").is_file() {
+                eprintln!("{env} {} seed {seed}: finished earlier in {}; picked up", row.name, path.display());
+            } else {
+                eprintln!("{env} {} seed {seed}: resuming the unfinished run in {}", row.name, path.display());
             }
-            let method = row.method;
-            for seed in 0..args.seeds {
-                let mine = args.shard.is_none_or(|s| position % s.count == s.index);
-                position += 1;
-                if !mine {
-                    continue;
-                }
-                let slug: String = row.name.chars().map(|c| if c.is_alphanumeric() || c == '-' { c } else { '-' }).collect();
-                let path = root.join(format!("{}-{slug}-s{seed}", env.replace('/', "-")));
-                let (agent, learner) = models::choices(&args.models, &file)?;
-                let request = RunRequest {
-                    samples: args.samples,
-                    iterations: args.iterations,
-                    seed,
-                    preset: args.preset,
-                    dialect: args.dialect,
-                    source: args.data.source(),
-                    budget: args.budget.budget(),
-                    ablation: row.ablation,
-                    ..RunRequest::new(env.clone(), method, agent, learner)
-                };
-                let mut settings = session::settings(&request, &file, &path)?;
-                // A shard that is run again (a retried pod) picks up its finished runs.
-                let dir = if path.join("events.jsonl").exists() { RunDir::open(&path)? } else { RunDir::create(&path)? };
-                if let Some(loaded) = &row.library {
-                    settings.given_library = Some(given::store(&dir, loaded).map_err(anyhow::Error::msg)?);
-                }
-                let launch = Launch { settings, dir, file: file.clone(), reviewer: Arc::new(AutoReviewer), replay: false, watchers: vec![] };
-                let results = match rt.block_on(execute(launch)) {
-                    Ok(r) => r,
-                    Err(e) if budget_reached(&e) => {
-                        eprintln!("{env} {} seed {seed}: stopped: {e}", row.name);
-                        outcomes.push(RunOutcome {
-                            env: env.clone(),
-                            method: row.name.clone(),
-                            seed,
-                            model: String::new(),
-                            success: 0.0,
-                            progress: 0.0,
-                            budget_stopped: true,
-                        });
-                        continue;
-                    }
-                    Err(e) => return Err(e.context(format!("the run in {} stopped", path.display()))),
-                };
+            RunDir::open(&path)?
+        } else {
+            RunDir::create(&path)?
+        };
+        if let Some(loaded) = &row.library {
+            settings.given_library = Some(given::store(&dir, loaded).map_err(anyhow::Error::msg)?);
+        }
+        let launch = Launch { settings, dir, file: file.clone(), reviewer: Arc::new(AutoReviewer), replay: false, watchers: vec![] };
+        let outcome = match rt.block_on(execute(launch)) {
+            Ok(results) => {
                 eprintln!("{env} {} seed {seed}: success {:.1}%, progress {:.1}%", row.name, 100.0 * results.success_rate, 100.0 * results.progress_rate);
-                outcomes.push(RunOutcome {
+                RunOutcome {
                     env: env.clone(),
                     method: row.name.clone(),
                     seed,
@@ -372,23 +477,69 @@ pub fn run(args: &BenchArgs) -> Result<()> {
                     success: results.success_rate,
                     progress: results.progress_rate,
                     budget_stopped: false,
-                });
+                }
             }
-        }
+            Err(e) if budget_reached(&e) => {
+                eprintln!("{env} {} seed {seed}: stopped: {e}", row.name);
+                RunOutcome { env: env.clone(), method: row.name.clone(), seed, model: String::new(), success: 0.0, progress: 0.0, budget_stopped: true }
+            }
+            Err(e) => return Err(e.context(format!("the run in {} stopped", path.display()))),
+        };
+        record.runs.push(outcome);
+        save(&record)?;
     }
-    let record = BenchRecord { envs: envs.clone(), methods: methods.clone(), seeds: args.seeds, shard: args.shard, runs: outcomes };
-    write_atomic(&root.join(RECORD), &serde_json::to_vec_pretty(&record)?)?;
-    if let Some(s) = args.shard {
+    let note = args.shard.map(|s| {
         eprintln!(
-            "shard {}/{}: {} of {position} runs; combine the shards with `learnact bench --merge OUT {} ...`",
+            "shard {}/{}: {} of {} runs; combine the shards with `learnact bench --merge OUT {} ...`",
             s.index,
             s.count,
             record.runs.len(),
+            order.len(),
             root.display()
         );
-    }
+        shard_note(s, record.runs.len(), order.len())
+    });
     let cells = cells_from(&record.runs, &envs, &methods);
-    publish(&cells, &envs, &methods, args.out.as_deref(), Some(&root))
+    publish(&cells, &envs, &methods, note.as_deref(), args.out.as_deref(), Some(&root))
+}
+
+/// Below a shard's own table: it is not the bench's.
+fn shard_note(shard: Shard, runs: usize, total: usize) -> String {
+    format!(
+        "Shard {}/{} of the bench: {runs} of its {total} runs. A cell another shard runs shows –, and an average is over this shard's cells only; `learnact bench --merge OUT DIR...` of every shard's folder gives the bench's table.\n",
+        shard.index, shard.count
+    )
+}
+
+/// Reads a folder's `bench.json` and refuses one whose runs are not all done.
+fn finished_record(dir: &Path) -> Result<BenchRecord> {
+    let path = dir.join(RECORD);
+    if !dir.is_dir() {
+        bail!("{} is not a folder; --merge OUT DIR... takes the --runs-dir folders of a bench or its shards", dir.display());
+    }
+    let text = match std::fs::read_to_string(&path) {
+        Ok(text) => text,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            bail!("{} holds no {RECORD}: no bench has started there (a shard still waiting to run?), or it is not a bench's runs folder (--runs-dir)", dir.display())
+        }
+        Err(e) => return Err(e).with_context(|| format!("cannot read {}", path.display())),
+    };
+    let record: BenchRecord = serde_json::from_str(&text).with_context(|| format!("malformed {}", path.display()))?;
+    let unfinished = record.unfinished();
+    if !unfinished.is_empty() {
+        let which = match record.shard {
+            Some(s) => format!("shard {}/{} ({})", s.index, s.count, dir.display()),
+            None => format!("the bench in {}", dir.display()),
+        };
+        let (n, of) = (unfinished.len(), record.planned.len());
+        let are = if n == 1 { "is" } else { "are" };
+        let runs = if of == 1 { "run" } else { "runs" };
+        bail!(
+            "{which} is not finished: {n} of its {of} {runs} {are} missing ({}); run it again with the same command (it picks up its finished runs), then merge",
+            first_few(&unfinished)
+        );
+    }
+    Ok(record)
 }
 
 /// `bench --merge OUT DIR...`: the runs folders of a bench's shards (or of benches over other
@@ -396,9 +547,7 @@ pub fn run(args: &BenchArgs) -> Result<()> {
 pub fn merge(out: &Path, dirs: &[PathBuf]) -> Result<()> {
     let mut records: Vec<(PathBuf, BenchRecord)> = Vec::new();
     for dir in dirs {
-        let path = dir.join(RECORD);
-        let text = std::fs::read_to_string(&path).with_context(|| format!("{} holds no {RECORD}; is it a bench's runs folder (--runs-dir)?", dir.display()))?;
-        let record: BenchRecord = serde_json::from_str(&text).with_context(|| format!("malformed {}", path.display()))?;
+        let record = finished_record(dir)?;
         if let Some((first_dir, first)) = records.first() {
             if (&first.methods, first.seeds) != (&record.methods, record.seeds) {
                 bail!("{} is a bench of other methods or seeds than {}", dir.display(), first_dir.display());
@@ -408,25 +557,32 @@ pub fn merge(out: &Path, dirs: &[PathBuf]) -> Result<()> {
     }
     let Some((_, first)) = records.first() else { bail!("--merge needs OUT and at least one DIR") };
     let methods = first.methods.clone();
-    // Shards of one bench share its environments; each bench must be complete.
+    // Shards of one bench share its environments and setup; each bench must be complete.
     let mut envs: Vec<String> = Vec::new();
     let mut runs: Vec<RunOutcome> = Vec::new();
-    let mut groups: Vec<(&Vec<String>, Option<u64>, Vec<u64>)> = Vec::new();
+    struct Group<'a> {
+        dir: &'a Path,
+        record: &'a BenchRecord,
+        seen: Vec<u64>,
+    }
+    let mut groups: Vec<Group> = Vec::new();
     for (dir, record) in &records {
-        let count = record.shard.map(|s| s.count);
-        match groups.iter_mut().find(|g| g.0 == &record.envs) {
-            Some(g) if g.1 != count => bail!("{} was split into another number of shards than the other folders of its bench", dir.display()),
-            Some(g) => {
-                if let Some(s) = record.shard {
-                    if g.2.contains(&s.index) {
-                        bail!("shard {}/{} is given twice ({})", s.index, s.count, dir.display());
-                    }
-                    g.2.push(s.index);
-                } else {
-                    bail!("{} holds a whole bench of the same environments as another folder", dir.display());
-                }
+        match groups.iter_mut().find(|g| g.record.envs == record.envs) {
+            Some(g) if g.record.shard.map(|s| s.count) != record.shard.map(|s| s.count) => {
+                bail!("{} was split into another number of shards than {}, a folder of the same bench", dir.display(), g.dir.display())
             }
-            None => groups.push((&record.envs, count, record.shard.map(|s| vec![s.index]).unwrap_or_default())),
+            Some(g) => {
+                let Some(s) = record.shard else { bail!("{} holds a whole bench of the same environments as {}", dir.display(), g.dir.display()) };
+                if g.seen.contains(&s.index) {
+                    bail!("shard {}/{} is given twice ({} and another folder)", s.index, s.count, dir.display());
+                }
+                if let Some((key, theirs)) = record.setup.iter().find(|(k, v)| g.record.setup.get(*k).is_some_and(|mine| mine != *v)) {
+                    let mine = &g.record.setup[key];
+                    bail!("{} is a shard of another bench than {}: its {key} is {theirs}, not {mine}", dir.display(), g.dir.display());
+                }
+                g.seen.push(s.index);
+            }
+            None => groups.push(Group { dir, record, seen: record.shard.map(|s| vec![s.index]).unwrap_or_default() }),
         }
         for e in &record.envs {
             if !envs.contains(e) {
@@ -440,16 +596,23 @@ pub fn merge(out: &Path, dirs: &[PathBuf]) -> Result<()> {
             runs.push(r.clone());
         }
     }
-    for (_, count, seen) in &groups {
-        if let Some(n) = count {
-            let missing: Vec<String> = (0..*n).filter(|i| !seen.contains(i)).map(|i| format!("{i}/{n}")).collect();
+    for g in &groups {
+        if let Some(n) = g.record.shard.map(|s| s.count) {
+            let missing: Vec<String> = (0..n).filter(|i| !g.seen.contains(i)).map(|i| format!("{i}/{n}")).collect();
             if !missing.is_empty() {
-                bail!("shards {} are missing; give every shard's folder", missing.join(", "));
+                let (shards, are) = if missing.len() == 1 { ("shard", "is") } else { ("shards", "are") };
+                bail!(
+                    "{shards} {} of the bench over {} {are} missing (its shard {} is {}); give every shard's folder",
+                    first_few(&missing),
+                    g.record.envs.join(", "),
+                    g.seen[0],
+                    g.dir.display()
+                );
             }
         }
     }
     let cells = cells_from(&runs, &envs, &methods);
-    publish(&cells, &envs, &methods, Some(out), None)
+    publish(&cells, &envs, &methods, None, Some(out), None)
 }
 
 #[cfg(test)]
@@ -463,6 +626,8 @@ mod tests {
             methods: vec!["act".into()],
             seeds: 2,
             shard: shard.map(|(index, count)| Shard { index, count }),
+            planned: Vec::new(),
+            setup: BTreeMap::new(),
             runs: runs
                 .iter()
                 .map(|&(env, seed, success)| RunOutcome {
@@ -492,7 +657,7 @@ mod tests {
         assert!(t.contains("| method | gripper | barman | average |"), "{t}");
         assert!(t.contains("| act | 50.0 ± 70.7 / 100.0 ± 0.0 | 50.0 ± 0.0 / 100.0 ± 0.0 | 50.0 / 100.0 |"), "{t}");
         let e = merge(&out, &[root.join("a0"), root.join("b")]).unwrap_err().to_string();
-        assert!(e.contains("shards 1/2 are missing"), "{e}");
+        assert!(e.contains("shard 1/2 of the bench over gripper is missing (its shard 0 is "), "{e}");
         let e = merge(&out, &[root.join("b"), root.join("b")]).unwrap_err().to_string();
         assert!(e.contains("whole bench of the same environments"), "{e}");
         assert!(parse_shard("2/2").is_err() && parse_shard("x").is_err());
@@ -526,5 +691,96 @@ mod tests {
         assert!(t.contains("| act | 100.0 / 100.0 † |"), "{t}");
         assert!(t.contains("| learnact | budget † |"), "{t}");
         assert!(t.contains("† 3 run(s) stopped at their budget"), "{t}");
+    }
+
+    #[test]
+    fn the_order_is_environment_then_method_then_seed() {
+        let envs = vec!["blockworld".to_string(), "gripper".to_string()];
+        let order = plan(&envs, &[None, None], 2);
+        assert_eq!(order, vec![(0, 0, 0), (0, 0, 1), (0, 1, 0), (0, 1, 1), (1, 0, 0), (1, 0, 1), (1, 1, 0), (1, 1, 1)]);
+        // A run's library row stands only under its own environment.
+        assert_eq!(plan(&envs, &[None, Some("gripper")], 1), vec![(0, 0, 0), (1, 0, 0), (1, 1, 0)]);
+        let shard = Some(Shard { index: 1, count: 3 });
+        let mine: Vec<usize> = (0..order.len()).filter(|p| in_shard(*p, shard)).collect();
+        assert_eq!(mine, vec![1, 4, 7]);
+    }
+
+    #[test]
+    fn a_method_with_no_runs_shows_no_figure_and_a_shard_says_it_is_one() {
+        let cells =
+            vec![Cell { env: "gripper".into(), method: "act".into(), model: "scripted".into(), success: vec![1.0], progress: vec![1.0], budget_stopped: 0 }];
+        let envs = ["blockworld".to_string(), "gripper".to_string()];
+        let t = table(&cells, &envs, &["act".into(), "learnact".into()]);
+        assert!(t.contains("| learnact | – | – | – |\n"), "{t}");
+        assert!(t.contains("| act | – | 100.0 / 100.0 | 100.0 / 100.0 |\n"), "{t}");
+        let note = shard_note(Shard { index: 2, count: 4 }, 1, 4);
+        assert!(note.starts_with("Shard 2/4 of the bench: 1 of its 4 runs."), "{note}");
+    }
+
+    fn temp(name: &str) -> PathBuf {
+        let root = std::env::temp_dir().join(format!("learnact-bench-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&root);
+        root
+    }
+
+    fn rewrite(dir: &Path, change: impl FnOnce(&mut BenchRecord)) {
+        let mut r: BenchRecord = serde_json::from_str(&std::fs::read_to_string(dir.join(RECORD)).unwrap()).unwrap();
+        change(&mut r);
+        std::fs::write(dir.join(RECORD), serde_json::to_vec(&r).unwrap()).unwrap();
+    }
+
+    #[test]
+    fn an_unfinished_shard_is_refused_by_its_number_and_missing_runs() {
+        let root = temp("unfinished");
+        record(&root.join("a0"), &["gripper"], Some((0, 2)), &[("gripper", 0, 1.0)]);
+        record(&root.join("a1"), &["gripper"], Some((1, 2)), &[]);
+        let key = |seed| RunKey { env: "gripper".into(), method: "act".into(), seed };
+        rewrite(&root.join("a0"), |r| r.planned = vec![key(0)]);
+        rewrite(&root.join("a1"), |r| r.planned = vec![key(1)]);
+        let e = merge(&root.join("t.md"), &[root.join("a0"), root.join("a1")]).unwrap_err().to_string();
+        let a1 = root.join("a1");
+        assert_eq!(
+            e,
+            format!(
+                "shard 1/2 ({}) is not finished: 1 of its 1 run is missing (gripper act seed 1); run it again with the same command (it picks up its finished runs), then merge",
+                a1.display()
+            )
+        );
+        let e = merge(&root.join("t.md"), &[root.join("a0"), root.join("nowhere")]).unwrap_err().to_string();
+        assert!(e.contains("nowhere is not a folder"), "{e}");
+        std::fs::create_dir_all(root.join("empty")).unwrap();
+        let e = merge(&root.join("t.md"), &[root.join("a0"), root.join("empty")]).unwrap_err().to_string();
+        assert!(e.contains("holds no bench.json: no bench has started there"), "{e}");
+    }
+
+    #[test]
+    fn a_shard_of_another_bench_is_refused_with_what_differs() {
+        let root = temp("foreign");
+        record(&root.join("a0"), &["gripper"], Some((0, 2)), &[("gripper", 0, 1.0)]);
+        record(&root.join("b1"), &["gripper"], Some((1, 2)), &[("gripper", 1, 1.0)]);
+        let model = |m: &str| BTreeMap::from([("agent model".to_string(), m.to_string())]);
+        rewrite(&root.join("a0"), |r| r.setup = model("scripted"));
+        rewrite(&root.join("b1"), |r| r.setup = model("openai/gpt-4o"));
+        let e = merge(&root.join("t.md"), &[root.join("a0"), root.join("b1")]).unwrap_err().to_string();
+        assert!(e.contains("b1 is a shard of another bench than"), "{e}");
+        assert!(e.ends_with("its agent model is openai/gpt-4o, not scripted"), "{e}");
+        rewrite(&root.join("b1"), |r| r.setup = model("scripted"));
+        merge(&root.join("t.md"), &[root.join("a0"), root.join("b1")]).unwrap();
+    }
+
+    #[test]
+    fn out_names_its_csv_and_json_by_replacing_the_extension() {
+        let root = temp("out");
+        std::fs::create_dir_all(&root).unwrap();
+        let cells = vec![Cell { env: "gripper".into(), method: "act".into(), model: "m".into(), success: vec![1.0], progress: vec![1.0], budget_stopped: 0 }];
+        let (envs, methods) = (["gripper".to_string()], ["act".to_string()]);
+        publish(&cells, &envs, &methods, None, Some(&root.join("plain.md")), None).unwrap();
+        assert!(std::fs::read_to_string(root.join("plain.md")).unwrap().starts_with("Success rate"));
+        assert!(std::fs::read_to_string(root.join("plain.csv")).unwrap().starts_with("method,env,"));
+        assert!(std::fs::read_to_string(root.join("plain.json")).unwrap().starts_with('['));
+        // A CSV name gets the CSV, not the Markdown table under a .csv name.
+        publish(&cells, &envs, &methods, None, Some(&root.join("only.csv")), None).unwrap();
+        assert!(std::fs::read_to_string(root.join("only.csv")).unwrap().starts_with("method,env,"));
+        assert!(!root.join("only.json").exists() && !root.join("only.md").exists());
     }
 }

@@ -124,7 +124,7 @@ fn bench_cells(input: &Path) -> Result<Vec<BenchCell>> {
         return Ok(cells);
     }
     // A Markdown table: its JSON twin is written beside it.
-    let twin = input.with_extension("json");
+    let twin = super::bench::beside(input, "json");
     if twin != input && twin.is_file() {
         return read_cells(&twin)?.ok_or_else(not_a_bench);
     }
