@@ -368,10 +368,10 @@ fn setup(args: &BenchArgs, agent: &ModelChoice, learner: &ModelChoice) -> BTreeM
         ("learner model".to_string(), model(learner)),
         ("preset".to_string(), format!("{:?}", args.preset)),
         ("dialect".to_string(), shown(args.dialect.map(|d| format!("{d:?}")))),
-        ("samples".to_string(), shown(args.samples.map(|n| n.to_string()))),
+        ("samples per step".to_string(), shown(args.samples.map(|n| n.to_string()))),
         ("iterations".to_string(), shown(args.iterations.map(|n| n.to_string()))),
-        ("problems".to_string(), path(&args.data.problems)),
-        ("domain".to_string(), path(&args.data.domain)),
+        ("problems folder".to_string(), path(&args.data.problems)),
+        ("domain file".to_string(), path(&args.data.domain)),
         ("split".to_string(), shown(args.data.split.clone())),
         ("budget".to_string(), format!("{:?}", args.budget.budget())),
         ("libraries".to_string(), libraries.join(", ")),
@@ -520,7 +520,10 @@ fn finished_record(dir: &Path) -> Result<BenchRecord> {
     let text = match std::fs::read_to_string(&path) {
         Ok(text) => text,
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
-            bail!("{} holds no {RECORD}: no bench has started there (a shard still waiting to run?), or it is not a bench's runs folder (--runs-dir)", dir.display())
+            bail!(
+                "{} holds no {RECORD}: no bench has started there (a shard still waiting to run?), or it is not a bench's runs folder (--runs-dir)",
+                dir.display()
+            )
         }
         Err(e) => return Err(e).with_context(|| format!("cannot read {}", path.display())),
     };
@@ -563,7 +566,7 @@ pub fn merge(out: &Path, dirs: &[PathBuf]) -> Result<()> {
     struct Group<'a> {
         dir: &'a Path,
         record: &'a BenchRecord,
-        seen: Vec<u64>,
+        seen: Vec<(u64, &'a Path)>,
     }
     let mut groups: Vec<Group> = Vec::new();
     for (dir, record) in &records {
@@ -573,16 +576,16 @@ pub fn merge(out: &Path, dirs: &[PathBuf]) -> Result<()> {
             }
             Some(g) => {
                 let Some(s) = record.shard else { bail!("{} holds a whole bench of the same environments as {}", dir.display(), g.dir.display()) };
-                if g.seen.contains(&s.index) {
-                    bail!("shard {}/{} is given twice ({} and another folder)", s.index, s.count, dir.display());
+                if let Some((_, other)) = g.seen.iter().find(|(i, _)| *i == s.index) {
+                    bail!("shard {}/{} is given twice: {} and {}", s.index, s.count, other.display(), dir.display());
                 }
                 if let Some((key, theirs)) = record.setup.iter().find(|(k, v)| g.record.setup.get(*k).is_some_and(|mine| mine != *v)) {
                     let mine = &g.record.setup[key];
-                    bail!("{} is a shard of another bench than {}: its {key} is {theirs}, not {mine}", dir.display(), g.dir.display());
+                    bail!("{} is a shard of another bench than {} ({key}: {theirs}, not {mine})", dir.display(), g.dir.display());
                 }
-                g.seen.push(s.index);
+                g.seen.push((s.index, dir));
             }
-            None => groups.push(Group { dir, record, seen: record.shard.map(|s| vec![s.index]).unwrap_or_default() }),
+            None => groups.push(Group { dir, record, seen: record.shard.map(|s| vec![(s.index, dir.as_path())]).unwrap_or_default() }),
         }
         for e in &record.envs {
             if !envs.contains(e) {
@@ -598,15 +601,15 @@ pub fn merge(out: &Path, dirs: &[PathBuf]) -> Result<()> {
     }
     for g in &groups {
         if let Some(n) = g.record.shard.map(|s| s.count) {
-            let missing: Vec<String> = (0..n).filter(|i| !g.seen.contains(i)).map(|i| format!("{i}/{n}")).collect();
+            let missing: Vec<String> = (0..n).filter(|i| !g.seen.iter().any(|(s, _)| s == i)).map(|i| format!("{i}/{n}")).collect();
             if !missing.is_empty() {
                 let (shards, are) = if missing.len() == 1 { ("shard", "is") } else { ("shards", "are") };
                 bail!(
                     "{shards} {} of the bench over {} {are} missing (its shard {} is {}); give every shard's folder",
                     first_few(&missing),
                     g.record.envs.join(", "),
-                    g.seen[0],
-                    g.dir.display()
+                    g.seen[0].0,
+                    g.seen[0].1.display()
                 );
             }
         }
@@ -658,6 +661,8 @@ mod tests {
         assert!(t.contains("| act | 50.0 ± 70.7 / 100.0 ± 0.0 | 50.0 ± 0.0 / 100.0 ± 0.0 | 50.0 / 100.0 |"), "{t}");
         let e = merge(&out, &[root.join("a0"), root.join("b")]).unwrap_err().to_string();
         assert!(e.contains("shard 1/2 of the bench over gripper is missing (its shard 0 is "), "{e}");
+        let e = merge(&out, &[root.join("a0"), root.join("a1"), root.join("a1")]).unwrap_err().to_string();
+        assert!(e.starts_with("shard 1/2 is given twice: "), "{e}");
         let e = merge(&out, &[root.join("b"), root.join("b")]).unwrap_err().to_string();
         assert!(e.contains("whole bench of the same environments"), "{e}");
         assert!(parse_shard("2/2").is_err() && parse_shard("x").is_err());
@@ -763,7 +768,7 @@ mod tests {
         rewrite(&root.join("b1"), |r| r.setup = model("openai/gpt-4o"));
         let e = merge(&root.join("t.md"), &[root.join("a0"), root.join("b1")]).unwrap_err().to_string();
         assert!(e.contains("b1 is a shard of another bench than"), "{e}");
-        assert!(e.ends_with("its agent model is openai/gpt-4o, not scripted"), "{e}");
+        assert!(e.ends_with("(agent model: openai/gpt-4o, not scripted)"), "{e}");
         rewrite(&root.join("b1"), |r| r.setup = model("scripted"));
         merge(&root.join("t.md"), &[root.join("a0"), root.join("b1")]).unwrap();
     }

@@ -10,6 +10,7 @@ mod alfworld_fidelity;
 mod alfworld_play_contract;
 mod alfworld_scenes;
 mod baselines;
+mod bench_shards;
 mod cli;
 mod compare_plot;
 mod engine_runs;

@@ -328,6 +328,9 @@ fn a_bench_split_into_shards_and_merged_equals_the_unsharded_table() {
     assert!(whole_text.contains(" ± "), "{whole_text}");
     assert_eq!(std::fs::read_to_string(&merged).unwrap(), whole_text);
     assert_eq!(std::fs::read_to_string(root.join("merged.csv")).unwrap(), std::fs::read_to_string(root.join("whole.csv")).unwrap());
-    one_sentence(&run(&["bench", "--merge", s(&root.join("m.md")), s(&shard_dirs[0]), s(&shard_dirs[2])]), "shard 1/3 of the bench over blockworld, gripper is missing");
+    one_sentence(
+        &run(&["bench", "--merge", s(&root.join("m.md")), s(&shard_dirs[0]), s(&shard_dirs[2])]),
+        "shard 1/3 of the bench over blockworld, gripper is missing",
+    );
     one_sentence(&run(&["bench", "--merge", s(&root.join("m.md")), s(&shard_dirs[0]), s(&shard_dirs[0])]), "given twice");
 }
