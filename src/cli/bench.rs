@@ -375,6 +375,7 @@ fn setup(args: &BenchArgs, agent: &ModelChoice, learner: &ModelChoice) -> BTreeM
         ("split".to_string(), shown(args.data.split.clone())),
         ("budget".to_string(), format!("{:?}", args.budget.budget())),
         ("libraries".to_string(), libraries.join(", ")),
+        ("usage example".to_string(), shown(args.models.usage_example.map(|u| format!("{u:?}")))),
     ])
 }
 
@@ -447,6 +448,7 @@ pub fn run(args: &BenchArgs) -> Result<()> {
             source: args.data.source(),
             budget: args.budget.budget(),
             ablation: row.ablation,
+            usage_example: args.models.usage_example,
             ..RunRequest::new(env.clone(), method, agent, learner)
         };
         let mut settings = session::settings(&request, &file, &path)?;

@@ -158,7 +158,8 @@ impl App {
                 true
             }
             Action::Review(ticket) => {
-                self.review.push_ticket(ticket);
+                let (_, review, mut cx) = self.parts(&mut effects);
+                review.push_ticket(ticket, &mut cx);
                 true
             }
             Action::EditorDone { review, result } => {
@@ -175,6 +176,15 @@ impl App {
             Action::Launched(validate) => {
                 self.review.validate = validate;
                 self.live = true;
+                self.run = RunState::default();
+                self.screen = Screen::Episodes;
+                true
+            }
+            Action::Followed(validate) => {
+                self.review.validate = validate;
+                self.review.access = ReviewAccess::Decide;
+                self.read_only = false;
+                self.stoppable = true;
                 self.run = RunState::default();
                 self.screen = Screen::Episodes;
                 true

@@ -27,7 +27,7 @@
 //! screens); `text` (display-width clipping and wrapping); `run_state` (events folded into
 //! data), `runtime` (event loop), `terminal` (take over / restore), `keymap`, `theme`,
 //! `color`, `config`, `highlight` (syntect), `diff` (similar), `library_text`, `editor`,
-//! `loader`, `text_input`; `sample` builds a realistic run for tests and benchmarks.
+//! `loader`, `text_input`, `search` (the `/` search the screens share); `sample` builds a realistic run for tests and benchmarks.
 
 pub mod action;
 pub mod app;
@@ -44,6 +44,7 @@ pub mod runtime;
 #[doc(hidden)]
 pub mod sample;
 pub mod screens;
+pub mod search;
 pub mod terminal;
 pub mod text;
 pub mod text_input;
@@ -104,9 +105,19 @@ pub struct HomeOptions {
     pub offline_notice: Option<String>,
 }
 
+/// A run the home screen started, and how the UI takes part in it.
+pub enum Launched {
+    /// The engine is a task of this process (tests): quitting the UI ends the run.
+    InProcess(LiveRun),
+    /// The engine runs in a process of its own and writes `dir`; the UI follows the directory
+    /// and decides its reviews there under `reviewer`, as `learnact attach` does, so the run
+    /// outlives the terminal.
+    Detached { dir: PathBuf, reviewer: String, validate: app::Validator },
+}
+
 /// Starts a run for the home screen.
 pub trait Launcher: Send {
-    fn launch(&mut self, choice: &RunChoice) -> anyhow::Result<LiveRun>;
+    fn launch(&mut self, choice: &RunChoice) -> anyhow::Result<Launched>;
 }
 
 /// Terminal options from the command line.

@@ -86,13 +86,19 @@ fn the_offline_default_runs_with_a_review_and_restores_the_terminal() {
     tmux(&["send-keys", "-t", &session, "a", ""]);
     // Accept whatever else is asked until the run finishes. After a decision the overlay's
     // key line gives way to what was decided, so a waiting review is known by its title too.
+    let mut titles = vec![review.lines().find(|l| l.contains("Review ")).unwrap_or_default().to_string()];
     loop {
-        let (which, _) = wait_for_any(&session, &["finished", "a accept", "Review "]);
+        let (which, screen) = wait_for_any(&session, &["finished", "a accept", "Review "]);
         if which == 0 {
             break;
         }
+        titles.extend(screen.lines().filter(|l| l.contains("Review ")).map(str::to_string));
         tmux(&["send-keys", "-t", &session, "a", ""]);
         std::thread::sleep(Duration::from_millis(300));
+    }
+    // The demo shows the whole loop: the person was shown an Update and a Plan proposal.
+    for kind in ["· Update `", "· Plan `"] {
+        assert!(titles.iter().any(|t| t.contains(kind)), "no review titled {kind:?} on screen; titles seen: {titles:#?}");
     }
     tmux(&["send-keys", "-t", &session, "q", ""]);
     let screen = wait_for(&session, "TTY:");
@@ -107,6 +113,14 @@ fn the_offline_default_runs_with_a_review_and_restores_the_terminal() {
     let log = std::fs::read_to_string(run.join("events.jsonl")).unwrap();
     assert!(log.contains("\"type\":\"review_decided\""), "the decision was recorded");
     assert!(log.contains("\"type\":\"run_finished\""));
+    // ... creation, a failing sub-step, Update and Plan proposals asked about, and a test stage.
+    let events: Vec<serde_json::Value> = log.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    let asked: Vec<&str> = events.iter().filter(|e| e["type"] == "review_requested").filter_map(|e| e["request"]["kind"].as_str()).collect();
+    for kind in ["creation", "update", "plan"] {
+        assert!(asked.contains(&kind), "the default run asked about no {kind} proposal; asked: {asked:?}");
+    }
+    assert!(events.iter().any(|e| e["type"] == "error_case_selected" && e["substep"].is_u64()), "a failing sub-step was chosen");
+    assert!(events.iter().any(|e| e["type"] == "phase_started" && e["phase"] == "test"), "the run reached its test stage");
     tmux(&["kill-session", "-t", &session]);
 }
 
@@ -305,5 +319,66 @@ fn a_headless_run_is_reviewed_from_another_terminal_while_a_spectator_watches() 
     assert!(module.contains("# checked by ann"), "the edited function was adopted:\n{module}");
     let log = std::fs::read_to_string(run.join("events.jsonl")).unwrap();
     assert!(log.contains("\"reviewer\":\"ann\""), "the decision is recorded under the reviewer's name");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `A` on the first review of a `--review each` run: one question, then every proposal of
+/// the iteration is accepted, each as a decision of its own that the engine records and the
+/// History lists, and the run finishes without asking again.
+#[test]
+fn accepting_all_proposals_of_an_iteration_asks_once_and_decides_each() {
+    if !super::support::require(
+        "terminal::accepting_all_proposals_of_an_iteration_asks_once_and_decides_each",
+        "tmux is not installed",
+        super::support::has_program("tmux"),
+    ) {
+        return;
+    }
+    let session = format!("learnact-accept-all-{}", std::process::id());
+    let dir = super::support::fresh_dir("terminal", "accept-all");
+    let run = dir.join("run");
+    let bin = env!("CARGO_BIN_EXE_learnact");
+    // Gripper's creation gives three proposals, all of iteration 0, asked one after another.
+    let cmd = format!(
+        "env -u OPENAI_API_KEY XDG_CONFIG_HOME=/nonexistent TERM=xterm-256color {bin} train --env gripper --model scripted --review each --samples 3 --iterations 1 --run-dir {}; echo EXITED-$?; sleep 60",
+        run.display()
+    );
+    assert!(Command::new("tmux").args(["new-session", "-d", "-s", &session, "-x", "140", "-y", "40", &cmd]).status().unwrap().success());
+    let screen = wait_for(&session, "A all");
+    assert!(screen.contains("iteration 0 · candidate A"), "{screen}");
+    tmux(&["send-keys", "-t", &session, "A", ""]);
+    let screen = wait_for(&session, "? y/n");
+    assert!(screen.contains("accept all 3 remaining proposals of iteration 0? y/n"), "{screen}");
+    tmux(&["send-keys", "-t", &session, "y", ""]);
+    wait_for(&session, "finished");
+    tmux(&["send-keys", "-t", &session, "6", ""]);
+    let screen = wait_for(&session, "Run history");
+    assert_eq!(screen.matches("accepting all of iteration 0").count(), 3, "one History line per proposal:\n{screen}");
+    // The other new keys, in the real terminal: History's search, the failed episodes, an
+    // opened candidate.
+    tmux(&["send-keys", "-t", &session, "/", ""]);
+    tmux(&["send-keys", "-t", &session, "-l", "accepting all"]);
+    tmux(&["send-keys", "-t", &session, "Enter", ""]);
+    wait_for(&session, "Run history · /accepting all: 3 of ");
+    let log = std::fs::read_to_string(run.join("events.jsonl")).unwrap();
+    let finished: Vec<&str> = log.lines().filter(|l| l.contains("\"type\":\"episode_finished\"")).collect();
+    let (episodes, failed) = (finished.len(), finished.iter().filter(|l| l.contains("\"success\":false")).count());
+    tmux(&["send-keys", "-t", &session, "1", ""]);
+    tmux(&["send-keys", "-t", &session, "F", ""]);
+    wait_for(&session, &format!("Episodes · failed {failed} of {episodes}"));
+    tmux(&["send-keys", "-t", &session, "3", ""]);
+    tmux(&["send-keys", "-t", &session, "Enter", ""]);
+    wait_for(&session, "diff against the current library");
+    tmux(&["send-keys", "-t", &session, "Escape", ""]);
+    wait_for(&session, "Candidates (★ adopted");
+    tmux(&["send-keys", "-t", &session, "q", ""]);
+    let screen = wait_for(&session, "EXITED-");
+    tmux(&["kill-session", "-t", &session]);
+    assert!(screen.contains("EXITED-0"), "{screen}");
+    let log = std::fs::read_to_string(run.join("events.jsonl")).unwrap();
+    let decided: Vec<&str> = log.lines().filter(|l| l.contains("\"type\":\"review_decided\"")).collect();
+    assert_eq!(decided.len(), 3, "the engine received one decision per proposal:\n{}", decided.join("\n"));
+    assert!(decided.iter().all(|l| l.contains("\"decision\":\"accept\"")), "{decided:#?}");
+    assert!(!log.contains("\"reviewer\":\"auto\""), "decided by the person, not the automatic reviewer");
     let _ = std::fs::remove_dir_all(&dir);
 }
