@@ -369,6 +369,27 @@ fn accept_sends_accept_and_records_history() {
 }
 
 #[test]
+fn the_next_review_comes_up_with_its_keys_not_the_last_decision() {
+    let mut app = app_with(sample::live_events());
+    app.live = true;
+    let (t, _rx) = ticket(7, sample::update_request());
+    app.handle(Action::Review(t));
+    app.act(key('a'));
+    let decided = screen_text(&app, 80, 24);
+    assert!(decided.contains("accepted") && !decided.contains("a accept"), "the decision is confirmed until something else happens: {decided}");
+    let (t2, _rx2) = ticket(8, sample::plan_request());
+    app.handle(Action::Review(t2));
+    let next = screen_text(&app, 80, 24);
+    assert!(next.contains("Review 1 of 1") && next.contains("a accept"), "the new review shows the keys that decide it: {next}");
+    // A message that is not the decision's own stays: only the confirmation gives way.
+    let (t3, _rx3) = ticket(9, sample::update_request());
+    app.act(key('a'));
+    app.status = Some("the decision could not be sent: test".into());
+    app.handle(Action::Review(t3));
+    assert_eq!(app.status.as_deref(), Some("the decision could not be sent: test"));
+}
+
+#[test]
 fn a_decision_leaves_handle_as_an_effect() {
     let mut app = app_with(sample::live_events());
     let (t, mut rx) = ticket(7, sample::update_request());

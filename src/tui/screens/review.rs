@@ -106,6 +106,9 @@ pub struct ReviewOverlay {
     pub accept_all_prompt: Option<(u32, usize)>,
     /// Every proposal of this iteration is accepted as it arrives (the person said so).
     pub accepting_all: Option<u32>,
+    /// The status line says what was just decided here: it gives way to the keys when the next
+    /// review comes up, so that the new one is not shown without them.
+    decided_notice: Option<String>,
 }
 
 impl ReviewOverlay {
@@ -123,6 +126,7 @@ impl ReviewOverlay {
             last_sent_edit: None,
             accept_all_prompt: None,
             accepting_all: None,
+            decided_notice: None,
         }
     }
 
@@ -135,9 +139,12 @@ impl ReviewOverlay {
         }
     }
 
-    fn enqueue(&mut self, r: PendingReview) {
+    fn enqueue(&mut self, r: PendingReview, cx: &mut Cx) {
         if self.queue.is_empty() {
             self.scroll = 0;
+            if self.decided_notice.take().is_some_and(|notice| cx.status.as_deref() == Some(notice.as_str())) {
+                *cx.status = None;
+            }
         }
         self.queue.push_back(r);
         self.visible = true;
@@ -146,7 +153,7 @@ impl ReviewOverlay {
     /// A ticket from this process's engine.
     pub fn push_ticket(&mut self, ticket: ReviewTicket, cx: &mut Cx) {
         let ReviewTicket { review, request, reply } = ticket;
-        self.enqueue(PendingReview::new(review, request, Some(reply)));
+        self.enqueue(PendingReview::new(review, request, Some(reply)), cx);
         self.accept_remaining(cx);
     }
 
@@ -349,6 +356,7 @@ impl ReviewOverlay {
             Some(tx) => {
                 self.replies.push((r.review, tx, cx.run.history.len() - 1));
                 *cx.status = Some(format!("{} {name}", decision_line(&decision, &r.request)));
+                self.decided_notice = cx.status.clone();
                 cx.effects.push(Effect::Reply { review: r.review, decision });
             }
             None => {
@@ -362,6 +370,7 @@ impl ReviewOverlay {
                 } else {
                     format!("{} {name}: sent to the run", decision_line(&decision, &r.request))
                 });
+                self.decided_notice = cx.status.clone();
                 cx.effects.push(Effect::FileDecision { review: r.review, decision });
                 self.sent.push(r);
             }
@@ -382,7 +391,7 @@ impl ReviewOverlay {
                 if let (Some(why), Some(text)) = (&request.edit_error, self.last_sent_edit.take()) {
                     pending.rejected_edit = Some((text, why.clone()));
                 }
-                self.enqueue(pending);
+                self.enqueue(pending, cx);
                 self.accept_remaining(cx);
             }
             Event::ReviewDecided { review, decision, reviewer } => {
