@@ -380,13 +380,15 @@ fn the_next_review_comes_up_with_its_keys_not_the_last_decision() {
     let (t2, _rx2) = ticket(8, sample::plan_request());
     app.handle(Action::Review(t2));
     let next = screen_text(&app, 80, 24);
-    assert!(next.contains("Review 1 of 1") && next.contains("a accept"), "the new review shows the keys that decide it: {next}");
-    // A message that is not the decision's own stays: only the confirmation gives way.
+    let keys = next.lines().find(|l| l.contains("a accept")).unwrap_or_else(|| panic!("the new review shows the keys that decide it: {next}"));
+    assert!(next.contains("Review 1 of 1") && keys.contains("✔ accepted"), "the confirmation goes before the keys: {next}");
+    // Any other message (a decision that could not be sent) is shown instead of the keys.
     let (t3, _rx3) = ticket(9, sample::update_request());
     app.act(key('a'));
     app.status = Some("the decision could not be sent: test".into());
     app.handle(Action::Review(t3));
-    assert_eq!(app.status.as_deref(), Some("the decision could not be sent: test"));
+    let refused = screen_text(&app, 80, 24);
+    assert!(refused.contains("the decision could not be sent: test") && !refused.contains("a accept"), "{refused}");
 }
 
 #[test]

@@ -106,8 +106,8 @@ pub struct ReviewOverlay {
     pub accept_all_prompt: Option<(u32, usize)>,
     /// Every proposal of this iteration is accepted as it arrives (the person said so).
     pub accepting_all: Option<u32>,
-    /// The status line says what was just decided here: it gives way to the keys when the next
-    /// review comes up, so that the new one is not shown without them.
+    /// What was just decided here, as the status says it: shown before the keys rather than
+    /// instead of them, so that the next review does not come up without the keys that decide it.
     decided_notice: Option<String>,
 }
 
@@ -139,12 +139,9 @@ impl ReviewOverlay {
         }
     }
 
-    fn enqueue(&mut self, r: PendingReview, cx: &mut Cx) {
+    fn enqueue(&mut self, r: PendingReview) {
         if self.queue.is_empty() {
             self.scroll = 0;
-            if self.decided_notice.take().is_some_and(|notice| cx.status.as_deref() == Some(notice.as_str())) {
-                *cx.status = None;
-            }
         }
         self.queue.push_back(r);
         self.visible = true;
@@ -153,7 +150,7 @@ impl ReviewOverlay {
     /// A ticket from this process's engine.
     pub fn push_ticket(&mut self, ticket: ReviewTicket, cx: &mut Cx) {
         let ReviewTicket { review, request, reply } = ticket;
-        self.enqueue(PendingReview::new(review, request, Some(reply)), cx);
+        self.enqueue(PendingReview::new(review, request, Some(reply)));
         self.accept_remaining(cx);
     }
 
@@ -391,7 +388,7 @@ impl ReviewOverlay {
                 if let (Some(why), Some(text)) = (&request.edit_error, self.last_sent_edit.take()) {
                     pending.rejected_edit = Some((text, why.clone()));
                 }
-                self.enqueue(pending, cx);
+                self.enqueue(pending);
                 self.accept_remaining(cx);
             }
             Event::ReviewDecided { review, decision, reviewer } => {
@@ -592,8 +589,10 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
         return;
     }
     // The overlay covers the footer, so its messages (a refused or late decision, a decision
-    // taken elsewhere) are shown here instead of the keys until the next key.
-    if let Some(msg) = &app.status {
+    // taken elsewhere) are shown here instead of the keys until the next key; the confirmation
+    // of a decision made here goes before the keys instead.
+    let notice = app.status.as_ref().filter(|msg| o.decided_notice.as_ref() == Some(*msg));
+    if let Some(msg) = app.status.as_ref().filter(|_| notice.is_none()) {
         frame.render_widget(Paragraph::new(Line::styled(msg.clone(), t.info())), keys);
         return;
     }
@@ -620,6 +619,9 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
     let mut line = hints(app, &items);
     if watching {
         line.insert(0, Span::styled("read-only: decided from `learnact attach` · ", t.muted()));
+    }
+    if let Some(msg) = notice {
+        line.insert(0, Span::styled(format!("{msg} · "), t.info()));
     }
     frame.render_widget(Paragraph::new(Line::from(line)), keys);
 }
