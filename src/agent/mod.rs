@@ -438,20 +438,23 @@ mod tests {
             .collect();
         let counter = TokenCounter::estimate();
         let full = agent_messages(&parts(), &Library::default(), "The goal is a tower.", "All blocks are on the table.", &history, false, 50).unwrap();
+        let within = |budget| {
+            agent_messages_within(
+                &parts(),
+                &Library::default(),
+                "The goal is a tower.",
+                "All blocks are on the table.",
+                &history,
+                false,
+                50,
+                Some(budget),
+                UsageExample::First,
+            )
+            .unwrap()
+        };
         let whole = counter.count_messages(&full);
         let budget = PromptBudget { tokens: whole - 100, counter: &counter };
-        let cut = agent_messages_within(
-            &parts(),
-            &Library::default(),
-            "The goal is a tower.",
-            "All blocks are on the table.",
-            &history,
-            false,
-            50,
-            Some(budget),
-            UsageExample::First,
-        )
-        .unwrap();
+        let cut = within(budget);
         assert!(budget.fits(&cut));
         let user = &cut[1].content;
         assert!(
@@ -463,32 +466,10 @@ mod tests {
         let omitted = (0..30).take_while(|i| !user.contains(&format!("Stack('b{i}', "))).count();
         assert!(omitted > 0 && user.contains(&format!("({omitted} earlier steps are not shown.)")), "{user}");
         let roomy = PromptBudget { tokens: whole, counter: &counter };
-        let same = agent_messages_within(
-            &parts(),
-            &Library::default(),
-            "The goal is a tower.",
-            "All blocks are on the table.",
-            &history,
-            false,
-            50,
-            Some(roomy),
-            UsageExample::First,
-        )
-        .unwrap();
+        let same = within(roomy);
         assert_eq!(same, full, "a prompt that fits is left as it is");
         let tiny = PromptBudget { tokens: 1, counter: &counter };
-        let bare = agent_messages_within(
-            &parts(),
-            &Library::default(),
-            "The goal is a tower.",
-            "All blocks are on the table.",
-            &history,
-            false,
-            50,
-            Some(tiny),
-            UsageExample::First,
-        )
-        .unwrap();
+        let bare = within(tiny);
         assert!(bare[1].content.contains("(30 earlier steps are not shown.)") && bare[1].content.ends_with("Action:"), "{}", bare[1].content);
     }
 }
