@@ -27,10 +27,12 @@ pub enum Template {
     KeepBasicActions,
     RepeatRefused,
     ValidActions,
+    /// Not a prompt: the `SKILL.md` of an exported Agent Skills folder.
+    Skill,
 }
 
 impl Template {
-    pub const ALL: [Template; 14] = [
+    pub const ALL: [Template; 15] = [
         Template::Agent,
         Template::CreateActions,
         Template::DescribeAction,
@@ -45,6 +47,7 @@ impl Template {
         Template::KeepBasicActions,
         Template::RepeatRefused,
         Template::ValidActions,
+        Template::Skill,
     ];
 
     pub fn file_name(self) -> &'static str {
@@ -63,6 +66,7 @@ impl Template {
             Template::KeepBasicActions => "keep_basic_actions.j2",
             Template::RepeatRefused => "repeat_refused.j2",
             Template::ValidActions => "valid_actions.j2",
+            Template::Skill => "skill.md.j2",
         }
     }
 }

@@ -8,6 +8,7 @@ mod console_review;
 mod detach;
 mod envs;
 mod fork;
+mod mcp;
 mod help_args;
 mod models;
 mod output;
@@ -15,6 +16,7 @@ mod play;
 mod run_cmd;
 mod runs;
 mod show_text;
+mod skills;
 mod status_line;
 mod transcripts;
 mod ui;
@@ -80,7 +82,15 @@ enum Command {
         /// (prompt and reply), as Markdown or JSON lines.
         #[arg(long, value_enum, value_name = "FORMAT")]
         transcripts: Option<transcripts::Format>,
+        /// An Agent Skills folder of the run's last library under this folder instead
+        /// (`OUT/<name>/SKILL.md` and `scripts/`), whose functions a client calls through
+        /// `learnact mcp`.
+        #[arg(long, value_name = "OUT", conflicts_with_all = ["out", "transcripts"])]
+        skills: Option<std::path::PathBuf>,
     },
+    /// Serve an environment and a library to outside agents over MCP (stdio, or --http):
+    /// reset, the basic actions and learned functions as tools; every connection is a run.
+    Mcp(mcp::McpArgs),
     /// Compare runs side by side: settings, results per test problem, libraries, learning, spend.
     Compare(compare::CompareArgs),
     /// Draw a run's learning curve, or a bench's bars, as an SVG picture.
@@ -113,8 +123,10 @@ pub fn main() -> ExitCode {
         Some(Command::Eval(args)) => run_cmd::eval(&args),
         Some(Command::Bench(args)) => bench::run(&args),
         Some(Command::Runs { root, json }) => runs::list(&root, json),
-        Some(Command::Export { dir, out, transcripts: Some(format) }) => transcripts::export(&dir, format, out.as_ref()),
-        Some(Command::Export { dir, out, transcripts: None }) => runs::export(&dir, out.as_ref()),
+        Some(Command::Export { dir, skills: Some(out), .. }) => skills::export(&dir, &out).and_then(|folder| Ok(output::line(format_args!("wrote the skill {}", folder.display()))?)),
+        Some(Command::Export { dir, out, transcripts: Some(format), .. }) => transcripts::export(&dir, format, out.as_ref()),
+        Some(Command::Export { dir, out, transcripts: None, .. }) => runs::export(&dir, out.as_ref()),
+        Some(Command::Mcp(args)) => mcp::run(&args),
         Some(Command::Show(args)) => ui::show(&args),
         Some(Command::Attach(args)) => ui::attach(&args),
         Some(Command::Compare(args)) => compare::compare(&args),

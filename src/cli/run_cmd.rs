@@ -491,21 +491,30 @@ pub fn eval(args: &EvalArgs) -> Result<()> {
     Ok(())
 }
 
+/// A library given to a command (`eval`, `mcp`) from `source` (a run directory, a library file
+/// or a folder of one, as `given::load` reads them), the settings of the run whose conditions
+/// it is used under (`source_run`, else the library's own run's, if it came from one), and the
+/// environment: `env` when given (which must be that run's), else the run's. `named` is what
+/// the sentences call the source.
+pub(super) fn given_library(source: &std::path::Path, source_run: Option<RunSettings>, env: Option<&String>, named: &std::path::Path) -> Result<(LoadedLibrary, Option<RunSettings>, String)> {
+    let loaded: LoadedLibrary = given::load(source).map_err(anyhow::Error::msg)?;
+    let base = source_run.or_else(|| loaded.run.clone());
+    let env = match (env, &base) {
+        (Some(e), Some(b)) if e != &b.env => bail!("the run in {} is on {}, not {e}", named.display(), b.env),
+        (Some(e), _) => e.clone(),
+        (None, Some(b)) => b.env.clone(),
+        (None, None) => bail!("{} is not a run directory: say which environment to use its library on with --env", named.display()),
+    };
+    Ok((loaded, base, env))
+}
+
 /// `eval` as a run of its own: the library (the run's, `--library`, or `DIR` itself) tested
 /// with the chosen agent on the run's (or the environment's) test problems.
 fn eval_as_run(args: &EvalArgs, is_run: bool) -> Result<()> {
     let file = models::load_config(&args.models)?;
     let (agent, learner) = models::choices(&args.models, &file)?;
     let source_run: Option<RunSettings> = if is_run { Some(RunDir::open(&args.dir)?.read_config()?) } else { None };
-    let loaded: LoadedLibrary = given::load(args.library.as_deref().unwrap_or(&args.dir)).map_err(anyhow::Error::msg)?;
-    // The conditions of the run the library is tested for: DIR's, else the library's own run's.
-    let base = source_run.or_else(|| loaded.run.clone());
-    let env = match (&args.env, &base) {
-        (Some(e), Some(b)) if e != &b.env => bail!("the run in {} is on {}, not {e}", args.dir.display(), b.env),
-        (Some(e), _) => e.clone(),
-        (None, Some(b)) => b.env.clone(),
-        (None, None) => bail!("{} is not a run directory: say which environment to test its library on with --env", args.dir.display()),
-    };
+    let (loaded, base, env) = given_library(args.library.as_deref().unwrap_or(&args.dir), source_run, args.env.as_ref(), &args.dir)?;
     let path = args.run_dir.clone().unwrap_or_else(|| PathBuf::from("runs").join(new_run_id(&env, "eval")));
     if path.join("events.jsonl").exists() {
         bail!("{} already holds a run; use `learnact resume {}` or another --run-dir", path.display(), path.display());

@@ -58,6 +58,7 @@ pub async fn train(ctx: &Context) -> Result<Library, EngineError> {
         Method::ActReflexion => baselines::reflexion_policy(ctx, false).await,
         Method::ReactReflexion => baselines::reflexion_policy(ctx, true).await,
         Method::Voyager => baselines::voyager_skills(ctx).await,
+        Method::Mcp => Err(EngineError::Setup("this run records an MCP client's play through `learnact mcp`; there is nothing to run or resume".into())),
     }
 }
 
@@ -131,7 +132,8 @@ pub async fn test(ctx: &Context, library: &Library) -> Result<Results, EngineErr
     Ok(results)
 }
 
-fn summarize(ctx: &Context, problems: Vec<ProblemResult>) -> Results {
+/// The results of a run's test episodes, one row per episode, with the run's usage.
+pub fn summarize(ctx: &Context, problems: Vec<ProblemResult>) -> Results {
     let n = problems.len().max(1) as f64;
     let steps: u32 = problems.iter().map(|p| p.steps).sum();
     let valid: u32 = problems.iter().map(|p| p.valid_steps).sum();

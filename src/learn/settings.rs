@@ -26,6 +26,9 @@ pub enum Method {
     ReactReflexion,
     Codeaspolicy,
     Voyager,
+    /// Not a method a run is started with: the record of an outside agent's play through
+    /// `learnact mcp` (the client's connection is the run). Not in [`Method::ALL`].
+    Mcp,
 }
 
 impl Method {
@@ -41,6 +44,7 @@ impl Method {
             Method::ReactReflexion => "react+reflexion",
             Method::Codeaspolicy => "codeaspolicy",
             Method::Voyager => "voyager",
+            Method::Mcp => "mcp",
         }
     }
 

@@ -1,4 +1,4 @@
-//! The layers of `src/` point one way: `cli → tui → learn → agent → (llm, python, run) → env →
+//! The layers of `src/` point one way: `cli → (tui, mcp) → learn → agent → (llm, python, run) → env →
 //! shared`. The test reads every source file, resolves each `crate::…`, `super::…`, `self::…`
 //! and child-module path to the module it names, and fails on a reference that goes up the
 //! list or sideways within a row, printing every offending file and path. It also checks that
@@ -11,7 +11,7 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
 /// From the top down; a file may refer only to rows below its own.
-const LAYERS: &[&[&str]] = &[&["cli"], &["tui"], &["learn"], &["agent"], &["llm", "python", "run"], &["env"], &["shared"]];
+const LAYERS: &[&[&str]] = &[&["cli"], &["tui", "mcp"], &["learn"], &["agent"], &["llm", "python", "run"], &["env"], &["shared"]];
 
 /// Folders whose files must not import each other in a circle.
 const ACYCLIC_FOLDERS: &[&[&str]] = &[&["cli"], &["env", "alfworld"]];

@@ -24,6 +24,7 @@ mod learner_replies;
 mod library_eval;
 mod llm_fakellm;
 mod llm_http;
+mod mcp_server;
 mod outlives_terminal;
 mod own_benchmark;
 mod pddl_features;
