@@ -100,7 +100,7 @@ impl Catalog {
         for name in names {
             let (params, description, read_only) = match &name.target {
                 Target::Reset => (
-                    Vec::new(),
+                    vec![Param { name: "problem".into(), kind: "problem name".into(), required: true }],
                     "Starts a problem from its initial state (ending the episode under way): gives its goal, the observation and the names of its objects.".to_string(),
                     false,
                 ),
