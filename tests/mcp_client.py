@@ -51,7 +51,7 @@ async def play(client):
     check(not tools["Stack"].annotations.read_only_hint, "a basic action is not read-only")
     schema = tools["clear_off"].input_schema
     check(schema["required"] == ["block", "below"], f"clear_off's parameters: {schema}")
-    check(schema["properties"]["below"]["x-pddl-type"] == "block", f"clear_off's types: {schema}")
+    check(schema["properties"]["below"]["x-pddl-type"] == "object", f"clear_off's types (blockworld's PDDL is untyped): {schema}")
     check("renamed because `reset`" in tools["reset_function"].description, tools["reset_function"].description)
     check("The arm must be empty." in tools["clear_off"].description, "a note is in the description")
 
@@ -68,7 +68,7 @@ async def play(client):
     await refused(client.call_tool("clear_off", {"block": 3, "below": "b2"}), "a number for an object", "must be an object name")
     await refused(client.call_tool("clear_off", {"block": "b3", "below": "b2", "x": "y"}), "an extra argument", "no parameter 'x'")
 
-    q = await client.call_tool("clear", {"block": "b3"})
+    q = await client.call_tool("clear", {"x": "b3"})
     check(not q.is_error and q.structured_content["answer"] is True and text_of(q) == "True", f"the query clear('b3'): {q.structured_content}")
 
     step = await client.call_tool("clear_off", {"block": "b3", "below": "b2"})
