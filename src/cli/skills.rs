@@ -87,9 +87,10 @@ fn description(env: &str, names: &[String]) -> String {
             if names.len() == 1 { "" } else { "s" }
         )
     };
-    while frame(&listed).chars().count() > MAX_DESCRIPTION && listed.contains(", ") {
-        let cut = listed.rfind(", ").unwrap_or(0);
-        listed = format!("{}, …", &listed[..cut].trim_end_matches(", …"));
+    let mut shown = names.len();
+    while frame(&listed).chars().count() > MAX_DESCRIPTION && shown > 1 {
+        shown -= 1;
+        listed = format!("{}, …", names[..shown].join(", "));
     }
     frame(&listed).chars().take(MAX_DESCRIPTION).collect()
 }
