@@ -8,8 +8,8 @@ mod console_review;
 mod detach;
 mod envs;
 mod fork;
-mod mcp;
 mod help_args;
+mod mcp;
 mod models;
 mod output;
 mod play;
@@ -123,7 +123,9 @@ pub fn main() -> ExitCode {
         Some(Command::Eval(args)) => run_cmd::eval(&args),
         Some(Command::Bench(args)) => bench::run(&args),
         Some(Command::Runs { root, json }) => runs::list(&root, json),
-        Some(Command::Export { dir, skills: Some(out), .. }) => skills::export(&dir, &out).and_then(|folder| Ok(output::line(format_args!("wrote the skill {}", folder.display()))?)),
+        Some(Command::Export { dir, skills: Some(out), .. }) => {
+            skills::export(&dir, &out).and_then(|folder| Ok(output::line(format_args!("wrote the skill {}", folder.display()))?))
+        }
         Some(Command::Export { dir, out, transcripts: Some(format), .. }) => transcripts::export(&dir, format, out.as_ref()),
         Some(Command::Export { dir, out, transcripts: None, .. }) => runs::export(&dir, out.as_ref()),
         Some(Command::Mcp(args)) => mcp::run(&args),

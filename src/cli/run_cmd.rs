@@ -496,7 +496,12 @@ pub fn eval(args: &EvalArgs) -> Result<()> {
 /// it is used under (`source_run`, else the library's own run's, if it came from one), and the
 /// environment: `env` when given (which must be that run's), else the run's. `named` is what
 /// the sentences call the source.
-pub(super) fn given_library(source: &std::path::Path, source_run: Option<RunSettings>, env: Option<&String>, named: &std::path::Path) -> Result<(LoadedLibrary, Option<RunSettings>, String)> {
+pub(super) fn given_library(
+    source: &std::path::Path,
+    source_run: Option<RunSettings>,
+    env: Option<&String>,
+    named: &std::path::Path,
+) -> Result<(LoadedLibrary, Option<RunSettings>, String)> {
     let loaded: LoadedLibrary = given::load(source).map_err(anyhow::Error::msg)?;
     let base = source_run.or_else(|| loaded.run.clone());
     let env = match (env, &base) {

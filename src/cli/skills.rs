@@ -136,7 +136,10 @@ pub fn export(dir: &Path, out: &Path) -> Result<PathBuf> {
     let library_path = std::path::absolute(scripts.join(module)).unwrap_or_else(|_| scripts.join(module));
     let env = settings.env.clone();
     let args = ["mcp", "--env", env.as_str(), "--library", &library_path.display().to_string()].map(str::to_string);
-    let command = std::iter::once("learnact".to_string()).chain(args.iter().map(|a| shlex::try_quote(a).map(|q| q.to_string()).unwrap_or_else(|_| a.clone()))).collect::<Vec<_>>().join(" ");
+    let command = std::iter::once("learnact".to_string())
+        .chain(args.iter().map(|a| shlex::try_quote(a).map(|q| q.to_string()).unwrap_or_else(|_| a.clone())))
+        .collect::<Vec<_>>()
+        .join(" ");
     let client_config = serde_json::to_string_pretty(&serde_json::json!({"mcpServers": {name.clone(): {"command": "learnact", "args": args}}}))?;
     let mut served_settings = settings.clone();
     served_settings.test = settings.train.iter().chain(&settings.test).cloned().collect();
@@ -159,7 +162,9 @@ pub fn export(dir: &Path, out: &Path) -> Result<PathBuf> {
         &Skill {
             name: &name,
             description_yaml: yaml(&description(&env, &names)),
-            compatibility_yaml: yaml("Needs the learnact binary on PATH: the functions run inside `learnact mcp` (an MCP server over stdio or streamable HTTP)."),
+            compatibility_yaml: yaml(
+                "Needs the learnact binary on PATH: the functions run inside `learnact mcp` (an MCP server over stdio or streamable HTTP).",
+            ),
             env_yaml: yaml(&env),
             source_yaml: yaml(&source),
             env: &env,

@@ -82,7 +82,11 @@ impl Catalog {
                 .collect();
             if !q.is_empty() {
                 let kind = Param { name: "kind".into(), kind: "object".into(), required: false };
-                q.push((OBJECTS.into(), vec![kind], "The names of every object of the problem; with kind, those of one kind (a type, or a fact about one object that never changes).".into()));
+                q.push((
+                    OBJECTS.into(),
+                    vec![kind],
+                    "The names of every object of the problem; with kind, those of one kind (a type, or a fact about one object that never changes).".into(),
+                ));
             }
             q
         } else {
@@ -95,13 +99,15 @@ impl Catalog {
             &queries.iter().map(|q| q.0.clone()).collect::<Vec<_>>(),
         );
         let typed: Vec<(String, Vec<crate::env::ParamSpec>)> = basic.iter().map(|a| (a.name.clone(), a.params.clone())).collect();
-        let step = "Takes one step of the episode; the result gives the observation, whether the step was valid, whether the goal is reached, and the progress.";
+        let step =
+            "Takes one step of the episode; the result gives the observation, whether the step was valid, whether the goal is reached, and the progress.";
         let mut entries = Vec::new();
         for name in names {
             let (params, description, read_only) = match &name.target {
                 Target::Reset => (
                     vec![Param { name: "problem".into(), kind: "problem name".into(), required: true }],
-                    "Starts a problem from its initial state (ending the episode under way): gives its goal, the observation and the names of its objects.".to_string(),
+                    "Starts a problem from its initial state (ending the episode under way): gives its goal, the observation and the names of its objects."
+                        .to_string(),
                     false,
                 ),
                 Target::Observe => (Vec::new(), "The state now, the goal, the progress and the problem's objects, without taking a step.".to_string(), true),
@@ -173,8 +179,8 @@ impl Catalog {
             return Err(format!("there is no problem '{problem}' here; the problems are: {}", self.problems.join(", ")));
         }
         let reset = self.ctx.environment(problem).map_err(|e| e.to_string())?.reset();
-        let messages = agent_messages(&self.parts, &self.library, &reset.goal, &reset.observation, &[], false, self.ctx.settings.memory)
-            .map_err(|e| e.to_string())?;
+        let messages =
+            agent_messages(&self.parts, &self.library, &reset.goal, &reset.observation, &[], false, self.ctx.settings.memory).map_err(|e| e.to_string())?;
         let text: Vec<String> = messages.iter().map(|m| m.content.clone()).collect();
         Ok(text.join("\n\n"))
     }

@@ -191,12 +191,8 @@ impl ServerHandler for Handler {
     }
 
     async fn list_resources(&self, _request: Option<PaginatedRequestParams>, _context: RequestContext<RoleServer>) -> Result<ListResourcesResult, McpError> {
-        let resources = self
-            .catalog
-            .resources
-            .iter()
-            .map(|r| rmcp::model::Resource::new(r.uri, r.name).with_description(r.description).with_mime_type(r.mime))
-            .collect();
+        let resources =
+            self.catalog.resources.iter().map(|r| rmcp::model::Resource::new(r.uri, r.name).with_description(r.description).with_mime_type(r.mime)).collect();
         Ok(ListResourcesResult::with_all_items(resources))
     }
 
@@ -210,9 +206,13 @@ impl ServerHandler for Handler {
 
     async fn list_prompts(&self, _request: Option<PaginatedRequestParams>, _context: RequestContext<RoleServer>) -> Result<ListPromptsResult, McpError> {
         let problem = PromptArgument::new("problem")
-            .with_description(format!("the problem whose goal and first observation end the prompt (default {})", self.catalog.problems.first().map(String::as_str).unwrap_or("")))
+            .with_description(format!(
+                "the problem whose goal and first observation end the prompt (default {})",
+                self.catalog.problems.first().map(String::as_str).unwrap_or("")
+            ))
             .with_required(false);
-        let prompt = Prompt::new(PROMPT, Some("The environment's instruction with the library's functions, as learnact's agent prompt has it."), Some(vec![problem]));
+        let prompt =
+            Prompt::new(PROMPT, Some("The environment's instruction with the library's functions, as learnact's agent prompt has it."), Some(vec![problem]));
         Ok(ListPromptsResult::with_all_items(vec![prompt]))
     }
 

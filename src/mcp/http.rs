@@ -75,7 +75,8 @@ impl Guard {
         if let Some(origin) = req.headers().get(ORIGIN) {
             let origin = origin.to_str().unwrap_or("");
             if !origin_allowed(origin, &self.allowed_origins) {
-                let text = format!("Forbidden: requests from the origin {origin} are refused; learnact mcp takes local origins and those named with --allow-origin");
+                let text =
+                    format!("Forbidden: requests from the origin {origin} are refused; learnact mcp takes local origins and those named with --allow-origin");
                 return Some(refusal(StatusCode::FORBIDDEN, text));
             }
         }
@@ -135,9 +136,15 @@ mod tests {
         for local in ["http://localhost", "http://localhost:5173", "https://127.0.0.1:8080/", "http://[::1]:3000", "HTTP://LOCALHOST"] {
             assert!(origin_allowed(local, &[]), "{local}");
         }
-        for foreign in
-            ["https://evil.example", "http://localhost.evil.example", "http://127.0.0.1.evil.example", "null", "file://", "http://user@localhost", "http://localhost:x"]
-        {
+        for foreign in [
+            "https://evil.example",
+            "http://localhost.evil.example",
+            "http://127.0.0.1.evil.example",
+            "null",
+            "file://",
+            "http://user@localhost",
+            "http://localhost:x",
+        ] {
             assert!(!origin_allowed(foreign, &[]), "{foreign}");
         }
         let allowed = vec!["https://app.example.com/".to_string()];

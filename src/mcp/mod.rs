@@ -52,12 +52,14 @@ async fn stopped() {
 /// connections still open are closed (their results written) before it returns.
 pub async fn serve(served: Served, transport: Transport) -> Result<(), String> {
     let served = Arc::new(served);
-    let catalog = Arc::new(tokio::task::spawn_blocking({
-        let served = served.clone();
-        move || Catalog::build(&served)
-    })
-    .await
-    .map_err(|e| e.to_string())??);
+    let catalog = Arc::new(
+        tokio::task::spawn_blocking({
+            let served = served.clone();
+            move || Catalog::build(&served)
+        })
+        .await
+        .map_err(|e| e.to_string())??,
+    );
     let tools = catalog.entries.len();
     match transport.http {
         None => {

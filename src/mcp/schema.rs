@@ -81,10 +81,7 @@ fn passed_as(source: &str, action: &str, param: &str) -> Option<usize> {
 pub fn def_params(name: &str, source: &str) -> Vec<String> {
     let pattern = format!(r"def\s+{}\s*\(([^)]*)\)", regex::escape(name));
     let Some(c) = regex::Regex::new(&pattern).ok().and_then(|re| re.captures(source).map(|c| c[1].to_string())) else { return Vec::new() };
-    c.split(',')
-        .map(|p| p.split([':', '=']).next().unwrap_or("").trim().to_string())
-        .filter(|p| !p.is_empty() && !p.starts_with('*') && p != "/")
-        .collect()
+    c.split(',').map(|p| p.split([':', '=']).next().unwrap_or("").trim().to_string()).filter(|p| !p.is_empty() && !p.starts_with('*') && p != "/").collect()
 }
 
 #[cfg(test)]

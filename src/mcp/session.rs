@@ -150,8 +150,8 @@ impl Connection {
         agent.label = label;
         let mut learner = Model::scripted(settings.seed, Duration::ZERO);
         learner.label = "none".into();
-        let mut ctx = Context::new(settings, Arc::new(agent), Arc::new(learner), emitter, Arc::new(AutoReviewer), RuntimeConfig::default())
-            .map_err(|e| e.to_string())?;
+        let mut ctx =
+            Context::new(settings, Arc::new(agent), Arc::new(learner), emitter, Arc::new(AutoReviewer), RuntimeConfig::default()).map_err(|e| e.to_string())?;
         ctx.run_dir = Some(dir.clone());
         let emit = |ctx: &Context, e: Event| ctx.emit(e).map_err(|e| e.to_string());
         emit(&ctx, run_started(&ctx))?;

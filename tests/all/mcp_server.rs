@@ -122,11 +122,7 @@ fn the_same_over_streamable_http_with_a_token_and_foreign_origins_refused() {
     assert!(foreign.starts_with("HTTP/1.1 403") && foreign.contains("origin https://evil.example"), "{foreign}");
     let no_token = raw_post(port, "");
     assert!(no_token.starts_with("HTTP/1.1 401"), "{no_token}");
-    let out = Command::new(python)
-        .arg(root().join("tests/mcp_client.py"))
-        .args(["http", &format!("http://127.0.0.1:{port}/mcp"), "s3cret"])
-        .output()
-        .unwrap();
+    let out = Command::new(python).arg(root().join("tests/mcp_client.py")).args(["http", &format!("http://127.0.0.1:{port}/mcp"), "s3cret"]).output().unwrap();
     let seen = client_output(out);
     // The client ended its session; stopping the server closes any run still open.
     let pid = rustix::process::Pid::from_raw(server.0.id() as i32).unwrap();
@@ -186,8 +182,7 @@ impl Raw {
     }
 }
 
-const INITIALIZE: &str =
-    r#"{"jsonrpc":"2.0","id":0,"method":"initialize","params":{"protocolVersion":"2025-06-18","capabilities":{},"clientInfo":{"name":"raw-client","version":"0.1"}}}"#;
+const INITIALIZE: &str = r#"{"jsonrpc":"2.0","id":0,"method":"initialize","params":{"protocolVersion":"2025-06-18","capabilities":{},"clientInfo":{"name":"raw-client","version":"0.1"}}}"#;
 
 #[test]
 fn bad_json_rpc_unknown_tools_wrong_arguments_and_a_call_before_reset_get_sentences_not_a_crash() {
@@ -214,7 +209,11 @@ fn bad_json_rpc_unknown_tools_wrong_arguments_and_a_call_before_reset_get_senten
     let wrong = raw.call(5, "Stack", serde_json::json!({"block1": ["b1"], "block2": "b2"}));
     assert!(wrong["error"]["message"].as_str().unwrap().contains("must be an object name as a string"), "{wrong}");
     let step = raw.call(6, "Unstack", serde_json::json!({"block1": "b3", "block2": "b2"}));
-    assert_eq!((step["result"]["structuredContent"]["valid"].clone(), step["result"]["isError"].clone()), (serde_json::json!(true), serde_json::json!(false)), "{step}");
+    assert_eq!(
+        (step["result"]["structuredContent"]["valid"].clone(), step["result"]["isError"].clone()),
+        (serde_json::json!(true), serde_json::json!(false)),
+        "{step}"
+    );
     let tools = {
         raw.send(r#"{"jsonrpc":"2.0","id":7,"method":"tools/list"}"#);
         raw.next()
