@@ -2,14 +2,20 @@
 //! planner, and the generators of our shipped problem sets.
 
 pub mod ast;
+mod axioms;
 pub mod env;
 pub mod explain;
+mod formulas;
 pub mod generate;
+mod ground;
+mod grounding;
+mod index;
 pub mod live_text;
 pub mod planner;
 pub mod queries;
 pub mod sexpr;
 pub mod spec;
+mod state;
 pub mod task;
 pub mod text;
 pub mod tokenize;
