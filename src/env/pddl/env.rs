@@ -6,50 +6,13 @@ use std::sync::Arc;
 
 use rustc_hash::FxHashMap;
 
-use super::explain::unmet_condition;
-use super::live_text::{LiveLayout, LiveText};
-use super::queries::Queries;
-use super::spec::PddlSpec;
-use super::task::{ActionId, ObjId, State, Task};
-use super::text::{clean_literal, learnact_literal, lower_first, py_format, StateText, LEARNACT};
-use super::tokenize::word_tokenize;
-use crate::env::{parse_call, ActionSpec, Call, CallError, CostMeasure, Dialect, Environment, QueryError, QuerySpec, Reset, StepResult, Value};
-
-/// Everything about a problem that does not change during an episode; shared between episodes.
-#[derive(Debug)]
-pub struct PddlWorld {
-    pub task: Task,
-    pub spec: PddlSpec,
-    pub dialect: Dialect,
-    pub text: StateText,
-    pub actions: Vec<ActionSpec>,
-    pub initial_observation: String,
-    /// Where each fact's sentence goes in an observation after a step, and that observation
-    /// for the initial state: a step edits it rather than writing it again.
-    pub layout: LiveLayout,
-    pub initial_live: LiveText,
-    /// The read-only state queries learned code may call.
-    pub queries: Queries,
-}
-
-impl PddlWorld {
-    pub fn new(task: Task, spec: PddlSpec, dialect: Dialect) -> PddlWorld {
-        let text = StateText::new(&task, &spec, dialect);
-        let actions = spec.action_specs(&task.domain);
-        let initial_observation = text.render(&task.init);
-        let layout = LiveLayout::new(&text, task.atoms.len());
-        let initial_live = LiveText::new(&layout, &text, &task.init);
-        let queries = Queries::new(&task, &spec);
-        PddlWorld { task, spec, dialect, text, actions, initial_observation, layout, initial_live, queries }
-    }
-
-    /// `Stack('b1', 'b2')` for a ground action.
-    pub fn call_text(&self, action: ActionId) -> String {
-        let a = &self.task.actions[action as usize];
-        let args: Vec<Value> = a.args.iter().map(|&o| Value::Str(self.task.objects[o as usize].clone())).collect();
-        Call { name: self.spec.actions[a.schema].python.clone(), args, kwargs: vec![] }.to_string()
-    }
-}
+use super::clean_calls::{clean_line, clean_resolve, clean_unknown, not_possible};
+use super::learnact_commands::{applicable_without_repeats, learnact_line, valid_action_list, wrapper_command, ParsedCommand};
+use super::live_text::LiveText;
+use super::task::{ActionId, ObjId, State};
+use super::text::LEARNACT;
+pub use super::world::PddlWorld;
+use crate::env::{ActionSpec, Call, CostMeasure, Dialect, Environment, QueryError, QuerySpec, Reset, StepResult, Value};
 
 /// One episode on a PDDL problem.
 #[derive(Debug, Clone)]
@@ -71,16 +34,6 @@ pub struct PddlEnv {
     call_lines: FxHashMap<String, Option<String>>,
     /// `clean` dialect: what each action line resolves to.
     clean_lines: FxHashMap<String, Result<(usize, Vec<ObjId>), String>>,
-}
-
-/// A command text as the original parser reads it, independent of the state.
-#[derive(Debug)]
-struct ParsedCommand {
-    check: bool,
-    look_around: bool,
-    /// Every token naming an action, in order, with the objects named in the text (truncated
-    /// to that action's arity).
-    candidates: Vec<(usize, Vec<ObjId>)>,
 }
 
 const CACHE_LIMIT: usize = 4096;
@@ -198,31 +151,7 @@ impl PddlEnv {
         Some((self.world.task.successor(a, &self.state), a.cost))
     }
 
-    fn applicable_without_repeats(&self, schema: usize) -> impl Iterator<Item = ActionId> + '_ {
-        let task = &self.world.task;
-        task.actions_of_schema[schema].iter().copied().filter(move |&id| {
-            let a = &task.actions[id as usize];
-            !a.has_repeated_args() && a.applicable(&self.state)
-        })
-    }
-
     // ---- the `learnact` dialect -------------------------------------------------------------
-
-    fn parse_command(&self, text: &str) -> ParsedCommand {
-        let lower = text.to_lowercase();
-        let task = &self.world.task;
-        let tokens = word_tokenize(&lower);
-        let objects: Vec<ObjId> = tokens.iter().filter_map(|t| task.object_id(t)).collect();
-        let candidates = tokens
-            .iter()
-            .filter_map(|tok| task.domain.actions.iter().position(|a| a.name == *tok))
-            .map(|s| {
-                let arity = task.domain.actions[s].params.len();
-                (s, objects.iter().copied().take(arity).collect())
-            })
-            .collect();
-        ParsedCommand { check: lower.contains("check"), look_around: lower.contains("look around"), candidates }
-    }
 
     /// What the original environment's `step(text)` does with a parsed command: the action is
     /// the first token naming an action with an applicable grounding (without repeated
@@ -236,7 +165,7 @@ impl PddlEnv {
                 let a = &task.actions[id as usize];
                 !a.has_repeated_args() && a.applicable(&self.state)
             });
-            named_ok || self.applicable_without_repeats(*s).next().is_some()
+            named_ok || applicable_without_repeats(task, &self.state, *s).next().is_some()
         });
         let Some((schema, objects)) = chosen else {
             return Outcome::Invalid(LEARNACT.parse_failure.clone());
@@ -255,7 +184,7 @@ impl PddlEnv {
         let parsed = match self.commands.get(text) {
             Some(p) => p.clone(),
             None => {
-                let p = Arc::new(self.parse_command(text));
+                let p = Arc::new(ParsedCommand::parse(&self.world.task, text));
                 if text.len() <= CACHE_MAX_LINE {
                     if self.commands.len() >= CACHE_LIMIT {
                         self.commands.clear();
@@ -266,7 +195,7 @@ impl PddlEnv {
             }
         };
         if parsed.check {
-            let observation = self.learnact_valid_action_list();
+            let observation = valid_action_list(&self.world, &self.state);
             return self.informational(observation);
         }
         if parsed.look_around {
@@ -284,33 +213,6 @@ impl PddlEnv {
         StepResult { observation: self.observation.clone(), valid: true, done: self.done, progress: self.progress }
     }
 
-    fn learnact_valid_action_list(&self) -> String {
-        let task = &self.world.task;
-        let mut items: Vec<String> = (0..task.domain.actions.len())
-            .flat_map(|s| self.applicable_without_repeats(s).collect::<Vec<_>>())
-            .map(|id| {
-                let a = &task.actions[id as usize];
-                let args: Vec<&str> = a.args.iter().map(|&o| task.objects[o as usize].as_str()).collect();
-                learnact_literal(&task.domain.actions[a.schema].name, &args)
-            })
-            .collect();
-        items.push("check valid actions".into());
-        if self.world.spec.lists_look_around {
-            items.push("look around".into());
-        }
-        format!("{}{}", LEARNACT.valid_actions_prefix, items.join(", "))
-    }
-
-    /// The text the original Python wrapper sends for a call, or None when Python itself
-    /// would raise (wrong arguments).
-    fn wrapper_command(&self, schema: usize, call: &Call) -> Option<String> {
-        let text = &self.world.spec.actions[schema];
-        let args = bind_arguments(&text.params, call).ok()?;
-        let strs: Vec<String> = args.iter().map(|v| v.to_py_str()).collect();
-        let refs: Vec<&str> = strs.iter().map(String::as_str).collect();
-        Some(py_format(&text.learnact, &refs))
-    }
-
     /// A basic-action call through the original Python wrapper: its text template, then `step`.
     fn learnact_command(&mut self, command: Option<&str>) -> StepResult {
         match command {
@@ -319,55 +221,9 @@ impl PddlEnv {
         }
     }
 
-    /// The command text an action line stands for in the `learnact` dialect: Some(text) for a
-    /// wrapper call, Some(None) when Python would raise, None when the line is not a call.
-    fn learnact_line(&self, line: &str) -> Option<Option<String>> {
-        let call = parse_call(line).ok()?;
-        Some(match self.world.spec.schema_of_python(&call.name) {
-            Some(schema) => self.wrapper_command(schema, &call),
-            // The original executes the line as Python: an unknown function is a NameError.
-            None => None,
-        })
-    }
-
     // ---- the `clean` dialect ----------------------------------------------------------------
 
     /// Checks a call's arguments against the action's parameters: the objects, or the reason
-    /// they are wrong. This depends on the call alone, not on the state.
-    fn clean_resolve(&self, schema: usize, call: &Call) -> Result<Vec<ObjId>, String> {
-        let world = &self.world;
-        let task = &world.task;
-        let text = &world.spec.actions[schema];
-        let args = bind_arguments(&text.params, call).map_err(|message| format!("{message} Usage: {}.", world.actions[schema].signature()))?;
-        let params = &task.domain.actions[schema].params;
-        let mut objects = Vec::with_capacity(args.len());
-        for (i, v) in args.iter().enumerate() {
-            let Some(name) = v.as_str() else {
-                return Err(format!(
-                    "Argument '{}' of {} must be a string naming an object, such as '{}', not the {} {v}.",
-                    text.params[i],
-                    text.python,
-                    example_object(task, &params[i].ty),
-                    v.type_name()
-                ));
-            };
-            let Some(obj) = task.object_id(name) else {
-                return Err(format!("There is no object named {}.", short_quote(name)));
-            };
-            if !task.fits(obj, &params[i].ty) {
-                return Err(format!(
-                    "{} cannot take '{name}' as '{}': that needs {}, and '{name}' is {}.",
-                    text.python,
-                    text.params[i],
-                    with_article(&params[i].ty),
-                    with_article(&task.object_types[obj as usize])
-                ));
-            }
-            objects.push(obj);
-        }
-        Ok(objects)
-    }
-
     /// Takes a resolved action (one that changes nothing is taken too, as planners take it), or
     /// says which precondition fails.
     fn clean_apply(&self, schema: usize, objects: &[ObjId]) -> Outcome {
@@ -380,96 +236,7 @@ impl PddlEnv {
         if let Some((next, cost)) = self.try_apply(task.action_id(schema, objects)) {
             return if next == self.state { Outcome::Unchanged(call().to_string(), cost) } else { Outcome::Changed(next, cost) };
         }
-        let call = call();
-        for pattern in &task.domain.actions[schema].precondition {
-            let (pred, pargs) = task.resolve(pattern, objects);
-            let holds = task.atom_id(pred, &pargs).is_some_and(|a| self.state.contains(a));
-            if !holds {
-                let names: Vec<&str> = pargs.iter().map(|&o| task.objects[o as usize].as_str()).collect();
-                let condition = clean_literal(&world.spec, &pattern.predicate, &names);
-                return Outcome::Invalid(format!(
-                    "{call} is not possible now: it requires that {}, which is not the case.",
-                    lower_first(condition.trim_end_matches('.'))
-                ));
-            }
-        }
-        if let Some(reason) = unmet_condition(task, &world.spec, schema, objects, &self.state) {
-            return Outcome::Invalid(format!("{call} is not possible now: {reason}."));
-        }
-        Outcome::Invalid(format!("{call} is not possible now."))
-    }
-
-    /// What an action line means in the clean dialect, independent of the state.
-    fn clean_line(&self, line: &str) -> Result<(usize, Vec<ObjId>), String> {
-        let call = parse_call(line).map_err(|e| self.clean_parse_error(&e))?;
-        let schema = self.world.spec.schema_of_python(&call.name).ok_or_else(|| self.clean_unknown(&call.name))?;
-        Ok((schema, self.clean_resolve(schema, &call)?))
-    }
-
-    fn clean_unknown(&self, name: &str) -> String {
-        let names: Vec<String> = self.world.actions.iter().map(ActionSpec::signature).collect();
-        format!("Unknown action '{name}'. The actions are: {}.", names.join(", "))
-    }
-
-    fn clean_parse_error(&self, err: &CallError) -> String {
-        let example = self.world.actions.first().map(|a| a.signature()).unwrap_or_default();
-        match err {
-            CallError::Empty => format!("The action is empty. Write one call such as {example}."),
-            CallError::NotACall(text) => {
-                format!("{text} is not an action. Write one call with quoted arguments, such as {example}.")
-            }
-            CallError::Trailing(rest) => {
-                format!("Write exactly one action per line; unexpected text after the call: {rest:?}.")
-            }
-            CallError::Syntax { pos, message } => format!("The action could not be read (at character {pos}: {message})."),
-        }
-    }
-}
-
-/// `'name'`, shortened when long, for messages that echo what the agent wrote.
-fn short_quote(name: &str) -> String {
-    let short: String = name.chars().take(40).collect();
-    if short.len() < name.len() {
-        format!("'{short}…'")
-    } else {
-        format!("'{name}'")
-    }
-}
-
-fn example_object<'a>(task: &'a Task, ty: &str) -> &'a str {
-    (0..task.objects.len()).find(|&o| task.fits(o as ObjId, ty)).map(|o| task.objects[o].as_str()).unwrap_or("name")
-}
-
-/// Matches positional and keyword arguments to parameters as Python would, reporting a
-/// TypeError-like message.
-fn bind_arguments(params: &[String], call: &Call) -> Result<Vec<Value>, String> {
-    let n = params.len();
-    if call.args.len() > n {
-        return Err(format!("{} takes {n} argument{}, but {} were given.", call.name, plural(n), call.args.len()));
-    }
-    let mut slots: Vec<Option<Value>> = call.args.iter().cloned().map(Some).collect();
-    slots.resize(n, None);
-    for (k, v) in &call.kwargs {
-        let Some(i) = params.iter().position(|p| p == k) else {
-            return Err(format!("{} has no parameter named '{k}'.", call.name));
-        };
-        if slots[i].is_some() {
-            return Err(format!("{} got two values for '{k}'.", call.name));
-        }
-        slots[i] = Some(v.clone());
-    }
-    let missing: Vec<&str> = params.iter().zip(&slots).filter(|(_, s)| s.is_none()).map(|(p, _)| p.as_str()).collect();
-    if !missing.is_empty() {
-        return Err(format!("{} is missing {}: {}.", call.name, if missing.len() == 1 { "an argument" } else { "arguments" }, missing.join(", ")));
-    }
-    Ok(slots.into_iter().map(Option::unwrap).collect())
-}
-
-fn plural(n: usize) -> &'static str {
-    if n == 1 {
-        ""
-    } else {
-        "s"
+        Outcome::Invalid(not_possible(world, &self.state, schema, objects, &call()))
     }
 }
 
@@ -489,7 +256,7 @@ impl Environment for PddlEnv {
         if self.world.dialect == Dialect::Learnact {
             let command = match self.call_lines.get(action) {
                 Some(c) => c.clone(),
-                None => match self.learnact_line(action) {
+                None => match learnact_line(&self.world, action) {
                     Some(c) => {
                         if action.len() <= CACHE_MAX_LINE {
                             if self.call_lines.len() >= CACHE_LIMIT {
@@ -505,14 +272,14 @@ impl Environment for PddlEnv {
             return self.learnact_command(command.as_deref());
         }
         if action.len() > CACHE_MAX_LINE {
-            let outcome = match self.clean_line(action) {
+            let outcome = match clean_line(&self.world, action) {
                 Ok((schema, objects)) => self.clean_apply(schema, &objects),
                 Err(message) => Outcome::Invalid(message),
             };
             return self.finish(outcome);
         }
         if !self.clean_lines.contains_key(action) {
-            let resolved = self.clean_line(action);
+            let resolved = clean_line(&self.world, action);
             if self.clean_lines.len() >= CACHE_LIMIT {
                 self.clean_lines.clear();
             }
@@ -529,19 +296,19 @@ impl Environment for PddlEnv {
         let schema = self.world.spec.schema_of_python(&call.name);
         match (self.world.dialect, schema) {
             (Dialect::Learnact, Some(s)) => {
-                let command = self.wrapper_command(s, call);
+                let command = wrapper_command(&self.world, s, call);
                 self.learnact_command(command.as_deref())
             }
             (Dialect::Learnact, None) => self.finish(Outcome::Invalid(LEARNACT.python_error.clone())),
             (Dialect::Clean, Some(s)) => {
-                let outcome = match self.clean_resolve(s, call) {
+                let outcome = match clean_resolve(&self.world, s, call) {
                     Ok(objects) => self.clean_apply(s, &objects),
                     Err(message) => Outcome::Invalid(message),
                 };
                 self.finish(outcome)
             }
             (Dialect::Clean, None) => {
-                let message = self.clean_unknown(&call.name);
+                let message = clean_unknown(&self.world, &call.name);
                 self.finish(Outcome::Invalid(message))
             }
         }
@@ -632,18 +399,12 @@ impl Environment for PddlEnv {
     }
 }
 
-/// A type's name after "a" or "an", as it is said: `a block`, `an obj`.
-fn with_article(ty: &str) -> String {
-    let an = ty.chars().next().is_some_and(|c| "aeiouAEIOU".contains(c));
-    format!("{} {ty}", if an { "an" } else { "a" })
-}
-
 #[cfg(test)]
 mod tests {
     use proptest::prelude::*;
 
     use super::*;
-    use crate::env::pddl::{load_world, parse_domain, Source};
+    use crate::env::pddl::{load_world, parse_domain, PddlSpec, Source};
 
     /// Actions whose arguments may repeat an object, one whose repeated grounding changes
     /// nothing, and one without parameters.
@@ -716,14 +477,5 @@ mod tests {
             prop_assert_eq!(listed, brute_force(&world));
         }
 
-    }
-}
-
-#[cfg(test)]
-mod article_tests {
-    #[test]
-    fn types_take_the_article_they_are_said_with() {
-        assert_eq!(super::with_article("obj"), "an obj");
-        assert_eq!(super::with_article("block"), "a block");
     }
 }

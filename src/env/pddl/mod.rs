@@ -2,9 +2,12 @@
 //! planner, and the generators of our shipped problem sets.
 
 pub mod ast;
+mod call_args;
+mod clean_calls;
 pub mod env;
 pub mod explain;
 pub mod generate;
+mod learnact_commands;
 pub mod live_text;
 pub mod planner;
 pub mod queries;
@@ -13,14 +16,16 @@ pub mod spec;
 pub mod task;
 pub mod text;
 pub mod tokenize;
+pub mod world;
 
 use std::sync::Arc;
 
 pub use ast::{Domain, Problem};
-pub use env::{PddlEnv, PddlWorld};
+pub use env::PddlEnv;
 pub use sexpr::{PddlError, Pos};
 pub use spec::PddlSpec;
 pub use task::Task;
+pub use world::PddlWorld;
 
 use crate::env::Dialect;
 
