@@ -3,6 +3,8 @@
 
 pub mod ast;
 mod axioms;
+mod call_args;
+mod clean_calls;
 pub mod env;
 pub mod explain;
 mod expr;
@@ -11,6 +13,7 @@ pub mod generate;
 mod ground;
 mod grounding;
 mod index;
+mod learnact_commands;
 pub mod live_text;
 mod model;
 pub mod planner;
@@ -21,14 +24,16 @@ mod state;
 pub mod task;
 pub mod text;
 pub mod tokenize;
+pub mod world;
 
 use std::sync::Arc;
 
 pub use ast::{Domain, Problem};
-pub use env::{PddlEnv, PddlWorld};
+pub use env::PddlEnv;
 pub use sexpr::{PddlError, Pos};
 pub use spec::PddlSpec;
 pub use task::Task;
+pub use world::PddlWorld;
 
 use crate::env::Dialect;
 
