@@ -3,7 +3,10 @@
 //! condition; the guard answers the second refusal of the same line by saying that it was
 //! refused before and why (the refusal's own text), and counts the refusals after that. The
 //! valid actions now are offered after the latest observation only, so earlier turns keep
-//! their plain text. Both are worded in `prompts/` (`repeat_refused.j2`, `valid_actions.j2`).
+//! their plain text. Where the world's text states every fact (PDDL), the guard also says when
+//! a valid step changed nothing or brought back a state seen before: a small model walks back
+//! and forth between two rooms to the step cap, each step valid and none of them progress.
+//! All are worded in `prompts/` (`repeat_refused.j2`, `state_revisited.j2`, `valid_actions.j2`).
 
 use std::collections::HashMap;
 
@@ -18,6 +21,11 @@ pub struct RepeatGuard {
     /// Refusals of a line that had already been refused twice (the third and later): the
     /// warning did not stop them.
     pub repeats_past_warning: u32,
+    /// Each whole state seen so far, with the step after which it was first seen (0: the
+    /// start); empty where the world's text leaves facts out.
+    seen: HashMap<String, u32>,
+    /// The state before the step being taken.
+    last: Option<String>,
 }
 
 impl RepeatGuard {
@@ -34,6 +42,42 @@ impl RepeatGuard {
         }
         repeat_warning(line.trim(), observation)
     }
+
+    /// Notes the state an episode starts in (`None`: the world's text does not state every fact).
+    pub fn started(&mut self, state: Option<String>) {
+        if let Some(state) = state {
+            self.seen.insert(state.clone(), 0);
+            self.last = Some(state);
+        }
+    }
+
+    /// Notes the state after valid step `step`, and gives the observation the agent sees: the
+    /// step's own, with a note when the step changed nothing or brought back an earlier state.
+    pub fn moved(&mut self, state: Option<String>, step: u32, observation: &str) -> Result<String, RenderError> {
+        let Some(state) = state else { return Ok(observation.to_string()) };
+        let unchanged = self.last.as_ref() == Some(&state);
+        let earlier = self.seen.get(&state).copied();
+        self.last = Some(state.clone());
+        match earlier {
+            None => {
+                self.seen.insert(state, step);
+                Ok(observation.to_string())
+            }
+            Some(earlier) => state_note(observation, unchanged, earlier, step),
+        }
+    }
+}
+
+/// The observation with "This is the state you were in after step N: …" (or "… changed nothing").
+fn state_note(observation: &str, unchanged: bool, earlier: u32, step: u32) -> Result<String, RenderError> {
+    #[derive(Serialize)]
+    struct Note<'a> {
+        observation: &'a str,
+        unchanged: bool,
+        earlier: u32,
+        since: u32,
+    }
+    render(Template::StateRevisited, &Note { observation: observation.trim_end(), unchanged, earlier, since: step.saturating_sub(earlier) })
 }
 
 /// "You already tried X and it was refused: <reason> Try a different action."
@@ -80,6 +124,25 @@ mod tests {
             guard.refused("Stack('b1', 'b2')", "The arm is empty").unwrap(),
             "You already tried Stack('b1', 'b2') and it was refused: The arm is empty. Try a different action."
         );
+    }
+
+    #[test]
+    fn a_step_back_to_an_earlier_state_is_said_and_a_new_state_is_not() {
+        let mut guard = RepeatGuard::default();
+        guard.started(Some("Robby is in rooma.".into()));
+        assert_eq!(guard.moved(Some("Robby is in roomb.".into()), 1, "Robby is in roomb.").unwrap(), "Robby is in roomb.");
+        let back = guard.moved(Some("Robby is in rooma.".into()), 2, "Robby is in rooma.").unwrap();
+        assert_eq!(
+            back,
+            "Robby is in rooma. This is the state you started in: your last 2 actions undid each other and brought the goal no nearer. Choose an action that makes a fact of the goal true."
+        );
+        let again = guard.moved(Some("Robby is in roomb.".into()), 3, "Robby is in roomb.").unwrap();
+        assert!(again.contains("the state you were in after step 1: your last 2 actions"), "{again}");
+        let still = guard.moved(Some("Robby is in roomb.".into()), 4, "Robby is in roomb.").unwrap();
+        assert_eq!(still, "Robby is in roomb. That action changed nothing. Choose an action that makes a fact of the goal true.");
+        let mut blind = RepeatGuard::default();
+        blind.started(None);
+        assert_eq!(blind.moved(None, 1, "You arrive at loc 1.").unwrap(), "You arrive at loc 1.", "a world whose text leaves facts out gets no note");
     }
 
     #[test]

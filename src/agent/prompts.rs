@@ -26,11 +26,12 @@ pub enum Template {
     DomainInstruction,
     KeepBasicActions,
     RepeatRefused,
+    StateRevisited,
     ValidActions,
 }
 
 impl Template {
-    pub const ALL: [Template; 14] = [
+    pub const ALL: [Template; 15] = [
         Template::Agent,
         Template::CreateActions,
         Template::DescribeAction,
@@ -44,6 +45,7 @@ impl Template {
         Template::DomainInstruction,
         Template::KeepBasicActions,
         Template::RepeatRefused,
+        Template::StateRevisited,
         Template::ValidActions,
     ];
 
@@ -62,6 +64,7 @@ impl Template {
             Template::DomainInstruction => "domain_instruction.j2",
             Template::KeepBasicActions => "keep_basic_actions.j2",
             Template::RepeatRefused => "repeat_refused.j2",
+            Template::StateRevisited => "state_revisited.j2",
             Template::ValidActions => "valid_actions.j2",
         }
     }

@@ -20,7 +20,8 @@ impl Switch {
 #[derive(Debug, Clone, Default, clap::Args)]
 pub struct HelpArgs {
     /// The second refusal of the same action line in an episode is answered with "you already
-    /// tried it and it was refused: <why>"; later ones are counted in the results.
+    /// tried it and it was refused: <why>"; later ones are counted in the results. In PDDL
+    /// worlds a valid step that changed nothing or came back to an earlier state is said to.
     #[arg(long, value_enum, value_name = "on|off")]
     pub repeat_guard: Option<Switch>,
     /// Hold the agent's line to a grammar of the calls it may write (GBNF), where the server

@@ -135,6 +135,13 @@ pub trait Environment: Send {
     /// The full current state in words (what a valid step would show).
     fn state_text(&self) -> String;
 
+    /// The whole state, where the text states every fact (a fully observable world): for
+    /// noticing that a step changed nothing or brought back an earlier state. `None` where the
+    /// text leaves facts out (the household game shows only what the agent has seen).
+    fn whole_state(&self) -> Option<String> {
+        None
+    }
+
     /// The progress rate so far.
     fn progress(&self) -> f64;
 

@@ -138,6 +138,9 @@ async fn solve(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRecord, Engin
     };
     let shape = if spec.react { LineShape::React } else { LineShape::Act };
     let mut guard = RepeatGuard::default();
+    if ctx.settings.repeat_guard {
+        guard.started(runtime.env().whole_state());
+    }
     let mut history: Vec<HistoryEntry> = Vec::new();
     let mut steps: Vec<StepRecord> = Vec::new();
     let mut success = false;
@@ -220,10 +223,14 @@ async fn solve(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRecord, Engin
                     (outcome.kind == ActionKind::Learned).then(|| line.split('(').next().unwrap_or("").trim().to_string()).filter(|f| learned.contains(f));
                 progress = outcome.progress;
                 success = outcome.done;
-                let observation = if ctx.settings.repeat_guard && !outcome.valid {
-                    guard.refused(&line, &outcome.observation).map_err(|e| EngineError::Setup(e.to_string()))?
-                } else {
-                    outcome.observation
+                let observation = match (ctx.settings.repeat_guard, outcome.valid) {
+                    (false, _) => outcome.observation,
+                    (true, false) => guard.refused(&line, &outcome.observation).map_err(|e| EngineError::Setup(e.to_string()))?,
+                    (true, true) => {
+                        let state = runtime.as_ref().and_then(|rt| rt.env().whole_state());
+                        let step = (steps.len() + records.len() + 1) as u32;
+                        guard.moved(state, step, &outcome.observation).map_err(|e| EngineError::Setup(e.to_string()))?
+                    }
                 };
                 records.push(StepRecord {
                     reply: reply.clone(),

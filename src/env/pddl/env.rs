@@ -594,6 +594,11 @@ impl Environment for PddlEnv {
         self.world.text.render(&self.state)
     }
 
+    fn whole_state(&self) -> Option<String> {
+        // Static facts never change, so the text (which may hide them) tells states apart.
+        Some(self.state_text())
+    }
+
     fn progress(&self) -> f64 {
         self.progress
     }
