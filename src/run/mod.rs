@@ -9,6 +9,7 @@ pub mod events;
 pub mod liveness;
 pub mod names;
 pub mod plot;
+pub mod results_text;
 pub mod review_files;
 pub mod store;
 pub mod transcript;

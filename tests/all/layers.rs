@@ -2,7 +2,8 @@
 //! shared`. The test reads every source file, resolves each `crate::…`, `super::…`, `self::…`
 //! and child-module path to the module it names, and fails on a reference that goes up the
 //! list or sideways within a row, printing every offending file and path. It also checks that
-//! the files of `src/cli` and of `src/env/alfworld` do not import each other in a circle.
+//! the files of every folder do not import each other in a circle (types two files need live
+//! below both), except for the few folders listed in `ALLOWED_CIRCLES` with the reason.
 //!
 //! The reading is textual (comments and literals blanked out, inline `mod` blocks tracked), which
 //! is enough for code written the way this crate is: paths, not macros that build paths.
@@ -13,8 +14,9 @@ use std::path::{Path, PathBuf};
 /// From the top down; a file may refer only to rows below its own.
 const LAYERS: &[&[&str]] = &[&["cli"], &["tui"], &["learn"], &["agent"], &["llm", "python", "run"], &["env"], &["shared"]];
 
-/// Folders whose files must not import each other in a circle.
-const ACYCLIC_FOLDERS: &[&[&str]] = &[&["cli"], &["env", "alfworld"]];
+/// Folders whose files may import each other in a circle, and why. Every other folder's files
+/// must not.
+const ALLOWED_CIRCLES: &[(&str, &str)] = &[];
 
 fn rank(top: &str) -> Option<usize> {
     LAYERS.iter().position(|row| row.contains(&top))
@@ -406,12 +408,26 @@ fn folder_cycle(files: &[SourceFile], folder: &[&str]) -> Option<String> {
     find_cycle(&names, &edges).map(|cycle| cycle.iter().map(|n| format!("{n}.rs")).collect::<Vec<_>>().join(" → "))
 }
 
+/// Every folder of `src/` that holds files, as module paths (`["env", "pddl"]`).
+fn folders(files: &[SourceFile]) -> BTreeSet<Vec<String>> {
+    files.iter().filter_map(|f| f.rel.rsplit_once('/').map(|(dir, _)| dir.split('/').map(str::to_string).collect())).collect()
+}
+
 #[test]
-fn the_folders_files_import_no_circle() {
+fn no_folders_files_import_each_other_in_a_circle() {
     let files = source_files();
-    let problems: Vec<String> =
-        ACYCLIC_FOLDERS.iter().filter_map(|folder| folder_cycle(&files, folder).map(|c| format!("src/{}: {c}", folder.join("/")))).collect();
-    assert!(problems.is_empty(), "files that import each other in a circle:\n{}", problems.join("\n"));
+    let mut problems = Vec::new();
+    for folder in folders(&files) {
+        let name = folder.join("/");
+        let parts: Vec<&str> = folder.iter().map(String::as_str).collect();
+        let allowed = ALLOWED_CIRCLES.iter().any(|(f, _)| *f == name);
+        match (folder_cycle(&files, &parts), allowed) {
+            (Some(c), false) => problems.push(format!("src/{name}: {c}")),
+            (None, true) => problems.push(format!("src/{name} is allowed a circle in tests/all/layers.rs but has none: take it off the list")),
+            _ => {}
+        }
+    }
+    assert!(problems.is_empty(), "files that import each other in a circle (move what two files need below both):\n{}", problems.join("\n"));
 }
 
 #[test]

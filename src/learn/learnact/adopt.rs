@@ -1,0 +1,102 @@
+//! Choosing an iteration's library from its scored pool (asking a person in `best` mode) and
+//! adopting it as the action space.
+
+use crate::run::events::{Event, Library};
+use crate::run::names::candidate_name;
+
+use super::pool::*;
+use super::propose::*;
+use crate::learn::context::{Context, EngineError};
+use crate::learn::episode::EpisodeRecord;
+use crate::learn::gate::review;
+use crate::learn::review::ReviewMode;
+use crate::learn::score::{ranking, Score};
+
+/// What a round adopted: the adopted library's training episodes, the library, and whether it
+/// was adopted without scoring (a person's choice).
+pub(super) type Chosen = (Vec<EpisodeRecord>, Library, bool);
+
+/// Scores the pool and adopts the best candidate (asking the reviewer about it in `best` mode).
+/// A winner a person edits is scored as edited, under its own number, and adopted with its own
+/// score (or, as they choose, adopted unscored).
+pub(super) async fn choose(ctx: &Context, iteration: u32, pool: &[Entry], incumbent: Option<&Library>, version: &mut u32) -> Result<Chosen, EngineError> {
+    let results = evaluate(ctx, iteration, pool).await?;
+    let scores: Vec<Score> = results.iter().map(|(_, s)| *s).collect();
+    // Best first, ties in pool order (the incumbent is first from the second round on).
+    let order = ranking(&scores);
+    let mut rejected: Vec<u32> = Vec::new();
+    for &c in &order {
+        let entry = &pool[c];
+        let (episodes, s) = &results[c];
+        // The first of a pool that has an incumbent is taken without asking: the incumbent, or
+        // the library a person gave a fork (alone in its pool).
+        let is_incumbent = incumbent.is_some() && c == 0;
+        if ctx.settings.review != ReviewMode::Best || is_incumbent {
+            adopt(ctx, iteration, entry, Some(*s), incumbent, version)?;
+            return Ok((episodes.clone(), entry.library.clone(), false));
+        }
+        let reason = match rejected.last() {
+            None => format!("the best candidate of iteration {iteration} (μ = {:.3})", s.mu),
+            Some(_) => {
+                let names: Vec<String> = rejected.iter().map(|&n| candidate_name(n)).collect();
+                format!("the next best candidate of iteration {iteration} (μ = {:.3}), after {} was rejected", s.mu, names.join(", "))
+            }
+        };
+        let mut request = Proposal::new(iteration, entry.number, entry.kind, incumbent.unwrap_or(&Library::default()), entry.library.clone()).request;
+        request.target = entry.target.clone();
+        request.reason = Some(reason);
+        request.mu = Some(s.mu);
+        // The incumbent is the pool's first library from the second round on.
+        request.current_mu = incumbent.is_some().then(|| scores[0].mu);
+        let Some(decided) = review(ctx, &format!("best/{iteration}/{}", entry.number), request).await? else {
+            rejected.push(entry.number);
+            continue;
+        };
+        if decided.by_person.is_none() {
+            adopt(ctx, iteration, entry, Some(*s), incumbent, version)?;
+            return Ok((episodes.clone(), entry.library.clone(), false));
+        }
+        // A person's edit: what is adopted carries its own numbers, never the proposal's.
+        let edited = Entry { library: decided.library, by_person: decided.by_person, ..entry.clone() };
+        if decided.unscored {
+            adopt(ctx, iteration, &edited, None, incumbent, version)?;
+            return Ok((Vec::new(), edited.library, true));
+        }
+        let mut again = Vec::new();
+        add(ctx, iteration, &mut again, edited)?;
+        let mut rescored = evaluate(ctx, iteration, &again).await?;
+        let (episodes, s) = rescored.pop().ok_or_else(|| EngineError::NoCandidates("the edited candidate was not scored".into()))?;
+        adopt(ctx, iteration, &again[0], Some(s), incumbent, version)?;
+        return Ok((episodes, again.remove(0).library, false));
+    }
+    Err(EngineError::NoCandidates("every candidate was rejected".into()))
+}
+
+/// Makes `entry` the action space: a new version when it changes it (or is the first), with
+/// its own score (`None`: adopted unscored).
+pub(super) fn adopt(
+    ctx: &Context,
+    iteration: u32,
+    entry: &Entry,
+    score: Option<Score>,
+    incumbent: Option<&Library>,
+    version: &mut u32,
+) -> Result<(), EngineError> {
+    if incumbent == Some(&entry.library) && *version != 0 {
+        return Ok(());
+    }
+    *version += 1;
+    if let Some(dir) = &ctx.run_dir {
+        dir.write_library(*version, &entry.library)?;
+    }
+    ctx.emit(Event::LibraryAdopted {
+        iteration,
+        candidate: entry.number,
+        version: *version,
+        mu: score.map(|s| s.mu),
+        library: entry.library.clone(),
+        by_person: entry.by_person,
+        unscored: score.is_none(),
+    })?;
+    Ok(())
+}

@@ -1,0 +1,332 @@
+//! Asking the learner: ActionCreation samples and ActionLearn proposals, each asked again
+//! until its code passes the checks, and what a failed sample leaves for review.
+
+use crate::agent::{keep_basic_actions, render, Template};
+use crate::llm::Message;
+use crate::python::source::FunctionInfo;
+use crate::run::events::{Event, FailedCheck, Library, ModelRole, ProposalKind, ReviewRequest};
+
+use super::prompts::*;
+use crate::learn::context::{setup, Context, EngineError};
+use crate::learn::episode::EpisodeRecord;
+use crate::learn::library::{describe, merge, validate_on, ReviseContext};
+use crate::learn::proposal::{code_blocks, parse_improvement, ImproveKind};
+use crate::learn::score::ErrorCase;
+use crate::learn::settings::Ablation;
+
+/// Code that still failed its check after the automatic tries: the sentence a discard gives,
+/// and what a reviewer needs to put it into shape.
+pub(super) struct CheckFailure {
+    pub(super) reason: String,
+    pub(super) check: FailedCheck,
+}
+
+/// Asks for code until it passes the checks (or the tries run out), feeding each failure back.
+/// The test case runs on `problem` (the error case's own), else on the first training problem.
+#[allow(clippy::too_many_arguments, reason = "the parts of one learner request, each used once")]
+pub(super) async fn code_until_valid(
+    ctx: &Context,
+    base: &Library,
+    mut messages: Vec<Message>,
+    purpose: &str,
+    scope: &str,
+    sample: u32,
+    problem: Option<&str>,
+    extract: impl Fn(&str) -> Result<String, String>,
+) -> Result<Result<Vec<FunctionInfo>, CheckFailure>, EngineError> {
+    let mut last = FailedCheck { error: String::new(), reply: String::new(), code: String::new() };
+    for attempt in 0..ctx.settings.code_tries.max(1) {
+        fit_conversation(&mut messages, ctx.prompt_budget(ModelRole::Learner));
+        let reply = ctx
+            .ask_reply(ModelRole::Learner, purpose, &format!("{scope}/try/{attempt}"), messages.clone(), Some(ctx.settings.sample_temperature), sample)
+            .await?;
+        // A reply without code is fed back like any other failure: small models often answer
+        // in prose first and write the code when told.
+        let (error, code) = if reply.was_cut() {
+            (cut_reply_error(&reply), code_blocks(&reply.text).join("\n"))
+        } else {
+            match extract(&reply.text) {
+                Ok(code) => match validate_on(ctx, base, &code, problem).await {
+                    Ok(functions) => return Ok(Ok(functions)),
+                    Err(e) => (e, code),
+                },
+                Err(e) => (e, code_blocks(&reply.text).join("\n")),
+            }
+        };
+        last = FailedCheck { error: error.clone(), reply: reply.text.clone(), code };
+        messages.push(Message::assistant(reply.text));
+        messages.push(Message::user(render(Template::FixCode, &FixContext { error: &error }).map_err(setup)?));
+    }
+    let reason = format!("the code still failed after {} tries: {}", ctx.settings.code_tries.max(1), last.error);
+    Ok(Err(CheckFailure { reason, check: last }))
+}
+
+/// A proposal on its way to the pool: its review request, which carries its number, kind,
+/// target and library, and for one that failed its code check the reason a discard gives.
+pub(super) struct Proposal {
+    pub(super) request: ReviewRequest,
+    pub(super) failed: Option<String>,
+}
+
+impl Proposal {
+    pub(super) fn new(iteration: u32, candidate: u32, kind: ProposalKind, current: &Library, proposed: Library) -> Proposal {
+        let request = ReviewRequest {
+            iteration,
+            candidate,
+            kind,
+            target: None,
+            reason: None,
+            failed_case: None,
+            test_case: None,
+            current: current.clone(),
+            proposed,
+            edit_error: None,
+            mu: None,
+            current_mu: None,
+            failed_check: None,
+        };
+        Proposal { request, failed: None }
+    }
+
+    /// The proposal's code failed its check: `proposed` stays the action space as it is.
+    pub(super) fn failed(mut self, failure: CheckFailure) -> Proposal {
+        self.request.proposed = self.request.current.clone();
+        self.request.failed_check = Some(failure.check);
+        self.failed = Some(failure.reason);
+        self
+    }
+}
+
+/// A sample whose model call failed for good (refused, filtered, cut or late every time) is
+/// discarded with the reason; the other samples go on.
+pub(super) fn discard_failed_call<T>(ctx: &Context, iteration: u32, candidate: u32, outcome: Result<T, EngineError>) -> Result<Option<T>, EngineError> {
+    match outcome {
+        Ok(value) => Ok(Some(value)),
+        Err(e) => match e.call_failure() {
+            Some(reason) => {
+                ctx.emit(Event::ProposalDiscarded { iteration, candidate, reason, reply: String::new() })?;
+                Ok(None)
+            }
+            None => Err(e),
+        },
+    }
+}
+
+/// ActionCreation for sample `k`, proposed as candidate `k` of iteration 0 (`None`: its model
+/// call failed for good and it was discarded).
+pub(super) async fn create_candidate(ctx: &Context, k: u32) -> Result<Option<Proposal>, EngineError> {
+    discard_failed_call(ctx, 0, k, create_from_sample(ctx, k).await)
+}
+
+pub(super) async fn create_from_sample(ctx: &Context, k: u32) -> Result<Proposal, EngineError> {
+    let prompt = render(
+        Template::CreateActions,
+        &CreateContext {
+            instruction: &ctx.parts.instruction,
+            example: &ctx.parts.example,
+            action_example: &ctx.parts.action_example,
+            function_example: &ctx.parts.function_example,
+            own_example: ctx.settings.creation_example_from_env,
+            basic_actions: &ctx.parts.basic_actions,
+            keep_basic: keep_basic_actions("", false).map_err(setup)?,
+            queries: &ctx.parts.queries,
+        },
+    )
+    .map_err(setup)?;
+    let messages = vec![Message::system(ctx.parts.system.clone()), Message::user(prompt)];
+    let extract = |reply: &str| {
+        let code = code_blocks(reply).join("\n");
+        if code.trim().is_empty() {
+            Err("the reply has no python code".to_string())
+        } else {
+            Ok(code)
+        }
+    };
+    let empty = Library::default();
+    let checked = code_until_valid(ctx, &empty, messages, &format!("create actions #{k}"), &format!("create/{k}"), k, None, extract).await?;
+    Ok(match checked {
+        Ok(functions) => Proposal::new(0, k, ProposalKind::Creation, &empty, describe(ctx, merge(&empty, &functions).0).await?),
+        Err(failure) => Proposal::new(0, k, ProposalKind::Creation, &empty, empty.clone()).failed(failure),
+    })
+}
+
+/// Why an improvement of this kind is not taken in this run (an ablation leaves it out).
+pub(super) fn kind_refused(kinds: &str, kind: ImproveKind) -> Option<String> {
+    match (kinds, kind) {
+        ("plan", ImproveKind::Update) => Some("this run learns notes only: answer with a Plan (a note on a function), not an Update".into()),
+        ("update", ImproveKind::Plan) => Some("this run learns by rewriting functions only: answer with an Update, not a Plan".into()),
+        _ => None,
+    }
+}
+
+/// One ActionLearn proposal (sample `k`, candidate `k + 1` after the incumbent) for the error
+/// case; `None` when the answer could not be read.
+pub(super) async fn propose(
+    ctx: &Context,
+    iteration: u32,
+    k: u32,
+    incumbent: &Library,
+    episode: &EpisodeRecord,
+    case: &ErrorCase,
+) -> Result<Option<Proposal>, EngineError> {
+    Ok(discard_failed_call(ctx, iteration, k + 1, propose_from_sample(ctx, iteration, k, incumbent, episode, case).await)?.flatten())
+}
+
+pub(super) async fn propose_from_sample(
+    ctx: &Context,
+    iteration: u32,
+    k: u32,
+    incumbent: &Library,
+    episode: &EpisodeRecord,
+    case: &ErrorCase,
+) -> Result<Option<Proposal>, EngineError> {
+    let number = k + 1;
+    let module = incumbent.module_source();
+    let trajectory = trajectory_text(episode, case.step, 0);
+    let substeps = substeps_text(episode, case);
+    let kinds = Ablation::improvement_kinds(ctx.settings.ablation);
+    let notes = kinds != "update";
+    let keep_basic = keep_basic_actions("", notes).map_err(setup)?;
+    let basic_action = failed_basic_action(ctx, episode, case);
+    let keep_failed_basic = keep_basic_actions(basic_action, notes).map_err(setup)?;
+    let prompt = |trajectory: &str| -> Result<Vec<Message>, EngineError> {
+        let user = render(
+            Template::LearnAction,
+            &LearnContext {
+                instruction: &ctx.parts.instruction,
+                action_example: &ctx.parts.action_example,
+                basic_actions: &ctx.parts.basic_actions,
+                queries: &ctx.parts.queries,
+                keep_basic: &keep_basic,
+                kinds,
+                basic_action,
+                keep_failed_basic: &keep_failed_basic,
+                goal: &episode.goal,
+                module: &module,
+                trajectory,
+                function: &case.function,
+                error_info: &case.info,
+                substeps: &substeps,
+            },
+        )
+        .map_err(setup)?;
+        Ok(vec![Message::system(ctx.parts.system.clone()), Message::user(user)])
+    };
+    let messages = fit_trajectory(episode, case.step, ctx.prompt_budget(ModelRole::Learner), prompt)?;
+    let scope = format!("learn/{iteration}/{k}");
+    let reply = ctx
+        .ask_reply(ModelRole::Learner, &format!("learn #{k}"), &format!("{scope}/try/0"), messages.clone(), Some(ctx.settings.sample_temperature), k)
+        .await?;
+    // An answer that cannot be read is asked for again with the reason, up to the code tries,
+    // as a failed code check is; the conversation that follows is the one that was read.
+    let mut cut = reply.was_cut().then(|| cut_reply_error(&reply));
+    let mut first = reply.text;
+    let mut messages = messages;
+    let mut tries = 1;
+    let improvement = loop {
+        let read = match cut.take() {
+            Some(reason) => Err(reason),
+            None => parse_improvement(&first).and_then(|i| match kind_refused(kinds, i.kind) {
+                Some(reason) => Err(reason),
+                None => Ok(i),
+            }),
+        };
+        match read {
+            Ok(i) => break i,
+            Err(reason) if tries < ctx.settings.code_tries.max(1) => {
+                let revise =
+                    render(Template::Revise, &ReviseContext { problem: &reason, kind: "improvement", name: "", action_example: &ctx.parts.action_example })
+                        .map_err(setup)?;
+                messages.push(Message::assistant(first));
+                messages.push(Message::user(revise));
+                fit_conversation(&mut messages, ctx.prompt_budget(ModelRole::Learner));
+                let reply = ctx
+                    .ask_reply(
+                        ModelRole::Learner,
+                        &format!("learn #{k} again"),
+                        &format!("{scope}/read/{tries}"),
+                        messages.clone(),
+                        Some(ctx.settings.sample_temperature),
+                        k,
+                    )
+                    .await?;
+                cut = reply.was_cut().then(|| cut_reply_error(&reply));
+                first = reply.text;
+                tries += 1;
+            }
+            Err(reason) => {
+                ctx.emit(Event::ProposalDiscarded {
+                    iteration,
+                    candidate: number,
+                    reason: format!("unreadable answer after {tries} tries: {reason}"),
+                    reply: first,
+                })?;
+                return Ok(None);
+            }
+        }
+    };
+    let failed_case = if case.function.is_empty() {
+        format!("{trajectory}\n\n(a basic action failed: {})", case.info)
+    } else {
+        format!("{trajectory}\n\nAtomic steps of {}:\n{substeps}", case.function)
+    };
+    let mut proposal = Proposal::new(iteration, number, ProposalKind::Plan, incumbent, incumbent.clone());
+    let request = &mut proposal.request;
+    request.target = improvement.target.clone();
+    request.reason = Some(improvement.reason.clone());
+    request.failed_case = Some(failed_case);
+    request.test_case = improvement.test_case.clone();
+    match improvement.kind {
+        ImproveKind::Plan => {
+            let named = improvement.target.as_deref().filter(|t| incumbent.get(t).is_some());
+            let target = if ctx.settings.note_to_named_function { named.unwrap_or(&case.function) } else { &case.function };
+            let mut library = incumbent.clone();
+            let Some(a) = library.actions.iter_mut().find(|a| a.name == target) else {
+                // A failed basic step has no function to attach a note to unless the reply names one.
+                let reason = format!("the Plan's note names no function of the library ({})", improvement.target.as_deref().unwrap_or("none"));
+                ctx.emit(Event::ProposalDiscarded { iteration, candidate: number, reason, reply: first })?;
+                return Ok(None);
+            };
+            a.notes.push(improvement.content.clone());
+            request.target = Some(target.to_string());
+            request.proposed = library;
+            Ok(Some(proposal))
+        }
+        ImproveKind::Update => {
+            request.kind = ProposalKind::Update;
+            // The first answer is checked as is; failures are fed back for more tries.
+            let code = format!("{}\n{}", improvement.content, improvement.test_case.clone().unwrap_or_default());
+            let checked = match validate_on(ctx, incumbent, &code, Some(&episode.problem)).await {
+                Ok(functions) => Ok(functions),
+                Err(error) => {
+                    let mut retry = messages;
+                    retry.push(Message::assistant(first));
+                    retry.push(Message::user(render(Template::FixCode, &FixContext { error: &error }).map_err(setup)?));
+                    let extract = |reply: &str| {
+                        let i = parse_improvement(reply)?;
+                        Ok(format!("{}\n{}", i.content, i.test_case.unwrap_or_default()))
+                    };
+                    let mut tried =
+                        code_until_valid(ctx, incumbent, retry, &format!("learn #{k} fix"), &format!("{scope}/fix"), k, Some(&episode.problem), extract)
+                            .await?;
+                    if let Err(failure) = &mut tried {
+                        failure.reason = format!("{} (first error: {error})", failure.reason);
+                        if failure.check.code.trim().is_empty() {
+                            // No later reply had readable code: the first answer's is what to fix.
+                            failure.check.code = code;
+                        }
+                    }
+                    tried
+                }
+            };
+            match checked {
+                Ok(functions) => {
+                    let (merged, _) = merge(incumbent, &functions);
+                    request.proposed = describe(ctx, merged).await?;
+                    Ok(Some(proposal))
+                }
+                Err(failure) => Ok(Some(proposal.failed(failure))),
+            }
+        }
+    }
+}
