@@ -144,7 +144,7 @@ pub fn help_line(h: &AgentHelp) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::run::events::{Phase, PhaseUsage};
+    use crate::run::events::PhaseUsage;
 
     #[test]
     fn the_agents_help_is_shown_with_its_counts_and_the_grammars_fate() {
@@ -183,7 +183,7 @@ mod tests {
 
     #[test]
     fn counted_figures_are_marked_in_the_results() {
-        use super::super::events::{Phase, PhaseUsage};
+        use super::super::events::Phase;
         let told = PhaseUsage {
             phase: Phase::Create,
             calls: 2,
@@ -210,42 +210,6 @@ mod tests {
         // results.json written before these fields existed still loads.
         let old: PhaseUsage = serde_json::from_str(r#"{"phase":"solve","calls":1,"prompt_tokens":5,"completion_tokens":1,"cost_usd":0.0}"#).unwrap();
         assert_eq!((old.counted_calls, old.cached_prompt_tokens), (0, 0));
-    }
-
-    #[test]
-    fn problems_the_server_failed_are_not_scored_and_no_rate_is_shown() {
-        use super::super::events::NotScored;
-        let dir = tempfile::tempdir().unwrap();
-        let dir = RunDir::create(&dir.path().join("run")).unwrap();
-        let r = Results {
-            problems: vec![ProblemResult {
-                problem: "p01".into(),
-                success: false,
-                progress: 0.5,
-                steps: 4,
-                valid_steps: 4,
-                cost: None,
-                cost_measure: None,
-                repeats: 0,
-            }],
-            success_rate: f64::NAN,
-            progress_rate: f64::NAN,
-            step_accuracy: f64::NAN,
-            not_scored: vec![NotScored {
-                problem: "p02".into(),
-                what: "the model server failed".into(),
-                reason: "the model server failed (agent p02 step 1): no choices".into(),
-            }],
-            ..Results::default()
-        };
-        dir.write_results(&r).unwrap();
-        let json: serde_json::Value = serde_json::from_str(&fs::read_to_string(dir.path.join("results.json")).unwrap()).unwrap();
-        assert!(json["success_rate"].is_null() && json["not_scored"][0]["problem"] == "p02", "{json}");
-        let back = dir.read_results().unwrap();
-        assert!(back.success_rate.is_nan() && !back.is_complete(), "{back:?}");
-        let md = fs::read_to_string(dir.path.join("results.md")).unwrap();
-        assert!(md.contains("| p02 | not scored: the model server failed |") && md.contains("on 1 of 2 problems, so no rate is computed"), "{md}");
-        assert!(!md.contains("Success rate"), "{md}");
     }
 
     #[test]

@@ -324,7 +324,7 @@ pub fn read_new_lines(path: &Path, offset: &mut u64) -> Result<Vec<EventRecord>,
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::run::events::{AgentHelp, LearnedAction, Phase, ProblemResult};
+    use crate::run::events::{LearnedAction, Phase, ProblemResult};
 
     fn temp(name: &str) -> PathBuf {
         let d = std::env::temp_dir().join(format!("learnact-store-{name}-{}", std::process::id()));
@@ -442,6 +442,42 @@ mod tests {
         assert_eq!(dir.read_results().unwrap(), r);
         let md = fs::read_to_string(dir.path.join("results.md")).unwrap();
         assert!(md.contains("agent model: scripted") && md.contains("| p01 | yes | 1.00 | 4 | 4 |"), "{md}");
+    }
+
+    #[test]
+    fn problems_the_server_failed_are_not_scored_and_no_rate_is_shown() {
+        use super::super::events::NotScored;
+        let dir = tempfile::tempdir().unwrap();
+        let dir = RunDir::create(&dir.path().join("run")).unwrap();
+        let r = Results {
+            problems: vec![ProblemResult {
+                problem: "p01".into(),
+                success: false,
+                progress: 0.5,
+                steps: 4,
+                valid_steps: 4,
+                cost: None,
+                cost_measure: None,
+                repeats: 0,
+            }],
+            success_rate: f64::NAN,
+            progress_rate: f64::NAN,
+            step_accuracy: f64::NAN,
+            not_scored: vec![NotScored {
+                problem: "p02".into(),
+                what: "the model server failed".into(),
+                reason: "the model server failed (agent p02 step 1): no choices".into(),
+            }],
+            ..Results::default()
+        };
+        dir.write_results(&r).unwrap();
+        let json: serde_json::Value = serde_json::from_str(&fs::read_to_string(dir.path.join("results.json")).unwrap()).unwrap();
+        assert!(json["success_rate"].is_null() && json["not_scored"][0]["problem"] == "p02", "{json}");
+        let back = dir.read_results().unwrap();
+        assert!(back.success_rate.is_nan() && !back.is_complete(), "{back:?}");
+        let md = fs::read_to_string(dir.path.join("results.md")).unwrap();
+        assert!(md.contains("| p02 | not scored: the model server failed |") && md.contains("on 1 of 2 problems, so no rate is computed"), "{md}");
+        assert!(!md.contains("Success rate"), "{md}");
     }
 
     #[test]
