@@ -14,9 +14,19 @@ use std::path::{Path, PathBuf};
 /// From the top down; a file may refer only to rows below its own.
 const LAYERS: &[&[&str]] = &[&["cli"], &["tui"], &["learn"], &["agent"], &["llm", "python", "run"], &["env"], &["shared"]];
 
-/// Folders whose files may import each other in a circle, and why. Every other folder's files
-/// must not.
-const ALLOWED_CIRCLES: &[(&str, &str)] = &[];
+/// The circles that are still there, each as the check finds it, and why: a folder whose
+/// circle changes, or any other folder with one, fails. Each is an item of a `mod.rs` (or of
+/// `context.rs`) that a file inside uses while the `mod.rs` uses that file: the item belongs in a
+/// file below both (issue 29, "no loop between files of a folder"), left for a later step.
+const ALLOWED_CIRCLES: &[(&str, &str, &str)] = &[
+    ("env", "mod.rs → query.rs → mod.rs", "query.rs uses the Value type of env/mod.rs, which re-exports the query types"),
+    ("env/pddl", "env.rs → mod.rs → env.rs", "env.rs uses PddlError and the world's constructor of pddl/mod.rs, which re-exports PddlEnv"),
+    ("learn", "context.rs → fork.rs → context.rs", "the fork's start is kept in the Context, and the fork's code reads the Context"),
+    ("llm", "cache.rs → mod.rs → types.rs → provider.rs → cache.rs", "types.rs names the retry and turn sentences of provider.rs to tell a server failure"),
+    ("llm/scripted", "answers.rs → mod.rs → answers.rs", "answers.rs reads the prompt key of scripted/mod.rs, which calls the answers"),
+    ("tui", "mod.rs → config.rs → mod.rs", "config.rs builds the HomeOptions that tui/mod.rs defines and passes to it"),
+    ("tui/screens", "candidates.rs → mod.rs → candidates.rs", "candidates.rs implements the Component trait of screens/mod.rs, which lists the screens"),
+];
 
 fn rank(top: &str) -> Option<usize> {
     LAYERS.iter().position(|row| row.contains(&top))
@@ -383,12 +393,15 @@ fn the_reader_resolves_groups_super_and_children() {
 
 /// A circle among the files directly inside `folder`, as `a.rs → b.rs → a.rs`. A path to an
 /// item of the folder's `mod.rs` is an edge to `mod.rs`, as is any path into the folder that
-/// names no file of it.
+/// names no file of it; a path into a folder inside it is an edge to that folder.
 fn folder_cycle(files: &[SourceFile], folder: &[&str]) -> Option<String> {
     let prefix = format!("{}/", folder.join("/"));
     let inside: Vec<&SourceFile> = files.iter().filter(|f| f.rel.starts_with(&prefix) && f.rel.matches('/').count() == folder.len()).collect();
     let name = |f: &SourceFile| if f.module.len() == folder.len() { "mod".to_string() } else { f.module[folder.len()].clone() };
-    let names: BTreeSet<String> = inside.iter().map(|f| name(f)).collect();
+    let mut names: BTreeSet<String> = inside.iter().map(|f| name(f)).collect();
+    // A folder inside is one node with no edges of its own here: its files are checked as a
+    // folder of their own, and what they import of this folder points back up.
+    names.extend(files.iter().filter_map(|f| f.rel.strip_prefix(&prefix)).filter_map(|rest| rest.split_once('/').map(|(sub, _)| sub.to_string())));
     let mut edges: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
     for file in &inside {
         let from = name(file);
@@ -420,11 +433,12 @@ fn no_folders_files_import_each_other_in_a_circle() {
     for folder in folders(&files) {
         let name = folder.join("/");
         let parts: Vec<&str> = folder.iter().map(String::as_str).collect();
-        let allowed = ALLOWED_CIRCLES.iter().any(|(f, _)| *f == name);
+        let allowed = ALLOWED_CIRCLES.iter().find(|(f, _, _)| *f == name).map(|(_, c, _)| *c);
         match (folder_cycle(&files, &parts), allowed) {
-            (Some(c), false) => problems.push(format!("src/{name}: {c}")),
-            (None, true) => problems.push(format!("src/{name} is allowed a circle in tests/all/layers.rs but has none: take it off the list")),
-            _ => {}
+            (Some(c), Some(a)) if c == a => {}
+            (Some(c), _) => problems.push(format!("src/{name}: {c}")),
+            (None, Some(_)) => problems.push(format!("src/{name} is allowed a circle in tests/all/layers.rs but has none: take it off the list")),
+            (None, None) => {}
         }
     }
     assert!(problems.is_empty(), "files that import each other in a circle (move what two files need below both):\n{}", problems.join("\n"));

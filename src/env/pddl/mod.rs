@@ -5,6 +5,7 @@ pub mod ast;
 mod axioms;
 mod call_args;
 mod clean_calls;
+mod condition_text;
 pub mod env;
 pub mod explain;
 mod expr;

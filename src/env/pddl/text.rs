@@ -259,7 +259,7 @@ fn goal_condition_text(task: &Task, spec: &PddlSpec, cond: &super::ast::Conditio
             return format!("it is not the case that {}", lower_first(clean_literal(spec, &p.predicate, &args).trim_end_matches('.')));
         }
     }
-    format!("{} holds", super::explain::pddl_text(task, cond, &[]))
+    format!("{} holds", super::condition_text::pddl_text(task, cond, &[]))
 }
 
 fn clean_goal_sentence(goals: &[String]) -> String {
