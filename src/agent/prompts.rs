@@ -26,6 +26,7 @@ pub enum Template {
     DomainInstruction,
     KeepBasicActions,
     RepeatRefused,
+    StateRevisited,
     ValidActions,
     /// Not a prompt: the `SKILL.md` of an exported Agent Skills folder.
     Skill,
@@ -46,6 +47,7 @@ impl Template {
         Template::DomainInstruction,
         Template::KeepBasicActions,
         Template::RepeatRefused,
+        Template::StateRevisited,
         Template::ValidActions,
         Template::Skill,
     ];
@@ -65,6 +67,7 @@ impl Template {
             Template::DomainInstruction => "domain_instruction.j2",
             Template::KeepBasicActions => "keep_basic_actions.j2",
             Template::RepeatRefused => "repeat_refused.j2",
+            Template::StateRevisited => "state_revisited.j2",
             Template::ValidActions => "valid_actions.j2",
             Template::Skill => "skill.md.j2",
         }

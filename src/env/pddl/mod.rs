@@ -2,25 +2,39 @@
 //! planner, and the generators of our shipped problem sets.
 
 pub mod ast;
+mod axioms;
+mod call_args;
+mod clean_calls;
+mod condition_text;
 pub mod env;
 pub mod explain;
+mod expr;
+mod formulas;
 pub mod generate;
+mod ground;
+mod grounding;
+mod index;
+mod learnact_commands;
 pub mod live_text;
+mod model;
 pub mod planner;
 pub mod queries;
 pub mod sexpr;
 pub mod spec;
+mod state;
 pub mod task;
 pub mod text;
 pub mod tokenize;
+pub mod world;
 
 use std::sync::Arc;
 
 pub use ast::{Domain, Problem};
-pub use env::{PddlEnv, PddlWorld};
+pub use env::PddlEnv;
 pub use sexpr::{PddlError, Pos};
 pub use spec::PddlSpec;
 pub use task::Task;
+pub use world::PddlWorld;
 
 use crate::env::Dialect;
 
