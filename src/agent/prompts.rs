@@ -33,7 +33,7 @@ pub enum Template {
 }
 
 impl Template {
-    pub const ALL: [Template; 15] = [
+    pub const ALL: [Template; 16] = [
         Template::Agent,
         Template::CreateActions,
         Template::DescribeAction,
