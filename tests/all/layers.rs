@@ -3,7 +3,7 @@
 //! and child-module path to the module it names, and fails on a reference that goes up the
 //! list or sideways within a row, printing every offending file and path. It also checks that
 //! the files of every folder do not import each other in a circle (types two files need live
-//! below both), except for the few folders listed in `ALLOWED_CIRCLES` with the reason.
+//! below both), except for the groups listed in `ALLOWED_CIRCLES` with the reason.
 //!
 //! The reading is textual (comments and literals blanked out, inline `mod` blocks tracked), which
 //! is enough for code written the way this crate is: paths, not macros that build paths.
@@ -14,18 +14,31 @@ use std::path::{Path, PathBuf};
 /// From the top down; a file may refer only to rows below its own.
 const LAYERS: &[&[&str]] = &[&["cli"], &["tui", "mcp"], &["learn"], &["agent"], &["llm", "python", "run"], &["env"], &["shared"]];
 
-/// The circles that are still there, each as the check finds it, and why: a folder whose
-/// circle changes, or any other folder with one, fails. Each is an item of a `mod.rs` (or of
-/// `context.rs`) that a file inside uses while the `mod.rs` uses that file: the item belongs in a
-/// file below both (issue 29, "no loop between files of a folder"), left for a later step.
+/// The groups of files that still import each other in a circle, each as the check finds it
+/// (every file of a group reaches every other), and why. A new group, or a group that gains or
+/// loses a file, fails; so does one that is gone and still listed. Most are an item of a
+/// `mod.rs` that a file inside uses while the `mod.rs` uses that file: the item belongs in a file
+/// below both (issue 29, "no loop between files of a folder"), left for a later step.
 const ALLOWED_CIRCLES: &[(&str, &str, &str)] = &[
-    ("env", "mod.rs → query.rs → mod.rs", "query.rs uses the Value type of env/mod.rs, which re-exports the query types"),
-    ("env/pddl", "env.rs → mod.rs → env.rs", "env.rs uses PddlError and the world's constructor of pddl/mod.rs, which re-exports PddlEnv"),
-    ("learn", "context.rs → fork.rs → context.rs", "the fork's start is kept in the Context, and the fork's code reads the Context"),
-    ("llm", "cache.rs → mod.rs → types.rs → provider.rs → cache.rs", "types.rs names the retry and turn sentences of provider.rs to tell a server failure"),
-    ("llm/scripted", "answers.rs → mod.rs → answers.rs", "answers.rs reads the prompt key of scripted/mod.rs, which calls the answers"),
-    ("tui", "mod.rs → config.rs → mod.rs", "config.rs builds the HomeOptions that tui/mod.rs defines and passes to it"),
-    ("tui/screens", "candidates.rs → mod.rs → candidates.rs", "candidates.rs implements the Component trait of screens/mod.rs, which lists the screens"),
+    ("env", "mod.rs, query.rs", "query.rs uses the Value and ParamSpec types of env/mod.rs, which re-exports the query types"),
+    ("env/pddl", "env.rs, mod.rs", "env.rs uses PddlError and the world's constructor of pddl/mod.rs, which re-exports PddlEnv"),
+    (
+        "learn",
+        "context.rs, episode.rs, fork.rs, given.rs, library.rs, score.rs, settings.rs",
+        "the Context holds the settings, the fork's start and the given library, whose files read the Context back (Ablation and GivenLibrary belong below both)",
+    ),
+    (
+        "llm",
+        "cache.rs, config.rs, limits.rs, mod.rs, model_id.rs, provider.rs, retry.rs, tokens.rs, types.rs",
+        "llm/mod.rs re-exports the types its files share, and types.rs names the retry and turn sentences of provider.rs and retry.rs",
+    ),
+    ("llm/scripted", "answers.rs, mod.rs", "answers.rs reads the prompt key of scripted/mod.rs, which calls the answers"),
+    ("tui", "config.rs, mod.rs, runtime.rs", "tui/mod.rs defines UiOptions and the run's sources, which config.rs and runtime.rs take"),
+    (
+        "tui/screens",
+        "candidates.rs, compare.rs, episodes.rs, history.rs, home.rs, library.rs, mod.rs, model_log.rs, results.rs",
+        "every screen implements the Component trait and the list block of screens/mod.rs, which lists the screens",
+    ),
 ];
 
 fn rank(top: &str) -> Option<usize> {
@@ -394,7 +407,8 @@ fn the_reader_resolves_groups_super_and_children() {
 /// A circle among the files directly inside `folder`, as `a.rs → b.rs → a.rs`. A path to an
 /// item of the folder's `mod.rs` is an edge to `mod.rs`, as is any path into the folder that
 /// names no file of it; a path into a folder inside it is an edge to that folder.
-fn folder_cycle(files: &[SourceFile], folder: &[&str]) -> Option<String> {
+/// The files directly inside `folder` (with its folders as nodes) and their imports of each other.
+fn folder_graph(files: &[SourceFile], folder: &[&str]) -> (BTreeSet<String>, BTreeMap<String, BTreeSet<String>>) {
     let prefix = format!("{}/", folder.join("/"));
     let inside: Vec<&SourceFile> = files.iter().filter(|f| f.rel.starts_with(&prefix) && f.rel.matches('/').count() == folder.len()).collect();
     let name = |f: &SourceFile| if f.module.len() == folder.len() { "mod".to_string() } else { f.module[folder.len()].clone() };
@@ -418,7 +432,40 @@ fn folder_cycle(files: &[SourceFile], folder: &[&str]) -> Option<String> {
             }
         }
     }
+    (names, edges)
+}
+
+fn folder_cycle(files: &[SourceFile], folder: &[&str]) -> Option<String> {
+    let (names, edges) = folder_graph(files, folder);
     find_cycle(&names, &edges).map(|cycle| cycle.iter().map(|n| format!("{n}.rs")).collect::<Vec<_>>().join(" → "))
+}
+
+/// Every group of files of `folder` that import each other in a circle (each file of a group
+/// reaches every other), as `a.rs, b.rs, mod.rs`: unlike one circle, these do not hide each other.
+fn folder_circles(files: &[SourceFile], folder: &[&str]) -> Vec<String> {
+    let (names, edges) = folder_graph(files, folder);
+    let reach = |from: &str| {
+        let mut seen = BTreeSet::new();
+        let mut todo = vec![from.to_string()];
+        while let Some(n) = todo.pop() {
+            for m in edges.get(&n).into_iter().flatten() {
+                if seen.insert(m.clone()) {
+                    todo.push(m.clone());
+                }
+            }
+        }
+        seen
+    };
+    let reached: BTreeMap<&String, BTreeSet<String>> = names.iter().map(|n| (n, reach(n))).collect();
+    let mut groups: BTreeSet<Vec<String>> = BTreeSet::new();
+    for n in &names {
+        if !reached[n].contains(n) {
+            continue;
+        }
+        let group: Vec<String> = names.iter().filter(|m| reached[n].contains(*m) && reached[*m].contains(n)).map(|m| format!("{m}.rs")).collect();
+        groups.insert(group);
+    }
+    groups.into_iter().map(|g| g.join(", ")).collect()
 }
 
 /// Every folder of `src/` that holds files, as module paths (`["env", "pddl"]`).
@@ -433,12 +480,13 @@ fn no_folders_files_import_each_other_in_a_circle() {
     for folder in folders(&files) {
         let name = folder.join("/");
         let parts: Vec<&str> = folder.iter().map(String::as_str).collect();
-        let allowed = ALLOWED_CIRCLES.iter().find(|(f, _, _)| *f == name).map(|(_, c, _)| *c);
-        match (folder_cycle(&files, &parts), allowed) {
-            (Some(c), Some(a)) if c == a => {}
-            (Some(c), _) => problems.push(format!("src/{name}: {c}")),
-            (None, Some(_)) => problems.push(format!("src/{name} is allowed a circle in tests/all/layers.rs but has none: take it off the list")),
-            (None, None) => {}
+        let allowed: Vec<&str> = ALLOWED_CIRCLES.iter().filter(|(f, _, _)| *f == name).map(|(_, c, _)| *c).collect();
+        let found = folder_circles(&files, &parts);
+        for circle in found.iter().filter(|c| !allowed.contains(&c.as_str())) {
+            problems.push(format!("src/{name}: {circle}"));
+        }
+        for gone in allowed.iter().filter(|a| !found.iter().any(|c| c == *a)) {
+            problems.push(format!("src/{name}: the allowed circle {gone} is not there any more: take it off the list in tests/all/layers.rs"));
         }
     }
     assert!(problems.is_empty(), "files that import each other in a circle (move what two files need below both):\n{}", problems.join("\n"));
@@ -455,6 +503,18 @@ fn a_circle_through_mod_rs_is_found() {
     let files =
         [synthetic("cli/mod.rs", "mod play;\nfn main() { play::run(); }"), synthetic("cli/play.rs", "use super::args::EnvArgs;"), synthetic("cli/args.rs", "")];
     assert_eq!(folder_cycle(&files, &["cli"]), None);
+}
+
+#[test]
+fn every_circle_of_a_folder_is_found_not_only_the_first() {
+    let files = [
+        synthetic("cli/mod.rs", "mod a;\nmod b;\nmod c;\nmod d;\nfn main() { a::run(); c::run(); }"),
+        synthetic("cli/a.rs", "use super::b::B;"),
+        synthetic("cli/b.rs", "use super::a::A;"),
+        synthetic("cli/c.rs", "use super::Args;"),
+        synthetic("cli/d.rs", ""),
+    ];
+    assert_eq!(folder_circles(&files, &["cli"]), ["a.rs, b.rs", "c.rs, mod.rs"]);
 }
 
 /// A cycle of the graph as a list of nodes (first repeated at the end), if there is one.
