@@ -56,8 +56,19 @@ pub struct StepRecord {
 impl StepRecord {
     /// A learned call that failed anywhere inside: at a sub-step, or with a Python error.
     pub fn failed_inside(&self) -> bool {
-        self.function.is_some() && (self.error.is_some() || self.substeps.iter().any(|s| !s.valid))
+        failed_inside(self.function.is_some(), self.error.as_deref(), &self.substeps)
     }
+}
+
+/// Whether a learned call failed anywhere inside (a sub-step refused, or a Python error): such
+/// a step does not count as valid. One rule for the engine's episodes and `learnact mcp`'s.
+pub fn failed_inside(learned: bool, error: Option<&str>, substeps: &[SubStep]) -> bool {
+    learned && (error.is_some() || substeps.iter().any(|s| !s.valid))
+}
+
+/// A call's sub-steps as the run records them.
+pub fn recorded_substeps(substeps: Vec<crate::python::runtime::SubStep>) -> Vec<SubStep> {
+    substeps.into_iter().map(|s| SubStep { action: s.action, observation: s.observation, valid: s.valid, lookup: s.lookup }).collect()
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -239,11 +250,7 @@ async fn solve(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRecord, Engin
                     observation,
                     valid: outcome.valid,
                     function,
-                    substeps: outcome
-                        .substeps
-                        .into_iter()
-                        .map(|s| SubStep { action: s.action, observation: s.observation, valid: s.valid, lookup: s.lookup })
-                        .collect(),
+                    substeps: recorded_substeps(outcome.substeps),
                     error: outcome.error,
                 });
             }
@@ -296,4 +303,21 @@ async fn solve(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRecord, Engin
     let valid_steps = acting.iter().filter(|s| s.valid && !s.failed_inside()).count() as u32;
     ctx.emit(Event::EpisodeFinished { episode: id, success, steps: acting.len() as u32, valid_steps, progress, failure, cost })?;
     Ok(record)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_learned_call_fails_inside_on_a_refused_sub_step_or_an_error_and_a_basic_action_never_does() {
+        let step = |valid| SubStep { action: "Pickup('b1')".into(), observation: String::new(), valid, lookup: false };
+        assert!(!failed_inside(true, None, &[step(true)]), "every sub-step taken");
+        assert!(failed_inside(true, None, &[step(true), step(false)]), "a sub-step refused");
+        assert!(failed_inside(true, Some("NameError"), &[]), "a Python error");
+        assert!(!failed_inside(false, Some("NameError"), &[step(false)]), "not a learned call");
+        let recorded =
+            recorded_substeps(vec![crate::python::runtime::SubStep { action: "clear('b1')".into(), observation: "True".into(), valid: true, lookup: true }]);
+        assert_eq!(recorded, [SubStep { action: "clear('b1')".into(), observation: "True".into(), valid: true, lookup: true }]);
+    }
 }

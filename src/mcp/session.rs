@@ -13,6 +13,7 @@ use serde::Serialize;
 use crate::env::{Call, Value};
 use crate::learn::context::stable_id;
 use crate::learn::emitter::Emitter;
+use crate::learn::episode::{failed_inside, recorded_substeps};
 use crate::learn::review::AutoReviewer;
 use crate::learn::settings::RunSettings;
 use crate::learn::{run_started, summarize, Context};
@@ -244,15 +245,12 @@ impl Connection {
             return Err(format!("the environment failed: {reason}"));
         }
         episode.steps += 1;
-        let learned = outcome.kind == ActionKind::Learned;
-        let failed_inside = learned && (outcome.error.is_some() || outcome.substeps.iter().any(|s| !s.valid));
-        if outcome.valid && !failed_inside {
+        let substeps = recorded_substeps(outcome.substeps);
+        if outcome.valid && !failed_inside(outcome.kind == ActionKind::Learned, outcome.error.as_deref(), &substeps) {
             episode.valid_steps += 1;
         }
         episode.progress = outcome.progress;
         episode.success = outcome.done;
-        let substeps: Vec<SubStep> =
-            outcome.substeps.into_iter().map(|s| SubStep { action: s.action, observation: s.observation, valid: s.valid, lookup: s.lookup }).collect();
         let reply = StepReply {
             problem: episode.problem.clone(),
             action: line.clone(),
