@@ -19,6 +19,8 @@ use learnact::run::events::{Event, Results};
 enum Kind {
     /// Answers every agent turn with a call that is always refused.
     Stubborn,
+    /// Lifts b1 and puts it down again, turn after turn: every step valid, none of them progress.
+    BackAndForth,
     /// Holds replies to their grammar (llama.cpp's `grammar` field): the probe gets its fixed
     /// text, the agent the first valid action its prompt lists.
     Honours,
@@ -62,6 +64,11 @@ fn reply(kind: Kind, body: &serde_json::Value) -> String {
             format!("Action: {}", calls(offered).first().cloned().unwrap_or_default())
         }
         Kind::Ignores if has_grammar(body) && prompt.contains("is the sky blue") => "Yes.".into(),
+        Kind::BackAndForth => {
+            let episode = prompt.rsplit("Now do the following task.").next().unwrap_or("");
+            let last = episode.lines().rev().find(|l| l.starts_with("Action: "));
+            if last == Some("Action: Pickup('b1')") { "Action: Putdown('b1')" } else { "Action: Pickup('b1')" }.into()
+        }
         Kind::Stubborn | Kind::Ignores | Kind::OneSlotPython => "Action: Pickup('nowhere')".into(),
     }
 }
@@ -201,6 +208,27 @@ async fn the_second_refusal_of_a_line_says_why_and_later_ones_are_counted() {
     learnact(act_on(&server.url, &plain, "3", &["--max-concurrent", "1"])).await;
     assert!(observations(&events(&plain)).iter().all(|o| !o.starts_with("You already tried")));
     assert!(results(&plain).help.is_none() && !std::fs::read_to_string(plain.join("results.md")).unwrap().contains("Agent help"));
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_step_back_to_an_earlier_state_is_noted_with_the_guard_on_and_not_without() {
+    let server = serve(Kind::BackAndForth).await;
+    let run = super::support::fresh_dir("agent-help", "state-note").join("run");
+    learnact(act_on(&server.url, &run, "4", &["--repeat-guard", "on", "--max-concurrent", "1"])).await;
+    let obs = observations(&events(&run));
+    assert_eq!(obs.len(), 4, "{obs:?}");
+    assert!(!obs[0].contains("This is the state"), "a new state gets no note: {}", obs[0]);
+    assert!(obs[1].ends_with("This is the state you started in: your last 2 actions undid each other and brought the goal no nearer. Choose an action that makes a fact of the goal true."), "{}", obs[1]);
+    assert!(obs[2].contains("This is the state you were in after step 1: your last 2 actions undid each other"), "{}", obs[2]);
+    let bodies = server.bodies.lock().unwrap().clone();
+    assert!(user_text(&bodies[2]).contains("This is the state you started in"), "the agent reads the note");
+
+    let server = serve(Kind::BackAndForth).await;
+    let plain = super::support::fresh_dir("agent-help", "no-state-note").join("run");
+    learnact(act_on(&server.url, &plain, "4", &["--max-concurrent", "1"])).await;
+    let obs = observations(&events(&plain));
+    assert_eq!(obs.len(), 4, "{obs:?}");
+    assert!(obs.iter().all(|o| !o.contains("This is the state")), "{obs:?}");
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
