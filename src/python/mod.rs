@@ -9,4 +9,5 @@ pub mod reach;
 pub mod runtime;
 pub mod seccomp;
 pub mod source;
+pub mod unknown_call;
 pub mod worker;

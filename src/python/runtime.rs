@@ -248,9 +248,17 @@ impl ActionRuntime {
             Some(c) => self.env.step_call(c),
             None => self.env.step(line),
         };
+        let observation = match (call, &self.module) {
+            // The original's harness lists the basic actions alone; the clean dialect tells
+            // the whole list once there are learned functions.
+            (Some(c), Some(module)) if self.dialect == Dialect::Clean && !r.valid => {
+                super::unknown_call::complete_refusal(&r.observation, &c.name, self.env.basic_actions(), module)
+            }
+            _ => r.observation,
+        };
         ActionOutcome {
             kind: ActionKind::Basic,
-            observation: r.observation,
+            observation,
             valid: r.valid,
             done: r.done,
             progress: r.progress,
