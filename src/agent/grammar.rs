@@ -37,6 +37,8 @@ pub struct LearnedCall {
     pub name: String,
     pub required: usize,
     pub optional: usize,
+    /// Takes any number more (`*pairs`).
+    pub variadic: bool,
 }
 
 /// The form of the agent's turn.
@@ -91,7 +93,9 @@ pub fn learned_calls(library: &Library) -> Vec<LearnedCall> {
             // `*args`, `**kwargs` and keyword-only markers take nothing the grammar writes.
             let params: Vec<&str> = inner.split(',').map(str::trim).filter(|p| !p.is_empty() && !p.starts_with('*')).collect();
             let optional = params.iter().filter(|p| p.contains('=')).count();
-            LearnedCall { name: a.name.clone(), required: params.len() - optional, optional }
+            // A bare `*` only marks keyword-only parameters; `*name` takes more positions.
+            let variadic = inner.split(',').map(str::trim).any(|p| p.len() > 1 && p.starts_with('*') && !p.starts_with("**"));
+            LearnedCall { name: a.name.clone(), required: params.len() - optional, optional, variadic }
         })
         .collect()
 }
@@ -163,6 +167,10 @@ pub fn action_grammar(vocab: &CallVocabulary, valid: Option<&[String]>, shape: L
             parts.push(format!("({sep}{object}"));
         }
         parts.push(")?".repeat(l.optional));
+        if l.variadic {
+            let sep = literal(", ");
+            parts.push(if l.required + l.optional > 0 { format!("({sep} {object})*") } else { format!("({object} ({sep} {object})*)?") });
+        }
         parts.retain(|p| !p.is_empty());
         parts.push(literal(")"));
         let name = format!("learned{i}");
@@ -197,7 +205,8 @@ pub fn allows(vocab: &CallVocabulary, valid: Option<&[String]>, line: &str) -> b
     }
     if let Some(l) = vocab.learned.iter().find(|l| l.name == call.name) {
         let known = |a: &&str| vocab.objects.as_ref().is_none_or(|o| o.iter().any(|x| x == *a));
-        return (l.required..=l.required + l.optional).contains(&args.len()) && args.iter().all(known);
+        let fits = args.len() >= l.required && (l.variadic || args.len() <= l.required + l.optional);
+        return fits && args.iter().all(known);
     }
     match valid {
         Some(valid) => valid.iter().any(|v| v == line),
@@ -249,7 +258,7 @@ mod tests {
         );
         assert!(g.contains(&format!("learned1 ::= {} (object )? {}", literal("clear_all("), literal(")"))), "{g}");
         assert!(!g.contains("any-text"), "a PDDL problem names its objects: {g}");
-        assert_eq!(learned_calls(&library())[1], LearnedCall { name: "clear_all".into(), required: 0, optional: 1 });
+        assert_eq!(learned_calls(&library())[1], LearnedCall { name: "clear_all".into(), required: 0, optional: 1, variadic: false });
     }
 
     #[test]
@@ -298,5 +307,32 @@ mod tests {
         assert_eq!(crate::llm::Grammar::fixed("say \"hi\"\\", crate::llm::GrammarField::Grammar).gbnf, "root ::= \"say \\\"hi\\\"\\\\\"\n");
         let empty = action_grammar(&CallVocabulary::default(), None, LineShape::Act);
         assert!(empty.contains("call ::= \"wait()\""), "{empty}");
+    }
+
+    #[test]
+    fn a_function_of_star_pairs_takes_any_number_of_objects_and_a_bare_star_takes_none() {
+        let f = |name: &str, source: &str| LearnedAction { name: name.into(), source: source.into(), description: String::new(), notes: vec![] };
+        let library = Library {
+            actions: vec![
+                f("put_all_on", "def put_all_on(*pairs):\n    pass\n"),
+                f("carry", "def carry(ball, *rooms):\n    pass\n"),
+                f("only_keywords", "def only_keywords(block, *, quick=False):\n    pass\n"),
+            ],
+            ..Library::default()
+        };
+        let calls = learned_calls(&library);
+        assert_eq!(calls[0], LearnedCall { name: "put_all_on".into(), required: 0, optional: 0, variadic: true });
+        assert_eq!(calls[1], LearnedCall { name: "carry".into(), required: 1, optional: 0, variadic: true });
+        assert_eq!(calls[2], LearnedCall { name: "only_keywords".into(), required: 1, optional: 1, variadic: false });
+        let world = blockworld();
+        let vocab = CallVocabulary::for_pddl(&world, &library);
+        let g = action_grammar(&vocab, None, LineShape::Act);
+        let sep = literal(", ");
+        assert!(g.contains(&format!("learned0 ::= {} (object ({sep} object)*)? {}", literal("put_all_on("), literal(")"))), "{g}");
+        assert!(g.contains(&format!("learned1 ::= {} object ({sep} object)* {}", literal("carry("), literal(")"))), "{g}");
+        assert!(allows(&vocab, None, "put_all_on('b2', 'b1', 'b3', 'b2')"));
+        assert!(allows(&vocab, None, "put_all_on()"));
+        assert!(!allows(&vocab, None, "carry()"), "carry needs its ball");
+        assert!(!allows(&vocab, None, "put_all_on('b2', 'nowhere')"), "unknown object");
     }
 }
