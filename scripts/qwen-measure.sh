@@ -7,9 +7,10 @@
 #   scripts/qwen-measure.sh URL [ROW …]      # URL of an OpenAI-compatible server, e.g.
 #                                            # http://127.0.0.1:8768/v1 (../shared/tools/local-llm/serve.sh)
 #
-# ROW names (default: all, in this order): act-help reviewed-help act reviewed learnact-help
-# learnact react-help react act-guard act-grammar act-valid reviewed-guard reviewed-grammar
-# reviewed-valid. ENVS and SEEDS choose environments and seeds (default "blockworld gripper"
+# ROW names (default: all, in this order): act-help reviewed-help act reviewed act-goal
+# reviewed-goal learnact-goal learnact-help learnact react-help react act-guard act-grammar
+# act-valid reviewed-guard reviewed-grammar reviewed-valid act-goalguard reviewed-goalguard
+# (-goal: the goal left shown; -goalguard: that and the repeat guard). ENVS and SEEDS choose environments and seeds (default "blockworld gripper"
 # and "0 1"); LEARNACT the binary (default target/debug/learnact); MODEL the served name
 # (default qwen). Results: docs/measurements/qwen/<env>/<row>-s<seed>/ and the table in
 # docs/measurements/qwen/table.md (scripts/qwen-table.py).
@@ -26,7 +27,7 @@ url="${1:?usage: scripts/qwen-measure.sh URL [ROW …]}"
 shift
 rows=("$@")
 if [ ${#rows[@]} -eq 0 ]; then
-  rows=(act-help reviewed-help act reviewed learnact-help learnact react-help react act-guard act-grammar act-valid reviewed-guard reviewed-grammar reviewed-valid)
+  rows=(act-help reviewed-help act reviewed act-goal reviewed-goal learnact-goal learnact-help learnact react-help react act-guard act-grammar act-valid reviewed-guard reviewed-grammar reviewed-valid act-goalguard reviewed-goalguard)
 fi
 bin="${LEARNACT:-target/debug/learnact}"
 model="${MODEL:-qwen}"
@@ -53,14 +54,16 @@ train_problem() {
 
 # The help switches a row turns on; every row names all three so that run.toml says each.
 switches() {
-  local guard=off grammar=off valid=off
+  local guard=off grammar=off valid=off goal=off
   case "$1" in
     *-help) guard=on grammar=on valid=on ;;
     *-guard) guard=on ;;
     *-grammar) grammar=on ;;
     *-valid) grammar=on valid=on ;;
+    *-goal) goal=on ;;
+    *-goalguard) goal=on guard=on ;;
   esac
-  echo --repeat-guard "$guard" --action-grammar "$grammar" --valid-actions "$valid"
+  echo --repeat-guard "$guard" --action-grammar "$grammar" --valid-actions "$valid" --goal-left "$goal"
 }
 
 run_row() {

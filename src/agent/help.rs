@@ -6,7 +6,9 @@
 //! their plain text. Where the world's text states every fact (PDDL), the guard also says when
 //! a valid step changed nothing or brought back a state seen before: a small model walks back
 //! and forth between two rooms to the step cap, each step valid and none of them progress.
-//! All are worded in `prompts/` (`repeat_refused.j2`, `state_revisited.j2`, `valid_actions.j2`).
+//! With the goal left shown, each observation ends with the goal's conditions that do not hold
+//! yet. All are worded in `prompts/` (`repeat_refused.j2`, `state_revisited.j2`,
+//! `goal_left.j2`, `valid_actions.j2`).
 
 use std::collections::HashMap;
 
@@ -94,6 +96,20 @@ pub fn repeat_warning(line: &str, reason: &str) -> Result<String, RenderError> {
     render(Template::RepeatRefused, &Warning { line, reason })
 }
 
+/// The observation with the goal's conditions that do not hold yet: a small model that
+/// reached one of them writes the same call again, as if the goal were reached.
+pub fn goal_left_note(observation: &str, left: &[String]) -> Result<String, RenderError> {
+    #[derive(Serialize)]
+    struct Left<'a> {
+        observation: &'a str,
+        left: &'a [String],
+    }
+    if left.is_empty() {
+        return Ok(observation.to_string());
+    }
+    render(Template::GoalLeft, &Left { observation: observation.trim_end(), left })
+}
+
 /// The line that lists the basic actions valid now, shown after the latest observation.
 pub fn valid_actions_line(actions: &[String]) -> Result<String, RenderError> {
     #[derive(Serialize)]
@@ -124,6 +140,13 @@ mod tests {
             guard.refused("Stack('b1', 'b2')", "The arm is empty").unwrap(),
             "You already tried Stack('b1', 'b2') and it was refused: The arm is empty. Try a different action."
         );
+    }
+
+    #[test]
+    fn the_goal_left_is_listed_after_the_observation_and_nothing_when_none_is_left() {
+        let left = vec!["b3 is on b2".to_string(), "b4 is on b3".to_string()];
+        assert_eq!(goal_left_note("b2 is on b1. ", &left).unwrap(), "b2 is on b1. Still to reach: b3 is on b2, b4 is on b3.");
+        assert_eq!(goal_left_note("The goal is satisfied.", &[]).unwrap(), "The goal is satisfied.");
     }
 
     #[test]

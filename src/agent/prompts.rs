@@ -27,13 +27,14 @@ pub enum Template {
     KeepBasicActions,
     RepeatRefused,
     StateRevisited,
+    GoalLeft,
     ValidActions,
     /// Not a prompt: the `SKILL.md` of an exported Agent Skills folder.
     Skill,
 }
 
 impl Template {
-    pub const ALL: [Template; 16] = [
+    pub const ALL: [Template; 17] = [
         Template::Agent,
         Template::CreateActions,
         Template::DescribeAction,
@@ -48,6 +49,7 @@ impl Template {
         Template::KeepBasicActions,
         Template::RepeatRefused,
         Template::StateRevisited,
+        Template::GoalLeft,
         Template::ValidActions,
         Template::Skill,
     ];
@@ -68,6 +70,7 @@ impl Template {
             Template::KeepBasicActions => "keep_basic_actions.j2",
             Template::RepeatRefused => "repeat_refused.j2",
             Template::StateRevisited => "state_revisited.j2",
+            Template::GoalLeft => "goal_left.j2",
             Template::ValidActions => "valid_actions.j2",
             Template::Skill => "skill.md.j2",
         }

@@ -1,5 +1,5 @@
 //! The flags of the agent's help for small models, shared by `train`, `eval` and `bench`:
-//! `--repeat-guard`, `--action-grammar` and `--valid-actions`, each `on` or `off` (left out:
+//! `--repeat-guard`, `--action-grammar`, `--valid-actions` and `--goal-left`, each `on` or `off` (left out:
 //! the preset's choice, off for now in both presets).
 
 use crate::learn::settings::{HelpChoice, RunSettings};
@@ -33,6 +33,10 @@ pub struct HelpArgs {
     /// line's basic action must be one of them).
     #[arg(long, value_enum, value_name = "on|off")]
     pub valid_actions: Option<Switch>,
+    /// End each observation with the goal's conditions that do not hold yet ("Still to reach:
+    /// b3 is on b2."), where the world can tell them (PDDL worlds).
+    #[arg(long, value_enum, value_name = "on|off")]
+    pub goal_left: Option<Switch>,
 }
 
 impl HelpArgs {
@@ -41,6 +45,7 @@ impl HelpArgs {
             repeat_guard: self.repeat_guard.map(Switch::on),
             action_grammar: self.action_grammar.map(Switch::on),
             valid_actions: self.valid_actions.map(Switch::on),
+            goal_left: self.goal_left.map(Switch::on),
         }
     }
 

@@ -142,6 +142,13 @@ pub trait Environment: Send {
         None
     }
 
+    /// The goal's conditions that do not hold now, in words (`b3 is on b2`), where the world
+    /// can tell them: for the goal-left help. `None` where it cannot (the household game, or
+    /// the original's dialect, which the help leaves alone).
+    fn goal_left(&self) -> Option<Vec<String>> {
+        None
+    }
+
     /// The progress rate so far.
     fn progress(&self) -> f64;
 

@@ -5,7 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::agent::grammar::{action_grammar, CallVocabulary, LineShape};
-use crate::agent::help::{valid_actions_line, RepeatGuard};
+use crate::agent::help::{goal_left_note, valid_actions_line, RepeatGuard};
 use crate::agent::{agent_messages_within, parse_reply, HistoryEntry};
 use crate::llm::turns::in_lane;
 use crate::llm::Grammar;
@@ -242,6 +242,11 @@ async fn solve(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRecord, Engin
                         let step = (steps.len() + records.len() + 1) as u32;
                         guard.moved(state, step, &outcome.observation).map_err(|e| EngineError::Setup(e.to_string()))?
                     }
+                };
+                let left = if ctx.settings.goal_left && !outcome.done { runtime.as_ref().and_then(|rt| rt.env().goal_left()) } else { None };
+                let observation = match left {
+                    Some(left) => goal_left_note(&observation, &left).map_err(|e| EngineError::Setup(e.to_string()))?,
+                    None => observation,
                 };
                 records.push(StepRecord {
                     reply: reply.clone(),

@@ -182,6 +182,7 @@ pub struct HelpChoice {
     pub repeat_guard: Option<bool>,
     pub action_grammar: Option<bool>,
     pub valid_actions: Option<bool>,
+    pub goal_left: Option<bool>,
 }
 
 impl HelpChoice {
@@ -191,6 +192,7 @@ impl HelpChoice {
             repeat_guard: self.repeat_guard.or(lower.repeat_guard),
             action_grammar: self.action_grammar.or(lower.action_grammar),
             valid_actions: self.valid_actions.or(lower.valid_actions),
+            goal_left: self.goal_left.or(lower.goal_left),
         }
     }
 
@@ -198,6 +200,7 @@ impl HelpChoice {
         settings.repeat_guard = self.repeat_guard.unwrap_or(settings.repeat_guard);
         settings.action_grammar = self.action_grammar.unwrap_or(settings.action_grammar);
         settings.valid_actions = self.valid_actions.unwrap_or(settings.valid_actions);
+        settings.goal_left = self.goal_left.unwrap_or(settings.goal_left);
     }
 
     /// Reads one switch of a bench row: `repeat-guard`, `action-grammar`, `valid-actions`,
@@ -211,6 +214,7 @@ impl HelpChoice {
             "repeat-guard" => self.repeat_guard = Some(on),
             "action-grammar" => self.action_grammar = Some(on),
             "valid-actions" => self.valid_actions = Some(on),
+            "goal-left" => self.goal_left = Some(on),
             _ => return false,
         }
         true
@@ -363,6 +367,10 @@ pub struct RunSettings {
     /// grammar, are the only basic calls the line may be).
     #[serde(default)]
     pub valid_actions: bool,
+    /// Each observation ends with the goal's conditions that do not hold yet, where the world
+    /// can tell them (PDDL, clean dialect).
+    #[serde(default)]
+    pub goal_left: bool,
     /// How long a review may wait for a person before `on_timeout` applies (none: forever).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub review_timeout_secs: Option<u64>,
@@ -455,6 +463,7 @@ impl RunSettings {
             repeat_guard: false,
             action_grammar: false,
             valid_actions: false,
+            goal_left: false,
             review_timeout_secs: None,
             on_timeout: OnTimeout::default(),
             review_rules: Vec::new(),

@@ -239,6 +239,9 @@ pub struct AgentHelp {
     pub repeat_guard: bool,
     pub action_grammar: bool,
     pub valid_actions: bool,
+    /// Whether each observation ended with the goal's conditions not yet reached.
+    #[serde(default)]
+    pub goal_left: bool,
     /// What became of the grammar: honoured by the server, or why the requests went plain.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub grammar: Option<String>,

@@ -138,7 +138,7 @@ pub fn help_line(h: &AgentHelp) -> String {
         (true, None) => "action grammar on (no agent call was made)".to_string(),
         (false, _) => "action grammar off".to_string(),
     };
-    format!("**Agent help:** {guard} · {grammar} · valid actions offered {}", on(h.valid_actions))
+    format!("**Agent help:** {guard} · {grammar} · valid actions offered {} · goal left shown {}", on(h.valid_actions), on(h.goal_left))
 }
 
 #[cfg(test)]
@@ -165,6 +165,7 @@ mod tests {
             repeat_guard: true,
             action_grammar: true,
             valid_actions: false,
+            goal_left: false,
             grammar: Some("ignored by the server: plain requests".into()),
             repeats: 7,
         };

@@ -232,6 +232,35 @@ async fn a_step_back_to_an_earlier_state_is_noted_with_the_guard_on_and_not_with
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn with_the_goal_left_shown_each_observation_ends_with_the_goal_not_yet_reached() {
+    // p01: the goal is that b2 is on b1 and b3 is on b2; b3 already stands on b2, and lifting
+    // b1 or refusing a line changes neither.
+    let server = serve(Kind::BackAndForth).await;
+    let run = super::support::fresh_dir("agent-help", "goal-left").join("run");
+    learnact(act_on(&server.url, &run, "3", &["--goal-left", "on", "--max-concurrent", "1"])).await;
+    let obs = observations(&events(&run));
+    assert_eq!(obs.len(), 3, "{obs:?}");
+    for o in &obs {
+        assert!(o.ends_with(". Still to reach: b2 is on b1."), "{o}");
+    }
+    let bodies = server.bodies.lock().unwrap().clone();
+    assert!(user_text(&bodies[1]).contains("Still to reach: b2 is on b1."), "the agent reads it");
+    assert!(std::fs::read_to_string(run.join("run.toml")).unwrap().contains("goal_left = true"));
+    assert!(std::fs::read_to_string(run.join("results.md")).unwrap().contains("goal left shown on"));
+
+    let server = serve(Kind::Stubborn).await;
+    let refused = super::support::fresh_dir("agent-help", "goal-left-refused").join("run");
+    learnact(act_on(&server.url, &refused, "2", &["--goal-left", "on", "--max-concurrent", "1"])).await;
+    let obs = observations(&events(&refused));
+    assert!(obs.iter().all(|o| o.starts_with("There is no object named 'nowhere'") && o.ends_with("Still to reach: b2 is on b1.")), "{obs:?}");
+
+    let server = serve(Kind::BackAndForth).await;
+    let plain = super::support::fresh_dir("agent-help", "no-goal-left").join("run");
+    learnact(act_on(&server.url, &plain, "2", &["--max-concurrent", "1"])).await;
+    assert!(observations(&events(&plain)).iter().all(|o| !o.contains("Still to reach")));
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_server_that_honours_grammars_holds_the_line_to_the_valid_actions_offered() {
     let server = serve(Kind::Honours).await;
     let run = super::support::fresh_dir("agent-help", "honours").join("run");

@@ -251,7 +251,7 @@ pub fn lower_first(s: &str) -> String {
 
 /// A goal conjunct that is not a positive atom, in the clean dialect's words: a negated fact as
 /// a sentence, anything else as the problem writes it.
-fn goal_condition_text(task: &Task, spec: &PddlSpec, cond: &super::ast::Condition) -> String {
+pub(super) fn goal_condition_text(task: &Task, spec: &PddlSpec, cond: &super::ast::Condition) -> String {
     use super::ast::{Condition, Term};
     if let Condition::Not(inner) = cond {
         if let Condition::Atom(p) = inner.as_ref() {
