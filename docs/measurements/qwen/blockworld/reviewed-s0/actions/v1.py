@@ -3,7 +3,7 @@ which must be defined in the namespace that imports or execs this module."""
 
 
 def clear_block(block):
-    """Use clear_block(block) to recursively check all the blocks on top of the target block until it finds a clear one or reaches the base of the tower.
+    """Take every block off the given block, however high the tower above it, putting them on the table, so that the block is clear.
     """
     if clear(block):
         return
@@ -16,21 +16,13 @@ def clear_block(block):
 
 
 def put_on(block, target):
-    """Function put_on(block, target): Use put_on(block, target) to pick up a block and place it on another block. The block must be clear and the target block must not be on top of the block you are moving. Afterwards the block is placed on the target block and both blocks are clear.
+    """Put block on target from any state: it first puts down what the arm holds and clears both blocks, then moves block onto target.
     """
     if on(block, target):
         return
     for other in objects():
         if holding(other):
             Putdown(other)
-    above = []
-    top = block
-    while not clear(top):
-        for other in objects():
-            if on(other, top):
-                top = other
-                above.append(other)
-                break
     clear_block(block)
     clear_block(target)
     if on_table(block):
@@ -41,11 +33,21 @@ def put_on(block, target):
                 Unstack(block, below)
                 break
     Stack(block, target)
-    # Put back what stood on block, so that a goal reached before stays reached.
-    under = block
-    for other in above:
-        if other == target or not on_table(other) or not clear(other):
+
+
+def put_all_on(*pairs):
+    """Reach a whole goal of the form 'x is on y, z is on w' in one call. Write the goal's blocks in the goal's own order, each block followed by what it must be on: for the goal 'b3 is on b1 and b2 is on b3' call put_all_on('b3', 'b1', 'b2', 'b3'). It moves the blocks in an order that works, from any state.
+    """
+    # Pairs as the goal names them: block, target, block, target, ...
+    wanted = [(pairs[i], pairs[i + 1]) for i in range(0, len(pairs) - 1, 2)]
+    placed = [block for block, _ in wanted]
+    for _ in range(len(wanted) + 1):
+        todo = [(b, t) for b, t in wanted if not on(b, t)]
+        if not todo:
+            return
+        for block, target in todo:
+            # Build from the bottom up: a target that must itself move waits.
+            if target in [b for b, _ in todo]:
+                continue
+            put_on(block, target)
             break
-        Pickup(other)
-        Stack(other, under)
-        under = other
