@@ -10,7 +10,9 @@
 # ROW names (default: all, in this order): act-help reviewed-help act reviewed act-goal
 # reviewed-goal learnact-goal learnact-help learnact react-help react act-guard act-grammar
 # act-valid reviewed-guard reviewed-grammar reviewed-valid act-goalguard reviewed-goalguard
-# (-goal: the goal left shown; -goalguard: that and the repeat guard). ENVS and SEEDS choose environments and seeds (default "blockworld gripper"
+# act-held reviewed-held (-goal: the goal left shown; -goalguard: that and the repeat guard;
+# -held: the line held by the grammar to learned calls, where there is a library, and the goal
+# left shown). ENVS and SEEDS choose environments and seeds (default "blockworld gripper"
 # and "0 1"); LEARNACT the binary (default target/debug/learnact); MODEL the served name
 # (default qwen). Results: docs/measurements/qwen/<env>/<row>-s<seed>/ and the table in
 # docs/measurements/qwen/table.md (scripts/qwen-table.py).
@@ -27,7 +29,7 @@ url="${1:?usage: scripts/qwen-measure.sh URL [ROW …]}"
 shift
 rows=("$@")
 if [ ${#rows[@]} -eq 0 ]; then
-  rows=(act-help reviewed-help act reviewed act-goal reviewed-goal learnact-goal learnact-help learnact react-help react act-guard act-grammar act-valid reviewed-guard reviewed-grammar reviewed-valid act-goalguard reviewed-goalguard)
+  rows=(act-help reviewed-help act reviewed act-goal reviewed-goal learnact-goal learnact-help learnact react-help react act-guard act-grammar act-valid reviewed-guard reviewed-grammar reviewed-valid act-goalguard reviewed-goalguard act-held reviewed-held)
 fi
 bin="${LEARNACT:-target/debug/learnact}"
 model="${MODEL:-qwen}"
@@ -54,7 +56,7 @@ train_problem() {
 
 # The help switches a row turns on; every row names all three so that run.toml says each.
 switches() {
-  local guard=off grammar=off valid=off goal=off
+  local guard=off grammar=off valid=off goal=off learned=off
   case "$1" in
     *-help) guard=on grammar=on valid=on ;;
     *-guard) guard=on ;;
@@ -62,8 +64,9 @@ switches() {
     *-valid) grammar=on valid=on ;;
     *-goal) goal=on ;;
     *-goalguard) goal=on guard=on ;;
+    *-held) grammar=on goal=on learned=on ;;
   esac
-  echo --repeat-guard "$guard" --action-grammar "$grammar" --valid-actions "$valid" --goal-left "$goal"
+  echo --repeat-guard "$guard" --action-grammar "$grammar" --valid-actions "$valid" --goal-left "$goal" --learned-only "$learned"
 }
 
 run_row() {

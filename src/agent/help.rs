@@ -7,7 +7,7 @@
 //! a valid step changed nothing or brought back a state seen before: a small model walks back
 //! and forth between two rooms to the step cap, each step valid and none of them progress.
 //! With the goal left shown, each observation ends with the goal's conditions that do not hold
-//! yet. All are worded in `prompts/` (`repeat_refused.j2`, `state_revisited.j2`,
+//! yet. With learned calls only, a line that calls no learned function is not run. All are worded in `prompts/` (`repeat_refused.j2`, `state_revisited.j2`,
 //! `goal_left.j2`, `valid_actions.j2`).
 
 use std::collections::HashMap;
@@ -110,6 +110,17 @@ pub fn goal_left_note(observation: &str, left: &[String]) -> Result<String, Rend
     render(Template::GoalLeft, &Left { observation: observation.trim_end(), left })
 }
 
+/// Why a line that is not a learned call was not run, with learned calls only: the functions
+/// it may call instead.
+pub fn learned_only_refusal(line: &str, functions: &[String]) -> Result<String, RenderError> {
+    #[derive(Serialize)]
+    struct Refusal<'a> {
+        line: &'a str,
+        functions: &'a [String],
+    }
+    render(Template::LearnedOnly, &Refusal { line: line.trim(), functions })
+}
+
 /// The line that lists the basic actions valid now, shown after the latest observation.
 pub fn valid_actions_line(actions: &[String]) -> Result<String, RenderError> {
     #[derive(Serialize)]
@@ -147,6 +158,15 @@ mod tests {
         let left = vec!["b3 is on b2".to_string(), "b4 is on b3".to_string()];
         assert_eq!(goal_left_note("b2 is on b1. ", &left).unwrap(), "b2 is on b1. Still to reach: b3 is on b2, b4 is on b3.");
         assert_eq!(goal_left_note("The goal is satisfied.", &[]).unwrap(), "The goal is satisfied.");
+    }
+
+    #[test]
+    fn a_basic_line_under_learned_calls_only_is_told_what_to_call() {
+        let text = learned_only_refusal("Pickup('b1') ", &["put_all_on(*pairs)".into(), "put_on(block, target)".into()]).unwrap();
+        assert_eq!(
+            text,
+            "Pickup('b1') was not run: with this library each action is a call of a high-level action (put_all_on(*pairs), put_on(block, target)), which takes the basic actions for you."
+        );
     }
 
     #[test]

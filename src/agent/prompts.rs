@@ -28,13 +28,14 @@ pub enum Template {
     RepeatRefused,
     StateRevisited,
     GoalLeft,
+    LearnedOnly,
     ValidActions,
     /// Not a prompt: the `SKILL.md` of an exported Agent Skills folder.
     Skill,
 }
 
 impl Template {
-    pub const ALL: [Template; 17] = [
+    pub const ALL: [Template; 18] = [
         Template::Agent,
         Template::CreateActions,
         Template::DescribeAction,
@@ -50,6 +51,7 @@ impl Template {
         Template::RepeatRefused,
         Template::StateRevisited,
         Template::GoalLeft,
+        Template::LearnedOnly,
         Template::ValidActions,
         Template::Skill,
     ];
@@ -71,6 +73,7 @@ impl Template {
             Template::RepeatRefused => "repeat_refused.j2",
             Template::StateRevisited => "state_revisited.j2",
             Template::GoalLeft => "goal_left.j2",
+            Template::LearnedOnly => "learned_only.j2",
             Template::ValidActions => "valid_actions.j2",
             Template::Skill => "skill.md.j2",
         }

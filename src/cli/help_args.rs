@@ -1,5 +1,5 @@
 //! The flags of the agent's help for small models, shared by `train`, `eval` and `bench`:
-//! `--repeat-guard`, `--action-grammar`, `--valid-actions` and `--goal-left`, each `on` or `off` (left out:
+//! `--repeat-guard`, `--action-grammar`, `--valid-actions`, `--goal-left` and `--learned-only`, each `on` or `off` (left out:
 //! the preset's choice, off for now in both presets).
 
 use crate::learn::settings::{HelpChoice, RunSettings};
@@ -37,6 +37,10 @@ pub struct HelpArgs {
     /// b3 is on b2."), where the world can tell them (PDDL worlds).
     #[arg(long, value_enum, value_name = "on|off")]
     pub goal_left: Option<Switch>,
+    /// With a library, the agent's line must call a learned function: any other line is not
+    /// run (and, with the grammar, only learned calls are offered). No change without a library.
+    #[arg(long, value_enum, value_name = "on|off")]
+    pub learned_only: Option<Switch>,
 }
 
 impl HelpArgs {
@@ -46,6 +50,7 @@ impl HelpArgs {
             action_grammar: self.action_grammar.map(Switch::on),
             valid_actions: self.valid_actions.map(Switch::on),
             goal_left: self.goal_left.map(Switch::on),
+            learned_only: self.learned_only.map(Switch::on),
         }
     }
 

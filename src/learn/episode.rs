@@ -5,7 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::agent::grammar::{action_grammar, CallVocabulary, LineShape};
-use crate::agent::help::{goal_left_note, valid_actions_line, RepeatGuard};
+use crate::agent::help::{goal_left_note, learned_only_refusal, valid_actions_line, RepeatGuard};
 use crate::agent::{agent_messages_within, parse_reply, HistoryEntry};
 use crate::llm::turns::in_lane;
 use crate::llm::Grammar;
@@ -95,6 +95,11 @@ impl EpisodeRecord {
     }
 }
 
+/// The name a line calls (`put_on` of `put_on('b1', 'b2')`).
+fn called_name(line: &str) -> String {
+    line.split('(').next().unwrap_or("").trim().to_string()
+}
+
 /// How a turn without an action appears in the history and the log.
 pub const NO_ACTION: &str = "(no action)";
 
@@ -147,6 +152,16 @@ async fn solve(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRecord, Engin
         }),
         None => None,
     };
+    // With learned calls only (and a library), the line is a learned call: the grammar offers
+    // no basic one, and a line that calls none is not run.
+    let learned_only = ctx.settings.learned_only && !learned.is_empty();
+    let vocabulary = vocabulary.map(|mut v| {
+        if learned_only {
+            v.basic.clear();
+        }
+        v
+    });
+    let signatures: Vec<String> = loaded.actions.iter().map(crate::agent::signature).collect();
     let shape = if spec.react { LineShape::React } else { LineShape::Act };
     let mut guard = RepeatGuard::default();
     if ctx.settings.repeat_guard {
@@ -168,7 +183,8 @@ async fn solve(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRecord, Engin
             Some(actions) => valid_actions_line(actions).map_err(|e| EngineError::Setup(e.to_string()))?,
             None => String::new(),
         };
-        let grammar = grammar_field.zip(vocabulary.as_ref()).map(|(field, v)| Grammar { gbnf: action_grammar(v, valid_now.as_deref(), shape), field });
+        let held_to = if learned_only { None } else { valid_now.as_deref() };
+        let grammar = grammar_field.zip(vocabulary.as_ref()).map(|(field, v)| Grammar { gbnf: action_grammar(v, held_to, shape), field });
         let messages = agent_messages_within(
             &ctx.parts,
             &spec.library,
@@ -216,6 +232,25 @@ async fn solve(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRecord, Engin
             });
         }
         match turn.action {
+            Some(line) if learned_only && !learned.contains(&called_name(&line)) => {
+                let refusal = learned_only_refusal(&line, &signatures).map_err(|e| EngineError::Setup(e.to_string()))?;
+                let refusal = if ctx.settings.repeat_guard { guard.refused(&line, &refusal).map_err(|e| EngineError::Setup(e.to_string()))? } else { refusal };
+                let left = if ctx.settings.goal_left { runtime.as_ref().and_then(|rt| rt.env().goal_left()) } else { None };
+                let observation = match left {
+                    Some(left) => goal_left_note(&refusal, &left).map_err(|e| EngineError::Setup(e.to_string()))?,
+                    None => refusal,
+                };
+                records.push(StepRecord {
+                    reply: reply.clone(),
+                    line: format!("Action: {line}"),
+                    action: Some(line),
+                    observation,
+                    valid: false,
+                    function: None,
+                    substeps: vec![],
+                    error: None,
+                });
+            }
             Some(line) => {
                 let rt = runtime.take().ok_or_else(|| EngineError::Setup("the action runner was lost".into()))?;
                 let to_run = line.clone();
@@ -230,8 +265,7 @@ async fn solve(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRecord, Engin
                 // the agent, and the episode is not scored.
                 outside_failed(&rt)?;
                 runtime = Some(rt);
-                let function =
-                    (outcome.kind == ActionKind::Learned).then(|| line.split('(').next().unwrap_or("").trim().to_string()).filter(|f| learned.contains(f));
+                let function = (outcome.kind == ActionKind::Learned).then(|| called_name(&line)).filter(|f| learned.contains(f));
                 progress = outcome.progress;
                 success = outcome.done;
                 let observation = match (ctx.settings.repeat_guard, outcome.valid) {

@@ -155,11 +155,12 @@ pub fn summarize(ctx: &Context, problems: Vec<ProblemResult>) -> Results {
 /// The agent's help switches for the results, when any was on.
 fn help(ctx: &Context, problems: &[ProblemResult]) -> Option<AgentHelp> {
     let s = &ctx.settings;
-    (s.repeat_guard || s.action_grammar || s.valid_actions || s.goal_left).then(|| AgentHelp {
+    (s.repeat_guard || s.action_grammar || s.valid_actions || s.goal_left || s.learned_only).then(|| AgentHelp {
         repeat_guard: s.repeat_guard,
         action_grammar: s.action_grammar,
         valid_actions: s.valid_actions,
         goal_left: s.goal_left,
+        learned_only: s.learned_only,
         grammar: ctx.grammar_status(),
         repeats: problems.iter().map(|p| p.repeats).sum(),
     })

@@ -183,6 +183,7 @@ pub struct HelpChoice {
     pub action_grammar: Option<bool>,
     pub valid_actions: Option<bool>,
     pub goal_left: Option<bool>,
+    pub learned_only: Option<bool>,
 }
 
 impl HelpChoice {
@@ -193,6 +194,7 @@ impl HelpChoice {
             action_grammar: self.action_grammar.or(lower.action_grammar),
             valid_actions: self.valid_actions.or(lower.valid_actions),
             goal_left: self.goal_left.or(lower.goal_left),
+            learned_only: self.learned_only.or(lower.learned_only),
         }
     }
 
@@ -201,6 +203,7 @@ impl HelpChoice {
         settings.action_grammar = self.action_grammar.unwrap_or(settings.action_grammar);
         settings.valid_actions = self.valid_actions.unwrap_or(settings.valid_actions);
         settings.goal_left = self.goal_left.unwrap_or(settings.goal_left);
+        settings.learned_only = self.learned_only.unwrap_or(settings.learned_only);
     }
 
     /// Reads one switch of a bench row: `repeat-guard`, `action-grammar`, `valid-actions`,
@@ -215,6 +218,7 @@ impl HelpChoice {
             "action-grammar" => self.action_grammar = Some(on),
             "valid-actions" => self.valid_actions = Some(on),
             "goal-left" => self.goal_left = Some(on),
+            "learned-only" => self.learned_only = Some(on),
             _ => return false,
         }
         true
@@ -371,6 +375,10 @@ pub struct RunSettings {
     /// can tell them (PDDL, clean dialect).
     #[serde(default)]
     pub goal_left: bool,
+    /// With a library, the agent's line must call a learned function: another line is not
+    /// run, and the grammar (where on) offers only learned calls. Nothing changes without one.
+    #[serde(default)]
+    pub learned_only: bool,
     /// How long a review may wait for a person before `on_timeout` applies (none: forever).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub review_timeout_secs: Option<u64>,
@@ -464,6 +472,7 @@ impl RunSettings {
             action_grammar: false,
             valid_actions: false,
             goal_left: false,
+            learned_only: false,
             review_timeout_secs: None,
             on_timeout: OnTimeout::default(),
             review_rules: Vec::new(),

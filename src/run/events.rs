@@ -242,6 +242,9 @@ pub struct AgentHelp {
     /// Whether each observation ended with the goal's conditions not yet reached.
     #[serde(default)]
     pub goal_left: bool,
+    /// Whether a line that called no learned function was refused (with a library).
+    #[serde(default)]
+    pub learned_only: bool,
     /// What became of the grammar: honoured by the server, or why the requests went plain.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub grammar: Option<String>,

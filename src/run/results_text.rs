@@ -138,7 +138,12 @@ pub fn help_line(h: &AgentHelp) -> String {
         (true, None) => "action grammar on (no agent call was made)".to_string(),
         (false, _) => "action grammar off".to_string(),
     };
-    format!("**Agent help:** {guard} · {grammar} · valid actions offered {} · goal left shown {}", on(h.valid_actions), on(h.goal_left))
+    format!(
+        "**Agent help:** {guard} · {grammar} · valid actions offered {} · goal left shown {} · learned calls only {}",
+        on(h.valid_actions),
+        on(h.goal_left),
+        on(h.learned_only)
+    )
 }
 
 #[cfg(test)]
@@ -166,6 +171,7 @@ mod tests {
             action_grammar: true,
             valid_actions: false,
             goal_left: false,
+            learned_only: false,
             grammar: Some("ignored by the server: plain requests".into()),
             repeats: 7,
         };

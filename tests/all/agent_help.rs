@@ -260,6 +260,56 @@ async fn with_the_goal_left_shown_each_observation_ends_with_the_goal_not_yet_re
     assert!(observations(&events(&plain)).iter().all(|o| !o.contains("Still to reach")));
 }
 
+/// A library of one function, as `export` writes it.
+fn one_function_library(dir: &std::path::Path) -> std::path::PathBuf {
+    let path = dir.join("library.json");
+    let source = "def lift(block):\n    Pickup(block)\n";
+    let library = serde_json::json!({"actions": [{"name": "lift", "source": source, "description": "Lift a clear block off the table.", "notes": []}], "usage": "", "policy": []});
+    std::fs::write(&path, library.to_string()).unwrap();
+    path
+}
+
+fn eval_on(url: &str, library: &std::path::Path, run: &std::path::Path, extra: &[&str]) -> Vec<String> {
+    let mut args: Vec<String> = ["eval", &library.display().to_string(), "--env", "blockworld", "--problems", "p01", "--model", "small", "--base-url", url]
+        .map(String::from)
+        .to_vec();
+    args.extend(["--max-steps", "2", "--max-concurrent", "1", "--run-dir"].map(String::from));
+    args.push(run.display().to_string());
+    args.extend(extra.iter().map(|s| s.to_string()));
+    args
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn with_learned_calls_only_a_basic_line_is_not_run_and_the_grammar_offers_only_learned_calls() {
+    // The server answers Pickup('b1'), a valid basic action on p01, unless a grammar holds it.
+    let server = serve(Kind::Honours).await;
+    let dir = super::support::fresh_dir("agent-help", "learned-only");
+    let library = one_function_library(&dir);
+    let run = dir.join("run");
+    learnact(eval_on(&server.url, &library, &run, &["--learned-only", "on", "--action-grammar", "on"])).await;
+    let obs = observations(&events(&run));
+    assert_eq!(obs.len(), 2, "{obs:?}");
+    for o in &obs {
+        assert_eq!(o, "Pickup('b1') was not run: with this library each action is a call of a high-level action (lift(block)), which takes the basic actions for you.");
+    }
+    let bodies = server.bodies.lock().unwrap().clone();
+    let grammars: Vec<String> = bodies.iter().filter_map(|b| b["grammar"].as_str()).filter(|g| !g.contains("learnact-grammar-probe")).map(String::from).collect();
+    assert!(!grammars.is_empty(), "the agent's lines were held to a grammar");
+    for g in &grammars {
+        assert!(g.contains("learned0 ::= \"lift(\" object \")\"") && !g.contains("basic0"), "only the learned call: {g}");
+    }
+    let r = results(&run);
+    assert_eq!(r.help.as_ref().map(|h| h.learned_only), Some(true));
+    assert!(std::fs::read_to_string(run.join("results.md")).unwrap().contains("learned calls only on"));
+
+    // Without it the same line runs.
+    let server = serve(Kind::Honours).await;
+    let plain = dir.join("plain");
+    learnact(eval_on(&server.url, &library, &plain, &[])).await;
+    let obs = observations(&events(&plain));
+    assert!(obs[0].ends_with("The arm is holding b1."), "{obs:?}");
+}
+
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_server_that_honours_grammars_holds_the_line_to_the_valid_actions_offered() {
     let server = serve(Kind::Honours).await;
