@@ -11,7 +11,7 @@ use tokio::sync::{mpsc, oneshot, Mutex};
 
 use super::status_line::StatusLine;
 use crate::learn::review::Reviewer;
-use crate::run::events::{ProposalKind, ReviewDecision, ReviewRequest};
+use crate::run::events::{ReviewDecision, ReviewRequest};
 
 /// Lines from stdin, read one at a time and only when a question wants one, so that nothing
 /// reads the terminal while an editor has it. `None` is the end of input.
@@ -90,16 +90,6 @@ fn describe(review: u64, request: &ReviewRequest) -> String {
     out
 }
 
-fn edit_seed(request: &ReviewRequest) -> (String, &'static str) {
-    if let Some(failed) = &request.failed_check {
-        (failed.code.clone(), ".py")
-    } else if request.kind == ProposalKind::Plan {
-        (request.proposed.actions.iter().flat_map(|a| a.notes.last()).next().cloned().unwrap_or_default(), ".txt")
-    } else {
-        (request.proposed.module_source(), ".py")
-    }
-}
-
 /// Asks until a decision is typed, the review is decided elsewhere (`reply` closed), or stdin
 /// ends (then the review is left to other terminals).
 async fn ask_console(stdin: Arc<StdinLines>, status: StatusLine, review: u64, request: ReviewRequest, mut reply: oneshot::Sender<ReviewDecision>) {
@@ -129,8 +119,8 @@ async fn ask_console(stdin: Arc<StdinLines>, status: StatusLine, review: u64, re
             "a" | "accept" => ReviewDecision::Accept,
             "r" | "reject" => ReviewDecision::Reject,
             "e" | "edit" => {
-                let (seed, suffix) = edit_seed(&request);
-                match tokio::task::spawn_blocking(move || crate::tui::editor::edit_text(&seed, suffix)).await {
+                let seed = crate::run::edit_seed::edit_seed(&request);
+                match tokio::task::spawn_blocking(move || crate::tui::editor::edit_text(&seed.text, seed.suffix())).await {
                     Ok(Ok(text)) => ReviewDecision::edit(text),
                     Ok(Err(e)) => {
                         say(&format!("{e}\n"));

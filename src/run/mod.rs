@@ -5,6 +5,7 @@
 
 pub mod compare;
 pub mod curve;
+pub mod edit_seed;
 pub mod events;
 pub mod liveness;
 pub mod names;

@@ -54,45 +54,11 @@ pub fn library_text(lib: &Library) -> String {
     parts.join("\n\n")
 }
 
-/// Names of functions that are new or changed in `proposed` compared with `current`.
-pub fn changed_functions(current: &Library, proposed: &Library) -> Vec<String> {
-    proposed.actions.iter().filter(|p| current.get(&p.name).is_none_or(|c| c != *p)).map(|p| p.name.clone()).collect()
-}
+pub use crate::run::edit_seed::{changed_functions, plan_note};
 
-/// The text a person edits for a proposal: for a Plan the note, for code proposals the Python
-/// source of the proposed (new or changed) functions; Creation proposals give the whole module.
+/// The text a person edits for a proposal (one seed for every reviewer: `run::edit_seed`).
 pub fn edit_seed(req: &ReviewRequest) -> String {
-    if let Some(failed) = &req.failed_check {
-        // The code that failed its check is what there is to put into shape.
-        return failed.code.clone();
-    }
-    if req.kind == ProposalKind::Plan {
-        return plan_note(req).unwrap_or_default();
-    }
-    if req.kind == ProposalKind::Creation {
-        return req.proposed.module_source();
-    }
-    let changed = changed_functions(&req.current, &req.proposed);
-    if changed.is_empty() {
-        return req.proposed.module_source();
-    }
-    let mut out = String::new();
-    for a in req.proposed.actions.iter().filter(|a| changed.contains(&a.name)) {
-        if !out.is_empty() {
-            out.push_str("\n\n");
-        }
-        out.push_str(a.source.trim_end());
-        out.push('\n');
-    }
-    out
-}
-
-/// The note a Plan proposal adds to its target function (the last note not already there).
-pub fn plan_note(req: &ReviewRequest) -> Option<String> {
-    let target = req.target.as_deref()?;
-    let proposed = req.proposed.get(target)?;
-    let existing = req.current.get(target).map(|a| a.notes.clone()).unwrap_or_default();
-    proposed.notes.iter().rev().find(|n| !existing.contains(n)).or(proposed.notes.last()).cloned()
+    crate::run::edit_seed::edit_seed(req).text
 }
 
 /// Split Python source into top-level functions: (name, source). Text before the first `def`
