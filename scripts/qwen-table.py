@@ -18,10 +18,11 @@ from datetime import datetime
 from pathlib import Path
 
 ROW_ORDER = [
-    "act", "act-guard", "act-grammar", "act-valid", "act-help",
+    "act", "act-guard", "act-grammar", "act-valid", "act-help", "act-goal", "act-goalguard", "act-held",
     "react", "react-help",
-    "learnact", "learnact-help",
-    "reviewed", "reviewed-guard", "reviewed-grammar", "reviewed-valid", "reviewed-help",
+    "learnact", "learnact-help", "learnact-goal", "learnact-held",
+    "reviewed", "reviewed-guard", "reviewed-grammar", "reviewed-valid", "reviewed-help", "reviewed-goal",
+    "reviewed-goalguard", "reviewed-held",
 ]
 BASIC = {
     "blockworld": {"Pickup", "Putdown", "Stack", "Unstack"},

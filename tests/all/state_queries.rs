@@ -197,3 +197,24 @@ fn every_shipped_pddl_environment_and_a_given_domain_offer_queries_named_for_pyt
     let out = rt.execute("lift_any()");
     assert!(out.valid && out.error.is_none(), "{:?} {}", out.error, out.observation);
 }
+
+/// The offline stand-in writes functions that look first, where the prompt offers queries: its
+/// numbers stay `scripted`, but the offline demo shows a closed-loop function, and the paper's
+/// preset (no queries) keeps the open-loop ones.
+#[test]
+fn the_scripted_learner_writes_functions_that_look_first_in_improved_and_not_in_the_paper_preset() {
+    let base = super::support::fresh_dir("state-queries", "scripted-looks");
+    for (preset, looks) in [("improved", true), ("learnact-paper", false)] {
+        let run = base.join(preset);
+        let out = super::support::learnact_command()
+            .args(["train", "--method", "learnact", "--env", "blockworld", "--headless", "--review", "auto", "--preset", preset, "--run-dir"])
+            .arg(&run)
+            .stdin(std::process::Stdio::null())
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let first = std::fs::read_to_string(run.join("actions/v1.py")).unwrap();
+        let guarded = first.contains("    if on(block, target):\n        return\n") || first.contains("    if on_table(block):\n        return\n");
+        assert_eq!(guarded, looks, "{preset}: {first}");
+    }
+}
