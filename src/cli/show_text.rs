@@ -10,6 +10,7 @@ use anyhow::Result;
 
 use crate::run::compare::RunSummary;
 use crate::run::liveness;
+use crate::run::names::candidate_letter;
 use crate::run::store::{read_log, results_markdown, RunDir};
 
 use super::runs::status_of;
@@ -39,7 +40,8 @@ pub fn summary(dir: &Path) -> Result<String> {
     if !s.curve.is_empty() {
         out.push_str("\n## Best μ per iteration\n\n| iteration | candidate | μ | training success | step accuracy |\n|---|---|---|---|---|\n");
         for p in &s.curve {
-            let _ = writeln!(out, "| {} | {} | {:.3} | {:.2} | {:.2} |", p.iteration, p.candidate, p.mu, p.p_succ, p.p_stepacc);
+            // Named by letter, as every screen and the events' readers name candidates.
+            let _ = writeln!(out, "| {} | {} | {:.3} | {:.2} | {:.2} |", p.iteration, candidate_letter(p.candidate), p.mu, p.p_succ, p.p_stepacc);
         }
     }
     match &s.results {

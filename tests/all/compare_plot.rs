@@ -259,3 +259,16 @@ fn compare_opens_the_compare_screen_in_a_terminal() {
     wait_for("EXITED-0");
     tmux(&["kill-session", "-t", &session]);
 }
+
+#[test]
+fn show_names_each_iterations_best_candidate_by_its_letter_as_the_screens_do() {
+    let r = runs();
+    let md = ok(learnact(&["show", s(&r.learnact)]));
+    let section = md.split("## Best μ per iteration").nth(1).unwrap_or_else(|| panic!("no curve in {md}"));
+    let rows: Vec<&str> = section.lines().skip_while(|l| !l.starts_with("|---")).skip(1).take_while(|l| l.starts_with('|')).collect();
+    assert!(!rows.is_empty(), "{md}");
+    for row in rows {
+        let candidate = row.split('|').nth(2).unwrap().trim();
+        assert!(!candidate.is_empty() && candidate.chars().all(|c| c.is_ascii_uppercase()), "a letter, not a sample number: {row}");
+    }
+}
