@@ -207,7 +207,12 @@ pub fn budget_reached(e: &anyhow::Error) -> bool {
 /// reader of the JSON lines went away (`learnact train --json | head -2`).
 pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool, status: StatusLine, reader_gone: oneshot::Sender<()>) {
     let (mut phase, mut calls, mut episodes, mut tokens) = (String::new(), 0u64, 0u64, 0u64);
+    // Reviews are named by their proposal: their numbers are 64-bit ids, for decision files.
+    let mut review_names: std::collections::HashMap<u64, String> = std::collections::HashMap::new();
     while let Some(r) = rx.recv().await {
+        if let Event::ReviewRequested { review, request } = &r.event {
+            review_names.insert(*review, proposal_name(request.iteration, request.candidate));
+        }
         if status.is_shown() {
             match &r.event {
                 Event::PhaseStarted { iteration, phase: p } => phase = format!("iteration {iteration} · {p:?}").to_lowercase(),
@@ -261,13 +266,16 @@ pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool, 
             Event::ProposalDiscarded { iteration, candidate, reason, .. } => format!("  {} discarded: {reason}", proposal_name(*iteration, *candidate)),
             Event::ReviewRequested { review, request } if request.edit_error.is_some() => {
                 let name = proposal_name(request.iteration, request.candidate);
-                format!("  review #{review} waiting: the edit of {name} ({}) was refused ({})", request.kind, request.edit_error.as_deref().unwrap_or(""))
+                format!("  review waiting: the edit of {name} ({}) was refused ({})", request.kind, request.edit_error.as_deref().unwrap_or(""))
             }
-            Event::ReviewRequested { review, request } => {
+            Event::ReviewRequested { request, .. } => {
                 let failed = if request.failed_check.is_some() { ", failed its code check: edit it into shape or reject it" } else { "" };
-                format!("  review #{review} waiting: {} ({}{failed})", proposal_name(request.iteration, request.candidate), request.kind)
+                format!("  review waiting: {} ({}{failed})", proposal_name(request.iteration, request.candidate), request.kind)
             }
-            Event::ReviewTimedOut { review, waited_secs, outcome } => format!("  review #{review}: nobody answered in {waited_secs} s; {outcome}"),
+            Event::ReviewTimedOut { review, waited_secs, outcome } => {
+                let name = review_names.get(review).map(|n| format!(" of {n}")).unwrap_or_default();
+                format!("  review{name}: nobody answered in {waited_secs} s; {outcome}")
+            }
             Event::ReviewDecided { decision, reviewer, .. } => format!("  review: {reviewer} {}.", decision.sentence()),
             Event::LibraryGiven { source, library } => {
                 let names: Vec<&str> = library.actions.iter().map(|a| a.name.as_str()).collect();

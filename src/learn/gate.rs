@@ -102,7 +102,9 @@ async fn decide(ctx: &Context, review: u64, request: &ReviewRequest) -> Result<(
                 Ok(decision) => return Ok(claim(ctx, review, decision, ctx.reviewer.name().to_string())),
                 Err(_) if inbox.is_some() => {
                     asked = None;
-                    ctx.emit(Event::Notice { message: format!("the reviewer in this process went away; review #{review} waits for a decision from `learnact show --follow DIR --review`") })?;
+                    let dir = ctx.run_dir.as_ref().map_or_else(|| "DIR".to_string(), |d| d.path.display().to_string());
+                    let name = crate::run::names::proposal_name(request.iteration, request.candidate);
+                    ctx.emit(Event::Notice { message: format!("the reviewer in this process went away; the review of {name} waits for a decision from `learnact show --follow {dir} --review`") })?;
                 }
                 Err(_) => return Err(EngineError::ReviewAbandoned),
             },

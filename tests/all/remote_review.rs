@@ -192,9 +192,19 @@ fn a_garbled_decision_file_is_set_aside_and_the_review_still_waits() {
 fn a_review_nobody_answers_is_accepted_at_the_timeout() {
     let root = temp("timeout-accept");
     let run = root.join("run");
-    let child = start(&["--review-timeout", "1s", "--on-timeout", "accept"], &run);
+    let child = super::support::headless_gripper(&run, "best", "2")
+        .env_remove("CI")
+        .args(["--review-timeout", "1s", "--on-timeout", "accept"])
+        .spawn()
+        .unwrap();
     let out = child.wait_with_output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    // The progress (on stderr) names each review by its proposal; the 64-bit ids are for
+    // decision files.
+    let printed = String::from_utf8_lossy(&out.stderr);
+    assert!(printed.contains("  review waiting: iteration 0 · candidate "), "{printed}");
+    assert!(printed.contains("  review of iteration 0 · candidate ") && printed.contains(": nobody answered in 1 s; accepted"), "{printed}");
+    assert!(!printed.contains("review #"), "{printed}");
     let who = deciders(&run);
     assert!(!who.is_empty() && who.iter().all(|w| w == "timeout"), "{who:?}");
     assert!(records(&run).iter().any(|r| matches!(&r.event, Event::ReviewTimedOut { outcome, .. } if outcome == "accepted")));
