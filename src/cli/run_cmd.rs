@@ -46,7 +46,7 @@ pub struct TrainArgs {
     /// pool; the default, as on the home screen), best (each iteration's winner, before it is
     /// adopted), or auto (never). Without a terminal a review waits for
     /// `learnact show --follow DIR --review`.
-    #[arg(long, value_enum, default_value_t = ReviewMode::Each)]
+    #[arg(long, value_enum, default_value_t = ReviewMode::COMMAND_LINE)]
     pub review: ReviewMode,
     /// K: samples per creation and learning step (default 4; at least 1).
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]

@@ -12,17 +12,25 @@ use tokio::sync::{mpsc, oneshot};
 
 use crate::run::events::{ReviewDecision, ReviewRequest};
 
-/// When the engine asks.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+/// When the engine asks. There is no `Default`: where a run is started decides it, and each
+/// place names its choice ([`ReviewMode::COMMAND_LINE`], [`ReviewMode::UNATTENDED`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum ReviewMode {
     /// Accept everything without asking.
-    #[default]
     Auto,
     /// Ask about every proposal.
     Each,
     /// Ask only about the winner of an iteration, before it is adopted.
     Best,
+}
+
+impl ReviewMode {
+    /// `train` without `--review`: a person at the terminal sees every proposal.
+    pub const COMMAND_LINE: ReviewMode = ReviewMode::Each;
+    /// A run built in code (the library API, tests) unless told otherwise: nobody is there
+    /// to ask.
+    pub const UNATTENDED: ReviewMode = ReviewMode::Auto;
 }
 
 impl std::fmt::Display for ReviewMode {

@@ -81,7 +81,7 @@ impl RunRequest {
             method,
             agent,
             learner,
-            review: ReviewMode::Auto,
+            review: ReviewMode::UNATTENDED,
             samples: None,
             iterations: None,
             seed: 0,

@@ -438,7 +438,7 @@ impl RunSettings {
             samples: 4,
             iterations: 2,
             seed: 0,
-            review: ReviewMode::Auto,
+            review: ReviewMode::UNATTENDED,
             train,
             test,
             learn_max_steps: if paper { 10 } else { 30 },

@@ -50,8 +50,7 @@ pub fn edit_seed(req: &ReviewRequest) -> EditSeed {
     if req.kind == ProposalKind::Creation || changed.is_empty() {
         return code(req.proposed.module_source());
     }
-    let sources: Vec<String> =
-        req.proposed.actions.iter().filter(|a| changed.contains(&a.name)).map(|a| format!("{}\n", a.source.trim_end())).collect();
+    let sources: Vec<String> = req.proposed.actions.iter().filter(|a| changed.contains(&a.name)).map(|a| format!("{}\n", a.source.trim_end())).collect();
     code(sources.join("\n\n"))
 }
 

@@ -270,9 +270,8 @@ fn one_function_library(dir: &std::path::Path) -> std::path::PathBuf {
 }
 
 fn eval_on(url: &str, library: &std::path::Path, run: &std::path::Path, extra: &[&str]) -> Vec<String> {
-    let mut args: Vec<String> = ["eval", &library.display().to_string(), "--env", "blockworld", "--problems", "p01", "--model", "small", "--base-url", url]
-        .map(String::from)
-        .to_vec();
+    let mut args: Vec<String> =
+        ["eval", &library.display().to_string(), "--env", "blockworld", "--problems", "p01", "--model", "small", "--base-url", url].map(String::from).to_vec();
     args.extend(["--max-steps", "2", "--max-concurrent", "1", "--run-dir"].map(String::from));
     args.push(run.display().to_string());
     args.extend(extra.iter().map(|s| s.to_string()));
@@ -290,10 +289,14 @@ async fn with_learned_calls_only_a_basic_line_is_not_run_and_the_grammar_offers_
     let obs = observations(&events(&run));
     assert_eq!(obs.len(), 2, "{obs:?}");
     for o in &obs {
-        assert_eq!(o, "Pickup('b1') was not run: with this library each action is a call of a high-level action (lift(block)), which takes the basic actions for you.");
+        assert_eq!(
+            o,
+            "Pickup('b1') was not run: with this library each action is a call of a high-level action (lift(block)), which takes the basic actions for you."
+        );
     }
     let bodies = server.bodies.lock().unwrap().clone();
-    let grammars: Vec<String> = bodies.iter().filter_map(|b| b["grammar"].as_str()).filter(|g| !g.contains("learnact-grammar-probe")).map(String::from).collect();
+    let grammars: Vec<String> =
+        bodies.iter().filter_map(|b| b["grammar"].as_str()).filter(|g| !g.contains("learnact-grammar-probe")).map(String::from).collect();
     assert!(!grammars.is_empty(), "the agent's lines were held to a grammar");
     for g in &grammars {
         assert!(g.contains("learned0 ::= \"lift(\" object \")\"") && !g.contains("basic0"), "only the learned call: {g}");

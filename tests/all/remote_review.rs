@@ -192,11 +192,8 @@ fn a_garbled_decision_file_is_set_aside_and_the_review_still_waits() {
 fn a_review_nobody_answers_is_accepted_at_the_timeout() {
     let root = temp("timeout-accept");
     let run = root.join("run");
-    let child = super::support::headless_gripper(&run, "best", "2")
-        .env_remove("CI")
-        .args(["--review-timeout", "1s", "--on-timeout", "accept"])
-        .spawn()
-        .unwrap();
+    let child =
+        super::support::headless_gripper(&run, "best", "2").env_remove("CI").args(["--review-timeout", "1s", "--on-timeout", "accept"]).spawn().unwrap();
     let out = child.wait_with_output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     // The progress (on stderr) names each review by its proposal; the 64-bit ids are for
