@@ -112,14 +112,27 @@ pub struct Limits {
     pub tokens_per_minute: Option<u64>,
     /// The order of requests once the endpoint serves one at a time.
     pub order: RequestOrder,
+    /// In cache-aware order, how long the turn waits for the lane that had it before it goes
+    /// to another (`[limits] turn_hold_secs`; see [`super::turns::HOLD`]).
+    pub turn_hold: std::time::Duration,
 }
+
+/// The longest `[limits] turn_hold_secs`: a day.
+pub const MAX_TURN_HOLD_SECS: f64 = 86_400.0;
 
 /// The figure a run may send at once when it asks the server and the server does not say.
 pub const DEFAULT_MAX_CONCURRENT: usize = 8;
 
 impl Default for Limits {
     fn default() -> Self {
-        Limits { max_concurrent: DEFAULT_MAX_CONCURRENT, auto: true, requests_per_minute: None, tokens_per_minute: None, order: RequestOrder::default() }
+        Limits {
+            max_concurrent: DEFAULT_MAX_CONCURRENT,
+            auto: true,
+            requests_per_minute: None,
+            tokens_per_minute: None,
+            order: RequestOrder::default(),
+            turn_hold: super::turns::HOLD,
+        }
     }
 }
 
@@ -168,6 +181,7 @@ struct LimitsFile {
     tokens_per_minute: Option<u64>,
     #[serde(default)]
     order: RequestOrder,
+    turn_hold_secs: Option<f64>,
 }
 
 impl TryFrom<LimitsFile> for Limits {
@@ -180,7 +194,13 @@ impl TryFrom<LimitsFile> for Limits {
             Some(toml::Value::String(s)) if s == "auto" => MaxConcurrent::Auto,
             Some(other) => return Err(format!("max_concurrent must be \"auto\" or a number of at least 1, not {other}")),
         };
-        let base = Limits { requests_per_minute: f.requests_per_minute, tokens_per_minute: f.tokens_per_minute, order: f.order, ..Limits::default() };
+        let turn_hold = match f.turn_hold_secs {
+            None => super::turns::HOLD,
+            Some(s) if (0.0..=MAX_TURN_HOLD_SECS).contains(&s) => std::time::Duration::from_secs_f64(s),
+            Some(s) => return Err(format!("turn_hold_secs must be a number of seconds from 0 to {MAX_TURN_HOLD_SECS}, not {s}")),
+        };
+        let base =
+            Limits { requests_per_minute: f.requests_per_minute, tokens_per_minute: f.tokens_per_minute, order: f.order, turn_hold, ..Limits::default() };
         Ok(base.told(max))
     }
 }
@@ -432,6 +452,18 @@ api_key = "file-key"
         let told = written.told(MaxConcurrent::Auto);
         assert_eq!((told.max_concurrent, told.auto), (3, true), "--max-concurrent auto asks the server, at most the written figure");
         assert_eq!(Limits::default().told(MaxConcurrent::Fixed(1)), Limits { max_concurrent: 1, auto: false, ..Limits::default() });
+    }
+
+    #[test]
+    fn the_turn_hold_is_three_seconds_unless_written() {
+        let limits = |text: &str| FileConfig::parse(text, "config.toml").map(|f| f.limits);
+        assert_eq!(limits("").unwrap().turn_hold, std::time::Duration::from_secs(3));
+        assert_eq!(limits("[limits]\nturn_hold_secs = 0.5\n").unwrap().turn_hold, std::time::Duration::from_millis(500));
+        assert_eq!(limits("[limits]\nturn_hold_secs = 600\n").unwrap().turn_hold, std::time::Duration::from_secs(600), "a whole number too");
+        for bad in ["-1", "1e9", "nan"] {
+            let e = limits(&format!("[limits]\nturn_hold_secs = {bad}\n")).unwrap_err().to_string();
+            assert!(e.contains("turn_hold_secs must be a number of seconds from 0 to 86400"), "{bad}: {e}");
+        }
     }
 
     #[test]

@@ -41,7 +41,7 @@ impl Gate {
         Gate {
             slots: Semaphore::new(limits.max_concurrent.max(1)),
             serial: std::sync::atomic::AtomicBool::new(limits.max_concurrent <= 1),
-            lanes: Turns::default(),
+            lanes: Turns::holding(limits.turn_hold),
             order: limits.order,
             drain: tokio::sync::RwLock::new(()),
             last_prompt: Mutex::new(Vec::new()),
@@ -152,7 +152,7 @@ impl Turn<'_> {
 struct Account {
     base_url: String,
     key_digest: [u8; 32],
-    limits: (usize, Option<u32>, Option<u64>, RequestOrder),
+    limits: (usize, Option<u32>, Option<u64>, RequestOrder, Duration),
 }
 
 /// The gate shared by every model of this process that uses `base_url` with `key` under
@@ -162,7 +162,7 @@ pub fn shared_gate(base_url: &str, key: Option<&str>, limits: Limits) -> Arc<Gat
     let account = Account {
         base_url: base_url.trim_end_matches('/').to_string(),
         key_digest: Sha256::digest(key.unwrap_or("").as_bytes()).into(),
-        limits: (limits.max_concurrent, limits.requests_per_minute, limits.tokens_per_minute, limits.order),
+        limits: (limits.max_concurrent, limits.requests_per_minute, limits.tokens_per_minute, limits.order, limits.turn_hold),
     };
     let mut gates = GATES.get_or_init(Default::default).lock().unwrap_or_else(|p| p.into_inner());
     gates.entry(account).or_insert_with(|| Arc::new(Gate::new(limits))).clone()

@@ -16,9 +16,10 @@ use parking_lot::Mutex;
 use tokio::sync::Notify;
 use tokio::time::Instant;
 
-/// How long the turn waits for the lane that had it. Between two steps an episode only parses a
-/// reply and takes a step (milliseconds, a little more for a learned call in the sandbox); a
-/// lane that stays quiet this long gives its turn up, so a stall costs at most this much.
+/// How long the turn waits for the lane that had it, unless `[limits] turn_hold_secs` says
+/// otherwise. Between two steps an episode only parses a reply and takes a step (milliseconds,
+/// a little more for a learned call in the sandbox); a lane that stays quiet this long gives its
+/// turn up, so a stall costs at most this much.
 pub const HOLD: Duration = Duration::from_secs(3);
 
 tokio::task_local! {
@@ -82,19 +83,19 @@ struct State {
 }
 
 impl State {
-    /// The lane the free turn is kept for, and until when.
-    fn reserved(&self, now: Instant) -> Option<(u64, Instant)> {
-        self.last.filter(|(lane, at)| now < *at + HOLD && lane_is_open(*lane)).map(|(lane, at)| (lane, at + HOLD))
+    /// The lane the free turn is kept for (for `hold` after its last turn), and until when.
+    fn reserved(&self, now: Instant, hold: Duration) -> Option<(u64, Instant)> {
+        self.last.filter(|(lane, at)| now < *at + hold && lane_is_open(*lane)).map(|(lane, at)| (lane, at + hold))
     }
 
     /// Whether the request with `ticket` goes now; otherwise until when at most it should wait
     /// before looking again (`None`: until something changes).
-    fn may_go(&self, ticket: u64, now: Instant) -> Result<(), Option<Instant>> {
+    fn may_go(&self, ticket: u64, now: Instant, hold: Duration) -> Result<(), Option<Instant>> {
         if self.busy {
             return Err(None);
         }
         let first_of = |lane: Option<u64>| self.waiting.iter().find(|(_, l)| **l == lane).map(|(t, _)| *t);
-        match self.reserved(now) {
+        match self.reserved(now, hold) {
             Some((lane, until)) => match first_of(Some(lane)) {
                 Some(t) if t == ticket => Ok(()),
                 Some(_) => Err(None),
@@ -109,10 +110,17 @@ impl State {
 }
 
 /// The turns of one endpoint.
-#[derive(Default)]
 pub struct Turns {
     state: Mutex<State>,
     changed: Notify,
+    /// How long the turn waits for the lane that had it.
+    hold: Duration,
+}
+
+impl Default for Turns {
+    fn default() -> Turns {
+        Turns::holding(HOLD)
+    }
 }
 
 /// Holds the endpoint's one turn until dropped.
@@ -145,6 +153,11 @@ impl Drop for Ticket<'_> {
 }
 
 impl Turns {
+    /// Turns whose lane keeps the turn for `hold` after its last one.
+    pub fn holding(hold: Duration) -> Turns {
+        Turns { state: Mutex::new(State::default()), changed: Notify::new(), hold }
+    }
+
     /// Waits for the turn of a request in the current task's lane.
     pub async fn take(&self) -> Turn<'_> {
         self.take_as(current_lane()).await
@@ -171,7 +184,7 @@ impl Turns {
             closed.as_mut().enable();
             let wait = {
                 let mut state = self.state.lock();
-                match state.may_go(ticket.ticket, Instant::now()) {
+                match state.may_go(ticket.ticket, Instant::now(), self.hold) {
                     Ok(()) => {
                         state.busy = true;
                         state.waiting.remove(&ticket.ticket);
@@ -230,6 +243,42 @@ mod tests {
         tokio::join!(lane(1), lane(2));
         let lanes: Vec<u64> = order.lock().iter().map(|(l, _)| *l).collect();
         assert!(lanes == [1, 1, 1, 2, 2, 2] || lanes == [2, 2, 2, 1, 1, 1], "{lanes:?}");
+    }
+
+    /// A longer hold keeps the turn for a lane whose steps take longer than the default hold:
+    /// lane 1 takes ten seconds between its requests, lane 2 waits all along, and still lane 1's
+    /// requests go back to back.
+    #[tokio::test(start_paused = true)]
+    async fn a_longer_hold_keeps_the_turn_for_a_slow_lane() {
+        for (hold, expected) in [(Duration::from_secs(60), [1, 1, 1, 2]), (HOLD, [1, 2, 1, 1])] {
+            let turns = Arc::new(Turns::holding(hold));
+            let order = Arc::new(Mutex::new(Vec::new()));
+            let slow = {
+                let (turns, order) = (turns.clone(), order.clone());
+                tokio::spawn(in_lane(1, async move {
+                    for step in 0..3 {
+                        if step > 0 {
+                            tokio::time::sleep(Duration::from_secs(10)).await;
+                        }
+                        let _turn = turns.take().await;
+                        order.lock().push(1);
+                    }
+                }))
+            };
+            while order.lock().is_empty() {
+                tokio::task::yield_now().await;
+            }
+            let waiting = {
+                let (turns, order) = (turns.clone(), order.clone());
+                tokio::spawn(in_lane(2, async move {
+                    let _turn = turns.take().await;
+                    order.lock().push(2);
+                }))
+            };
+            slow.await.unwrap();
+            waiting.await.unwrap();
+            assert_eq!(*order.lock(), expected, "hold {hold:?}");
+        }
     }
 
     /// Without lanes, requests go in arrival order.

@@ -2,7 +2,10 @@
 //! acts like llama.cpp's: one request at a time and one prompt cache, so each request re-reads
 //! whatever its prompt does not share with the request before. Three test episodes run side by
 //! side; in arrival order they take turns and every step re-reads another episode's history,
-//! while the default cache-aware order sends each episode's steps back to back.
+//! while the default cache-aware order sends each episode's steps back to back. A lane keeps
+//! the turn only so long between its steps (3 s unless `[limits] turn_hold_secs` says
+//! otherwise); here it is a day, so that a step slowed down by a busy machine cannot hand the
+//! turn on and the order is the engine's, not the clock's.
 
 use std::sync::{Arc, Mutex};
 
@@ -67,8 +70,12 @@ async fn act_run(order: &str) -> (Seen, Vec<Event>) {
     let (url, seen) = serve_one_slot().await;
     let dir = super::support::fresh_dir("request-order", order);
     let run = dir.join("run");
+    let config = dir.join("config.toml");
+    std::fs::write(&config, "[limits]\nturn_hold_secs = 86400\n").unwrap();
     let args: Vec<String> = [
         "train",
+        "--config",
+        config.to_str().unwrap(),
         "--method",
         "act",
         "--env",
@@ -104,11 +111,15 @@ async fn act_run(order: &str) -> (Seen, Vec<Event>) {
     (seen, events)
 }
 
-/// How often consecutive requests came from different episodes (told apart by their goals).
+/// The episode of each request, told apart by its goal: the task's goal is the last "Goal:"
+/// line (the in-context example's comes before it).
+fn goals(prompts: &[String]) -> Vec<String> {
+    prompts.iter().map(|p| p.lines().rfind(|l| l.starts_with("Goal:")).unwrap_or("").to_string()).collect()
+}
+
+/// How often consecutive requests came from different episodes.
 fn episode_switches(prompts: &[String]) -> usize {
-    // The task's goal is the last "Goal:" line; the in-context example's comes before it.
-    let goal = |p: &String| p.lines().rfind(|l| l.starts_with("Goal:")).unwrap_or("").to_string();
-    prompts.windows(2).filter(|w| goal(&w[0]) != goal(&w[1])).count()
+    goals(prompts).windows(2).filter(|w| w[0] != w[1]).count()
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -120,7 +131,18 @@ async fn a_one_slot_server_gets_each_episodes_steps_back_to_back_and_rereads_far
     eprintln!("re-read characters: arrival {} of {}, cache-aware {} of {}", arrival.reread_chars, arrival.total_chars, aware.reread_chars, aware.total_chars);
     // The goals are told apart, or the switches below count nothing.
     assert!(episode_switches(&arrival.prompts) >= 12, "side by side, the episodes take turns: {} switches", episode_switches(&arrival.prompts));
-    assert!(episode_switches(&aware.prompts) <= 4, "cache-aware: {} switches between episodes", episode_switches(&aware.prompts));
+    // Cache-aware: each episode's eight steps back to back, so two switches and no more, with
+    // three different goals.
+    let aware_goals = goals(&aware.prompts);
+    let mut runs: Vec<(&String, usize)> = Vec::new();
+    for g in &aware_goals {
+        match runs.last_mut() {
+            Some((last, n)) if *last == g => *n += 1,
+            _ => runs.push((g, 1)),
+        }
+    }
+    assert_eq!(runs.iter().map(|r| r.1).collect::<Vec<_>>(), [8, 8, 8], "cache-aware: each episode's steps back to back: {runs:?}");
+    assert!(runs[0].0 != runs[1].0 && runs[1].0 != runs[2].0 && runs[0].0 != runs[2].0, "three episodes: {runs:?}");
     assert!(
         aware.reread_chars * 2 <= arrival.reread_chars,
         "cache-aware re-read {} characters of {}, arrival order {} of {}",
