@@ -396,68 +396,92 @@ async fn a_stream_cut_off_for_another_request_is_asked_again_not_taken_for_an_em
 
 /// A server that serves one request at a time, as llama-cpp-python's does: a request that
 /// arrives while another streams takes the model, and the one under way is cut off in the
-/// middle of its reply (its first word, then [DONE] with no finish reason). Requests whose last user message holds `busy` get a 503 with
-/// `Retry-After: 1` the first time. Answers stream slowly, so overlapping requests overlap.
+/// middle of its reply (its first word, then [DONE] with no finish reason). The order is kept by
+/// what happens, not by the clock: the request `first` streams its first word and waits until
+/// another request arrives, which cuts it off; the first request `busy` is held until the
+/// endpoint has turned serial and then gets a 503 with `Retry-After: 1`; every other request
+/// finishes once the endpoint is serial, after a pause in which any request arriving alongside
+/// would be seen (and would cut it off).
 struct OneSlotServer {
     url: String,
-    /// The most requests the server held at once after the first cut.
-    overlap_after_cut: Arc<Mutex<usize>>,
-    requests: Arc<Mutex<usize>>,
+    /// Each request as it arrived: its text (`busy`, `first`, `second`) and how many requests
+    /// the server held at that moment, itself included (a 503 holds none).
+    arrivals: Arc<Mutex<Vec<(String, usize)>>>,
+    /// Signalled when the server first holds `busy`, and when `first` is streaming.
+    busy_held: Arc<tokio::sync::Notify>,
+    first_streaming: Arc<tokio::sync::Notify>,
 }
 
-async fn one_slot_server() -> OneSlotServer {
+async fn one_slot_server(gate: Arc<learnact::llm::limits::Gate>) -> OneSlotServer {
     use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
     let listener = TcpListener::bind("127.0.0.1:0").await.unwrap();
     let url = format!("http://{}/v1", listener.local_addr().unwrap());
-    let overlap = Arc::new(Mutex::new(0usize));
-    let requests = Arc::new(Mutex::new(0usize));
+    let arrivals = Arc::new(Mutex::new(Vec::new()));
+    let (busy_held, first_streaming) = (Arc::new(tokio::sync::Notify::new()), Arc::new(tokio::sync::Notify::new()));
     let in_flight = Arc::new(AtomicUsize::new(0));
     let generation = Arc::new(AtomicUsize::new(0));
-    let cut_seen = Arc::new(AtomicBool::new(false));
-    let busy_once = Arc::new(AtomicBool::new(false));
-    let (overlap2, requests2) = (overlap.clone(), requests.clone());
+    let (busy_once, first_once) = (Arc::new(AtomicBool::new(false)), Arc::new(AtomicBool::new(false)));
+    let (arrivals2, busy_held2, first_streaming2) = (arrivals.clone(), busy_held.clone(), first_streaming.clone());
     tokio::spawn(async move {
         loop {
             let Ok((mut sock, _)) = listener.accept().await else { return };
-            let (overlap, requests, in_flight, generation, cut_seen, busy_once) =
-                (overlap2.clone(), requests2.clone(), in_flight.clone(), generation.clone(), cut_seen.clone(), busy_once.clone());
+            let (arrivals, in_flight, generation, busy_once, first_once, busy_held, first_streaming, gate) = (
+                arrivals2.clone(),
+                in_flight.clone(),
+                generation.clone(),
+                busy_once.clone(),
+                first_once.clone(),
+                busy_held2.clone(),
+                first_streaming2.clone(),
+                gate.clone(),
+            );
             tokio::spawn(async move {
                 let Some(Seen { head, body }) = read_request(&mut sock).await else { return };
                 if !head.contains("/chat/completions") {
                     let _ = sock.write_all(b"HTTP/1.1 404 Not Found\r\nContent-Length: 0\r\nConnection: close\r\n\r\n").await;
                     return;
                 }
-                *requests.lock().unwrap() += 1;
-                if body.contains("busy") && !busy_once.swap(true, Ordering::SeqCst) {
+                let request: serde_json::Value = serde_json::from_str(&body).unwrap();
+                let text = request["messages"].as_array().and_then(|m| m.last()).and_then(|m| m["content"].as_str()).unwrap_or("").to_string();
+                let serial = || async {
+                    while !gate.is_serial() {
+                        tokio::time::sleep(Duration::from_millis(5)).await;
+                    }
+                };
+                if text == "busy" && !busy_once.swap(true, Ordering::SeqCst) {
+                    arrivals.lock().unwrap().push((text, 0));
+                    busy_held.notify_one();
+                    serial().await;
                     let _ = sock.write_all(b"HTTP/1.1 503 Busy\r\nRetry-After: 1\r\nContent-Length: 4\r\nConnection: close\r\n\r\nbusy").await;
                     return;
                 }
                 let now = in_flight.fetch_add(1, Ordering::SeqCst) + 1;
-                if cut_seen.load(Ordering::SeqCst) {
-                    let mut o = overlap.lock().unwrap();
-                    *o = (*o).max(now);
-                }
+                arrivals.lock().unwrap().push((text.clone(), now));
                 // This request takes the model: whichever streams now loses it.
                 let mine = generation.fetch_add(1, Ordering::SeqCst) + 1;
                 let _ = sock.write_all(b"HTTP/1.1 200 OK\r\nContent-Type: text/event-stream\r\nConnection: close\r\n\r\n").await;
                 let _ = sock.write_all(format!("data: {}\n\n", role_only()).as_bytes()).await;
-                // The first word at once, so that a request arriving while this one streams
-                // cuts it in the middle of its reply, not only before its first word.
+                // The first word at once, so that a request arriving meanwhile cuts this one in
+                // the middle of its reply, not only before its first word.
                 let _ = sock.write_all(format!("data: {}\n\n", delta(0, "Action:")).as_bytes()).await;
-                let mut cut = false;
-                for word in [" Pickup('b1')"] {
-                    tokio::time::sleep(Duration::from_millis(700)).await;
-                    if generation.load(Ordering::SeqCst) != mine {
-                        cut = true;
-                        break;
+                let lost = || generation.load(Ordering::SeqCst) != mine;
+                if text == "first" && !first_once.swap(true, Ordering::SeqCst) {
+                    first_streaming.notify_one();
+                    while !lost() {
+                        tokio::time::sleep(Duration::from_millis(5)).await;
                     }
-                    let _ = sock.write_all(format!("data: {}\n\n", delta(0, word)).as_bytes()).await;
+                } else {
+                    serial().await;
+                    // Time for a request sent alongside to arrive; one that does cuts this off.
+                    tokio::time::sleep(Duration::from_millis(300)).await;
+                }
+                let cut = lost();
+                if !cut {
+                    let _ = sock.write_all(format!("data: {}\n\n", delta(0, " Pickup('b1')")).as_bytes()).await;
                 }
                 // Counted out before the last chunks: the client ends its request only after them.
                 in_flight.fetch_sub(1, Ordering::SeqCst);
-                if cut {
-                    cut_seen.store(true, Ordering::SeqCst);
-                } else {
+                if !cut {
                     let _ = sock.write_all(format!("data: {}\n\n", finish(0, "stop")).as_bytes()).await;
                 }
                 let _ = sock.write_all(b"data: [DONE]\n\n").await;
@@ -465,13 +489,13 @@ async fn one_slot_server() -> OneSlotServer {
             });
         }
     });
-    OneSlotServer { url, overlap_after_cut: overlap, requests }
+    OneSlotServer { url, arrivals, busy_held, first_streaming }
 }
 
 fn one_slot_model(url: &str, gate: Arc<learnact::llm::limits::Gate>) -> learnact::llm::provider::Model {
     use learnact::llm::provider::{Backend, Model};
     let mut cfg = ClientConfig::new(url, "local");
-    cfg.total_timeout = Duration::from_secs(30);
+    cfg.total_timeout = Duration::from_secs(120);
     cfg.backoff_base = Duration::from_millis(20);
     cfg.backoff_max = Duration::from_millis(100);
     Model::new("local/one-slot", Backend::Http(OpenAiClient::new(cfg).unwrap()), gate, None)
@@ -483,37 +507,47 @@ fn asking(text: &str) -> ChatRequest {
 
 /// Two requests side by side on a one-slot server: the second cuts the first off, the model
 /// puts the endpoint's requests one at a time and asks again, and both get their answer. A
-/// third request that was waiting to retry a 503 when the switch came takes its turn too: after
-/// the first cut the server never holds two requests at once.
+/// third request whose first try was under way when the switch came (and got a 503) takes its
+/// turn too. Each request is asked again exactly as often as it was refused or cut (busy once,
+/// first once, second never), and apart from the second's arrival, which cut the first off,
+/// no request (a retry included) ever arrived while another was under way.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_one_slot_server_is_asked_one_request_at_a_time_once_it_cuts_a_stream_off() {
     use learnact::llm::config::Limits;
     use learnact::llm::limits::Gate;
-    let server = one_slot_server().await;
     let gate = Arc::new(Gate::new(Limits::default()));
+    let server = one_slot_server(gate.clone()).await;
     let model = Arc::new(one_slot_model(&server.url, gate.clone()));
-    let ask = |text: &'static str, wait_ms: u64| {
+    let ask = |text: &'static str| {
         let model = model.clone();
         tokio::spawn(async move {
-            tokio::time::sleep(Duration::from_millis(wait_ms)).await;
             let mut retries = 0;
             let mut on = |e: StreamEvent| retries += u32::from(matches!(e, StreamEvent::Retry { .. }));
             let answer = model.sample(&asking(text), text, 0, &mut on).await;
             (answer.map(|a| a.completion.text), retries)
         })
     };
-    // The busy request fails at once and waits a second to retry; meanwhile the second cuts the
-    // first off.
-    let busy = ask("busy", 0);
-    let first = ask("first", 50);
-    let second = ask("second", 400);
+    // The busy request is held by the server; the first streams; the second cuts it off.
+    let busy = ask("busy");
+    server.busy_held.notified().await;
+    let first = ask("first");
+    server.first_streaming.notified().await;
+    let second = ask("second");
+    let mut retried = Vec::new();
     for (name, task) in [("busy", busy), ("first", first), ("second", second)] {
-        let (answer, _retries) = task.await.unwrap();
+        let (answer, retries) = task.await.unwrap();
         assert_eq!(answer.as_deref(), Ok("Action: Pickup('b1')"), "{name}");
+        retried.push((name, retries));
     }
     assert!(gate.is_serial(), "the cut made the endpoint serial");
-    assert_eq!(*server.overlap_after_cut.lock().unwrap(), 1, "after the cut the server never held two requests at once");
-    assert!(*server.requests.lock().unwrap() >= 4, "the busy request and the cut one were asked again");
+    assert_eq!(retried, [("busy", 1), ("first", 1), ("second", 0)], "asked again once for the 503 and once for the cut, and no more");
+    let arrivals = server.arrivals.lock().unwrap().clone();
+    let names: Vec<&str> = arrivals.iter().map(|(t, _)| t.as_str()).collect();
+    assert_eq!(names.len(), 5, "busy twice, first twice, second once: {arrivals:?}");
+    assert_eq!(&names[..3], ["busy", "first", "second"], "{arrivals:?}");
+    let alongside: Vec<&(String, usize)> = arrivals.iter().skip(3).filter(|(_, n)| *n != 1).collect();
+    assert_eq!(arrivals[2], ("second".to_string(), 2), "the second arrived while the first streamed");
+    assert!(alongside.is_empty(), "after the cut the server never held two requests at once: {arrivals:?}");
 }
 
 /// A stream that ends with `[DONE]` after some text and no finish reason.
