@@ -5,7 +5,7 @@
 use learnact::learn::settings::RunSettings;
 use learnact::run::events::{Event, ModelRole, Phase, ProposalKind};
 
-use super::learner_replies::events;
+use super::learner_replies::{events, plan_reply, serve, update_reply, CREATED, UNREADABLE};
 use super::support::{fresh_dir, run_learnact};
 
 fn settings(dir: &std::path::Path) -> RunSettings {
@@ -88,6 +88,8 @@ fn every_ablation_is_a_bench_method_that_leaves_out_its_part() {
     assert!(!sampling.iter().any(|e| matches!(e, Event::PhaseStarted { phase: Phase::Learn, .. })), "no ActionLearn");
     assert_eq!(sampling.iter().filter(|e| matches!(e, Event::CandidateAdded { iteration: 0, .. })).count(), 3, "K created candidates");
 
+    // The scripted learner answers with the kinds its prompt allows, so these rows show the
+    // prompt; that the engine refuses the other kind is `the_engine_refuses_the_kind_an_ablation_leaves_out`.
     let no_updates = events(&run("learnact-no-updates"));
     let kinds = learned_kinds(&no_updates);
     assert!(kinds.contains(&ProposalKind::Plan) && !kinds.contains(&ProposalKind::Update), "{kinds:?}");
@@ -95,9 +97,136 @@ fn every_ablation_is_a_bench_method_that_leaves_out_its_part() {
     let kinds = learned_kinds(&no_notes);
     assert!(kinds.contains(&ProposalKind::Update) && !kinds.contains(&ProposalKind::Plan), "{kinds:?}");
 
+    // One creation sample: the creation calls all belong to sample 0 (a retry of it asks again
+    // as sample 0, a second sample would be sample 1), and one creation candidate came of it.
     let single = events(&run("learnact-no-sampling"));
     assert_eq!(settings(&run("learnact-no-sampling")).samples, 1);
-    assert_eq!(learner_purposes(&single).iter().filter(|p| p.starts_with("create actions")).count(), 1, "one creation sample");
+    let creation_samples: std::collections::BTreeSet<Option<u32>> = single
+        .iter()
+        .filter_map(|e| match e {
+            Event::ModelCallStarted { role: ModelRole::Learner, purpose, sample, .. } if purpose.starts_with("create actions") => Some(*sample),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(creation_samples.into_iter().collect::<Vec<_>>(), [Some(0)], "one creation sample");
+    let created: Vec<u32> = single
+        .iter()
+        .filter_map(|e| match e {
+            Event::CandidateAdded { iteration: 0, candidate, .. } | Event::ProposalDiscarded { iteration: 0, candidate, .. } => Some(*candidate),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(created, [0], "one creation candidate, A");
+}
+
+/// A learner that ignores what its prompt allows: for ActionLearn, sample 0 answers with an
+/// Update and sample 1 with a Plan (the config's seed 1 becomes 1 and 2), on every ask of that
+/// conversation, the engine's re-asks included; everything else as `learner_replies`.
+fn stubborn_learner(body: &serde_json::Value) -> String {
+    let messages = body["messages"].as_array().cloned().unwrap_or_default();
+    let user = |m: &&serde_json::Value| m["role"] == "user";
+    let last = messages.iter().rev().find(user).and_then(|m| m["content"].as_str()).unwrap_or("");
+    let improving = messages.iter().filter(user).any(|m| m["content"].as_str().is_some_and(|c| c.contains("## Task: improve the high-level actions")));
+    if last.contains("## Task: write high-level actions") {
+        CREATED.to_string()
+    } else if last.contains("## Task: describe a high-level action") {
+        "Use this function to move balls with both grippers; the robot must be where the balls are.".to_string()
+    } else if improving {
+        match body["seed"].as_u64() {
+            Some(1) => update_reply(),
+            Some(2) => plan_reply(),
+            _ => UNREADABLE.to_string(),
+        }
+    } else {
+        UNREADABLE.to_string()
+    }
+}
+
+/// Trains gripper with the ablation against the stubborn learner; returns the run's events.
+async fn ablated_run(url: &str, root: &std::path::Path, ablation: &str) -> Vec<Event> {
+    let config = root.join("config.toml");
+    std::fs::write(&config, format!("[learner]\nbase_url = \"{url}\"\nseed = 1\n")).unwrap();
+    let dir = root.join(ablation);
+    let args: Vec<String> = [
+        "train",
+        "--review",
+        "auto",
+        "--env",
+        "gripper",
+        "--model",
+        "scripted",
+        "--learner-model",
+        "stubborn",
+        "--config",
+        config.to_str().unwrap(),
+        "--ablation",
+        ablation,
+        "--samples",
+        "2",
+        "--iterations",
+        "1",
+        "--test",
+        "p02",
+        "--headless",
+        "--run-dir",
+        dir.to_str().unwrap(),
+    ]
+    .map(String::from)
+    .to_vec();
+    let out = tokio::task::spawn_blocking(move || super::support::learnact_command().args(args).env_remove("OPENAI_API_KEY").output().unwrap()).await.unwrap();
+    assert!(out.status.success(), "{ablation}: {}\n{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    events(&dir)
+}
+
+/// The engine, not the learner, keeps an ablation: an Update proposed when updates are left
+/// out (a note, when notes are) is refused with the reason, asked for again, never enters the
+/// pool, and is discarded with the reason and the reply; the other kind is taken as usual.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_engine_refuses_the_kind_an_ablation_leaves_out() {
+    let (url, _) = serve(stubborn_learner).await;
+    let root = fresh_dir("ablations", "refusals");
+    for (ablation, refused, kept, candidate, reason, reply) in [
+        (
+            "no-updates",
+            ProposalKind::Update,
+            ProposalKind::Plan,
+            1,
+            "this run learns notes only: answer with a Plan (a note on a function), not an Update",
+            update_reply(),
+        ),
+        (
+            "no-notes",
+            ProposalKind::Plan,
+            ProposalKind::Update,
+            2,
+            "this run learns by rewriting functions only: answer with an Update, not a Plan",
+            plan_reply(),
+        ),
+    ] {
+        let events = ablated_run(&url, &root, ablation).await;
+        let kinds = learned_kinds(&events);
+        assert!(!kinds.contains(&refused), "{ablation}: the {refused:?} entered the pool: {kinds:?}");
+        assert!(kinds.contains(&kept), "{ablation}: the {kept:?} of the other sample is taken: {kinds:?}");
+        // The learner is told why, in the re-ask of the refused sample.
+        let told = events.iter().any(|e| match e {
+            Event::ModelCallStarted { role: ModelRole::Learner, purpose, messages, .. } if purpose.ends_with(" again") => {
+                messages.last().is_some_and(|m| m.content.contains(reason))
+            }
+            _ => false,
+        });
+        assert!(told, "{ablation}: no re-ask says {reason:?}");
+        let discarded = events.iter().find_map(|e| match e {
+            Event::ProposalDiscarded { iteration: 1, candidate: c, reason, reply } if *c == candidate => Some((reason.clone(), reply.clone())),
+            _ => None,
+        });
+        let (why, text) = discarded.unwrap_or_else(|| panic!("{ablation}: candidate {candidate} was not discarded"));
+        assert!(why.starts_with("unreadable answer after ") && why.ends_with(reason), "{ablation}: {why}");
+        assert_eq!(text, reply, "{ablation}: the discard keeps the reply");
+        assert!(
+            !events.iter().any(|e| matches!(e, Event::CandidateAdded { iteration: 1, candidate: c, .. } if *c == candidate)),
+            "{ablation}: candidate {candidate} was discarded and added"
+        );
+    }
 }
 
 #[test]

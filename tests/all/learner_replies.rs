@@ -14,7 +14,7 @@ use tokio::net::TcpListener;
 
 /// The created library: `carry_two_balls` forgets to walk to the other room, so its drops fail
 /// and ActionLearn gets an error case inside it.
-const CREATED: &str = r#"Here are two high-level actions.
+pub(crate) const CREATED: &str = r#"Here are two high-level actions.
 ```python
 def carry_two_balls(ball1, ball2, from_room, to_room):
     pick(ball1, from_room, 'left')
@@ -28,7 +28,7 @@ def drop_two(ball1, ball2, room):
 ```"#;
 
 /// The fixed function as the reply writes it, comment included.
-const FIXED: &str = "def carry_two_balls(ball1, ball2, from_room, to_room):
+pub(crate) const FIXED: &str = "def carry_two_balls(ball1, ball2, from_room, to_room):
     pick(ball1, from_room, 'left')
     pick(ball2, from_room, 'right')
     # the balls go to the other room before they are dropped
@@ -36,17 +36,17 @@ const FIXED: &str = "def carry_two_balls(ball1, ball2, from_room, to_room):
     drop(ball1, to_room, 'left')
     drop(ball2, to_room, 'right')";
 
-const NOTE: &str = "Call drop_two only in the room the balls must reach, after walking there with both grippers full.";
+pub(crate) const NOTE: &str = "Call drop_two only in the room the balls must reach, after walking there with both grippers full.";
 
-const UNREADABLE: &str = "I looked at the trajectory and I am not sure what went wrong there.";
+pub(crate) const UNREADABLE: &str = "I looked at the trajectory and I am not sure what went wrong there.";
 
-fn update_reply() -> String {
+pub(crate) fn update_reply() -> String {
     format!(
         "Failed reason: carry_two_balls dropped the balls without walking to the target room.\nImprove: Update: [carry_two_balls]\nContent: The function can be improved as\n```python\n{FIXED}\n```\nTest case:\n```python\ncarry_two_balls('ball1', 'ball2', 'rooma', 'roomb')\n```"
     )
 }
 
-fn plan_reply() -> String {
+pub(crate) fn plan_reply() -> String {
     format!("Failed reason: the balls were dropped in the wrong room.\nImprove: Plan: [drop_two]\nContent: {NOTE}")
 }
 
