@@ -262,7 +262,13 @@ async fn each_mode_plan_accept_reject_edit() {
     assert_eq!(notes(&library, "drop_two"), [NOTE]);
 
     let rejected = run(Learner::Good, ReviewMode::Each, 1, vec![A, A, R, R]).await;
-    assert!(rejected.adopted(1).is_none(), "both proposals rejected: the incumbent stays, no new version");
+    assert!(rejected.adopted(1).is_none(), "both proposals rejected: no new version");
+    // The incumbent stays: the library learning hands on is the one adopted in iteration 0,
+    // the one both proposals of iteration 1 were reviewed against.
+    let (_, _, _, incumbent) = rejected.adopted(0).expect("iteration 0 adopted a library");
+    assert_eq!(rejected.library, incumbent, "the library in use after iteration 1 is the incumbent");
+    assert!(rejected.asked.iter().filter(|r| r.iteration == 1).all(|r| r.current == incumbent), "iteration 1 was reviewed against the incumbent");
+    assert!(notes(&rejected.library, "drop_two").is_empty() && !source(&rejected.library, "carry_two_balls").contains("MARK"), "neither proposal's change");
     let history = rejected.history();
     assert!(history.iter().any(|h| h == "✘ rejected iteration 1 · candidate C · Plan `drop_two` (scripted)"), "{history:#?}");
 
