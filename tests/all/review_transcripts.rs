@@ -103,19 +103,35 @@ fn each_review_says_what_was_proposed_and_what_was_decided() {
     assert_eq!((reviews[0]["decision"]["decision"].as_str(), reviews[1]["decision"]["decision"].as_str()), (Some("reject"), Some("edit")));
     assert_eq!(reviews[1]["decision"]["reviewer"], "ann");
 
-    // The adopted candidate's review says which version it became; the others do not.
+    // The adopted candidate's review says which version it became; the others do not. An
+    // iteration that keeps its incumbent adopts nothing a review let through.
     let adopted: Vec<(u32, u32, u32)> = log
         .iter()
         .filter_map(|r| if let Event::LibraryAdopted { iteration, candidate, version, .. } = r.event { Some((iteration, candidate, version)) } else { None })
         .collect();
-    let (iteration, candidate, version) = adopted[0];
-    let winner = section(&md, &proposal_name(iteration, candidate));
-    assert!(winner.contains(&format!("**Adopted** as library v{version} (μ ")), "{winner}");
-    if candidate == asked[1].candidate {
-        assert!(winner.contains(", edited by a person)."), "{winner}");
+    assert!(!adopted.is_empty(), "a library was adopted");
+    let names: Vec<String> = asked.iter().map(|r| proposal_name(r.iteration, r.candidate)).collect();
+    let unique: std::collections::BTreeSet<&String> = names.iter().collect();
+    assert_eq!(unique.len(), names.len(), "one review per proposal: {names:?}");
+    let mut said_adopted = 0;
+    for (request, name) in asked.iter().zip(&names) {
+        let review = section(&md, name);
+        let version = adopted.iter().find(|(i, c, _)| (*i, *c) == (request.iteration, request.candidate)).map(|a| a.2);
+        match version {
+            Some(v) => {
+                assert!(review.contains(&format!("**Adopted** as library v{v} (μ ")), "{name} became v{v}:\n{review}");
+                assert_eq!(review.matches("**Adopted**").count(), 1, "{review}");
+                said_adopted += 1;
+            }
+            None => assert!(!review.contains("**Adopted**"), "{name} was not adopted:\n{review}"),
+        }
     }
-    // A later iteration may keep its incumbent, which no review let through.
-    assert!(md.matches("**Adopted**").count() <= adopted.len(), "{md}");
+    let edited_one = &names[1];
+    if let Some(&(_, _, v)) = adopted.iter().find(|(i, c, _)| (*i, *c) == (asked[1].iteration, asked[1].candidate)) {
+        assert!(section(&md, edited_one).contains(&format!("**Adopted** as library v{v} (μ ")) && section(&md, edited_one).contains(", edited by a person)."));
+    }
+    assert!(said_adopted >= 1, "the first adoption is of a reviewed proposal: {adopted:?}");
+    assert_eq!(md.matches("**Adopted**").count(), said_adopted, "only the adopted reviews say so:\n{md}");
     let _ = std::fs::remove_dir_all(&dir);
 }
 
