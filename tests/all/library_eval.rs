@@ -87,7 +87,17 @@ async fn eval_tests_a_runs_library_and_a_persons_edit_of_it_with_another_agent()
     let given = events(&eval_dir).into_iter().find_map(|e| if let Event::LibraryGiven { library, .. } = e { Some(library) } else { None });
     assert_eq!(given.as_ref(), Some(&adopted), "the run tests the library as it was adopted");
     let prompts = agent_prompts(&seen.lock().unwrap());
-    assert!(!prompts.is_empty() && prompts.iter().all(|p| adopted.actions.iter().all(|a| p.contains(&a.description))), "the other agent is shown the library");
+    // Every function with its description: an empty description is in every prompt, so it
+    // would show nothing.
+    for a in &adopted.actions {
+        assert!(!a.description.trim().is_empty(), "{} has a description: {adopted:?}", a.name);
+    }
+    assert!(!prompts.is_empty(), "the other agent was asked");
+    for p in &prompts {
+        for a in &adopted.actions {
+            assert!(p.contains(&a.name) && p.contains(a.description.trim()), "the other agent is shown {} and its description:\n{p}", a.name);
+        }
+    }
 
     // A person edits the exported module: a new description for the first function.
     let py = root.join("edited.py");
