@@ -118,24 +118,47 @@ fn log_lines(dir: &Path) -> usize {
 }
 
 /// Starts `args`, kills it with SIGKILL once the log has `at` lines. Returns whether it was
-/// killed: false when it finished first; a run that failed by itself fails the test.
+/// killed: false when it finished first. A run that failed by itself fails the test, and so
+/// does one that hung: its log stopped growing short of `at` lines for five minutes.
 fn run_and_kill(args: &[String], dir: &Path, at: usize) -> bool {
+    use std::os::unix::process::ExitStatusExt;
     let mut child = bin().args(args).stdin(Stdio::null()).stdout(Stdio::null()).stderr(Stdio::piped()).spawn().unwrap();
-    let deadline = Instant::now() + Duration::from_secs(300);
+    let stderr = |child: &mut std::process::Child| {
+        let mut text = String::new();
+        if let Some(mut e) = child.stderr.take() {
+            use std::io::Read;
+            let _ = e.read_to_string(&mut text);
+        }
+        text
+    };
+    // Not a limit on the run's speed: only a log that does not grow at all for this long.
+    let stall = Duration::from_secs(300);
+    let (mut lines, mut grew) = (log_lines(dir), Instant::now());
     loop {
         if let Some(status) = child.try_wait().unwrap() {
-            let mut stderr = String::new();
-            if let Some(mut e) = child.stderr.take() {
-                use std::io::Read;
-                let _ = e.read_to_string(&mut stderr);
-            }
-            assert!(status.success(), "the run failed by itself before it was killed ({status}): {stderr}");
+            let err = stderr(&mut child);
+            assert!(status.success(), "the run failed by itself before it was killed ({status}): {err}");
             return false;
         }
-        if log_lines(dir) >= at || Instant::now() > deadline {
+        let now = log_lines(dir);
+        if now >= at {
+            child.kill().unwrap();
+            let status = child.wait().unwrap();
+            // It may have ended by itself between the look and the kill.
+            if status.signal() == Some(libc::SIGKILL) {
+                return true;
+            }
+            let err = stderr(&mut child);
+            assert!(status.success(), "the run failed by itself before it was killed ({status}): {err}");
+            return false;
+        }
+        if now != lines {
+            (lines, grew) = (now, Instant::now());
+        }
+        if grew.elapsed() > stall {
             child.kill().unwrap();
             child.wait().unwrap();
-            return true;
+            panic!("the run hung: its log stayed at {now} lines, short of {at}, for {} s: {}", stall.as_secs(), stderr(&mut child));
         }
         std::thread::sleep(Duration::from_millis(2));
     }
@@ -185,7 +208,7 @@ fn a_torn_last_event_is_dropped_on_resume() {
     let dir = root.join("run");
     let dir_s = dir.to_str().unwrap().to_string();
     let args = train_args(&dir_s);
-    run_and_kill(&args, &dir, 40);
+    assert!(run_and_kill(&args, &dir, 40), "the run was killed before its end, so its log has a last line to tear");
     use std::io::Write;
     let mut f = std::fs::OpenOptions::new().append(true).open(dir.join("events.jsonl")).unwrap();
     f.write_all(b"{\"seq\":99999,\"time_ms\":1,\"type\":\"episode_st").unwrap();
