@@ -35,7 +35,7 @@ pub fn compare(args: &CompareArgs) -> Result<()> {
     let comparison = Comparison::load(&args.runs)?;
     if let Some(out) = &args.out {
         write_atomic(out, comparison.markdown().as_bytes())?;
-        eprintln!("wrote {}", out.display());
+        super::output::note(format_args!("wrote {}", out.display()));
     }
     let terminal = std::io::stdout().is_terminal() && std::io::stdin().is_terminal();
     if args.md || (args.out.is_none() && !terminal) {
@@ -82,7 +82,7 @@ pub fn plot(args: &PlotArgs) -> Result<()> {
         bench_svg(&format!("Success and progress on the test problems (agent model: {model})"), &cells)
     };
     write_atomic(&args.out, svg.as_bytes())?;
-    eprintln!("wrote {}", args.out.display());
+    super::output::note(format_args!("wrote {}", args.out.display()));
     Ok(())
 }
 

@@ -11,7 +11,7 @@ mod fork;
 mod help_args;
 mod mcp;
 mod models;
-mod output;
+pub(crate) mod output;
 mod play;
 mod run_cmd;
 mod runs;
@@ -148,11 +148,11 @@ pub fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) if is_broken_pipe(&e) => ExitCode::SUCCESS,
         Err(e) if e.downcast_ref::<run_cmd::BudgetStop>().is_some() => {
-            eprintln!("learnact: {e}");
+            output::note(format_args!("learnact: {e}"));
             ExitCode::from(2)
         }
         Err(e) => {
-            eprintln!("learnact: error: {}", one_sentence(&e));
+            output::note(format_args!("learnact: error: {}", one_sentence(&e)));
             ExitCode::FAILURE
         }
     }

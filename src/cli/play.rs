@@ -229,14 +229,17 @@ const HELP: &str = "Type an action such as the ones listed below, or a command:
 
 fn interactive(runtime: &mut ActionRuntime, env_name: &str, problem: &str) -> anyhow::Result<()> {
     let start = runtime.reset();
-    println!("{env_name} / {problem}");
-    println!("Goal: {}", start.goal);
-    println!("Actions: {}", runtime.env().basic_actions().iter().map(|a| a.signature()).collect::<Vec<_>>().join(", "));
+    // Written with the error returned, not `println!`, which panics when stdout's reader has
+    // gone away: `cli::main` ends such a command quietly.
+    let mut out = std::io::stdout();
+    writeln!(out, "{env_name} / {problem}")?;
+    writeln!(out, "Goal: {}", start.goal)?;
+    writeln!(out, "Actions: {}", runtime.env().basic_actions().iter().map(|a| a.signature()).collect::<Vec<_>>().join(", "))?;
     if let Some(m) = runtime.module() {
-        println!("Learned: {}", m.functions.iter().map(|f| f.signature.as_str()).collect::<Vec<_>>().join(", "));
+        writeln!(out, "Learned: {}", m.functions.iter().map(|f| f.signature.as_str()).collect::<Vec<_>>().join(", "))?;
     }
-    println!("{HELP}\n");
-    println!("{}", start.observation);
+    writeln!(out, "{HELP}\n")?;
+    writeln!(out, "{}", start.observation)?;
     let mut editor = rustyline::DefaultEditor::new()?;
     loop {
         let line = match editor.readline(&format!("[{}] action> ", runtime.env().steps())) {
@@ -250,20 +253,20 @@ fn interactive(runtime: &mut ActionRuntime, env_name: &str, problem: &str) -> an
         }
         match trimmed {
             ":quit" | ":q" => break,
-            ":help" | ":h" => println!("{HELP}"),
-            ":goal" => println!("{}", runtime.env().goal()),
+            ":help" | ":h" => writeln!(out, "{HELP}")?,
+            ":goal" => writeln!(out, "{}", runtime.env().goal())?,
             ":valid" => {
                 let valid = runtime.env().valid_actions();
                 if valid.is_empty() {
-                    println!("No action is applicable now.");
+                    writeln!(out, "No action is applicable now.")?;
                 }
                 for a in valid {
-                    println!("  {a}");
+                    writeln!(out, "  {a}")?;
                 }
             }
             ":reset" => {
                 let r = runtime.reset();
-                println!("{}", r.observation);
+                writeln!(out, "{}", r.observation)?;
             }
             _ => {
                 let r = runtime.execute(&line);
@@ -275,15 +278,15 @@ fn interactive(runtime: &mut ActionRuntime, env_name: &str, problem: &str) -> an
                     } else {
                         "  [invalid]"
                     };
-                    println!("  {}. {} -> {}{mark}", i + 1, s.action, s.observation);
+                    writeln!(out, "  {}. {} -> {}{mark}", i + 1, s.action, s.observation)?;
                 }
                 if !r.output.is_empty() {
-                    println!("  printed: {}", r.output.trim_end());
+                    writeln!(out, "  printed: {}", r.output.trim_end())?;
                 }
                 let mark = if r.valid { "ok" } else { "invalid" };
                 // Domains with action costs (PDDL's total-cost) show the plan's cost so far.
                 let cost = runtime.env().plan_cost().map(|c| format!("; cost {c}")).unwrap_or_default();
-                println!("{}\n  ({mark}; progress {:.0}%{cost}{})", r.observation, r.progress * 100.0, if r.done { "; goal reached" } else { "" });
+                writeln!(out, "{}\n  ({mark}; progress {:.0}%{cost}{})", r.observation, r.progress * 100.0, if r.done { "; goal reached" } else { "" })?;
             }
         }
     }

@@ -297,10 +297,10 @@ fn reviewer_for(mode: ReviewMode, dir: &RunDir, json: bool, status: &StatusLine)
     }
     let attach = format!("learnact show --follow {} --review", dir.path.display());
     if std::io::stdin().is_terminal() && !json {
-        eprintln!("Reviews are asked here; they can also be answered from another terminal with `{attach}`.");
+        super::output::note(format_args!("Reviews are asked here; they can also be answered from another terminal with `{attach}`."));
         Arc::new(super::console_review::ConsoleReviewer::new(status.clone()))
     } else {
-        eprintln!("No terminal to ask on: reviews wait in the run directory; answer them with `{attach}`.");
+        super::output::note(format_args!("No terminal to ask on: reviews wait in the run directory; answer them with `{attach}`."));
         Arc::new(DetachedReviewer)
     }
 }
@@ -478,7 +478,7 @@ pub fn eval(args: &EvalArgs) -> Result<()> {
         let cache = Arc::new(Mutex::new(ModelCache::open(&dir.cache_path())?));
         let (agent, learner, notices) = session::build_models(&settings, &file, cache, false).await?;
         for notice in notices {
-            eprintln!("{notice}");
+            super::output::note(notice);
         }
         let ctx = Context::new(settings, Arc::new(agent), Arc::new(learner), Arc::new(Emitter::detached()), Arc::new(AutoReviewer), RuntimeConfig::default())?;
         Ok::<_, anyhow::Error>(learn::test(&ctx, &library).await?)

@@ -118,7 +118,7 @@ pub fn export(dir: &Path, out: Option<&PathBuf>) -> Result<()> {
             write_atomic(path, module.as_bytes())?;
             let json_path = path.with_extension("json");
             write_atomic(&json_path, serde_json::to_string_pretty(&library)?.as_bytes())?;
-            eprintln!("wrote {} and {}", path.display(), json_path.display());
+            super::output::note(format_args!("wrote {} and {}", path.display(), json_path.display()));
         }
     }
     Ok(())

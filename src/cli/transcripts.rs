@@ -29,7 +29,7 @@ pub fn export(dir: &Path, format: Format, out: Option<&PathBuf>) -> Result<()> {
         None => super::output::text(&text)?,
         Some(path) => {
             write_atomic(path, text.as_bytes())?;
-            eprintln!("wrote {}", path.display());
+            super::output::note(format_args!("wrote {}", path.display()));
         }
     }
     Ok(())

@@ -91,14 +91,14 @@ pub fn live_in_tui(settings: RunSettings, dir: RunDir, file: FileConfig, view: L
     if view.in_process {
         rt.block_on(async { tui::run_live(start(settings, dir, file, view.replay), view.ui).await })?;
         rt.shutdown_background();
-        eprintln!("Run directory: {} (continue an unfinished run with `learnact resume {}`)", path.display(), path.display());
+        super::output::note(format_args!("Run directory: {} (continue an unfinished run with `learnact resume {}`)", path.display(), path.display()));
         return Ok(());
     }
     super::detach::start(&settings, &dir, view.models, view.replay)?;
     let viewer = tui::Viewer { follow: true, review_as: Some(local_reviewer_name("tui")), stoppable: true };
     rt.block_on(tui::show_run(&path, viewer, Box::new(validate_edit), view.ui))?;
     rt.shutdown_background();
-    eprintln!("{}", super::detach::farewell(&dir));
+    super::output::note(super::detach::farewell(&dir));
     Ok(())
 }
 
@@ -183,7 +183,7 @@ pub fn home(ui: &UiArgs) -> Result<()> {
     rt.shutdown_background();
     if let Ok(started) = started.lock() {
         for dir in started.iter() {
-            eprintln!("{}", super::detach::farewell(dir));
+            super::output::note(super::detach::farewell(dir));
         }
     }
     Ok(())
@@ -238,7 +238,7 @@ fn view(args: &ShowArgs, stoppable: bool) -> Result<()> {
     rt.block_on(tui::show_run(&run.path, viewer, Box::new(validate_edit), args.ui.options()))?;
     rt.shutdown_background();
     if stoppable {
-        eprintln!("{}", super::detach::farewell(&run));
+        super::output::note(super::detach::farewell(&run));
     }
     Ok(())
 }

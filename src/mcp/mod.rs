@@ -63,7 +63,11 @@ pub async fn serve(served: Served, transport: Transport) -> Result<(), String> {
     let tools = catalog.entries.len();
     match transport.http {
         None => {
-            eprintln!("learnact mcp: {} with {tools} tools on stdio; each connection is a run under {}", served.settings.env, served.root.display());
+            crate::cli::output::note(format_args!(
+                "learnact mcp: {} with {tools} tools on stdio; each connection is a run under {}",
+                served.settings.env,
+                served.root.display()
+            ));
             let handler = Handler::new(served.clone(), catalog.clone());
             let running = handler.serve(rmcp::transport::stdio()).await.map_err(|e| format!("the MCP client did not open the session: {e}"))?;
             let token = running.cancellation_token();
@@ -76,11 +80,11 @@ pub async fn serve(served: Served, transport: Transport) -> Result<(), String> {
             let listener = tokio::net::TcpListener::bind(addr).await.map_err(|e| format!("cannot listen on {addr}: {e}"))?;
             let bound = listener.local_addr().map_err(|e| e.to_string())?;
             let auth = if transport.guard.token.is_some() { ", bearer token required" } else { "" };
-            eprintln!(
+            crate::cli::output::note(format_args!(
                 "learnact mcp: {} with {tools} tools at http://{bound}/mcp (streamable HTTP{auth}); each session is a run under {}",
                 served.settings.env,
                 served.root.display()
-            );
+            ));
             tokio::select! {
                 out = http::serve(listener, served.clone(), catalog.clone(), transport.guard) => out.map_err(|e| e.to_string())?,
                 _ = stopped() => {}

@@ -166,9 +166,9 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         // finished runs and resumes the one it was stopped in.
         let dir = if path.join("events.jsonl").exists() {
             if (RunDir { path: path.clone() }).read_results().is_some_and(|r| r.is_complete()) {
-                eprintln!("{env} {} seed {seed}: finished earlier in {}; picked up", row.name, path.display());
+                crate::cli::output::note(format_args!("{env} {} seed {seed}: finished earlier in {}; picked up", row.name, path.display()));
             } else {
-                eprintln!("{env} {} seed {seed}: resuming the unfinished run in {}", row.name, path.display());
+                crate::cli::output::note(format_args!("{env} {} seed {seed}: resuming the unfinished run in {}", row.name, path.display()));
             }
             RunDir::open(&path)?
         } else {
@@ -180,7 +180,12 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         let launch = Launch { settings, dir, file: file.clone(), reviewer: Arc::new(AutoReviewer), replay: false, watchers: vec![] };
         let outcome = match rt.block_on(execute(launch)) {
             Ok(results) => {
-                eprintln!("{env} {} seed {seed}: success {:.1}%, progress {:.1}%", row.name, 100.0 * results.success_rate, 100.0 * results.progress_rate);
+                crate::cli::output::note(format_args!(
+                    "{env} {} seed {seed}: success {:.1}%, progress {:.1}%",
+                    row.name,
+                    100.0 * results.success_rate,
+                    100.0 * results.progress_rate
+                ));
                 RunOutcome {
                     env: env.clone(),
                     method: row.name.clone(),
@@ -193,7 +198,7 @@ pub fn run(args: &BenchArgs) -> Result<()> {
                 }
             }
             Err(e) if budget_reached(&e) => {
-                eprintln!("{env} {} seed {seed}: stopped: {e}", row.name);
+                crate::cli::output::note(format_args!("{env} {} seed {seed}: stopped: {e}", row.name));
                 RunOutcome {
                     env: env.clone(),
                     method: row.name.clone(),
@@ -211,14 +216,14 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         save(&record)?;
     }
     let note = args.shard.map(|s| {
-        eprintln!(
+        crate::cli::output::note(format_args!(
             "shard {}/{}: {} of {} runs; combine the shards with `learnact bench --merge OUT {} ...`",
             s.index,
             s.count,
             record.runs.len(),
             order.len(),
             root.display()
-        );
+        ));
         shard_note(s, record.runs.len(), order.len())
     });
     let cells = cells_from(&record.runs, &envs, &methods);
