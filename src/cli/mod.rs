@@ -11,7 +11,7 @@ mod fork;
 mod help_args;
 mod mcp;
 mod models;
-pub(crate) mod output;
+mod output;
 mod play;
 mod run_cmd;
 mod runs;

@@ -63,11 +63,7 @@ pub async fn serve(served: Served, transport: Transport) -> Result<(), String> {
     let tools = catalog.entries.len();
     match transport.http {
         None => {
-            crate::cli::output::note(format_args!(
-                "learnact mcp: {} with {tools} tools on stdio; each connection is a run under {}",
-                served.settings.env,
-                served.root.display()
-            ));
+            note(format_args!("learnact mcp: {} with {tools} tools on stdio; each connection is a run under {}", served.settings.env, served.root.display()));
             let handler = Handler::new(served.clone(), catalog.clone());
             let running = handler.serve(rmcp::transport::stdio()).await.map_err(|e| format!("the MCP client did not open the session: {e}"))?;
             let token = running.cancellation_token();
@@ -80,7 +76,7 @@ pub async fn serve(served: Served, transport: Transport) -> Result<(), String> {
             let listener = tokio::net::TcpListener::bind(addr).await.map_err(|e| format!("cannot listen on {addr}: {e}"))?;
             let bound = listener.local_addr().map_err(|e| e.to_string())?;
             let auth = if transport.guard.token.is_some() { ", bearer token required" } else { "" };
-            crate::cli::output::note(format_args!(
+            note(format_args!(
                 "learnact mcp: {} with {tools} tools at http://{bound}/mcp (streamable HTTP{auth}); each session is a run under {}",
                 served.settings.env,
                 served.root.display()
@@ -93,4 +89,11 @@ pub async fn serve(served: Served, transport: Transport) -> Result<(), String> {
     }
     served.close_all();
     Ok(())
+}
+
+/// A line for the person on stderr; lost, not a panic (as `eprintln!` would), when nobody reads
+/// stderr any more.
+fn note(text: std::fmt::Arguments) {
+    use std::io::Write;
+    let _ = writeln!(std::io::stderr().lock(), "{text}");
 }
