@@ -10,7 +10,7 @@ use super::clean_calls::{clean_line, clean_resolve, clean_unknown, not_possible}
 use super::learnact_commands::{applicable_without_repeats, learnact_line, valid_action_list, wrapper_command, ParsedCommand};
 use super::live_text::LiveText;
 use super::task::{ActionId, ObjId, State};
-use super::text::{goal_condition_text, lower_first, natural_cmp, LEARNACT};
+use super::text::LEARNACT;
 pub use super::world::PddlWorld;
 use crate::env::{ActionSpec, Call, CostMeasure, Dialect, Environment, QueryError, QuerySpec, Reset, StepResult, Value};
 
@@ -370,14 +370,7 @@ impl Environment for PddlEnv {
         if self.world.dialect != Dialect::Clean {
             return None;
         }
-        let task = &self.world.task;
-        let mut left: Vec<String> =
-            task.goal.iter().filter(|&&g| !self.state.contains(g)).map(|&g| lower_first(self.world.text.atom_text(g).trim_end_matches('.'))).collect();
-        left.sort_by(|a, b| natural_cmp(a, b));
-        left.dedup();
-        let other = task.problem.goal_conditions.iter().zip(&task.goal_conditions);
-        left.extend(other.filter(|(_, ground)| !ground.holds(&self.state)).map(|(cond, _)| goal_condition_text(task, &self.world.spec, cond)));
-        Some(left)
+        Some(self.world.text.goal_left(&self.world.task, &self.world.spec, &self.state))
     }
 
     fn progress(&self) -> f64 {

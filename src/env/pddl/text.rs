@@ -174,15 +174,7 @@ impl StateText {
                 goals.sort();
                 format!("{}{}", LEARNACT.goal_prefix, goals.join(", "))
             }
-            Dialect::Clean => {
-                let mut goals: Vec<String> = task.goal.iter().map(|&g| lower_first(texts[g as usize].trim_end_matches('.'))).collect();
-                goals.sort_by(|a, b| natural_cmp(a, b));
-                goals.dedup();
-                // Conjuncts beyond positive atoms (negations, quantifiers, disjunctions) are part
-                // of the goal too; they keep the problem's order after the atoms.
-                goals.extend(task.problem.goal_conditions.iter().map(|c| goal_condition_text(task, spec, c)));
-                clean_goal_sentence(&goals)
-            }
+            Dialect::Clean => clean_goal_sentence(&clean_goal_conjuncts(task, spec, &texts, |_| true, |_| true)),
         };
         match dialect {
             Dialect::Learnact => shown.sort_by(|&a, &b| texts[a as usize].cmp(&texts[b as usize])),
@@ -235,6 +227,12 @@ impl StateText {
         state.iter().map(|a| self.texts[a as usize].as_str()).collect::<Vec<_>>().join(" ")
     }
 
+    /// The goal's conjuncts that do not hold in `state`, worded and ordered as the goal
+    /// sentence words them (clean dialect).
+    pub fn goal_left(&self, task: &Task, spec: &PddlSpec, state: &State) -> Vec<String> {
+        clean_goal_conjuncts(task, spec, &self.texts, |g| !state.contains(g), |i| task.goal_conditions.get(i).is_some_and(|c| !c.holds(state)))
+    }
+
     pub fn atom_text(&self, atom: AtomId) -> &str {
         &self.texts[atom as usize]
     }
@@ -249,9 +247,30 @@ pub fn lower_first(s: &str) -> String {
     }
 }
 
+/// The goal's conjuncts in the clean dialect's words, in the goal sentence's order: its atoms
+/// (`atom_texts` by atom) in natural order, then its other conditions in the problem's order.
+/// `keep_atom` and `keep_other` (by the index of `task.goal_conditions`) choose which: all of
+/// them for the sentence, those not holding for the goal left.
+pub(super) fn clean_goal_conjuncts(
+    task: &Task,
+    spec: &PddlSpec,
+    atom_texts: &[String],
+    keep_atom: impl Fn(AtomId) -> bool,
+    keep_other: impl Fn(usize) -> bool,
+) -> Vec<String> {
+    let mut goals: Vec<String> = task.goal.iter().filter(|&&g| keep_atom(g)).map(|&g| lower_first(atom_texts[g as usize].trim_end_matches('.'))).collect();
+    goals.sort_by(|a, b| natural_cmp(a, b));
+    goals.dedup();
+    // Conjuncts beyond positive atoms (negations, quantifiers, disjunctions) are part of the
+    // goal too; they keep the problem's order after the atoms.
+    let others = task.problem.goal_conditions.iter().enumerate().filter(|(i, _)| keep_other(*i));
+    goals.extend(others.map(|(_, c)| goal_condition_text(task, spec, c)));
+    goals
+}
+
 /// A goal conjunct that is not a positive atom, in the clean dialect's words: a negated fact as
 /// a sentence, anything else as the problem writes it.
-pub(super) fn goal_condition_text(task: &Task, spec: &PddlSpec, cond: &super::ast::Condition) -> String {
+fn goal_condition_text(task: &Task, spec: &PddlSpec, cond: &super::ast::Condition) -> String {
     use super::ast::{Condition, Term};
     if let Condition::Not(inner) = cond {
         if let Condition::Atom(p) = inner.as_ref() {
