@@ -7,8 +7,9 @@
 //! a valid step changed nothing or brought back a state seen before: a small model walks back
 //! and forth between two rooms to the step cap, each step valid and none of them progress.
 //! With the goal left shown, each observation ends with the goal's conditions that do not hold
-//! yet. With learned calls only, a line that calls no learned function is not run. All are worded in `prompts/` (`repeat_refused.j2`, `state_revisited.j2`,
-//! `goal_left.j2`, `valid_actions.j2`).
+//! yet. With learned calls only, a line that calls no learned function is not run. All are
+//! worded in `prompts/` (`repeat_refused.j2`, `state_revisited.j2`, `goal_left.j2`,
+//! `learned_only.j2`, `valid_actions.j2`).
 
 use std::collections::HashMap;
 

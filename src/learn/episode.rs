@@ -100,6 +100,16 @@ fn called_name(line: &str) -> String {
     line.split('(').next().unwrap_or("").trim().to_string()
 }
 
+/// The observation the agent sees, with the goal's conditions not yet reached after it when the
+/// goal-left help is on (and the goal is not reached).
+fn with_goal_left(ctx: &Context, runtime: Option<&ActionRuntime>, observation: String, done: bool) -> Result<String, EngineError> {
+    let left = if ctx.settings.goal_left && !done { runtime.and_then(|rt| rt.env().goal_left()) } else { None };
+    match left {
+        Some(left) => goal_left_note(&observation, &left).map_err(|e| EngineError::Setup(e.to_string())),
+        None => Ok(observation),
+    }
+}
+
 /// How a turn without an action appears in the history and the log.
 pub const NO_ACTION: &str = "(no action)";
 
@@ -235,11 +245,7 @@ async fn solve(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRecord, Engin
             Some(line) if learned_only && !learned.contains(&called_name(&line)) => {
                 let refusal = learned_only_refusal(&line, &signatures).map_err(|e| EngineError::Setup(e.to_string()))?;
                 let refusal = if ctx.settings.repeat_guard { guard.refused(&line, &refusal).map_err(|e| EngineError::Setup(e.to_string()))? } else { refusal };
-                let left = if ctx.settings.goal_left { runtime.as_ref().and_then(|rt| rt.env().goal_left()) } else { None };
-                let observation = match left {
-                    Some(left) => goal_left_note(&refusal, &left).map_err(|e| EngineError::Setup(e.to_string()))?,
-                    None => refusal,
-                };
+                let observation = with_goal_left(ctx, runtime.as_ref(), refusal, false)?;
                 records.push(StepRecord {
                     reply: reply.clone(),
                     line: format!("Action: {line}"),
@@ -277,11 +283,7 @@ async fn solve(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRecord, Engin
                         guard.moved(state, step, &outcome.observation).map_err(|e| EngineError::Setup(e.to_string()))?
                     }
                 };
-                let left = if ctx.settings.goal_left && !outcome.done { runtime.as_ref().and_then(|rt| rt.env().goal_left()) } else { None };
-                let observation = match left {
-                    Some(left) => goal_left_note(&observation, &left).map_err(|e| EngineError::Setup(e.to_string()))?,
-                    None => observation,
-                };
+                let observation = with_goal_left(ctx, runtime.as_ref(), observation, outcome.done)?;
                 records.push(StepRecord {
                     reply: reply.clone(),
                     line: format!("Action: {line}"),
