@@ -54,13 +54,6 @@ pub fn library_text(lib: &Library) -> String {
     parts.join("\n\n")
 }
 
-pub use crate::run::edit_seed::{changed_functions, plan_note};
-
-/// The text a person edits for a proposal (one seed for every reviewer: `run::edit_seed`).
-pub fn edit_seed(req: &ReviewRequest) -> String {
-    crate::run::edit_seed::edit_seed(req).text
-}
-
 /// Split Python source into top-level functions: (name, source). Text before the first `def`
 /// (imports, comments) is attached to the first function.
 pub fn split_functions(source: &str) -> Vec<(String, String)> {

@@ -25,13 +25,14 @@ use tokio::sync::oneshot;
 
 use super::Cx;
 use crate::learn::review::ReviewTicket;
+use crate::run::edit_seed::edit_seed;
 use crate::run::events::{Event, EventRecord, Library, ProposalKind, ReviewDecision, ReviewRequest};
 use crate::run::names::proposal_name;
 use crate::tui::app::{App, Effect, Validator};
 use crate::tui::diff::{DiffColors, DiffDocument, DiffPainter};
 use crate::tui::highlight::Highlighter;
 use crate::tui::keymap::{Command, Command as C, Context, Context as X};
-use crate::tui::library_text::{apply_edit, edit_seed, library_text};
+use crate::tui::library_text::{apply_edit, library_text};
 use crate::tui::run_state::{decision_line, decision_text, review_summary, HistoryKind, RunState};
 use crate::tui::text::wrap;
 use crate::tui::text_input::{InputOutcome, TextInput};
@@ -297,12 +298,12 @@ impl ReviewOverlay {
                     .edited
                     .clone()
                     .or_else(|| front.rejected_edit.as_ref().map(|(t, _)| t.clone()).filter(|t| !t.is_empty()))
-                    .unwrap_or_else(|| edit_seed(&front.request));
+                    .unwrap_or_else(|| edit_seed(&front.request).text);
                 cx.effects.push(Effect::OpenEditor { review: front.review, seed });
             }
             Command::EditNote => {
                 if front.request.kind == ProposalKind::Plan {
-                    let seed = front.edited.clone().unwrap_or_else(|| edit_seed(&front.request));
+                    let seed = front.edited.clone().unwrap_or_else(|| edit_seed(&front.request).text);
                     self.note_input = Some(TextInput::new(seed.trim()));
                 } else {
                     *cx.status =
