@@ -98,7 +98,7 @@ pub fn run(args: &McpArgs) -> Result<()> {
         guard: Guard { allowed_origins: args.allow_origin.clone(), token: args.token.clone() },
     };
     let rt = session::runtime()?;
-    let out = rt.block_on(mcp::serve(served, transport));
+    let out = rt.block_on(mcp::serve(served, transport, super::output::note));
     // Stdin may still be read by a blocking thread: do not wait for it.
     rt.shutdown_background();
     out.map_err(anyhow::Error::msg)

@@ -49,8 +49,10 @@ async fn stopped() {
 }
 
 /// Serves until the client goes away (stdio) or the process is stopped (HTTP); the runs of
-/// connections still open are closed (their results written) before it returns.
-pub async fn serve(served: Served, transport: Transport) -> Result<(), String> {
+/// connections still open are closed (their results written) before it returns. `announce`
+/// gets the line that says where the server listens, once it does: the command line writes it
+/// for the person, as it writes everything else on stderr.
+pub async fn serve(served: Served, transport: Transport, announce: impl FnOnce(String)) -> Result<(), String> {
     let served = Arc::new(served);
     let catalog = Arc::new(
         tokio::task::spawn_blocking({
@@ -63,7 +65,7 @@ pub async fn serve(served: Served, transport: Transport) -> Result<(), String> {
     let tools = catalog.entries.len();
     match transport.http {
         None => {
-            note(format_args!("learnact mcp: {} with {tools} tools on stdio; each connection is a run under {}", served.settings.env, served.root.display()));
+            announce(format!("learnact mcp: {} with {tools} tools on stdio; each connection is a run under {}", served.settings.env, served.root.display()));
             let handler = Handler::new(served.clone(), catalog.clone());
             let running = handler.serve(rmcp::transport::stdio()).await.map_err(|e| format!("the MCP client did not open the session: {e}"))?;
             let token = running.cancellation_token();
@@ -76,7 +78,7 @@ pub async fn serve(served: Served, transport: Transport) -> Result<(), String> {
             let listener = tokio::net::TcpListener::bind(addr).await.map_err(|e| format!("cannot listen on {addr}: {e}"))?;
             let bound = listener.local_addr().map_err(|e| e.to_string())?;
             let auth = if transport.guard.token.is_some() { ", bearer token required" } else { "" };
-            note(format_args!(
+            announce(format!(
                 "learnact mcp: {} with {tools} tools at http://{bound}/mcp (streamable HTTP{auth}); each session is a run under {}",
                 served.settings.env,
                 served.root.display()
@@ -89,11 +91,4 @@ pub async fn serve(served: Served, transport: Transport) -> Result<(), String> {
     }
     served.close_all();
     Ok(())
-}
-
-/// A line for the person on stderr; lost, not a panic (as `eprintln!` would), when nobody reads
-/// stderr any more.
-fn note(text: std::fmt::Arguments) {
-    use std::io::Write;
-    let _ = writeln!(std::io::stderr().lock(), "{text}");
 }
