@@ -218,3 +218,27 @@ fn the_scripted_learner_writes_functions_that_look_first_in_improved_and_not_in_
         assert_eq!(guarded, looks, "{preset}: {first}");
     }
 }
+
+/// A line that calls neither a basic action nor a learned function is told the learned
+/// functions and the name it meant in the clean dialect; the original's dialect keeps its own
+/// refusal, and a refused basic action keeps the environment's sentence.
+#[test]
+fn an_unknown_name_is_told_the_learned_functions_in_the_clean_dialect_only() {
+    let module = "def put_all_on(block):\n    Pickup(block)\n";
+    let mut clean = runtime_on("blockworld", "p01", true);
+    clean.load(module).unwrap();
+    let told = clean.execute("Put_all_on('b1')");
+    assert!(!told.valid);
+    assert!(told.observation.starts_with("Unknown action 'Put_all_on'."), "{}", told.observation);
+    assert!(told.observation.ends_with(" The learned functions are: put_all_on(block). Names are exact: did you mean put_all_on?"), "{}", told.observation);
+    let refused = clean.execute("Pickup('b2')");
+    assert!(!refused.valid && !refused.observation.contains("learned functions"), "{}", refused.observation);
+
+    let opened =
+        catalog::open(&Selection { env: Some("blockworld".into()), problem: Some("p01".into()), dialect: Dialect::Learnact, ..Default::default() }).unwrap();
+    let mut original = ActionRuntime::new(opened.environment(), Dialect::Learnact, config(false));
+    original.reset();
+    original.load(module).unwrap();
+    let plain = original.execute("Put_all_on('b1')");
+    assert!(!plain.valid && !plain.observation.contains("learned functions"), "{}", plain.observation);
+}
