@@ -90,7 +90,8 @@ fn elevators_action_costs_add_up_and_leave_the_goal_test_alone() {
     env.reset();
     assert_eq!(env.plan_cost(), Some(0));
     let first = call_for(&world, "(move-up-slow slow1-0 n4 n8)");
-    env.step(&first);
+    let r = env.step(&first);
+    assert!(r.valid && !r.done, "{first}: {}", r.observation);
     assert_eq!(env.plan_cost(), Some(9));
     // A refused step costs nothing.
     let r = env.step(&first);
@@ -127,10 +128,16 @@ fn assembly_conditional_effect_fires_only_when_its_condition_holds() {
         let pred = task.domain.predicates.iter().position(|p| p.name == "complete").unwrap() as u16;
         task.atom_id(pred, &[task.object_id(whole).unwrap()]).is_some_and(|a| env.state().contains(a))
     };
-    env.step(&call_for(&world, "(assemble frob hack)"));
-    env.step(&call_for(&world, "(assemble foobar hack)"));
+    // Each part is assembled (a refused step would leave `complete` false for another reason),
+    // and hack is not the whole goal.
+    let assemble = |env: &mut PddlEnv, line: &str| {
+        let r = env.step(&call_for(&world, line));
+        assert!(r.valid && !r.done, "{line}: {}", r.observation);
+    };
+    assemble(&mut env, "(assemble frob hack)");
+    assemble(&mut env, "(assemble foobar hack)");
     assert!(!complete(&env, "hack"), "tube is still missing");
-    env.step(&call_for(&world, "(assemble tube hack)"));
+    assemble(&mut env, "(assemble tube hack)");
     assert!(complete(&env, "hack"), "the last part completes the whole");
 }
 
@@ -281,18 +288,31 @@ fn domain_of(dir: &Path, problem: &str) -> Option<std::path::PathBuf> {
         .find(|p| p.exists())
 }
 
-/// Opt-in: `LEARNACT_PDDL_SUITE=/path/to/downward-benchmarks cargo test --test all suite_share -- --ignored --nocapture`
-/// loads the first problem of every domain folder, finds a plan with the crate's planner and
-/// replays it in the environment, then prints the share that load and the share that replay.
-#[test]
-#[ignore]
-fn suite_share_that_loads_and_replays() {
-    let Ok(root) = std::env::var("LEARNACT_PDDL_SUITE") else {
-        panic!("set LEARNACT_PDDL_SUITE to a folder of benchmark domains (one folder per domain)");
-    };
-    let mut dirs: Vec<_> = std::fs::read_dir(&root).unwrap().filter_map(|e| e.ok()).map(|e| e.path()).filter(|p| p.is_dir()).collect();
+/// What a walk over a folder of benchmark domains found: for each domain folder with a domain
+/// file and a problem, its name and what became of its first problem.
+#[derive(Default)]
+struct SuiteShare {
+    total: usize,
+    loaded: usize,
+    replayed: usize,
+    /// `domain: what went wrong`, for every domain that did not load or did not replay.
+    failures: Vec<String>,
+}
+
+impl SuiteShare {
+    fn summary(&self) -> String {
+        let pct = |n: usize| if self.total == 0 { 0.0 } else { 100.0 * n as f64 / self.total as f64 };
+        format!("{} of {} domains load ({:.0}%); {} replay a plan ({:.0}%)", self.loaded, self.total, pct(self.loaded), self.replayed, pct(self.replayed))
+    }
+}
+
+/// Loads the first problem of every domain folder under `root`, finds a plan with the crate's
+/// planner (at most `expansions` expansions) and replays it in the environment: every step
+/// valid, the goal reached after the last.
+fn suite_share(root: &Path, expansions: usize) -> SuiteShare {
+    let mut dirs: Vec<_> = std::fs::read_dir(root).unwrap().filter_map(|e| e.ok()).map(|e| e.path()).filter(|p| p.is_dir()).collect();
     dirs.sort();
-    let (mut total, mut loaded, mut replayed) = (0, 0, 0);
+    let mut share = SuiteShare::default();
     for dir in dirs {
         let mut problems: Vec<String> = std::fs::read_dir(&dir)
             .unwrap()
@@ -303,32 +323,99 @@ fn suite_share_that_loads_and_replays() {
         problems.sort();
         let Some(problem) = problems.first() else { continue };
         let Some(domain) = domain_of(&dir, problem) else { continue };
-        total += 1;
+        share.total += 1;
         let name = dir.file_name().unwrap().to_string_lossy().into_owned();
         let d = std::fs::read_to_string(&domain).unwrap();
         let p = std::fs::read_to_string(dir.join(problem)).unwrap();
         let world = match world_from(&d, &p, Dialect::Clean) {
             Ok(w) => w,
             Err(e) => {
-                println!("{name}: does not load: {e}");
+                share.failures.push(format!("{name}: does not load: {e}"));
                 continue;
             }
         };
-        loaded += 1;
-        let plan = match planner::plan(&world.task, 200_000) {
+        share.loaded += 1;
+        let plan = match planner::plan(&world.task, expansions) {
             Ok(plan) => plan,
             Err(e) => {
-                println!("{name}: loads; no plan found ({e})");
+                share.failures.push(format!("{name}: loads; no plan found ({e})"));
                 continue;
             }
         };
         let mut env = PddlEnv::new(world.clone());
-        let ok = plan.iter().all(|&a| env.step(&world.call_text(a)).valid) && env.success();
-        replayed += usize::from(ok);
-        println!("{name}: loads; a plan of {} steps {}", plan.len(), if ok { "replays" } else { "does NOT replay" });
+        env.reset();
+        let refused = plan.iter().enumerate().find_map(|(i, &a)| {
+            let call = world.call_text(a);
+            let r = env.step(&call);
+            (!r.valid).then(|| format!("step {} {call} was refused: {}", i + 1, r.observation))
+        });
+        match refused {
+            Some(why) => share.failures.push(format!("{name}: a plan of {} steps does not replay: {why}", plan.len())),
+            None if !env.success() => share.failures.push(format!("{name}: a plan of {} steps does not reach the goal", plan.len())),
+            None => share.replayed += 1,
+        }
     }
-    let pct = |n: usize| if total == 0 { 0.0 } else { 100.0 * n as f64 / total as f64 };
-    println!("{loaded} of {total} domains load ({:.0}%); {replayed} replay a plan ({:.0}%)", pct(loaded), pct(replayed));
+    share
+}
+
+/// The walk itself, on the five domains vendored here: all load, and four replay the planner's
+/// plan; the crate's planner finds none for assembly's prob02 within 200,000 expansions (its
+/// hand-written plan replays in `assembly_quantifiers_disjunctions_and_conditional_effects_replay`).
+/// A walk that counted nothing, or a replay that stopped checking, fails here.
+#[test]
+fn the_vendored_domains_load_and_replay_the_planners_plan() {
+    let share = suite_share(&super::support::data("pddl-features"), 200_000);
+    let failed = share.failures.join("\n");
+    assert_eq!((share.total, share.loaded, share.replayed), (5, 5, 4), "{}:\n{failed}", share.summary());
+    assert_eq!(share.failures.len(), 1, "{failed}");
+    assert!(share.failures[0].starts_with("assembly: loads; no plan found"), "{failed}");
+}
+
+/// What the walk over Fast Downward's benchmark collection (`aibasel/downward-benchmarks` at
+/// commit e21d49c) found on 2026-12-22 with the crate's planner at 200,000 expansions (two hours
+/// on a busy machine): 145 domain folders with a domain file and a problem; all load but
+/// folding-sat23-adl (its grounding passes the bound); the planner finds no plan for 16 of them
+/// (assembly, barman-mco14, caldera-split-sat18, cavediving, citycar-sat14, flashfill,
+/// labyrinth-sat23, both quantum-layout, both ricochet-robots, schedule, both snake,
+/// visitall-sat11 and -sat14); every plan it finds replays to the goal. The test fails when a
+/// smaller share loads or replays.
+const SUITE_TOTAL: usize = 145;
+const SUITE_LOADED: usize = 144;
+const SUITE_REPLAYED: usize = 128;
+
+/// Opt-in: `LEARNACT_PDDL_SUITE=/path/to/downward-benchmarks cargo test --test all suite_share -- --ignored --nocapture`
+/// loads the first problem of every domain folder, finds a plan with the crate's planner and
+/// replays it in the environment, prints what failed and the shares, and fails when a smaller
+/// share loads or replays than the one measured (`SUITE_*` above), or a plan found does not
+/// replay, naming what failed.
+#[test]
+#[ignore]
+fn suite_share_that_loads_and_replays() {
+    let Ok(root) = std::env::var("LEARNACT_PDDL_SUITE") else {
+        panic!("set LEARNACT_PDDL_SUITE to a folder of benchmark domains (one folder per domain)");
+    };
+    let share = suite_share(Path::new(&root), 200_000);
+    for failure in &share.failures {
+        println!("{failure}");
+    }
+    println!("{}", share.summary());
+    let failed = share.failures.join("\n");
+    assert!(share.total > 0, "{root} holds no domain folder with a domain file and a problem");
+    // At least the measured share: n of total >= pinned of pinned total, in integers.
+    assert!(
+        share.loaded * SUITE_TOTAL >= SUITE_LOADED * share.total,
+        "{}; measured before: {SUITE_LOADED} of {SUITE_TOTAL} load. What failed:\n{failed}",
+        share.summary()
+    );
+    assert!(
+        share.replayed * SUITE_TOTAL >= SUITE_REPLAYED * share.total,
+        "{}; measured before: {SUITE_REPLAYED} of {SUITE_TOTAL} replay. What failed:\n{failed}",
+        share.summary()
+    );
+    // The planner may fall short; the environment may not: a plan it found that does not
+    // replay is a fidelity failure whatever the share.
+    let unfaithful: Vec<&String> = share.failures.iter().filter(|f| f.contains("does not replay") || f.contains("does not reach the goal")).collect();
+    assert!(unfaithful.is_empty(), "plans that do not replay: {unfaithful:#?}");
 }
 
 #[test]
