@@ -41,7 +41,9 @@ test_problems() {
   case "$1" in
     blockworld) echo p01,p02,p03,p05,p06 ;;
     gripper) echo p01,p02,p03,p04,p05 ;;
-    tyreworld) echo "${TYREWORLD_TEST:?set TYREWORLD_TEST to five problems whose shortest plan fits 15 steps}" ;;
+    # The five test problems whose planner plan fits the 15-step cap (`learnact envs --json`:
+    # p02 14, p03 10, p04 4, p10 11, p11 11; the other test problems need 16 to 40).
+    tyreworld) echo "${TYREWORLD_TEST:-p02,p03,p04,p10,p11}" ;;
     *) echo "unknown environment $1" >&2; exit 2 ;;
   esac
 }
@@ -50,6 +52,7 @@ test_problems() {
 train_problem() {
   case "$1" in
     gripper) echo p06 ;;
+    tyreworld) echo p05 ;;
     *) echo p04 ;;
   esac
 }

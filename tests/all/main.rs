@@ -29,6 +29,7 @@ mod outlives_terminal;
 mod own_benchmark;
 mod pddl_features;
 mod plan_costs;
+mod plan_validator;
 mod prompts;
 mod python_names;
 mod real_replies;
