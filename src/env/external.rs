@@ -16,6 +16,7 @@ use std::time::Duration;
 use serde::Deserialize;
 use serde_json::{json, Value as Json};
 
+use super::query::{QueryError, QuerySpec, OBJECTS};
 use super::{ActionSpec, Call, Environment, ParamSpec, Reset, StepResult, Value};
 
 /// The protocol version this side speaks.
@@ -81,6 +82,20 @@ struct WireAction {
     doc: String,
 }
 
+impl WireAction {
+    fn params(self) -> (String, Vec<ParamSpec>, String) {
+        let params = self
+            .params
+            .into_iter()
+            .map(|p| match p {
+                WireParamOrName::Full(p) => ParamSpec { name: p.name, kind: p.kind },
+                WireParamOrName::Name(n) => ParamSpec { name: n, kind: default_kind() },
+            })
+            .collect();
+        (self.name, params, self.doc)
+    }
+}
+
 /// The longest reply line accepted. A process that writes without end (or without newlines)
 /// must become an error, not a reader thread that eats all memory.
 pub const MAX_REPLY_BYTES: usize = 16 << 20;
@@ -102,9 +117,9 @@ fn read_reply_line(reader: &mut impl BufRead) -> std::io::Result<Option<String>>
 /// An environment served by a child process.
 pub struct ExternalEnv {
     program: String,
-    child: Option<Child>,
-    stdin: Option<ChildStdin>,
-    lines: Receiver<std::io::Result<String>>,
+    /// The process and its pipes. Behind a lock because a query (`&self`, as learned code
+    /// asks it between steps) writes a request and reads its reply too.
+    io: Mutex<Io>,
     stderr_tail: Arc<Mutex<String>>,
     timeout: Duration,
     name: String,
@@ -116,7 +131,27 @@ pub struct ExternalEnv {
     success: bool,
     /// The applicable actions the last reset/step reply listed (`"valid_actions"`), if any.
     valid: Vec<String>,
+    /// The read-only queries the process offers (`"queries"` in its hello), answered by
+    /// `query` requests.
+    queries: Vec<QuerySpec>,
+}
+
+/// The child process, its pipes, and the failure that ended it.
+struct Io {
+    child: Option<Child>,
+    stdin: Option<ChildStdin>,
+    lines: Receiver<std::io::Result<String>>,
     failure: Option<ExternalError>,
+}
+
+impl Io {
+    fn kill(&mut self) {
+        self.stdin = None;
+        if let Some(mut c) = self.child.take() {
+            let _ = c.kill();
+            let _ = c.wait();
+        }
+    }
 }
 
 impl ExternalEnv {
@@ -173,9 +208,7 @@ impl ExternalEnv {
         });
         let mut env = ExternalEnv {
             program: program.to_string(),
-            child: Some(child),
-            stdin,
-            lines: rx,
+            io: Mutex::new(Io { child: Some(child), stdin, lines: rx, failure: None }),
             stderr_tail,
             timeout: opts.timeout,
             name: program.to_string(),
@@ -186,7 +219,7 @@ impl ExternalEnv {
             progress: 0.0,
             success: false,
             valid: Vec::new(),
-            failure: None,
+            queries: Vec::new(),
         };
         let hello = env.request("hello", json!({"op": "hello", "version": PROTOCOL_VERSION, "options": opts.options}))?;
         if let Some(n) = hello.get("name").and_then(Json::as_str) {
@@ -197,19 +230,21 @@ impl ExternalEnv {
             serde_json::from_value(actions).map_err(|e| ExternalError::Garbled { op: "hello".into(), detail: format!("\"actions\": {e}") })?;
         env.actions = actions
             .into_iter()
-            .map(|a| ActionSpec {
-                name: a.name,
-                params: a
-                    .params
-                    .into_iter()
-                    .map(|p| match p {
-                        WireParamOrName::Full(p) => ParamSpec { name: p.name, kind: p.kind },
-                        WireParamOrName::Name(n) => ParamSpec { name: n, kind: default_kind() },
-                    })
-                    .collect(),
-                doc: a.doc,
+            .map(|a| {
+                let (name, params, doc) = a.params();
+                ActionSpec { name, params, doc }
             })
             .collect();
+        let queries = hello.get("queries").cloned().unwrap_or(Json::Array(vec![]));
+        let queries: Vec<WireAction> =
+            serde_json::from_value(queries).map_err(|e| ExternalError::Garbled { op: "hello".into(), detail: format!("\"queries\": {e}") })?;
+        for q in queries {
+            let (name, params, sentence) = q.params();
+            if name == OBJECTS || env.actions.iter().any(|a| a.name == name) {
+                return Err(ExternalError::Garbled { op: "hello".into(), detail: format!("the query name '{name}' is reserved or an action's") });
+            }
+            env.queries.push(QuerySpec { name, params, sentence });
+        }
         Ok(env)
     }
 
@@ -219,12 +254,23 @@ impl ExternalEnv {
     }
 
     /// The failure that ended the process, if any.
-    pub fn failure(&self) -> Option<&ExternalError> {
-        self.failure.as_ref()
+    pub fn failure(&self) -> Option<ExternalError> {
+        self.io().failure.clone()
     }
 
-    fn exited_error(&mut self) -> ExternalError {
-        let status = match self.child.as_mut().map(|c| c.wait_timeout_ms(500)) {
+    fn io(&self) -> std::sync::MutexGuard<'_, Io> {
+        self.io.lock().unwrap_or_else(|p| p.into_inner())
+    }
+
+    /// Records a fatal failure: the process is killed and every later request gets `e`.
+    fn fail(&self, e: ExternalError) {
+        let mut io = self.io();
+        io.failure = Some(e);
+        io.kill();
+    }
+
+    fn exited_error(&self, io: &mut Io) -> ExternalError {
+        let status = match io.child.as_mut().map(|c| c.wait_timeout_ms(500)) {
             Some(Some(s)) => format!(" ({s})"),
             _ => String::new(),
         };
@@ -235,44 +281,37 @@ impl ExternalEnv {
         ExternalError::Exited { status, stderr: if last.is_empty() { String::new() } else { format!(": {last}") } }
     }
 
-    fn kill(&mut self) {
-        self.stdin = None;
-        if let Some(mut c) = self.child.take() {
-            let _ = c.kill();
-            let _ = c.wait();
-        }
-    }
-
     /// Sends one request and waits for its reply object.
-    fn request(&mut self, op: &str, msg: Json) -> Result<Json, ExternalError> {
-        if let Some(f) = &self.failure {
+    fn request(&self, op: &str, msg: Json) -> Result<Json, ExternalError> {
+        let mut io = self.io();
+        if let Some(f) = &io.failure {
             return Err(f.clone());
         }
-        let result = self.request_inner(op, msg);
+        let result = self.request_inner(&mut io, op, msg);
         if let Err(e) = &result {
             if !matches!(e, ExternalError::Remote { .. }) {
-                self.failure = Some(e.clone());
-                self.kill();
+                io.failure = Some(e.clone());
+                io.kill();
             }
         }
         result
     }
 
-    fn request_inner(&mut self, op: &str, msg: Json) -> Result<Json, ExternalError> {
+    fn request_inner(&self, io: &mut Io, op: &str, msg: Json) -> Result<Json, ExternalError> {
         let mut line = msg.to_string();
         line.push('\n');
-        let written = match self.stdin.as_mut() {
+        let written = match io.stdin.as_mut() {
             Some(stdin) => stdin.write_all(line.as_bytes()).and_then(|_| stdin.flush()).is_ok(),
             None => false,
         };
         if !written {
-            return Err(self.exited_error());
+            return Err(self.exited_error(io));
         }
-        let reply = match self.lines.recv_timeout(self.timeout) {
+        let reply = match io.lines.recv_timeout(self.timeout) {
             Ok(Ok(l)) => l,
             Ok(Err(e)) => return Err(ExternalError::Garbled { op: op.into(), detail: e.to_string() }),
             Err(RecvTimeoutError::Timeout) => return Err(ExternalError::Timeout { op: op.into(), secs: self.timeout.as_secs_f64() }),
-            Err(RecvTimeoutError::Disconnected) => return Err(self.exited_error()),
+            Err(RecvTimeoutError::Disconnected) => return Err(self.exited_error(io)),
         };
         let value: Json = serde_json::from_str(reply.trim())
             .map_err(|e| ExternalError::Garbled { op: op.into(), detail: format!("{e} in {:?}", reply.trim().chars().take(120).collect::<String>()) })?;
@@ -303,8 +342,7 @@ impl ExternalEnv {
                 let observation = match Self::field_str("step", &v, "observation") {
                     Ok(o) => o,
                     Err(e) => {
-                        self.failure = Some(e.clone());
-                        self.kill();
+                        self.fail(e.clone());
                         return self.failed_step(e);
                     }
                 };
@@ -348,19 +386,20 @@ impl WaitTimeout for Child {
 
 impl Drop for ExternalEnv {
     fn drop(&mut self) {
-        if self.failure.is_none() {
-            if let Some(stdin) = self.stdin.as_mut() {
+        let mut io = self.io();
+        if io.failure.is_none() {
+            if let Some(stdin) = io.stdin.as_mut() {
                 let _ = stdin.write_all(b"{\"op\": \"close\"}\n");
                 let _ = stdin.flush();
             }
-            self.stdin = None;
-            if let Some(c) = self.child.as_mut() {
+            io.stdin = None;
+            if let Some(c) = io.child.as_mut() {
                 if c.wait_timeout_ms(300).is_some() {
-                    self.child = None;
+                    io.child = None;
                 }
             }
         }
-        self.kill();
+        io.kill();
     }
 }
 
@@ -377,8 +416,7 @@ impl Environment for ExternalEnv {
                     self.valid = string_list(&v, "valid_actions");
                 }
                 (Err(e), _) | (_, Err(e)) => {
-                    self.failure = Some(e.clone());
-                    self.kill();
+                    self.fail(e.clone());
                     self.observation = e.to_string();
                 }
             },
@@ -430,8 +468,34 @@ impl Environment for ExternalEnv {
         self.steps
     }
 
+    fn queries(&self) -> &[QuerySpec] {
+        &self.queries
+    }
+
+    /// A `query` request; the sandbox has checked the arity against the process's list. An
+    /// error reply is a `ValueError` with its sentence; a process that failed answers none, and
+    /// its failure ends the episode as a failed step would.
+    fn query(&self, name: &str, args: &[Value]) -> Result<Value, QueryError> {
+        if self.queries.is_empty() {
+            return Err(QueryError { kind: "NameError".into(), message: format!("name '{name}' is not defined: this environment offers no state queries") });
+        }
+        let args: Vec<Json> = args.iter().map(plain_json).collect();
+        match self.request("query", json!({"op": "query", "name": name, "args": args})) {
+            Ok(v) => match v.get("value") {
+                Some(value) => Ok(json_value(value)),
+                None => {
+                    let e = ExternalError::Garbled { op: "query".into(), detail: "no \"value\"".into() };
+                    self.fail(e.clone());
+                    Err(QueryError { kind: "RuntimeError".into(), message: e.to_string() })
+                }
+            },
+            Err(ExternalError::Remote { message, .. }) => Err(QueryError::value_error(message)),
+            Err(e) => Err(QueryError { kind: "RuntimeError".into(), message: e.to_string() }),
+        }
+    }
+
     fn outside_failure(&self) -> Option<String> {
-        self.failure.as_ref().map(|e| format!("{e} (program: {})", self.program))
+        self.failure().map(|e| format!("{e} (program: {})", self.program))
     }
 }
 
@@ -460,6 +524,18 @@ fn call_json(call: &Call) -> Json {
 
 fn string_list(v: &Json, key: &str) -> Vec<String> {
     v.get(key).and_then(Json::as_array).map(|a| a.iter().filter_map(|x| x.as_str().map(str::to_string)).collect()).unwrap_or_default()
+}
+
+/// A JSON reply value as a Python value (objects become dicts with string keys).
+fn json_value(v: &Json) -> Value {
+    match v {
+        Json::Null => Value::None,
+        Json::Bool(b) => Value::Bool(*b),
+        Json::Number(n) => n.as_i64().map(Value::Int).unwrap_or_else(|| Value::Float(n.as_f64().unwrap_or(f64::NAN))),
+        Json::String(s) => Value::Str(s.clone()),
+        Json::Array(items) => Value::List(items.iter().map(json_value).collect()),
+        Json::Object(map) => Value::Dict(map.iter().map(|(k, v)| (Value::Str(k.clone()), json_value(v))).collect()),
+    }
 }
 
 /// A Python literal as plain JSON (tuples become arrays; dicts with non-string keys become

@@ -1,12 +1,15 @@
 //! The external-environment protocol against a small Python environment of ours
 //! (`tests/data/external_env.py`): a normal episode, and the failures that must never hang the
-//! caller (crash, hang, garbled output, death at start-up, no handshake).
+//! caller (crash, hang, garbled output, death at start-up, no handshake), and the read-only
+//! queries such a process may offer to learned code.
 
 use std::path::Path;
 use std::time::Duration;
 
 use learnact::env::external::{ExternalEnv, ExternalError, ExternalOptions};
-use learnact::env::{parse_call, Environment};
+use learnact::env::{parse_call, Dialect, Environment, Value};
+use learnact::python::interp::Budget;
+use learnact::python::runtime::{ActionRuntime, RuntimeConfig};
 
 fn script() -> String {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/external_env.py").display().to_string()
@@ -78,6 +81,103 @@ fn a_crash_is_a_clear_error() {
     // named with the process and its last words.
     let why = env.outside_failure().expect("the process failed");
     assert!(why.contains("simulated crash in step 2") && why.contains("python"), "{why}");
+}
+
+fn runtime_on(env: ExternalEnv) -> ActionRuntime {
+    let config = RuntimeConfig {
+        budget: Budget { wall_ms: 20_000, substeps: 60, output_bytes: 4096, recursion: 100 },
+        memory_mb: 128,
+        worker_exe: Some(env!("CARGO_BIN_EXE_learnact").into()),
+        queries: true,
+        ..RuntimeConfig::default()
+    };
+    let mut rt = ActionRuntime::new(Box::new(env), Dialect::Clean, config);
+    rt.reset();
+    rt
+}
+
+const LOOKING: &str = r#"
+def reach(target):
+    """Add one until the counter shows target, looking first."""
+    while shows() < target:
+        inc()
+
+def hostile():
+    return [is_at(1, 2)]
+
+def not_a_number():
+    return is_at('x')
+
+def caught():
+    try:
+        return is_at('x')
+    except ValueError as e:
+        return str(e)
+"#;
+
+/// The process's queries reach learned code: a function that looks before it acts reaches its
+/// target from any count, a look takes no step, and hostile use is a Python exception with a
+/// sentence (the arity checked by the sandbox, a wrong value by the process), never a crash.
+#[test]
+fn queries_of_an_external_environment_serve_learned_code() {
+    if !super::support::require("external_env::queries_of_an_external_environment_serve_learned_code", "python3 is not on PATH", python().is_some()) {
+        return;
+    }
+    let env = spawn(&["--target", "3"], 10_000).expect("starts");
+    let names: Vec<&str> = env.queries().iter().map(|q| q.name.as_str()).collect();
+    assert_eq!(names, ["shows", "is_at"]);
+    assert_eq!(env.query("shows", &[]), Ok(Value::Int(0)));
+    let mut rt = runtime_on(env);
+    rt.load(LOOKING).unwrap();
+    assert!(rt.execute("inc()").valid);
+    let out = rt.execute("reach(3)");
+    assert!(out.error.is_none() && out.valid, "{:?} {}", out.error, out.observation);
+    assert_eq!(out.substeps.iter().filter(|s| !s.lookup).count(), 2, "two more steps from 1");
+    assert_eq!(out.substeps.iter().filter(|s| s.lookup).count(), 3, "three looks: 1, 2, 3");
+    assert_eq!(rt.env().steps(), 3, "look-ups take no step");
+    assert!(rt.env().success());
+    for (call, words) in [("hostile()", "TypeError"), ("not_a_number()", "is_at() wants a whole number, not 'x'")] {
+        let out = rt.execute(call);
+        let error = out.error.unwrap_or_else(|| panic!("{call} raised nothing: {}", out.observation));
+        assert!(error.contains(words), "{call}: {error}");
+    }
+    let out = rt.execute("caught()");
+    assert!(out.error.is_none(), "{:?}", out.error);
+    assert_eq!(rt.env().outside_failure(), None, "an error reply to a query leaves the process alive");
+    // The agent's own line cannot be a query.
+    assert!(!rt.execute("shows()").valid);
+}
+
+/// A process that dies answering a query fails as it would in a step: the learned call gets a
+/// RuntimeError with the process's last words, and the episode is the outside failure's.
+#[test]
+fn a_process_that_dies_in_a_query_is_an_outside_failure() {
+    if !super::support::require("external_env::a_process_that_dies_in_a_query_is_an_outside_failure", "python3 is not on PATH", python().is_some()) {
+        return;
+    }
+    let env = spawn(&["--crash-on-query"], 10_000).expect("starts");
+    let mut rt = runtime_on(env);
+    rt.load(LOOKING).unwrap();
+    let out = rt.execute("reach(3)");
+    let error = out.error.expect("the query failed");
+    assert!(error.contains("RuntimeError") && error.contains("simulated crash in a query"), "{error}");
+    let why = rt.env().outside_failure().expect("the process failed");
+    assert!(why.contains("simulated crash in a query"), "{why}");
+}
+
+/// Without a `queries` list the process offers none, and learned code that looks gets a
+/// NameError, as everywhere without queries.
+#[test]
+fn a_process_without_queries_offers_none() {
+    if !super::support::require("external_env::a_process_without_queries_offers_none", "python3 is not on PATH", python().is_some()) {
+        return;
+    }
+    let env = spawn(&["--no-queries"], 10_000).expect("starts");
+    assert!(env.queries().is_empty());
+    let mut rt = runtime_on(env);
+    rt.load(LOOKING).unwrap();
+    let error = rt.execute("reach(3)").error.expect("no query to call");
+    assert!(error.contains("NameError") && error.contains("shows"), "{error}");
 }
 
 #[test]

@@ -3,11 +3,12 @@
 a counter that starts at 0 and must reach a target with inc() and dec().
 
     python3 external_env.py [--target N] [--crash-after K] [--hang-on-step K] [--garble-on-step K]
-                            [--die-at-start] [--no-hello]
+                            [--die-at-start] [--no-hello] [--no-queries] [--crash-on-query]
 
 The flags make it misbehave on purpose, for the tests: exit with a traceback after K steps,
 stop answering at step K, print a non-JSON line at step K, exit before the handshake, or never
-answer the handshake.
+answer the handshake. It offers two read-only queries (`shows()`, the counter's value, and
+`is_at(n)`), unless --no-queries; --crash-on-query exits in the first query.
 """
 import json
 import sys
@@ -36,6 +37,10 @@ ACTIONS = [
     {"name": "dec", "params": [], "doc": "Subtract one from the counter."},
     {"name": "add", "params": [{"name": "n", "kind": "int"}], "doc": "Add n to the counter."},
 ]
+QUERIES = [
+    {"name": "shows", "params": [], "doc": "the counter shows a number"},
+    {"name": "is_at", "params": [{"name": "n", "kind": "int"}], "doc": "the counter shows n"},
+]
 value = 0
 steps = 0
 
@@ -55,7 +60,10 @@ for line in sys.stdin:
     if op == "hello":
         if flag("--no-hello"):
             time.sleep(3600)
-        reply({"name": "counter", "version": 1, "actions": ACTIONS})
+        hello = {"name": "counter", "version": 1, "actions": ACTIONS}
+        if not flag("--no-queries"):
+            hello["queries"] = QUERIES
+        reply(hello)
     elif op == "reset":
         value, steps = 0, 0
         reply({"observation": "The counter shows 0.", "goal": "make the counter show %d" % target,
@@ -89,6 +97,20 @@ for line in sys.stdin:
         done = value == target
         reply({"observation": "The counter shows %d." % value, "valid": True, "done": done,
                "success": done, "progress": max(0.0, min(1.0, value / target)), "valid_actions": valid()})
+    elif op == "query":
+        if flag("--crash-on-query"):
+            raise RuntimeError("simulated crash in a query")
+        name, qargs = msg.get("name"), msg.get("args", [])
+        if name == "shows":
+            reply({"value": value})
+        elif name == "is_at" and len(qargs) == 1 and isinstance(qargs[0], int):
+            reply({"value": value == qargs[0]})
+        elif name == "is_at":
+            reply({"error": "is_at() wants a whole number, not %r" % (qargs[0] if qargs else None,)})
+        elif name == "objects":
+            reply({"value": []})
+        else:
+            reply({"error": "no query %r" % name})
     elif op == "valid_actions":
         reply({"valid_actions": valid()})
     elif op == "close":
