@@ -13,7 +13,7 @@ use crate::agent::{render, Template};
 use crate::env::parse_call;
 use crate::llm::Message;
 use crate::python::names::undefined_names;
-use crate::python::reach::{non_actions, ActionNames};
+use crate::python::reach::{non_actions, restated_stubs, ActionNames};
 use crate::python::runtime::ActionRuntime;
 use crate::python::source::{analyze, FunctionInfo};
 use crate::run::events::{Event, LearnedAction, Library, ModelRole};
@@ -27,7 +27,10 @@ const TEST_CASE_FUNCTION: &str = "_learnact_test_case";
 
 /// Checks `code` as an addition to `base`. Returns the functions it defines.
 ///
-/// The checks, in order: it parses and defines functions; no function takes the name of a basic
+/// The checks, in order: it parses and defines functions; under the `improved` preset
+/// (`drop_restated_stubs`) the stubs a small model writes of the basic actions and queries it
+/// was shown (`def Pickup(block): pass`) are left out first, as declarations that redefine
+/// nothing; no function takes the name of a basic
 /// action (basic actions stay as they are; the refusal says how to write a fix instead); every
 /// name a function reads exists (a static check over the whole body, with the line of the first
 /// unknown name and the names that do exist); under the `improved` preset
@@ -51,15 +54,26 @@ pub async fn validate_on(ctx: &Context, base: &Library, code: &str, problem: Opt
     if module.functions.is_empty() {
         return Err("the code defines no function".into());
     }
-    let functions = module.functions.clone();
-    let merged = merge(base, &functions).0.module_source();
-    let Some(problem) = problem.or(ctx.settings.train.first().map(String::as_str)) else { return Ok(functions) };
+    let Some(problem) = problem.or(ctx.settings.train.first().map(String::as_str)) else { return Ok(module.functions) };
     let env = ctx.environment(problem).map_err(|e| e.to_string())?;
     let basics: Vec<String> = env.basic_actions().iter().map(|a| a.name.clone()).collect();
+    let queries = query_names(ctx, env.as_ref());
+    let without_stubs = if ctx.settings.drop_restated_stubs { without_restated_stubs(code, &basics, &queries) } else { None };
+    let (code, module) = match &without_stubs {
+        Some((code, dropped)) => {
+            let module = analyze(code, &ctx.runtime.allowed_imports).map_err(|e| e.to_string())?;
+            if module.functions.is_empty() {
+                return Err(format!("the code only restates what it was given ({}) and defines no function of its own", dropped.join(", ")));
+            }
+            (code.as_str(), module)
+        }
+        None => (code, module),
+    };
+    let functions = module.functions.clone();
+    let merged = merge(base, &functions).0.module_source();
     if let Some(f) = functions.iter().find(|f| basics.contains(&f.name)) {
         return Err(crate::agent::keep_basic_actions(&f.name, false).map_err(|e| e.to_string())?);
     }
-    let queries = query_names(ctx, env.as_ref());
     if let Some(f) = functions.iter().find(|f| queries.contains(&f.name)) {
         return Err(format!(
             "'{}' is a state query and cannot be redefined: call {}(...) to read the state, and give your function another name",
@@ -108,6 +122,21 @@ pub async fn validate_on(ctx: &Context, base: &Library, code: &str, problem: Opt
     })
     .await
     .map_err(|e| format!("the checker crashed: {e}"))?
+}
+
+/// `code` without the stubs it writes of basic actions and queries (see
+/// [`crate::python::reach::restated_stubs`]), and their names; `None` when it has none.
+fn without_restated_stubs(code: &str, basics: &[String], queries: &[String]) -> Option<(String, Vec<String>)> {
+    let given: Vec<String> = basics.iter().chain(queries).cloned().collect();
+    let stubs = restated_stubs(code, &given);
+    if stubs.is_empty() {
+        return None;
+    }
+    let mut out = code.to_string();
+    for (_, range) in stubs.iter().rev() {
+        out.replace_range(range.start().to_usize()..range.end().to_usize(), "");
+    }
+    Some((out, stubs.into_iter().map(|(name, _)| name).collect()))
 }
 
 /// The state queries learned code may call in this run, `objects` last; none when the run

@@ -345,6 +345,13 @@ pub struct RunSettings {
     /// existed reads as without it.
     #[serde(default)]
     pub refuse_non_actions: bool,
+    /// The code check leaves out stubs of given names (a basic action or state query restated
+    /// with an empty body, `def Pickup(block): pass`) instead of refusing the answer for
+    /// redefining a basic action. Small models copy the API they were shown that way above their
+    /// own functions. The paper preset refuses them as before; a run written before this
+    /// existed reads as without it.
+    #[serde(default)]
+    pub drop_restated_stubs: bool,
     /// A library given to the run instead of learned (`eval SOURCE --model M`, `bench
     /// --library`): the run only tests it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -463,6 +470,7 @@ impl RunSettings {
             creation_example_from_env: paper,
             state_queries: !paper,
             refuse_non_actions: !paper,
+            drop_restated_stubs: !paper,
             ablation: None,
             given_library: None,
             scripted_latency_ms: 0,

@@ -17,6 +17,10 @@
 //! 3. one (or any module-level name) that takes the name of a state query, which stays as the
 //!    environment defines it. Calls of queries are allowed, but reading the state is not an
 //!    action: a function that only calls queries reaches nothing.
+//!
+//! Apart from these, [`restated_stubs`] finds the stubs a small model writes of the API it was
+//! shown (`def Pickup(block): pass` above its own functions), which the `improved` preset
+//! leaves out of the code before it is checked instead of refusing the whole answer.
 
 use std::collections::{HashMap, HashSet};
 
@@ -253,8 +257,55 @@ pub fn non_actions(src: &str, names: &ActionNames) -> Vec<NonAction> {
     out
 }
 
+/// `raise NotImplementedError` (with or without a call): what a stub says instead of `pass`.
+fn raises_not_implemented(stmt: &Stmt) -> bool {
+    let Stmt::Raise(r) = stmt else { return false };
+    let name = match r.exc.as_deref() {
+        Some(Expr::Name(n)) => n.id.as_str(),
+        Some(Expr::Call(c)) => match c.func.as_ref() {
+            Expr::Name(n) => n.id.as_str(),
+            _ => return false,
+        },
+        _ => return false,
+    };
+    name == "NotImplementedError"
+}
+
+/// The top-level functions of `src` that only restate a name the learner was given (a basic
+/// action or a state query, in `given`): the name's, with a body of nothing but a docstring,
+/// `pass`, `...`, a bare return or `raise NotImplementedError`. Small models copy the API they
+/// were shown as such stubs above their own functions; they declare, and redefine nothing.
+/// Each with the range of its text (decorators included), in source order.
+pub fn restated_stubs(src: &str, given: &[String]) -> Vec<(String, TextRange)> {
+    let Ok(parsed) = rustpython_ruff_python_parser::parse_module(src) else { return Vec::new() };
+    parsed
+        .syntax()
+        .body
+        .iter()
+        .filter_map(|stmt| match stmt {
+            Stmt::FunctionDef(def) if given.iter().any(|g| g == def.name.as_str()) => {
+                let statements = def.body.iter().skip(usize::from(def.body.first().is_some_and(is_docstring)));
+                let stub = statements.into_iter().all(|s| does_nothing(s) || raises_not_implemented(s));
+                stub.then(|| (def.name.to_string(), def.range()))
+            }
+            _ => None,
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn restated_stubs_are_the_given_names_with_empty_bodies() {
+        let src = "# Basic actions\ndef Pickup(block):  # lift a block\n    pass\n\ndef Stack(a, b):\n    \"\"\"Stack a on b.\"\"\"\n    ...\n\ndef clear(b):\n    raise NotImplementedError()\n\ndef Unstack(a, b):\n    return Pickup(a)\n\ndef move_block(a, b):\n    pass\n";
+        let given: Vec<String> = ["Pickup", "Stack", "Unstack", "clear"].map(String::from).to_vec();
+        let stubs = restated_stubs(src, &given);
+        let names: Vec<&str> = stubs.iter().map(|(n, _)| n.as_str()).collect();
+        assert_eq!(names, ["Pickup", "Stack", "clear"], "Unstack does something and move_block is not a given name");
+        let (_, range) = &stubs[0];
+        assert_eq!(&src[range.start().to_usize()..range.end().to_usize()], "def Pickup(block):  # lift a block\n    pass");
+    }
+
     use super::*;
 
     fn strings(names: &[&str]) -> Vec<String> {

@@ -276,6 +276,63 @@ async fn the_improved_check_refuses_what_cannot_be_an_action_and_the_paper_prese
     }
 }
 
+/// Qwen2.5-Coder-1.5B's creation sample on blockworld (the `learnact-held` measurement, seed 0,
+/// its first answer after the refusal): stubs of the four basic actions it was shown, then its
+/// own functions, the second of which reads a name it never bound.
+const QWEN_STUBS: &str = r#"# Basic actions
+def Pickup(block):  # Lift a block off the table. The block must be clear, it must stand on the table and the arm must be empty.
+    pass
+
+def Putdown(block):  # put the block the arm is holding onto the table. Afterwards the block stands on the table, it is clear and the arm is empty.
+    pass
+
+def Stack(block1, block2):  # put block1, which the arm is holding, on top of block2. block2 must be clear. Afterwards block1 is on block2, block1 is clear, block2 is no longer clear and the arm is empty.
+    pass
+
+def Unstack(block1, block2):  # lift block1 off block2. block1 must be on block2, block1 must be clear and the arm must be empty. Afterwards the arm holds block1 and block2 is clear.
+    pass
+
+# High-level actions
+def MoveBlock(current, target):
+    if on_table(current) and not holding(target):
+        return Stack(current, target)
+    elif on(current, target) and not holding(target) and clear(target):
+        return Unstack(current, target)
+    else:
+        return None
+"#;
+const QWEN_STACK_TOP: &str = r#"
+def StackTop(top, target):
+    if on_table(top) and not holding(target) and clear(target):
+        return Unstack(current, target)
+    else:
+        return None
+"#;
+
+/// Under `improved` the stubs are left out as what they are, declarations, and the check goes
+/// on to what the learner can mend (the unbound `current`); the functions of its own are kept
+/// without the stubs. The paper preset refuses the answer for the first stub, as before.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn stubs_of_the_given_actions_are_left_out_in_improved_and_refused_by_the_paper_preset() {
+    let (ctx, _rx) = context("blockworld", Preset::Improved);
+    let both = format!("{QWEN_STUBS}{QWEN_STACK_TOP}");
+    let err = validate(&ctx, &Library::default(), &both).await.expect_err("StackTop reads a name it never bound");
+    assert!(err.contains("'current'") && !err.contains("is a basic action"), "{err}");
+    let functions = validate(&ctx, &Library::default(), QWEN_STUBS).await.expect("the stubs are left out and MoveBlock acts");
+    assert_eq!(functions.iter().map(|f| f.name.as_str()).collect::<Vec<_>>(), ["MoveBlock"]);
+    assert!(!functions[0].source.contains("pass"), "{}", functions[0].source);
+    let only = "def Pickup(block):\n    pass\n\ndef clear(b):\n    raise NotImplementedError\n";
+    let err = validate(&ctx, &Library::default(), only).await.expect_err("nothing of its own");
+    assert_eq!(err, "the code only restates what it was given (Pickup, clear) and defines no function of its own");
+    // A Pickup with a body is a redefinition, refused as ever.
+    let err = validate(&ctx, &Library::default(), "def Pickup(block):\n    Unstack(block, 'b1')\n").await.unwrap_err();
+    assert_eq!(err, keep_basic_actions("Pickup", false).unwrap());
+
+    let (paper, _rx) = context("blockworld", Preset::LearnactPaper);
+    let err = validate(&paper, &Library::default(), QWEN_STUBS).await.expect_err("the paper preset refuses a basic action's name");
+    assert_eq!(err, keep_basic_actions("Pickup", false).unwrap());
+}
+
 #[test]
 fn query_names_are_reserved_allowed_to_call_and_no_action_by_themselves() {
     use learnact::learn::library::refuse_non_actions;
