@@ -339,6 +339,41 @@ async fn best_mode_update_accept_reject_edit() {
     assert!(source(&library, "carry_two_balls").contains("a person's edit"));
 }
 
+/// In `best` mode an edit of the winner is scored before it can replace the current library;
+/// one that scores no higher (here the fix without its MARK, as the creation it would replace)
+/// comes back to the person with both figures. Accepting it then adopts it with its own μ;
+/// rejecting it moves on to the next candidate and, that rejected too, keeps the incumbent.
+#[tokio::test(flavor = "multi_thread")]
+async fn best_mode_asks_again_about_an_edit_that_scores_no_higher_than_the_current_library() {
+    let unmarked = FIXED.replace("    # MARK: walk over before dropping\n", "");
+    assert_ne!(unmarked, FIXED);
+    let out = run(Learner::Good, ReviewMode::Best, 1, vec![A, edit(&unmarked), A]).await;
+    let current = out.scores(0, 0)[0];
+    let again: Vec<&ReviewRequest> = out.asked.iter().filter(|r| (r.iteration, r.candidate) == (1, 1)).collect();
+    assert_eq!(again.len(), 2, "asked about the winner, then about the edit: {:?}", out.numbers());
+    let (edit_mu, reason) = (again[1].mu.expect("the edit's μ"), again[1].reason.clone().unwrap_or_default());
+    assert_eq!(again[1].current_mu, Some(current), "beside the current library's μ");
+    assert!(edit_mu <= current, "{edit_mu} {current}");
+    assert_eq!(
+        reason,
+        format!("your edit of candidate B scored μ = {edit_mu:.3}, not above the current library's μ = {current:.3}, which it would replace: adopt it anyway, edit it again, or reject it")
+    );
+    assert!(
+        source(&again[1].proposed, "carry_two_balls").contains("move(from_room, to_room)") && !source(&again[1].proposed, "carry_two_balls").contains("MARK")
+    );
+    let (candidate, mu, by_person, library) = out.adopted(1).expect("adopted anyway");
+    assert_eq!((candidate, mu, by_person), (1, edit_mu, Some(PersonEdit::Edited)));
+    assert!(!source(&library, "carry_two_balls").contains("MARK"));
+
+    let kept = run(Learner::Good, ReviewMode::Best, 1, vec![A, edit(&unmarked), R, R]).await;
+    assert_eq!(kept.numbers()[3], (1, 2, ProposalKind::Plan), "after the edit is rejected the next candidate is asked about");
+    assert!(kept.adopted(1).is_none(), "the incumbent is kept");
+
+    // An edit that scores above the current library is adopted without a second question.
+    let better = run(Learner::Good, ReviewMode::Best, 1, vec![A, edit(EDITED_CODE)]).await;
+    assert_eq!(better.asked.iter().filter(|r| (r.iteration, r.candidate) == (1, 1)).count(), 1);
+}
+
 #[tokio::test(flavor = "multi_thread")]
 async fn best_mode_plan_accept_reject_edit() {
     let accepted = run(Learner::Good, ReviewMode::Best, 1, vec![A, R, A]).await;

@@ -18,7 +18,8 @@ pub(super) type Chosen = (Vec<EpisodeRecord>, Library, bool);
 
 /// Scores the pool and adopts the best candidate (asking the reviewer about it in `best` mode).
 /// A winner a person edits is scored as edited, under its own number, and adopted with its own
-/// score (or, as they choose, adopted unscored).
+/// score (or, as they choose, adopted unscored); an edit scoring no higher than the current
+/// library is put to the person again with both scores before it can replace it.
 pub(super) async fn choose(ctx: &Context, iteration: u32, pool: &[Entry], incumbent: Option<&Library>, version: &mut u32) -> Result<Chosen, EngineError> {
     let results = evaluate(ctx, iteration, pool).await?;
     let scores: Vec<Score> = results.iter().map(|(_, s)| *s).collect();
@@ -56,18 +57,50 @@ pub(super) async fn choose(ctx: &Context, iteration: u32, pool: &[Entry], incumb
             adopt(ctx, iteration, entry, Some(*s), incumbent, version)?;
             return Ok((episodes.clone(), entry.library.clone(), false));
         }
-        // A person's edit: what is adopted carries its own numbers, never the proposal's.
-        let edited = Entry { library: decided.library, by_person: decided.by_person, ..entry.clone() };
-        if decided.unscored {
-            adopt(ctx, iteration, &edited, None, incumbent, version)?;
-            return Ok((Vec::new(), edited.library, true));
+        // A person's edit: what is adopted carries its own numbers, never the proposal's. It
+        // is scored as edited; an edit that does not score above the library it would replace
+        // (which a tie keeps, as in the ranking) is shown to the person again with both
+        // figures, until they adopt it anyway, edit again, adopt unscored or reject it.
+        let current_mu = incumbent.is_some().then(|| scores[0].mu);
+        let mut decided = decided;
+        let mut round = 0;
+        loop {
+            let edited = Entry { library: decided.library, by_person: decided.by_person, ..entry.clone() };
+            if decided.unscored {
+                adopt(ctx, iteration, &edited, None, incumbent, version)?;
+                return Ok((Vec::new(), edited.library, true));
+            }
+            let mut again = Vec::new();
+            add(ctx, iteration, &mut again, edited)?;
+            let mut rescored = evaluate(ctx, iteration, &again).await?;
+            let (episodes, s) = rescored.pop().ok_or_else(|| EngineError::NoCandidates("the edited candidate was not scored".into()))?;
+            let edited = again.remove(0);
+            let Some(current) = current_mu.filter(|&m| s.mu <= m) else {
+                adopt(ctx, iteration, &edited, Some(s), incumbent, version)?;
+                return Ok((episodes, edited.library, false));
+            };
+            round += 1;
+            let mut request = Proposal::new(iteration, entry.number, entry.kind, incumbent.unwrap_or(&Library::default()), edited.library.clone()).request;
+            request.target = entry.target.clone();
+            request.reason = Some(format!(
+                "your edit of {} scored μ = {:.3}, not above the current library's μ = {current:.3}, which it would replace: adopt it anyway, edit it again, or reject it",
+                candidate_name(entry.number),
+                s.mu
+            ));
+            request.mu = Some(s.mu);
+            request.current_mu = Some(current);
+            match review(ctx, &format!("best/{iteration}/{}/edit/{round}", entry.number), request).await? {
+                None => {
+                    rejected.push(entry.number);
+                    break;
+                }
+                Some(next) if next.by_person.is_none() => {
+                    adopt(ctx, iteration, &edited, Some(s), incumbent, version)?;
+                    return Ok((episodes, edited.library, false));
+                }
+                Some(next) => decided = next,
+            }
         }
-        let mut again = Vec::new();
-        add(ctx, iteration, &mut again, edited)?;
-        let mut rescored = evaluate(ctx, iteration, &again).await?;
-        let (episodes, s) = rescored.pop().ok_or_else(|| EngineError::NoCandidates("the edited candidate was not scored".into()))?;
-        adopt(ctx, iteration, &again[0], Some(s), incumbent, version)?;
-        return Ok((episodes, again.remove(0).library, false));
     }
     Err(EngineError::NoCandidates("every candidate was rejected".into()))
 }
