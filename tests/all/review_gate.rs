@@ -121,3 +121,27 @@ async fn an_accepted_edit_is_adopted_with_its_comments_and_not_asked_again() {
     let learned = library.get("lift_and_place").expect("the run ends with the edited function");
     assert!(learned.source.contains("# the arm must be empty here"), "{}", learned.source);
 }
+
+/// `best` mode with every creation rejected falls back as `each` does: the basic actions alone
+/// are scored and adopted, a notice says why, and learning goes on (was: the run ended with
+/// "no candidates").
+#[tokio::test(flavor = "multi_thread")]
+async fn best_mode_with_every_creation_rejected_goes_on_with_the_basic_actions() {
+    for mode in [ReviewMode::Best, ReviewMode::Each] {
+        let reviewer = Arc::new(ScriptedReviewer::new(std::iter::repeat_n(ReviewDecision::Reject, 40)));
+        let (ctx, mut rx) = context(mode, reviewer.clone());
+        learn(&ctx).await.unwrap_or_else(|e| panic!("{mode}: {e}"));
+        let events = drain(&mut rx);
+        let first = events.iter().find_map(|e| match e {
+            Event::LibraryAdopted { iteration: 0, library, mu, .. } => Some((library.actions.len(), *mu)),
+            _ => None,
+        });
+        let (functions, mu) = first.unwrap_or_else(|| panic!("{mode}: iteration 0 adopted a library"));
+        assert_eq!(functions, 0, "{mode}: the basic actions alone");
+        assert!(mu.is_some(), "{mode}: scored");
+        let notice = events.iter().any(|e| matches!(e, Event::Notice { message } if message.contains("learning goes on with the basic actions only")));
+        assert!(notice, "{mode}: a notice says why");
+        let went_on = events.iter().any(|e| matches!(e, Event::ErrorCaseSelected { iteration: 0, .. } | Event::LearningConverged { iteration: 0 }));
+        assert!(went_on, "{mode}: learning went on from the basic actions (an error case, or nothing left to learn)");
+    }
+}

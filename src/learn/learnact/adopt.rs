@@ -1,7 +1,7 @@
 //! Choosing an iteration's library from its scored pool (asking a person in `best` mode) and
 //! adopting it as the action space.
 
-use crate::run::events::{Event, Library};
+use crate::run::events::{Event, Library, ProposalKind};
 use crate::run::names::candidate_name;
 
 use super::pool::*;
@@ -102,7 +102,23 @@ pub(super) async fn choose(ctx: &Context, iteration: u32, pool: &[Entry], incumb
             }
         }
     }
-    Err(EngineError::NoCandidates("every candidate was rejected".into()))
+    // Every candidate rejected (only a pool without an incumbent gets here): the same fallback
+    // as when no creation sample survives, the basic actions alone, scored and adopted.
+    let rejected: Vec<String> = rejected.iter().map(|&n| candidate_name(n)).collect();
+    ctx.emit(Event::Notice {
+        message: format!(
+            "every candidate of iteration {iteration} was rejected ({}); learning goes on with the basic actions only, and ActionLearn may add functions",
+            rejected.join(", ")
+        ),
+    })?;
+    let number = pool.iter().map(|e| e.number + 1).max().unwrap_or(0);
+    let mut fallback = Vec::new();
+    add(ctx, iteration, &mut fallback, Entry { number, kind: ProposalKind::Creation, library: Library::default(), target: None, by_person: None })?;
+    let (episodes, s) =
+        evaluate(ctx, iteration, &fallback).await?.pop().ok_or_else(|| EngineError::NoCandidates("the basic actions were not scored".into()))?;
+    let entry = fallback.remove(0);
+    adopt(ctx, iteration, &entry, Some(s), incumbent, version)?;
+    Ok((episodes, entry.library, false))
 }
 
 /// Makes `entry` the action space: a new version when it changes it (or is the first), with
