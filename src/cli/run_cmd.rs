@@ -23,7 +23,7 @@ use crate::llm::cache::ModelCache;
 use crate::llm::config::FileConfig;
 use crate::python::runtime::RuntimeConfig;
 use crate::run::events::{Event, EventRecord, Library, Phase, Results};
-use crate::run::names::proposal_name;
+use crate::run::names::{kept_sentence, proposal_name};
 use crate::run::store::{new_run_id, results_markdown, RunDir};
 
 use super::help_args::HelpArgs;
@@ -261,6 +261,7 @@ pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool, 
                 let unscored = if *unscored { ", not scored" } else { "" };
                 format!("  adopted v{version} ({}{whose}{unscored}): {}", proposal_name(*iteration, *candidate), names.join(", "))
             }
+            Event::LibraryKept { version, mu, proposals, .. } => format!("  {}", kept_sentence(*version, *mu, proposals)),
             Event::ErrorCaseSelected { function, info, .. } if function.is_empty() => format!("  error case (a basic action): {info}"),
             Event::ErrorCaseSelected { function, info, .. } => format!("  error case: {function}: {info}"),
             Event::ProposalDiscarded { iteration, candidate, reason, .. } => format!("  {} discarded: {reason}", proposal_name(*iteration, *candidate)),

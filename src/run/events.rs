@@ -536,6 +536,14 @@ pub enum Event {
         #[serde(default, skip_serializing_if = "is_false")]
         unscored: bool,
     },
+    /// The library in use was chosen again over the round's proposals: no new version. `mu` is
+    /// its score this round; `proposals` the others' (candidate, μ), best first.
+    LibraryKept {
+        iteration: u32,
+        version: u32,
+        mu: f64,
+        proposals: Vec<(u32, f64)>,
+    },
     /// The library a run was given to test instead of learning one (`eval SOURCE --model`).
     LibraryGiven {
         /// Where it came from: `run ID` or a file's path.

@@ -23,6 +23,17 @@ pub fn candidate_name(candidate: u32) -> String {
     format!("candidate {}", candidate_letter(candidate))
 }
 
+/// `kept v1 (μ 0.200) over the proposals B (μ 0.150), C (μ 0.100)`: a round that chose the
+/// library in use again, as the History and the console say it.
+pub fn kept_sentence(version: u32, mu: f64, proposals: &[(u32, f64)]) -> String {
+    if proposals.is_empty() {
+        return format!("kept v{version} (μ {mu:.3}): no proposal was scored against it");
+    }
+    let others: Vec<String> = proposals.iter().map(|(c, m)| format!("{} (μ {m:.3})", candidate_letter(*c))).collect();
+    let what = if others.len() == 1 { "the proposal" } else { "the proposals" };
+    format!("kept v{version} (μ {mu:.3}) over {what} {}", others.join(", "))
+}
+
 /// `iteration 1 · candidate B`.
 pub fn proposal_name(iteration: u32, candidate: u32) -> String {
     format!("iteration {iteration} · {}", candidate_name(candidate))

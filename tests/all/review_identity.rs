@@ -368,6 +368,10 @@ async fn best_mode_asks_again_about_an_edit_that_scores_no_higher_than_the_curre
     let kept = run(Learner::Good, ReviewMode::Best, 1, vec![A, edit(&unmarked), R, R]).await;
     assert_eq!(kept.numbers()[3], (1, 2, ProposalKind::Plan), "after the edit is rejected the next candidate is asked about");
     assert!(kept.adopted(1).is_none(), "the incumbent is kept");
+    let (b, c) = (kept.scores(1, 1)[0], kept.scores(1, 2)[0]);
+    let (first, second) = if c > b { (format!("C (μ {c:.3})"), format!("B (μ {b:.3})")) } else { (format!("B (μ {b:.3})"), format!("C (μ {c:.3})")) };
+    let kept_line = format!("iteration 1: kept v1 (μ {:.3}) over the proposals {first}, {second}", kept.scores(1, 0)[0]);
+    assert!(kept.history().contains(&kept_line), "the History says the current library was kept: {kept_line}\n{:#?}", kept.history());
 
     // An edit that scores above the current library is adopted without a second question.
     let better = run(Learner::Good, ReviewMode::Best, 1, vec![A, edit(EDITED_CODE)]).await;

@@ -32,6 +32,10 @@ pub(super) async fn choose(ctx: &Context, iteration: u32, pool: &[Entry], incumb
         // The first of a pool that has an incumbent is taken without asking: the incumbent, or
         // the library a person gave a fork (alone in its pool).
         let is_incumbent = incumbent.is_some() && c == 0;
+        if is_incumbent && pool[0].kind == ProposalKind::Incumbent {
+            let proposals = order.iter().filter(|&&o| o != 0).map(|&o| (pool[o].number, scores[o].mu)).collect();
+            ctx.emit(Event::LibraryKept { iteration, version: *version, mu: s.mu, proposals })?;
+        }
         if ctx.settings.review != ReviewMode::Best || is_incumbent {
             adopt(ctx, iteration, entry, Some(*s), incumbent, version)?;
             return Ok((episodes.clone(), entry.library.clone(), false));

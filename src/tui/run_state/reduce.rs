@@ -3,7 +3,7 @@
 use crate::llm::budget::{budget_sentence, Spend};
 use crate::llm::types::UsageSource;
 use crate::run::events::{Event, EventRecord, ModelRole, PersonEdit, Phase, ReviewDecision, ReviewRequest, Stage};
-use crate::run::names::{candidate_name, proposal_name};
+use crate::run::names::{candidate_name, kept_sentence, proposal_name};
 
 use super::history::{decision_line, decision_text, review_summary};
 use super::names::phase_name;
@@ -303,6 +303,9 @@ impl RunState {
                         library.actions.len()
                     ),
                 );
+            }
+            Event::LibraryKept { iteration, version, mu, proposals } => {
+                self.push_history(t, HistoryKind::Adopted, format!("iteration {iteration}: {}", kept_sentence(*version, *mu, proposals)));
             }
             Event::LibraryGiven { source, library } => {
                 // Given, not chosen by a score: the version has no μ.
