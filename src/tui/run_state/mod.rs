@@ -140,6 +140,9 @@ pub struct Episode {
     pub live_call: Option<u64>,
     /// Set by `ErrorCaseSelected`: (index into `steps`, failing sub-step).
     pub error_case: Option<(usize, Option<u32>)>,
+    /// Why the episode is not scored (`EpisodeNotScored`): the sentence naming the process
+    /// outside learnact that failed.
+    pub not_scored: Option<String>,
 }
 
 impl Episode {

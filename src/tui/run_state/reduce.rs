@@ -227,6 +227,7 @@ impl RunState {
                     valid_steps: 0,
                     progress: 0.0,
                     live_call: None,
+                    not_scored: None,
                     error_case: None,
                 });
             }
@@ -257,10 +258,11 @@ impl RunState {
                     e.live_call = None;
                 }
             }
-            Event::EpisodeNotScored { episode, .. } => {
+            Event::EpisodeNotScored { episode, reason } => {
                 if let Some(&i) = self.episode_index.get(episode) {
                     let e = &mut self.episodes[i];
                     e.status = EpisodeStatus::NotScored;
+                    e.not_scored = Some(reason.clone());
                     e.live_call = None;
                 }
             }

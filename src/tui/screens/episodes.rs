@@ -17,6 +17,7 @@ use ratatui::widgets::{Cell, Paragraph, Row, Table, TableState};
 use ratatui::Frame;
 
 use super::{is_nav, step, CommandInfo, Component, Cx, Kept, Pane};
+use crate::learn::context::SERVER_FAILED;
 use crate::run::events::Stage;
 use crate::run::names::candidate_letter;
 use crate::tui::app::App;
@@ -348,7 +349,10 @@ fn draw_trajectory(s: &EpisodesScreen, app: &App, frame: &mut Frame, area: Rect)
             EpisodeStatus::Running => "running",
             EpisodeStatus::Solved => "solved",
             EpisodeStatus::Failed => "failed",
-            EpisodeStatus::NotScored => "not scored: the model server failed",
+            // The model server's failures begin with its name; every other is the
+            // environment's process (an external program, an MCP server).
+            EpisodeStatus::NotScored if e.not_scored.as_deref().is_some_and(|r| r.starts_with(SERVER_FAILED)) => "not scored: the model server failed",
+            EpisodeStatus::NotScored => "not scored: the environment's process failed",
         },
         e.steps.len(),
         if s.step.is_none() && e.status == EpisodeStatus::Running { " · following" } else { "" }

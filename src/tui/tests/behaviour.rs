@@ -372,3 +372,27 @@ fn a_spectator_sees_waiting_reviews_but_cannot_decide() {
     assert!(app.review.queue.is_empty());
     assert!(app.status.as_deref().unwrap_or("").contains("decided by ann"));
 }
+
+/// An episode that a process outside learnact cut short says which one in its title: the
+/// model server, or the environment's process (it said "the model server failed" for both).
+#[test]
+fn a_not_scored_episode_names_the_process_that_failed() {
+    use crate::learn::context::SERVER_FAILED;
+    use crate::run::events::{Event, EventRecord};
+    for (reason, title) in [
+        (format!("{SERVER_FAILED} (agent p01 step 1): the answer has no choices"), "not scored: the model server failed"),
+        ("the external environment exited (exit status: 1): RuntimeError: boom (program: python3)".to_string(), "not scored: the environment's process failed"),
+    ] {
+        let mut events = sample::live_events();
+        let episode = events.iter().rev().find_map(|r| if let Event::EpisodeStarted { episode, .. } = &r.event { Some(*episode) } else { None }).unwrap();
+        let last = events.last().map(|r| (r.seq, r.time_ms)).unwrap();
+        events.push(EventRecord { seq: last.0 + 1, time_ms: last.1 + 1, event: Event::EpisodeNotScored { episode, reason: reason.clone() } });
+        let mut app = app_with(events);
+        app.handle(key('f'));
+        let e = app.run.episodes.iter().find(|e| e.id == episode).unwrap();
+        assert_eq!(e.not_scored.as_deref(), Some(reason.as_str()));
+        app.screens.episodes.episode = app.run.episodes.iter().position(|e| e.id == episode).unwrap();
+        let text = screen_text(&app, 160, 40);
+        assert!(text.contains(title), "{title}:\n{text}");
+    }
+}
