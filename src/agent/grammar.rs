@@ -295,7 +295,7 @@ mod tests {
     fn without_object_names_any_quoted_text_is_an_argument_and_literals_are_escaped() {
         let actions = vec![crate::env::ActionSpec {
             name: "goto".into(),
-            params: vec![crate::env::ParamSpec { name: "recep".into(), kind: "object".into() }],
+            params: vec![crate::env::ParamSpec { name: "recep".into(), kind: "object".into(), default: None }],
             doc: String::new(),
         }];
         let vocab = CallVocabulary::open(&actions, &library());

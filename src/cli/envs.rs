@@ -51,7 +51,9 @@ pub fn run(json: bool) -> anyhow::Result<()> {
     let mut infos = Vec::new();
     for e in catalog::builtin() {
         let mut details = Vec::new();
-        for (name, _) in &e.problems {
+        // An MCP-tools environment's problems are task files: nothing to count without starting
+        // its server, so they are listed by name only.
+        for (name, _) in e.problems.iter().filter(|_| e.kind != catalog::EnvKind::McpTools) {
             let opened = catalog::open(&Selection { env: Some(e.config.name.clone()), problem: Some(name.clone()), ..Default::default() })?;
             let Some(world) = opened.pddl() else {
                 if let catalog::World::Household { game, grammar, .. } = &opened.world {
@@ -76,7 +78,7 @@ pub fn run(json: bool) -> anyhow::Result<()> {
             name: e.config.name.clone(),
             title: e.config.title.clone(),
             summary: e.config.summary.clone(),
-            kind: if e.is_household() { "household" } else { "pddl" },
+            kind: e.kind.name(),
             problems: e.problems.len(),
             train: e.config.train.clone(),
             test: e.test_problems().into_iter().map(String::from).collect(),

@@ -8,6 +8,7 @@ use include_dir::{include_dir, Dir};
 use serde::Deserialize;
 
 use super::alfworld::{self, AlfworldEnv, Game, Grammar};
+use super::mcp_tools::{McpTask, McpToolsEnv, McpWorld};
 use super::pddl::spec::{ActionConfig, CleanConfig, PddlSpec};
 use super::pddl::{self, LoadError, PddlEnv, PddlWorld, Source};
 use super::{Dialect, Environment};
@@ -32,6 +33,8 @@ pub struct EnvConfig {
     pub instruction: String,
     /// Default training problems.
     pub train: Vec<String>,
+    /// The PDDL actions' Python names and texts; none for MCP tools, whose server lists them.
+    #[serde(default)]
     pub actions: Vec<ActionConfig>,
     #[serde(default)]
     pub clean: CleanConfig,
@@ -62,10 +65,38 @@ pub struct ReactThought {
     pub text: String,
 }
 
+/// What a shipped environment is made of.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EnvKind {
+    /// A PDDL domain and its problems.
+    Pddl,
+    /// The household game and its scenes.
+    Household,
+    /// An MCP server's tools and task files (`tasks/*.toml` over `server.toml`).
+    McpTools,
+}
+
+impl EnvKind {
+    /// How `learnact envs --json` names it.
+    pub fn name(self) -> &'static str {
+        match self {
+            EnvKind::Pddl => "pddl",
+            EnvKind::Household => "household",
+            EnvKind::McpTools => "mcp-tools",
+        }
+    }
+}
+
+/// The name `--env` takes for a task file of one's own (`--env mcp --problem TASK.toml`).
+pub const MCP_ENV: &str = "mcp";
+
 /// A shipped environment with its domain and problems.
 #[derive(Debug)]
 pub struct BuiltinEnv {
     pub config: EnvConfig,
+    pub kind: EnvKind,
+    /// For MCP tools: `server.toml`, what every task of the folder shares.
+    pub task_defaults: Option<&'static str>,
     /// The PDDL domain; `None` for the household game, whose rules are built in.
     pub domain_text: Option<&'static str>,
     /// (name, PDDL text), sorted by name.
@@ -80,9 +111,14 @@ impl BuiltinEnv {
         self.problems.iter().map(|(n, _)| n.as_str()).filter(|n| !self.config.train.iter().any(|t| t == n)).collect()
     }
 
-    /// Whether this is the household game rather than a PDDL domain.
+    /// Whether this is the household game.
     pub fn is_household(&self) -> bool {
-        self.domain_text.is_none()
+        self.kind == EnvKind::Household
+    }
+
+    /// Whether this is a PDDL domain.
+    pub fn is_pddl(&self) -> bool {
+        self.kind == EnvKind::Pddl
     }
 
     pub fn spec(&self, domain: &pddl::Domain) -> Result<PddlSpec, String> {
@@ -105,26 +141,32 @@ static BUILTIN: LazyLock<Vec<BuiltinEnv>> = LazyLock::new(|| {
             let config_text = dir.get_file(dir.path().join("env.toml"))?.contents_utf8()?;
             let config: EnvConfig = toml::from_str(config_text).unwrap_or_else(|e| panic!("built-in {}/env.toml is invalid: {e}", dir.path().display()));
             let domain_text = dir.get_file(dir.path().join("domain.pddl")).and_then(|f| f.contents_utf8());
-            let mut problems: Vec<(String, &'static str)> = match domain_text {
-                Some(_) => dir
-                    .get_dir(dir.path().join("problems"))
+            let files = |folder: &str, ext: &str| -> Vec<(String, &'static str)> {
+                dir.get_dir(dir.path().join(folder))
                     .map(|p| {
                         p.files()
-                            .filter(|f| f.path().extension().is_some_and(|e| e == "pddl"))
+                            .filter(|f| f.path().extension().is_some_and(|e| e == ext))
                             .filter_map(|f| {
                                 let name = f.path().file_stem()?.to_str()?.to_string();
                                 Some((name, f.contents_utf8()?))
                             })
                             .collect()
                     })
-                    .unwrap_or_default(),
+                    .unwrap_or_default()
+            };
+            let task_defaults = dir.get_file(dir.path().join("server.toml")).and_then(|f| f.contents_utf8());
+            let (kind, mut problems) = match domain_text {
+                Some(_) => (EnvKind::Pddl, files("problems", "pddl")),
                 // The household game's problems are its scenes.
-                None if dir.get_dir(dir.path().join("scenes")).is_some() => alfworld::builtin_scenes().iter().map(|s| (s.name.clone(), s.text)).collect(),
+                None if dir.get_dir(dir.path().join("scenes")).is_some() => {
+                    (EnvKind::Household, alfworld::builtin_scenes().iter().map(|s| (s.name.clone(), s.text)).collect())
+                }
+                None if task_defaults.is_some() => (EnvKind::McpTools, files("tasks", "toml")),
                 None => return None,
             };
             problems.sort_by(|a, b| a.0.cmp(&b.0));
             let scripted = dir.get_file(dir.path().join("scripted.toml")).and_then(|f| f.contents_utf8());
-            Some(BuiltinEnv { config, domain_text, problems, scripted })
+            Some(BuiltinEnv { config, kind, task_defaults, domain_text, problems, scripted })
         })
         .collect();
     let per_type = envs.iter().find(|e| e.config.name == "alfworld").map(household_task_types).unwrap_or_default();
@@ -155,6 +197,8 @@ fn household_task_types(all: &BuiltinEnv) -> Vec<BuiltinEnv> {
             config.train.retain(|t| t.starts_with(&prefix));
             BuiltinEnv {
                 config,
+                kind: EnvKind::Household,
+                task_defaults: None,
                 domain_text: None,
                 problems: all.problems.iter().filter(|(n, _)| n.starts_with(&prefix)).cloned().collect(),
                 scripted: all.scripted,
@@ -186,6 +230,8 @@ pub enum OpenError {
     Missing,
     #[error("{0}")]
     Household(String),
+    #[error("{0}")]
+    Mcp(String),
 }
 
 /// What to open: a built-in environment, optionally with its own domain or problem files.
@@ -203,6 +249,7 @@ pub struct Selection {
 pub enum World {
     Pddl(Arc<PddlWorld>),
     Household { game: Arc<Game>, grammar: Grammar, harness: bool },
+    McpTools(Arc<McpWorld>),
 }
 
 /// An opened problem: the shared world and a label for messages.
@@ -217,6 +264,7 @@ impl Opened {
         match &self.world {
             World::Pddl(w) => Box::new(PddlEnv::new(w.clone())),
             World::Household { game, grammar, harness } => Box::new(AlfworldEnv::new(game.clone(), *grammar, *harness)),
+            World::McpTools(w) => Box::new(McpToolsEnv::new(w.clone())),
         }
     }
 
@@ -224,7 +272,7 @@ impl Opened {
     pub fn pddl(&self) -> Option<&Arc<PddlWorld>> {
         match &self.world {
             World::Pddl(w) => Some(w),
-            World::Household { .. } => None,
+            World::Household { .. } | World::McpTools(_) => None,
         }
     }
 }
@@ -257,7 +305,63 @@ fn looks_like_path(s: &str) -> bool {
     s.contains('/') || s.ends_with(".pddl") || Path::new(s).is_file()
 }
 
+/// Tool lists already read, by server and fixed parameters: every task of a server shares its
+/// tools, so a run starts the server once to list them, not once per problem.
+static TOOL_LISTS: LazyLock<parking_lot::Mutex<std::collections::HashMap<String, Arc<McpWorld>>>> = LazyLock::new(Default::default);
+
+fn mcp_world(task: McpTask) -> Result<Arc<McpWorld>, OpenError> {
+    let key = format!("{}\n{:?}", task.server_key(), task.fixed);
+    let known = TOOL_LISTS.lock().get(&key).cloned();
+    let listed = match known {
+        Some(w) => w,
+        None => {
+            let w = Arc::new(McpWorld::open(task.clone()).map_err(|e| OpenError::Mcp(e.to_string()))?);
+            TOOL_LISTS.lock().insert(key, w.clone());
+            w
+        }
+    };
+    Ok(Arc::new(McpWorld { task, tools: listed.tools.clone(), actions: listed.actions.clone() }))
+}
+
+fn open_mcp(sel: &Selection, env: Option<&BuiltinEnv>) -> Result<Opened, OpenError> {
+    if sel.domain.is_some() || sel.grammar.is_some() || sel.dialect != Dialect::Clean {
+        return Err(OpenError::Mcp("an MCP-tools environment takes no --domain and no --dialect but clean".into()));
+    }
+    let (env_name, problem_name, task) = match (env, &sel.problem) {
+        (Some(b), Some(p)) if looks_like_path(p) || p.ends_with(".toml") => {
+            let text = read(p)?;
+            let defaults = b.task_defaults.map(|d| (format!("{}/server.toml", b.config.name), d));
+            let task = McpTask::read(p, &text, defaults.as_ref().map(|(n, d)| (n.as_str(), *d))).map_err(|e| OpenError::Mcp(e.to_string()))?;
+            (b.config.name.clone(), p.clone(), task)
+        }
+        (Some(b), problem) => {
+            let (name, text) = match problem {
+                Some(p) => b.problem(p).ok_or_else(|| OpenError::UnknownProblem {
+                    env: b.config.name.clone(),
+                    problem: p.clone(),
+                    first: b.problems.first().map(|p| p.0.clone()).unwrap_or_default(),
+                    last: b.problems.last().map(|p| p.0.clone()).unwrap_or_default(),
+                })?,
+                None => b.problems.first().ok_or(OpenError::Missing)?,
+            };
+            let file = format!("{}/tasks/{name}.toml", b.config.name);
+            let defaults = b.task_defaults.map(|d| (format!("{}/server.toml", b.config.name), d));
+            let task = McpTask::read(&file, text, defaults.as_ref().map(|(n, d)| (n.as_str(), *d))).map_err(|e| OpenError::Mcp(e.to_string()))?;
+            (b.config.name.clone(), name.clone(), task)
+        }
+        (None, Some(p)) => {
+            let task = McpTask::read(p, &read(p)?, None).map_err(|e| OpenError::Mcp(e.to_string()))?;
+            (MCP_ENV.to_string(), p.clone(), task)
+        }
+        (None, None) => return Err(OpenError::Mcp("--env mcp needs --problem TASK.toml, a task file that names its MCP server".into())),
+    };
+    Ok(Opened { world: World::McpTools(mcp_world(task)?), env_name, problem_name })
+}
+
 pub fn open(sel: &Selection) -> Result<Opened, OpenError> {
+    if sel.env.as_deref() == Some(MCP_ENV) {
+        return open_mcp(sel, None);
+    }
     let builtin = match &sel.env {
         Some(name) => Some(find(name).ok_or_else(|| {
             let names: Vec<&str> = BUILTIN.iter().map(|e| e.config.name.as_str()).collect();
@@ -267,6 +371,9 @@ pub fn open(sel: &Selection) -> Result<Opened, OpenError> {
     };
     if let Some(b) = builtin.filter(|b| b.is_household()) {
         return open_household(sel, b);
+    }
+    if let Some(b) = builtin.filter(|b| b.kind == EnvKind::McpTools) {
+        return open_mcp(sel, Some(b));
     }
     if sel.grammar.is_some() {
         return Err(OpenError::Household("the alfworld-* dialects are for --env alfworld; PDDL environments speak clean or learnact".into()));

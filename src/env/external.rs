@@ -203,8 +203,8 @@ impl ExternalEnv {
                     .params
                     .into_iter()
                     .map(|p| match p {
-                        WireParamOrName::Full(p) => ParamSpec { name: p.name, kind: p.kind },
-                        WireParamOrName::Name(n) => ParamSpec { name: n, kind: default_kind() },
+                        WireParamOrName::Full(p) => ParamSpec { name: p.name, kind: p.kind, default: None },
+                        WireParamOrName::Name(n) => ParamSpec { name: n, kind: default_kind(), default: None },
                     })
                     .collect(),
                 doc: a.doc,

@@ -6,6 +6,7 @@ pub mod alfworld;
 pub mod call;
 pub mod catalog;
 pub mod external;
+pub mod mcp_tools;
 pub mod pddl;
 pub mod problem_set;
 pub mod python_names;
@@ -82,8 +83,23 @@ pub struct StepResult {
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
 pub struct ParamSpec {
     pub name: String,
-    /// The kind of object expected (a PDDL type, or `object`).
+    /// The kind of object expected (a PDDL type, or `object`; for an MCP tool the JSON
+    /// schema's type: `str`, `int`, `bool`, `list[str]`).
     pub kind: String,
+    /// The value an optional parameter takes when the call leaves it out, as a Python literal
+    /// (`10`, `None`); `None` for a required one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub default: Option<String>,
+}
+
+impl ParamSpec {
+    /// The parameter as a Python signature writes it: `name`, or `name=default`.
+    pub fn written(&self) -> String {
+        match &self.default {
+            Some(d) => format!("{}={d}", self.name),
+            None => self.name.clone(),
+        }
+    }
 }
 
 /// A basic action as the agent sees it: a Python function name, its parameters and what it does.
@@ -95,9 +111,9 @@ pub struct ActionSpec {
 }
 
 impl ActionSpec {
-    /// `Stack(block1, block2)`.
+    /// `Stack(block1, block2)`; an optional parameter shows its default (`git_log(max_count=10)`).
     pub fn signature(&self) -> String {
-        let params: Vec<&str> = self.params.iter().map(|p| p.name.as_str()).collect();
+        let params: Vec<String> = self.params.iter().map(ParamSpec::written).collect();
         format!("{}({})", self.name, params.join(", "))
     }
 }

@@ -89,7 +89,7 @@ mod tests {
     use super::*;
 
     fn spec(name: &str, kind: &str) -> ParamSpec {
-        ParamSpec { name: name.into(), kind: kind.into() }
+        ParamSpec { name: name.into(), kind: kind.into(), default: None }
     }
 
     #[test]

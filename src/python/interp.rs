@@ -46,11 +46,28 @@ pub const MAX_RECURSION: usize = 1000;
 pub const MAX_WALL_MS: u64 = 600_000;
 pub const VM_STACK_BYTES: usize = 256 * 1024 * 1024;
 
-/// A basic action as Python sees it: a function with named parameters.
+/// A basic action as Python sees it: a function with named parameters; an optional one is
+/// written `name=default` with a Python literal as its default (`max_count=10`).
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 pub struct BasicSignature {
     pub name: String,
     pub params: Vec<String>,
+}
+
+impl BasicSignature {
+    /// The parameters' names, defaults left off.
+    fn names(&self) -> Vec<&str> {
+        self.params.iter().map(|p| p.split_once('=').map_or(p.as_str(), |(n, _)| n)).collect()
+    }
+
+    /// The first parameter that cannot be written in Python: a name that is not an identifier,
+    /// or a default that is not a literal.
+    fn bad_param(&self) -> Option<&str> {
+        self.params.iter().find(|p| match p.split_once('=') {
+            None => !python_names::is_identifier(p),
+            Some((n, d)) => !python_names::is_identifier(n) || crate::env::parse_call(&format!("f({d})")).map_or(true, |c| c.args.len() != 1),
+        }).map(String::as_str)
+    }
 }
 
 /// What the host answers when learned code calls a basic action.
@@ -320,7 +337,7 @@ impl Sandbox {
         // every call fail with a SyntaxError that names nothing. Environments map their names
         // with `env::python_names`; this says which one slipped through.
         for b in basic.iter().chain(queries) {
-            if let Some(bad) = std::iter::once(&b.name).chain(&b.params).find(|n| !python_names::is_identifier(n)) {
+            if let Some(bad) = (!python_names::is_identifier(&b.name)).then_some(b.name.as_str()).or_else(|| b.bad_param()) {
                 return Err(format!("the basic action {}({}) cannot be defined in Python: '{bad}' is not a Python name", b.name, b.params.join(", ")));
             }
         }
@@ -434,7 +451,8 @@ impl Sandbox {
             let mut wrappers = String::new();
             for b in basic {
                 let params = b.params.join(", ");
-                let tuple = if b.params.len() == 1 { format!("({params},)") } else { format!("({params})") };
+                let names = b.names().join(", ");
+                let tuple = if b.params.len() == 1 { format!("({names},)") } else { format!("({names})") };
                 wrappers.push_str(&format!("def {}({params}):\n    return _learnact_basic({:?}, {tuple})\n\n", b.name, b.name));
             }
             // State queries go through the same native: the host tells them apart by name.

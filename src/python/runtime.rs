@@ -183,7 +183,7 @@ impl ActionRuntime {
                 .env
                 .basic_actions()
                 .iter()
-                .map(|a| BasicSignature { name: a.name.clone(), params: a.params.iter().map(|p| p.name.clone()).collect() })
+                .map(|a| BasicSignature { name: a.name.clone(), params: a.params.iter().map(crate::env::ParamSpec::written).collect() })
                 .collect(),
             queries: self.query_signatures().into_iter().map(|(name, params)| BasicSignature { name, params }).collect(),
         }

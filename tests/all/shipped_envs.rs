@@ -10,7 +10,7 @@ use learnact::run::events::Library;
 
 #[test]
 fn checked_in_problems_match_the_generator() {
-    for env in catalog::builtin().iter().filter(|e| !e.is_household()) {
+    for env in catalog::builtin().iter().filter(|e| e.is_pddl()) {
         let generated = generate::problem_set(&env.config.name).expect("a generator for every shipped domain");
         let shipped: Vec<(&str, &str)> = env.problems.iter().map(|(n, t)| (n.as_str(), *t)).collect();
         let expected: Vec<(&str, &str)> = generated.iter().map(|g| (g.name.as_str(), g.pddl.as_str())).collect();
@@ -20,7 +20,7 @@ fn checked_in_problems_match_the_generator() {
 
 #[test]
 fn every_shipped_problem_is_solvable_in_both_dialects() {
-    for env in catalog::builtin().iter().filter(|e| !e.is_household()) {
+    for env in catalog::builtin().iter().filter(|e| e.is_pddl()) {
         assert!(env.problems.len() >= 20, "{} has {} problems", env.config.name, env.problems.len());
         for (name, _) in &env.problems {
             let sel = |dialect| Selection { env: Some(env.config.name.clone()), problem: Some(name.clone()), dialect, ..Default::default() };
@@ -53,7 +53,7 @@ fn every_shipped_problem_is_solvable_in_both_dialects() {
 
 #[test]
 fn default_split_is_three_distinct_shipped_problems() {
-    for env in catalog::builtin().iter().filter(|e| !e.is_household()) {
+    for env in catalog::builtin().iter().filter(|e| e.is_pddl()) {
         let train = &env.config.train;
         assert_eq!(train.len(), 3, "{}", env.config.name);
         for t in train {
@@ -68,7 +68,7 @@ fn default_split_is_three_distinct_shipped_problems() {
 
 #[test]
 fn basic_actions_have_documentation_and_every_predicate_a_sentence() {
-    for env in catalog::builtin().iter().filter(|e| !e.is_household()) {
+    for env in catalog::builtin().iter().filter(|e| e.is_pddl()) {
         let opened = catalog::open(&Selection { env: Some(env.config.name.clone()), ..Default::default() }).unwrap();
         let e = opened.environment();
         for a in e.basic_actions() {
@@ -85,7 +85,7 @@ fn basic_actions_have_documentation_and_every_predicate_a_sentence() {
 /// exactly its observations.
 #[test]
 fn in_context_examples_replay_exactly() {
-    for env in catalog::builtin().iter().filter(|e| !e.is_household()) {
+    for env in catalog::builtin().iter().filter(|e| e.is_pddl()) {
         let example = &env.config.example;
         assert!(!example.trim().is_empty(), "{} has no example", env.config.name);
         let problem = env.config.example_problem.clone();
@@ -144,7 +144,8 @@ fn react_examples_are_the_act_examples_with_thoughts() {
 /// follows it.
 #[test]
 fn reflexion_examples_replay_and_fail() {
-    for env in catalog::builtin().iter() {
+    // An MCP-tools environment's examples replay against its real server (`git_tools.rs`).
+    for env in catalog::builtin().iter().filter(|e| e.kind != catalog::EnvKind::McpTools) {
         let name = &env.config.name;
         let example = env.config.reflexion_example.trim();
         let (attempt, plan) = example.split_once("\nThe task was not completed.\nPlan: ").unwrap_or_else(|| panic!("{name}: an attempt, then the plan"));

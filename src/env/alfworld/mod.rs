@@ -71,7 +71,7 @@ static ACTION_SPECS: LazyLock<Vec<ActionSpec>> = LazyLock::new(|| {
         .iter()
         .map(|a| ActionSpec {
             name: a.name.clone(),
-            params: a.params.iter().map(|p| ParamSpec { name: p.clone(), kind: param_kind(p).to_string() }).collect(),
+            params: a.params.iter().map(|p| ParamSpec { name: p.clone(), kind: param_kind(p).to_string(), default: None }).collect(),
             doc: a.doc.clone(),
         })
         .collect()

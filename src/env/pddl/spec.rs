@@ -124,7 +124,7 @@ impl PddlSpec {
             .zip(&domain.actions)
             .map(|(t, schema)| ActionSpec {
                 name: t.python.clone(),
-                params: t.params.iter().zip(&schema.params).map(|(n, p)| ParamSpec { name: n.clone(), kind: p.ty.clone() }).collect(),
+                params: t.params.iter().zip(&schema.params).map(|(n, p)| ParamSpec { name: n.clone(), kind: p.ty.clone(), default: None }).collect(),
                 doc: t.doc.clone(),
             })
             .collect()

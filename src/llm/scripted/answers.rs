@@ -338,7 +338,13 @@ fn agent(k: &Knowledge, prompt: &str, rng: &mut fastrand::Rng) -> String {
     let tail = prompt.rfind("Now do the following task.").map(|i| &prompt[i..]).unwrap_or(prompt);
     let s = situation(prompt, "Now do the following task.");
     let turns: Vec<&str> = tail.lines().filter(|l| l.starts_with("Action: ") || l.starts_with("Think: ")).collect();
-    let planned = if k.name == "alfworld" { household_plan(k, tail, &s) } else { plan_from_text(k, &s) };
+    let planned = if k.name == "alfworld" {
+        household_plan(k, tail, &s)
+    } else if !k.answers.is_empty() {
+        answered_plan(k, tail, &s)
+    } else {
+        plan_from_text(k, &s)
+    };
     let Some(plan) = planned else {
         return "Action: look()".into();
     };
@@ -390,6 +396,39 @@ fn looks_like_state(k: &Knowledge, observation: &str) -> bool {
         Some(p) => p.read_state(observation).is_some(),
         None => !(observation.starts_with("Nothing happens") || observation.contains("not valid") || observation.contains(" failed at step ")),
     }
+}
+
+/// For MCP tools: the problem's answer less the steps the episode has done. A step counts as
+/// done when its observation begins as the repertoire says a step that worked begins; a learned
+/// call counts as the basic calls it stands for unless it failed inside.
+fn answered_plan(k: &Knowledge, tail: &str, s: &Situation) -> Option<Vec<String>> {
+    let (_, answer) = k.answers.iter().find(|(goal, _)| *goal == s.goal)?;
+    let lines: Vec<&str> = tail.lines().collect();
+    let worked = |o: &str| k.repertoire.succeeded.iter().any(|p| o.starts_with(p.as_str()));
+    let mut done: Vec<String> = Vec::new();
+    for (i, line) in lines.iter().enumerate() {
+        let Some(action) = line.strip_prefix("Action: ") else { continue };
+        let observation = lines.get(i + 1).and_then(|l| l.strip_prefix("Observation: ")).unwrap_or("");
+        let expanded = split_call(action).and_then(|(name, args)| {
+            let f = k.repertoire.get(&name)?;
+            let args: Vec<String> = args.iter().map(|a| a.trim_matches(['\'', '"']).to_string()).collect();
+            Some(f.expand(&args))
+        });
+        match expanded {
+            Some(calls) if !observation.contains(" failed at step ") && !observation.contains("Error") => done.extend(calls),
+            Some(_) => {}
+            None if worked(observation) => done.push(action.to_string()),
+            None => {}
+        }
+    }
+    let canonical = |c: &str| split_call(c).map(|(n, a)| format!("{n}({})", a.join(", "))).unwrap_or_default();
+    let mut next = 0;
+    for call in &done {
+        if answer.get(next).is_some_and(|step| canonical(step) == canonical(call)) {
+            next += 1;
+        }
+    }
+    Some(answer[next.min(answer.len())..].to_vec())
 }
 
 /// The household game's next actions from the episode so far; learned calls in the history

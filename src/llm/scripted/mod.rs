@@ -32,20 +32,39 @@ pub(crate) struct Knowledge {
     pub example: String,
     pub pddl: Option<PddlKnowledge>,
     pub repertoire: Repertoire,
+    /// For MCP tools: each problem's goal sentence with the basic calls that solve it.
+    pub answers: Vec<(String, Vec<String>)>,
+}
+
+/// The goal sentences of an MCP-tools environment's answers, read from its task files.
+fn answers_by_goal(env: &catalog::BuiltinEnv, repertoire: &Repertoire) -> Vec<(String, Vec<String>)> {
+    repertoire
+        .answers
+        .iter()
+        .filter_map(|a| {
+            let (_, text) = env.problem(&a.problem)?;
+            let goal = crate::env::mcp_tools::TaskFile::parse(&a.problem, text).ok()?.goal?;
+            Some((goal.trim().to_string(), a.steps.clone()))
+        })
+        .collect()
 }
 
 static KNOWLEDGE: LazyLock<Vec<Knowledge>> = LazyLock::new(|| {
     catalog::builtin()
         .iter()
-        .map(|env| Knowledge {
-            name: env.config.name.clone(),
-            instruction: env.config.instruction.trim().to_string(),
-            example: env.config.example.trim().to_string(),
-            pddl: PddlKnowledge::new(env),
-            repertoire: env
+        .map(|env| {
+            let repertoire = env
                 .scripted
                 .map(|t| Repertoire::parse(t).unwrap_or_else(|e| panic!("{}/scripted.toml: {e}", env.config.name)))
-                .unwrap_or(Repertoire { policy: vec![], functions: vec![] }),
+                .unwrap_or(Repertoire { policy: vec![], functions: vec![], answers: vec![], succeeded: vec![] });
+            Knowledge {
+                name: env.config.name.clone(),
+                instruction: env.config.instruction.trim().to_string(),
+                example: env.config.example.trim().to_string(),
+                pddl: PddlKnowledge::new(env),
+                answers: answers_by_goal(env, &repertoire),
+                repertoire,
+            }
         })
         .collect()
 });

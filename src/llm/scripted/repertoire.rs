@@ -13,6 +13,21 @@ pub struct Repertoire {
     pub policy: Vec<String>,
     #[serde(rename = "function", default)]
     pub functions: Vec<MacroAction>,
+    /// For environments no planner reads (MCP tools): the basic calls that solve each problem.
+    #[serde(rename = "answer", default)]
+    pub answers: Vec<Answer>,
+    /// How a basic action's observation begins when the step did what it says (MCP tools,
+    /// whose refusals are free text): the agent counts only those steps as done.
+    #[serde(default)]
+    pub succeeded: Vec<String>,
+}
+
+/// The basic calls that solve one problem.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Answer {
+    pub problem: String,
+    pub steps: Vec<String>,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -64,14 +79,44 @@ impl Repertoire {
     }
 }
 
-/// Splits `name(a, 'b')` into the name and raw argument texts.
+/// Splits `name(a, 'b', ['c', 'd'])` into the name and raw argument texts (commas inside
+/// quotes and brackets stay in their argument).
 pub fn split_call(text: &str) -> Option<(String, Vec<String>)> {
     let open = text.find('(')?;
     let close = text.rfind(')')?;
     let name = text[..open].trim().to_string();
-    let inner = text[open + 1..close].trim();
-    let args = if inner.is_empty() { vec![] } else { inner.split(',').map(|a| a.trim().to_string()).collect() };
+    let inner = text.get(open + 1..close)?.trim();
+    if inner.is_empty() {
+        return Some((name, vec![]));
+    }
+    let (mut args, mut current, mut depth, mut quote) = (Vec::new(), String::new(), 0i32, None::<char>);
+    for c in inner.chars() {
+        match (quote, c) {
+            (Some(q), c) if c == q => quote = None,
+            (Some(_), _) => {}
+            (None, '\'' | '"') => quote = Some(c),
+            (None, '[' | '(' | '{') => depth += 1,
+            (None, ']' | ')' | '}') => depth -= 1,
+            (None, ',') if depth == 0 => {
+                args.push(current.trim().to_string());
+                current.clear();
+                continue;
+            }
+            _ => {}
+        }
+        current.push(c);
+    }
+    args.push(current.trim().to_string());
     Some((name, args))
+}
+
+/// An argument as a call writes it: a name in quotes, a list literal as it is.
+fn written(arg: &str) -> String {
+    if arg.starts_with('[') {
+        arg.to_string()
+    } else {
+        format!("'{arg}'")
+    }
 }
 
 fn unquote(s: &str) -> Option<&str> {
@@ -179,7 +224,7 @@ impl MacroAction {
 
     /// The call text for bound arguments: `carry_ball('ball1', 'rooma', 'roomb', 'left')`.
     pub fn call(&self, args: &[String]) -> String {
-        let quoted: Vec<String> = args.iter().map(|a| format!("'{a}'")).collect();
+        let quoted: Vec<String> = args.iter().map(|a| written(a)).collect();
         format!("{}({})", self.name, quoted.join(", "))
     }
 
@@ -192,7 +237,7 @@ impl MacroAction {
                     .args
                     .iter()
                     .map(|x| match x {
-                        StepArg::Param(i) => format!("'{}'", args.get(*i).map(String::as_str).unwrap_or("")),
+                        StepArg::Param(i) => written(args.get(*i).map(String::as_str).unwrap_or("")),
                         StepArg::Literal(l) => format!("'{l}'"),
                     })
                     .collect();
@@ -215,7 +260,12 @@ mod tests {
             assert!(!rep.functions.is_empty());
             for f in &rep.functions {
                 for step in f.parsed_steps() {
-                    assert!(env.config.actions.iter().any(|a| a.name == step.action), "{}: {}", f.name, step.action);
+                    // An MCP server lists its own tools; the instruction names each one.
+                    let known = match env.kind {
+                        catalog::EnvKind::McpTools => env.config.instruction.contains(&format!("{}(", step.action)),
+                        _ => env.config.actions.iter().any(|a| a.name == step.action),
+                    };
+                    assert!(known, "{}: {}", f.name, step.action);
                 }
                 for s in &f.steps {
                     let (_, args) = split_call(s).unwrap();
@@ -245,6 +295,7 @@ mod tests {
             "def move_block(block, below, target):\n    if on(block, target):\n        return\n    Unstack(block, below)\n    Stack(block, target)\n"
         );
         assert_eq!(f.source_looking(Flaw::None, false), f.source(Flaw::None));
+        assert_eq!(split_call("git_add(['a, b.txt', 'c'], 'm, n')"), Some(("git_add".into(), vec!["['a, b.txt', 'c']".into(), "'m, n'".into()])));
         let calls: Vec<_> = ["Unstack('b1', 'b2')", "Stack('b1', 'b3')"].iter().map(|c| split_call(c).unwrap()).collect();
         assert_eq!(f.bind(&calls), Some(vec!["b1".into(), "b2".into(), "b3".into()]));
         let wrong: Vec<_> = ["Unstack('b1', 'b2')", "Stack('b4', 'b3')"].iter().map(|c| split_call(c).unwrap()).collect();
