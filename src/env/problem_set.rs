@@ -296,6 +296,30 @@ pub fn scan_household(dir: &Path, only: Option<TaskType>) -> Result<ProblemSet, 
     Ok(ProblemSet { dir: dir.to_path_buf(), domain: None, household: true, problems })
 }
 
+/// The task files (`*.toml`) in `dir` (not below it) for an MCP-tools environment, each read
+/// over the environment's `server.toml` now, so a malformed one is reported (naming the file
+/// and the field) before a run starts.
+pub fn scan_tasks(dir: &Path, builtin: &BuiltinEnv) -> Result<ProblemSet, SetError> {
+    let dir = &check_folder(dir)?;
+    let entries = std::fs::read_dir(dir).map_err(|e| SetError::Read { path: dir.display().to_string(), error: e.to_string() })?;
+    let mut files: Vec<PathBuf> = entries.filter_map(|e| e.ok()).map(|e| e.path()).filter(|p| p.is_file() && p.extension().is_some_and(|e| e == "toml")).collect();
+    files.sort();
+    let defaults = builtin.task_defaults.map(|d| (format!("{}/server.toml", builtin.config.name), d));
+    let mut problems = Vec::new();
+    for path in files {
+        let text = read_text(&path)?;
+        crate::env::mcp_tools::McpTask::read(&path.display().to_string(), &text, defaults.as_ref().map(|(n, d)| (n.as_str(), *d)))
+            .map_err(|e| SetError::Malformed(e.to_string()))?;
+        let name = path.file_stem().map(|s| s.to_string_lossy().to_string()).unwrap_or_default();
+        problems.push(ProblemFile { name, sha256: hash_file(&path)?, path });
+    }
+    if problems.is_empty() {
+        return Err(SetError::Malformed(format!("the folder {} has no task files (*.toml)", dir.display())));
+    }
+    sort_and_check(&mut problems)?;
+    Ok(ProblemSet { dir: dir.to_path_buf(), domain: None, household: false, problems })
+}
+
 impl ProblemSet {
     pub fn names(&self) -> Vec<String> {
         self.problems.iter().map(|p| p.name.clone()).collect()

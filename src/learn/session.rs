@@ -153,6 +153,8 @@ pub fn problems_from(env: &str, data: &ProblemSource) -> Result<Problems> {
             let set = if b.is_household() {
                 let only = env.strip_prefix("alfworld-").and_then(TaskType::from_id);
                 problem_set::scan_household(dir, only)?
+            } else if b.kind == catalog::EnvKind::McpTools {
+                problem_set::scan_tasks(dir, b)?
             } else {
                 problem_set::scan_pddl(dir, None, Some(b))?.0
             };
