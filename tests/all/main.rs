@@ -18,6 +18,7 @@ mod engine_runs;
 mod external_env;
 mod fidelity_pddl;
 mod fuzz_parsers;
+mod git_tools;
 mod layers;
 mod learner_checks;
 mod learner_replies;

@@ -1,15 +1,17 @@
-"""An MCP server that dies mid-episode, for the tests: it starts the real server given on its
-command line, passes every JSON-RPC line through both ways, and after the tool calls that
-`MCP_DIE_AFTER` names (counted over the process's life) kills the real server, says so on
-stderr and exits, as a server killed in the middle of an episode would. Standard library only."""
+"""An MCP server that dies mid-episode, for the tests: `mcp_dying_proxy.py COUNT_FILE SERVER...`
+starts the real server, passes every JSON-RPC line through both ways, and after as many tool
+calls as COUNT_FILE says (counted over the process's life, read at its start) kills the real
+server, says so on stderr and exits, as a server killed in the middle of an episode would.
+Standard library only."""
 
 import os
 import subprocess
 import sys
 import threading
 
-die_after = int(os.environ.get("MCP_DIE_AFTER", "2"))
-server = subprocess.Popen(sys.argv[1:], stdin=subprocess.PIPE, stdout=subprocess.PIPE)
+with open(sys.argv[1]) as f:
+    die_after = int(f.read().strip())
+server = subprocess.Popen(sys.argv[2:], stdin=subprocess.PIPE, stdout=subprocess.PIPE)
 
 
 def pump_out():
