@@ -302,7 +302,8 @@ pub fn scan_household(dir: &Path, only: Option<TaskType>) -> Result<ProblemSet, 
 pub fn scan_tasks(dir: &Path, builtin: &BuiltinEnv) -> Result<ProblemSet, SetError> {
     let dir = &check_folder(dir)?;
     let entries = std::fs::read_dir(dir).map_err(|e| SetError::Read { path: dir.display().to_string(), error: e.to_string() })?;
-    let mut files: Vec<PathBuf> = entries.filter_map(|e| e.ok()).map(|e| e.path()).filter(|p| p.is_file() && p.extension().is_some_and(|e| e == "toml")).collect();
+    let mut files: Vec<PathBuf> =
+        entries.filter_map(|e| e.ok()).map(|e| e.path()).filter(|p| p.is_file() && p.extension().is_some_and(|e| e == "toml")).collect();
     files.sort();
     let defaults = builtin.task_defaults.map(|d| (format!("{}/server.toml", builtin.config.name), d));
     let mut problems = Vec::new();

@@ -63,10 +63,13 @@ impl BasicSignature {
     /// The first parameter that cannot be written in Python: a name that is not an identifier,
     /// or a default that is not a literal.
     fn bad_param(&self) -> Option<&str> {
-        self.params.iter().find(|p| match p.split_once('=') {
-            None => !python_names::is_identifier(p),
-            Some((n, d)) => !python_names::is_identifier(n) || crate::env::parse_call(&format!("f({d})")).map_or(true, |c| c.args.len() != 1),
-        }).map(String::as_str)
+        self.params
+            .iter()
+            .find(|p| match p.split_once('=') {
+                None => !python_names::is_identifier(p),
+                Some((n, d)) => !python_names::is_identifier(n) || crate::env::parse_call(&format!("f({d})")).map_or(true, |c| c.args.len() != 1),
+            })
+            .map(String::as_str)
     }
 }
 

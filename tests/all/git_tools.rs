@@ -160,10 +160,8 @@ fn the_offline_model_learns_a_function_over_the_real_server_and_tests_it() {
     assert!(library.contains("def commit_files(paths, message):") || library.contains("def start_branch("), "{library}");
     let results: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(run.join("results.json")).unwrap()).unwrap();
     assert!(results["success_rate"].as_f64().unwrap() > 0.5, "{results}");
-    let learned_calls = log_records(&run)
-        .iter()
-        .filter(|r| matches!(&r.event, learnact::run::events::Event::EpisodeStep { substeps, .. } if !substeps.is_empty()))
-        .count();
+    let learned_calls =
+        log_records(&run).iter().filter(|r| matches!(&r.event, learnact::run::events::Event::EpisodeStep { substeps, .. } if !substeps.is_empty())).count();
     assert!(learned_calls > 0, "learned functions ran over the server");
 }
 

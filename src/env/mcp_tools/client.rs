@@ -128,8 +128,7 @@ impl Session {
                 }
             }
         });
-        let mut session =
-            Session { label, service: None, child: Arc::new(Mutex::new(Some(child))), pid, stderr: tail, timeout: task.timeout };
+        let mut session = Session { label, service: None, child: Arc::new(Mutex::new(Some(child))), pid, stderr: tail, timeout: task.timeout };
         match run(task.timeout, async move { ().serve((stdout, stdin)).await.map_err(|e| e.to_string()) }) {
             Some(Ok(service)) => session.service = Some(service),
             Some(Err(e)) => return Err(session.failed(&format!("failed the MCP handshake ({e})"))),

@@ -105,8 +105,12 @@ pub fn map_tools(tools: &[ListedTool], fixed: &BTreeMap<String, String>) -> Vec<
         .zip(python)
         .map(|(tool, name)| {
             let props = tool.input_schema.get("properties").and_then(Json::as_object).cloned().unwrap_or_default();
-            let required: Vec<String> =
-                tool.input_schema.get("required").and_then(Json::as_array).map(|r| r.iter().filter_map(|x| x.as_str().map(str::to_string)).collect()).unwrap_or_default();
+            let required: Vec<String> = tool
+                .input_schema
+                .get("required")
+                .and_then(Json::as_array)
+                .map(|r| r.iter().filter_map(|x| x.as_str().map(str::to_string)).collect())
+                .unwrap_or_default();
             // Required parameters in the schema's order, then the optional ones.
             let mut order: Vec<&String> = required.iter().filter(|r| props.contains_key(*r)).collect();
             order.extend(props.keys().filter(|k| !required.contains(k)));

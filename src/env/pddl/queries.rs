@@ -34,8 +34,11 @@ impl Queries {
             .zip(names)
             .map(|(p, name)| {
                 let pddl_params: Vec<&str> = p.params.iter().map(|t| t.name.as_str()).collect();
-                let params: Vec<ParamSpec> =
-                    python_names::parameter_names(&pddl_params).into_iter().zip(&p.params).map(|(n, t)| ParamSpec { name: n, kind: t.ty.clone(), default: None }).collect();
+                let params: Vec<ParamSpec> = python_names::parameter_names(&pddl_params)
+                    .into_iter()
+                    .zip(&p.params)
+                    .map(|(n, t)| ParamSpec { name: n, kind: t.ty.clone(), default: None })
+                    .collect();
                 let words: Vec<&str> = params.iter().map(|p| p.name.as_str()).collect();
                 QuerySpec { name, sentence: clean_literal(spec, &p.name, &words), params }
             })
