@@ -166,10 +166,13 @@ fn describe(k: &Knowledge, prompt: &str) -> String {
         [init @ .., last] => format!("calls {} and then {last}", init.join(", ")),
     };
     let purpose = k.repertoire.get(&name).map(|f| f.purpose.clone()).unwrap_or_else(|| format!("run {} in one step", calls.join(" and ")));
-    format!(
-        "Use {signature} to {purpose}. It {steps}, so the conditions of each of these basic actions must hold when it reaches them. The arguments {} are object names given as strings.",
-        params.join(", ")
-    )
+    // An MCP server's tools take names and messages as strings and paths as lists.
+    let kinds = if k.answers.is_empty() {
+        "object names given as strings"
+    } else {
+        "given as the tools take them: names and messages as strings, paths as a list of strings"
+    };
+    format!("Use {signature} to {purpose}. It {steps}, so the conditions of each of these basic actions must hold when it reaches them. The arguments {} are {kinds}.", params.join(", "))
 }
 
 /// Replaces runs of basic actions in a trajectory by calls of the given functions.
@@ -286,9 +289,19 @@ fn plan_from_text(k: &Knowledge, s: &Situation) -> Option<Vec<String>> {
     pddl.plan(&state, &goal)
 }
 
+/// The whole plan from the start: the planner's, or the answer of an environment no planner
+/// reads (MCP tools).
+fn known_plan(k: &Knowledge, s: &Situation) -> Option<Vec<String>> {
+    if k.answers.is_empty() {
+        plan_from_text(k, s)
+    } else {
+        answered_plan(k, "", s)
+    }
+}
+
 fn code_as_policy(k: &Knowledge, prompt: &str, rng: &mut fastrand::Rng) -> String {
     let s = situation(prompt, "## Task: write one program");
-    let mut plan = plan_from_text(k, &s).unwrap_or_default();
+    let mut plan = known_plan(k, &s).unwrap_or_default();
     // An open-loop program has no feedback to catch a slip; some programs contain one.
     if plan.len() > 2 && rng.f32() < 0.35 {
         let i = rng.usize(1..plan.len());
@@ -299,7 +312,7 @@ fn code_as_policy(k: &Knowledge, prompt: &str, rng: &mut fastrand::Rng) -> Strin
 
 fn voyager(k: &Knowledge, prompt: &str, attempts: usize, rng: &mut fastrand::Rng) -> String {
     let s = situation(prompt, "## Task: write a reusable skill");
-    let plan = plan_from_text(k, &s).unwrap_or_default();
+    let plan = known_plan(k, &s).unwrap_or_default();
     let retry = attempts > 0 || prompt.contains("Your previous program did not complete the task.");
     let functions: Vec<&MacroAction> = k.repertoire.functions.iter().collect();
     let calls: Vec<(String, Vec<String>)> = plan.iter().filter_map(|c| split_call(c)).collect();
