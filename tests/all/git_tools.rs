@@ -257,3 +257,23 @@ fn a_server_that_cannot_start_says_how_to_install_it() {
     let e = e.to_string();
     assert!(e.starts_with("cannot start the MCP server ./no/such/server") && e.ends_with("install it with scripts/git-tools-venv.sh"), "{e}");
 }
+
+/// Learned code calls the tools as Python functions: an optional parameter left out takes its
+/// default (the server's, for one whose default is `None`), a list passes as a list.
+#[test]
+fn learned_code_calls_tools_with_defaults_and_lists_in_the_sandbox() {
+    if server("git_tools::learned_code_calls_tools_with_defaults_and_lists_in_the_sandbox").is_none() {
+        return;
+    }
+    use learnact::python::runtime::{ActionRuntime, RuntimeConfig};
+    let config = RuntimeConfig { worker_exe: Some(env!("CARGO_BIN_EXE_learnact").into()), ..RuntimeConfig::default() };
+    let mut rt = ActionRuntime::new(open("p02"), learnact::env::Dialect::Clean, config);
+    rt.reset();
+    rt.load("def commit_two(a, b, message):\n    git_add([a, b])\n    git_log()\n    git_create_branch('side')\n    return git_commit(message)\n").unwrap();
+    let out = rt.execute("commit_two('a.py', 'b.py', 'Fix parser')");
+    assert!(out.valid && out.done && out.error.is_none(), "{out:?}");
+    let steps: Vec<&str> = out.substeps.iter().map(|s| s.action.as_str()).collect();
+    assert_eq!(steps, ["git_add(['a.py', 'b.py'])", "git_log(None, 10, None)", "git_create_branch('side', None)", "git_commit('Fix parser')"], "{out:?}");
+    assert!(out.substeps[1].observation.starts_with("Commit history:"), "{:?}", out.substeps[1]);
+    assert_eq!(out.substeps[2].observation, "Created branch 'side' from 'main'");
+}
