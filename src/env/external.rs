@@ -88,8 +88,8 @@ impl WireAction {
             .params
             .into_iter()
             .map(|p| match p {
-                WireParamOrName::Full(p) => ParamSpec { name: p.name, kind: p.kind },
-                WireParamOrName::Name(n) => ParamSpec { name: n, kind: default_kind() },
+                WireParamOrName::Full(p) => ParamSpec { name: p.name, kind: p.kind, default: None },
+                WireParamOrName::Name(n) => ParamSpec { name: n, kind: default_kind(), default: None },
             })
             .collect();
         (self.name, params, self.doc)
