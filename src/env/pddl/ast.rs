@@ -205,11 +205,17 @@ fn init_fact(e: &Sexpr, names: &Names, problem: &mut Problem) -> Result<(), Pddl
             }
             let args = fitems[1..].iter().map(|a| ground_name(a, names)).collect::<Result<_, _>>()?;
             let text = expect_atom(value, "a number")?;
-            // Only whole costs are read; other values belong to numeric fluents, which nothing
-            // here reads, so they are skipped rather than refused.
-            if let Ok(n) = text.parse::<u64>() {
-                problem.function_values.push((GroundAtom { predicate: fname, args }, n));
+            // As Fast Downward's translator reads numbers: `2.0` is 2, a fraction is refused
+            // ("Fractional numbers are not supported"), and so is a negative value here, which
+            // could only be a negative action cost.
+            let number: f64 = text.parse().map_err(|_| err(value.pos(), format!("the value of '{fname}' must be a number, not '{text}'")))?;
+            if !number.is_finite() || number.fract() != 0.0 {
+                return Err(unsupported(value.pos(), format!("fractional numbers ('{text}' for '{fname}'), as Fast Downward refuses them")));
             }
+            if number < 0.0 {
+                return Err(unsupported(value.pos(), format!("negative numbers ('{text}' for '{fname}'): a cost cannot be negative")));
+            }
+            problem.function_values.push((GroundAtom { predicate: fname, args }, number as u64));
             Ok(())
         }
         ("at", [time, _]) if time.atom().is_some_and(|t| t.parse::<f64>().is_ok()) => Err(unsupported(head.pos(), "timed initial literals")),
@@ -466,6 +472,21 @@ mod tests {
         .unwrap();
         assert_eq!(p.function_values.len(), 2);
         assert_eq!(p.function_values[1], (GroundAtom { predicate: "len".into(), args: vec!["a".into(), "b".into()] }, 7));
+    }
+
+    #[test]
+    fn function_values_are_read_as_fast_downward_reads_them() {
+        let domain = "(define (domain d) (:requirements :action-costs) (:predicates (p)) (:functions (c) - number (total-cost) - number) (:action a :parameters () :precondition (p) :effect (and (not (p)) (increase (total-cost) (c)))))";
+        let d = Domain::parse(domain).unwrap();
+        let problem =
+            |v: &str| format!("(define (problem q) (:domain d) (:init (p) (= (c) {v}) (= (total-cost) 0)) (:goal (not (p))) (:metric minimize (total-cost)))");
+        assert_eq!(Problem::parse(&problem("2.0"), &d).unwrap().function_values[0].1, 2, "2.0 is a whole number");
+        let e = Problem::parse(&problem("2.5"), &d).unwrap_err().to_string();
+        assert!(e.starts_with("unsupported PDDL: fractional numbers ('2.5' for 'c'), as Fast Downward refuses them (line 1"), "{e}");
+        let e = Problem::parse(&problem("-3"), &d).unwrap_err().to_string();
+        assert!(e.starts_with("unsupported PDDL: negative numbers ('-3' for 'c')"), "{e}");
+        let e = Problem::parse(&problem("many"), &d).unwrap_err().to_string();
+        assert!(e.contains("the value of 'c' must be a number, not 'many'"), "{e}");
     }
 
     #[test]

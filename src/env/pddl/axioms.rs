@@ -50,6 +50,39 @@ fn derived_uses<'a>(cond: &'a Condition, positive: bool, derived: &FxHashSet<&st
         Condition::Atom(_) | Condition::Equal(..) => {}
         Condition::Not(inner) => derived_uses(inner, !positive, derived, out),
         Condition::And(parts) | Condition::Or(parts) => parts.iter().for_each(|p| derived_uses(p, positive, derived, out)),
-        Condition::Forall(_, body) | Condition::Exists(_, body) => derived_uses(body, positive, derived, out),
+        Condition::Exists(_, body) => derived_uses(body, positive, derived, out),
+        // Fast Downward's translator compiles `forall x: φ` into `not exists x: not φ`, a new
+        // rule read through a negation: whatever φ reads, the rule reads from a lower stratum.
+        // So recursion through a forall is refused, as it refuses it.
+        Condition::Forall(_, body) => {
+            let from = out.len();
+            derived_uses(body, positive, derived, out);
+            out[from..].iter_mut().for_each(|(_, p)| *p = false);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::env::pddl::ast::Domain;
+
+    fn domain(rule: &str) -> Domain {
+        Domain::parse(&format!(
+            "(define (domain d) (:requirements :derived-predicates :adl) (:predicates (edge ?x ?y) (ok ?x) (fine ?x))
+              {rule} (:action a :parameters (?x) :precondition (ok ?x) :effect (not (edge ?x ?x))))"
+        ))
+        .unwrap()
+    }
+
+    #[test]
+    fn recursion_through_a_forall_is_refused_as_fast_downward_refuses_it() {
+        let through = domain("(:derived (ok ?x) (forall (?y) (or (not (edge ?x ?y)) (ok ?y))))");
+        let e = super::derived_strata(&through).unwrap_err().to_string();
+        assert_eq!(e, "the derived predicate 'ok' depends on its own negation, which has no meaning (the rules are not stratified)");
+        // Recursion through exists is positive, and a forall over another derived predicate
+        // only puts it in a lower stratum.
+        assert!(super::derived_strata(&domain("(:derived (ok ?x) (exists (?y) (and (edge ?x ?y) (ok ?y))))")).is_ok());
+        let layered = super::derived_strata(&domain("(:derived (fine ?x) (edge ?x ?x)) (:derived (ok ?x) (forall (?y) (fine ?y)))")).unwrap();
+        assert!(layered["ok"] > layered["fine"], "{layered:?}");
     }
 }
