@@ -1,63 +1,59 @@
 //! Why a ground action cannot be taken, in the clean dialect's words, for the parts of a
 //! precondition beyond its positive atoms (which `env` words itself): negations, equality,
-//! disjunctions, quantifiers and derived predicates. The lifted conditions are evaluated on the
-//! state directly, so the sentence names the first conjunct that fails as the domain wrote it.
+//! disjunctions, quantifiers and derived predicates. Each lifted conjunct is read by grounding's
+//! own evaluator ([`lifted_condition`]) with its atoms decided in the state, so the sentence
+//! names the first conjunct that fails as the domain wrote it.
 
 use super::ast::{Condition, Term};
 use super::condition_text::pddl_text;
+use super::formulas::{lifted_condition, AtomLeaves};
 use super::spec::PddlSpec;
-use super::task::{ObjId, State, Task};
+use super::task::{GCond, GroundError, ObjId, State, Task};
 use super::text::{clean_literal, lower_first};
 
 /// The reason, as a clause after "… is not possible now: ", or None when every extra conjunct
 /// holds.
 pub fn unmet_condition(task: &Task, spec: &PddlSpec, schema: usize, objects: &[ObjId], state: &State) -> Option<String> {
-    let mut binding = objects.to_vec();
-    let failed = task.domain.actions[schema].condition.iter().find(|c| !holds(task, c, &mut binding, state))?;
+    let mut leaves = InState { task, state };
+    let failed = task.domain.actions[schema].condition.iter().find(|c| {
+        let mut binding = objects.to_vec();
+        // The leaves never fail (only grounding counts parts), so an error cannot hide a reason.
+        lifted_condition(&mut leaves, c, &mut binding, true).is_ok_and(|g| !g.holds(state))
+    })?;
     Some(describe(task, spec, failed, objects))
 }
 
 fn object<'a>(task: &'a Task, term: &Term, binding: &[ObjId]) -> Option<&'a str> {
-    match term {
-        Term::Param(i) => binding.get(*i).map(|&o| task.objects[o as usize].as_str()),
-        Term::Const(c) => task.object_id(c).map(|o| task.objects[o as usize].as_str()),
-    }
+    task.term_object(term, binding).map(|o| task.objects[o as usize].as_str())
 }
 
-/// Whether a lifted condition holds in `state` under `binding` (extended while quantifiers are
-/// read).
-pub fn holds(task: &Task, cond: &Condition, binding: &mut Vec<ObjId>, state: &State) -> bool {
-    match cond {
-        Condition::Atom(pattern) => {
-            let (pred, args) = task.resolve(pattern, binding);
-            task.atom_id(pred, &args).is_some_and(|a| state.contains(a))
-        }
-        Condition::Not(inner) => !holds(task, inner, binding, state),
-        Condition::And(parts) => parts.iter().all(|p| holds(task, p, binding, state)),
-        Condition::Or(parts) => parts.iter().any(|p| holds(task, p, binding, state)),
-        Condition::Equal(a, b) => object(task, a, binding) == object(task, b, binding),
-        Condition::Forall(vars, body) => every_binding(task, vars.iter().map(|v| v.ty.as_str()).collect(), binding, &mut |b| holds(task, body, b, state)),
-        Condition::Exists(vars, body) => !every_binding(task, vars.iter().map(|v| v.ty.as_str()).collect(), binding, &mut |b| !holds(task, body, b, state)),
-    }
+/// The explanation's leaves: each atom decided in the state of the refused step.
+struct InState<'a> {
+    task: &'a Task,
+    state: &'a State,
 }
 
-/// Whether `f` is true for every extension of `binding` by objects of the types.
-fn every_binding(task: &Task, types: Vec<&str>, binding: &mut Vec<ObjId>, f: &mut dyn FnMut(&mut Vec<ObjId>) -> bool) -> bool {
-    let Some((first, rest)) = types.split_first() else {
-        return f(binding);
-    };
-    for obj in 0..task.objects.len() as ObjId {
-        if !task.fits(obj, first) {
-            continue;
-        }
-        binding.push(obj);
-        let ok = every_binding(task, rest.to_vec(), binding, f);
-        binding.pop();
-        if !ok {
-            return false;
+impl AtomLeaves for InState<'_> {
+    fn task(&self) -> &Task {
+        self.task
+    }
+
+    fn atom(&mut self, pred: u16, args: Vec<ObjId>, positive: bool) -> GCond {
+        let holds = self.task.atom_id(pred, &args).is_some_and(|a| self.state.contains(a));
+        if holds == positive {
+            GCond::True
+        } else {
+            GCond::False
         }
     }
-    true
+
+    fn members(&mut self, ty: &str) -> Vec<ObjId> {
+        (0..self.task.objects.len() as ObjId).filter(|&o| self.task.fits(o, ty)).collect()
+    }
+
+    fn count_part(&mut self) -> Result<(), GroundError> {
+        Ok(())
+    }
 }
 
 fn describe(task: &Task, spec: &PddlSpec, cond: &Condition, objects: &[ObjId]) -> String {
@@ -76,5 +72,45 @@ fn describe(task: &Task, spec: &PddlSpec, cond: &Condition, objects: &[ObjId]) -
             format!("it requires that '{}' and '{}' are the same object", object(task, a, objects).unwrap_or("?"), object(task, b, objects).unwrap_or("?"))
         }
         _ => format!("its condition {} does not hold", pddl_text(task, cond, objects)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::env::pddl::ast::{Domain, Problem};
+
+    const DOMAIN: &str = "(define (domain g) (:predicates (at ?x) (busy ?x) (free ?x))
+        (:action go :parameters (?x ?y) :precondition (and (at ?x) (not (busy ?y)) (or (free ?y) (busy ?x)))
+          :effect (and (at ?y) (not (at ?x)))))";
+
+    fn task(init: &str) -> (Task, PddlSpec) {
+        let d = Domain::parse(DOMAIN).unwrap();
+        let p = Problem::parse(&format!("(define (problem p) (:domain g) (:objects a b) (:init {init}) (:goal (at b)))"), &d).unwrap();
+        let spec = PddlSpec::derive(&d);
+        (Task::new(d, p).unwrap(), spec)
+    }
+
+    #[test]
+    fn a_refused_step_names_the_first_extra_conjunct_that_fails() {
+        let (t, spec) = task("(at a) (busy b) (free b)");
+        let (a, b) = (t.object_id("a").unwrap(), t.object_id("b").unwrap());
+        let reason = unmet_condition(&t, &spec, 0, &[a, b], &t.init).unwrap();
+        assert!(reason.starts_with("it requires this to be false, and it is true: "), "{reason}");
+        let (t, spec) = task("(at a)");
+        let reason = unmet_condition(&t, &spec, 0, &[a, b], &t.init).unwrap();
+        assert_eq!(reason, "its condition (or (free b) (busy a)) does not hold");
+        let (t, spec) = task("(at a) (free b)");
+        assert_eq!(unmet_condition(&t, &spec, 0, &[a, b], &t.init), None);
+    }
+
+    #[test]
+    fn a_refused_step_with_fewer_objects_than_parameters_is_explained_without_a_panic() {
+        // The explanation once resolved atoms by indexing the binding, so a parameter past the
+        // objects given panicked; grounding's evaluator reads such an atom as false.
+        let (t, spec) = task("(at a)");
+        let a = t.object_id("a").unwrap();
+        let reason = unmet_condition(&t, &spec, 0, &[a], &t.init).unwrap();
+        assert_eq!(reason, "its condition (or (free ?) (busy a)) does not hold");
     }
 }

@@ -33,15 +33,7 @@ impl Task {
         m
     }
 
-    fn count_part(ctx: &mut GroundCtx) -> Result<(), GroundError> {
-        ctx.parts += 1;
-        if ctx.parts > MAX_CONDITION_PARTS {
-            return Err(GroundError::TooLargeConditions);
-        }
-        Ok(())
-    }
-
-    fn term_object(&self, term: &Term, binding: &[ObjId]) -> Option<ObjId> {
+    pub(super) fn term_object(&self, term: &Term, binding: &[ObjId]) -> Option<ObjId> {
         match term {
             Term::Param(i) => binding.get(*i).copied(),
             Term::Const(c) => self.object_id(c),
@@ -51,66 +43,7 @@ impl Task {
     /// Grounds a condition under `binding` (`positive` false: its negation), simplified with
     /// the static facts and equality.
     pub(super) fn ground_condition(&mut self, ctx: &mut GroundCtx, cond: &Condition, binding: &mut Vec<ObjId>, positive: bool) -> Result<GCond, GroundError> {
-        Self::count_part(ctx)?;
-        let truth = |holds: bool| if holds == positive { GCond::True } else { GCond::False };
-        Ok(match cond {
-            Condition::Atom(pattern) => {
-                let Some(pred) = self.predicate_index.get(&pattern.predicate).copied() else {
-                    return Ok(truth(false));
-                };
-                let Some(args) = pattern.args.iter().map(|t| self.term_object(t, binding)).collect::<Option<Vec<ObjId>>>() else {
-                    return Ok(truth(false));
-                };
-                if ctx.is_static[pred as usize] {
-                    truth(self.atom_id(pred, &args).is_some_and(|a| ctx.init.contains(a)))
-                } else {
-                    let id = self.intern(pred, args);
-                    if positive {
-                        GCond::Atom(id)
-                    } else {
-                        GCond::NotAtom(id)
-                    }
-                }
-            }
-            Condition::Not(inner) => self.ground_condition(ctx, inner, binding, !positive)?,
-            Condition::Equal(a, b) => truth(self.term_object(a, binding) == self.term_object(b, binding)),
-            Condition::And(parts) | Condition::Or(parts) => {
-                let conjunction = matches!(cond, Condition::And(_)) == positive;
-                let mut out = Vec::with_capacity(parts.len());
-                for p in parts {
-                    let g = self.ground_condition(ctx, p, binding, positive)?;
-                    // A conjunction with a false part is false; a disjunction with a true one true.
-                    if (conjunction && g == GCond::False) || (!conjunction && g == GCond::True) {
-                        return Ok(g);
-                    }
-                    out.push(g);
-                }
-                if conjunction {
-                    GCond::all(out)
-                } else {
-                    GCond::any(out)
-                }
-            }
-            Condition::Forall(vars, body) | Condition::Exists(vars, body) => {
-                let conjunction = matches!(cond, Condition::Forall(..)) == positive;
-                let mut out = Vec::new();
-                let mut stop = None;
-                self.for_each_binding(ctx, vars, binding, &mut |task, ctx, binding| {
-                    let g = task.ground_condition(ctx, body, binding, positive)?;
-                    if (conjunction && g == GCond::False) || (!conjunction && g == GCond::True) {
-                        stop = Some(g);
-                        return Ok(false);
-                    }
-                    out.push(g);
-                    Ok(true)
-                })?;
-                match stop {
-                    Some(g) => g,
-                    None if conjunction => GCond::all(out),
-                    None => GCond::any(out),
-                }
-            }
-        })
+        lifted_condition(&mut Grounding { task: self, ctx }, cond, binding, positive)
     }
 
     /// Calls `f` with `binding` extended by every combination of objects for `vars`, until it
@@ -259,5 +192,151 @@ impl Task {
                 next
             }
         }
+    }
+}
+
+/// What the atoms of a lifted condition become under a binding. Grounding keeps a fluent atom
+/// as an atom of the task and decides a static one from `:init`; the explanation of a refused
+/// step decides each in the state at hand. Everything else (negation, equality, the
+/// connectives, quantifiers) is read by [`lifted_condition`] alone, so the two cannot drift.
+pub(super) trait AtomLeaves {
+    fn task(&self) -> &Task;
+    /// The atom `pred(args)` (`positive` false: its negation) as a ground condition.
+    fn atom(&mut self, pred: u16, args: Vec<ObjId>, positive: bool) -> GCond;
+    /// The objects that may fill a quantified variable of type `ty`, in id order.
+    fn members(&mut self, ty: &str) -> Vec<ObjId>;
+    /// Counts one part of a formula read, for the limit grounding keeps.
+    fn count_part(&mut self) -> Result<(), GroundError>;
+}
+
+/// A lifted condition under `binding` (`positive` false: its negation) as a ground condition,
+/// simplified: a conjunction stops at its first false part, a disjunction at its first true
+/// one. A predicate or argument that names nothing (a parameter past the binding, an unknown
+/// constant) makes its atom false rather than a panic.
+pub(super) fn lifted_condition<L: AtomLeaves>(leaves: &mut L, cond: &Condition, binding: &mut Vec<ObjId>, positive: bool) -> Result<GCond, GroundError> {
+    leaves.count_part()?;
+    let truth = |holds: bool| if holds == positive { GCond::True } else { GCond::False };
+    Ok(match cond {
+        Condition::Atom(pattern) => {
+            let task = leaves.task();
+            let Some(pred) = task.predicate_index.get(&pattern.predicate).copied() else {
+                return Ok(truth(false));
+            };
+            let Some(args) = pattern.args.iter().map(|t| task.term_object(t, binding)).collect::<Option<Vec<ObjId>>>() else {
+                return Ok(truth(false));
+            };
+            leaves.atom(pred, args, positive)
+        }
+        Condition::Not(inner) => lifted_condition(leaves, inner, binding, !positive)?,
+        Condition::Equal(a, b) => {
+            let task = leaves.task();
+            truth(task.term_object(a, binding) == task.term_object(b, binding))
+        }
+        Condition::And(parts) | Condition::Or(parts) => {
+            let conjunction = matches!(cond, Condition::And(_)) == positive;
+            let mut out = Vec::with_capacity(parts.len());
+            for p in parts {
+                let g = lifted_condition(leaves, p, binding, positive)?;
+                // A conjunction with a false part is false; a disjunction with a true one true.
+                if (conjunction && g == GCond::False) || (!conjunction && g == GCond::True) {
+                    return Ok(g);
+                }
+                out.push(g);
+            }
+            if conjunction {
+                GCond::all(out)
+            } else {
+                GCond::any(out)
+            }
+        }
+        Condition::Forall(vars, body) | Condition::Exists(vars, body) => {
+            let q = Quantifier { body, positive, conjunction: matches!(cond, Condition::Forall(..)) == positive };
+            let mut out = Vec::new();
+            match quantified(leaves, &q, vars, binding, &mut out)? {
+                Some(g) => g,
+                None if q.conjunction => GCond::all(out),
+                None => GCond::any(out),
+            }
+        }
+    })
+}
+
+/// A quantifier being read: its body, the sign it is read with, and whether the parts it yields
+/// form a conjunction (a `forall` read positively, an `exists` negatively) or a disjunction.
+struct Quantifier<'c> {
+    body: &'c Condition,
+    positive: bool,
+    conjunction: bool,
+}
+
+impl Quantifier<'_> {
+    /// Whether one part decides the whole: false in a conjunction, true in a disjunction.
+    fn decides(&self, part: &GCond) -> bool {
+        (self.conjunction && *part == GCond::False) || (!self.conjunction && *part == GCond::True)
+    }
+}
+
+/// The body of `q` under every extension of `binding` by objects for `vars`, pushed to `out`;
+/// the part that decides the whole as soon as one appears.
+fn quantified<L: AtomLeaves>(
+    leaves: &mut L,
+    q: &Quantifier,
+    vars: &[TypedName],
+    binding: &mut Vec<ObjId>,
+    out: &mut Vec<GCond>,
+) -> Result<Option<GCond>, GroundError> {
+    let Some((first, rest)) = vars.split_first() else {
+        let g = lifted_condition(leaves, q.body, binding, q.positive)?;
+        if q.decides(&g) {
+            return Ok(Some(g));
+        }
+        out.push(g);
+        return Ok(None);
+    };
+    for obj in leaves.members(&first.ty) {
+        binding.push(obj);
+        let decided = quantified(leaves, q, rest, binding, out);
+        binding.pop();
+        if let Some(g) = decided? {
+            return Ok(Some(g));
+        }
+    }
+    Ok(None)
+}
+
+/// Grounding's leaves: static atoms are decided by `:init`, fluent ones become atoms of the task.
+struct Grounding<'a> {
+    task: &'a mut Task,
+    ctx: &'a mut GroundCtx,
+}
+
+impl AtomLeaves for Grounding<'_> {
+    fn task(&self) -> &Task {
+        self.task
+    }
+
+    fn atom(&mut self, pred: u16, args: Vec<ObjId>, positive: bool) -> GCond {
+        if self.ctx.is_static[pred as usize] {
+            let holds = self.task.atom_id(pred, &args).is_some_and(|a| self.ctx.init.contains(a));
+            return if holds == positive { GCond::True } else { GCond::False };
+        }
+        let id = self.task.intern(pred, args);
+        if positive {
+            GCond::Atom(id)
+        } else {
+            GCond::NotAtom(id)
+        }
+    }
+
+    fn members(&mut self, ty: &str) -> Vec<ObjId> {
+        self.task.members(self.ctx, ty)
+    }
+
+    fn count_part(&mut self) -> Result<(), GroundError> {
+        self.ctx.parts += 1;
+        if self.ctx.parts > MAX_CONDITION_PARTS {
+            return Err(GroundError::TooLargeConditions);
+        }
+        Ok(())
     }
 }
