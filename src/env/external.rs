@@ -10,13 +10,13 @@
 use std::io::{BufRead, BufReader, Read, Write};
 use std::process::{Child, ChildStdin, Command, Stdio};
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError};
-use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
 use serde::Deserialize;
 use serde_json::{json, Value as Json};
 
 use super::{ActionSpec, Call, Environment, ParamSpec, Reset, StepResult, Value};
+use crate::shared::child_stderr::ChildStderr;
 
 /// The protocol version this side speaks.
 pub const PROTOCOL_VERSION: u64 = 1;
@@ -105,7 +105,7 @@ pub struct ExternalEnv {
     child: Option<Child>,
     stdin: Option<ChildStdin>,
     lines: Receiver<std::io::Result<String>>,
-    stderr_tail: Arc<Mutex<String>>,
+    stderr: ChildStderr,
     timeout: Duration,
     name: String,
     actions: Vec<ActionSpec>,
@@ -152,31 +152,13 @@ impl ExternalEnv {
                 }
             }
         });
-        let stderr_tail = Arc::new(Mutex::new(String::new()));
-        let tail = stderr_tail.clone();
-        std::thread::spawn(move || {
-            let mut stderr = stderr;
-            let mut buf = [0u8; 4096];
-            while let Ok(n) = stderr.read(&mut buf) {
-                if n == 0 {
-                    break;
-                }
-                let mut t = tail.lock().unwrap_or_else(|p| p.into_inner());
-                t.push_str(&String::from_utf8_lossy(&buf[..n]));
-                // Keep only the end: it holds the traceback's last line.
-                if t.len() > 8192 {
-                    let cut = t.len() - 4096;
-                    let cut = (cut..t.len()).find(|&i| t.is_char_boundary(i)).unwrap_or(t.len());
-                    t.drain(..cut);
-                }
-            }
-        });
+        let stderr = ChildStderr::read(stderr);
         let mut env = ExternalEnv {
             program: program.to_string(),
             child: Some(child),
             stdin,
             lines: rx,
-            stderr_tail,
+            stderr,
             timeout: opts.timeout,
             name: program.to_string(),
             actions: Vec::new(),
@@ -229,8 +211,7 @@ impl ExternalEnv {
             _ => String::new(),
         };
         // Give the stderr reader a moment to collect the last words.
-        std::thread::sleep(Duration::from_millis(50));
-        let tail = self.stderr_tail.lock().map(|t| t.clone()).unwrap_or_default();
+        let tail = self.stderr.text_after_end(Duration::from_millis(50));
         let last = tail.lines().rev().find(|l| !l.trim().is_empty()).unwrap_or("").trim().to_string();
         ExternalError::Exited { status, stderr: if last.is_empty() { String::new() } else { format!(": {last}") } }
     }

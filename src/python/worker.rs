@@ -14,13 +14,13 @@ use std::os::fd::AsRawFd;
 use std::path::PathBuf;
 use std::process::{Child, ChildStdin, ChildStdout, Command, Stdio};
 use std::rc::Rc;
-use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use serde::{Deserialize, Serialize};
 
 use super::interp::{BasicSignature, Budget, CallReport, HostReply, PyError, Sandbox, MAX_WALL_MS, VM_STACK_BYTES};
 use crate::env::Value;
+use crate::shared::child_stderr::ChildStderr;
 
 /// The hidden subcommand that starts a worker.
 pub const WORKER_SUBCOMMAND: &str = "__sandbox-worker";
@@ -168,10 +168,7 @@ pub struct Worker {
     child: Child,
     stdin: ChildStdin,
     lines: LineReader<ChildStdout>,
-    stderr: Arc<Mutex<String>>,
-    /// Closed by the stderr reader when the pipe ends, i.e. when all of the worker's stderr
-    /// has been read.
-    stderr_done: std::sync::mpsc::Receiver<()>,
+    stderr: ChildStderr,
     memory_mb: u64,
 }
 
@@ -185,31 +182,13 @@ impl Worker {
             .env("RUST_BACKTRACE", "0")
             .spawn()
             .map_err(|e| WorkerError::Spawn(format!("{}: {e}", config.exe.display())))?;
-        let (Some(stdin), Some(stdout), Some(mut stderr_pipe)) = (child.stdin.take(), child.stdout.take(), child.stderr.take()) else {
+        let (Some(stdin), Some(stdout), Some(stderr_pipe)) = (child.stdin.take(), child.stdout.take(), child.stderr.take()) else {
             let _ = child.kill();
             return Err(WorkerError::Spawn("the worker's pipes were not set up".into()));
         };
         let lines = LineReader { out: stdout, buf: Vec::new() };
-        let stderr = Arc::new(Mutex::new(String::new()));
-        let tail = stderr.clone();
-        let (done_tx, stderr_done) = std::sync::mpsc::channel::<()>();
-        std::thread::spawn(move || {
-            let _done = done_tx;
-            let mut buf = [0u8; 4096];
-            while let Ok(n) = stderr_pipe.read(&mut buf) {
-                if n == 0 {
-                    break;
-                }
-                let mut t = tail.lock().unwrap_or_else(|p| p.into_inner());
-                t.push_str(&String::from_utf8_lossy(&buf[..n]));
-                if t.len() > 8192 {
-                    let cut = t.len() - 4096;
-                    let cut = (cut..t.len()).find(|&i| t.is_char_boundary(i)).unwrap_or(t.len());
-                    t.drain(..cut);
-                }
-            }
-        });
-        let mut worker = Worker { child, stdin, lines, stderr, stderr_done, memory_mb: config.memory_mb };
+        let stderr = ChildStderr::read(stderr_pipe);
+        let mut worker = Worker { child, stdin, lines, stderr, memory_mb: config.memory_mb };
         worker.send(&ToWorker::Init {
             actions: config.actions.clone(),
             queries: config.queries.clone(),
@@ -235,8 +214,7 @@ impl Worker {
         // Wait until the reader has drained the pipe (it ends once the dead worker's end is
         // closed), so that how the worker died never depends on how busy the machine is. The
         // bound only matters if something else still holds the pipe open.
-        let _ = self.stderr_done.recv_timeout(Duration::from_secs(5));
-        let err = self.stderr.lock().unwrap_or_else(|p| p.into_inner()).clone();
+        let err = self.stderr.text_after_end(Duration::from_secs(5));
         if err.contains("memory allocation") || err.contains("out of memory") || err.contains("MemoryError") {
             WorkerError::OutOfMemory(self.memory_mb)
         } else {
