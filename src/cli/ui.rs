@@ -12,12 +12,11 @@ use anyhow::{Context as _, Result};
 use tokio::sync::mpsc::unbounded_channel;
 
 use crate::env::catalog;
+use crate::learn::library::pre_check_edit;
 use crate::learn::review::{AutoReviewer, ChannelReviewer, ReviewMode, Reviewer};
 use crate::learn::session::{self, execute, Launch, RunRequest};
 use crate::learn::settings::{Method, RunSettings};
 use crate::llm::config::FileConfig;
-use crate::python::source::analyze;
-use crate::run::events::{ProposalKind, ReviewRequest};
 use crate::run::review_files::local_reviewer_name;
 use crate::run::store::{new_run_id, RunDir};
 use crate::tui::{self, ColorChoice, HomeOptions, Launched, Launcher, LiveRun, RunChoice, UiOptions};
@@ -48,19 +47,6 @@ impl UiArgs {
     }
 }
 
-/// A quick check of an edited proposal before it is sent (the engine checks it fully in the
-/// sandbox and returns it with the reason when it is refused).
-fn validate_edit(request: &ReviewRequest, text: &str) -> Result<(), String> {
-    if request.kind == ProposalKind::Plan {
-        return if text.trim().is_empty() { Err("the note is empty".into()) } else { Ok(()) };
-    }
-    let module = analyze(text, &[]).map_err(|e| e.to_string())?;
-    if module.functions.is_empty() {
-        return Err("the code defines no function".into());
-    }
-    Ok(())
-}
-
 /// Starts the engine on `settings` as a task and returns what the UI watches.
 fn start(settings: RunSettings, dir: RunDir, file: FileConfig, replay: bool) -> LiveRun {
     let (events_tx, events_rx) = unbounded_channel();
@@ -70,7 +56,7 @@ fn start(settings: RunSettings, dir: RunDir, file: FileConfig, replay: bool) -> 
         // The outcome reaches the UI as run_finished / run_failed events.
         let _ = execute(Launch { settings, dir, file, reviewer, replay, watchers: vec![events_tx] }).await;
     });
-    LiveRun { events: events_rx, reviews: tickets, validate_edit: Box::new(validate_edit) }
+    LiveRun { events: events_rx, reviews: tickets, validate_edit: Box::new(pre_check_edit) }
 }
 
 /// How `train` and `resume` run in a terminal.
@@ -96,7 +82,7 @@ pub fn live_in_tui(settings: RunSettings, dir: RunDir, file: FileConfig, view: L
     }
     super::detach::start(&settings, &dir, view.models, view.replay)?;
     let viewer = tui::Viewer { follow: true, review_as: Some(local_reviewer_name("tui")), stoppable: true };
-    rt.block_on(tui::show_run(&path, viewer, Box::new(validate_edit), view.ui))?;
+    rt.block_on(tui::show_run(&path, viewer, Box::new(pre_check_edit), view.ui))?;
     rt.shutdown_background();
     super::output::note(super::detach::farewell(&dir));
     Ok(())
@@ -134,7 +120,7 @@ impl Launcher for EngineLauncher {
         let dir = RunDir::create(&path)?;
         // In a process of its own, as `train` runs it, so that the run outlives the terminal.
         super::detach::start(&settings, &dir, &models, false)?;
-        let launched = Launched::Detached { dir: path, reviewer: local_reviewer_name("tui"), validate: Box::new(validate_edit) };
+        let launched = Launched::Detached { dir: path, reviewer: local_reviewer_name("tui"), validate: Box::new(pre_check_edit) };
         if let Ok(mut started) = self.started.lock() {
             started.push(dir);
         }
@@ -235,7 +221,7 @@ fn view(args: &ShowArgs, stoppable: bool) -> Result<()> {
     let follow = args.follow || args.review;
     let rt = session::runtime()?;
     let viewer = tui::Viewer { follow, review_as, stoppable };
-    rt.block_on(tui::show_run(&run.path, viewer, Box::new(validate_edit), args.ui.options()))?;
+    rt.block_on(tui::show_run(&run.path, viewer, Box::new(pre_check_edit), args.ui.options()))?;
     rt.shutdown_background();
     if stoppable {
         super::output::note(super::detach::farewell(&run));

@@ -16,7 +16,7 @@ use crate::run::events::{Event, Library, PersonEdit, ProposalKind, ReviewDecisio
 use crate::run::review_files::{file_decision, read_ballot, reviews_dir, Ballot, Filing};
 
 use super::context::{stable_id, Context, EngineError};
-use super::library::{describe, merge, validate};
+use super::library::{describe, merge, pre_check_edit, validate};
 use super::review_rules::{first_match, OnTimeout};
 
 /// How many times an edit may be refused before the proposal is rejected.
@@ -38,6 +38,7 @@ pub struct Decided {
 
 /// Asks about `request`. Returns what to use, or `None` when the proposal is rejected.
 pub async fn review(ctx: &Context, scope: &str, mut request: ReviewRequest) -> Result<Option<Decided>, EngineError> {
+    request.allowed_imports = ctx.runtime.allowed_imports.clone();
     let failed = request.failed_check.is_some();
     for round in 0..MAX_EDIT_ROUNDS {
         let review = stable_id(&format!("review/{scope}/{round}"));
@@ -145,11 +146,9 @@ fn claim(ctx: &Context, review: u64, decision: ReviewDecision, reviewer: String)
 }
 
 async fn apply_edit(ctx: &Context, request: &ReviewRequest, text: &str) -> Result<Library, String> {
+    pre_check_edit(request, text)?;
     if request.kind == ProposalKind::Plan {
         let note = text.trim();
-        if note.is_empty() {
-            return Err("the note is empty".into());
-        }
         let mut library = request.current.clone();
         let target = request.target.clone().unwrap_or_default();
         let action = library.actions.iter_mut().find(|a| a.name == target).ok_or_else(|| format!("the library has no function '{target}'"))?;

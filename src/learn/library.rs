@@ -15,8 +15,8 @@ use crate::llm::Message;
 use crate::python::names::undefined_names;
 use crate::python::reach::{non_actions, ActionNames};
 use crate::python::runtime::ActionRuntime;
-use crate::python::source::{analyze, FunctionInfo};
-use crate::run::events::{Event, LearnedAction, Library, ModelRole};
+use crate::python::source::{analyze, FunctionInfo, LearnedModule};
+use crate::run::events::{Event, LearnedAction, Library, ModelRole, ProposalKind, ReviewRequest};
 
 use super::context::{stable_id, Context, EngineError};
 use super::proposal::clean_description;
@@ -44,13 +44,31 @@ pub async fn validate(ctx: &Context, base: &Library, code: &str) -> Result<Vec<F
     validate_on(ctx, base, code, None).await
 }
 
-/// [`validate`] with the test case run on `problem` (reset), the error case's own when the code
-/// answers one; else on the first training problem.
-pub async fn validate_on(ctx: &Context, base: &Library, code: &str, problem: Option<&str>) -> Result<Vec<FunctionInfo>, String> {
-    let module = analyze(code, &ctx.runtime.allowed_imports).map_err(|e| e.to_string())?;
+/// The first of the checks, which needs no environment: the code parses, imports only
+/// `allowed_imports`, and defines a function.
+fn defining_module(code: &str, allowed_imports: &[String]) -> Result<LearnedModule, String> {
+    let module = analyze(code, allowed_imports).map_err(|e| e.to_string())?;
     if module.functions.is_empty() {
         return Err("the code defines no function".into());
     }
+    Ok(module)
+}
+
+/// The quick check of a reviewer's edit, before it is sent and again when the engine receives
+/// it: a note must say something, code must pass [`defining_module`] with the imports the
+/// engine allows (which the request carries). The engine then checks code fully in the sandbox
+/// ([`validate`]) and returns a refused edit with the reason.
+pub fn pre_check_edit(request: &ReviewRequest, text: &str) -> Result<(), String> {
+    if request.kind == ProposalKind::Plan {
+        return if text.trim().is_empty() { Err("the note is empty".into()) } else { Ok(()) };
+    }
+    defining_module(text, &request.allowed_imports).map(|_| ())
+}
+
+/// [`validate`] with the test case run on `problem` (reset), the error case's own when the code
+/// answers one; else on the first training problem.
+pub async fn validate_on(ctx: &Context, base: &Library, code: &str, problem: Option<&str>) -> Result<Vec<FunctionInfo>, String> {
+    let module = defining_module(code, &ctx.runtime.allowed_imports)?;
     let functions = module.functions.clone();
     let merged = merge(base, &functions).0.module_source();
     let Some(problem) = problem.or(ctx.settings.train.first().map(String::as_str)) else { return Ok(functions) };
@@ -369,5 +387,24 @@ mod tests {
         assert_eq!(block, "for b in ['b1', 'b2']:\n    lift(b)\nput('b1')");
         assert_eq!(wrapper, "def _learnact_test_case():\n    for b in ['b1', 'b2']:\n        lift(b)\n    put('b1')\n");
         assert!(test_case_block(&["  "]).is_none());
+    }
+
+    #[test]
+    fn an_edit_is_pre_checked_with_the_imports_the_engine_allows() {
+        let mut request: ReviewRequest = serde_json::from_value(
+            serde_json::json!({"iteration": 1, "candidate": 0, "kind": "creation", "current": Library::default(), "proposed": Library::default()}),
+        )
+        .unwrap();
+        let code = "import math
+
+def f():
+    return math.pi
+";
+        assert!(pre_check_edit(&request, code).unwrap_err().contains("math"));
+        request.allowed_imports = vec!["math".into()];
+        assert_eq!(pre_check_edit(&request, code), Ok(()));
+        assert_eq!(pre_check_edit(&request, "x = 1\n").unwrap_err(), "the code defines no function");
+        request.kind = ProposalKind::Plan;
+        assert_eq!(pre_check_edit(&request, "  ").unwrap_err(), "the note is empty");
     }
 }

@@ -181,6 +181,7 @@ mod tests {
             proposed: lib(proposed),
             edit_error: None,
             failed_check: None,
+            allowed_imports: Vec::new(),
             mu,
             current_mu,
         }

@@ -83,6 +83,7 @@ mod tests {
             mu: None,
             current_mu: None,
             failed_check: None,
+            allowed_imports: Vec::new(),
         }
     }
 

@@ -149,6 +149,10 @@ pub struct ReviewRequest {
     /// `proposed` is the action space unchanged.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub failed_check: Option<FailedCheck>,
+    /// The modules the engine lets code import, so that a reviewer's quick check of an edit
+    /// refuses what the engine refuses and nothing more (none: nothing is imported).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub allowed_imports: Vec<String>,
 }
 
 impl ReviewRequest {

@@ -218,6 +218,7 @@ pub fn update_request() -> ReviewRequest {
         mu: None,
         current_mu: None,
         failed_check: None,
+        allowed_imports: Vec::new(),
     }
 }
 
@@ -237,6 +238,7 @@ pub fn plan_request() -> ReviewRequest {
         mu: None,
         current_mu: None,
         failed_check: None,
+        allowed_imports: Vec::new(),
     }
 }
 

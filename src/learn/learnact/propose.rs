@@ -84,6 +84,7 @@ impl Proposal {
             mu: None,
             current_mu: None,
             failed_check: None,
+            allowed_imports: Vec::new(),
         };
         Proposal { request, failed: None }
     }
