@@ -9,11 +9,11 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{List, ListItem, ListState};
 use ratatui::Frame;
 
-use super::{is_nav, step, CommandInfo, Component, Cx, Kept};
+use super::{is_nav, step, CommandInfo, Component, Cx, Kept, Searchable};
 use crate::tui::app::App;
 use crate::tui::keymap::{Command, Context};
 use crate::tui::run_state::HistoryKind;
-use crate::tui::search::{highlight_matches, Search, SearchStep};
+use crate::tui::search::{highlight_matches, Search};
 use crate::tui::text::clip;
 use crate::tui::ui::{hms, pane_block};
 
@@ -24,20 +24,17 @@ pub struct HistoryScreen {
     state: Kept<ListState>,
 }
 
-impl HistoryScreen {
-    fn apply(&mut self, step: SearchStep, cx: &mut Cx) -> bool {
-        match step {
-            SearchStep::Jump { dir, inclusive } => {
-                let history = &cx.run.history;
-                match self.search.find(self.selected, history.len(), dir, inclusive, |i| self.search.matches(&history[i].text)) {
-                    Some(i) => self.selected = i,
-                    None => *cx.status = Some(self.search.not_found("history entry")),
-                }
-            }
-            SearchStep::Handled => {}
-            SearchStep::Ignored => return false,
+impl Searchable for HistoryScreen {
+    fn search_mut(&mut self) -> &mut Search {
+        &mut self.search
+    }
+
+    fn jump_to_match(&mut self, cx: &mut Cx, dir: i64, inclusive: bool) {
+        let history = &cx.run.history;
+        match self.search.find(self.selected, history.len(), dir, inclusive, |i| self.search.matches(&history[i].text)) {
+            Some(i) => self.selected = i,
+            None => *cx.status = Some(self.search.not_found("history entry")),
         }
-        true
     }
 }
 
@@ -47,14 +44,12 @@ impl Component for HistoryScreen {
     }
 
     fn capture_key(&mut self, key: &KeyEvent, cx: &mut Cx) -> bool {
-        let step = self.search.key(key, cx.keymap);
-        self.apply(step, cx)
+        self.search_key(key, cx)
     }
 
     fn handle(&mut self, cmd: Command, cx: &mut Cx) -> bool {
-        let found = self.search.command(cmd);
-        if found != SearchStep::Ignored {
-            return self.apply(found, cx);
+        if self.search_command(cmd, cx) {
+            return true;
         }
         if !is_nav(cmd) {
             return false;

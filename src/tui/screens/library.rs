@@ -15,7 +15,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{List, ListItem, ListState, Paragraph};
 use ratatui::Frame;
 
-use super::{is_nav, scroll, step, CommandInfo, Component, Cx, Kept, Pane};
+use super::{is_nav, scroll, step, CommandInfo, Component, Cx, Kept, Pane, Searchable};
 use crate::run::names::candidate_letter;
 use crate::tui::app::App;
 use crate::tui::diff::{DiffColors, DiffDocument, DiffPainter, DiffRow};
@@ -23,7 +23,7 @@ use crate::tui::highlight::{Highlighter, StyledLine};
 use crate::tui::keymap::{Command, Context};
 use crate::tui::library_text::{action_text, usage_text};
 use crate::tui::run_state::RunState;
-use crate::tui::search::{contains, scroll_to, Search, SearchStep};
+use crate::tui::search::{contains, scroll_to, Search};
 use crate::tui::text::clip;
 use crate::tui::ui::pane_block;
 
@@ -133,24 +133,23 @@ impl LibraryScreen {
         let Some(v) = self.viewed_version(run) else { return false };
         self.search.matches(name) || self.search.matches(&Self::text_of(run, v, name))
     }
+}
 
-    fn apply(&mut self, step: SearchStep, cx: &mut Cx) -> bool {
-        match step {
-            SearchStep::Jump { dir, inclusive } => {
-                let entries = self.entries(cx.run);
-                match self.search.find(self.function, entries.len(), dir, inclusive, |i| self.entry_matches(cx.run, &entries[i])) {
-                    Some(i) => {
-                        self.function = i;
-                        self.scroll = 0;
-                        self.seek_match = true;
-                    }
-                    None => *cx.status = Some(self.search.not_found("function of this version")),
-                }
+impl Searchable for LibraryScreen {
+    fn search_mut(&mut self) -> &mut Search {
+        &mut self.search
+    }
+
+    fn jump_to_match(&mut self, cx: &mut Cx, dir: i64, inclusive: bool) {
+        let entries = self.entries(cx.run);
+        match self.search.find(self.function, entries.len(), dir, inclusive, |i| self.entry_matches(cx.run, &entries[i])) {
+            Some(i) => {
+                self.function = i;
+                self.scroll = 0;
+                self.seek_match = true;
             }
-            SearchStep::Handled => {}
-            SearchStep::Ignored => return false,
+            None => *cx.status = Some(self.search.not_found("function of this version")),
         }
-        true
     }
 }
 
@@ -160,8 +159,7 @@ impl Component for LibraryScreen {
     }
 
     fn capture_key(&mut self, key: &KeyEvent, cx: &mut Cx) -> bool {
-        let step = self.search.key(key, cx.keymap);
-        self.apply(step, cx)
+        self.search_key(key, cx)
     }
 
     fn search(&self) -> Option<&Search> {
@@ -169,9 +167,8 @@ impl Component for LibraryScreen {
     }
 
     fn handle(&mut self, cmd: Command, cx: &mut Cx) -> bool {
-        let found = self.search.command(cmd);
-        if found != SearchStep::Ignored {
-            return self.apply(found, cx);
+        if self.search_command(cmd, cx) {
+            return true;
         }
         let nversions = cx.run.versions.len();
         if std::mem::take(&mut self.seek_match) && *cx.pane == Pane::Right && is_nav(cmd) {

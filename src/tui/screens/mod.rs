@@ -27,7 +27,7 @@ use super::app::{App, Effect};
 use super::highlight::Highlighter;
 use super::keymap::{Command, Context, Keymap};
 use super::run_state::RunState;
-use super::search::Search;
+use super::search::{Search, SearchStep};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Screen {
@@ -140,6 +140,37 @@ pub struct Cx<'a> {
     pub now_ms: u64,
     /// A followed run's engine is gone: decisions filed now wait for `learnact resume`.
     pub engine_gone: bool,
+}
+
+/// A list screen that `/` searches (History, Model log, Library): it names its search and how
+/// it moves to a match; the search's keys and commands are then taken the same way on each.
+pub trait Searchable {
+    fn search_mut(&mut self) -> &mut Search;
+
+    /// Moves the selection to the next (`dir` 1) or previous (-1) match; `inclusive` accepts
+    /// the current one. Where there is none, the status line says so.
+    fn jump_to_match(&mut self, cx: &mut Cx, dir: i64, inclusive: bool);
+
+    /// A key while the search line is open: whether the search took it.
+    fn search_key(&mut self, key: &KeyEvent, cx: &mut Cx) -> bool {
+        let step = self.search_mut().key(key, cx.keymap);
+        self.take_search_step(step, cx)
+    }
+
+    /// A command: whether it was the search's (`/`, next and previous match).
+    fn search_command(&mut self, cmd: Command, cx: &mut Cx) -> bool {
+        let step = self.search_mut().command(cmd);
+        self.take_search_step(step, cx)
+    }
+
+    fn take_search_step(&mut self, step: SearchStep, cx: &mut Cx) -> bool {
+        match step {
+            SearchStep::Jump { dir, inclusive } => self.jump_to_match(cx, dir, inclusive),
+            SearchStep::Handled => {}
+            SearchStep::Ignored => return false,
+        }
+        true
+    }
 }
 
 /// One screen (gitui's `Component` and `DrawableComponent` in one trait).

@@ -9,14 +9,14 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Cell, Paragraph, Row, Table, TableState};
 use ratatui::Frame;
 
-use super::{is_nav, scroll, step, CommandInfo, Component, Cx, Kept, Pane};
+use super::{is_nav, scroll, step, CommandInfo, Component, Cx, Kept, Pane, Searchable};
 use crate::llm::types::Role;
 use crate::run::events::ModelRole;
 use crate::tui::app::App;
 use crate::tui::highlight::Highlighter;
 use crate::tui::keymap::{Command, Context};
 use crate::tui::run_state::{CallStatus, RunState};
-use crate::tui::search::{first_line_with, highlight_matches, scroll_to, Search, SearchStep};
+use crate::tui::search::{first_line_with, highlight_matches, scroll_to, Search};
 use crate::tui::text::wrap_indented;
 use crate::tui::ui::{human_count, pane_block};
 
@@ -52,9 +52,13 @@ impl ModelLogScreen {
         let s = &self.search;
         s.matches(&c.reply) || s.matches(&c.purpose) || c.messages.iter().any(|m| s.matches(&m.content))
     }
+}
 
-    /// Move the selection to the next (`dir` 1) or previous (-1) matching call; `inclusive`
-    /// accepts the current one.
+impl Searchable for ModelLogScreen {
+    fn search_mut(&mut self) -> &mut Search {
+        &mut self.search
+    }
+
     fn jump_to_match(&mut self, cx: &mut Cx, dir: i64, inclusive: bool) {
         if self.search.query.is_none() {
             return;
@@ -68,15 +72,6 @@ impl ModelLogScreen {
             None => *cx.status = Some(self.search.not_found("model call")),
         }
     }
-
-    fn apply(&mut self, step: SearchStep, cx: &mut Cx) -> bool {
-        match step {
-            SearchStep::Jump { dir, inclusive } => self.jump_to_match(cx, dir, inclusive),
-            SearchStep::Handled => {}
-            SearchStep::Ignored => return false,
-        }
-        true
-    }
 }
 
 impl Component for ModelLogScreen {
@@ -85,14 +80,12 @@ impl Component for ModelLogScreen {
     }
 
     fn capture_key(&mut self, key: &KeyEvent, cx: &mut Cx) -> bool {
-        let step = self.search.key(key, cx.keymap);
-        self.apply(step, cx)
+        self.search_key(key, cx)
     }
 
     fn handle(&mut self, cmd: Command, cx: &mut Cx) -> bool {
-        let found = self.search.command(cmd);
-        if found != SearchStep::Ignored {
-            return self.apply(found, cx);
+        if self.search_command(cmd, cx) {
+            return true;
         }
         match (cmd, *cx.pane) {
             (c, Pane::Left) if is_nav(c) => {
