@@ -134,14 +134,34 @@ impl Ablation {
         }
     }
 
-    /// Which improvements ActionLearn may propose: `both`, `update` or `plan` (the learning
-    /// prompt's `kinds`).
-    pub fn improvement_kinds(ablation: Option<Ablation>) -> &'static str {
+    /// Which improvements ActionLearn may propose under `ablation`.
+    pub fn improvement_kinds(ablation: Option<Ablation>) -> ImprovementKinds {
         match ablation {
-            Some(Ablation::NoUpdates) => "plan",
-            Some(Ablation::NoNotes) => "update",
-            _ => "both",
+            Some(Ablation::NoUpdates) => ImprovementKinds::Plan,
+            Some(Ablation::NoNotes) => ImprovementKinds::Update,
+            _ => ImprovementKinds::Both,
         }
+    }
+}
+
+/// Which improvements ActionLearn may propose in a run: both kinds, or the one an ablation
+/// leaves. It is written as the learning prompt's `kinds` (`both`, `update`, `plan`), the words
+/// the template and recorded prompt contexts hold.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ImprovementKinds {
+    /// Updates (rewritten functions) and Plans (notes on a function).
+    Both,
+    /// Updates only: notes are not used.
+    Update,
+    /// Plans only: functions are not rewritten.
+    Plan,
+}
+
+impl ImprovementKinds {
+    /// Whether notes on functions are part of the run.
+    pub fn has_notes(self) -> bool {
+        self != ImprovementKinds::Update
     }
 }
 
@@ -519,5 +539,16 @@ mod tests {
             .join("\n");
         let back: RunSettings = toml::from_str(&older).unwrap();
         assert!(!back.repeat_guard && !back.action_grammar && !back.valid_actions);
+    }
+
+    #[test]
+    fn improvement_kinds_are_written_with_the_words_the_prompt_contexts_hold() {
+        for (kinds, word) in [(ImprovementKinds::Both, "both"), (ImprovementKinds::Update, "update"), (ImprovementKinds::Plan, "plan")] {
+            assert_eq!(serde_json::to_value(kinds).unwrap(), serde_json::json!(word));
+            assert_eq!(serde_json::from_value::<ImprovementKinds>(serde_json::json!(word)).unwrap(), kinds);
+        }
+        assert_eq!(Ablation::improvement_kinds(Some(Ablation::NoNotes)), ImprovementKinds::Update);
+        assert_eq!(Ablation::improvement_kinds(Some(Ablation::NoUpdates)), ImprovementKinds::Plan);
+        assert_eq!(Ablation::improvement_kinds(None), ImprovementKinds::Both);
     }
 }

@@ -9,6 +9,7 @@ use crate::llm::Message;
 use crate::learn::context::{Context, EngineError, Reply};
 use crate::learn::episode::EpisodeRecord;
 use crate::learn::score::ErrorCase;
+use crate::learn::settings::ImprovementKinds;
 
 #[derive(Serialize)]
 pub(super) struct CreateContext<'a> {
@@ -35,8 +36,8 @@ pub(super) struct LearnContext<'a> {
     pub(super) basic_actions: &'a [String],
     pub(super) queries: &'a [String],
     pub(super) keep_basic: &'a str,
-    /// The improvements this run may propose: `both`, `update` or `plan`.
-    pub(super) kinds: &'a str,
+    /// The improvements this run may propose.
+    pub(super) kinds: ImprovementKinds,
     /// The basic action of an error case without a learned call, if there is one.
     pub(super) basic_action: &'a str,
     pub(super) keep_failed_basic: &'a str,

@@ -12,7 +12,7 @@ use crate::learn::episode::EpisodeRecord;
 use crate::learn::library::{describe, merge, validate_on, ReviseContext};
 use crate::learn::proposal::{code_blocks, parse_improvement, ImproveKind};
 use crate::learn::score::ErrorCase;
-use crate::learn::settings::Ablation;
+use crate::learn::settings::{Ablation, ImprovementKinds};
 
 /// Code that still failed its check after the automatic tries: the sentence a discard gives,
 /// and what a reviewer needs to put it into shape.
@@ -152,10 +152,10 @@ pub(super) async fn create_from_sample(ctx: &Context, k: u32) -> Result<Proposal
 }
 
 /// Why an improvement of this kind is not taken in this run (an ablation leaves it out).
-pub(super) fn kind_refused(kinds: &str, kind: ImproveKind) -> Option<String> {
+pub(super) fn kind_refused(kinds: ImprovementKinds, kind: ImproveKind) -> Option<String> {
     match (kinds, kind) {
-        ("plan", ImproveKind::Update) => Some("this run learns notes only: answer with a Plan (a note on a function), not an Update".into()),
-        ("update", ImproveKind::Plan) => Some("this run learns by rewriting functions only: answer with an Update, not a Plan".into()),
+        (ImprovementKinds::Plan, ImproveKind::Update) => Some("this run learns notes only: answer with a Plan (a note on a function), not an Update".into()),
+        (ImprovementKinds::Update, ImproveKind::Plan) => Some("this run learns by rewriting functions only: answer with an Update, not a Plan".into()),
         _ => None,
     }
 }
@@ -186,7 +186,7 @@ pub(super) async fn propose_from_sample(
     let trajectory = trajectory_text(episode, case.step, 0);
     let substeps = substeps_text(episode, case);
     let kinds = Ablation::improvement_kinds(ctx.settings.ablation);
-    let notes = kinds != "update";
+    let notes = kinds.has_notes();
     let keep_basic = keep_basic_actions("", notes).map_err(setup)?;
     let basic_action = failed_basic_action(ctx, episode, case);
     let keep_failed_basic = keep_basic_actions(basic_action, notes).map_err(setup)?;
