@@ -350,7 +350,20 @@ pub fn agent_messages(
     react: bool,
     memory: usize,
 ) -> Result<Vec<Message>, RenderError> {
-    agent_messages_within(parts, library, goal, observation, history, react, memory, None, UsageExample::First, "")
+    agent_messages_within(TurnPrompt { parts, library, goal, observation, history, react, memory }, None, UsageExample::First, "")
+}
+
+/// What one agent turn is asked about: the environment's parts, the library, the task, the
+/// turns so far, whether the agent thinks aloud (ReAct), and how many turns are shown.
+#[derive(Debug, Clone, Copy)]
+pub struct TurnPrompt<'a> {
+    pub parts: &'a EnvParts,
+    pub library: &'a Library,
+    pub goal: &'a str,
+    pub observation: &'a str,
+    pub history: &'a [HistoryEntry],
+    pub react: bool,
+    pub memory: usize,
 }
 
 /// [`agent_messages`] within a prompt budget: the oldest shown turns are left out, one at a
@@ -358,19 +371,8 @@ pub fn agent_messages(
 /// library, the goal and the first observation. A prompt that does not fit even with no turns
 /// is sent as it is: the server's own error says more than a guess here would. `offered`
 /// goes after the latest observation only (the valid actions now; empty: nothing).
-#[allow(clippy::too_many_arguments)]
-pub fn agent_messages_within(
-    parts: &EnvParts,
-    library: &Library,
-    goal: &str,
-    observation: &str,
-    history: &[HistoryEntry],
-    react: bool,
-    memory: usize,
-    budget: Option<PromptBudget>,
-    usage_example: UsageExample,
-    offered: &str,
-) -> Result<Vec<Message>, RenderError> {
+pub fn agent_messages_within(turn: TurnPrompt, budget: Option<PromptBudget>, usage_example: UsageExample, offered: &str) -> Result<Vec<Message>, RenderError> {
+    let TurnPrompt { parts, library, goal, observation, history, react, memory } = turn;
     let mut shown = &history[history.len().saturating_sub(memory)..];
     let actions: Vec<ActionLine> =
         library.actions.iter().map(|a| ActionLine { signature: signature(a), description: a.description.clone(), notes: a.notes.clone() }).collect();
@@ -411,6 +413,11 @@ pub fn agent_messages_within(
 mod tests {
     use super::*;
 
+    /// A turn on goal `g` in state `o`, showing up to ten turns.
+    fn turn<'a>(parts: &'a EnvParts, library: &'a Library, history: &'a [HistoryEntry], react: bool) -> TurnPrompt<'a> {
+        TurnPrompt { parts, library, goal: "g", observation: "o", history, react, memory: 10 }
+    }
+
     fn parts() -> EnvParts {
         EnvParts {
             name: "t".into(),
@@ -430,7 +437,7 @@ mod tests {
     #[test]
     fn without_a_usage_example_every_place_shows_the_basic_example_alone() {
         for place in [UsageExample::First, UsageExample::Last, UsageExample::Only] {
-            let user = agent_messages_within(&parts(), &Library::default(), "g", "o", &[], false, 10, None, place, "").unwrap()[1].content.clone();
+            let user = agent_messages_within(turn(&parts(), &Library::default(), &[], false), None, place, "").unwrap()[1].content.clone();
             assert_eq!(user.matches("Action: Stack('a', 'b')").count(), 1, "{place:?}: {user}");
             assert!(user.contains("Here are examples:\nAction: Stack('a', 'b')\n"), "{place:?}: {user}");
         }
@@ -445,9 +452,7 @@ mod tests {
         let offered = "Valid actions now: Unstack('b', 'c')";
         for react in [false, true] {
             let ask = |offered| {
-                agent_messages_within(&parts(), &Library::default(), "g", "o", &history, react, 10, None, UsageExample::First, offered).unwrap()[1]
-                    .content
-                    .clone()
+                agent_messages_within(turn(&parts(), &Library::default(), &history, react), None, UsageExample::First, offered).unwrap()[1].content.clone()
             };
             let (plain, with) = (ask(""), ask(offered));
             assert_eq!(with.matches(offered).count(), 1, "{with}");
@@ -459,8 +464,7 @@ mod tests {
             assert!(with.ends_with(tail), "after the latest observation: {with}");
             assert_eq!(with.replace(&format!("{offered}\n"), "").replace(&format!("\n{offered}"), ""), plain, "earlier turns keep their plain text");
         }
-        let first =
-            agent_messages_within(&parts(), &Library::default(), "g", "o", &[], false, 10, None, UsageExample::First, offered).unwrap()[1].content.clone();
+        let first = agent_messages_within(turn(&parts(), &Library::default(), &[], false), None, UsageExample::First, offered).unwrap()[1].content.clone();
         assert!(first.ends_with("Observation: o\nValid actions now: Unstack('b', 'c')\nAction:"), "{first}");
     }
 
@@ -498,19 +502,16 @@ mod tests {
         let counter = TokenCounter::estimate();
         let full = agent_messages(&parts(), &Library::default(), "The goal is a tower.", "All blocks are on the table.", &history, false, 50).unwrap();
         let within = |budget| {
-            agent_messages_within(
-                &parts(),
-                &Library::default(),
-                "The goal is a tower.",
-                "All blocks are on the table.",
-                &history,
-                false,
-                50,
-                Some(budget),
-                UsageExample::First,
-                "",
-            )
-            .unwrap()
+            let turn = TurnPrompt {
+                parts: &parts(),
+                library: &Library::default(),
+                goal: "The goal is a tower.",
+                observation: "All blocks are on the table.",
+                history: &history,
+                react: false,
+                memory: 50,
+            };
+            agent_messages_within(turn, Some(budget), UsageExample::First, "").unwrap()
         };
         let whole = counter.count_messages(&full);
         let budget = PromptBudget { tokens: whole - 100, counter: &counter };

@@ -10,12 +10,12 @@ use futures_util::future::join_all;
 use serde::Serialize;
 
 use crate::agent::{render, Template};
-use crate::llm::Message;
+use crate::llm::{ChatRequest, Message};
 use crate::python::runtime::ActionRuntime;
 use crate::python::source::analyze;
 use crate::run::events::{Event, LearnedAction, Library, ModelRole, Phase, ProblemResult, Stage, SubStep};
 
-use super::context::{setup, Context, EngineError};
+use super::context::{setup, Context, EngineError, ModelCall};
 use super::episode::{run_episode, EpisodeSpec};
 use super::library::{describe, merge};
 use super::proposal::code_blocks;
@@ -83,20 +83,11 @@ pub async fn reflexion_policy(ctx: &Context, react: bool) -> Result<Library, Eng
             &ReflexionContext { instruction: &ctx.parts.instruction, example: &ctx.parts.reflexion_example, trajectory: &trajectory },
         )
         .map_err(setup)?;
-        let asked = ctx
-            .ask(
-                ModelRole::Learner,
-                "reflexion plan",
-                &format!("reflexion/{round}"),
-                vec![Message::system(ctx.parts.system.clone()), Message::user(prompt)],
-                None,
-                0,
-            )
-            .await;
+        let scope = format!("reflexion/{round}");
+        let asked = ask_learner(ctx, ModelCall::new(ModelRole::Learner, "reflexion plan", &scope), prompt).await?;
         let reply = match asked {
             Ok(reply) => reply,
-            Err(e) => {
-                let why = e.call_failure().ok_or(e)?;
+            Err(why) => {
                 ctx.emit(Event::Notice { message: format!("round {round} wrote no plan ({why}); the policy stays as it was") })?;
                 continue;
             }
@@ -117,6 +108,16 @@ pub async fn reflexion_policy(ctx: &Context, react: bool) -> Result<Library, Eng
         })?;
     }
     Ok(library)
+}
+
+/// Asks the learner for one reply to `prompt` after the run's system message: the reply, or
+/// why a call that failed for good (refused, cut, late every time) gave none, for the caller's
+/// notice, so the round goes on without it. Any other error ends the run.
+async fn ask_learner(ctx: &Context, call: ModelCall<'_>, prompt: String) -> Result<Result<String, String>, EngineError> {
+    match ctx.ask(call, vec![Message::system(ctx.parts.system.clone()), Message::user(prompt)], None).await {
+        Ok(reply) => Ok(Ok(reply.text)),
+        Err(e) => Ok(Err(e.call_failure().ok_or(e)?)),
+    }
 }
 
 /// The wrapper that runs a program's top-level statements as one learned call, so every basic
@@ -219,17 +220,9 @@ pub async fn code_as_policy(ctx: &Context, problem: &str) -> Result<ProblemResul
     let mut sampling = ctx.sampling(ModelRole::Agent, None);
     sampling.stop.clear();
     sampling.max_tokens = Some(sampling.max_tokens.unwrap_or(0).max(PROGRAM_MAX_TOKENS));
-    let asked = ctx
-        .ask_in(
-            Some(id),
-            ModelRole::Agent,
-            &format!("program for {problem}"),
-            &format!("{id}/program"),
-            vec![Message::system(ctx.parts.system.clone()), Message::user(prompt)],
-            sampling,
-            0,
-        )
-        .await;
+    let (purpose, scope) = (format!("program for {problem}"), format!("{id}/program"));
+    let request = ChatRequest::new(vec![Message::system(ctx.parts.system.clone()), Message::user(prompt)], sampling);
+    let asked = ctx.ask_request(ModelCall::new(ModelRole::Agent, &purpose, &scope).in_episode(id), request).await;
     let reply = match asked {
         Ok(reply) => reply.text,
         Err(e) => {
@@ -298,20 +291,11 @@ pub async fn voyager_skills(ctx: &Context) -> Result<Library, EngineError> {
                 },
             )
             .map_err(setup)?;
-            let asked = ctx
-                .ask(
-                    ModelRole::Learner,
-                    &format!("skill for {problem}"),
-                    &format!("voyager/{problem}/{round}"),
-                    vec![Message::system(ctx.parts.system.clone()), Message::user(prompt)],
-                    None,
-                    0,
-                )
-                .await;
+            let (purpose, scope) = (format!("skill for {problem}"), format!("voyager/{problem}/{round}"));
+            let asked = ask_learner(ctx, ModelCall::new(ModelRole::Learner, &purpose, &scope), prompt).await?;
             let reply = match asked {
                 Ok(reply) => reply,
-                Err(e) => {
-                    let why = e.call_failure().ok_or(e)?;
+                Err(why) => {
                     ctx.emit(Event::Notice { message: format!("no skill for {problem} in round {round}: {why}") })?;
                     continue;
                 }

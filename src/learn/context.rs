@@ -13,7 +13,7 @@ use crate::env::catalog::{self, Opened, Selection};
 use crate::env::Environment;
 use crate::llm::budget::{budget_sentence, Budget, BudgetLimit, Ledger, Spend};
 use crate::llm::provider::Model;
-use crate::llm::{ChatRequest, Grammar, GrammarField, LlmError, Message, Sampling, StreamEvent, Usage, UsageSource};
+use crate::llm::{ChatRequest, GrammarField, LlmError, Message, Sampling, StreamEvent, Usage, UsageSource};
 use crate::python::runtime::RuntimeConfig;
 use crate::run::events::{Event, EventRecord, ModelRole, Phase, PhaseUsage};
 use crate::run::store::{RunDir, StoreError};
@@ -90,6 +90,34 @@ pub const SERVER_FAILED: &str = "the model server failed";
 
 /// How the failure of an external environment's process is named wherever it shows.
 pub const ENV_FAILED: &str = "the external environment failed";
+
+/// Where a model call stands in the run, which its events and its cache key are made of: who
+/// answers, what for, its place (`scope`: the same prompt at another place is asked again),
+/// which sample of that place, and the episode it belongs to (its events name it, so a watcher
+/// knows where its streamed text goes while episodes run side by side).
+#[derive(Debug, Clone, Copy)]
+pub struct ModelCall<'a> {
+    pub role: ModelRole,
+    pub purpose: &'a str,
+    pub scope: &'a str,
+    pub sample: u32,
+    pub episode: Option<u64>,
+}
+
+impl<'a> ModelCall<'a> {
+    /// The first sample of a call outside any episode.
+    pub fn new(role: ModelRole, purpose: &'a str, scope: &'a str) -> ModelCall<'a> {
+        ModelCall { role, purpose, scope, sample: 0, episode: None }
+    }
+
+    pub fn sample(self, sample: u32) -> ModelCall<'a> {
+        ModelCall { sample, ..self }
+    }
+
+    pub fn in_episode(self, episode: u64) -> ModelCall<'a> {
+        ModelCall { episode: Some(episode), ..self }
+    }
+}
 
 /// A model's answer with how it ended.
 #[derive(Debug, Clone, PartialEq)]
@@ -376,89 +404,17 @@ impl Context {
         }
     }
 
-    /// Asks a model for sample `sample`, with events for the call, its streamed text and its
-    /// outcome. `scope` names the call uniquely within the run.
-    pub async fn ask(
-        &self,
-        role: ModelRole,
-        purpose: &str,
-        scope: &str,
-        messages: Vec<Message>,
-        temperature: Option<f32>,
-        sample: u32,
-    ) -> Result<String, EngineError> {
-        Ok(self.ask_reply(role, purpose, scope, messages, temperature, sample).await?.text)
+    /// Asks `call.role`'s model with the role's sampling (at `temperature` if one is given),
+    /// with events for the call, its streamed text and its outcome; the reply says how it ended
+    /// (a reply cut at the token limit says so).
+    pub async fn ask(&self, call: ModelCall<'_>, messages: Vec<Message>, temperature: Option<f32>) -> Result<Reply, EngineError> {
+        self.ask_request(call, ChatRequest::new(messages, self.sampling(call.role, temperature))).await
     }
 
-    /// `ask` for the next step of `episode`: the call's events name the episode, so a watcher
-    /// knows where its streamed text goes while episodes run side by side.
-    /// `grammar`: what the reply is held to, on a server that honours grammars.
-    pub async fn ask_in_episode(
-        &self,
-        episode: u64,
-        role: ModelRole,
-        purpose: &str,
-        scope: &str,
-        messages: Vec<Message>,
-        grammar: Option<Grammar>,
-    ) -> Result<String, EngineError> {
-        let request = ChatRequest { grammar, ..ChatRequest::new(messages, self.sampling(role, None)) };
-        Ok(self.ask_request(Some(episode), role, purpose, scope, request, 0).await?.text)
-    }
-
-    /// [`Context::ask`] with the reply's end (a reply cut at the token limit says so).
-    pub async fn ask_reply(
-        &self,
-        role: ModelRole,
-        purpose: &str,
-        scope: &str,
-        messages: Vec<Message>,
-        temperature: Option<f32>,
-        sample: u32,
-    ) -> Result<Reply, EngineError> {
-        self.ask_with(role, purpose, scope, messages, self.sampling(role, temperature), sample).await
-    }
-
-    /// Asks with sampling parameters of the caller's own (a reply of another shape than the
-    /// role's usual one). `scope` is the call's place in the run, part of its cache key: the
-    /// same prompt at another place is asked again.
-    pub async fn ask_with(
-        &self,
-        role: ModelRole,
-        purpose: &str,
-        scope: &str,
-        messages: Vec<Message>,
-        sampling: Sampling,
-        sample: u32,
-    ) -> Result<Reply, EngineError> {
-        self.ask_in(None, role, purpose, scope, messages, sampling, sample).await
-    }
-
-    /// [`Context::ask_with`] for a call that belongs to `episode` (its events name it).
-    #[allow(clippy::too_many_arguments)]
-    pub async fn ask_in(
-        &self,
-        episode: Option<u64>,
-        role: ModelRole,
-        purpose: &str,
-        scope: &str,
-        messages: Vec<Message>,
-        sampling: Sampling,
-        sample: u32,
-    ) -> Result<Reply, EngineError> {
-        self.ask_request(episode, role, purpose, scope, ChatRequest::new(messages, sampling), sample).await
-    }
-
-    /// [`Context::ask_in`] with a whole request (one that carries a grammar, say).
-    async fn ask_request(
-        &self,
-        episode: Option<u64>,
-        role: ModelRole,
-        purpose: &str,
-        scope: &str,
-        request: ChatRequest,
-        sample: u32,
-    ) -> Result<Reply, EngineError> {
+    /// [`Context::ask`] with a whole request of the caller's own: sampling of another shape than
+    /// the role's usual one, or a grammar the reply is held to.
+    pub async fn ask_request(&self, call: ModelCall<'_>, request: ChatRequest) -> Result<Reply, EngineError> {
+        let ModelCall { role, purpose, scope, sample, episode } = call;
         let model = match role {
             ModelRole::Agent => &self.agent,
             ModelRole::Learner => &self.learner,
@@ -588,9 +544,9 @@ mod tests {
         let (ctx, mut rx) = context();
         // Two samples describe functions of one source: the same scope, twice.
         for _ in 0..2 {
-            ctx.ask(ModelRole::Learner, "describe f", "describe/42", vec![Message::user("Describe f.")], None, 0).await.unwrap();
+            ctx.ask(ModelCall::new(ModelRole::Learner, "describe f", "describe/42"), vec![Message::user("Describe f.")], None).await.unwrap();
         }
-        ctx.ask(ModelRole::Learner, "describe f", "describe/42", vec![Message::user("Describe f.")], None, 1).await.unwrap();
+        ctx.ask(ModelCall::new(ModelRole::Learner, "describe f", "describe/42").sample(1), vec![Message::user("Describe f.")], None).await.unwrap();
         let mut ids = Vec::new();
         while let Ok(r) = rx.try_recv() {
             if let Event::ModelCallStarted { call, .. } = r.event {

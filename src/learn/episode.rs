@@ -6,13 +6,13 @@ use serde::{Deserialize, Serialize};
 
 use crate::agent::grammar::{action_grammar, CallVocabulary, LineShape};
 use crate::agent::help::{goal_left_note, learned_only_refusal, valid_actions_line, RepeatGuard};
-use crate::agent::{agent_messages_within, parse_reply, HistoryEntry};
+use crate::agent::{agent_messages_within, parse_reply, HistoryEntry, TurnPrompt};
 use crate::llm::turns::in_lane;
-use crate::llm::Grammar;
+use crate::llm::{ChatRequest, Grammar};
 use crate::python::runtime::{ActionKind, ActionRuntime};
 use crate::run::events::{Event, Library, ModelRole, Stage, SubStep};
 
-use super::context::{stable_id, Context, EngineError};
+use super::context::{stable_id, Context, EngineError, ModelCall};
 
 /// What an episode is asked to do.
 #[derive(Debug, Clone)]
@@ -195,21 +195,20 @@ async fn solve(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRecord, Engin
         };
         let held_to = if learned_only { None } else { valid_now.as_deref() };
         let grammar = grammar_field.zip(vocabulary.as_ref()).map(|(field, v)| Grammar { gbnf: action_grammar(v, held_to, shape), field });
-        let messages = agent_messages_within(
-            &ctx.parts,
-            &spec.library,
-            &reset.goal,
-            &reset.observation,
-            &history,
-            spec.react,
-            ctx.settings.memory,
-            budget,
-            ctx.settings.usage_example,
-            &offered,
-        )
-        .map_err(|e| EngineError::Setup(e.to_string()))?;
+        let turn = TurnPrompt {
+            parts: &ctx.parts,
+            library: &spec.library,
+            goal: &reset.goal,
+            observation: &reset.observation,
+            history: &history,
+            react: spec.react,
+            memory: ctx.settings.memory,
+        };
+        let messages = agent_messages_within(turn, budget, ctx.settings.usage_example, &offered).map_err(|e| EngineError::Setup(e.to_string()))?;
         let purpose = format!("agent {} step {}", spec.problem, step + 1);
-        let asked = ctx.ask_in_episode(id, ModelRole::Agent, &purpose, &format!("{id}/step/{step}"), messages, grammar).await;
+        let scope = format!("{id}/step/{step}");
+        let request = ChatRequest { grammar, ..ChatRequest::new(messages, ctx.sampling(ModelRole::Agent, None)) };
+        let asked = ctx.ask_request(ModelCall::new(ModelRole::Agent, &purpose, &scope).in_episode(id), request).await.map(|r| r.text);
         // A call that failed for good ends this episode as failed, not the run; one the model
         // server failed leaves the episode not scored, and the run stops (after the episodes
         // beside it).

@@ -18,7 +18,7 @@ use crate::python::runtime::ActionRuntime;
 use crate::python::source::{analyze, FunctionInfo, LearnedModule};
 use crate::run::events::{Event, LearnedAction, Library, ModelRole, ProposalKind, ReviewRequest};
 
-use super::context::{stable_id, Context, EngineError};
+use super::context::{stable_id, Context, EngineError, ModelCall};
 use super::proposal::clean_description;
 use super::settings::Ablation;
 
@@ -245,24 +245,13 @@ pub(super) struct ReviseContext<'a> {
     pub action_example: &'a str,
 }
 
-/// Asks once more after an unusable answer, with the reason. Returns the second answer.
-// The arguments are the exchange so far and the words of the feedback, each used once.
-#[allow(clippy::too_many_arguments)]
-async fn ask_again(
-    ctx: &Context,
-    mut messages: Vec<Message>,
-    first: String,
-    problem: &str,
-    kind: &str,
-    name: &str,
-    purpose: &str,
-    scope: &str,
-) -> Result<String, EngineError> {
-    let revise = render(Template::Revise, &ReviseContext { problem, kind, name, action_example: &ctx.parts.action_example })
-        .map_err(|e| EngineError::Setup(e.to_string()))?;
+/// Asks once more after an unusable answer, with the reason (`revise`, the feedback's words),
+/// after the exchange so far. Returns the second answer.
+async fn ask_again(ctx: &Context, mut messages: Vec<Message>, first: String, revise: &ReviseContext<'_>, call: ModelCall<'_>) -> Result<String, EngineError> {
+    let revise = render(Template::Revise, revise).map_err(|e| EngineError::Setup(e.to_string()))?;
     messages.push(Message::assistant(first));
     messages.push(Message::user(revise));
-    ctx.ask(ModelRole::Learner, purpose, scope, messages, None, 0).await
+    Ok(ctx.ask(call, messages, None).await?.text)
 }
 
 /// A description built from the code, for when the learner wrote none that can be used. It
@@ -315,9 +304,10 @@ async fn describe_functions(ctx: &Context, mut library: Library) -> Result<Libra
         async move {
             let prompt = prompt.map_err(|e| EngineError::Setup(e.to_string()))?;
             let messages = learner_messages(ctx, prompt);
-            let reply = ctx.ask(ModelRole::Learner, &purpose, &scope, messages.clone(), None, 0).await?;
+            let reply = ctx.ask(ModelCall::new(ModelRole::Learner, &purpose, &scope), messages.clone(), None).await?.text;
             let Some(problem) = description_problem(&reply) else { return Ok::<_, EngineError>((i, clean_description(&reply))) };
-            let again = ask_again(ctx, messages, reply, problem, "description", &a.name, &purpose, &format!("{scope}/again")).await?;
+            let revise = ReviseContext { problem, kind: "description", name: &a.name, action_example: &ctx.parts.action_example };
+            let again = ask_again(ctx, messages, reply, &revise, ModelCall::new(ModelRole::Learner, &purpose, &format!("{scope}/again"))).await?;
             if description_problem(&again).is_none() {
                 return Ok((i, clean_description(&again)));
             }
@@ -341,12 +331,13 @@ async fn write_usage(ctx: &Context, mut library: Library) -> Result<Library, Eng
             .map_err(|e| EngineError::Setup(e.to_string()))?;
         let messages = learner_messages(ctx, prompt);
         let scope = format!("usage/{}", stable_id(&module));
-        let reply = ctx.ask(ModelRole::Learner, "usage example", &scope, messages.clone(), None, 0).await?;
+        let reply = ctx.ask(ModelCall::new(ModelRole::Learner, "usage example", &scope), messages.clone(), None).await?.text;
         let cleaned = |r: &str| r.trim().trim_start_matches("Example:").trim().to_string();
         library.usage = match usage_problem(&reply) {
             None => cleaned(&reply),
             Some(problem) => {
-                let again = ask_again(ctx, messages, reply, &problem, "usage", "", "usage example", &format!("{scope}/again")).await?;
+                let revise = ReviseContext { problem: &problem, kind: "usage", name: "", action_example: &ctx.parts.action_example };
+                let again = ask_again(ctx, messages, reply, &revise, ModelCall::new(ModelRole::Learner, "usage example", &format!("{scope}/again"))).await?;
                 if usage_problem(&again).is_none() {
                     cleaned(&again)
                 } else {

@@ -7,7 +7,7 @@ use crate::python::source::FunctionInfo;
 use crate::run::events::{Event, FailedCheck, Library, ModelRole, ProposalKind, ReviewRequest};
 
 use super::prompts::*;
-use crate::learn::context::{setup, Context, EngineError};
+use crate::learn::context::{setup, Context, EngineError, ModelCall};
 use crate::learn::episode::EpisodeRecord;
 use crate::learn::library::{describe, merge, validate_on, ReviseContext};
 use crate::learn::proposal::{code_blocks, parse_improvement, ImproveKind};
@@ -21,25 +21,22 @@ pub(super) struct CheckFailure {
     pub(super) check: FailedCheck,
 }
 
-/// Asks for code until it passes the checks (or the tries run out), feeding each failure back.
-/// The test case runs on `problem` (the error case's own), else on the first training problem.
-#[allow(clippy::too_many_arguments, reason = "the parts of one learner request, each used once")]
+/// Asks for code until it passes the checks (or the tries run out), feeding each failure back;
+/// each try is asked at `call`'s scope followed by `/try/N`. The test case runs on `problem`
+/// (the error case's own), else on the first training problem.
 pub(super) async fn code_until_valid(
     ctx: &Context,
     base: &Library,
     mut messages: Vec<Message>,
-    purpose: &str,
-    scope: &str,
-    sample: u32,
+    call: ModelCall<'_>,
     problem: Option<&str>,
     extract: impl Fn(&str) -> Result<String, String>,
 ) -> Result<Result<Vec<FunctionInfo>, CheckFailure>, EngineError> {
     let mut last = FailedCheck { error: String::new(), reply: String::new(), code: String::new() };
     for attempt in 0..ctx.settings.code_tries.max(1) {
         fit_conversation(&mut messages, ctx.prompt_budget(ModelRole::Learner));
-        let reply = ctx
-            .ask_reply(ModelRole::Learner, purpose, &format!("{scope}/try/{attempt}"), messages.clone(), Some(ctx.settings.sample_temperature), sample)
-            .await?;
+        let reply =
+            ctx.ask(ModelCall { scope: &format!("{}/try/{attempt}", call.scope), ..call }, messages.clone(), Some(ctx.settings.sample_temperature)).await?;
         // A reply without code is fed back like any other failure: small models often answer
         // in prose first and write the code when told.
         let (error, code) = if reply.was_cut() {
@@ -144,7 +141,8 @@ pub(super) async fn create_from_sample(ctx: &Context, k: u32) -> Result<Proposal
         }
     };
     let empty = Library::default();
-    let checked = code_until_valid(ctx, &empty, messages, &format!("create actions #{k}"), &format!("create/{k}"), k, None, extract).await?;
+    let (purpose, scope) = (format!("create actions #{k}"), format!("create/{k}"));
+    let checked = code_until_valid(ctx, &empty, messages, ModelCall::new(ModelRole::Learner, &purpose, &scope).sample(k), None, extract).await?;
     Ok(match checked {
         Ok(functions) => Proposal::new(0, k, ProposalKind::Creation, &empty, describe(ctx, merge(&empty, &functions).0).await?),
         Err(failure) => Proposal::new(0, k, ProposalKind::Creation, &empty, empty.clone()).failed(failure),
@@ -216,7 +214,11 @@ pub(super) async fn propose_from_sample(
     let messages = fit_trajectory(episode, case.step, ctx.prompt_budget(ModelRole::Learner), prompt)?;
     let scope = format!("learn/{iteration}/{k}");
     let reply = ctx
-        .ask_reply(ModelRole::Learner, &format!("learn #{k}"), &format!("{scope}/try/0"), messages.clone(), Some(ctx.settings.sample_temperature), k)
+        .ask(
+            ModelCall::new(ModelRole::Learner, &format!("learn #{k}"), &format!("{scope}/try/0")).sample(k),
+            messages.clone(),
+            Some(ctx.settings.sample_temperature),
+        )
         .await?;
     // An answer that cannot be read is asked for again with the reason, up to the code tries,
     // as a failed code check is; the conversation that follows is the one that was read.
@@ -242,13 +244,10 @@ pub(super) async fn propose_from_sample(
                 messages.push(Message::user(revise));
                 fit_conversation(&mut messages, ctx.prompt_budget(ModelRole::Learner));
                 let reply = ctx
-                    .ask_reply(
-                        ModelRole::Learner,
-                        &format!("learn #{k} again"),
-                        &format!("{scope}/read/{tries}"),
+                    .ask(
+                        ModelCall::new(ModelRole::Learner, &format!("learn #{k} again"), &format!("{scope}/read/{tries}")).sample(k),
                         messages.clone(),
                         Some(ctx.settings.sample_temperature),
-                        k,
                     )
                     .await?;
                 cut = reply.was_cut().then(|| cut_reply_error(&reply));
@@ -307,9 +306,16 @@ pub(super) async fn propose_from_sample(
                         let i = parse_improvement(reply)?;
                         Ok(format!("{}\n{}", i.content, i.test_case.unwrap_or_default()))
                     };
-                    let mut tried =
-                        code_until_valid(ctx, incumbent, retry, &format!("learn #{k} fix"), &format!("{scope}/fix"), k, Some(&episode.problem), extract)
-                            .await?;
+                    let (fix_purpose, fix_scope) = (format!("learn #{k} fix"), format!("{scope}/fix"));
+                    let mut tried = code_until_valid(
+                        ctx,
+                        incumbent,
+                        retry,
+                        ModelCall::new(ModelRole::Learner, &fix_purpose, &fix_scope).sample(k),
+                        Some(&episode.problem),
+                        extract,
+                    )
+                    .await?;
                     if let Err(failure) = &mut tried {
                         failure.reason = format!("{} (first error: {error})", failure.reason);
                         if failure.check.code.trim().is_empty() {
