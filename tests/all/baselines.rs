@@ -4,13 +4,11 @@
 
 use std::sync::Arc;
 
-use learnact::learn::emitter::Emitter;
 use learnact::learn::review::AutoReviewer;
 use learnact::learn::settings::{Method, Preset, RunSettings};
-use learnact::learn::Context;
-use learnact::llm::provider::Model;
-use learnact::python::runtime::RuntimeConfig;
 use learnact::run::events::{Event, LearnedAction, Library};
+
+use super::support::scripted_context;
 
 fn skill(name: &str, source: &str, description: &str) -> LearnedAction {
     LearnedAction { name: name.into(), source: source.into(), description: description.into(), notes: vec![] }
@@ -21,19 +19,7 @@ async fn a_retrieved_voyager_skill_may_call_one_that_was_not_retrieved() {
     let all: Vec<String> = (1..=20).map(|i| format!("p{i:02}")).collect();
     let mut s = RunSettings::new("voyager".into(), "blockworld", Method::Voyager, Preset::Improved, vec!["p04".into()], &all);
     s.test = (1..=8).map(|i| format!("p{i:02}")).collect();
-    let emitter = Arc::new(Emitter::detached());
-    let (tx, mut rx) = tokio::sync::mpsc::unbounded_channel();
-    emitter.watch(tx);
-    let runtime = RuntimeConfig { worker_exe: Some(env!("CARGO_BIN_EXE_learnact").into()), ..RuntimeConfig::default() };
-    let ctx = Context::new(
-        s,
-        Arc::new(Model::scripted(3, Default::default())),
-        Arc::new(Model::scripted(4, Default::default())),
-        emitter,
-        Arc::new(AutoReviewer),
-        runtime,
-    )
-    .unwrap();
+    let (ctx, mut rx) = scripted_context(s, Arc::new(AutoReviewer));
     // The helper's name and description share no word with any goal, so it is never retrieved.
     let goal_words = "the goal is that b1 b2 b3 on and";
     let library = Library {

@@ -12,7 +12,7 @@ use learnact::learn::emitter::canonical;
 use learnact::run::events::{Event, Library};
 use learnact::run::store::{read_log, RunDir};
 
-use super::support::{learnact_command as bin, run_learnact as run};
+use super::support::{learnact_command as bin, run_learnact as run, train_scripted};
 
 fn temp(name: &str) -> PathBuf {
     super::support::fresh_dir("engine", name)
@@ -50,24 +50,7 @@ fn every_method_trains_evaluates_and_exports() {
     for method in ["learnact", "act", "react", "act+reflexion", "react+reflexion", "codeaspolicy", "voyager"] {
         let dir = root.join(method.replace('+', "-"));
         let dir_s = dir.to_str().unwrap();
-        let out = run(&[
-            "train",
-            "--review",
-            "auto",
-            "--env",
-            "blockworld",
-            "--method",
-            method,
-            "--model",
-            "scripted",
-            "--headless",
-            "--samples",
-            "2",
-            "--iterations",
-            "1",
-            "--run-dir",
-            dir_s,
-        ]);
+        let out = train_scripted(&["--env", "blockworld", "--method", method, "--samples", "2", "--iterations", "1", "--run-dir", dir_s]);
         assert!(out.status.success(), "{method}: {}", String::from_utf8_lossy(&out.stderr));
         let stdout = String::from_utf8_lossy(&out.stdout);
         assert!(stdout.contains("agent model: scripted"), "{method}: {stdout}");
@@ -254,22 +237,7 @@ fn a_dead_model_server_leaves_a_resumable_run_and_one_clear_message() {
 fn replay_runs_from_the_cache_alone() {
     let root = temp("replay");
     let first = root.join("first");
-    let out = run(&[
-        "train",
-        "--review",
-        "auto",
-        "--env",
-        "blockworld",
-        "--method",
-        "act",
-        "--model",
-        "scripted",
-        "--headless",
-        "--test",
-        "p01,p02",
-        "--run-dir",
-        first.to_str().unwrap(),
-    ]);
+    let out = train_scripted(&["--env", "blockworld", "--method", "act", "--test", "p01,p02", "--run-dir", first.to_str().unwrap()]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     // A new run directory with the same settings and only the cache: every call is replayed.
     let again = root.join("again");

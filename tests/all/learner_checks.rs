@@ -21,6 +21,7 @@ use learnact::python::runtime::RuntimeConfig;
 use learnact::run::events::{Event, EventRecord, Library};
 
 use super::learner_replies::{events, serve};
+use super::support::scripted_context;
 
 fn context(env: &str, preset: Preset) -> (Context, tokio::sync::mpsc::UnboundedReceiver<EventRecord>) {
     let b = catalog::find(env).unwrap();
@@ -28,20 +29,7 @@ fn context(env: &str, preset: Preset) -> (Context, tokio::sync::mpsc::UnboundedR
     let mut s = RunSettings::new("checks".into(), env, Method::Learnact, preset, b.config.train.clone(), &all);
     s.samples = 1;
     s.iterations = 0;
-    let emitter = Arc::new(Emitter::detached());
-    let (tx, rx) = tokio::sync::mpsc::unbounded_channel();
-    emitter.watch(tx);
-    let runtime = RuntimeConfig { worker_exe: Some(env!("CARGO_BIN_EXE_learnact").into()), ..RuntimeConfig::default() };
-    let ctx = Context::new(
-        s,
-        Arc::new(Model::scripted(3, Default::default())),
-        Arc::new(Model::scripted(4, Default::default())),
-        emitter,
-        Arc::new(AutoReviewer),
-        runtime,
-    )
-    .unwrap();
-    (ctx, rx)
+    scripted_context(s, Arc::new(AutoReviewer))
 }
 
 /// The kitchen example of `prompts/create_actions.j2`, as a learner that copies it writes it.

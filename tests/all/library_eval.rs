@@ -9,7 +9,7 @@ use std::path::Path;
 use learnact::run::events::{Event, Results};
 
 use super::learner_replies::{events, serve};
-use super::support::{fresh_dir, run_learnact};
+use super::support::{fresh_dir, run_learnact, train_scripted};
 
 /// The other agent: always the same first move, so every episode is short to serve.
 fn agent_answer(_body: &serde_json::Value) -> String {
@@ -26,24 +26,7 @@ fn ok(out: &std::process::Output) -> String {
 fn trained(root: &Path) -> std::path::PathBuf {
     let dir = root.join("learned");
     let d = dir.to_str().unwrap();
-    ok(&run_learnact(&[
-        "train",
-        "--review",
-        "auto",
-        "--env",
-        "blockworld",
-        "--model",
-        "scripted",
-        "--samples",
-        "2",
-        "--iterations",
-        "1",
-        "--test",
-        "p01,p02",
-        "--headless",
-        "--run-dir",
-        d,
-    ]));
+    ok(&train_scripted(&["--env", "blockworld", "--samples", "2", "--iterations", "1", "--test", "p01,p02", "--run-dir", d]));
     dir
 }
 

@@ -6,7 +6,7 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-use super::support::{data, require};
+use super::support::{data, require, train_scripted};
 
 use super::support::run_learnact as run;
 
@@ -58,24 +58,7 @@ fn a_domain_the_project_does_not_ship_trains_evaluates_and_benches() {
     copy_dir(&data("hanoi"), &problems);
     let domain = problems.join("domain.pddl");
     let run_dir = root.join("run");
-    let out = run(&[
-        "train",
-        "--review",
-        "auto",
-        "--domain",
-        s(&domain),
-        "--problems",
-        s(&problems),
-        "--model",
-        "scripted",
-        "--samples",
-        "2",
-        "--iterations",
-        "1",
-        "--headless",
-        "--run-dir",
-        s(&run_dir),
-    ]);
+    let out = train_scripted(&["--domain", s(&domain), "--problems", s(&problems), "--samples", "2", "--iterations", "1", "--run-dir", s(&run_dir)]);
     let stdout = ok(&out);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(stderr.contains("the scripted model has no repertoire for 'hanoi'"), "{stderr}");
@@ -127,32 +110,14 @@ fn agentboards_blockworld_files_train_on_three_and_test_on_the_other_seven() {
     let folder = data("agentboard-pddl/blockworld");
     let root = temp("agentboard");
     let dir = root.join("default");
-    ok(&run(&[
-        "train",
-        "--review",
-        "auto",
-        "--env",
-        "blockworld",
-        "--problems",
-        s(&folder),
-        "--method",
-        "act",
-        "--model",
-        "scripted",
-        "--headless",
-        "--run-dir",
-        s(&dir),
-    ]));
+    ok(&train_scripted(&["--env", "blockworld", "--problems", s(&folder), "--method", "act", "--run-dir", s(&dir)]));
     let names = tested(&dir);
     assert_eq!(names.len(), 7, "{names:?}");
     assert_eq!(names.first().map(String::as_str), Some("problem4"));
     assert_eq!(names.last().map(String::as_str), Some("problem10"), "natural order");
     // The paper's split: problems 4, 6 and 8 train, and its preset tests on all ten.
     let paper = root.join("paper");
-    ok(&run(&[
-        "train",
-        "--review",
-        "auto",
+    ok(&train_scripted(&[
         "--env",
         "blockworld",
         "--problems",
@@ -163,9 +128,6 @@ fn agentboards_blockworld_files_train_on_three_and_test_on_the_other_seven() {
         "learnact-paper",
         "--method",
         "act",
-        "--model",
-        "scripted",
-        "--headless",
         "--run-dir",
         s(&paper),
     ]));
@@ -179,24 +141,7 @@ fn agentboards_blockworld_files_train_on_three_and_test_on_the_other_seven() {
     let split = root.join("split.toml");
     std::fs::write(&split, "train = [\"problem2\"]\ntest = [\"problem10\", \"problem9\"]\n").unwrap();
     let filed = root.join("filed");
-    ok(&run(&[
-        "train",
-        "--review",
-        "auto",
-        "--env",
-        "blockworld",
-        "--problems",
-        s(&folder),
-        "--split",
-        s(&split),
-        "--method",
-        "act",
-        "--model",
-        "scripted",
-        "--headless",
-        "--run-dir",
-        s(&filed),
-    ]));
+    ok(&train_scripted(&["--env", "blockworld", "--problems", s(&folder), "--split", s(&split), "--method", "act", "--run-dir", s(&filed)]));
     assert_eq!(tested(&filed), ["problem10", "problem9"]);
     // The paper's split needs the paper's files.
     one_sentence(
@@ -228,24 +173,7 @@ fn a_folder_of_real_alfworld_trial_folders_trains_on_three_games_and_tests_on_th
     }
     assert_eq!(copied, 5);
     let dir = root.join("run");
-    ok(&run(&[
-        "train",
-        "--review",
-        "auto",
-        "--env",
-        "alfworld",
-        "--problems",
-        s(&games),
-        "--model",
-        "scripted",
-        "--samples",
-        "1",
-        "--iterations",
-        "1",
-        "--headless",
-        "--run-dir",
-        s(&dir),
-    ]));
+    ok(&train_scripted(&["--env", "alfworld", "--problems", s(&games), "--samples", "1", "--iterations", "1", "--run-dir", s(&dir)]));
     let config: toml::Value = toml::from_str(&std::fs::read_to_string(dir.join("run.toml")).unwrap()).unwrap();
     assert_eq!(config["train"].as_array().unwrap().len(), 3);
     let names = tested(&dir);

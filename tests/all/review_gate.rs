@@ -5,14 +5,13 @@
 
 use std::sync::Arc;
 
-use learnact::learn::emitter::Emitter;
 use learnact::learn::learnact::learn;
 use learnact::learn::review::{ReviewMode, ScriptedReviewer};
 use learnact::learn::settings::{Method, Preset, RunSettings};
 use learnact::learn::Context;
-use learnact::llm::provider::Model;
-use learnact::python::runtime::RuntimeConfig;
 use learnact::run::events::{Event, EventRecord, ProposalKind, ReviewDecision};
+
+use super::support::scripted_context;
 
 fn context(mode: ReviewMode, reviewer: Arc<ScriptedReviewer>) -> (Context, tokio::sync::mpsc::UnboundedReceiver<EventRecord>) {
     let all: Vec<String> = (1..=20).map(|i| format!("p{i:02}")).collect();
@@ -20,13 +19,7 @@ fn context(mode: ReviewMode, reviewer: Arc<ScriptedReviewer>) -> (Context, tokio
     s.samples = 2;
     s.iterations = 1;
     s.review = mode;
-    let emitter = Arc::new(Emitter::detached());
-    let (tx, rx) = tokio::sync::mpsc::unbounded_channel();
-    emitter.watch(tx);
-    let runtime = RuntimeConfig { worker_exe: Some(env!("CARGO_BIN_EXE_learnact").into()), ..RuntimeConfig::default() };
-    let ctx = Context::new(s, Arc::new(Model::scripted(3, Default::default())), Arc::new(Model::scripted(4, Default::default())), emitter, reviewer, runtime)
-        .unwrap();
-    (ctx, rx)
+    scripted_context(s, reviewer)
 }
 
 fn drain(rx: &mut tokio::sync::mpsc::UnboundedReceiver<EventRecord>) -> Vec<Event> {

@@ -13,6 +13,7 @@ use learnact::run::store::read_log;
 use learnact::tui::run_state::{HistoryKind, RunState};
 
 use super::support::run_learnact as run;
+use super::support::train_scripted;
 
 fn temp(name: &str) -> PathBuf {
     super::support::fresh_dir("steering", name)
@@ -29,14 +30,8 @@ fn ok(out: &Output, what: &str) {
 /// A small LearnAct run that goes through iteration 1 (about a hundred model calls).
 fn train(dir: &Path, extra: &[&str]) -> Output {
     let mut args = vec![
-        "train",
-        "--review",
-        "auto",
         "--env",
         "blockworld",
-        "--model",
-        "scripted",
-        "--headless",
         "--samples",
         "2",
         "--iterations",
@@ -51,7 +46,7 @@ fn train(dir: &Path, extra: &[&str]) -> Output {
         s(dir),
     ];
     args.extend_from_slice(extra);
-    run(&args)
+    train_scripted(&args)
 }
 
 fn events(dir: &Path) -> Vec<EventRecord> {
@@ -262,25 +257,7 @@ fn bad_fork_requests_get_one_sentence() {
     one_line_error(&run(&["fork", p, "--iteration", "2", "--run-dir", t]), "needs at least 2 iterations");
     assert!(!target.exists(), "a refused fork writes nothing");
     let act = root.join("act");
-    ok(
-        &run(&[
-            "train",
-            "--review",
-            "auto",
-            "--env",
-            "blockworld",
-            "--method",
-            "act",
-            "--model",
-            "scripted",
-            "--headless",
-            "--test",
-            "p01",
-            "--run-dir",
-            s(&act),
-        ]),
-        "an act run",
-    );
+    ok(&train_scripted(&["--env", "blockworld", "--method", "act", "--test", "p01", "--run-dir", s(&act)]), "an act run");
     one_line_error(&run(&["fork", s(&act), "--iteration", "1", "--run-dir", t]), "only learnact runs");
     one_line_error(&run(&["export", s(&root), "--transcripts", "md"]), "is not a run directory");
 }

@@ -80,6 +80,32 @@ pub fn run_learnact(args: &[&str]) -> std::process::Output {
     learnact_command().args(args).stdin(std::process::Stdio::null()).output().expect("binary runs")
 }
 
+/// `learnact train --review auto --model scripted --headless ARGS…`: a run of the offline
+/// model that asks no one, the setup most command-line tests start from; `args` say the
+/// environment, the method and the run directory.
+pub fn train_scripted(args: &[&str]) -> std::process::Output {
+    let mut all = vec!["train", "--review", "auto", "--model", "scripted", "--headless"];
+    all.extend_from_slice(args);
+    run_learnact(&all)
+}
+
+/// An engine context on `settings`, in this process: the offline model as agent (seed 3) and
+/// learner (seed 4), learned code run in this build's sandbox worker, `reviewer` answering
+/// reviews; the receiver gets every event the engine emits.
+pub fn scripted_context(
+    settings: learnact::learn::settings::RunSettings,
+    reviewer: std::sync::Arc<dyn learnact::learn::review::Reviewer>,
+) -> (learnact::learn::Context, tokio::sync::mpsc::UnboundedReceiver<learnact::run::events::EventRecord>) {
+    use std::sync::Arc;
+    let emitter = Arc::new(learnact::learn::emitter::Emitter::detached());
+    let (tx, rx) = tokio::sync::mpsc::unbounded_channel();
+    emitter.watch(tx);
+    let runtime = learnact::python::runtime::RuntimeConfig { worker_exe: Some(env!("CARGO_BIN_EXE_learnact").into()), ..Default::default() };
+    let scripted = |seed| Arc::new(learnact::llm::provider::Model::scripted(seed, Default::default()));
+    let ctx = learnact::learn::Context::new(settings, scripted(3), scripted(4), emitter, reviewer, runtime).unwrap();
+    (ctx, rx)
+}
+
 /// A fresh, empty temporary folder for one test (`area` and `name` keep parallel tests apart).
 pub fn fresh_dir(area: &str, name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("learnact-{area}-{name}-{}", std::process::id()));
