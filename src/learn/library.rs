@@ -15,10 +15,10 @@ use crate::llm::Message;
 use crate::python::names::undefined_names;
 use crate::python::reach::{non_actions, restated_stubs, ActionNames};
 use crate::python::runtime::ActionRuntime;
-use crate::python::source::{analyze, FunctionInfo};
-use crate::run::events::{Event, LearnedAction, Library, ModelRole};
+use crate::python::source::{analyze, FunctionInfo, LearnedModule};
+use crate::run::events::{Event, LearnedAction, Library, ModelRole, ProposalKind, ReviewRequest};
 
-use super::context::{stable_id, Context, EngineError};
+use super::context::{stable_id, Context, EngineError, ModelCall};
 use super::proposal::clean_description;
 use super::settings::Ablation;
 
@@ -47,13 +47,31 @@ pub async fn validate(ctx: &Context, base: &Library, code: &str) -> Result<Vec<F
     validate_on(ctx, base, code, None).await
 }
 
-/// [`validate`] with the test case run on `problem` (reset), the error case's own when the code
-/// answers one; else on the first training problem.
-pub async fn validate_on(ctx: &Context, base: &Library, code: &str, problem: Option<&str>) -> Result<Vec<FunctionInfo>, String> {
-    let module = analyze(code, &ctx.runtime.allowed_imports).map_err(|e| e.to_string())?;
+/// The first of the checks, which needs no environment: the code parses, imports only
+/// `allowed_imports`, and defines a function.
+fn defining_module(code: &str, allowed_imports: &[String]) -> Result<LearnedModule, String> {
+    let module = analyze(code, allowed_imports).map_err(|e| e.to_string())?;
     if module.functions.is_empty() {
         return Err("the code defines no function".into());
     }
+    Ok(module)
+}
+
+/// The quick check of a reviewer's edit, before it is sent and again when the engine receives
+/// it: a note must say something, code must pass [`defining_module`] with the imports the
+/// engine allows (which the request carries). The engine then checks code fully in the sandbox
+/// ([`validate`]) and returns a refused edit with the reason.
+pub fn pre_check_edit(request: &ReviewRequest, text: &str) -> Result<(), String> {
+    if request.kind == ProposalKind::Plan {
+        return if text.trim().is_empty() { Err("the note is empty".into()) } else { Ok(()) };
+    }
+    defining_module(text, &request.allowed_imports).map(|_| ())
+}
+
+/// [`validate`] with the test case run on `problem` (reset), the error case's own when the code
+/// answers one; else on the first training problem.
+pub async fn validate_on(ctx: &Context, base: &Library, code: &str, problem: Option<&str>) -> Result<Vec<FunctionInfo>, String> {
+    let module = defining_module(code, &ctx.runtime.allowed_imports)?;
     let Some(problem) = problem.or(ctx.settings.train.first().map(String::as_str)) else { return Ok(module.functions) };
     let env = ctx.environment(problem).map_err(|e| e.to_string())?;
     let basics: Vec<String> = env.basic_actions().iter().map(|a| a.name.clone()).collect();
@@ -256,24 +274,13 @@ pub(super) struct ReviseContext<'a> {
     pub action_example: &'a str,
 }
 
-/// Asks once more after an unusable answer, with the reason. Returns the second answer.
-// The arguments are the exchange so far and the words of the feedback, each used once.
-#[allow(clippy::too_many_arguments)]
-async fn ask_again(
-    ctx: &Context,
-    mut messages: Vec<Message>,
-    first: String,
-    problem: &str,
-    kind: &str,
-    name: &str,
-    purpose: &str,
-    scope: &str,
-) -> Result<String, EngineError> {
-    let revise = render(Template::Revise, &ReviseContext { problem, kind, name, action_example: &ctx.parts.action_example })
-        .map_err(|e| EngineError::Setup(e.to_string()))?;
+/// Asks once more after an unusable answer, with the reason (`revise`, the feedback's words),
+/// after the exchange so far. Returns the second answer.
+async fn ask_again(ctx: &Context, mut messages: Vec<Message>, first: String, revise: &ReviseContext<'_>, call: ModelCall<'_>) -> Result<String, EngineError> {
+    let revise = render(Template::Revise, revise).map_err(|e| EngineError::Setup(e.to_string()))?;
     messages.push(Message::assistant(first));
     messages.push(Message::user(revise));
-    ctx.ask(ModelRole::Learner, purpose, scope, messages, None, 0).await
+    Ok(ctx.ask(call, messages, None).await?.text)
 }
 
 /// A description built from the code, for when the learner wrote none that can be used. It
@@ -326,9 +333,10 @@ async fn describe_functions(ctx: &Context, mut library: Library) -> Result<Libra
         async move {
             let prompt = prompt.map_err(|e| EngineError::Setup(e.to_string()))?;
             let messages = learner_messages(ctx, prompt);
-            let reply = ctx.ask(ModelRole::Learner, &purpose, &scope, messages.clone(), None, 0).await?;
+            let reply = ctx.ask(ModelCall::new(ModelRole::Learner, &purpose, &scope), messages.clone(), None).await?.text;
             let Some(problem) = description_problem(&reply) else { return Ok::<_, EngineError>((i, clean_description(&reply))) };
-            let again = ask_again(ctx, messages, reply, problem, "description", &a.name, &purpose, &format!("{scope}/again")).await?;
+            let revise = ReviseContext { problem, kind: "description", name: &a.name, action_example: &ctx.parts.action_example };
+            let again = ask_again(ctx, messages, reply, &revise, ModelCall::new(ModelRole::Learner, &purpose, &format!("{scope}/again"))).await?;
             if description_problem(&again).is_none() {
                 return Ok((i, clean_description(&again)));
             }
@@ -352,12 +360,13 @@ async fn write_usage(ctx: &Context, mut library: Library) -> Result<Library, Eng
             .map_err(|e| EngineError::Setup(e.to_string()))?;
         let messages = learner_messages(ctx, prompt);
         let scope = format!("usage/{}", stable_id(&module));
-        let reply = ctx.ask(ModelRole::Learner, "usage example", &scope, messages.clone(), None, 0).await?;
+        let reply = ctx.ask(ModelCall::new(ModelRole::Learner, "usage example", &scope), messages.clone(), None).await?.text;
         let cleaned = |r: &str| r.trim().trim_start_matches("Example:").trim().to_string();
         library.usage = match usage_problem(&reply) {
             None => cleaned(&reply),
             Some(problem) => {
-                let again = ask_again(ctx, messages, reply, &problem, "usage", "", "usage example", &format!("{scope}/again")).await?;
+                let revise = ReviseContext { problem: &problem, kind: "usage", name: "", action_example: &ctx.parts.action_example };
+                let again = ask_again(ctx, messages, reply, &revise, ModelCall::new(ModelRole::Learner, "usage example", &format!("{scope}/again"))).await?;
                 if usage_problem(&again).is_none() {
                     cleaned(&again)
                 } else {
@@ -398,5 +407,24 @@ mod tests {
         assert_eq!(block, "for b in ['b1', 'b2']:\n    lift(b)\nput('b1')");
         assert_eq!(wrapper, "def _learnact_test_case():\n    for b in ['b1', 'b2']:\n        lift(b)\n    put('b1')\n");
         assert!(test_case_block(&["  "]).is_none());
+    }
+
+    #[test]
+    fn an_edit_is_pre_checked_with_the_imports_the_engine_allows() {
+        let mut request: ReviewRequest = serde_json::from_value(
+            serde_json::json!({"iteration": 1, "candidate": 0, "kind": "creation", "current": Library::default(), "proposed": Library::default()}),
+        )
+        .unwrap();
+        let code = "import math
+
+def f():
+    return math.pi
+";
+        assert!(pre_check_edit(&request, code).unwrap_err().contains("math"));
+        request.allowed_imports = vec!["math".into()];
+        assert_eq!(pre_check_edit(&request, code), Ok(()));
+        assert_eq!(pre_check_edit(&request, "x = 1\n").unwrap_err(), "the code defines no function");
+        request.kind = ProposalKind::Plan;
+        assert_eq!(pre_check_edit(&request, "  ").unwrap_err(), "the note is empty");
     }
 }
