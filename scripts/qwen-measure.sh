@@ -12,7 +12,8 @@
 # act-valid reviewed-guard reviewed-grammar reviewed-valid act-goalguard reviewed-goalguard
 # act-held reviewed-held (-goal: the goal left shown; -goalguard: that and the repeat guard;
 # -held: the line held by the grammar to learned calls, where there is a library, and the goal
-# left shown). ENVS and SEEDS choose environments and seeds (default "blockworld gripper"
+# left shown; the goal left is of PDDL worlds, so git-tools takes act, react and learnact
+# without switches). ENVS and SEEDS choose environments and seeds (default "blockworld gripper"
 # and "0 1"); LEARNACT the binary (default target/debug/learnact); MODEL the served name
 # (default qwen). Results: docs/measurements/qwen/<env>/<row>-s<seed>/ and the table in
 # docs/measurements/qwen/table.md (scripts/qwen-table.py).
@@ -44,15 +45,19 @@ test_problems() {
     # The five test problems whose planner plan fits the 15-step cap (`learnact envs --json`:
     # p02 14, p03 10, p04 4, p10 11, p11 11; the other test problems need 16 to 40).
     tyreworld) echo "${TYREWORLD_TEST:-p02,p03,p04,p10,p11}" ;;
+    # The seventeen test tasks of envs/git-tools/env.toml (it trains on p01, p03, p08).
+    git-tools) echo "${GIT_TOOLS_TEST:-p02,p04,p05,p06,p07,p09,p10,p11,p12,p13,p14,p15,p16,p17,p18,p19,p20}" ;;
     *) echo "unknown environment $1" >&2; exit 2 ;;
   esac
 }
 
-# One training problem of the environment's own split, none of the test problems.
+# One training problem of the environment's own split, none of the test problems (git-tools:
+# its three, since the agent solves p01 alone at once and learning then has no failure to mend).
 train_problem() {
   case "$1" in
     gripper) echo p06 ;;
     tyreworld) echo p05 ;;
+    git-tools) echo p01,p03,p08 ;;
     *) echo p04 ;;
   esac
 }
