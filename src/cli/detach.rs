@@ -73,10 +73,21 @@ pub fn start(settings: &RunSettings, dir: &RunDir, models: &ModelArgs, replay: b
     wait_until_started(&dir.path, child)
 }
 
+/// How long a new engine has to take its run's lock. It starts in well under a second; two
+/// busy cores and a cold disk make that seconds, never minutes.
+const START_TIMEOUT: Duration = Duration::from_secs(120);
+
 /// Waits until the engine holds the run's lock and its log exists, or has ended (a run so
 /// short it finished, or an engine that failed: its last words are the error).
-fn wait_until_started(dir: &Path, mut child: Child) -> Result<()> {
+fn wait_until_started(dir: &Path, child: Child) -> Result<()> {
+    wait_until_started_within(dir, child, START_TIMEOUT)
+}
+
+/// [`wait_until_started`] with a bound: an engine that has not started by then is stopped, and
+/// the error says so and where its output is, rather than a terminal waiting for ever.
+fn wait_until_started_within(dir: &Path, mut child: Child, timeout: Duration) -> Result<()> {
     let log = dir.join("events.jsonl");
+    let deadline = std::time::Instant::now() + timeout;
     loop {
         if liveness::is_live(dir) && log.exists() {
             return Ok(());
@@ -88,6 +99,17 @@ fn wait_until_started(dir: &Path, mut child: Child) -> Result<()> {
             let text = std::fs::read_to_string(engine_log(dir)).unwrap_or_default();
             let last = text.lines().rev().find(|l| !l.trim().is_empty()).unwrap_or("no message");
             bail!("the run's engine stopped at once ({status}): {}", last.trim_start_matches("learnact: error: "));
+        }
+        if std::time::Instant::now() >= deadline {
+            let _ = child.kill();
+            let _ = child.wait();
+            bail!(
+                "the run's engine (pid {}) had not started its run after {} s, so it was stopped; its output is in {}, and `learnact resume {}` tries again",
+                child.id(),
+                timeout.as_secs(),
+                engine_log(dir).display(),
+                dir.display()
+            );
         }
         std::thread::sleep(Duration::from_millis(20));
     }
@@ -112,5 +134,28 @@ pub fn farewell(dir: &RunDir) -> String {
     match liveness::engine_pid(&dir.path) {
         Some(pid) => format!("The run goes on in the background (pid {pid}, log {}): `learnact attach {d}` comes back to it.", engine_log(&dir.path).display()),
         None => format!("The run stopped: `learnact resume {d}` continues it (its engine's output: {}).", engine_log(&dir.path).display()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// An engine that never takes its run's lock (here a process that only sleeps) is stopped
+    /// at the bound with a sentence naming its log, instead of a wait with no end.
+    #[test]
+    fn an_engine_that_never_starts_is_stopped_with_a_sentence() {
+        let dir = std::env::temp_dir().join(format!("learnact-detach-start-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).expect("a temporary folder");
+        let child = Command::new("sleep").arg("600").spawn().expect("sleep starts");
+        let pid = child.id();
+        let err = wait_until_started_within(&dir, child, Duration::from_millis(100)).expect_err("it never starts");
+        let text = format!("{err:#}");
+        assert!(text.contains("had not started its run") && text.contains("engine.log") && text.contains("learnact resume"), "{text}");
+        // The process was stopped and reaped: no process of that pid is left running.
+        let status = std::fs::read_to_string(format!("/proc/{pid}/status")).unwrap_or_default();
+        assert!(!status.contains("State:\tS") && !status.contains("State:\tR"), "the engine process still runs: {status}");
+        let _ = std::fs::remove_dir_all(&dir);
     }
 }

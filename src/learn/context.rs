@@ -186,7 +186,8 @@ pub struct Context {
     /// What was found out before the run started (how many requests a server serves at
     /// once), given as notices once the run has opened its log.
     pub notices: Vec<String>,
-    opened: Mutex<HashMap<String, Arc<Opened>>>,
+    /// Each problem's slot, filled by the first lane that opens it.
+    opened: Mutex<HashMap<String, Arc<Mutex<Option<Arc<Opened>>>>>>,
     /// How many calls each scope and sample has had, for [`Context::call_id`].
     calls: Mutex<HashMap<(String, u32), u32>>,
     /// The agent's grammar field once probed (see [`Context::agent_grammar`]).
@@ -337,16 +338,22 @@ impl Context {
     }
 
     /// The parsed problem `problem`, opened once per run.
+    ///
+    /// Grounding a large problem takes seconds: it runs off the runtime's worker and under its
+    /// problem's own slot, so lanes on other problems neither wait for it nor hold up the
+    /// worker, and lanes on the same problem wait for the one grounding instead of each
+    /// grounding it again.
     pub fn opened(&self, problem: &str) -> Result<Arc<Opened>, EngineError> {
-        let mut cache = self.opened.lock();
-        match cache.get(problem) {
-            Some(o) => Ok(o.clone()),
-            None => {
-                let o = Arc::new(catalog::open(&selection(&self.settings, problem)?).map_err(|e| EngineError::Setup(e.to_string()))?);
-                cache.insert(problem.to_string(), o.clone());
-                Ok(o)
+        let slot = self.opened.lock().entry(problem.to_string()).or_default().clone();
+        crate::shared::blocking::off_runtime(|| {
+            let mut slot = slot.lock();
+            if let Some(o) = slot.as_ref() {
+                return Ok(o.clone());
             }
-        }
+            let o = Arc::new(catalog::open(&selection(&self.settings, problem)?).map_err(|e| EngineError::Setup(e.to_string()))?);
+            *slot = Some(o.clone());
+            Ok(o)
+        })
     }
 
     /// Where the agent's server reads a grammar from, found once per run by a probe (see
@@ -554,6 +561,22 @@ mod tests {
             }
         }
         ids
+    }
+
+    /// While one lane grounds p01 (its slot held, as during a long grounding), another opens
+    /// p02 without waiting for it, and p01 is opened once: the lane that waited for the slot
+    /// gets the same parsed problem. (When one lock covered every problem, opening p02 here
+    /// waited for p01's grounding to end, and the test never finished.)
+    #[test]
+    fn one_problem_opens_while_another_is_grounded() {
+        let (ctx, _rx) = context();
+        let first = ctx.opened("p01").expect("p01 opens");
+        let slot = ctx.opened.lock().get("p01").cloned().expect("p01 has a slot");
+        let held = slot.lock();
+        let other = ctx.opened("p02").expect("p02 opens while p01's slot is held");
+        assert!(!Arc::ptr_eq(&first, &other));
+        drop(held);
+        assert!(Arc::ptr_eq(&first, &ctx.opened("p01").expect("p01 again")), "p01 is parsed once and shared");
     }
 
     #[tokio::test]

@@ -119,7 +119,9 @@ impl Emitter {
                 }
             }
             let record = match &mut s.log {
-                Some(log) => log.append(event)?,
+                // A durable event is synced before `emit` returns: off the runtime's worker,
+                // so that the other lanes run while the disk catches up.
+                Some(log) => crate::shared::blocking::off_runtime(|| log.append(event))?,
                 None => EventRecord { seq: s.next_live_seq, time_ms: now_ms(), event },
             };
             s.next_live_seq = record.seq + 1;

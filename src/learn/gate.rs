@@ -110,8 +110,11 @@ async fn decide(ctx: &Context, review: u64, request: &ReviewRequest) -> Result<(
                 Err(_) => return Err(EngineError::ReviewAbandoned),
             },
             _ = poll.tick(), if inbox.is_some() => {
-                let Some(dir) = &inbox else { continue };
-                match read_ballot(dir, review) {
+                let Some(dir) = inbox.clone() else { continue };
+                // A blocking read on a blocking thread, not on the runtime's worker: a run
+                // directory on a slow or network disk must not stall the other lanes.
+                let ballot = tokio::task::spawn_blocking(move || read_ballot(&dir, review)).await.unwrap_or(Ballot::Empty);
+                match ballot {
                     Ballot::Decided(filed) => return Ok((filed.decision, filed.reviewer)),
                     Ballot::Garbled { reason, set_aside } => ctx.emit(Event::Notice {
                         message: format!("a decision file for review #{review} could not be read ({reason}); it was moved to {} and the review still waits", set_aside.display()),
@@ -137,7 +140,7 @@ async fn decide(ctx: &Context, review: u64, request: &ReviewRequest) -> Result<(
 /// Files a decision taken here. If a decision from elsewhere got there first, that one counts.
 fn claim(ctx: &Context, review: u64, decision: ReviewDecision, reviewer: String) -> (ReviewDecision, String) {
     let Some(dir) = &ctx.run_dir else { return (decision, reviewer) };
-    match file_decision(&dir.path, review, &decision, &reviewer) {
+    match crate::shared::blocking::off_runtime(|| file_decision(&dir.path, review, &decision, &reviewer)) {
         Ok(Filing::Filed) => (decision, reviewer),
         Ok(Filing::AlreadyDecided(first)) => (first.decision, first.reviewer),
         // A run directory we cannot write to must not stop the run: the event still records it.

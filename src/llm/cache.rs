@@ -140,8 +140,13 @@ impl ModelCache {
         let record = Recorded { key: digest.clone(), model: key.model.to_string(), completion, usage, place: Some(key.place.to_string()) };
         let mut line = serde_json::to_string(&record)?;
         line.push('\n');
-        self.file.write_all(line.as_bytes())?;
-        self.file.sync_data()?;
+        // Written and synced off the runtime's worker: a slow disk must not stall the other
+        // lanes' streams.
+        let file = &mut self.file;
+        crate::shared::blocking::off_runtime(|| {
+            file.write_all(line.as_bytes())?;
+            file.sync_data()
+        })?;
         Ok(self.entries.entry(digest).or_insert(record))
     }
 }

@@ -167,8 +167,24 @@ async fn event_loop(app: &mut App, sources: &mut Sources, guard: &mut TerminalGu
                     app.handle(Action::DecisionFiled { review, outcome });
                 }
                 Effect::Launch(choice) => {
-                    let Some(launcher) = sources.launcher.as_mut() else { continue };
-                    match launcher.launch(&choice) {
+                    let Some(mut launcher) = sources.launcher.take() else { continue };
+                    draw_message(app, guard, "starting the run…")?;
+                    // Starting an engine waits for its process to take the run (with a bound):
+                    // on a blocking thread, not on the runtime's worker.
+                    let launched = tokio::task::spawn_blocking(move || {
+                        let launched = launcher.launch(&choice);
+                        (launcher, launched)
+                    })
+                    .await;
+                    let launched = match launched {
+                        Ok((launcher, launched)) => {
+                            sources.launcher = Some(launcher);
+                            launched
+                        }
+                        Err(e) => Err(anyhow::anyhow!("starting the run failed ({e}); quit and start it with `learnact train`")),
+                    };
+                    app.status = None;
+                    match launched {
                         Ok(Launched::InProcess(live)) => {
                             sources.events = Some(live.events);
                             sources.reviews = Some(live.reviews);
