@@ -128,11 +128,13 @@ impl Launcher for EngineLauncher {
     }
 }
 
-/// The home screen's seed. With the offline model on blockworld, seed 3 is one whose run shows
-/// the whole loop: creation, a failing sub-step, Update and Plan proposals in both learning
-/// iterations, and a test stage (seed 0 solves its training problems at once and stops after
-/// creation). `tests/all/terminal.rs` checks that the default run still does.
-const DEMO_SEED: u64 = 3;
+/// The home screen's seed. With the offline model on blockworld, seed 1 is one whose run shows
+/// the whole loop and learning that helps: creation, a failing sub-step, Update and Plan
+/// proposals, an Update that fixes the failing function and is adopted above the library it
+/// replaces (μ 1.938 to 2.000), and a test stage. (Seed 3, the demo before, kept its first
+/// library in both rounds: its fix scored below it.) `tests/all/terminal.rs` checks that the
+/// default run still does.
+const DEMO_SEED: u64 = 1;
 
 /// Half a second a reply: the default run then takes about forty seconds besides the person's
 /// reviews, slow enough to watch the episodes move.

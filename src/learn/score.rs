@@ -110,7 +110,11 @@ pub fn select_error_case(episodes: &[EpisodeRecord], scoring: Scoring) -> Option
             }
             let substep = step.substeps.iter().position(|s| !s.valid);
             let info = match (&step.error, substep) {
-                (_, Some(i)) => format!("step {} of the call, {}, was not valid", i + 1, step.substeps[i].action),
+                // Counted as the call's observation counts them: actions only, look-ups left out.
+                (_, Some(i)) => {
+                    let nth = step.substeps[..=i].iter().filter(|s| !s.lookup).count();
+                    format!("step {nth} of the call, {}, was not valid", step.substeps[i].action)
+                }
                 (Some(e), None) => e.lines().last().unwrap_or(e).to_string(),
                 (None, None) => step.observation.split('.').next().unwrap_or("").to_string(),
             };

@@ -121,6 +121,11 @@ fn the_offline_default_runs_with_a_review_and_restores_the_terminal() {
     }
     assert!(events.iter().any(|e| e["type"] == "error_case_selected" && e["substep"].is_u64()), "a failing sub-step was chosen");
     assert!(events.iter().any(|e| e["type"] == "phase_started" && e["phase"] == "test"), "the run reached its test stage");
+    // ... and learning helped: a library adopted in a learning round scores above the first.
+    let adopted: Vec<(u64, f64)> =
+        events.iter().filter(|e| e["type"] == "library_adopted").filter_map(|e| Some((e["iteration"].as_u64()?, e["mu"].as_f64()?))).collect();
+    let first = adopted.iter().find(|(i, _)| *i == 0).map(|(_, mu)| *mu).expect("creation adopted a library");
+    assert!(adopted.iter().any(|(i, mu)| *i > 0 && *mu > first), "no learning round adopted a library above the first (μ {first}): {adopted:?}");
     tmux(&["kill-session", "-t", &session]);
 }
 

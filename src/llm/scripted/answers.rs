@@ -220,10 +220,16 @@ fn section<'a>(prompt: &'a str, start: &str, end: &str) -> &'a str {
 fn learn(k: &Knowledge, prompt: &str, rng: &mut fastrand::Rng) -> String {
     let function = section(prompt, "The call ", " failed").trim().to_string();
     let function = function.split('(').next().unwrap_or("").to_string();
+    // The step the error case names; an older prompt without it: the last step of the call.
+    let named = section(prompt, " of the call, ", ", was not valid)");
     let substeps = section(prompt, "Its atomic steps were:\n", "\n\nFailed reason:");
-    let failing = substeps.lines().rev().find(|l| l.starts_with("Action: ")).map(|l| l.trim_start_matches("Action: ").to_string());
+    let failing = if !named.is_empty() && !named.contains('\n') {
+        Some(named.to_string())
+    } else {
+        substeps.lines().rev().find(|l| l.starts_with("Action: ")).map(|l| l.trim_start_matches("Action: ").to_string())
+    };
     let reason = match &failing {
-        Some(step) => format!("{function} reached {step} when its conditions did not hold, so the call stopped there."),
+        Some(step) => format!("{function} called {step} when its conditions did not hold, so that step did nothing."),
         None => format!("{function} did not do what the task needed at that point."),
     };
     let Some(f) = k.repertoire.get(&function) else {
