@@ -128,13 +128,13 @@ impl Launcher for EngineLauncher {
     }
 }
 
-/// The home screen's seed. With the offline model on blockworld, seed 1 is one whose run shows
+/// The home screen's seed. With the offline model on blockworld, seed 7 is one whose run shows
 /// the whole loop and learning that helps: creation, a failing sub-step, Update and Plan
 /// proposals, an Update that fixes the failing function and is adopted above the library it
-/// replaces (μ 1.938 to 2.000), and a test stage. (Seed 3, the demo before, kept its first
+/// replaces (μ 1.833 to 2.000), and a test stage. (Seed 3, the demo before, kept its first
 /// library in both rounds: its fix scored below it.) `tests/all/terminal.rs` checks that the
 /// default run still does.
-const DEMO_SEED: u64 = 1;
+const DEMO_SEED: u64 = 7;
 
 /// Half a second a reply: the default run then takes about forty seconds besides the person's
 /// reviews, slow enough to watch the episodes move.
