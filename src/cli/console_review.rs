@@ -65,9 +65,11 @@ fn say(text: &str) {
     let _ = err.flush();
 }
 
-fn describe(review: u64, request: &ReviewRequest) -> String {
+/// The question as the person reads it: the proposal by its name (the review's 64-bit id is
+/// for decision files, not for people).
+fn describe(request: &ReviewRequest) -> String {
     let name = crate::run::names::proposal_name(request.iteration, request.candidate);
-    let mut out = format!("\n── review #{review}: {name}, {} proposal ──\n", request.kind);
+    let mut out = format!("\n── review of {name}, {} proposal ──\n", request.kind);
     if let Some(failed) = &request.failed_check {
         out += &format!(
             "it failed its code check after the automatic tries: {}\nthe learner's last reply:\n{}\nedit it into shape, or reject it to discard it\n",
@@ -92,10 +94,10 @@ fn describe(review: u64, request: &ReviewRequest) -> String {
 
 /// Asks until a decision is typed, the review is decided elsewhere (`reply` closed), or stdin
 /// ends (then the review is left to other terminals).
-async fn ask_console(stdin: Arc<StdinLines>, status: StatusLine, review: u64, request: ReviewRequest, mut reply: oneshot::Sender<ReviewDecision>) {
+async fn ask_console(stdin: Arc<StdinLines>, status: StatusLine, request: ReviewRequest, mut reply: oneshot::Sender<ReviewDecision>) {
     // Until this question is answered the spinner would draw over it.
     let _held = status.hold();
-    say(&describe(review, &request));
+    say(&describe(&request));
     loop {
         say("[a]ccept, [r]eject, [e]dit? ");
         let mut lines = tokio::select! {
@@ -143,9 +145,9 @@ impl Reviewer for ConsoleReviewer {
     fn name(&self) -> &str {
         "console"
     }
-    fn ask(&self, review: u64, request: &ReviewRequest) -> oneshot::Receiver<ReviewDecision> {
+    fn ask(&self, _review: u64, request: &ReviewRequest) -> oneshot::Receiver<ReviewDecision> {
         let (tx, rx) = oneshot::channel();
-        tokio::spawn(ask_console(self.stdin.clone(), self.status.clone(), review, request.clone(), tx));
+        tokio::spawn(ask_console(self.stdin.clone(), self.status.clone(), request.clone(), tx));
         rx
     }
 }

@@ -209,10 +209,19 @@ pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool, 
     let (mut phase, mut calls, mut episodes, mut tokens) = (String::new(), 0u64, 0u64, 0u64);
     // Reviews are named by their proposal: their numbers are 64-bit ids, for decision files.
     let mut review_names: std::collections::HashMap<u64, String> = std::collections::HashMap::new();
+    // Model calls likewise, by what they were for.
+    let mut call_names: std::collections::HashMap<u64, String> = std::collections::HashMap::new();
     while let Some(r) = rx.recv().await {
-        if let Event::ReviewRequested { review, request } = &r.event {
-            review_names.insert(*review, proposal_name(request.iteration, request.candidate));
+        match &r.event {
+            Event::ReviewRequested { review, request } => {
+                review_names.insert(*review, proposal_name(request.iteration, request.candidate));
+            }
+            Event::ModelCallStarted { call, purpose, .. } => {
+                call_names.insert(*call, format!(" ({purpose})"));
+            }
+            _ => {}
         }
+        let call_name = |call: &u64| call_names.get(call).cloned().unwrap_or_default();
         if status.is_shown() {
             match &r.event {
                 Event::PhaseStarted { iteration, phase: p } => phase = format!("iteration {iteration} · {p:?}").to_lowercase(),
@@ -277,16 +286,19 @@ pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool, 
                 let name = review_names.get(review).map(|n| format!(" of {n}")).unwrap_or_default();
                 format!("  review{name}: nobody answered in {waited_secs} s; {outcome}")
             }
-            Event::ReviewDecided { decision, reviewer, .. } => format!("  review: {reviewer} {}.", decision.sentence()),
+            Event::ReviewDecided { review, decision, reviewer } => {
+                let name = review_names.get(review).map(|n| format!(" of {n}")).unwrap_or_default();
+                format!("  review{name}: {reviewer} {}.", decision.sentence())
+            }
             Event::LibraryGiven { source, library } => {
                 let names: Vec<&str> = library.actions.iter().map(|a| a.name.as_str()).collect();
                 format!("  library given from {source}: {}", names.join(", "))
             }
             Event::LearningConverged { iteration } => format!("  no error case left after iteration {iteration}"),
             Event::Notice { message } => format!("  note: {message}"),
-            Event::ModelCallFailed { error, .. } => format!("  model call failed: {error}"),
-            Event::ModelCallRetried { attempt, reason, delay_ms, .. } => {
-                format!("  model call asked again in {:.1} s (attempt {attempt} failed: {reason})", *delay_ms as f64 / 1000.0)
+            Event::ModelCallFailed { call, error, .. } => format!("  model call{} failed: {error}", call_name(call)),
+            Event::ModelCallRetried { call, attempt, reason, delay_ms } => {
+                format!("  model call{} asked again in {:.1} s (attempt {attempt} failed: {reason})", call_name(call), *delay_ms as f64 / 1000.0)
             }
             Event::RunFailed { error } => format!("run stopped: {error}"),
             Event::BudgetSet { budget } => format!("budget: {}", budget.summary()),

@@ -32,6 +32,16 @@ pub struct EpisodeSpec {
 }
 
 impl EpisodeSpec {
+    /// The episode as a person names it: `the episode of iteration 1 · candidate B on p03`,
+    /// `the test episode on p03` (its id is for the event log).
+    pub fn who(&self) -> String {
+        match (self.stage, self.candidate) {
+            (Stage::Test, _) => format!("the test episode on {}", self.problem),
+            (Stage::Train, Some(c)) => format!("the episode of {} on {}", crate::run::names::proposal_name(self.iteration, c), self.problem),
+            (Stage::Train, None) => format!("the episode of iteration {} on {}", self.iteration, self.problem),
+        }
+    }
+
     pub fn id(&self) -> u64 {
         stable_id(&format!("episode/{}/{:?}/{:?}/{}/{}", self.iteration, self.candidate, self.stage, self.problem, self.tag))
     }
@@ -127,7 +137,7 @@ async fn solve(ctx: &Context, spec: &EpisodeSpec) -> Result<EpisodeRecord, Engin
     let source = loaded.module_source();
     if !source.trim().is_empty() {
         if let Err(e) = runtime.load(&source) {
-            ctx.emit(Event::Notice { message: format!("the action library does not load ({e}); episode {id} uses basic actions only") })?;
+            ctx.emit(Event::Notice { message: format!("the action library does not load ({e}); {} uses basic actions only", spec.who()) })?;
         }
     }
     let reset = runtime.reset();

@@ -114,7 +114,11 @@ async fn decide(ctx: &Context, review: u64, request: &ReviewRequest) -> Result<(
                 match read_ballot(dir, review) {
                     Ballot::Decided(filed) => return Ok((filed.decision, filed.reviewer)),
                     Ballot::Garbled { reason, set_aside } => ctx.emit(Event::Notice {
-                        message: format!("a decision file for review #{review} could not be read ({reason}); it was moved to {} and the review still waits", set_aside.display()),
+                        message: format!(
+                            "the decision file for the review of {} could not be read ({reason}); it was moved to {} and the review still waits",
+                            crate::run::names::proposal_name(request.iteration, request.candidate),
+                            set_aside.display()
+                        ),
                     })?,
                     Ballot::Empty => {}
                 }

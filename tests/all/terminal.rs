@@ -167,7 +167,9 @@ fn the_console_reviewer_asks_and_reports_in_sentences() {
     tmux(&["kill-session", "-t", &session]);
     assert!(answered >= 1, "the reviewer was asked: {screen}");
     assert!(screen.contains("EXITED-0"), "{screen}");
-    assert!(screen.contains("review: console accepted the proposal."), "{screen}");
+    // Each review is named by its proposal, not by its 64-bit id.
+    assert!(screen.contains("── review of iteration ") && screen.contains(": console accepted the proposal."), "{screen}");
+    assert!(!screen.contains("review #"), "{screen}");
     for debug in [": Accept", "Edit {", "Creation proposal", "Update proposal", "Incumbent proposal"] {
         assert!(!screen.contains(debug), "a Rust Debug form ({debug}) reached the user:\n{screen}");
     }

@@ -5,6 +5,7 @@ use crate::agent::{keep_basic_actions, render, Template};
 use crate::llm::Message;
 use crate::python::source::FunctionInfo;
 use crate::run::events::{Event, FailedCheck, Library, ModelRole, ProposalKind, ReviewRequest};
+use crate::run::names::candidate_letter;
 
 use super::prompts::*;
 use crate::learn::context::{setup, Context, EngineError, ModelCall};
@@ -141,7 +142,8 @@ pub(super) async fn create_from_sample(ctx: &Context, k: u32) -> Result<Proposal
         }
     };
     let empty = Library::default();
-    let (purpose, scope) = (format!("create actions #{k}"), format!("create/{k}"));
+    // Named as the person sees the proposal (`create actions A`); the scope keeps the sample.
+    let (purpose, scope) = (format!("create actions {}", candidate_letter(k)), format!("create/{k}"));
     let checked = code_until_valid(ctx, &empty, messages, ModelCall::new(ModelRole::Learner, &purpose, &scope).sample(k), None, extract).await?;
     Ok(match checked {
         Ok(functions) => Proposal::new(0, k, ProposalKind::Creation, &empty, describe(ctx, merge(&empty, &functions).0).await?),
@@ -180,6 +182,8 @@ pub(super) async fn propose_from_sample(
     case: &ErrorCase,
 ) -> Result<Option<Proposal>, EngineError> {
     let number = k + 1;
+    // The calls are named by the proposal they write, as the Episodes list names it (`i1 B`).
+    let who = format!("i{iteration} {}", candidate_letter(number));
     let module = incumbent.module_source();
     let trajectory = trajectory_text(episode, case.step, 0);
     let substeps = substeps_text(episode, case);
@@ -215,7 +219,7 @@ pub(super) async fn propose_from_sample(
     let scope = format!("learn/{iteration}/{k}");
     let reply = ctx
         .ask(
-            ModelCall::new(ModelRole::Learner, &format!("learn #{k}"), &format!("{scope}/try/0")).sample(k),
+            ModelCall::new(ModelRole::Learner, &format!("learn {who}"), &format!("{scope}/try/0")).sample(k),
             messages.clone(),
             Some(ctx.settings.sample_temperature),
         )
@@ -245,7 +249,7 @@ pub(super) async fn propose_from_sample(
                 fit_conversation(&mut messages, ctx.prompt_budget(ModelRole::Learner));
                 let reply = ctx
                     .ask(
-                        ModelCall::new(ModelRole::Learner, &format!("learn #{k} again"), &format!("{scope}/read/{tries}")).sample(k),
+                        ModelCall::new(ModelRole::Learner, &format!("learn {who} again"), &format!("{scope}/read/{tries}")).sample(k),
                         messages.clone(),
                         Some(ctx.settings.sample_temperature),
                     )
@@ -306,7 +310,7 @@ pub(super) async fn propose_from_sample(
                         let i = parse_improvement(reply)?;
                         Ok(format!("{}\n{}", i.content, i.test_case.unwrap_or_default()))
                     };
-                    let (fix_purpose, fix_scope) = (format!("learn #{k} fix"), format!("{scope}/fix"));
+                    let (fix_purpose, fix_scope) = (format!("learn {who} fix"), format!("{scope}/fix"));
                     let mut tried = code_until_valid(
                         ctx,
                         incumbent,
