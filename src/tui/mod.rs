@@ -182,6 +182,7 @@ pub async fn show_run(run_dir: &Path, viewer: Viewer, validate: app::Validator, 
     app.read_only = review_as.is_none();
     app.review.access = if review_as.is_some() { app::ReviewAccess::Decide } else { app::ReviewAccess::Watch };
     app.stoppable = stoppable && follow;
+    app.run_dir = Some(run_dir.to_path_buf());
     for r in records {
         app.handle(app::Action::Engine(r));
     }

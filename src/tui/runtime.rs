@@ -179,6 +179,7 @@ async fn event_loop(app: &mut App, sources: &mut Sources, guard: &mut TerminalGu
                             Ok(reader) => {
                                 sources.tail = Some(reader);
                                 sources.inbox = Some((dir.clone(), reviewer));
+                                app.run_dir = Some(dir.clone());
                                 app.handle(Action::Followed(validate));
                                 app.handle(Action::EngineLiveness(is_live(&dir)));
                                 sources.followed = Some(dir);

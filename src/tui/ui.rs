@@ -29,7 +29,9 @@ pub fn draw(app: &App, frame: &mut Frame) {
         app.help.draw(app, frame, area);
         return;
     }
-    let [header, tabs, body, footer] = Layout::vertical([Constraint::Length(2), Constraint::Length(1), Constraint::Min(1), Constraint::Length(1)]).areas(area);
+    let footer_h = widgets::footer::height(app, area.width);
+    let [header, tabs, body, footer] =
+        Layout::vertical([Constraint::Length(2), Constraint::Length(1), Constraint::Min(1), Constraint::Length(footer_h)]).areas(area);
     widgets::header::draw(app, frame, header);
     widgets::header::draw_tabs(app, frame, tabs);
     screen.draw(app, frame, body);
@@ -78,6 +80,25 @@ pub fn pane_block<'a>(app: &App, title: impl Into<Line<'a>>, focused: bool) -> B
     } else {
         app.theme.muted()
     }))
+}
+
+/// Says on a bordered list's bottom border how many of its rows are out of view
+/// (`↑ 2 above · ↓ 3 more`), right-aligned; nothing when all of them show.
+pub fn hidden_rows_cue(app: &App, frame: &mut Frame, area: Rect, above: usize, below: usize) {
+    let mut parts = Vec::new();
+    if above > 0 {
+        parts.push(format!("↑ {above} above"));
+    }
+    if below > 0 {
+        parts.push(format!("↓ {below} more"));
+    }
+    if parts.is_empty() || area.width < 4 || area.height < 2 {
+        return;
+    }
+    let cue = super::text::clip(&format!(" {} ", parts.join(" · ")), area.width as usize - 2);
+    let w = super::text::width(&cue) as u16;
+    let rect = Rect { x: area.right() - 1 - w, y: area.bottom() - 1, width: w, height: 1 };
+    frame.render_widget(Paragraph::new(Line::styled(cue, app.theme.accent())), rect);
 }
 
 /// A centred rectangle of at most `w`×`h` inside `area`.

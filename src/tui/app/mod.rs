@@ -55,6 +55,9 @@ pub struct App {
     pub stoppable: bool,
     /// That question is on screen.
     pub quit_prompt: bool,
+    /// The run's directory when it is known (a followed run), for the commands the
+    /// messages suggest.
+    pub run_dir: Option<std::path::PathBuf>,
     /// Startup problems (bad config files) for the banner.
     pub warnings: Vec<String>,
     pub status: Option<String>,
@@ -63,6 +66,9 @@ pub struct App {
     pub last_panes: Cell<(Rect, Rect)>,
     /// The frame was too small for the layout at the last draw (only quit and help act then).
     pub too_small: Cell<bool>,
+    /// The latest time the header clock has shown: it never goes back, so when the engine
+    /// dies it stays where it was instead of falling back to the last event.
+    clock_ms: u64,
     dirty: bool,
 }
 
@@ -84,11 +90,13 @@ impl App {
             engine_alive: None,
             stoppable: false,
             quit_prompt: false,
+            run_dir: None,
             warnings: Vec::new(),
             status: None,
             mouse: false,
             last_panes: Cell::new(Default::default()),
             too_small: Cell::new(false),
+            clock_ms: 0,
             dirty: true,
         }
     }
@@ -114,6 +122,11 @@ impl App {
         self.engine_alive == Some(false) && matches!(self.run.status, RunStatus::Running | RunStatus::Waiting)
     }
 
+    /// The run's directory as a command's argument (a placeholder when it is not known).
+    pub fn dir_arg(&self) -> String {
+        super::screens::dir_arg(self.run_dir.as_deref())
+    }
+
     /// Whether something changed since the last draw; clears the flag.
     pub fn take_dirty(&mut self) -> bool {
         std::mem::replace(&mut self.dirty, false)
@@ -133,14 +146,16 @@ impl App {
     /// apart so a component can change its own state and the shared one in one call.
     fn parts<'a>(&'a mut self, effects: &'a mut Vec<Effect>) -> (Option<&'a mut dyn Component>, &'a mut ReviewOverlay, Cx<'a>) {
         let engine_gone = self.engine_alive == Some(false) && matches!(self.run.status, RunStatus::Running | RunStatus::Waiting);
-        let App { run, keymap, highlighter, pane, status, now_ms, screen, screens, review, .. } = self;
+        let App { run, keymap, highlighter, pane, status, now_ms, screen, screens, review, run_dir, .. } = self;
         let active = screens.get_mut(*screen);
-        (active, review, Cx { run, keymap, highlighter, pane, status, effects, now_ms: *now_ms, engine_gone })
+        (active, review, Cx { run, keymap, highlighter, pane, status, effects, now_ms: *now_ms, engine_gone, run_dir: run_dir.as_deref() })
     }
 
     /// Apply one action; returns what the runtime must do.
     pub fn handle(&mut self, action: Action) -> Vec<Effect> {
         let mut effects = Vec::new();
+        // What the clock showed before this action, though `now_ms` was set directly.
+        self.clock_ms = self.clock_ms.max(self.clock_end());
         let changed = match action {
             Action::Key(key) if key.kind == KeyEventKind::Release => false,
             Action::Key(key) => {
@@ -150,6 +165,9 @@ impl App {
             Action::Mouse(m) => self.on_mouse(m, &mut effects),
             Action::Engine(record) => {
                 self.run.apply(&record);
+                if self.live || self.engine_alive == Some(true) {
+                    self.screens.episodes.follow_live(&self.run);
+                }
                 let (_, review, mut cx) = self.parts(&mut effects);
                 review.track(&record, &mut cx);
                 true
@@ -179,6 +197,7 @@ impl App {
                 self.review.validate = validate;
                 self.live = true;
                 self.run = RunState::default();
+                self.clock_ms = 0;
                 self.screen = Screen::Episodes;
                 true
             }
@@ -188,6 +207,7 @@ impl App {
                 self.read_only = false;
                 self.stoppable = true;
                 self.run = RunState::default();
+                self.clock_ms = 0;
                 self.screen = Screen::Episodes;
                 true
             }
@@ -201,7 +221,7 @@ impl App {
                 let was_gone = self.engine_gone();
                 self.engine_alive = Some(alive);
                 if self.engine_gone() && !was_gone {
-                    self.status = Some("the run's engine is gone (killed or stopped); `learnact resume DIR` continues the run".into());
+                    self.status = Some(format!("engine gone (killed or stopped): `learnact resume {}` continues the run", self.dir_arg()));
                 }
                 was_gone != self.engine_gone()
             }
@@ -215,6 +235,7 @@ impl App {
                 true
             }
         };
+        self.clock_ms = self.clock_ms.max(self.clock_end());
         self.prepare();
         self.dirty |= changed;
         effects
@@ -237,13 +258,19 @@ impl App {
         review.prepare(cx.highlighter);
     }
 
-    /// Whole seconds since the run started (for the header clock).
+    /// Whole seconds since the run started (for the header clock). It runs with the wall
+    /// clock while an engine works on the run, else stands at the last event; and it never
+    /// goes back: an engine that dies leaves it at the last time shown.
     pub fn elapsed_secs(&self) -> u64 {
         let Some(start) = self.run.started_ms else { return 0 };
-        let end = match self.run.status {
+        self.clock_ms.max(self.clock_end()).saturating_sub(start) / 1000
+    }
+
+    /// Where the clock would stand now, not counting what it showed before.
+    fn clock_end(&self) -> u64 {
+        match self.run.status {
             RunStatus::Running if self.live || self.engine_alive == Some(true) => self.now_ms.max(self.run.last_event_ms),
             _ => self.run.last_event_ms,
-        };
-        end.saturating_sub(start) / 1000
+        }
     }
 }

@@ -37,7 +37,7 @@ impl RunState {
                     test: test.clone(),
                 });
             }
-            Event::RunResumed { from_seq } => {
+            Event::RunResumed { .. } => {
                 self.resumed = true;
                 self.status = RunStatus::Running;
                 // Calls and episodes the earlier process left open will never finish.
@@ -50,7 +50,7 @@ impl RunState {
                 for e in &mut self.episodes {
                     e.live_call = None;
                 }
-                self.push_history(t, HistoryKind::Notice, format!("run resumed (events before #{from_seq} are from the earlier process)"));
+                self.push_history(t, HistoryKind::Notice, "run resumed (what came before is from the earlier process)".to_string());
             }
             Event::PhaseStarted { iteration, phase } => {
                 self.phase = Some(*phase);
@@ -154,7 +154,8 @@ impl RunState {
                 if let Some(&i) = self.call_index.get(call) {
                     self.calls[i].reply.clear();
                 }
-                self.push_history(t, HistoryKind::Notice, format!("model call #{call} asked again (attempt {attempt} failed: {reason})"));
+                let which = self.call(*call).map(|c| format!("the {} call '{}'", role_name(c.role), c.purpose)).unwrap_or_else(|| "a model call".into());
+                self.push_history(t, HistoryKind::Notice, format!("{which} asked again (attempt {attempt} failed: {reason})"));
             }
             Event::CandidateAdded { iteration, candidate, kind, library, by_person } => {
                 match self.candidates.iter_mut().find(|c| c.iteration == *iteration && c.candidate == *candidate) {
@@ -405,5 +406,13 @@ impl RunState {
             }),
         }
         self.candidates.sort_by_key(|c| (c.iteration, c.candidate));
+    }
+}
+
+/// Whose call a model call is, in a sentence: `the agent's call`, `the learner's call`.
+fn role_name(role: ModelRole) -> &'static str {
+    match role {
+        ModelRole::Agent => "agent's",
+        ModelRole::Learner => "learner's",
     }
 }

@@ -2,7 +2,8 @@
 //! and μ, under the letters their reviews gave them; the adopted one marked, a rejected one
 //! kept and marked, a person's edit marked; and a chart of the best μ per iteration. Enter on
 //! a row opens that candidate: its functions, and its code or its diff against the current
-//! library (the newest adopted version), until Esc.
+//! library (the newest adopted version), until Esc. Rows the pane cannot hold are counted on
+//! its border (`↑ 2 above · ↓ 3 more`), and the selection scrolls them into view.
 
 use std::sync::Arc;
 
@@ -22,7 +23,7 @@ use crate::tui::keymap::{Command, Context};
 use crate::tui::library_text::library_text;
 use crate::tui::run_state::{kind_name, Candidate, RunState};
 use crate::tui::text::clip;
-use crate::tui::ui::pane_block;
+use crate::tui::ui::{hidden_rows_cue, pane_block};
 
 /// Below this width a side-by-side diff is unreadable; unified is used instead.
 const SPLIT_MIN_WIDTH: u16 = 100;
@@ -274,6 +275,12 @@ fn draw_screen(s: &CandidatesScreen, app: &App, frame: &mut Frame, area: Rect) {
     let mut state = s.state.at(table_area);
     state.select((!app.run.candidates.is_empty()).then(|| s.candidate.min(app.run.candidates.len() - 1)));
     frame.render_stateful_widget(table, table_area, &mut *state);
+    // The rows the pane cannot hold: the table scrolls to the selection, the border says
+    // how many are out of view on each side (inside the borders, below the header row).
+    let shown = table_area.height.saturating_sub(3) as usize;
+    let above = state.offset().min(app.run.candidates.len());
+    let below = app.run.candidates.len().saturating_sub(above + shown);
+    hidden_rows_cue(app, frame, table_area, above, below);
 
     let best = app.run.best_mu_per_iteration();
     let block = pane_block(app, " Best μ per iteration ", false);

@@ -2,7 +2,9 @@
 //! the selected episode's trajectory on the right (goal, each step's action and observation,
 //! learned calls expandable into their atomic sub-steps, the failing step marked, and the
 //! agent's reply streaming in at the bottom while it is generated). `F` narrows the list to
-//! the failed episodes (the title says how many of how many) and back.
+//! the failed episodes (the title says how many of how many) and back. While a run is
+//! watched live the view follows it: when the episode shown ends, the newest running one is
+//! shown next, until the person picks an episode or a step (`f` follows again).
 //!
 //! The trajectory can hold 10,000 steps: only the steps on screen are laid out, starting from a
 //! remembered first visible step, so a frame costs the same however long the episode is.
@@ -25,7 +27,7 @@ use crate::tui::highlight::Highlighter;
 use crate::tui::keymap::{Command, Context};
 use crate::tui::run_state::{Episode, EpisodeStatus, RunState, Step};
 use crate::tui::text::{self, clip, wrap};
-use crate::tui::ui::pane_block;
+use crate::tui::ui::{hidden_rows_cue, pane_block};
 
 #[derive(Default)]
 pub struct EpisodesScreen {
@@ -36,6 +38,9 @@ pub struct EpisodesScreen {
     pub expand_all: bool,
     /// Only the failed episodes are listed.
     pub failed_only: bool,
+    /// The person picked the episode or a step: the view no longer moves on to the next
+    /// running episode when this one ends (see [`EpisodesScreen::follow_live`]).
+    pub pinned: bool,
     /// First visible step (kept by the renderer so the selection stays in view).
     pub traj_top: StdCell<usize>,
     table: Kept<TableState>,
@@ -50,6 +55,19 @@ impl EpisodesScreen {
     /// The selected episode's row in the list, if it is listed.
     fn row(&self, listed: &[usize]) -> Option<usize> {
         listed.iter().position(|&i| i == self.episode)
+    }
+
+    /// Moves on with a live run unless the person picked what to look at: when the episode
+    /// shown is not running (it ended, or none has started), the newest running episode is
+    /// shown from its newest step; with none running, the one shown stays, at its end.
+    pub fn follow_live(&mut self, run: &RunState) {
+        let running = |e: &Episode| e.status == EpisodeStatus::Running;
+        if self.pinned || self.failed_only || run.episodes.get(self.episode).is_some_and(running) {
+            return;
+        }
+        if let Some(i) = run.episodes.iter().rposition(running) {
+            self.select(i);
+        }
     }
 
     /// Select `episode`, starting its trajectory from the newest step.
@@ -86,13 +104,19 @@ impl Component for EpisodesScreen {
                 if before != self.episode {
                     self.step = None;
                     self.traj_top.set(0);
+                    self.pinned = true;
                 }
             }
             (c, Pane::Right) if is_nav(c) => {
                 let n = selected.map(|e| e.steps.len()).unwrap_or(0);
                 let next = step(self.step.unwrap_or(n.saturating_sub(1)), n, c);
-                // Moving to the newest step re-attaches to the live tail.
+                // Moving to the newest step re-attaches to the live tail, and of a running
+                // episode to the live run.
                 self.step = if c == Command::Bottom { None } else { Some(next) };
+                self.pinned = match self.step {
+                    Some(_) => true,
+                    None => self.pinned && !selected.is_some_and(|e| e.status == EpisodeStatus::Running),
+                };
             }
             (Command::ToggleExpand, _) => {
                 if let Some(e) = selected.filter(|e| !e.steps.is_empty()) {
@@ -120,10 +144,12 @@ impl Component for EpisodesScreen {
                     self.episode = cx.run.episodes.len() - 1;
                 }
                 self.step = None;
+                self.pinned = false;
             }
             (Command::JumpFailure, _) => match selected.and_then(|e| e.failing_step()) {
                 Some(f) => {
                     self.step = Some(f);
+                    self.pinned = true;
                     *cx.pane = Pane::Right;
                 }
                 None => *cx.status = Some("this episode has no failing step".into()),
@@ -209,6 +235,8 @@ fn draw_list(s: &EpisodesScreen, app: &App, frame: &mut Frame, area: Rect) {
     let mut state = s.table.at(area);
     state.select(s.row(&listed));
     frame.render_stateful_widget(table, area, &mut *state);
+    let above = state.offset().min(listed.len());
+    hidden_rows_cue(app, frame, area, above, listed.len().saturating_sub(above + area.height.saturating_sub(3) as usize));
     if listed.is_empty() && s.failed_only {
         let inner = area.inner(ratatui::layout::Margin { horizontal: 1, vertical: 2 });
         let all = app.keymap.hint(Context::Episodes, Command::FailedOnly);

@@ -15,7 +15,7 @@ use crate::tui::keymap::{Command, Context};
 use crate::tui::run_state::HistoryKind;
 use crate::tui::search::{highlight_matches, Search};
 use crate::tui::text::clip;
-use crate::tui::ui::{hms, pane_block};
+use crate::tui::ui::{hidden_rows_cue, hms, pane_block};
 
 #[derive(Default)]
 pub struct HistoryScreen {
@@ -108,4 +108,6 @@ fn draw_screen(s: &HistoryScreen, app: &App, frame: &mut Frame, area: Rect) {
     };
     let list = List::new(items).highlight_style(t.selection_unfocused()).block(pane_block(app, title, true));
     frame.render_stateful_widget(list, area, &mut *state);
+    let above = state.offset().min(app.run.history.len());
+    hidden_rows_cue(app, frame, area, above, app.run.history.len().saturating_sub(above + area.height.saturating_sub(2) as usize));
 }

@@ -140,6 +140,14 @@ pub struct Cx<'a> {
     pub now_ms: u64,
     /// A followed run's engine is gone: decisions filed now wait for `learnact resume`.
     pub engine_gone: bool,
+    /// The run's directory, when known, for the commands messages suggest.
+    pub run_dir: Option<&'a std::path::Path>,
+}
+
+/// A run directory as a command's argument: its path, or a placeholder that says what goes
+/// there when the viewer does not know it (a run of this process).
+pub fn dir_arg(dir: Option<&std::path::Path>) -> String {
+    dir.map_or_else(|| "<run directory>".to_string(), |d| d.display().to_string())
 }
 
 /// A list screen that `/` searches (History, Model log, Library): it names its search and how

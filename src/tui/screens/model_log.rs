@@ -1,6 +1,7 @@
-//! The Model log screen: every model call of the run (role, purpose, tokens, status) and the
-//! selected call's full prompt and reply (code keeps its indentation); `/` searches all of
-//! them, counts and highlights the matching calls, and scrolls the call to its first match.
+//! The Model log screen: every model call of the run (numbered in the order they were made,
+//! role, purpose, tokens, status) and the selected call's full prompt and reply (code keeps
+//! its indentation); `/` searches all of them, counts and highlights the matching calls, and
+//! scrolls the call to its first match.
 
 use crossterm::event::KeyEvent;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -18,7 +19,7 @@ use crate::tui::keymap::{Command, Context};
 use crate::tui::run_state::{CallStatus, RunState};
 use crate::tui::search::{first_line_with, highlight_matches, scroll_to, Search};
 use crate::tui::text::wrap_indented;
-use crate::tui::ui::{human_count, pane_block};
+use crate::tui::ui::{hidden_rows_cue, human_count, pane_block};
 
 #[derive(Default)]
 pub struct ModelLogScreen {
@@ -159,7 +160,9 @@ fn draw_screen(s: &ModelLogScreen, app: &App, frame: &mut Frame, area: Rect) {
             };
             let hit = query.is_some() && s.hits.calls.get(i).is_some_and(|(hit, _)| *hit);
             let style = if hit { t.search_match() } else { Style::new() };
-            let mut cells = vec![Cell::from(format!("{:>4}", c.id)), Cell::from(status), Cell::from(role), Cell::from(c.purpose.clone())];
+            // Calls are numbered in the order the run made them: their ids are 64-bit
+            // numbers, kept for the event log.
+            let mut cells = vec![Cell::from(format!("{:>4}", i + 1)), Cell::from(status), Cell::from(role), Cell::from(c.purpose.clone())];
             if left_w >= 50 {
                 // `~`: counted here, not reported by the server.
                 let mark = if c.usage_source.is_reported() { "" } else { "~" };
@@ -187,13 +190,16 @@ fn draw_screen(s: &ModelLogScreen, app: &App, frame: &mut Frame, area: Rect) {
     let mut state = s.table.at(left);
     state.select((!app.run.calls.is_empty()).then(|| s.call.min(app.run.calls.len() - 1)));
     frame.render_stateful_widget(table, left, &mut *state);
+    let above = state.offset().min(app.run.calls.len());
+    hidden_rows_cue(app, frame, left, above, app.run.calls.len().saturating_sub(above + left.height.saturating_sub(3) as usize));
     draw_detail(s, app, frame, right);
 }
 
 fn draw_detail(s: &ModelLogScreen, app: &App, frame: &mut Frame, area: Rect) {
     let t = &app.theme;
     let focused = app.pane == Pane::Right;
-    let Some(c) = app.run.calls.get(s.call.min(app.run.calls.len().saturating_sub(1))) else {
+    let index = s.call.min(app.run.calls.len().saturating_sub(1));
+    let Some(c) = app.run.calls.get(index) else {
         frame.render_widget(Paragraph::new(Line::styled("No model call yet.", t.muted())).block(pane_block(app, " Call ", focused)), area);
         return;
     };
@@ -208,8 +214,8 @@ fn draw_detail(s: &ModelLogScreen, app: &App, frame: &mut Frame, area: Rect) {
         notes.push_str(" · cut at the token limit");
     }
     let title = format!(
-        " #{} {} · {} · {} in / {} out{notes} · {} ms{} ",
-        c.id,
+        " {} {} · {} · {} in / {} out{notes} · {} ms{} ",
+        index + 1,
         c.purpose,
         c.model,
         c.prompt_tokens,

@@ -34,9 +34,10 @@ use crate::tui::highlight::Highlighter;
 use crate::tui::keymap::{Command, Command as C, Context, Context as X};
 use crate::tui::library_text::{apply_edit, library_text};
 use crate::tui::run_state::{decision_line, decision_text, review_summary, HistoryKind, RunState};
-use crate::tui::text::wrap;
+use crate::tui::text::{self, wrap};
 use crate::tui::text_input::{InputOutcome, TextInput};
 use crate::tui::ui::hints;
+use crate::tui::widgets::footer::{message_lines, MESSAGE_LINES};
 
 /// Who answers the reviews this UI shows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -266,7 +267,7 @@ impl ReviewOverlay {
         let Some(front) = self.queue.front_mut() else { return };
         let deciding = matches!(cmd, Command::Accept | Command::AcceptAll | Command::AcceptUnscored | Command::Reject | Command::Edit | Command::EditNote);
         if deciding && front.reply.is_none() && self.access != ReviewAccess::Decide {
-            *cx.status = Some("read-only: attach with `learnact attach DIR` to decide".into());
+            *cx.status = Some(format!("read-only: attach with `learnact attach {}` to decide", super::dir_arg(cx.run_dir)));
             return;
         }
         match cmd {
@@ -364,7 +365,10 @@ impl ReviewOverlay {
                     self.last_sent_edit = Some(text.clone());
                 }
                 *cx.status = Some(if later {
-                    format!("{} {name}: filed; the run's engine is gone, so it is taken when the run resumes", decision_line(&decision, &r.request))
+                    format!(
+                        "{} {name}: taken when the run resumes (its engine is gone; the decision waits in the run directory)",
+                        decision_line(&decision, &r.request)
+                    )
                 } else {
                     format!("{} {name}: sent to the run", decision_line(&decision, &r.request))
                 });
@@ -492,7 +496,9 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
     let inner = block.inner(area);
     frame.render_widget(block, area);
     let input_h = if o.note_input.is_some() { 1 } else { 0 };
-    let [body, input_area, keys] = Layout::vertical([Constraint::Min(3), Constraint::Length(input_h), Constraint::Length(1)]).areas(inner);
+    let key_lines = key_lines(o, r, app, inner.width as usize);
+    let keys_h = key_lines.len() as u16;
+    let [body, input_area, keys] = Layout::vertical([Constraint::Min(3), Constraint::Length(input_h), Constraint::Length(keys_h)]).areas(inner);
     let width = body.width as usize;
 
     let mut lines: Vec<Line> = Vec::new();
@@ -583,19 +589,25 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
         let line = Line::from(vec![Span::styled("note> ", t.accent()), Span::raw(note.text.clone()), Span::styled("▏", t.accent())]);
         frame.render_widget(Paragraph::new(line), input_area);
     }
+    frame.render_widget(Paragraph::new(key_lines), keys);
+}
+
+/// The overlay's last lines: the question of accepting all, a message, or the keys (after the
+/// confirmation of a decision made here). A message that does not fit takes a second line,
+/// and so does a confirmation before the keys: what it says comes first, whole.
+fn key_lines(o: &ReviewOverlay, r: &PendingReview, app: &App, width: usize) -> Vec<Line<'static>> {
+    let t = &app.theme;
     if let Some((iteration, n)) = o.accept_all_prompt {
         let what = if n == 1 { "the 1 remaining proposal".to_string() } else { format!("all {n} remaining proposals") };
         let question = format!("accept {what} of iteration {iteration}? y/n");
-        frame.render_widget(Paragraph::new(Line::styled(question, t.warning().add_modifier(Modifier::BOLD))), keys);
-        return;
+        return vec![Line::styled(question, t.warning().add_modifier(Modifier::BOLD))];
     }
     // The overlay covers the footer, so its messages (a refused or late decision, a decision
     // taken elsewhere) are shown here instead of the keys until the next key; the confirmation
     // of a decision made here goes before the keys instead.
     let notice = app.status.as_ref().filter(|msg| o.decided_notice.as_ref() == Some(*msg));
     if let Some(msg) = app.status.as_ref().filter(|_| notice.is_none()) {
-        frame.render_widget(Paragraph::new(Line::styled(msg.clone(), t.info())), keys);
-        return;
+        return message_lines(msg, width, MESSAGE_LINES).into_iter().map(|l| Line::styled(l, t.info())).collect();
     }
     let watching = o.access == ReviewAccess::Watch;
     let failed = r.request.failed_check.is_some() && r.edited.is_none();
@@ -621,8 +633,13 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
     if watching {
         line.insert(0, Span::styled("read-only: decided from `learnact attach` · ", t.muted()));
     }
-    if let Some(msg) = notice {
+    let Some(msg) = notice else { return vec![Line::from(line)] };
+    let one = Line::from(line.clone());
+    if text::width(msg) + 3 + one.width() <= width {
         line.insert(0, Span::styled(format!("{msg} · "), t.info()));
+        return vec![Line::from(line)];
     }
-    frame.render_widget(Paragraph::new(Line::from(line)), keys);
+    let mut lines: Vec<Line> = message_lines(msg, width, MESSAGE_LINES - 1).into_iter().map(|l| Line::styled(l, t.info())).collect();
+    lines.push(Line::from(line));
+    lines
 }

@@ -29,8 +29,11 @@ fn the_next_review_comes_up_with_its_keys_not_the_last_decision() {
     let (t2, _rx2) = ticket(8, sample::plan_request());
     app.handle(Action::Review(t2));
     let next = screen_text(&app, 80, 24);
-    let keys = next.lines().find(|l| l.contains("a accept")).unwrap_or_else(|| panic!("the new review shows the keys that decide it: {next}"));
-    assert!(next.contains("Review 1 of 1") && keys.contains("✔ accepted"), "the confirmation goes before the keys: {next}");
+    let rows: Vec<&str> = next.lines().collect();
+    let keys = rows.iter().position(|l| l.contains("a accept")).unwrap_or_else(|| panic!("the new review shows the keys that decide it: {next}"));
+    // On the keys' line where both fit, else on the line above them.
+    let before = format!("{}{}", rows[keys.saturating_sub(1)], rows[keys]);
+    assert!(next.contains("Review 1 of 1") && before.contains("✔ accepted"), "the confirmation goes before the keys: {next}");
     // Any other message (a decision that could not be sent) is shown instead of the keys.
     let (t3, _rx3) = ticket(9, sample::update_request());
     app.act(key('a'));

@@ -367,6 +367,7 @@ fn snap_as(name: &str, backend: &TestBackend) {
 mod behaviour;
 mod review_tools;
 mod viewers;
+mod words;
 
 /// A learned call's look-ups show in its expanded trajectory with their own mark, beside the
 /// sub-steps it took.

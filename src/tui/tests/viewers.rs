@@ -147,7 +147,7 @@ fn a_viewer_whose_engine_is_gone_says_so_and_decisions_wait_for_resume() {
     let text = screen_text(&app, 80, 24);
     let line1 = text.lines().next().unwrap_or("");
     assert!(line1.contains("✘ engine gone") && !line1.contains("following"), "{line1}");
-    assert!(app.elapsed_secs() < ticking, "the clock stops at the last event");
+    assert_eq!(app.elapsed_secs(), ticking, "the clock stands where it was when the engine died");
     app.status = None;
     let effects = app.handle(key('a'));
     assert_eq!(effects, vec![Effect::FileDecision { review: 8, decision: ReviewDecision::Accept }]);

@@ -35,8 +35,10 @@ pub fn draw(app: &App, frame: &mut Frame, area: Rect) {
     };
     let clock = format!(" {} ", hms(app.elapsed_secs()));
     let right_w = width(&status.content) + width(&clock) + 1;
-    let left = format!(" learnact · {env} · {method} · agent {agent} · learner {learner}");
-    let left = clip(&left, (area.width as usize).saturating_sub(right_w));
+    // One model for both roles is named once: the line is cut at the right edge.
+    let models = if agent == learner { format!("model {agent}") } else { format!("agent {agent} · learner {learner}") };
+    let left = format!(" learnact · {env} · {method} · {models}");
+    let left = clip(&left, (area.width as usize).saturating_sub(right_w + 1));
     let pad = (area.width as usize).saturating_sub(width(&left) + right_w);
     let line1 = Line::from(vec![Span::styled(left, base.add_modifier(Modifier::BOLD)), Span::styled(" ".repeat(pad), base), status, Span::styled(clock, base)]);
     let phase = run.phase.map(phase_name).unwrap_or("starting");
