@@ -1,7 +1,9 @@
 //! Reviewing proposals on a plain terminal (headless runs with `--review each|best` started
 //! from a terminal): the proposal's diff and reason on stderr, the decision read from stdin,
-//! edits in $EDITOR. The same review can be answered from another terminal meanwhile
-//! (`learnact show --follow DIR --review`); then this prompt says so and stops asking.
+//! edits in $EDITOR; an iteration's winner (`best` mode) may also be edited and adopted without
+//! scoring (`s`), after the prompt says what that does and a second `s`. The same review can be
+//! answered from another terminal meanwhile (`learnact show --follow DIR --review`); then this
+//! prompt says so and stops asking.
 
 use std::io::{BufRead, Write};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -10,7 +12,7 @@ use std::sync::Arc;
 use tokio::sync::{mpsc, oneshot, Mutex};
 
 use super::status_line::StatusLine;
-use crate::learn::review::Reviewer;
+use crate::learn::review::{unscored_sentence, Reviewer, UNSCORED_ONLY_FOR_A_WINNER};
 use crate::run::events::{ReviewDecision, ReviewRequest};
 
 /// Lines from stdin, read one at a time and only when a question wants one, so that nothing
@@ -69,10 +71,7 @@ fn describe(review: u64, request: &ReviewRequest) -> String {
     let name = crate::run::names::proposal_name(request.iteration, request.candidate);
     let mut out = format!("\n── review #{review}: {name}, {} proposal ──\n", request.kind);
     if let Some(failed) = &request.failed_check {
-        out += &format!(
-            "it failed its code check after the automatic tries: {}\nthe learner's last reply:\n{}\nedit it into shape, or reject it to discard it\n",
-            failed.error, failed.reply
-        );
+        out += &format!("{}\nthe learner's last reply:\n{}\nedit it into shape, or reject it to discard it\n", failed.sentence(), failed.reply);
     }
     if let Some(r) = &request.reason {
         out += &format!("reason: {r}\n");
@@ -96,8 +95,15 @@ async fn ask_console(stdin: Arc<StdinLines>, status: StatusLine, review: u64, re
     // Until this question is answered the spinner would draw over it.
     let _held = status.hold();
     say(&describe(review, &request));
+    // An edit of a winner to adopt without scoring, said first and waiting for a second `s`.
+    let mut unscored: Option<String> = None;
+    let name = crate::run::names::proposal_name(request.iteration, request.candidate);
     loop {
-        say("[a]ccept, [r]eject, [e]dit? ");
+        say(match (&unscored, request.mu) {
+            (Some(_), _) => "type s again to adopt it so, anything else goes back: ",
+            (None, Some(_)) => "[a]ccept, [r]eject, [e]dit, [s] edit and adopt without scoring (ends learning)? ",
+            (None, None) => "[a]ccept, [r]eject, [e]dit? ",
+        });
         let mut lines = tokio::select! {
             guard = stdin.lines.lock() => guard,
             _ = reply.closed() => { say("\n(decided elsewhere)\n"); return; }
@@ -115,12 +121,29 @@ async fn ask_console(stdin: Arc<StdinLines>, status: StatusLine, review: u64, re
             say("\nstdin is closed: the review waits for a decision from `learnact show --follow DIR --review`\n");
             return;
         };
+        if let Some(text) = unscored.take() {
+            if matches!(line.trim(), "s" | "S") {
+                let _ = reply.send(ReviewDecision::Edit { text, unscored: true });
+                return;
+            }
+            say("not adopted; the proposal is still waiting\n");
+            continue;
+        }
         let decision = match line.trim() {
             "a" | "accept" => ReviewDecision::Accept,
             "r" | "reject" => ReviewDecision::Reject,
-            "e" | "edit" => {
+            "s" | "S" if request.mu.is_none() => {
+                say(&format!("{UNSCORED_ONLY_FOR_A_WINNER}\n"));
+                continue;
+            }
+            answer @ ("e" | "edit" | "s" | "S") => {
                 let seed = crate::run::edit_seed::edit_seed(&request);
                 match tokio::task::spawn_blocking(move || crate::tui::editor::edit_text(&seed.text, seed.suffix())).await {
+                    Ok(Ok(text)) if matches!(answer, "s" | "S") => {
+                        say(&format!("{}\n", unscored_sentence(&name)));
+                        unscored = Some(text);
+                        continue;
+                    }
                     Ok(Ok(text)) => ReviewDecision::edit(text),
                     Ok(Err(e)) => {
                         say(&format!("{e}\n"));

@@ -270,7 +270,10 @@ pub async fn print_progress(mut rx: UnboundedReceiver<EventRecord>, json: bool, 
                 format!("  review waiting: the edit of {name} ({}) was refused ({})", request.kind, request.edit_error.as_deref().unwrap_or(""))
             }
             Event::ReviewRequested { request, .. } => {
-                let failed = if request.failed_check.is_some() { ", failed its code check: edit it into shape or reject it" } else { "" };
+                let failed = match &request.failed_check {
+                    Some(f) => format!(", {}: edit it into shape or reject it", f.failed.short()),
+                    None => String::new(),
+                };
                 format!("  review waiting: {} ({}{failed})", proposal_name(request.iteration, request.candidate), request.kind)
             }
             Event::ReviewTimedOut { review, waited_secs, outcome } => {

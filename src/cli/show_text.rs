@@ -1,7 +1,7 @@
 //! `learnact show DIR` without a terminal (`show DIR | less`, `show DIR </dev/null`): the run's
 //! summary as Markdown on stdout instead of the UI, as `compare` does: where it stands (the
 //! sentence `learnact runs` gives it), its settings, the test results, the best μ per
-//! iteration and the learned library.
+//! iteration, what reviewers decided and the learned library.
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -11,7 +11,7 @@ use anyhow::Result;
 use crate::run::compare::RunSummary;
 use crate::run::liveness;
 use crate::run::names::candidate_letter;
-use crate::run::store::{read_log, results_markdown, RunDir};
+use crate::run::store::{read_log, results_markdown, reviews_markdown, RunDir};
 
 use super::runs::status_of;
 
@@ -44,6 +44,7 @@ pub fn summary(dir: &Path) -> Result<String> {
             let _ = writeln!(out, "| {} | {} | {:.3} | {:.2} | {:.2} |", p.iteration, candidate_letter(p.candidate), p.mu, p.p_succ, p.p_stepacc);
         }
     }
+    out.push_str(&reviews_markdown(&records));
     match &s.results {
         Some(results) => {
             out.push('\n');

@@ -12,11 +12,13 @@
 
 use std::time::Duration;
 
+use crate::run::edit_seed::plan_edit_target;
 use crate::run::events::{Event, Library, PersonEdit, ProposalKind, ReviewDecision, ReviewRequest};
 use crate::run::review_files::{file_decision, read_ballot, reviews_dir, Ballot, Filing};
 
 use super::context::{stable_id, Context, EngineError};
 use super::library::{describe, merge, pre_check_edit, validate};
+use super::review::UNSCORED_ONLY_FOR_A_WINNER;
 use super::review_rules::{first_match, OnTimeout};
 
 /// How many times an edit may be refused before the proposal is rejected.
@@ -50,11 +52,14 @@ pub async fn review(ctx: &Context, scope: &str, mut request: ReviewRequest) -> R
                 if reviewer == "timeout" {
                     return Ok(None);
                 }
-                request.edit_error =
-                    Some("this proposal failed its code check, so there is nothing to accept as it is: edit it into shape, or reject it".into());
+                let why = request.failed_check.as_ref().map_or("", |f| f.failed.short());
+                request.edit_error = Some(format!("there is nothing to accept as it is ({why}): edit it into shape, or reject it"));
             }
             ReviewDecision::Accept => return Ok(Some(Decided { library: request.proposed, by_person: None, unscored: false })),
             ReviewDecision::Reject => return Ok(None),
+            // As the TUI refuses its key: a proposal not scored before the question is scored
+            // when it enters the pool, so its edit cannot skip that.
+            ReviewDecision::Edit { unscored: true, .. } if request.mu.is_none() => request.edit_error = Some(UNSCORED_ONLY_FOR_A_WINNER.into()),
             // The reviewer wrote the edit, so once it passes the check it is their decision:
             // asking them to accept their own text again would only repeat the question.
             ReviewDecision::Edit { text, unscored } => match apply_edit(ctx, &request, &text).await {
@@ -148,11 +153,10 @@ fn claim(ctx: &Context, review: u64, decision: ReviewDecision, reviewer: String)
 async fn apply_edit(ctx: &Context, request: &ReviewRequest, text: &str) -> Result<Library, String> {
     pre_check_edit(request, text)?;
     if request.kind == ProposalKind::Plan {
-        let note = text.trim();
+        let (target, note) = plan_edit_target(request, text)?;
         let mut library = request.current.clone();
-        let target = request.target.clone().unwrap_or_default();
         let action = library.actions.iter_mut().find(|a| a.name == target).ok_or_else(|| format!("the library has no function '{target}'"))?;
-        action.notes.push(note.to_string());
+        action.notes.push(note);
         return Ok(library);
     }
     let functions = validate(ctx, &request.current, text).await?;

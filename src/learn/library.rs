@@ -58,12 +58,12 @@ fn defining_module(code: &str, allowed_imports: &[String]) -> Result<LearnedModu
 }
 
 /// The quick check of a reviewer's edit, before it is sent and again when the engine receives
-/// it: a note must say something, code must pass [`defining_module`] with the imports the
+/// it: a note must say something and go to a function of the library, code must pass [`defining_module`] with the imports the
 /// engine allows (which the request carries). The engine then checks code fully in the sandbox
 /// ([`validate`]) and returns a refused edit with the reason.
 pub fn pre_check_edit(request: &ReviewRequest, text: &str) -> Result<(), String> {
     if request.kind == ProposalKind::Plan {
-        return if text.trim().is_empty() { Err("the note is empty".into()) } else { Ok(()) };
+        return crate::run::edit_seed::plan_edit_target(request, text).map(|_| ());
     }
     defining_module(text, &request.allowed_imports).map(|_| ())
 }

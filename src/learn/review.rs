@@ -43,6 +43,20 @@ impl std::fmt::Display for ReviewMode {
     }
 }
 
+/// Why an edit asked to go unscored cannot: only the winner of an iteration (review mode
+/// `best`) was scored before the question, so only its edit may skip the scoring. Every
+/// reviewer says it (the TUI, the console, the engine to a decision file).
+pub const UNSCORED_ONLY_FOR_A_WINNER: &str =
+    "only your checked edit of an iteration's winner (review mode best) can be adopted without scoring; this proposal is scored when it enters the pool";
+
+/// What adopting an edit of `name` (a proposal's name) without scoring does, said before a
+/// person does it.
+pub fn unscored_sentence(name: &str) -> String {
+    format!(
+        "Adopting your edit of {name} without scoring it makes it the action space at once, with no μ, and ends learning here: with no training episodes of it there is no error case to learn from, so the test stage follows."
+    )
+}
+
 /// Someone who decides about proposals.
 pub trait Reviewer: Send + Sync {
     /// A short name recorded with each decision (`tui`, `auto`, `scripted`).

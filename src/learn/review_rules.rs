@@ -244,8 +244,12 @@ mod tests {
             [ReviewRule { name: "all".into(), decide: RuleDecision::Accept, kinds: vec![], min_mu_gain: None, max_mu_gain: None, removes_functions: None }];
         let mut r = request(ProposalKind::Update, &["a"], &["a"], None, None);
         assert!(first_match(&rules, &r).is_some());
-        r.failed_check =
-            Some(crate::run::events::FailedCheck { error: "NameError: is_clear".into(), reply: String::new(), code: "def f():\n    is_clear()\n".into() });
+        r.failed_check = Some(crate::run::events::FailedCheck {
+            error: "NameError: is_clear".into(),
+            reply: String::new(),
+            code: "def f():\n    is_clear()\n".into(),
+            failed: Default::default(),
+        });
         assert!(first_match(&rules, &r).is_none());
     }
 

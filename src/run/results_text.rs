@@ -1,7 +1,9 @@
 //! `results.md`: the results table in Markdown, like the paper's, with the plan costs' measure,
 //! the agent's help, the usage per phase and what retries spent.
 
-use super::events::{AgentHelp, ProblemResult, Results};
+use super::compare::ReviewTally;
+use super::events::{AgentHelp, Event, EventRecord, ProblemResult, Results};
+use super::names::proposal_name;
 use crate::env::CostMeasure;
 
 /// The line under a results table that says what its plan costs count; empty for results
@@ -121,6 +123,26 @@ pub fn results_markdown(r: &Results) -> String {
         let cut = sum(|u| u.truncated_calls);
         if cut > 0 {
             out.push_str(&format!("\n{cut} replies were cut at their token limit.\n"));
+        }
+    }
+    out
+}
+
+/// What the run's reviewers decided, as `results.md` and `show` say it: the tally `compare`
+/// gives, and each library a person adopted without scoring (the figures of its iteration
+/// are the proposals', not the library's). Empty for a run that asked nobody.
+pub fn reviews_markdown(events: &[EventRecord]) -> String {
+    let tally = ReviewTally::from_events(events.iter().map(|r| &r.event));
+    if tally.asked == 0 {
+        return String::new();
+    }
+    let mut out = format!("\n**Reviews:** {}.\n", tally.sentence());
+    for r in events {
+        if let Event::LibraryAdopted { iteration, candidate, version, unscored: true, .. } = &r.event {
+            out.push_str(&format!(
+                "\nLibrary v{version} is a person's edit of {} adopted **not scored**, as they chose: it has no μ, and the scores of iteration {iteration} are the proposals' before the edit. Learning ended there.\n",
+                proposal_name(*iteration, *candidate)
+            ));
         }
     }
     out

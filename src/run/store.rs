@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 use std::time::{SystemTime, UNIX_EPOCH};
 
 use super::events::{Event, EventRecord, Library, Results, EVENT_SCHEMA};
-pub use super::results_text::{help_line, results_markdown};
+pub use super::results_text::{help_line, results_markdown, reviews_markdown};
 
 #[derive(Debug, thiserror::Error)]
 pub enum StoreError {
@@ -184,6 +184,10 @@ impl RunDir {
         let json = serde_json::to_string_pretty(results).map_err(|e| io_err(&self.path)(e.into()))?;
         write_atomic(&self.path.join("results.json"), json.as_bytes())?;
         let mut md = results_markdown(results);
+        // A log that cannot be read gives no reviews line rather than failing the run.
+        if let Ok(log) = read_log(&self.events_path()) {
+            md.push_str(&reviews_markdown(&log.records));
+        }
         if let Some(svg) = self.learning_curve_svg(results) {
             write_atomic(&self.path.join(LEARNING_CURVE), svg.as_bytes())?;
             md.push_str(&format!("\n![Learning curve: best μ, training success and step accuracy per iteration]({LEARNING_CURVE})\n"));

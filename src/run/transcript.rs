@@ -12,7 +12,7 @@ use serde::Serialize;
 use crate::run::names::{candidate_name, proposal_name, EpisodeNames};
 use crate::shared::{LearnedAction, Library, Message};
 
-use super::events::{Event, EventRecord, ModelRole, PersonEdit, ProposalKind, ReviewDecision, ReviewRequest, Stage, SubStep};
+use super::events::{CheckFailed, Event, EventRecord, ModelRole, PersonEdit, ProposalKind, ReviewDecision, ReviewRequest, Stage, SubStep};
 
 /// One step of an episode as it was taken.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -97,6 +97,10 @@ pub enum Item {
         /// Why its code check failed, for one that did.
         #[serde(skip_serializing_if = "Option::is_none")]
         failed_check: Option<String>,
+        /// What failed before the code check, when it was not the code (an answer that could
+        /// not be read, a note on no function).
+        #[serde(skip_serializing_if = "Option::is_none")]
+        failed_before_check: Option<CheckFailed>,
         /// Why the run refused the reviewer's earlier edit, when this asks again after one.
         #[serde(skip_serializing_if = "Option::is_none")]
         edit_refused: Option<String>,
@@ -171,6 +175,7 @@ fn review_item(r: &ReviewRequest) -> Item {
         mu: r.mu,
         proposed: proposed_text(r),
         failed_check: r.failed_check.as_ref().map(|f| f.error.clone()),
+        failed_before_check: r.failed_check.as_ref().map(|f| f.failed).filter(|f| !f.is_code()),
         edit_refused: r.edit_error.clone(),
         decision: None,
         adopted: None,
@@ -413,7 +418,7 @@ impl Transcript {
 
 /// One review: what was proposed, what the reviewer decided, and what was adopted.
 fn review_markdown(item: &Item) -> String {
-    let Item::Review { name, proposal, target, reason, mu, proposed, failed_check, edit_refused, decision, adopted, .. } = item else {
+    let Item::Review { name, proposal, target, reason, mu, proposed, failed_check, failed_before_check, edit_refused, decision, adopted, .. } = item else {
         return String::new();
     };
     let kind = match proposal {
@@ -435,9 +440,16 @@ fn review_markdown(item: &Item) -> String {
         out.push_str(&format!("Asked again: the run refused the reviewer's edit ({}).\n\n", one_line(e)));
     }
     match failed_check {
-        Some(e) => {
+        Some(e) if failed_before_check.is_none() => {
             out.push_str(&format!("**Failed its code check** after the automatic tries: {}\n\n", one_line(e)));
             out.push_str(&fenced("The code that failed", proposed));
+        }
+        Some(e) => {
+            // Not a proposal as it was: an answer that could not be read, a note on no function.
+            let mut chars = e.chars();
+            let e: String = chars.next().map(|c| c.to_uppercase().chain(chars).collect()).unwrap_or_default();
+            out.push_str(&format!("**Not a proposal as it was:** {}\n\n", one_line(&e)));
+            out.push_str(&fenced("What an edit starts from", proposed));
         }
         None if proposed.trim().is_empty() => out.push_str("**Proposed:** no change to the action space.\n\n"),
         None => out.push_str(&fenced_as("Proposed (against the action space then)", proposed, "diff")),

@@ -93,9 +93,9 @@ pub fn split_functions(source: &str) -> Vec<(String, String)> {
 pub fn apply_edit(req: &ReviewRequest, text: &str) -> Library {
     if req.kind == ProposalKind::Plan {
         let mut lib = req.current.clone();
-        if let Some(target) = req.target.as_deref() {
+        if let Ok((target, note)) = crate::run::edit_seed::plan_edit_target(req, text) {
             if let Some(a) = lib.actions.iter_mut().find(|a| a.name == target) {
-                a.notes.push(text.trim().to_string());
+                a.notes.push(note);
             }
         }
         return lib;

@@ -24,7 +24,7 @@ use learnact::llm::limits::Gate;
 use learnact::llm::openai::{ClientConfig, OpenAiClient};
 use learnact::llm::provider::{Backend, Model};
 use learnact::python::runtime::RuntimeConfig;
-use learnact::run::events::{Event, EventRecord, Library, PersonEdit, ProposalKind, ReviewDecision, ReviewRequest};
+use learnact::run::events::{CheckFailed, Event, EventRecord, Library, PersonEdit, ProposalKind, ReviewDecision, ReviewRequest};
 use learnact::tui::run_state::RunState;
 use tokio::io::AsyncWriteExt;
 use tokio::net::TcpListener;
@@ -37,6 +37,7 @@ const FIXED: &str = "def carry_two_balls(ball1, ball2, from_room, to_room):\n   
 const EDITED_CODE: &str = "def carry_two_balls(ball1, ball2, from_room, to_room):\n    # MARK: a person's edit\n    pick(ball1, from_room, 'left')\n    pick(ball2, from_room, 'right')\n    move(from_room, to_room)\n    drop(ball1, to_room, 'left')\n    drop(ball2, to_room, 'right')\n";
 
 const NOTE: &str = "MARK: call drop_two only in the room the balls must reach.";
+const ORPHAN_NOTE: &str = "MARK: walk to the target room before dropping.";
 const EDITED_NOTE: &str = "MARK: a person's note: walk to the target room first.";
 
 /// How the learner answers.
@@ -46,6 +47,10 @@ enum Learner {
     Good,
     /// Every piece of code calls a function that does not exist.
     Undefined,
+    /// Creation as `Good`; every ActionLearn answer a Plan whose note names no function.
+    OrphanNote,
+    /// Creation as `Good`; every ActionLearn answer prose, with no proposal in it.
+    Prose,
 }
 
 fn learner_reply(learner: Learner, prompt: &str, seed: u64) -> String {
@@ -62,6 +67,13 @@ fn learner_reply(learner: Learner, prompt: &str, seed: u64) -> String {
     }
     if prompt.contains("## Task: write high-level actions") {
         return CREATED.into();
+    }
+    match learner {
+        Learner::OrphanNote => {
+            return format!("Failed reason: the balls were dropped in the wrong room.\nImprove: Plan: [no_such_function]\nContent: {ORPHAN_NOTE}")
+        }
+        Learner::Prose => return "I am not sure what went wrong; the agent should look around more.".into(),
+        _ => {}
     }
     match seed {
         1 => format!("Failed reason: the balls were dropped in the wrong room.\nImprove: Update: [carry_two_balls]\nContent:\n```python\n{FIXED}```"),
@@ -409,7 +421,7 @@ async fn a_proposal_that_failed_its_check_goes_to_the_person_who_may_rescue_it()
         assert!(failed.reply.contains("def carry_two_balls") && failed.code.contains("is_clear"), "{failed:?}");
         assert_eq!(first.proposed, first.current, "nothing to accept as it is");
         // Accepting it as it is was refused; the person's edit then rescued it.
-        assert!(out.asked[1].edit_error.as_deref().unwrap_or("").contains("failed its code check"), "{:?}", out.asked[1].edit_error);
+        assert!(out.asked[1].edit_error.as_deref().unwrap_or("").contains("nothing to accept as it is (failed its check)"), "{:?}", out.asked[1].edit_error);
         let added = out.added(0, 0);
         assert_eq!(added.len(), 1, "{mode}");
         assert_eq!(added[0].1, Some(PersonEdit::Rescued));
@@ -427,6 +439,90 @@ async fn a_proposal_that_failed_its_check_goes_to_the_person_who_may_rescue_it()
     let discarded = auto.events.iter().filter(|e| matches!(e, Event::ProposalDiscarded { reply, .. } if reply.contains("is_clear"))).count();
     assert_eq!(discarded, 2, "both samples discarded with the learner's reply");
     assert!(auto.library.actions.is_empty());
+}
+
+/// An edit asked to go unscored where nothing was scored before the question (`each` mode,
+/// as a decision file or the console can send it) is refused with the sentence the TUI says,
+/// and asked again: it is not scored with the pool as if it were an ordinary edit.
+#[tokio::test(flavor = "multi_thread")]
+async fn each_mode_refuses_an_unscored_edit_as_the_tui_does() {
+    let created = format!("{FIXED}\ndef drop_two(ball1, ball2, room):\n    drop(ball1, room, 'left')\n");
+    let out = run(Learner::Good, ReviewMode::Each, 0, vec![ReviewDecision::Edit { text: created, unscored: true }, A, A]).await;
+    assert_eq!(out.numbers()[..2], [(0, 0, ProposalKind::Creation), (0, 0, ProposalKind::Creation)], "asked again about candidate A");
+    let refused = out.asked[1].edit_error.as_deref().unwrap_or("");
+    assert!(refused.contains("only your checked edit of an iteration's winner (review mode best) can be adopted without scoring"), "{refused}");
+    assert_eq!(out.added(0, 0), [(out.question(0, 0).proposed.clone(), None)], "the proposal as it was, accepted the second time");
+    assert!(!out.events.iter().any(|e| matches!(e, Event::LibraryAdopted { unscored: true, .. })));
+}
+
+/// `each` mode: a Plan whose note names no function of the library goes to the person (it was
+/// discarded unseen), whose edit names the function on its `function:` line; `auto` mode
+/// still discards it.
+#[tokio::test(flavor = "multi_thread")]
+async fn a_note_on_no_function_goes_to_the_person_who_chooses_its_function() {
+    let chosen = format!("function: drop_two\n{ORPHAN_NOTE}");
+    let out = run(Learner::OrphanNote, ReviewMode::Each, 1, vec![A, A, A, edit(&chosen), R]).await;
+    let first = out.question(1, 1);
+    let failed = first.failed_check.as_ref().expect("put to the person as a failed proposal");
+    assert_eq!((first.kind, failed.failed), (ProposalKind::Plan, CheckFailed::NoteWithoutFunction));
+    assert!(failed.error.contains("names no function of the library (no_such_function)"), "{}", failed.error);
+    assert!(failed.code.contains("function: \n") && failed.code.contains(ORPHAN_NOTE), "the seed: {}", failed.code);
+    assert!(failed.code.contains("carry_two_balls, drop_two"), "the seed names the functions to choose from: {}", failed.code);
+    // Accepting it as it is was refused; the edit put the note on drop_two.
+    assert!(out.asked[3].edit_error.as_deref().unwrap_or("").contains("nothing to accept as it is (note on no function)"), "{:?}", out.asked[3].edit_error);
+    let added = out.added(1, 1);
+    assert_eq!(added.len(), 1, "{:?}", out.numbers());
+    assert_eq!(added[0].1, Some(PersonEdit::Rescued));
+    assert_eq!(notes(&added[0].0, "drop_two"), [ORPHAN_NOTE]);
+    assert!(out.added(1, 2).is_empty(), "the second one was rejected");
+    assert!(!out.events.iter().any(|e| matches!(e, Event::ProposalDiscarded { iteration: 1, .. })), "nothing discarded unseen");
+
+    let auto = run(Learner::OrphanNote, ReviewMode::Auto, 1, vec![]).await;
+    let discarded =
+        auto.events.iter().filter(|e| matches!(e, Event::ProposalDiscarded { iteration: 1, reason, .. } if reason.contains("names no function"))).count();
+    assert_eq!(discarded, 2, "auto mode discards them as before");
+}
+
+/// A library without functions (both creations rejected) has none to put the note on: the
+/// proposal comes as code to write, its seed showing the note.
+#[tokio::test(flavor = "multi_thread")]
+async fn a_note_with_no_function_in_the_library_comes_as_code_to_write() {
+    let written = "def walk_and_drop(ball1, ball2, from_room, to_room):\n    # MARK: walk over first\n    move(from_room, to_room)\n    drop(ball1, to_room, 'left')\n    drop(ball2, to_room, 'right')\n";
+    let out = run(Learner::OrphanNote, ReviewMode::Each, 1, vec![R, R, edit(written), R]).await;
+    let first = out.question(1, 1);
+    let failed = first.failed_check.as_ref().expect("put to the person");
+    assert_eq!((first.kind, failed.failed), (ProposalKind::Update, CheckFailed::NoteWithoutFunction));
+    assert!(failed.code.contains("no function to put it on") && failed.code.contains(ORPHAN_NOTE), "the seed: {}", failed.code);
+    let added = out.added(1, 1);
+    assert_eq!(added.len(), 1, "{:?}", out.numbers());
+    assert_eq!(added[0].1, Some(PersonEdit::Rescued));
+    assert!(source(&added[0].0, "walk_and_drop").contains("MARK"), "{:?}", added[0].0);
+}
+
+/// An answer with no proposal in it goes to the person as its raw text in `each` and `best`
+/// mode (it was discarded unseen); `auto` mode still discards it.
+#[tokio::test(flavor = "multi_thread")]
+async fn an_unreadable_answer_goes_to_the_person_as_its_text() {
+    for (mode, decisions) in [(ReviewMode::Each, vec![A, A, edit(EDITED_CODE), R]), (ReviewMode::Best, vec![A, edit(EDITED_CODE), R, A])] {
+        let out = run(Learner::Prose, mode, 1, decisions).await;
+        let first = out.question(1, 1);
+        let failed = first.failed_check.as_ref().unwrap_or_else(|| panic!("{mode}: put to the person"));
+        assert_eq!((first.kind, failed.failed), (ProposalKind::Update, CheckFailed::Unreadable), "{mode}");
+        assert!(failed.error.starts_with("unreadable answer after 2 tries"), "{}", failed.error);
+        assert!(failed.reply.contains("I am not sure what went wrong"), "the raw text: {}", failed.reply);
+        assert!(failed.code.contains("# I am not sure what went wrong"), "the seed shows it: {}", failed.code);
+        let added = out.added(1, 1);
+        assert_eq!(added.len(), 1, "{mode}: {:?}", out.numbers());
+        assert_eq!(added[0].1, Some(PersonEdit::Rescued), "{mode}");
+        assert!(source(&added[0].0, "carry_two_balls").contains("a person's edit"), "{mode}");
+        assert!(!out.events.iter().any(|e| matches!(e, Event::ProposalDiscarded { iteration: 1, .. })), "{mode}: nothing discarded unseen");
+        let history = out.history();
+        assert!(history.iter().any(|h| h.starts_with("✚ rescued by an edit iteration 1 · candidate B · Update (answer unreadable)")), "{history:#?}");
+    }
+    let auto = run(Learner::Prose, ReviewMode::Auto, 1, vec![]).await;
+    let discarded =
+        auto.events.iter().filter(|e| matches!(e, Event::ProposalDiscarded { iteration: 1, reason, .. } if reason.starts_with("unreadable answer"))).count();
+    assert_eq!(discarded, 2, "auto mode discards them as before");
 }
 
 fn tmux(args: &[&str]) -> String {

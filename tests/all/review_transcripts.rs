@@ -146,5 +146,13 @@ fn an_edit_adopted_without_scoring_says_not_scored() {
     assert!(review.contains("Scored before the question: μ "), "a winner in best mode is scored first: {review}");
     assert!(review.contains("**Decision:** edited by a person (ann), to be adopted not scored:"), "{review}");
     assert!(review.contains("**Adopted** as library v") && review.contains("(not scored, edited by a person)."), "{review}");
+    // results.md and `show` count it as edited and say it was adopted not scored.
+    let name = proposal_name(asked.iteration, asked.candidate);
+    let said = format!("is a person's edit of {name} adopted **not scored**");
+    let results = std::fs::read_to_string(run.join("results.md")).unwrap();
+    assert!(results.contains("**Reviews:** 1 asked: 0 accepted, 0 rejected, 1 edited, 0 rescued.") && results.contains(&said), "{results}");
+    let show = run_learnact(&["show", run.to_str().unwrap()]);
+    let show = String::from_utf8_lossy(&show.stdout);
+    assert!(show.contains("1 edited") && show.contains(&said), "{show}");
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -4,7 +4,8 @@
 use crate::agent::{keep_basic_actions, render, Template};
 use crate::llm::Message;
 use crate::python::source::FunctionInfo;
-use crate::run::events::{Event, FailedCheck, Library, ModelRole, ProposalKind, ReviewRequest};
+use crate::run::edit_seed::{orphan_note_seed, unreadable_seed};
+use crate::run::events::{CheckFailed, Event, FailedCheck, Library, ModelRole, ProposalKind, ReviewRequest};
 
 use super::prompts::*;
 use crate::learn::context::{setup, Context, EngineError, ModelCall};
@@ -32,7 +33,7 @@ pub(super) async fn code_until_valid(
     problem: Option<&str>,
     extract: impl Fn(&str) -> Result<String, String>,
 ) -> Result<Result<Vec<FunctionInfo>, CheckFailure>, EngineError> {
-    let mut last = FailedCheck { error: String::new(), reply: String::new(), code: String::new() };
+    let mut last = FailedCheck { error: String::new(), reply: String::new(), code: String::new(), failed: CheckFailed::Code };
     for attempt in 0..ctx.settings.code_tries.max(1) {
         fit_conversation(&mut messages, ctx.prompt_budget(ModelRole::Learner));
         let reply =
@@ -50,7 +51,7 @@ pub(super) async fn code_until_valid(
                 Err(e) => (e, code_blocks(&reply.text).join("\n")),
             }
         };
-        last = FailedCheck { error: error.clone(), reply: reply.text.clone(), code };
+        last = FailedCheck { error: error.clone(), reply: reply.text.clone(), code, failed: CheckFailed::Code };
         messages.push(Message::assistant(reply.text));
         messages.push(Message::user(render(Template::FixCode, &FixContext { error: &error }).map_err(setup)?));
     }
@@ -159,7 +160,8 @@ pub(super) fn kind_refused(kinds: ImprovementKinds, kind: ImproveKind) -> Option
 }
 
 /// One ActionLearn proposal (sample `k`, candidate `k + 1` after the incumbent) for the error
-/// case; `None` when the answer could not be read.
+/// case; `None` when its model call failed for good. An answer that could not be read, or a
+/// note on no function, is a proposal that failed its check (see [`Proposal::failed`]).
 pub(super) async fn propose(
     ctx: &Context,
     iteration: u32,
@@ -212,6 +214,11 @@ pub(super) async fn propose_from_sample(
         Ok(vec![Message::system(ctx.parts.system.clone()), Message::user(user)])
     };
     let messages = fit_trajectory(episode, case.step, ctx.prompt_budget(ModelRole::Learner), prompt)?;
+    let failed_case = if case.function.is_empty() {
+        format!("{trajectory}\n\n(a basic action failed: {})", case.info)
+    } else {
+        format!("{trajectory}\n\nAtomic steps of {}:\n{substeps}", case.function)
+    };
     let scope = format!("learn/{iteration}/{k}");
     let reply = ctx
         .ask(
@@ -255,20 +262,16 @@ pub(super) async fn propose_from_sample(
                 tries += 1;
             }
             Err(reason) => {
-                ctx.emit(Event::ProposalDiscarded {
-                    iteration,
-                    candidate: number,
-                    reason: format!("unreadable answer after {tries} tries: {reason}"),
-                    reply: first,
-                })?;
-                return Ok(None);
+                // Discarded in `auto` mode (by `admit`, with this reason); a reviewer gets the
+                // text to edit into a proposal.
+                let reason = format!("unreadable answer after {tries} tries: {reason}");
+                let code = unreadable_seed(&reason, &first, &code_blocks(&first).join("\n"));
+                let check = FailedCheck { error: reason.clone(), reply: first, code, failed: CheckFailed::Unreadable };
+                let mut proposal = Proposal::new(iteration, number, ProposalKind::Update, incumbent, incumbent.clone());
+                proposal.request.failed_case = Some(failed_case);
+                return Ok(Some(proposal.failed(CheckFailure { reason, check })));
             }
         }
-    };
-    let failed_case = if case.function.is_empty() {
-        format!("{trajectory}\n\n(a basic action failed: {})", case.info)
-    } else {
-        format!("{trajectory}\n\nAtomic steps of {}:\n{substeps}", case.function)
     };
     let mut proposal = Proposal::new(iteration, number, ProposalKind::Plan, incumbent, incumbent.clone());
     let request = &mut proposal.request;
@@ -282,10 +285,17 @@ pub(super) async fn propose_from_sample(
             let target = if ctx.settings.note_to_named_function { named.unwrap_or(&case.function) } else { &case.function };
             let mut library = incumbent.clone();
             let Some(a) = library.actions.iter_mut().find(|a| a.name == target) else {
-                // A failed basic step has no function to attach a note to unless the reply names one.
-                let reason = format!("the Plan's note names no function of the library ({})", improvement.target.as_deref().unwrap_or("none"));
-                ctx.emit(Event::ProposalDiscarded { iteration, candidate: number, reason, reply: first })?;
-                return Ok(None);
+                // A failed basic step has no function to attach a note to unless the reply
+                // names one: discarded in `auto` mode (by `admit`), put to a reviewer to choose
+                // the function (or, in a library without functions, to write one) otherwise.
+                let named = improvement.target.as_deref();
+                let reason = format!("the Plan's note names no function of the library ({})", named.unwrap_or("none"));
+                let code = orphan_note_seed(incumbent, named, &improvement.content);
+                if incumbent.actions.is_empty() {
+                    request.kind = ProposalKind::Update;
+                }
+                let check = FailedCheck { error: reason.clone(), reply: first, code, failed: CheckFailed::NoteWithoutFunction };
+                return Ok(Some(proposal.failed(CheckFailure { reason, check })));
             };
             a.notes.push(improvement.content.clone());
             request.target = Some(target.to_string());

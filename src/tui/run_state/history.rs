@@ -8,7 +8,7 @@ use super::names::kind_name;
 /// "iteration 1 · candidate B · Update `put_in`"
 pub fn review_summary(r: &ReviewRequest) -> String {
     let target = r.target.as_deref().map(|t| format!(" `{t}`")).unwrap_or_default();
-    let failed = if r.failed_check.is_some() { " (failed its check)" } else { "" };
+    let failed = r.failed_check.as_ref().map(|f| format!(" ({})", f.failed.short())).unwrap_or_default();
     format!("{} · {}{target}{failed}", proposal_name(r.iteration, r.candidate), kind_name(r.kind))
 }
 

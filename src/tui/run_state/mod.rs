@@ -176,6 +176,8 @@ pub struct Candidate {
     pub by_person: Option<PersonEdit>,
     /// The proposal's own score before a person's edit replaced it (`best` mode).
     pub score_before_edit: Option<Score>,
+    /// A person's edit adopted without scoring, as they chose: it has no score of its own.
+    pub unscored: bool,
 }
 
 impl Candidate {

@@ -175,6 +175,7 @@ impl RunState {
                         rejected: false,
                         by_person: *by_person,
                         score_before_edit: None,
+                        unscored: false,
                     }),
                 }
             }
@@ -275,6 +276,16 @@ impl RunState {
             Event::LibraryAdopted { iteration, candidate, version, mu, library, by_person, unscored } => {
                 for c in self.candidates.iter_mut().filter(|c| c.iteration == *iteration) {
                     c.adopted = c.candidate == *candidate;
+                }
+                // What was adopted unscored is a person's edit no pool scored: the row shows
+                // it, not the proposal it replaced (whose μ is kept as the score before it).
+                if *unscored {
+                    if let Some(c) = self.candidates.iter_mut().rev().find(|c| c.iteration == *iteration && c.candidate == *candidate) {
+                        c.score_before_edit = c.score.take().or(c.score_before_edit);
+                        c.library = library.clone();
+                        c.by_person = *by_person;
+                        c.unscored = true;
+                    }
                 }
                 self.versions.push(LibraryVersion {
                     version: *version,
@@ -402,6 +413,7 @@ impl RunState {
                 rejected: true,
                 by_person: None,
                 score_before_edit: None,
+                unscored: false,
             }),
         }
         self.candidates.sort_by_key(|c| (c.iteration, c.candidate));

@@ -158,6 +158,12 @@ fn draw_open(open: &OpenCandidate, app: &App, frame: &mut Frame, area: Rect) {
     if let Some(s) = c.score {
         lines.push(Line::styled(clip(&format!("p_succ {:.2} · p_stepacc {:.2}", s.p_succ, s.p_stepacc), left_w as usize - 2), t.muted()));
     }
+    if c.unscored {
+        lines.push(Line::styled("your edit, adopted unscored", t.muted()));
+        if let Some(b) = c.score_before_edit {
+            lines.push(Line::styled(clip(&format!("the proposal scored μ {:.3}", b.mu), left_w as usize - 2), t.muted()));
+        }
+    }
     let state = if c.adopted {
         "★ adopted"
     } else if c.rejected {
@@ -252,7 +258,7 @@ fn draw_screen(s: &CandidatesScreen, app: &App, frame: &mut Frame, area: Rect) {
                 Cell::from(c.library.actions.len().to_string()),
                 Cell::from(fmt(s.map(|s| s.p_succ))),
                 Cell::from(fmt(s.map(|s| s.p_stepacc))),
-                Cell::from(Span::styled(fmt(s.map(|s| s.mu)), style.add_modifier(Modifier::BOLD))),
+                Cell::from(Span::styled(if c.unscored { "not scored".into() } else { fmt(s.map(|s| s.mu)) }, style.add_modifier(Modifier::BOLD))),
             ])
             .style(style)
         })
@@ -265,7 +271,7 @@ fn draw_screen(s: &CandidatesScreen, app: &App, frame: &mut Frame, area: Rect) {
         Constraint::Length(5),
         Constraint::Length(7),
         Constraint::Length(9),
-        Constraint::Length(6),
+        Constraint::Length(10),
     ];
     let table = Table::new(rows, widths)
         .header(Row::new(vec!["", "it", "cand", "kind", "fns", "p_succ", "p_stepacc", "μ"]).style(t.muted().add_modifier(Modifier::BOLD)))

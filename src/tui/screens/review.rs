@@ -24,9 +24,9 @@ use ratatui::Frame;
 use tokio::sync::oneshot;
 
 use super::Cx;
-use crate::learn::review::ReviewTicket;
+use crate::learn::review::{ReviewTicket, UNSCORED_ONLY_FOR_A_WINNER};
 use crate::run::edit_seed::edit_seed;
-use crate::run::events::{Event, EventRecord, Library, ProposalKind, ReviewDecision, ReviewRequest};
+use crate::run::events::{CheckFailed, Event, EventRecord, Library, ProposalKind, ReviewDecision, ReviewRequest};
 use crate::run::names::proposal_name;
 use crate::tui::app::{App, Effect, Validator};
 use crate::tui::diff::{DiffColors, DiffDocument, DiffPainter};
@@ -37,6 +37,8 @@ use crate::tui::run_state::{decision_line, decision_text, review_summary, Histor
 use crate::tui::text::wrap;
 use crate::tui::text_input::{InputOutcome, TextInput};
 use crate::tui::ui::hints;
+
+mod unscored;
 
 /// Who answers the reviews this UI shows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -107,6 +109,8 @@ pub struct ReviewOverlay {
     pub accept_all_prompt: Option<(u32, usize)>,
     /// Every proposal of this iteration is accepted as it arrives (the person said so).
     pub accepting_all: Option<u32>,
+    /// `S` asks first: the review whose edit would be adopted without scoring.
+    pub unscored_prompt: Option<u64>,
     /// What was just decided here, as the status says it: shown before the keys rather than
     /// instead of them, so that the next review does not come up without the keys that decide it.
     decided_notice: Option<String>,
@@ -127,6 +131,7 @@ impl ReviewOverlay {
             last_sent_edit: None,
             accept_all_prompt: None,
             accepting_all: None,
+            unscored_prompt: None,
             decided_notice: None,
         }
     }
@@ -208,7 +213,12 @@ impl ReviewOverlay {
             self.decide_as(decision, cx, Some(iteration));
         }
         if let Some(r) = left_to_you.first().and_then(|id| self.queue.iter().position(|r| r.review == *id)).and_then(|pos| self.queue.remove(pos)) {
-            let why = if r.request.failed_check.is_some() { "failed its code check" } else { "has an edit the run refused" };
+            let why = match r.request.failed_check.as_ref().map(|f| f.failed) {
+                Some(CheckFailed::Code) => "failed its code check",
+                Some(CheckFailed::Unreadable) => "is an answer that could not be read",
+                Some(CheckFailed::NoteWithoutFunction) => "is a note on no function",
+                None => "has an edit the run refused",
+            };
             *cx.status = Some(format!(
                 "{} {why}, so it waits for you; the other proposals of iteration {iteration} are accepted as they come",
                 proposal_name(r.request.iteration, r.request.candidate)
@@ -248,6 +258,14 @@ impl ReviewOverlay {
             self.answer_accept_all(key, cx);
             return true;
         }
+        if self.unscored_prompt.is_some() {
+            // Asked about the review on show; one decided meanwhile takes its question along.
+            if self.visible && self.queue.front().map(|r| r.review) == self.unscored_prompt {
+                self.answer_unscored(key, cx);
+                return true;
+            }
+            self.unscored_prompt = None;
+        }
         let Some(input) = &mut self.note_input else { return false };
         match input.handle(key, cx.keymap) {
             InputOutcome::Confirmed => {
@@ -275,9 +293,9 @@ impl ReviewOverlay {
                     Some(text) => ReviewDecision::edit(text.clone()),
                     None if front.request.failed_check.is_some() => {
                         let (edit, reject) = (cx.keymap.hint(Context::Review, Command::Edit), cx.keymap.hint(Context::Review, Command::Reject));
-                        *cx.status = Some(format!(
-                            "this proposal failed its code check, so there is nothing to accept: press {edit} to edit it into shape, or {reject} to discard it"
-                        ));
+                        let why = front.request.failed_check.as_ref().map_or("", |f| f.failed.short());
+                        *cx.status =
+                            Some(format!("there is nothing to accept as it is ({why}): press {edit} to edit it into shape, or {reject} to discard it"));
                         return;
                     }
                     None => ReviewDecision::Accept,
@@ -287,11 +305,15 @@ impl ReviewOverlay {
             Command::AcceptAll => self.ask_accept_all(cx),
             Command::Reject => self.decide(ReviewDecision::Reject, cx),
             Command::AcceptUnscored => match (&front.edited, front.request.mu) {
-                (Some(text), Some(_)) => {
-                    let decision = ReviewDecision::Edit { text: text.clone(), unscored: true };
-                    self.decide(decision, cx);
+                // Said first, done on a second S: it also ends learning.
+                (Some(_), Some(_)) => self.ask_unscored(),
+                (None, Some(_)) => {
+                    *cx.status = Some(format!(
+                        "edit the winner first ({}): only your checked edit can be adopted without scoring",
+                        cx.keymap.hint(Context::Review, Command::Edit)
+                    ))
                 }
-                _ => *cx.status = Some("only your checked edit of an iteration's winner (review mode best) can be adopted without scoring".into()),
+                (_, None) => *cx.status = Some(UNSCORED_ONLY_FOR_A_WINNER.into()),
             },
             Command::Edit => {
                 let seed = front
@@ -302,7 +324,10 @@ impl ReviewOverlay {
                 cx.effects.push(Effect::OpenEditor { review: front.review, seed });
             }
             Command::EditNote => {
-                if front.request.kind == ProposalKind::Plan {
+                if front.request.failed_check.is_some() {
+                    // Its function is chosen on the seed's `function:` line, in the editor.
+                    *cx.status = Some(format!("press {} to put this note on a function in your editor", cx.keymap.hint(Context::Review, Command::Edit)));
+                } else if front.request.kind == ProposalKind::Plan {
                     let seed = front.edited.clone().unwrap_or_else(|| edit_seed(&front.request).text);
                     self.note_input = Some(TextInput::new(seed.trim()));
                 } else {
@@ -454,7 +479,9 @@ impl ReviewOverlay {
                         let (accept, undo) = (cx.keymap.hint(Context::Review, Command::Accept), cx.keymap.hint(Context::Review, Command::UndoEdit));
                         // A winner was scored before the question: its edit may skip scoring.
                         let unscored = match r.request.mu {
-                            Some(_) => format!(", {} to adopt it without scoring", cx.keymap.hint(Context::Review, Command::AcceptUnscored)),
+                            Some(_) => {
+                                format!(", {} to adopt it without scoring (which ends learning)", cx.keymap.hint(Context::Review, Command::AcceptUnscored))
+                            }
                             None => String::new(),
                         };
                         *cx.status = Some(format!(
@@ -492,7 +519,9 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
     let inner = block.inner(area);
     frame.render_widget(block, area);
     let input_h = if o.note_input.is_some() { 1 } else { 0 };
-    let [body, input_area, keys] = Layout::vertical([Constraint::Min(3), Constraint::Length(input_h), Constraint::Length(1)]).areas(inner);
+    let question = o.unscored_question(app, inner.width);
+    let keys_h = question.len().max(1) as u16;
+    let [body, input_area, keys] = Layout::vertical([Constraint::Min(3), Constraint::Length(input_h), Constraint::Length(keys_h)]).areas(inner);
     let width = body.width as usize;
 
     let mut lines: Vec<Line> = Vec::new();
@@ -512,12 +541,12 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
     }
     if let Some(failed) = r.request.failed_check.as_ref().filter(|_| r.edited.is_none()) {
         let key = |c| app.keymap.hint(X::Review, c);
-        let text = format!(
-            "⚠ Failed its code check after the automatic tries: {} Press {} to edit it into shape (checked, then scored), or {} to discard it.",
-            failed.error.trim(),
-            key(C::Edit),
-            key(C::Reject)
-        );
+        let what = match (failed.failed, r.request.kind) {
+            (CheckFailed::NoteWithoutFunction, ProposalKind::Plan) => "to choose the function it belongs to",
+            (CheckFailed::NoteWithoutFunction, _) => "to write the function it is about",
+            _ => "to edit it into shape",
+        };
+        let text = format!("⚠ {} Press {} {what} (checked, then scored), or {} to discard it.", sentence(&failed.sentence()), key(C::Edit), key(C::Reject));
         for l in wrap(&text, width) {
             lines.push(Line::styled(l, t.warning().add_modifier(Modifier::BOLD)));
         }
@@ -539,9 +568,13 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
     lines.push(Line::raw(""));
     let what = if r.request.kind == ProposalKind::Plan { "note" } else { "code" };
     let failed_code = r.request.failed_check.as_ref().filter(|_| r.edited.is_none()).map(|f| f.code.clone());
-    if let Some(code) = &failed_code {
+    if let (Some(code), Some(failed)) = (&failed_code, &r.request.failed_check) {
         // Nothing passed the check, so there is no diff: the code is what there is to fix.
-        lines.push(Line::styled("── The code that failed its check", t.accent().add_modifier(Modifier::BOLD)));
+        let label = match failed.failed {
+            CheckFailed::Code => "── The code that failed its check",
+            _ => "── What an edit starts from",
+        };
+        lines.push(Line::styled(label, t.accent().add_modifier(Modifier::BOLD)));
         for l in code.lines() {
             lines.push(Line::from(vec![Span::raw("  "), Span::styled(l.to_string(), t.text())]));
         }
@@ -589,6 +622,10 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
         frame.render_widget(Paragraph::new(Line::styled(question, t.warning().add_modifier(Modifier::BOLD))), keys);
         return;
     }
+    if !question.is_empty() {
+        unscored::draw_question(question, app, frame, keys);
+        return;
+    }
     // The overlay covers the footer, so its messages (a refused or late decision, a decision
     // taken elsewhere) are shown here instead of the keys until the next key; the confirmation
     // of a decision made here goes before the keys instead.
@@ -602,15 +639,16 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
     let mut items = if watching {
         vec![]
     } else if failed {
-        vec![(X::Review, C::Edit, "edit into shape"), (X::Review, C::Reject, "discard")]
+        let note = r.request.kind == ProposalKind::Plan && r.request.failed_check.as_ref().is_some_and(|f| f.failed == CheckFailed::NoteWithoutFunction);
+        vec![(X::Review, C::Edit, if note { "put on a function" } else { "edit into shape" }), (X::Review, C::Reject, "discard")]
     } else {
         vec![(X::Review, C::Accept, "accept"), (X::Review, C::Reject, "reject"), (X::Review, C::Edit, "edit"), (X::Review, C::AcceptAll, "all")]
     };
-    if r.request.kind == ProposalKind::Plan && !watching {
+    if r.request.kind == ProposalKind::Plan && !watching && !failed {
         items.push((X::Review, C::EditNote, "note"));
     }
     if r.edited.is_some() && r.request.mu.is_some() && !watching {
-        items.push((X::Review, C::AcceptUnscored, "adopt unscored"));
+        items.push((X::Review, C::AcceptUnscored, "adopt unscored, ends learning"));
     }
     if o.queue.len() > 1 {
         items.push((X::Review, C::NextReview, "next"));

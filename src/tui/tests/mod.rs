@@ -366,6 +366,7 @@ fn snap_as(name: &str, backend: &TestBackend) {
 
 mod behaviour;
 mod review_tools;
+mod unscored;
 mod viewers;
 
 /// A learned call's look-ups show in its expanded trajectory with their own mark, beside the

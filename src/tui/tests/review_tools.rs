@@ -14,6 +14,7 @@ fn failed_update_request() -> ReviewRequest {
         reply: "Improve: Update: [put_in]\n```python\ndef put_in(obj, receptacle):\n    if not is_open(receptacle):\n        open_receptacle(receptacle)\n```"
             .into(),
         code: "def put_in(obj, receptacle):\n    if not is_open(receptacle):\n        open_receptacle(receptacle)\n".into(),
+        failed: Default::default(),
     });
     r
 }
@@ -26,7 +27,7 @@ fn a_failed_proposal_is_edited_into_shape_or_discarded_never_accepted_as_it_is()
     snap("review_failed_check", &app);
     app.act(key('a'));
     assert!(rx.try_recv().is_err(), "nothing to accept as it is");
-    assert!(app.status.as_deref().unwrap_or("").contains("failed its code check"), "{:?}", app.status);
+    assert!(app.status.as_deref().unwrap_or("").contains("nothing to accept as it is (failed its check)"), "{:?}", app.status);
     let effects = app.handle(key('e'));
     let Some(Effect::OpenEditor { seed, .. }) = effects.first().cloned() else { panic!("{effects:?}") };
     assert!(seed.contains("is_open(receptacle)"), "the edit starts from the code that failed: {seed}");
@@ -49,6 +50,8 @@ fn a_checked_edit_of_a_winner_can_be_adopted_unscored() {
     app.handle(Action::EditorDone { review: 7, result: Ok(edited.into()) });
     assert!(app.status.as_deref().unwrap_or("").contains("S to adopt it without scoring"), "{:?}", app.status);
     app.act(key('S'));
+    assert!(rx.try_recv().is_err(), "asked first: it ends learning");
+    app.act(key('S'));
     assert_eq!(rx.try_recv().unwrap(), ReviewDecision::Edit { text: edited.into(), unscored: true });
 
     // Before scoring (review mode each) there is no winner's score to skip.
@@ -58,6 +61,7 @@ fn a_checked_edit_of_a_winner_can_be_adopted_unscored() {
     app.act(key('S'));
     assert!(rx.try_recv().is_err());
     assert!(app.status.as_deref().unwrap_or("").contains("review mode best"), "{:?}", app.status);
+    assert!(app.review.unscored_prompt.is_none(), "nothing to ask about");
 }
 
 #[test]
