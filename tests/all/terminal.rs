@@ -143,7 +143,9 @@ fn the_console_reviewer_asks_and_reports_in_sentences() {
         dir.join("run").display()
     );
     assert!(Command::new("tmux").args(["new-session", "-d", "-s", &session, "-x", "120", "-y", "40", &cmd]).status().unwrap().success());
-    let prompt = "[a]ccept, [r]eject, [e]dit?";
+    // The part every prompt has: in `best` mode a winner's also offers `s` (an edit adopted
+    // without scoring), one that failed its check does not.
+    let prompt = "[a]ccept, [r]eject, [e]dit";
     let (mut answered, start) = (0, Instant::now());
     let screen = loop {
         let screen = history(&session);
