@@ -7,6 +7,7 @@ pub mod compare;
 pub mod curve;
 pub mod edit_seed;
 pub mod events;
+pub mod failed_check;
 pub mod liveness;
 pub mod names;
 pub mod plot;
