@@ -5,6 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
+pub use super::failed_check::{CheckFailed, FailedCheck};
 use crate::env::CostMeasure;
 use crate::shared::{Budget, BudgetLimit, Message, RetrySpent, Spend, UsageSource};
 pub use crate::shared::{LearnedAction, Library};
@@ -100,18 +101,6 @@ pub enum PersonEdit {
     /// The proposal had failed its code check after the automatic tries, and a reviewer's edit
     /// put it into shape.
     Rescued,
-}
-
-/// A proposal whose code still failed its check after the automatic tries: what a reviewer
-/// needs to put it into shape.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
-pub struct FailedCheck {
-    /// The last error of the check.
-    pub error: String,
-    /// The learner's last reply.
-    pub reply: String,
-    /// The code read from that reply (what an edit starts from).
-    pub code: String,
 }
 
 /// A proposal the engine asks a reviewer about before it enters the candidate pool.
