@@ -139,6 +139,9 @@ pub fn setup<E: std::fmt::Display>(e: E) -> EngineError {
     EngineError::Setup(e.to_string())
 }
 
+/// A problem's parsed form, empty until the first lane that needs it has grounded it.
+type OpenedSlot = Arc<Mutex<Option<Arc<Opened>>>>;
+
 /// A stable id from a scope text, so that ids are the same when a run is replayed.
 pub fn stable_id(scope: &str) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
@@ -187,7 +190,7 @@ pub struct Context {
     /// once), given as notices once the run has opened its log.
     pub notices: Vec<String>,
     /// Each problem's slot, filled by the first lane that opens it.
-    opened: Mutex<HashMap<String, Arc<Mutex<Option<Arc<Opened>>>>>>,
+    opened: Mutex<HashMap<String, OpenedSlot>>,
     /// How many calls each scope and sample has had, for [`Context::call_id`].
     calls: Mutex<HashMap<(String, u32), u32>>,
     /// The agent's grammar field once probed (see [`Context::agent_grammar`]).
