@@ -13,5 +13,6 @@ pub mod names;
 pub mod plot;
 pub mod results_text;
 pub mod review_files;
+pub mod review_tally;
 pub mod store;
 pub mod transcript;

@@ -1,9 +1,9 @@
 //! `results.md`: the results table in Markdown, like the paper's, with the plan costs' measure,
 //! the agent's help, the usage per phase and what retries spent.
 
-use super::compare::ReviewTally;
 use super::events::{AgentHelp, Event, EventRecord, ProblemResult, Results};
 use super::names::proposal_name;
+use super::review_tally::ReviewTally;
 use crate::env::CostMeasure;
 
 /// The line under a results table that says what its plan costs count; empty for results
