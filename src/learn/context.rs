@@ -568,15 +568,22 @@ mod tests {
 
     /// While one lane grounds p01 (its slot held, as during a long grounding), another opens
     /// p02 without waiting for it, and p01 is opened once: the lane that waited for the slot
-    /// gets the same parsed problem. (When one lock covered every problem, opening p02 here
-    /// waited for p01's grounding to end, and the test never finished.)
+    /// gets the same parsed problem. (With one lock over every problem, p02's opening waits for
+    /// p01's slot, the bounded wait below runs out and the test fails.)
     #[test]
     fn one_problem_opens_while_another_is_grounded() {
         let (ctx, _rx) = context();
+        let ctx = Arc::new(ctx);
         let first = ctx.opened("p01").expect("p01 opens");
         let slot = ctx.opened.lock().get("p01").cloned().expect("p01 has a slot");
         let held = slot.lock();
-        let other = ctx.opened("p02").expect("p02 opens while p01's slot is held");
+        let (tx, rx) = std::sync::mpsc::channel();
+        let lane = ctx.clone();
+        std::thread::spawn(move || {
+            let _ = tx.send(lane.opened("p02").map_err(|e| e.to_string()));
+        });
+        // The bound only ends a broken run; a working one answers at once.
+        let other = rx.recv_timeout(std::time::Duration::from_secs(120)).expect("p02 opened while p01's slot was held").expect("p02 opens");
         assert!(!Arc::ptr_eq(&first, &other));
         drop(held);
         assert!(Arc::ptr_eq(&first, &ctx.opened("p01").expect("p01 again")), "p01 is parsed once and shared");
