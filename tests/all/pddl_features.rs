@@ -270,6 +270,37 @@ fn grounding_stays_bounded_with_the_bound_in_the_sentence() {
     assert_eq!(e, "cannot ground problem problem.pddl: the ground conditions and effects have more than 5000000 parts; the problem is too large");
 }
 
+/// Folding (IPC 2023), the one problem of Fast Downward's collection grounding refused (more
+/// than 5,000,000 parts): `rotate-second-pass` reads four disjuncts of equalities and
+/// `COORD-INC` facts that, tested after the top-level atoms, let every pair of free
+/// coordinates through. Split as Fast Downward's translator splits disjunctions, each
+/// disjunct's facts join the match, and the task grounds; Fast Downward's own plan (178 steps,
+/// cost 12) replays in both dialects, with the cost it reports.
+#[test]
+fn folding_grounds_through_its_disjuncts_and_fast_downwards_plan_replays() {
+    let root = super::support::data("folding");
+    let read = |f: &str| std::fs::read_to_string(root.join(f)).unwrap();
+    let (d, p, plan) = (read("domain.pddl"), read("p01.pddl"), read("p01.plan"));
+    for dialect in [Dialect::Clean, Dialect::Learnact] {
+        let world = world_from(&d, &p, dialect).unwrap_or_else(|e| panic!("{e}"));
+        let task = &world.task;
+        let second_pass = task.domain.actions.iter().position(|a| a.name == "rotate-second-pass").unwrap();
+        // Each ground second pass moves a node to a free neighbour of its predecessor: the
+        // disjunct its heading names holds for it, whatever the state.
+        let neighbours = task.actions_of_schema[second_pass].iter().all(|&a| {
+            let action = &task.actions[a as usize];
+            let name = |i: usize| task.objects[action.args[i] as usize].as_str();
+            let coord = |i: usize| name(i)[1..].parse::<i32>().unwrap();
+            let (dx, dy) = (coord(5) - coord(1), coord(6) - coord(2));
+            matches!((name(3), dx, dy), ("up", 0, 1) | ("down", 0, -1) | ("left", -1, 0) | ("right", 1, 0))
+        });
+        assert!(neighbours, "a second pass grounded for a coordinate its heading does not lead to");
+        let mut env = PddlEnv::new(world.clone());
+        assert_eq!(replay(&mut env, &plan), 178);
+        assert_eq!(env.plan_cost(), Some(12), "Fast Downward's `; cost = 12`");
+    }
+}
+
 #[test]
 fn a_missing_action_cost_is_one_sentence() {
     let (d, p) = vendored("elevators", "p01.pddl");

@@ -3,6 +3,7 @@
 use rustc_hash::{FxHashMap, FxHashSet};
 
 use super::ast::{ActionSchema, AtomPattern, Domain, Problem, Term};
+use super::disjuncts::{alternatives, Literal};
 use super::formulas::GroundCtx;
 use super::ground::{GroundAction, GroundError, MAX_GROUND_ACTIONS};
 use super::index::ActionIndex;
@@ -19,15 +20,27 @@ enum CTerm {
 /// An action schema with names resolved to indices, for the grounding loop.
 #[derive(Debug, Clone)]
 struct CompiledSchema {
-    /// For each parameter, which objects may fill it.
-    allowed: Vec<Vec<bool>>,
     pre: Vec<(u16, Vec<CTerm>)>,
     add: Vec<(u16, Vec<CTerm>)>,
     del: Vec<(u16, Vec<CTerm>)>,
+    /// What matching joins: the top-level atoms with those of one alternative of the
+    /// precondition's disjunctions each (one variant when it has none).
+    variants: Vec<MatchVariant>,
+}
+
+/// One join that finds candidate bindings of a schema.
+#[derive(Debug, Clone)]
+struct MatchVariant {
+    /// For each parameter, which objects may fill it.
+    allowed: Vec<Vec<bool>>,
+    pre: Vec<(u16, Vec<CTerm>)>,
+    /// Parameters an equality of the alternative fixes: to another parameter's object or to a
+    /// constant. No atom of `pre` names them; the binding takes their value at the end.
+    alias: Vec<Option<CTerm>>,
 }
 
 struct MatchScope<'a> {
-    schema: &'a CompiledSchema,
+    schema: &'a MatchVariant,
     reached: &'a [Vec<AtomId>],
     /// Per predicate, where the atoms reached in the previous round begin.
     delta_start: &'a [usize],
@@ -95,23 +108,112 @@ impl Task {
     }
 
     fn compile(&self, schema: &ActionSchema) -> CompiledSchema {
-        let allowed = schema.params.iter().map(|p| (0..self.objects.len() as ObjId).map(|o| self.fits(o, &p.ty)).collect()).collect();
-        let atoms = |pats: &[AtomPattern]| -> Vec<(u16, Vec<CTerm>)> {
-            pats.iter()
-                .map(|pat| {
-                    let terms = pat
-                        .args
-                        .iter()
-                        .map(|t| match t {
-                            Term::Param(i) => CTerm::Param(*i),
-                            Term::Const(c) => CTerm::Obj(self.object_index[c]),
-                        })
-                        .collect();
-                    (self.predicate_index[&pat.predicate], terms)
-                })
-                .collect()
+        let allowed: Vec<Vec<bool>> = schema.params.iter().map(|p| (0..self.objects.len() as ObjId).map(|o| self.fits(o, &p.ty)).collect()).collect();
+        let term = |t: &Term| match t {
+            Term::Param(i) => CTerm::Param(*i),
+            Term::Const(c) => CTerm::Obj(self.object_index[c]),
         };
-        CompiledSchema { allowed, pre: atoms(&schema.precondition), add: atoms(&schema.add), del: atoms(&schema.delete) }
+        let atoms = |pats: &[AtomPattern]| -> Vec<(u16, Vec<CTerm>)> { pats.iter().map(|pat| (self.predicate_index[&pat.predicate], pat.args.iter().map(term).collect())).collect() };
+        let pre = atoms(&schema.precondition);
+        let derived: FxHashSet<&str> = self.domain.derived.iter().map(|r| r.predicate.as_str()).collect();
+        let is_basic = |p: &str| self.predicate_index.contains_key(p) && !derived.contains(p);
+        let variants = alternatives(&schema.condition, schema.params.len(), &is_basic)
+            .iter()
+            .filter_map(|alt| self.variant(&allowed, &pre, alt))
+            .collect();
+        CompiledSchema { pre, add: atoms(&schema.add), del: atoms(&schema.delete), variants }
+    }
+
+    /// The join of `pre` and one alternative: its atoms appended, its equalities folded into
+    /// the parameters (each group of equal parameters bound once, through its first member or
+    /// the constant it equals). None when the alternative cannot hold: two constants said equal,
+    /// or a parameter equal to an object its type does not admit.
+    fn variant(&self, allowed: &[Vec<bool>], pre: &[(u16, Vec<CTerm>)], alt: &[Literal]) -> Option<MatchVariant> {
+        let n = allowed.len();
+        let obj = |c: &str| self.object_index.get(c).copied();
+        // Union-find over parameters; a root may carry the constant its group equals.
+        let mut parent: Vec<usize> = (0..n).collect();
+        let mut constant: Vec<Option<ObjId>> = vec![None; n];
+        fn root(parent: &mut [usize], mut i: usize) -> usize {
+            while parent[i] != i {
+                parent[i] = parent[parent[i]];
+                i = parent[i];
+            }
+            i
+        }
+        for lit in alt {
+            let Literal::Equal(a, b) = lit else { continue };
+            match (a, b) {
+                // A constant that names no object leaves its literal out (the full condition,
+                // tested afterwards, decides), never the alternative.
+                (Term::Const(x), Term::Const(y)) => {
+                    if let (Some(x), Some(y)) = (obj(x), obj(y)) {
+                        if x != y {
+                            return None;
+                        }
+                    }
+                }
+                (Term::Param(i), Term::Const(c)) | (Term::Const(c), Term::Param(i)) => {
+                    let r = root(&mut parent, *i);
+                    let Some(c) = obj(c) else { continue };
+                    if constant[r].is_some_and(|k| k != c) {
+                        return None;
+                    }
+                    constant[r] = Some(c);
+                }
+                (Term::Param(i), Term::Param(j)) => {
+                    let (ri, rj) = (root(&mut parent, *i), root(&mut parent, *j));
+                    if ri == rj {
+                        continue;
+                    }
+                    let (keep, gone) = if ri < rj { (ri, rj) } else { (rj, ri) };
+                    match (constant[keep], constant[gone]) {
+                        (Some(x), Some(y)) if x != y => return None,
+                        (None, Some(y)) => constant[keep] = Some(y),
+                        _ => {}
+                    }
+                    parent[gone] = keep;
+                }
+            }
+        }
+        let mut variant_allowed = allowed.to_vec();
+        let mut alias = vec![None; n];
+        for i in 0..n {
+            let r = root(&mut parent, i);
+            if let Some(c) = constant[r] {
+                if !allowed[i][c as usize] {
+                    return None;
+                }
+                alias[i] = Some(CTerm::Obj(c));
+            } else if r != i {
+                for (o, ok) in allowed[i].iter().enumerate() {
+                    variant_allowed[r][o] &= *ok;
+                }
+                alias[i] = Some(CTerm::Param(r));
+            }
+        }
+        let resolve = |t: &CTerm| match *t {
+            CTerm::Param(p) => alias[p].unwrap_or(CTerm::Param(p)),
+            obj => obj,
+        };
+        let extra = alt.iter().filter_map(|lit| match lit {
+            Literal::Atom(pat) => Some((pat.predicate.as_str(), &pat.args)),
+            Literal::Equal(..) => None,
+        });
+        let mut joined: Vec<(u16, Vec<CTerm>)> = pre.iter().map(|(p, terms)| (*p, terms.iter().map(resolve).collect())).collect();
+        for (pred, args) in extra {
+            let terms = args
+                .iter()
+                .map(|t| match t {
+                    Term::Param(i) => Some(resolve(&CTerm::Param(*i))),
+                    Term::Const(c) => obj(c).map(CTerm::Obj),
+                })
+                .collect::<Option<Vec<CTerm>>>();
+            if let Some(terms) = terms {
+                joined.push((self.predicate_index[pred], terms));
+            }
+        }
+        Some(MatchVariant { allowed: variant_allowed, pre: joined, alias })
     }
 
     /// Relaxed reachability, semi-naive: each round matches every schema's preconditions
@@ -135,21 +237,23 @@ impl Task {
         loop {
             let mut new_actions: Vec<(usize, Vec<ObjId>)> = Vec::new();
             let mut seen = rustc_hash::FxHashSet::default();
-            for (si, schema) in compiled.iter().enumerate() {
-                if schema.pre.is_empty() && !first_round {
-                    continue;
-                }
-                let mut binding: Vec<Option<ObjId>> = vec![None; schema.allowed.len()];
+            for (si, compiled_schema) in compiled.iter().enumerate() {
                 let mut found = Vec::new();
-                if first_round {
-                    let scope = MatchScope { schema, reached: &reached_by_pred, delta_start: &delta_start, delta_pos: None };
-                    self.match_preconditions(&scope, 0, &mut binding, &mut found);
-                } else {
-                    // Each new binding uses a new atom at some first position j: atoms before j
-                    // are old, the one at j is new, those after j may be either.
-                    for j in 0..schema.pre.len() {
-                        let scope = MatchScope { schema, reached: &reached_by_pred, delta_start: &delta_start, delta_pos: Some(j) };
+                for schema in &compiled_schema.variants {
+                    if schema.pre.is_empty() && !first_round {
+                        continue;
+                    }
+                    let mut binding: Vec<Option<ObjId>> = vec![None; schema.allowed.len()];
+                    if first_round {
+                        let scope = MatchScope { schema, reached: &reached_by_pred, delta_start: &delta_start, delta_pos: None };
                         self.match_preconditions(&scope, 0, &mut binding, &mut found);
+                    } else {
+                        // Each new binding uses a new atom at some first position j: atoms before
+                        // j are old, the one at j is new, those after j may be either.
+                        for j in 0..schema.pre.len() {
+                            let scope = MatchScope { schema, reached: &reached_by_pred, delta_start: &delta_start, delta_pos: Some(j) };
+                            self.match_preconditions(&scope, 0, &mut binding, &mut found);
+                        }
                     }
                 }
                 if found.len() > MAX_GROUND_ACTIONS {
@@ -272,16 +376,22 @@ impl Task {
         }
     }
 
-    /// Parameters that no precondition mentions range over every object of their type.
-    fn bind_free_params(schema: &CompiledSchema, i: usize, binding: &mut Vec<Option<ObjId>>, out: &mut Vec<Vec<ObjId>>) {
+    /// Parameters that no precondition mentions range over every object of their type; those an
+    /// equality fixed take their value last.
+    fn bind_free_params(schema: &MatchVariant, i: usize, binding: &mut Vec<Option<ObjId>>, out: &mut Vec<Vec<ObjId>>) {
         if out.len() > MAX_GROUND_ACTIONS {
             return;
         }
         if i == binding.len() {
-            out.extend(binding.iter().copied().collect::<Option<Vec<ObjId>>>());
+            let value = |p: usize| match schema.alias[p] {
+                Some(CTerm::Obj(o)) => Some(o),
+                Some(CTerm::Param(r)) => binding[r],
+                None => binding[p],
+            };
+            out.extend((0..binding.len()).map(value).collect::<Option<Vec<ObjId>>>());
             return;
         }
-        if binding[i].is_some() {
+        if binding[i].is_some() || schema.alias[i].is_some() {
             Self::bind_free_params(schema, i + 1, binding, out);
             return;
         }
@@ -417,6 +527,27 @@ mod tests {
         )
         .unwrap_err();
         assert!(e.to_string().contains("not stratified"), "{e}");
+    }
+
+    #[test]
+    fn a_disjunctions_equalities_and_facts_bound_the_bindings_grounding_tries() {
+        // Four parameters over 40 objects: 2,560,000 bindings if the disjunction were tested
+        // after the (empty) top-level atoms; through its disjuncts, only the `link` facts'.
+        let objects: Vec<String> = (0..40).map(|i| format!("o{i}")).collect();
+        let t = task(
+            "(define (domain d) (:constants k) (:predicates (link ?x ?y) (mark ?x) (done ?x ?y))
+               (:action go :parameters (?a ?b ?c ?d)
+                 :precondition (or (and (= ?a ?b) (= ?c ?d) (link ?a ?c)) (and (= ?a k) (= ?b ?c) (= ?d ?c) (mark ?b)))
+                 :effect (done ?a ?d)))",
+            &format!(
+                "(define (problem p) (:domain d) (:objects {}) (:init (link o1 o2) (link o3 o3) (mark o5)) (:goal (done o1 o2)))",
+                objects.join(" ")
+            ),
+        );
+        let mut calls: Vec<String> = t.actions.iter().map(|a| a.args.iter().map(|&o| t.objects[o as usize].as_str()).collect::<Vec<_>>().join(" ")).collect();
+        calls.sort();
+        assert_eq!(calls, ["k o5 o5 o5", "o1 o1 o2 o2", "o3 o3 o3 o3"]);
+        assert!(t.actions.iter().all(|a| a.condition == GCond::True), "static facts and equalities decide each");
     }
 
     const COST_DOMAIN: &str = "(define (domain c) (:predicates (at ?x) (road ?x ?y)) (:functions (total-cost) (len ?x ?y))

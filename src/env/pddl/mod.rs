@@ -6,6 +6,7 @@ mod axioms;
 mod call_args;
 mod clean_calls;
 mod condition_text;
+mod disjuncts;
 pub mod env;
 pub mod explain;
 mod expr;
