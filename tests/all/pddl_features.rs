@@ -275,7 +275,8 @@ fn grounding_stays_bounded_with_the_bound_in_the_sentence() {
 /// `COORD-INC` facts that, tested after the top-level atoms, let every pair of free
 /// coordinates through. Split as Fast Downward's translator splits disjunctions, each
 /// disjunct's facts join the match, and the task grounds; Fast Downward's own plan (178 steps,
-/// cost 12) replays in both dialects, with the cost it reports.
+/// cost 12) replays with the cost it reports (in the clean dialect: the learnact dialect keeps
+/// the original's refusal of repeated objects).
 #[test]
 fn folding_grounds_through_its_disjuncts_and_fast_downwards_plan_replays() {
     let root = super::support::data("folding");
@@ -296,6 +297,15 @@ fn folding_grounds_through_its_disjuncts_and_fast_downwards_plan_replays() {
         });
         assert!(neighbours, "a second pass grounded for a coordinate its heading does not lead to");
         let mut env = PddlEnv::new(world.clone());
+        if dialect == Dialect::Learnact {
+            // The original environment takes no action whose objects repeat, and the plan's
+            // second step names n1 twice (`rotate-first-pass n1 clockwise n1 n2 …`).
+            env.reset();
+            let first_two: Vec<&str> = plan.lines().take(2).collect();
+            assert!(env.step(&call_for(&world, first_two[0])).valid);
+            assert!(!env.step(&call_for(&world, first_two[1])).valid, "the learnact dialect keeps the original's rule");
+            continue;
+        }
         assert_eq!(replay(&mut env, &plan), 178);
         assert_eq!(env.plan_cost(), Some(12), "Fast Downward's `; cost = 12`");
     }
@@ -409,7 +419,9 @@ fn the_vendored_domains_load_and_replay_the_planners_plan() {
 /// (assembly, barman-mco14, caldera-split-sat18, cavediving, citycar-sat14, flashfill,
 /// labyrinth-sat23, both quantum-layout, both ricochet-robots, schedule, both snake,
 /// visitall-sat11 and -sat14); every plan it finds replays to the goal. The test fails when a
-/// smaller share loads or replays.
+/// smaller share loads or replays. Since then folding loads too (grounding splits disjunctions:
+/// `folding_grounds_through_its_disjuncts_and_fast_downwards_plan_replays`); the two-hour walk
+/// has not been rerun, so the pinned share stays the one measured.
 const SUITE_TOTAL: usize = 145;
 const SUITE_LOADED: usize = 144;
 const SUITE_REPLAYED: usize = 128;
