@@ -408,7 +408,14 @@ impl Comparison {
             for it in &self.iterations {
                 out.push_str(&format!("| {} |", it.iteration));
                 for p in &it.points {
-                    out.push_str(&format!(" {} |", p.map(|p| format!("{:.3} ({:.2} + {:.2})", p.mu, p.p_succ, p.p_stepacc)).unwrap_or_else(|| "–".into())));
+                    out.push_str(&format!(
+                        " {} |",
+                        match p.map(|p| p.scores) {
+                            Some(Some(s)) => format!("{:.3} ({:.2} + {:.2})", s.mu, s.p_succ, s.p_stepacc),
+                            Some(None) => "not scored (a person's edit)".into(),
+                            None => "–".into(),
+                        }
+                    ));
                 }
                 out.push('\n');
             }

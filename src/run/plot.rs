@@ -10,7 +10,7 @@ use std::fmt::Write as _;
 
 use serde::Deserialize;
 
-use super::curve::IterationPoint;
+use super::curve::{IterationPoint, PointScores};
 
 const WIDTH: f64 = 720.0;
 /// Series colours (Okabe–Ito, readable by colour-blind viewers and in print).
@@ -30,7 +30,7 @@ pub struct BenchCell {
 }
 
 /// A line of the learning curve: its class, its legend, and the value it draws.
-type Series = (&'static str, &'static str, fn(&IterationPoint) -> f64);
+type Series = (&'static str, &'static str, fn(&PointScores) -> f64);
 /// A panel of the bench picture: its metric, its axis label, and the values of a cell.
 type Metric = (&'static str, &'static str, fn(&BenchCell) -> &[f64]);
 
@@ -154,18 +154,36 @@ pub fn learning_curve_svg(title: &str, curve: &[IterationPoint]) -> String {
         svg.text(x(p.iteration), frame.top + frame.height + 18.0, "middle", "tick", &p.iteration.to_string());
     }
     svg.text(frame.left + frame.width / 2.0, frame.top + frame.height + 38.0, "middle", "axis-label", "iteration");
+    // An iteration that adopted a person's edit not scored has no score to draw: a marked gap,
+    // so the proposals' scores before the edit do not pass for the library's.
+    for p in curve.iter().filter(|p| p.scores.is_none()) {
+        let _ = writeln!(
+            svg.out,
+            r##"<g class="not-scored" data-iteration="{it}"><title>iteration {it}: a person's edit adopted not scored</title><line x1="{x:.1}" y1="{top:.1}" x2="{x:.1}" y2="{bottom:.1}" stroke="#999999" stroke-dasharray="4 4"/>"##,
+            it = p.iteration,
+            x = x(p.iteration),
+            top = frame.top,
+            bottom = frame.top + frame.height,
+        );
+        svg.text(x(p.iteration), frame.top - 6.0, "middle", "gap-label", "not scored");
+        svg.raw("</g>");
+    }
     let series: [Series; 3] = [
-        ("best-mu", "best μ (p_succ + p_stepacc)", |p| p.mu),
-        ("train-success", "training success (p_succ)", |p| p.p_succ),
-        ("step-accuracy", "step accuracy (p_stepacc)", |p| p.p_stepacc),
+        ("best-mu", "best μ (p_succ + p_stepacc)", |s| s.mu),
+        ("train-success", "training success (p_succ)", |s| s.p_succ),
+        ("step-accuracy", "step accuracy (p_stepacc)", |s| s.p_stepacc),
     ];
     for (i, (id, name, value)) in series.iter().enumerate() {
         let color = PALETTE[i];
         let _ = writeln!(svg.out, r#"<g class="series" data-series="{id}" data-name="{}">"#, esc(name));
-        let pts: Vec<String> = curve.iter().map(|p| format!("{:.1},{:.1}", x(p.iteration), frame.y(value(p)))).collect();
-        let _ = writeln!(svg.out, r#"<polyline fill="none" stroke="{color}" stroke-width="2" points="{}"/>"#, pts.join(" "));
+        // A line through each run of scored iterations; a gap breaks it.
+        for run in curve.split(|p| p.scores.is_none()).filter(|run| run.len() > 1) {
+            let pts: Vec<String> = run.iter().filter_map(|p| Some(format!("{:.1},{:.1}", x(p.iteration), frame.y(value(&p.scores?))))).collect();
+            let _ = writeln!(svg.out, r#"<polyline fill="none" stroke="{color}" stroke-width="2" points="{}"/>"#, pts.join(" "));
+        }
         for p in curve {
-            let v = value(p);
+            let Some(scores) = p.scores else { continue };
+            let v = value(&scores);
             let _ = writeln!(
                 svg.out,
                 r#"<circle class="point" cx="{:.1}" cy="{:.1}" r="4" fill="{color}" data-iteration="{}" data-value="{v:.4}"><title>{} at iteration {}: {v:.3}</title></circle>"#,
@@ -251,7 +269,19 @@ mod tests {
     use super::*;
 
     fn point(iteration: u32, p_succ: f64, p_stepacc: f64) -> IterationPoint {
-        IterationPoint { iteration, candidate: 0, mu: p_succ + p_stepacc, p_succ, p_stepacc }
+        IterationPoint { iteration, candidate: 0, scores: Some(PointScores { mu: p_succ + p_stepacc, p_succ, p_stepacc }) }
+    }
+
+    #[test]
+    fn an_iteration_adopted_not_scored_is_a_marked_gap_not_a_point() {
+        let gap = IterationPoint { iteration: 1, candidate: 1, scores: None };
+        let svg = learning_curve_svg("gap", &[point(0, 0.5, 0.5), gap, point(2, 1.0, 1.0), point(3, 1.0, 1.0)]);
+        assert!(!svg.contains("data-iteration=\"1\" data-value"), "no point at the gap: {svg}");
+        assert_eq!(svg.matches("class=\"point\"").count(), 9, "three scored iterations, three series");
+        assert_eq!(svg.matches("class=\"not-scored\" data-iteration=\"1\"").count(), 1, "{svg}");
+        assert!(svg.contains(">not scored</text>"), "{svg}");
+        // The line does not run through the gap: iterations 2 and 3 are joined, 0 stands alone.
+        assert_eq!(svg.matches("<polyline").count(), 3, "one line per series, after the gap: {svg}");
     }
 
     #[test]

@@ -376,10 +376,13 @@ impl CompareScreen {
             .map(|it| {
                 let mut cells = vec![Cell::from(it.iteration.to_string())];
                 cells.extend(it.points.iter().map(|p| match p {
-                    Some(p) => Cell::from(Line::from(vec![
-                        Span::styled(format!("{:.3}", p.mu), t.title()),
-                        Span::raw(format!(" ({:.2} + {:.2})", p.p_succ, p.p_stepacc)),
-                    ])),
+                    Some(p) => match p.scores {
+                        Some(s) => Cell::from(Line::from(vec![
+                            Span::styled(format!("{:.3}", s.mu), t.title()),
+                            Span::raw(format!(" ({:.2} + {:.2})", s.p_succ, s.p_stepacc)),
+                        ])),
+                        None => Cell::from(Span::styled("not scored", t.muted())),
+                    },
                     None => Cell::from(Span::styled("–", t.muted())),
                 }));
                 Row::new(cells)
