@@ -559,10 +559,12 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
     }
     if r.edited.is_some() {
         let undo = app.keymap.hint(X::Review, C::UndoEdit);
-        lines.push(Line::styled(
-            format!("✎ Edited and checked: the diff shows your version; accept sends it to be scored and adopted ({undo} drops the edit)."),
-            t.info().add_modifier(Modifier::BOLD),
-        ));
+        // Wrapped, not cut at the edge: what accept does with the edit and the key that
+        // drops it come last.
+        let text = format!("✎ Edited and checked: the diff shows your version; accept sends it to be scored and adopted ({undo} drops the edit).");
+        for l in wrap(&text, width) {
+            lines.push(Line::styled(l, t.info().add_modifier(Modifier::BOLD)));
+        }
     }
     if let Some((_, why)) = &r.rejected_edit {
         let key = |c| app.keymap.hint(X::Review, c);

@@ -55,6 +55,32 @@ fn snapshot_decision_filed_while_the_engine_is_gone() {
     snap("review_filed_while_engine_gone", &app);
 }
 
+/// The overlay's rows as one text: borders and padding trimmed, rows joined by spaces, so a
+/// sentence wrapped over several rows reads whole.
+fn overlay_words(text: &str) -> String {
+    text.lines().map(|r| r.trim_matches('"').trim_matches(|c: char| c == '│' || c == ' ')).collect::<Vec<_>>().join(" ")
+}
+
+const EDITED: &str = "def put_in(obj, receptacle):\n    open_receptacle(receptacle)\n    return put(obj, receptacle)\n";
+
+/// The line saying the diff is the person's checked edit says all of it at 80 columns: what
+/// accept does with the edit, and the key that drops it.
+#[test]
+fn snapshot_an_edit_checked_says_what_accept_does_whole_at_80_columns() {
+    let mut app = app_with(sample::live_events());
+    let (t, _rx) = ticket(7, sample::update_request());
+    app.handle(Action::Review(t));
+    app.handle(Action::EditorDone { review: 7, result: Ok(EDITED.into()) });
+    app.status = None;
+    let undo = app.keymap.hint(Context::Review, Command::UndoEdit);
+    let line = format!("✎ Edited and checked: the diff shows your version; accept sends it to be scored and adopted ({undo} drops the edit).");
+    for (w, h) in SIZES {
+        let words = overlay_words(&screen_text(&app, w, h));
+        assert!(words.contains(&line), "{w}×{h}: {words}");
+    }
+    snap("review_edit_checked", &app);
+}
+
 /// At 80 columns every run screen's footer shows all of the screen's own keys, and help and
 /// quit: the generic screen and pane keys give way first.
 #[test]
