@@ -632,8 +632,8 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
 }
 
 /// The overlay's last lines: the question of accepting all, a message, or the keys (after the
-/// confirmation of a decision made here). A message that does not fit takes a second line,
-/// and so does a confirmation before the keys: what it says comes first, whole.
+/// confirmation of a decision made here). A message that does not fit takes a second line; a
+/// confirmation before the keys takes the lines above them that it needs, whole.
 fn key_lines(o: &ReviewOverlay, r: &PendingReview, app: &App, width: usize) -> Vec<Line<'static>> {
     let t = &app.theme;
     if let Some((iteration, n)) = o.accept_all_prompt {
@@ -679,7 +679,9 @@ fn key_lines(o: &ReviewOverlay, r: &PendingReview, app: &App, width: usize) -> V
         line.insert(0, Span::styled(format!("{msg} · "), t.info()));
         return vec![Line::from(line)];
     }
-    let mut lines: Vec<Line> = message_lines(msg, width, MESSAGE_LINES - 1).into_iter().map(|l| Line::styled(l, t.info())).collect();
+    // All of it, on as many lines as it takes: cut to one, a confirmation that needs more
+    // (a decision taken when the run resumes) would lose what it says of the decision.
+    let mut lines: Vec<Line> = wrap(msg, width).into_iter().map(|l| Line::styled(l, t.info())).collect();
     lines.push(Line::from(line));
     lines
 }

@@ -48,8 +48,10 @@ fn snapshot_decision_filed_while_the_engine_is_gone() {
     assert_eq!(app.handle(key('a')), vec![Effect::FileDecision { review: 8, decision: ReviewDecision::Accept }]);
     for (w, h) in SIZES {
         let text = screen_text(&app, w, h);
-        let keys = bottom_rows(&text, 3);
-        assert!(keys.contains("✔ accepted iteration 1 · candidate B: taken when the run resumes"), "{w}×{h}: {keys}");
+        let rows: Vec<&str> = text.lines().collect();
+        let keys = overlay_words(&rows[rows.len() - 5..].join("\n"));
+        let whole = "✔ accepted iteration 1 · candidate B: taken when the run resumes (its engine is gone; the decision waits in the run directory)";
+        assert!(keys.contains(whole), "{w}×{h}: {keys}");
         assert!(keys.contains("accept") && keys.contains("hide"), "the keys are still shown: {keys}");
     }
     snap("review_filed_while_engine_gone", &app);
@@ -79,6 +81,32 @@ fn snapshot_an_edit_checked_says_what_accept_does_whole_at_80_columns() {
         assert!(words.contains(&line), "{w}×{h}: {words}");
     }
     snap("review_edit_checked", &app);
+}
+
+/// What `S` adopted, filed while the engine is gone, is confirmed whole above the next
+/// review's keys at 80 columns, on as many lines as it takes.
+#[test]
+fn snapshot_an_unscored_adoption_filed_while_the_engine_is_gone_is_confirmed_whole() {
+    let mut app = engine_gone_app();
+    let mut winner = sample::update_request();
+    winner.mu = Some(1.5);
+    app.handle(Action::Engine(record(900, Event::ReviewRequested { review: 8, request: winner })));
+    app.handle(Action::Engine(record(901, Event::ReviewRequested { review: 9, request: sample::plan_request() })));
+    app.handle(Action::EditorDone { review: 8, result: Ok(EDITED.into()) });
+    app.handle(key('S'));
+    let decision = ReviewDecision::Edit { text: EDITED.into(), unscored: true };
+    assert_eq!(app.handle(key('S')), vec![Effect::FileDecision { review: 8, decision }]);
+    let confirmation = app.status.clone().unwrap_or_default();
+    assert!(confirmation.contains("not scored") && confirmation.ends_with("the decision waits in the run directory)"), "{confirmation}");
+    for (w, h) in SIZES {
+        let text = screen_text(&app, w, h);
+        let rows: Vec<&str> = text.lines().collect();
+        let keys = rows.iter().rposition(|l| l.contains("hide")).unwrap_or_else(|| panic!("{w}×{h}: the next review's keys: {text}"));
+        // Above the keys, or before them on their line where both fit.
+        let before = overlay_words(&rows[keys.saturating_sub(4)..=keys].join("\n"));
+        assert!(before.contains(&confirmation), "{w}×{h}: the whole confirmation before the keys: {text}");
+    }
+    snap("review_unscored_filed_while_engine_gone", &app);
 }
 
 /// At 80 columns every run screen's footer shows all of the screen's own keys, and help and
