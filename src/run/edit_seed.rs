@@ -3,6 +3,8 @@
 //! target, for code the source of the new or changed functions, for a proposal that failed its
 //! check the code that failed.
 
+use std::fmt::Write as _;
+
 use super::events::{Library, ProposalKind, ReviewRequest};
 
 /// What to edit, and whether it is a note (plain text) rather than Python.
@@ -107,6 +109,34 @@ pub fn unreadable_seed(reason: &str, reply: &str, code: &str) -> String {
         out.push_str(code.trim_end());
         out.push('\n');
     }
+    out
+}
+
+/// What a person edits when the learner's answer could not be read in a run that learns notes
+/// only: its text as comments, and a note to write under a `function:` line (filled with
+/// `function`, the one the error case is about, when there is one) that names one of
+/// `library`'s functions.
+pub fn unreadable_note_seed(reason: &str, reply: &str, library: &Library, function: Option<&str>) -> String {
+    let names: Vec<&str> = library.actions.iter().map(|a| a.name.as_str()).collect();
+    let mut out = format!(
+        "# The learner's answer could not be read as a proposal: {}
+",
+        reason.lines().next().unwrap_or("")
+    );
+    out.push_str(
+        "# This run learns notes only: write the note it meant below, after the function it goes on
+",
+    );
+    let _ = writeln!(out, "# (one of: {}), or reject it. Its text follows as comments.", names.join(", "));
+    out.push_str(
+        "# Lines that start with # are not part of the note.
+#
+",
+    );
+    for l in reply.lines() {
+        out.push_str(&if l.trim().is_empty() { "#\n".to_string() } else { format!("# {l}\n") });
+    }
+    let _ = writeln!(out, "function: {}", function.unwrap_or(""));
     out
 }
 

@@ -17,7 +17,7 @@ use std::sync::Arc;
 use learnact::learn::emitter::Emitter;
 use learnact::learn::learnact::learn;
 use learnact::learn::review::{ReviewMode, ScriptedReviewer};
-use learnact::learn::settings::{Method, Preset, RunSettings};
+use learnact::learn::settings::{Ablation, Method, Preset, RunSettings};
 use learnact::learn::Context;
 use learnact::llm::config::Limits;
 use learnact::llm::limits::Gate;
@@ -124,6 +124,10 @@ struct Outcome {
 }
 
 async fn run(learner: Learner, mode: ReviewMode, iterations: u32, decisions: Vec<ReviewDecision>) -> Outcome {
+    run_ablated(learner, mode, iterations, decisions, None).await
+}
+
+async fn run_ablated(learner: Learner, mode: ReviewMode, iterations: u32, decisions: Vec<ReviewDecision>, ablation: Option<Ablation>) -> Outcome {
     let url = serve(learner).await;
     let all: Vec<String> = (1..=20).map(|i| format!("p{i:02}")).collect();
     let mut s = RunSettings::new("identity".into(), "gripper", Method::Learnact, Preset::Improved, vec!["p02".into(), "p04".into()], &all);
@@ -133,6 +137,7 @@ async fn run(learner: Learner, mode: ReviewMode, iterations: u32, decisions: Vec
     s.learn_max_steps = 2;
     s.code_tries = 2;
     s.learner.seed = Some(1);
+    s.ablation = ablation;
     let emitter = Arc::new(Emitter::detached());
     let (tx, mut rx) = tokio::sync::mpsc::unbounded_channel::<EventRecord>();
     emitter.watch(tx);
@@ -523,6 +528,29 @@ async fn an_unreadable_answer_goes_to_the_person_as_its_text() {
     let discarded =
         auto.events.iter().filter(|e| matches!(e, Event::ProposalDiscarded { iteration: 1, reason, .. } if reason.starts_with("unreadable answer"))).count();
     assert_eq!(discarded, 2, "auto mode discards them as before");
+}
+
+/// A run that learns notes only (`no-updates`) asks the person for a note, as it asks the
+/// learner, when an answer could not be read: the proposal is a Plan whose seed has the
+/// answer as comments and a `function:` line, and the person's note lands on its function.
+#[tokio::test(flavor = "multi_thread")]
+async fn an_unreadable_answer_in_a_notes_only_run_comes_as_a_note_to_write() {
+    let written = format!("function: drop_two\n{EDITED_NOTE}");
+    let out = run_ablated(Learner::Prose, ReviewMode::Each, 1, vec![A, A, edit(&written), R], Some(Ablation::NoUpdates)).await;
+    let first = out.question(1, 1);
+    let failed = first.failed_check.as_ref().expect("put to the person");
+    assert_eq!((first.kind, failed.failed), (ProposalKind::Plan, CheckFailed::Unreadable), "a note to write, not code");
+    assert!(failed.code.contains("# I am not sure what went wrong") && failed.code.contains("\nfunction: "), "the seed: {}", failed.code);
+    assert!(
+        failed.code.contains("carry_two_balls, drop_two") && !failed.code.contains("def "),
+        "the seed names the functions, asks for no code: {}",
+        failed.code
+    );
+    let added = out.added(1, 1);
+    assert_eq!(added.len(), 1, "{:?}", out.numbers());
+    assert_eq!(added[0].1, Some(PersonEdit::Rescued));
+    assert_eq!(notes(&added[0].0, "drop_two"), [EDITED_NOTE]);
+    assert_eq!(source(&added[0].0, "carry_two_balls"), source(&first.current, "carry_two_balls"), "no function rewritten");
 }
 
 fn tmux(args: &[&str]) -> String {

@@ -4,7 +4,7 @@
 use crate::agent::{keep_basic_actions, render, Template};
 use crate::llm::Message;
 use crate::python::source::FunctionInfo;
-use crate::run::edit_seed::{orphan_note_seed, unreadable_seed};
+use crate::run::edit_seed::{orphan_note_seed, unreadable_note_seed, unreadable_seed};
 use crate::run::events::{CheckFailed, Event, FailedCheck, Library, ModelRole, ProposalKind, ReviewRequest};
 use crate::run::names::candidate_letter;
 
@@ -269,10 +269,22 @@ pub(super) async fn propose_from_sample(
                 // Discarded in `auto` mode (by `admit`, with this reason); a reviewer gets the
                 // text to edit into a proposal.
                 let reason = format!("unreadable answer after {tries} tries: {reason}");
-                let code = unreadable_seed(&reason, &first, &code_blocks(&first).join("\n"));
+                // A run that learns notes only asks the person for a note, as it asks the
+                // learner; only a library without functions needs code (there is nothing to
+                // put a note on).
+                let as_note = kinds == ImprovementKinds::Plan && !incumbent.actions.is_empty();
+                let function = Some(case.function.as_str()).filter(|f| incumbent.get(f).is_some());
+                let (kind, code) = if as_note {
+                    (ProposalKind::Plan, unreadable_note_seed(&reason, &first, incumbent, function))
+                } else {
+                    (ProposalKind::Update, unreadable_seed(&reason, &first, &code_blocks(&first).join("\n")))
+                };
                 let check = FailedCheck { error: reason.clone(), reply: first, code, failed: CheckFailed::Unreadable };
-                let mut proposal = Proposal::new(iteration, number, ProposalKind::Update, incumbent, incumbent.clone());
+                let mut proposal = Proposal::new(iteration, number, kind, incumbent, incumbent.clone());
                 proposal.request.failed_case = Some(failed_case);
+                if as_note {
+                    proposal.request.target = function.map(str::to_string);
+                }
                 return Ok(Some(proposal.failed(CheckFailure { reason, check })));
             }
         }
