@@ -21,7 +21,14 @@ const VOLATILE: [&str; 4] = ["duration_ms", "cached", "cost_usd", "spent_on_retr
 /// id.)
 const ADDED_FIELDS: [(&str, &str); 3] = [("run_started", "schema"), ("model_call_started", "episode"), ("model_call_started", "sample")];
 
-/// The identity of an event for resume: its JSON without volatile fields.
+/// Fields that name a thing for people, by event type: a newer build may word them otherwise
+/// (a learner call once `learn #0`, now `learn i1 B`), and a log an older build wrote is
+/// resumed without its events being taken for new ones. A model call is still known by its id
+/// (from its scope, sample and occurrence) and its messages.
+const WORDING_FIELDS: [(&str, &str); 1] = [("model_call_started", "purpose")];
+
+/// The identity of an event for resume: its JSON without volatile fields, nor those a newer
+/// schema added or words otherwise.
 pub fn canonical(event: &Event) -> String {
     // Events are plain data and always encode; the fallback only keeps this total.
     let mut v = serde_json::to_value(event).unwrap_or_else(|e| Json::String(e.to_string()));
@@ -30,7 +37,7 @@ pub fn canonical(event: &Event) -> String {
             map.remove(k);
         }
         let kind = map.get("type").and_then(|t| t.as_str()).unwrap_or("").to_string();
-        for (_, k) in ADDED_FIELDS.iter().filter(|(t, _)| *t == kind) {
+        for (_, k) in ADDED_FIELDS.iter().chain(&WORDING_FIELDS).filter(|(t, _)| *t == kind) {
             map.remove(*k);
         }
     }
@@ -189,6 +196,32 @@ mod tests {
             seen.push(r.seq);
         }
         assert_eq!(seen, vec![0, 1, 2], "history first, then only the new event");
+    }
+
+    #[test]
+    fn a_model_call_an_older_build_named_otherwise_is_recognised() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("events.jsonl");
+        let started = |purpose: &str, ask: &str| Event::ModelCallStarted {
+            call: 7,
+            role: crate::run::events::ModelRole::Learner,
+            purpose: purpose.into(),
+            model: "m".into(),
+            messages: vec![crate::shared::Message::user(ask)],
+            episode: None,
+            sample: Some(0),
+        };
+        {
+            let (mut log, _) = EventLog::open(&path).unwrap();
+            log.append(started("learn #0", "Fix put_in.")).unwrap();
+        }
+        let (log, contents) = EventLog::open(&path).unwrap();
+        let e = Emitter::with_log(log, contents.records);
+        e.emit(started("learn i1 B", "Fix put_in.")).unwrap();
+        assert_eq!(crate::run::store::read_log(&path).unwrap().records.len(), 1, "the call is not logged again");
+        // Another call (other messages) under the new name is new.
+        e.emit(started("learn i1 B", "Fix drop.")).unwrap();
+        assert_eq!(crate::run::store::read_log(&path).unwrap().records.len(), 2);
     }
 
     #[test]

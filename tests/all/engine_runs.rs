@@ -331,3 +331,73 @@ fn a_run_whose_program_file_is_deleted_still_starts_its_sandboxes() {
     assert!(learned_calls > 0, "learned actions ran in sandboxes started after the file was gone");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// How many times each model call's start is logged, by call id.
+fn call_starts(dir: &Path) -> HashMap<u64, usize> {
+    let mut m = HashMap::new();
+    for r in read_log(&dir.join("events.jsonl")).unwrap().records {
+        if let Event::ModelCallStarted { call, .. } = r.event {
+            *m.entry(call).or_insert(0) += 1;
+        }
+    }
+    m
+}
+
+/// A run directory an older build left unfinished, which named the learner's calls by sample
+/// (`create actions #0`, `learn #0`) where this build names them by proposal (`create actions
+/// A`, `learn i1 B`), resumes without logging those calls again: a call is recognised by its
+/// id (from its scope, sample and occurrence) and its messages, not by its name.
+#[test]
+fn a_run_whose_calls_an_older_build_named_resumes_without_logging_them_again() {
+    let root = temp("old-purposes");
+    let dir = root.join("run");
+    let dir_s = dir.to_str().unwrap().to_string();
+    // alfworld-cool, where the scripted agent fails and the learner is asked in both iterations.
+    let args = [
+        "train",
+        "--review",
+        "auto",
+        "--env",
+        "alfworld-cool",
+        "--model",
+        "scripted",
+        "--headless",
+        "--samples",
+        "2",
+        "--iterations",
+        "2",
+        "--run-dir",
+        &dir_s,
+    ];
+    let out = bin().args(args).stdin(Stdio::null()).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let expected = call_starts(&dir);
+
+    // As the older build left it: stopped before iteration 2's learner calls, its names the old ones.
+    let log = dir.join("events.jsonl");
+    let text = std::fs::read_to_string(&log).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    let cut = lines.iter().position(|l| l.contains(r#""purpose":"learn i2 "#)).expect("iteration 2 asks the learner");
+    let letter = |c: &str| c.as_bytes()[0] - b'A';
+    let learn = regex::Regex::new(r#""purpose":"learn i\d+ ([A-Z])"#).unwrap();
+    let create = regex::Regex::new(r#""purpose":"create actions ([A-Z])""#).unwrap();
+    let old: Vec<String> = lines[..cut]
+        .iter()
+        .map(|l| {
+            let l = learn.replace_all(l, |c: &regex::Captures| format!(r#""purpose":"learn #{}"#, letter(&c[1]) - 1));
+            create.replace_all(&l, |c: &regex::Captures| format!(r#""purpose":"create actions #{}""#, letter(&c[1]))).into_owned()
+        })
+        .collect();
+    assert!(old.iter().any(|l| l.contains(r#""purpose":"learn #0"#)) && old.iter().any(|l| l.contains(r#""purpose":"create actions #0""#)), "renamed");
+    assert!(!old.iter().any(|l| l.contains(r#""purpose":"learn i1"#)), "every learn call renamed");
+    std::fs::write(&log, old.join("\n") + "\n").unwrap();
+    for f in ["results.json", "results.md", "learning-curve.svg"] {
+        let _ = std::fs::remove_file(dir.join(f));
+    }
+
+    let out = run(&["resume", &dir_s, "--headless"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let twice: Vec<(u64, usize)> = call_starts(&dir).into_iter().filter(|(call, n)| expected.get(call) != Some(n)).collect();
+    assert!(twice.is_empty(), "calls logged again (or lost) on resume: {twice:?}");
+    assert!(results(&dir)["problems"].as_array().is_some(), "the resumed run finished");
+}
