@@ -389,7 +389,7 @@ const SUITE_REPLAYED: usize = 128;
 /// share loads or replays than the one measured (`SUITE_*` above), or a plan found does not
 /// replay, naming what failed.
 #[test]
-#[ignore]
+#[ignore = "needs LEARNACT_PDDL_SUITE: a folder of benchmark domains (e.g. downward-benchmarks), not shipped"]
 fn suite_share_that_loads_and_replays() {
     let Ok(root) = std::env::var("LEARNACT_PDDL_SUITE") else {
         panic!("set LEARNACT_PDDL_SUITE to a folder of benchmark domains (one folder per domain)");
