@@ -100,8 +100,7 @@ async fn decide(ctx: &Context, review: u64, request: &ReviewRequest) -> Result<(
     let timeout = ctx.settings.review_timeout_secs.map(Duration::from_secs);
     let deadline = timeout.map(|t| tokio::time::Instant::now() + t);
     let mut timed_out = false;
-    let mut poll = tokio::time::interval(BALLOT_POLL);
-    poll.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+    let mut ballots = inbox.clone().map(|dir| watch_ballots(BALLOT_POLL, move || read_ballot(&dir, review)));
     loop {
         tokio::select! {
             answer = async { match asked.as_mut() { Some(rx) => rx.await, None => std::future::pending().await } } => match answer {
@@ -114,23 +113,20 @@ async fn decide(ctx: &Context, review: u64, request: &ReviewRequest) -> Result<(
                 }
                 Err(_) => return Err(EngineError::ReviewAbandoned),
             },
-            _ = poll.tick(), if inbox.is_some() => {
-                let Some(dir) = inbox.clone() else { continue };
-                // A blocking read on a blocking thread, not on the runtime's worker: a run
-                // directory on a slow or network disk must not stall the other lanes.
-                let ballot = tokio::task::spawn_blocking(move || read_ballot(&dir, review)).await.unwrap_or(Ballot::Empty);
-                match ballot {
-                    Ballot::Decided(filed) => return Ok((filed.decision, filed.reviewer)),
-                    Ballot::Garbled { reason, set_aside } => ctx.emit(Event::Notice {
-                        message: format!(
-                            "the decision file for the review of {} could not be read ({reason}); it was moved to {} and the review still waits",
-                            crate::run::names::proposal_name(request.iteration, request.candidate),
-                            set_aside.display()
-                        ),
-                    })?,
-                    Ballot::Empty => {}
-                }
-            }
+            ballot = async { match ballots.as_mut() { Some(rx) => rx.recv().await, None => std::future::pending().await } } => match ballot {
+                Some(Ballot::Decided(filed)) => return Ok((filed.decision, filed.reviewer)),
+                Some(Ballot::Garbled { reason, set_aside }) => ctx.emit(Event::Notice {
+                    message: format!(
+                        "the decision file for the review of {} could not be read ({reason}); it was moved to {} and the review still waits",
+                        crate::run::names::proposal_name(request.iteration, request.candidate),
+                        set_aside.display()
+                    ),
+                })?,
+                Some(Ballot::Empty) => {}
+                // The watch ended without a decision (its thread panicked): the directory
+                // has nothing more to say.
+                None => ballots = None,
+            },
             _ = async { match deadline { Some(d) => tokio::time::sleep_until(d).await, None => std::future::pending().await } }, if !timed_out => {
                 timed_out = true;
                 let waited_secs = timeout.map(|t| t.as_secs()).unwrap_or(0);
@@ -144,6 +140,26 @@ async fn decide(ctx: &Context, review: u64, request: &ReviewRequest) -> Result<(
             }
         }
     }
+}
+
+/// What `read` finds in the run directory for one review, read every `poll` for the whole wait
+/// by one blocking thread (not one task per look; a run directory on a slow or network disk
+/// must not stall the runtime's workers): anything but an empty ballot is sent on. The thread
+/// stops after a decision, or within a `poll` of the receiver being dropped (the review was
+/// answered another way).
+fn watch_ballots(poll: Duration, mut read: impl FnMut() -> Ballot + Send + 'static) -> tokio::sync::mpsc::Receiver<Ballot> {
+    let (tx, rx) = tokio::sync::mpsc::channel(1);
+    tokio::task::spawn_blocking(move || {
+        while !tx.is_closed() {
+            let ballot = read();
+            let decided = matches!(ballot, Ballot::Decided(_));
+            if !matches!(ballot, Ballot::Empty) && (tx.blocking_send(ballot).is_err() || decided) {
+                return;
+            }
+            std::thread::sleep(poll);
+        }
+    });
+    rx
 }
 
 /// Files a decision taken here. If a decision from elsewhere got there first, that one counts.
@@ -171,4 +187,58 @@ async fn apply_edit(ctx: &Context, request: &ReviewRequest, text: &str) -> Resul
     // edited functions; an Update's edit joins the current library.
     let (library, _) = merge(&request.current, &functions);
     describe(ctx, library).await.map_err(|e| e.to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::run::review_files::FiledDecision;
+    use std::collections::HashSet;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    use std::sync::{Arc, Mutex};
+
+    type Threads = Arc<Mutex<HashSet<std::thread::ThreadId>>>;
+
+    /// A watch whose `n`th look finds what `found` says, recording the thread of every look.
+    fn watch(found: fn(usize) -> Ballot) -> (tokio::sync::mpsc::Receiver<Ballot>, Threads, Arc<AtomicUsize>) {
+        let (threads, looks) = (Threads::default(), Arc::new(AtomicUsize::new(0)));
+        let (t, l) = (threads.clone(), looks.clone());
+        let rx = watch_ballots(Duration::from_millis(1), move || {
+            t.lock().unwrap().insert(std::thread::current().id());
+            found(l.fetch_add(1, Ordering::SeqCst))
+        });
+        (rx, threads, looks)
+    }
+
+    #[tokio::test(flavor = "multi_thread")]
+    async fn one_thread_looks_for_a_review_s_whole_wait_and_stops_at_its_decision() {
+        let (mut rx, threads, looks) = watch(|n| match n {
+            3 => Ballot::Garbled { reason: "not JSON".into(), set_aside: "1.garbled-0".into() },
+            9 => Ballot::Decided(FiledDecision { decision: ReviewDecision::Accept, reviewer: "ann".into(), time_ms: 0 }),
+            _ => Ballot::Empty,
+        });
+        assert!(matches!(rx.recv().await, Some(Ballot::Garbled { .. })), "a garbled file is reported and the watch goes on");
+        assert!(matches!(rx.recv().await, Some(Ballot::Decided(d)) if d.reviewer == "ann"));
+        assert!(rx.recv().await.is_none(), "the watch ends with the decision");
+        assert_eq!(looks.load(Ordering::SeqCst), 10, "nothing is looked at after the decision");
+        assert_eq!(threads.lock().unwrap().len(), 1, "every look on one thread");
+    }
+
+    #[tokio::test(flavor = "multi_thread")]
+    async fn the_watch_stops_once_nobody_waits_for_it() {
+        let (rx, threads, looks) = watch(|_| Ballot::Empty);
+        while looks.load(Ordering::SeqCst) < 3 {
+            tokio::time::sleep(Duration::from_millis(1)).await;
+        }
+        drop(rx);
+        // The thread ends and drops what its reads held; a bound only so a thread that keeps
+        // going fails the test instead of hanging it.
+        for _ in 0..10_000 {
+            if Arc::strong_count(&threads) == 1 {
+                return;
+            }
+            tokio::time::sleep(Duration::from_millis(1)).await;
+        }
+        panic!("the watch went on after its receiver was dropped ({} looks)", looks.load(Ordering::SeqCst));
+    }
 }
