@@ -559,10 +559,12 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
     }
     if r.edited.is_some() {
         let undo = app.keymap.hint(X::Review, C::UndoEdit);
-        lines.push(Line::styled(
-            format!("✎ Edited and checked: the diff shows your version; accept sends it to be scored and adopted ({undo} drops the edit)."),
-            t.info().add_modifier(Modifier::BOLD),
-        ));
+        // Wrapped, not cut at the edge: what accept does with the edit and the key that
+        // drops it come last.
+        let text = format!("✎ Edited and checked: the diff shows your version; accept sends it to be scored and adopted ({undo} drops the edit).");
+        for l in wrap(&text, width) {
+            lines.push(Line::styled(l, t.info().add_modifier(Modifier::BOLD)));
+        }
     }
     if let Some((_, why)) = &r.rejected_edit {
         let key = |c| app.keymap.hint(X::Review, c);
@@ -630,8 +632,8 @@ fn draw_overlay(o: &ReviewOverlay, app: &App, frame: &mut Frame, area: Rect) {
 }
 
 /// The overlay's last lines: the question of accepting all, a message, or the keys (after the
-/// confirmation of a decision made here). A message that does not fit takes a second line,
-/// and so does a confirmation before the keys: what it says comes first, whole.
+/// confirmation of a decision made here). A message that does not fit takes a second line; a
+/// confirmation before the keys takes the lines above them that it needs, whole.
 fn key_lines(o: &ReviewOverlay, r: &PendingReview, app: &App, width: usize) -> Vec<Line<'static>> {
     let t = &app.theme;
     if let Some((iteration, n)) = o.accept_all_prompt {
@@ -677,7 +679,9 @@ fn key_lines(o: &ReviewOverlay, r: &PendingReview, app: &App, width: usize) -> V
         line.insert(0, Span::styled(format!("{msg} · "), t.info()));
         return vec![Line::from(line)];
     }
-    let mut lines: Vec<Line> = message_lines(msg, width, MESSAGE_LINES - 1).into_iter().map(|l| Line::styled(l, t.info())).collect();
+    // All of it, on as many lines as it takes: cut to one, a confirmation that needs more
+    // (a decision taken when the run resumes) would lose what it says of the decision.
+    let mut lines: Vec<Line> = wrap(msg, width).into_iter().map(|l| Line::styled(l, t.info())).collect();
     lines.push(Line::from(line));
     lines
 }

@@ -48,11 +48,65 @@ fn snapshot_decision_filed_while_the_engine_is_gone() {
     assert_eq!(app.handle(key('a')), vec![Effect::FileDecision { review: 8, decision: ReviewDecision::Accept }]);
     for (w, h) in SIZES {
         let text = screen_text(&app, w, h);
-        let keys = bottom_rows(&text, 3);
-        assert!(keys.contains("✔ accepted iteration 1 · candidate B: taken when the run resumes"), "{w}×{h}: {keys}");
+        let rows: Vec<&str> = text.lines().collect();
+        let keys = overlay_words(&rows[rows.len() - 5..].join("\n"));
+        let whole = "✔ accepted iteration 1 · candidate B: taken when the run resumes (its engine is gone; the decision waits in the run directory)";
+        assert!(keys.contains(whole), "{w}×{h}: {keys}");
         assert!(keys.contains("accept") && keys.contains("hide"), "the keys are still shown: {keys}");
     }
     snap("review_filed_while_engine_gone", &app);
+}
+
+/// The overlay's rows as one text: borders and padding trimmed, rows joined by spaces, so a
+/// sentence wrapped over several rows reads whole.
+fn overlay_words(text: &str) -> String {
+    text.lines().map(|r| r.trim_matches('"').trim_matches(|c: char| c == '│' || c == ' ')).collect::<Vec<_>>().join(" ")
+}
+
+const EDITED: &str = "def put_in(obj, receptacle):\n    open_receptacle(receptacle)\n    return put(obj, receptacle)\n";
+
+/// The line saying the diff is the person's checked edit says all of it at 80 columns: what
+/// accept does with the edit, and the key that drops it.
+#[test]
+fn snapshot_an_edit_checked_says_what_accept_does_whole_at_80_columns() {
+    let mut app = app_with(sample::live_events());
+    let (t, _rx) = ticket(7, sample::update_request());
+    app.handle(Action::Review(t));
+    app.handle(Action::EditorDone { review: 7, result: Ok(EDITED.into()) });
+    app.status = None;
+    let undo = app.keymap.hint(Context::Review, Command::UndoEdit);
+    let line = format!("✎ Edited and checked: the diff shows your version; accept sends it to be scored and adopted ({undo} drops the edit).");
+    for (w, h) in SIZES {
+        let words = overlay_words(&screen_text(&app, w, h));
+        assert!(words.contains(&line), "{w}×{h}: {words}");
+    }
+    snap("review_edit_checked", &app);
+}
+
+/// What `S` adopted, filed while the engine is gone, is confirmed whole above the next
+/// review's keys at 80 columns, on as many lines as it takes.
+#[test]
+fn snapshot_an_unscored_adoption_filed_while_the_engine_is_gone_is_confirmed_whole() {
+    let mut app = engine_gone_app();
+    let mut winner = sample::update_request();
+    winner.mu = Some(1.5);
+    app.handle(Action::Engine(record(900, Event::ReviewRequested { review: 8, request: winner })));
+    app.handle(Action::Engine(record(901, Event::ReviewRequested { review: 9, request: sample::plan_request() })));
+    app.handle(Action::EditorDone { review: 8, result: Ok(EDITED.into()) });
+    app.handle(key('S'));
+    let decision = ReviewDecision::Edit { text: EDITED.into(), unscored: true };
+    assert_eq!(app.handle(key('S')), vec![Effect::FileDecision { review: 8, decision }]);
+    let confirmation = app.status.clone().unwrap_or_default();
+    assert!(confirmation.contains("not scored") && confirmation.ends_with("the decision waits in the run directory)"), "{confirmation}");
+    for (w, h) in SIZES {
+        let text = screen_text(&app, w, h);
+        let rows: Vec<&str> = text.lines().collect();
+        let keys = rows.iter().rposition(|l| l.contains("hide")).unwrap_or_else(|| panic!("{w}×{h}: the next review's keys: {text}"));
+        // Above the keys, or before them on their line where both fit.
+        let before = overlay_words(&rows[keys.saturating_sub(4)..=keys].join("\n"));
+        assert!(before.contains(&confirmation), "{w}×{h}: the whole confirmation before the keys: {text}");
+    }
+    snap("review_unscored_filed_while_engine_gone", &app);
 }
 
 /// At 80 columns every run screen's footer shows all of the screen's own keys, and help and
