@@ -254,7 +254,10 @@ fn bench_translate(c: &mut Criterion, python: Option<&Path>) {
                                 .sum()
                         })
                     });
-                    eprintln!("{}: the translator's whole process (Python start-up included) took a median {}", case.name, secs(median(processes)));
+                    // Empty when a filter on the command line left this case out.
+                    if !processes.is_empty() {
+                        eprintln!("{}: the translator's whole process (Python start-up included) took a median {}", case.name, secs(median(processes)));
+                    }
                 }
             }
         }
