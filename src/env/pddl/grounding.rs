@@ -7,15 +7,9 @@ use super::disjuncts::{alternatives, Literal};
 use super::formulas::GroundCtx;
 use super::ground::{GroundAction, GroundError, MAX_GROUND_ACTIONS};
 use super::index::ActionIndex;
+use super::join::{bindings, CTerm, MatchScope, MatchVariant, Reached};
 use super::state::{ActionId, AtomId, ObjId, State};
 use super::task::Task;
-
-/// An argument of a compiled schema atom.
-#[derive(Debug, Clone, Copy)]
-enum CTerm {
-    Param(usize),
-    Obj(ObjId),
-}
 
 /// An action schema with names resolved to indices, for the grounding loop.
 #[derive(Debug, Clone)]
@@ -26,26 +20,6 @@ struct CompiledSchema {
     /// What matching joins: the top-level atoms with those of one alternative of the
     /// precondition's disjunctions each (one variant when it has none).
     variants: Vec<MatchVariant>,
-}
-
-/// One join that finds candidate bindings of a schema.
-#[derive(Debug, Clone)]
-struct MatchVariant {
-    /// For each parameter, which objects may fill it.
-    allowed: Vec<Vec<bool>>,
-    pre: Vec<(u16, Vec<CTerm>)>,
-    /// Parameters an equality of the alternative fixes: to another parameter's object or to a
-    /// constant. No atom of `pre` names them; the binding takes their value at the end.
-    alias: Vec<Option<CTerm>>,
-}
-
-struct MatchScope<'a> {
-    schema: &'a MatchVariant,
-    reached: &'a [Vec<AtomId>],
-    /// Per predicate, where the atoms reached in the previous round begin.
-    delta_start: &'a [usize],
-    /// Which precondition must match a new atom (None in the first round: any atom anywhere).
-    delta_pos: Option<usize>,
 }
 
 impl Task {
@@ -113,14 +87,13 @@ impl Task {
             Term::Param(i) => CTerm::Param(*i),
             Term::Const(c) => CTerm::Obj(self.object_index[c]),
         };
-        let atoms = |pats: &[AtomPattern]| -> Vec<(u16, Vec<CTerm>)> { pats.iter().map(|pat| (self.predicate_index[&pat.predicate], pat.args.iter().map(term).collect())).collect() };
+        let atoms = |pats: &[AtomPattern]| -> Vec<(u16, Vec<CTerm>)> {
+            pats.iter().map(|pat| (self.predicate_index[&pat.predicate], pat.args.iter().map(term).collect())).collect()
+        };
         let pre = atoms(&schema.precondition);
         let derived: FxHashSet<&str> = self.domain.derived.iter().map(|r| r.predicate.as_str()).collect();
         let is_basic = |p: &str| self.predicate_index.contains_key(p) && !derived.contains(p);
-        let variants = alternatives(&schema.condition, schema.params.len(), &is_basic)
-            .iter()
-            .filter_map(|alt| self.variant(&allowed, &pre, alt))
-            .collect();
+        let variants = alternatives(&schema.condition, schema.params.len(), &is_basic).iter().filter_map(|alt| self.variant(&allowed, &pre, alt)).collect();
         CompiledSchema { pre, add: atoms(&schema.add), del: atoms(&schema.delete), variants }
     }
 
@@ -223,12 +196,13 @@ impl Task {
         let schemas = self.domain.actions.clone();
         let mut rejected: FxHashSet<(usize, Vec<ObjId>)> = FxHashSet::default();
         let npred = self.domain.predicates.len();
-        let mut reached_by_pred: Vec<Vec<AtomId>> = vec![Vec::new(); npred];
+        let mut reached_atoms = Reached::new(npred);
         let mut reached = State::empty(self.atoms.len());
         for &a in init {
             if !reached.contains(a) {
                 reached.insert(a);
-                reached_by_pred[self.atoms[a as usize].0 as usize].push(a);
+                let (pred, args) = &self.atoms[a as usize];
+                reached_atoms.push(a, *pred, args);
             }
         }
         let compiled: Vec<CompiledSchema> = self.domain.actions.iter().map(|s| self.compile(s)).collect();
@@ -243,16 +217,21 @@ impl Task {
                     if schema.pre.is_empty() && !first_round {
                         continue;
                     }
-                    let mut binding: Vec<Option<ObjId>> = vec![None; schema.allowed.len()];
+                    let scope = |delta_pos| MatchScope {
+                        schema,
+                        reached: &reached_atoms,
+                        delta_start: &delta_start,
+                        delta_pos,
+                        atoms: &self.atoms,
+                        is_static: &ctx.is_static,
+                    };
                     if first_round {
-                        let scope = MatchScope { schema, reached: &reached_by_pred, delta_start: &delta_start, delta_pos: None };
-                        self.match_preconditions(&scope, 0, &mut binding, &mut found);
+                        found.extend(bindings(&scope(None)));
                     } else {
                         // Each new binding uses a new atom at some first position j: atoms before
                         // j are old, the one at j is new, those after j may be either.
                         for j in 0..schema.pre.len() {
-                            let scope = MatchScope { schema, reached: &reached_by_pred, delta_start: &delta_start, delta_pos: Some(j) };
-                            self.match_preconditions(&scope, 0, &mut binding, &mut found);
+                            found.extend(bindings(&scope(Some(j))));
                         }
                     }
                 }
@@ -269,7 +248,7 @@ impl Task {
                 return Ok(());
             }
             first_round = false;
-            delta_start = reached_by_pred.iter().map(Vec::len).collect();
+            delta_start = reached_atoms.by_pred.iter().map(Vec::len).collect();
             for (si, args) in new_actions {
                 if self.actions.len() >= MAX_GROUND_ACTIONS {
                     return Err(GroundError::TooManyActions);
@@ -299,7 +278,8 @@ impl Task {
                 for a in add.iter().chain(effects.iter().flat_map(|e| &e.add)).copied() {
                     if !reached.contains(a) {
                         reached.insert(a);
-                        reached_by_pred[self.atoms[a as usize].0 as usize].push(a);
+                        let (pred, args) = &self.atoms[a as usize];
+                        reached_atoms.push(a, *pred, args);
                     }
                 }
                 let id = self.actions.len() as ActionId;
@@ -308,100 +288,6 @@ impl Task {
                 self.actions.push(GroundAction { schema: si, args, pre, condition, add, del, effects, cost });
             }
         }
-    }
-
-    fn match_preconditions(&self, scope: &MatchScope, k: usize, binding: &mut Vec<Option<ObjId>>, out: &mut Vec<Vec<ObjId>>) {
-        let schema = scope.schema;
-        if out.len() > MAX_GROUND_ACTIONS {
-            return;
-        }
-        if k == schema.pre.len() {
-            Self::bind_free_params(schema, 0, binding, out);
-            return;
-        }
-        // With a delta position j, precondition j is matched first (it has the fewest
-        // candidates), then the others in order.
-        let pos = k;
-        let k = match scope.delta_pos {
-            None => pos,
-            Some(j) if pos == 0 => j,
-            Some(j) if pos <= j => pos - 1,
-            Some(_) => pos,
-        };
-        let (pred, terms) = &schema.pre[k];
-        let pred = *pred as usize;
-        let all = &scope.reached[pred];
-        let candidates = match scope.delta_pos {
-            None => &all[..],
-            Some(j) if k < j => &all[..scope.delta_start[pred]],
-            Some(j) if k == j => &all[scope.delta_start[pred]..],
-            Some(_) => &all[..],
-        };
-        let mut newly_bound: Vec<usize> = Vec::with_capacity(terms.len());
-        for &atom in candidates {
-            let args = &self.atoms[atom as usize].1;
-            newly_bound.clear();
-            let mut ok = true;
-            for (term, &obj) in terms.iter().zip(args) {
-                match *term {
-                    CTerm::Obj(c) => {
-                        if c != obj {
-                            ok = false;
-                            break;
-                        }
-                    }
-                    CTerm::Param(p) => match binding[p] {
-                        Some(b) if b != obj => {
-                            ok = false;
-                            break;
-                        }
-                        Some(_) => {}
-                        None => {
-                            if !schema.allowed[p][obj as usize] {
-                                ok = false;
-                                break;
-                            }
-                            binding[p] = Some(obj);
-                            newly_bound.push(p);
-                        }
-                    },
-                }
-            }
-            if ok {
-                self.match_preconditions(scope, pos + 1, binding, out);
-            }
-            for &p in &newly_bound {
-                binding[p] = None;
-            }
-        }
-    }
-
-    /// Parameters that no precondition mentions range over every object of their type; those an
-    /// equality fixed take their value last.
-    fn bind_free_params(schema: &MatchVariant, i: usize, binding: &mut Vec<Option<ObjId>>, out: &mut Vec<Vec<ObjId>>) {
-        if out.len() > MAX_GROUND_ACTIONS {
-            return;
-        }
-        if i == binding.len() {
-            let value = |p: usize| match schema.alias[p] {
-                Some(CTerm::Obj(o)) => Some(o),
-                Some(CTerm::Param(r)) => binding[r],
-                None => binding[p],
-            };
-            out.extend((0..binding.len()).map(value).collect::<Option<Vec<ObjId>>>());
-            return;
-        }
-        if binding[i].is_some() || schema.alias[i].is_some() {
-            Self::bind_free_params(schema, i + 1, binding, out);
-            return;
-        }
-        for obj in 0..schema.allowed[i].len() {
-            if schema.allowed[i][obj] {
-                binding[i] = Some(obj as ObjId);
-                Self::bind_free_params(schema, i + 1, binding, out);
-            }
-        }
-        binding[i] = None;
     }
 }
 
@@ -539,10 +425,7 @@ mod tests {
                (:action go :parameters (?a ?b ?c ?d)
                  :precondition (or (and (= ?a ?b) (= ?c ?d) (link ?a ?c)) (and (= ?a k) (= ?b ?c) (= ?d ?c) (mark ?b)))
                  :effect (done ?a ?d)))",
-            &format!(
-                "(define (problem p) (:domain d) (:objects {}) (:init (link o1 o2) (link o3 o3) (mark o5)) (:goal (done o1 o2)))",
-                objects.join(" ")
-            ),
+            &format!("(define (problem p) (:domain d) (:objects {}) (:init (link o1 o2) (link o3 o3) (mark o5)) (:goal (done o1 o2)))", objects.join(" ")),
         );
         let mut calls: Vec<String> = t.actions.iter().map(|a| a.args.iter().map(|&o| t.objects[o as usize].as_str()).collect::<Vec<_>>().join(" ")).collect();
         calls.sort();

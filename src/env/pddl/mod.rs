@@ -15,6 +15,7 @@ pub mod generate;
 mod ground;
 mod grounding;
 mod index;
+mod join;
 mod learnact_commands;
 pub mod live_text;
 mod model;
