@@ -433,6 +433,21 @@ mod tests {
         assert!(t.actions.iter().all(|a| a.condition == GCond::True), "static facts and equalities decide each");
     }
 
+    #[test]
+    fn actions_keep_the_order_of_the_written_order_walk_whatever_order_the_join_binds_in() {
+        // The join binds `link` first (three atoms against four), which meets the links in
+        // the order `:init` lists them; the actions keep the order of the walk over the atoms
+        // as written (`at ?a`, then `at ?b`, then `link`), so their ids do not change.
+        let t = task(
+            "(define (domain o) (:predicates (at ?x) (link ?x ?y ?z) (done ?x))
+               (:action go :parameters (?a ?b ?c) :precondition (and (at ?a) (at ?b) (link ?a ?b ?c)) :effect (done ?a)))",
+            "(define (problem p) (:domain o) (:objects o0 o1 o2 o3)
+               (:init (at o0) (at o1) (at o2) (at o3) (link o2 o1 o0) (link o0 o3 o1) (link o1 o0 o2)) (:goal (done o0)))",
+        );
+        let calls: Vec<String> = t.actions.iter().map(|a| a.args.iter().map(|&o| t.objects[o as usize].as_str()).collect::<Vec<_>>().join(" ")).collect();
+        assert_eq!(calls, ["o0 o3 o1", "o1 o0 o2", "o2 o1 o0"]);
+    }
+
     const COST_DOMAIN: &str = "(define (domain c) (:predicates (at ?x) (road ?x ?y)) (:functions (total-cost) (len ?x ?y))
                (:action go :parameters (?x ?y) :precondition (and (at ?x) (road ?x ?y)) :effect (and (at ?y) (increase (total-cost) (len ?x ?y))))
                (:action wait :parameters (?x) :precondition (at ?x) :effect (and (at ?x))))";
