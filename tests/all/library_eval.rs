@@ -219,3 +219,91 @@ async fn the_usage_example_goes_where_usage_example_puts_it() {
         }
     }
 }
+
+/// The person-reviewed libraries of the Qwen measurement (`docs/measurements/qwen/<env>/
+/// reviewed-library.json`, the README's "A small model made better"), loaded by `eval` as a
+/// reader would evaluate them on the first test problem: `eval` takes each, and the agent is
+/// shown every function with its description and the library's usage example.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_committed_reviewed_libraries_load_with_eval() {
+    let (url, seen) = serve(agent_answer).await;
+    let root = fresh_dir("library-eval", "reviewed");
+    let docs = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/measurements/qwen");
+    for (env, problem) in [("blockworld", "p01"), ("gripper", "p01"), ("tyreworld", "p02")] {
+        seen.lock().unwrap().clear();
+        let library = docs.join(env).join("reviewed-library.json");
+        let lib: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&library).unwrap()).unwrap();
+        let dir = root.join(env);
+        let (l, d, u) = (library.clone(), dir.clone(), url.clone());
+        let out = tokio::task::spawn_blocking(move || {
+            run_learnact(&[
+                "eval",
+                l.to_str().unwrap(),
+                "--env",
+                env,
+                "--problems",
+                problem,
+                "--max-steps",
+                "1",
+                "--usage-example",
+                "only",
+                "--model",
+                "other-agent",
+                "--base-url",
+                &u,
+                "--run-dir",
+                d.to_str().unwrap(),
+            ])
+        })
+        .await
+        .unwrap();
+        ok(&out);
+        assert_eq!(results(&dir).library.as_deref(), Some(library.to_str().unwrap()), "{env}");
+        let prompts = agent_prompts(&seen.lock().unwrap());
+        assert!(!prompts.is_empty(), "{env}: the agent was asked");
+        let actions = lib["actions"].as_array().unwrap();
+        assert!(!actions.is_empty(), "{env}: the library has functions");
+        for a in actions {
+            let (name, description) = (a["name"].as_str().unwrap(), a["description"].as_str().unwrap().trim());
+            assert!(prompts[0].contains(name) && prompts[0].contains(description), "{env}: the agent is shown {name} and its description:\n{}", prompts[0]);
+        }
+        let usage = lib["usage"].as_str().unwrap().trim();
+        assert!(!usage.is_empty() && prompts[0].contains(usage), "{env}: the agent is shown the usage example:\n{}", prompts[0]);
+    }
+}
+
+/// The tyreworld library the reviewer wrote reaches every test problem's goal from its initial
+/// state with the calls its descriptions say to write for the goal's sentences (what the
+/// reviewer checked with `play --actions` before committing it).
+#[test]
+fn the_reviewed_tyreworld_library_reaches_each_test_goal_by_its_descriptions() {
+    let library = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/measurements/qwen/tyreworld/reviewed-library.json");
+    let lib: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(library).unwrap()).unwrap();
+    let module: Vec<&str> = lib["actions"].as_array().unwrap().iter().map(|a| a["source"].as_str().unwrap()).collect();
+    let root = fresh_dir("library-eval", "tyreworld-goals");
+    let py = root.join("reviewed.py");
+    std::fs::write(&py, module.join("\n\n")).unwrap();
+    let cases: [(&str, &[&str]); 5] = [
+        ("p02", &["put_wheel_on('r1', 'the-hub1')", "close_boot()"]),
+        ("p03", &["inflate_wheel('r1')", "put_in_boot('w1')"]),
+        ("p04", &["inflate_wheel('r1')", "close_boot()"]),
+        ("p10", &["put_wheel_on('r2', 'the-hub2')", "close_boot()"]),
+        ("p11", &["inflate_wheel('r1')", "inflate_wheel('r2')", "put_in_boot('w2')"]),
+    ];
+    for (problem, calls) in cases {
+        use std::io::Write;
+        let mut child = super::support::learnact_command()
+            .args(["play", "--env", "tyreworld", "--problem", problem, "--actions", py.to_str().unwrap()])
+            .stdin(std::process::Stdio::piped())
+            .stdout(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        child.stdin.take().unwrap().write_all(format!("{}\n", calls.join("\n")).as_bytes()).unwrap();
+        let out = child.wait_with_output().unwrap();
+        let steps: Vec<serde_json::Value> = String::from_utf8_lossy(&out.stdout).lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+        assert_eq!(steps.len(), calls.len() + 1, "{problem}: {steps:?}");
+        assert!(steps[1..].iter().all(|s| s["valid"] == true), "{problem}: every call is valid: {steps:?}");
+        let last = steps.last().unwrap();
+        assert_eq!(last["done"], true, "{problem}: the goal holds after the last call: {last}");
+    }
+}
