@@ -398,9 +398,12 @@ impl RunState {
     }
 
     /// The best μ of each iteration that has scores: (iteration, μ).
+    /// The best μ of each iteration's candidates; none for an iteration whose library a person
+    /// adopted without scoring (its other candidates' μ is not what it adopted).
     pub fn best_mu_per_iteration(&self) -> Vec<(u32, f64)> {
+        let unscored = self.unscored_iterations();
         let mut best: Vec<(u32, f64)> = Vec::new();
-        for c in &self.candidates {
+        for c in self.candidates.iter().filter(|c| !unscored.contains(&c.iteration)) {
             let Some(s) = c.score else { continue };
             match best.iter_mut().find(|(i, _)| *i == c.iteration) {
                 Some((_, m)) => *m = m.max(s.mu),
@@ -409,6 +412,14 @@ impl RunState {
         }
         best.sort_by_key(|(i, _)| *i);
         best
+    }
+
+    /// Iterations whose library a person adopted without scoring, in order.
+    pub fn unscored_iterations(&self) -> Vec<u32> {
+        let mut its: Vec<u32> = self.candidates.iter().filter(|c| c.adopted && c.unscored).map(|c| c.iteration).collect();
+        its.sort_unstable();
+        its.dedup();
+        its
     }
 
     pub fn push_history(&mut self, time_ms: u64, kind: HistoryKind, text: String) {

@@ -289,7 +289,14 @@ fn draw_screen(s: &CandidatesScreen, app: &App, frame: &mut Frame, area: Rect) {
     hidden_rows_cue(app, frame, table_area, above, below);
 
     let best = app.run.best_mu_per_iteration();
-    let block = pane_block(app, " Best μ per iteration ", false);
+    // An iteration adopted without scoring has no point; the title says which.
+    let unscored: Vec<String> = app.run.unscored_iterations().iter().map(u32::to_string).collect();
+    let title = match unscored.len() {
+        0 => " Best μ per iteration ".to_string(),
+        1 => format!(" Best μ per iteration · iteration {} not scored ", unscored[0]),
+        _ => format!(" Best μ per iteration · iterations {} not scored ", unscored.join(", ")),
+    };
+    let block = pane_block(app, title, false);
     if best.is_empty() {
         frame.render_widget(Paragraph::new(Line::styled("No scores yet.", t.muted())).block(block), chart_area);
         return;

@@ -117,6 +117,10 @@ fn what_was_adopted_unscored_is_the_persons_edit_not_scored_on_every_screen() {
     let text = screen_text(&app, 80, 24);
     let row = text.lines().find(|l| l.contains("B ✎")).unwrap_or_else(|| panic!("the edit is marked: {text}"));
     assert!(row.contains('★') && row.contains("not scored") && !row.contains("2.000"), "{row}");
+    // The chart has no point for iteration 2 (its other candidates' μ is not what was
+    // adopted), and its title says so.
+    assert!(app.run.best_mu_per_iteration().iter().all(|(i, _)| *i != 2), "{:?}", app.run.best_mu_per_iteration());
+    assert!(text.contains("iteration 2 not scored"), "{text}");
     assert_eq!(app.run.review_tally().edited, 1, "counted as edited");
     app.handle(key('5'));
     let text = screen_text(&app, 160, 48);
